@@ -1,0 +1,10 @@
+# CPack: `cpack -G DEB` in the build folder makes a .deb of what `cmake --install` puts in place.
+set(CPACK_PACKAGE_NAME "ballcloth")
+set(CPACK_PACKAGE_VENDOR "ballcloth developers")
+set(CPACK_PACKAGE_CONTACT "ballcloth developers <ballcloth@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_GENERATOR "DEB")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SECTION "science")
+include(CPack)

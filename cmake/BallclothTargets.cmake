@@ -1,0 +1,25 @@
+# Per-target defaults for our own code. Nothing here edits global flags: each of our targets opts
+# in through ballcloth_target_defaults(), so third-party code keeps its own settings.
+
+function(ballcloth_target_defaults target)
+  target_compile_features(${target} PUBLIC cxx_std_20)
+  set_target_properties(${target} PROPERTIES CXX_EXTENSIONS OFF)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+  endif()
+  if(BALLCLOTH_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=${BALLCLOTH_SANITIZE} -fno-omit-frame-pointer)
+    target_link_options(${target} PRIVATE -fsanitize=${BALLCLOTH_SANITIZE})
+  endif()
+endfunction()
+
+# ballcloth_add_layer(NAME SOURCES... DEPENDS...): one static library per layer, headers included
+# as "layer/file.h" from the source root.
+function(ballcloth_add_layer name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(ballcloth_${name} STATIC ${ARG_SOURCES})
+  add_library(ballcloth::${name} ALIAS ballcloth_${name})
+  target_include_directories(ballcloth_${name} PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  target_link_libraries(ballcloth_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  ballcloth_target_defaults(ballcloth_${name})
+endfunction()

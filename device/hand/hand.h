@@ -1,0 +1,59 @@
+// The Hand seam: the one interface through which the app and the CLI drive a hand, whatever kind it
+// is (serial bench hand, simulated hand, replay of a recorded session). Safety limits are enforced
+// behind this interface, so no caller can bypass them.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "device/hand/sample.h"
+
+namespace ballcloth::device {
+
+enum class HandKind { kSerial, kSimulated, kReplay };
+
+enum class LinkState { kDisconnected, kConnecting, kUp, kLost };
+
+struct HandStatus {
+  LinkState servoLink = LinkState::kDisconnected;
+  LinkState imuLink = LinkState::kDisconnected;
+  bool torqueOn = false;
+  bool emergencyStopped = false;
+  double sampleRateHz = 0.0;   // measured over the last second
+  double lastSampleAgeS = 0.0;
+  long droppedFrames = 0;      // IMU frames lost to bad checksums, gaps or overruns
+  std::string message;         // the latest warning or error for a person, empty when all is well
+};
+
+// Fingertip targets as a function of hand time: the hand evaluates it at its own control rate, so
+// simulated hands running faster than real time and serial hands see the same trajectory.
+using TargetFunction = std::function<Eigen::Vector2d(double tS)>;
+
+class Hand {
+ public:
+  virtual ~Hand() = default;
+
+  virtual HandKind kind() const = 0;
+  virtual std::string describe() const = 0;
+
+  // Opens links / starts threads. Returns an error message, empty on success.
+  virtual std::string connect() = 0;
+  virtual void disconnect() = 0;
+
+  // Fixed fingertip targets (z1, z2) in mm, clamped to the travel and speed limits.
+  virtual void setTargets(const Eigen::Vector2d& zMm) = 0;
+  // A trajectory of targets; replaces any fixed target until setTargets() is called.
+  virtual void setTargetFunction(TargetFunction f) = 0;
+  virtual void setTorque(bool on) = 0;
+  // Torque off at once; the hand stays stopped until clearEmergencyStop().
+  virtual void emergencyStop() = 0;
+  virtual void clearEmergencyStop() = 0;
+
+  virtual HandStatus status() const = 0;
+  // Moves every sample received since the last call to the end of out; returns how many. Thread-safe.
+  virtual std::size_t takeSamples(std::vector<Sample>& out) = 0;
+};
+
+}  // namespace ballcloth::device

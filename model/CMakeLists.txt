@@ -1,0 +1,5 @@
+# model: the ball-on-cloth static model and planning (docs/model.md). Eigen + Ceres; no Qt, no I/O.
+file(GLOB BALLCLOTH_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+ballcloth_add_layer(model
+  SOURCES ${BALLCLOTH_MODEL_SOURCES}
+  PUBLIC_DEPS Eigen3::Eigen Ceres::ceres)

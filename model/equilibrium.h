@@ -1,0 +1,43 @@
+// Static equilibrium of the ball on the cloth (docs/model.md sections 2 and 3): the configuration
+// q = (Xc, xG, l, gamma) that minimises the potential energy U = M g zG subject to the nine cloth
+// constraints G_1..G_9 = 0, for anchor heights u = (z1, z2) with z3 fixed.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "model/params.h"
+
+namespace ballcloth::model {
+
+enum class EquilibriumStatus {
+  kOk,
+  kInvalidParams,  // Params failed validate()
+  kInvalidInput,   // u not finite
+  kNoEquilibrium,  // no taut configuration exists or the solver found none; reason says which
+};
+
+struct Equilibrium {
+  EquilibriumStatus status = EquilibriumStatus::kNoEquilibrium;
+  std::string reason;         // empty when ok
+  Eigen::Vector2d u{0, 0};    // the input solved for (z1, z2)
+  Eigen::Vector2d Xc{0, 0};   // cloth coordinates of the contact (lowest) point
+  Eigen::Vector3d xG{0, 0, 0};
+  Eigen::Vector3d l{0, 0, 0};      // flat-cloth lengths |X_i - Xc|
+  Eigen::Vector3d gamma{0, 0, 0};  // wrap angles on the ball, rad
+  // For drawing: each curve from the ball's lowest point over the arc to the tangent point, then
+  // straight to anchor i, in the base frame.
+  std::array<std::vector<Eigen::Vector3d>, 3> curves;
+  int iterations = 0;
+  double maxResidualMm = 0.0;  // largest |G_i| at the solution
+
+  bool ok() const { return status == EquilibriumStatus::kOk; }
+};
+
+// Anchor positions x_i in the base frame and X_i in the flat cloth (section 1).
+Eigen::Vector3d anchorBase(const Params& p, int i, const Eigen::Vector2d& u);
+Eigen::Vector2d anchorCloth(const Params& p, int i);
+
+}  // namespace ballcloth::model

@@ -1,0 +1,58 @@
+# One GoogleTest executable per layer, tests mirroring the sources (model/x.cpp ->
+# tests/model/x_test.cpp). Labels: unit, integration, gui. Discovery runs at test time, so the gui
+# suites are listed under the same Xvfb display they run on.
+include(GoogleTest)
+
+# ballcloth_add_test_suite(NAME DIR LABEL TIMEOUT DEPS...)
+function(ballcloth_add_test_suite name dir label timeout)
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+  if(NOT srcs)
+    return()
+  endif()
+  file(GLOB_RECURSE support CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_support.cpp)
+  set(target ballcloth_${name}_tests)
+  add_executable(${target} ${srcs} ${support})
+  target_link_libraries(${target} PRIVATE ${ARGN} GTest::gmock GTest::gtest_main)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${target} PRIVATE
+    BALLCLOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    BALLCLOTH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  ballcloth_target_defaults(${target})
+  gtest_discover_tests(${target}
+    DISCOVERY_MODE PRE_TEST
+    PROPERTIES LABELS ${label} TIMEOUT ${timeout})
+endfunction()
+
+if(BALLCLOTH_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  ballcloth_add_test_suite(model model unit 60 ballcloth::model)
+  ballcloth_add_test_suite(device device unit 60 ballcloth::device)
+  ballcloth_add_test_suite(cli app/cli integration 120 ballcloth::cli)
+  if(TARGET ballcloth_cli_tests)
+    target_compile_definitions(ballcloth_cli_tests PRIVATE
+      BALLCLOTH_CLI_PATH="$<TARGET_FILE:ballcloth-cli>")
+    add_dependencies(ballcloth_cli_tests ballcloth-cli)
+  endif()
+  ballcloth_add_test_suite(integration integration integration 180 ballcloth::device ballcloth::cli)
+  if(TARGET ballcloth_integration_tests)
+    target_compile_definitions(ballcloth_integration_tests PRIVATE
+      BALLCLOTH_SIM_PATH="$<TARGET_FILE:ballcloth-sim>"
+      BALLCLOTH_CLI_PATH="$<TARGET_FILE:ballcloth-cli>")
+    add_dependencies(ballcloth_integration_tests ballcloth-sim ballcloth-cli)
+  endif()
+  if(BALLCLOTH_BUILD_GUI)
+    foreach(gui_dir widgets app/gui)
+      if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${gui_dir}/CMakeLists.txt)
+        add_subdirectory(${gui_dir})
+      endif()
+    endforeach()
+  endif()
+endif()
+
+if(BALLCLOTH_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+if(BALLCLOTH_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,15 @@
+# Google Benchmark programs. `cmake --build <dir> --target bench` builds and runs them and prints
+# the figures quoted in the issue notes.
+find_package(benchmark REQUIRED)
+file(GLOB BALLCLOTH_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+if(NOT BALLCLOTH_BENCH_SOURCES)
+  return()
+endif()
+add_executable(ballcloth-bench ${BALLCLOTH_BENCH_SOURCES})
+target_link_libraries(ballcloth-bench PRIVATE ballcloth::model ballcloth::device benchmark::benchmark_main)
+ballcloth_target_defaults(ballcloth-bench)
+add_custom_target(bench
+  COMMAND ballcloth-bench --benchmark_counters_tabular=true
+  DEPENDS ballcloth-bench
+  USES_TERMINAL
+  COMMENT "Running ballcloth benchmarks")
