@@ -25,8 +25,13 @@ struct Orbit {
   Eigen::Vector2d at(double tS) const;
   // Its time derivative, mm/s (closed form).
   Eigen::Vector2d velocityAt(double tS) const;
-  // Time after which the reference repeats, s.
+  // Time after which the reference repeats, s: 1/f, or for Lissajous with kappa = p/q in lowest
+  // terms (q <= 1000) q/f. A kappa with no such fraction never repeats: +infinity.
   double periodS() const;
 };
+
+// A message naming the offending field, or nothing: f > 0, amplitude >= 0 and everything finite;
+// Lissajous needs kappa > 0.
+std::optional<std::string> validate(const Orbit& o);
 
 }  // namespace ballcloth::model

@@ -1,0 +1,156 @@
+#include "model/spin_plan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <sstream>
+
+namespace ballcloth::model {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+// docs/model.md section 4: the linear map is good for |Xc0| <= 10 mm.
+constexpr double kLinearMapRangeMm = 10.0;
+
+std::optional<std::string> validateRequest(const SpinRequest& r) {
+  std::ostringstream m;
+  if (!std::isfinite(r.R) || r.R <= 0.0) {
+    m << "ball radius R must be positive and finite, got " << r.R << " mm";
+  } else if (!std::isfinite(r.k) || r.k <= 0.0) {
+    m << "linear-map gain k must be positive and finite, got " << r.k;
+  } else if (!std::isfinite(r.omegaDegPerS)) {
+    m << "target spin omega must be finite, got " << r.omegaDegPerS << " deg/s";
+  } else if (r.omegaDegPerS < 0.0) {
+    m << "target spin omega must be >= 0 (the clockwise circle spins the ball counter-clockwise), "
+      << "got " << r.omegaDegPerS << " deg/s";
+  } else if (!std::isfinite(r.fHz) || r.fHz <= 0.0) {
+    m << "circle frequency f must be positive and finite, got " << r.fHz << " Hz";
+  } else if (!std::isfinite(r.zLimitMm) || r.zLimitMm <= 0.0) {
+    m << "travel limit must be positive and finite, got " << r.zLimitMm << " mm";
+  } else if (!r.B.allFinite() || std::abs(r.B.determinant()) < 1e-9) {
+    m << "matrix B must be finite and invertible, got det(B) = " << r.B.determinant();
+  } else {
+    return std::nullopt;
+  }
+  return m.str();
+}
+
+double omegaRadPerS(const SpinRequest& r) { return r.omegaDegPerS * kPi / 180.0; }
+
+double circleRadiusMm(const SpinRequest& r, double fHz) {
+  const double w = omegaRadPerS(r) / (kTwoPi * fHz);
+  return r.R * std::sqrt(w * w + 2.0 * w);
+}
+
+// max_i |row i of B^-1|: P_max = (C / k) times this.
+double maxInverseRowNorm(const Eigen::Matrix2d& B) {
+  const Eigen::Matrix2d M = B.inverse();
+  return std::max(M.row(0).norm(), M.row(1).norm());
+}
+
+}  // namespace
+
+Eigen::Matrix2d idealB() {
+  const double s = std::sqrt(3.0) / 2.0;
+  Eigen::Matrix2d B;
+  B << s, -s, 0.5, 0.5;
+  return B;
+}
+
+double spinAmplitudeMm(const SpinRequest& request, double fHz) {
+  return circleRadiusMm(request, fHz) / request.k * maxInverseRowNorm(request.B);
+}
+
+SpinPlan planSpin(const SpinRequest& request) {
+  SpinPlan plan;
+  plan.request = request;
+  if (auto error = validateRequest(request)) {
+    plan.error = *error;
+    return plan;
+  }
+  plan.ok = true;
+  const double R = request.R;
+  const double f = request.fHz;
+  plan.w = omegaRadPerS(request) / (kTwoPi * f);
+  plan.CMm = circleRadiusMm(request, f);
+  const double C = plan.CMm;
+  plan.RcMm = R * C / std::hypot(R, C);
+  plan.dthetaRadPerCycle = kTwoPi * (std::hypot(C, R) / R - 1.0);
+  plan.axisTiltRad = std::atan2(C, R);
+
+  const Eigen::Matrix2d M = request.B.inverse();
+  for (int i = 0; i < 2; ++i) {
+    plan.amplitudeMm(i) = C / request.k * M.row(i).norm();
+    double phase = std::atan2(M(i, 0), -M(i, 1));
+    if (phase < 0.0) phase += kTwoPi;
+    plan.phaseRad(i) = phase;
+  }
+  plan.PMm = plan.amplitudeMm.maxCoeff();
+
+  // Travel: P = (R / k) rowNorm sqrt(w^2 + 2w) <= zLimit  <=>  w <= sqrt(1 + c^2) - 1.
+  const double c = request.k * request.zLimitMm / (R * maxInverseRowNorm(request.B));
+  const double wMax = std::sqrt(1.0 + c * c) - 1.0;
+  plan.fMinHz = omegaRadPerS(request) / (kTwoPi * wMax);
+  plan.fits = plan.PMm <= request.zLimitMm;
+
+  std::vector<double> fs{f, 0.25, 0.5, 1.0, 2.0};
+  if (plan.fMinHz > 0.0) fs.push_back(plan.fMinHz);
+  std::sort(fs.begin(), fs.end());
+  fs.erase(std::unique(fs.begin(), fs.end(),
+                       [](double x, double y) { return std::abs(x - y) <= 1e-12 * std::max(x, y); }),
+           fs.end());
+  for (double fi : fs) {
+    const double P = spinAmplitudeMm(request, fi);
+    // The point at fMin fits by construction; compare with a relative slack for rounding.
+    plan.tradeoff.push_back({fi, P, P <= request.zLimitMm * (1.0 + 1e-12)});
+  }
+
+  std::ostringstream m;
+  if (!plan.fits) {
+    m.precision(4);
+    m << "P = " << plan.PMm << " mm exceeds the travel limit of " << request.zLimitMm
+      << " mm at f = " << f << " Hz; for " << request.omegaDegPerS << " deg/s use f >= "
+      << plan.fMinHz << " Hz (higher f shrinks the circle but makes slip on the cloth more likely)";
+    plan.warnings.push_back(m.str());
+    m.str("");
+  }
+  if (C > kLinearMapRangeMm) {
+    m.precision(4);
+    m << "C = " << C << " mm is beyond the ~" << kLinearMapRangeMm
+      << " mm where the linear map holds; the real circle will differ from the plan";
+    plan.warnings.push_back(m.str());
+    m.str("");
+  }
+  if (plan.dthetaRadPerCycle >= kPi) {
+    m.precision(4);
+    m << "the ball turns " << plan.dthetaRadPerCycle * 180.0 / kPi
+      << " deg per cycle, 180 deg or more: the net rotation of one cycle cannot tell the spin's "
+         "size or sign; raise f";
+    plan.warnings.push_back(m.str());
+  }
+  return plan;
+}
+
+Orbit SpinPlan::orbit() const {
+  Orbit o;
+  o.type = OrbitType::kCircle;
+  o.amplitudeMm = CMm;
+  o.fHz = request.fHz;
+  return o;
+}
+
+Eigen::Vector2d SpinPlan::contactAt(double tS) const { return orbit().at(tS); }
+
+Eigen::Vector2d SpinPlan::inputAt(double tS) const {
+  const double th = kTwoPi * request.fHz * tS;
+  return {amplitudeMm(0) * std::sin(th + phaseRad(0)), amplitudeMm(1) * std::sin(th + phaseRad(1))};
+}
+
+Eigen::Vector3d SpinPlan::axisAt(double tS) const {
+  const Eigen::Vector2d Xc = contactAt(tS);
+  return Eigen::Vector3d(Xc.x(), Xc.y(), request.R).normalized();
+}
+
+}  // namespace ballcloth::model
