@@ -13,6 +13,10 @@ struct Sample {
   Eigen::Vector3d accG{0, 0, 0};       // IMU acceleration, body frame, g
   Eigen::Vector3d anglesDeg{0, 0, 0};  // IMU's own roll, pitch, yaw, deg
   bool hasImu = false;                 // false when the sample carries servo data only
+  // The model's contact point Xc0 at the measured heights, when the hand knows it (simulated hand:
+  // its ground truth; replay: as recorded). Cloth frame, mm.
+  bool hasModelXc = false;
+  Eigen::Vector2d XcModelMm{0, 0};
 };
 
 }  // namespace ballcloth::device

@@ -1,0 +1,94 @@
+// A Hand that plays a recorded session back (issue 3): the samples come out in recorded order, paced
+// by the recording's own time stamps at a playback speed of 0.1x..10x, paused, stepped one sample at
+// a time, or moved with seek(). It has no actuators: targets and torque are ignored (torque reads
+// off), the emergency stop pauses playback and latches like on a real hand.
+//
+// No thread: takeSamples() advances the playback position by the wall time elapsed since the last
+// call times the speed, and hands out every sample up to there. The clock is injectable for tests.
+// A seek (or reaching the end and seeking back) starts a new run of samples: generation() counts
+// them so a consumer knows to clear its plots.
+#pragma once
+
+#include <functional>
+#include <mutex>
+
+#include "device/hand/hand.h"
+#include "device/recording/session_reader.h"
+
+namespace ballcloth::device {
+
+// The part of a replay the GUI's timeline drives.
+class Playback {
+ public:
+  virtual ~Playback() = default;
+  virtual void play() = 0;
+  virtual void pause() = 0;
+  // Pauses and emits the next sample at the next takeSamples().
+  virtual void step() = 0;
+  // Moves to the first sample at or after tS (clamped to the recording) without emitting those before.
+  virtual void seek(double tS) = 0;
+  // 0.1 .. 10; values outside are clamped.
+  virtual void setSpeed(double speed) = 0;
+  virtual double speed() const = 0;
+  virtual bool playing() const = 0;
+  virtual double positionS() const = 0;
+  virtual double durationS() const = 0;
+  virtual long generation() const = 0;
+};
+
+class ReplayHand : public Hand, public Playback {
+ public:
+  using Clock = std::function<double()>;  // wall time, s, monotonic
+
+  static constexpr double kMinSpeed = 0.1;
+  static constexpr double kMaxSpeed = 10.0;
+
+  // The session must be ok. clock defaults to std::chrono::steady_clock. Starts paused at the first
+  // sample.
+  explicit ReplayHand(RecordedSession session, Clock clock = {});
+
+  HandKind kind() const override { return HandKind::kReplay; }
+  std::string describe() const override;
+  std::string connect() override;
+  void disconnect() override;
+  void setTargets(const Eigen::Vector2d& zMm) override;
+  void setTargetFunction(TargetFunction f) override;
+  void setTorque(bool on) override;
+  void emergencyStop() override;
+  void clearEmergencyStop() override;
+  HandStatus status() const override;
+  std::size_t takeSamples(std::vector<Sample>& out) override;
+
+  void play() override;
+  void pause() override;
+  void step() override;
+  void seek(double tS) override;
+  void setSpeed(double speed) override;
+  double speed() const override;
+  bool playing() const override;
+  double positionS() const override;
+  double durationS() const override;
+  long generation() const override;
+
+  const RecordedSession& session() const { return session_; }
+  // Index of the last row at or before tS (0 when before the first), for views that show a row.
+  std::size_t rowIndexAt(double tS) const;
+
+ private:
+  void advanceLocked();
+
+  RecordedSession session_;
+  Clock clock_;
+  mutable std::mutex mutex_;
+  bool connected_ = false;
+  bool playing_ = false;
+  bool emergencyStopped_ = false;
+  double speed_ = 1.0;
+  double positionS_ = 0.0;    // recording time of the playback head
+  std::size_t next_ = 0;      // next row to emit
+  long pendingSteps_ = 0;
+  double lastWallS_ = 0.0;
+  long generation_ = 0;
+};
+
+}  // namespace ballcloth::device

@@ -1,0 +1,108 @@
+// The in-process simulated hand, the embedded default: two fingertip servos (ServoMotion), the ball
+// on the quasi-static model with its IMU (BallSimulator), and the safety layer, stepped by one thread
+// at a fixed control rate in simulated time.
+//
+// Each control tick of 1 / controlRateHz: evaluate the target (fixed or TargetFunction at hand time),
+// pass it through SafetyLimits, step the servos and the ball. One Sample per IMU period
+// (1 / imuRateHz) goes to the queue that takeSamples() drains. timeScale sets how simulated time runs
+// against the wall clock: 1 real time, X times real time, 0 as fast as it computes (then the thread
+// waits while more than maxQueuedSamples are undrained instead of dropping them). Samples always carry
+// simulated time.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "device/hand/hand.h"
+#include "device/hand/safety_limits.h"
+#include "device/sim/ball_simulator.h"
+#include "device/sim/servo_motion.h"
+#include "model/params.h"
+
+namespace ballcloth::device {
+
+struct SimulatedHandOptions {
+  model::Params params;
+  ImuModel imu;
+  // Fingertip servos in mm: XM430-like, fast enough to follow anything the default safety allows.
+  ServoProfile servo{200.0, 5000.0};
+  SafetyConfig safety;
+  double imuRateHz = 50.0;       // one Sample per IMU period; 1..1000
+  double controlRateHz = 1000.0; // servo and ball steps; rounded up to a whole multiple of imuRateHz
+  double timeScale = 1.0;        // 0 = as fast as it computes
+  std::size_t maxQueuedSamples = 100000;
+  bool torqueOnConnect = true;
+};
+
+std::optional<std::string> validate(const SimulatedHandOptions& o);
+
+class SimulatedHand : public Hand {
+ public:
+  // Throws std::invalid_argument when the options do not validate.
+  explicit SimulatedHand(const SimulatedHandOptions& options = {});
+  ~SimulatedHand() override;
+
+  SimulatedHand(const SimulatedHand&) = delete;
+  SimulatedHand& operator=(const SimulatedHand&) = delete;
+
+  HandKind kind() const override { return HandKind::kSimulated; }
+  std::string describe() const override;
+
+  std::string connect() override;
+  void disconnect() override;
+
+  void setTargets(const Eigen::Vector2d& zMm) override;
+  void setTargetFunction(TargetFunction f) override;
+  void setTorque(bool on) override;
+  void emergencyStop() override;
+  void clearEmergencyStop() override;
+
+  HandStatus status() const override;
+  std::size_t takeSamples(std::vector<Sample>& out) override;
+
+  // Fault injection for tests and demos: while silent, the IMU emits nothing (as a pulled plug
+  // does); the safety watchdog then turns the torque off within watchdogS.
+  void setImuSilent(bool silent);
+  // Changes the time scale of a running hand.
+  void setTimeScale(double timeScale);
+  const SimulatedHandOptions& options() const { return options_; }
+  // Simulated time, s.
+  double timeS() const;
+
+ private:
+  void run();
+  void tick();  // one control step; mutex_ held
+
+  SimulatedHandOptions options_;
+  int ticksPerSample_ = 1;
+  double dtS_ = 0.0;
+
+  mutable std::mutex mutex_;
+  std::condition_variable drained_;
+  std::thread thread_;
+  bool running_ = false;
+  bool stopRequested_ = false;
+
+  // Everything below is guarded by mutex_.
+  std::unique_ptr<BallSimulator> ball_;
+  ServoMotion servo1_, servo2_;
+  SafetyLimits safety_;
+  Eigen::Vector2d fixedTargetMm_{0, 0};
+  TargetFunction targetFunction_;
+  long tick_ = 0;
+  double simS_ = 0.0;
+  bool imuSilent_ = false;
+  std::deque<Sample> queue_;
+  std::deque<double> recentSampleS_;  // sample times within the last simulated second
+  double lastSampleS_ = -1.0;
+  long dropped_ = 0;
+  std::string message_;
+  std::atomic<double> timeScale_{1.0};
+};
+
+}  // namespace ballcloth::device

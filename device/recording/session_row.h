@@ -1,0 +1,33 @@
+// One row of a recorded session's samples.csv: one IMU sample of a run with the reference and the
+// dead-reckoned contact point. The CSV columns, in this order, with their units in the names:
+//
+//   t_s, z1_cmd_mm, z2_cmd_mm, z1_mm, z2_mm, gyro_x_dps, gyro_y_dps, gyro_z_dps,
+//   acc_x_g, acc_y_g, acc_z_g, roll_deg, pitch_deg, yaw_deg, Xcr_mm, Ycr_mm, Xce_mm, Yce_mm
+//   [, Xc_model_mm, Yc_model_mm]    (only when the hand knows the model's Xc, e.g. simulated)
+//
+// Numbers are written in the shortest form that reads back to the same double, so a summary
+// computed from a recording equals the one computed live.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <string_view>
+
+#include "device/hand/sample.h"
+
+namespace ballcloth::device {
+
+struct SessionRow {
+  Sample sample;               // tS is the run's time (0 at the start of the plan)
+  Eigen::Vector2d XcrMm{0, 0};  // reference contact point
+  Eigen::Vector2d XceMm{0, 0};  // dead-reckoned contact point from the gyro
+};
+
+inline constexpr std::array<std::string_view, 18> kSessionColumns = {
+    "t_s",     "z1_cmd_mm", "z2_cmd_mm", "z1_mm",    "z2_mm",      "gyro_x_dps",
+    "gyro_y_dps", "gyro_z_dps", "acc_x_g", "acc_y_g", "acc_z_g",   "roll_deg",
+    "pitch_deg", "yaw_deg",   "Xcr_mm",  "Ycr_mm",   "Xce_mm",     "Yce_mm"};
+inline constexpr std::array<std::string_view, 2> kSessionModelColumns = {"Xc_model_mm",
+                                                                         "Yc_model_mm"};
+
+}  // namespace ballcloth::device

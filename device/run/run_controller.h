@@ -1,0 +1,100 @@
+// Runs a plan (run_plan.h) on any Hand and records it (issue 3, "Headless runs"):
+//
+//   1. positioning: torque on, fixed target u(0); waits until both fingertips are within
+//      positionToleranceMm of it (or positionTimeoutS passes), so the run starts from rest;
+//   2. running: the plan's input as the hand's TargetFunction, run time t = hand time - start;
+//      every IMU sample becomes a row: reference Xcr(t), dead-reckoned Xce (RunEvaluator), written to
+//      the session folder as it comes;
+//   3. finished at t >= durationS: the hand holds the last command, the session is closed with the
+//      summary.
+//
+// Non-blocking use (the GUI, from a Qt timer): start(), then poll() as often as you like; poll()
+// drains the hand and returns the new rows. Blocking use (the CLI): runFor(). Not thread-safe: call
+// it from one thread; the hand does its own threading.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "device/hand/hand.h"
+#include "device/recording/session_reader.h"
+#include "device/recording/session_writer.h"
+#include "device/run/run_evaluator.h"
+#include "device/run/run_plan.h"
+#include "model/linear_map.h"
+#include "model/params.h"
+
+namespace ballcloth::device {
+
+struct RunOptions {
+  model::Params params;
+  RunPlan plan;
+  double durationS = 10.0;
+  double zLimitMm = 20.0;                  // the planner's travel check (the hand clamps anyway)
+  std::optional<model::LinearMap> map;     // a fit the caller already has; else fitted at start()
+  std::filesystem::path recordParent;      // sessions go to recordParent/<timestamp>; empty: none
+  nlohmann::json ports;                    // hand description for session.json
+  nlohmann::json calibration;
+  double positionToleranceMm = 0.2;
+  double positionTimeoutS = 5.0;           // hand time allowed for positioning
+  double stallTimeoutS = 2.0;              // runFor(): wall time without samples before it fails
+};
+
+enum class RunState { kIdle, kPositioning, kRunning, kFinished, kFailed };
+
+class RunController {
+ public:
+  // The hand must outlive the controller and be connected before start().
+  RunController(Hand& hand, RunOptions options);
+  ~RunController();  // stops (holds the hand, closes the session)
+
+  // Fits the map if needed, resolves the plan, opens the session, starts positioning. Returns an
+  // error message (state kFailed), empty on success.
+  std::string start();
+  // Drains the hand; returns the rows added since the last call.
+  std::vector<SessionRow> poll();
+  // Ends the run early (same as reaching durationS).
+  void stop();
+  // Blocking: start() if idle, poll until finished or failed. Returns the summary; on failure
+  // error() says why.
+  RunSummary runFor();
+
+  RunState state() const { return state_; }
+  bool done() const { return state_ == RunState::kFinished || state_ == RunState::kFailed; }
+  const std::string& error() const { return error_; }
+  RunSummary summary() const;
+  const ResolvedPlan& plan() const { return resolved_; }
+  const model::LinearMap& map() const { return map_; }
+  // The ball orientation estimated from the gyro so far (body -> base).
+  Eigen::Quaterniond orientation() const;
+  std::filesystem::path sessionDir() const { return writer_.dir(); }
+
+ private:
+  void fail(const std::string& message);
+  void finish();
+  void beginRunning(double handTimeS);
+
+  Hand& hand_;
+  RunOptions options_;
+  RunState state_ = RunState::kIdle;
+  std::string error_;
+  model::LinearMap map_;
+  ResolvedPlan resolved_;
+  std::unique_ptr<RunEvaluator> evaluator_;
+  SessionWriter writer_;
+  std::vector<Sample> buffer_;
+  double startHandS_ = 0.0;
+  double positioningSinceS_ = -1.0;
+  long droppedAtStart_ = 0;
+  Eigen::Vector2d lastCommandMm_{0, 0};
+};
+
+// The summary of a recorded session, computed from its rows as the live run computed it.
+// Throws std::invalid_argument when session.json lacks the plan's period or the ball radius.
+RunSummary summarizeSession(const RecordedSession& session);
+
+}  // namespace ballcloth::device

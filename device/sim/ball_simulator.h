@@ -1,0 +1,99 @@
+// The ball of the simulated bench on the quasi-static model (docs/model.md sections 3 and 5), and the
+// IMU inside it.
+//
+// At every step the contact point is the static equilibrium Xc0(z) at the current fingertip heights
+// (EquilibriumSolver, warm-started from the previous step). The ball rolls between steps by the
+// rolling constraint along the straight segment dXc (model::RollingBall): the "model ball".
+//
+// A real cloth lets the ball turn less than the constraint says. With rolling efficiency eta < 1
+// the simulated ("real") ball keeps the model's rolling about the horizontal (so the contact point
+// still follows Xc0) but loses a fraction (1 - eta) of the spin that the rolling builds up about the
+// vertical: each step it turns by the model's rolling vector plus -(1 - eta) dpsi about e_z, where
+// dpsi is the step's change of the model ball's twist about the vertical (swing-twist
+// decomposition). Net spin over whole cycles is then eta times the model's; eta = 1 is the model.
+//
+// The IMU reports, for the real ball: body-frame gyro omegaBody = Q^-1 omegaBase in deg/s plus a
+// constant bias and white Gaussian noise; the accelerometer reads the specific force of a ball at
+// quasi-static rest, "up" in the body frame, Q^-1 (0, 0, 1) g (plus noise); the device angles are
+// roll, pitch, yaw (Z-Y-X Euler of Q, deg). A latency delays all three by latencyS (whole steps).
+// Deterministic for a given seed and step sequence.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <random>
+#include <string>
+
+#include "model/equilibrium.h"
+#include "model/equilibrium_solver.h"
+#include "model/params.h"
+#include "model/rolling.h"
+
+namespace ballcloth::device {
+
+struct ImuModel {
+  double rollingEfficiency = 1.0;   // eta in (0, 1]
+  double gyroNoiseDps = 0.0;        // standard deviation per axis, deg/s
+  Eigen::Vector3d gyroBiasDps{0, 0, 0};
+  double accNoiseG = 0.0;           // standard deviation per axis, g
+  double latencyS = 0.0;            // >= 0
+  std::uint64_t seed = 1;
+};
+
+std::optional<std::string> validate(const ImuModel& m);
+
+struct ImuReading {
+  double tS = 0.0;                     // time the reading describes (before latency)
+  Eigen::Vector3d gyroDps{0, 0, 0};    // body frame
+  Eigen::Vector3d accG{0, 0, 0};       // body frame
+  Eigen::Vector3d anglesDeg{0, 0, 0};  // roll, pitch, yaw
+};
+
+class BallSimulator {
+ public:
+  // Throws std::invalid_argument for invalid params or IMU model, or when no equilibrium exists at
+  // the start heights.
+  BallSimulator(const model::Params& p, const ImuModel& imu = {},
+                const Eigen::Vector2d& zStartMm = Eigen::Vector2d::Zero());
+
+  // Moves the fingertips to zMm over dtS (> 0) and advances the ball. Returns false (the ball stays
+  // where it was, lastError() says why) when the model has no equilibrium at zMm.
+  bool step(double dtS, const Eigen::Vector2d& zMm);
+
+  // What the IMU outputs now (latency applied; draws noise, so not const).
+  ImuReading readImu();
+
+  double timeS() const { return tS_; }
+  const Eigen::Vector2d& fingertipsMm() const { return zMm_; }
+  const model::Equilibrium& equilibrium() const { return eq_; }
+  const Eigen::Vector2d& contactMm() const { return eq_.Xc; }  // the model's Xc0(z)
+  // Body -> base of the simulated (real) ball and of the ideal model ball.
+  const Eigen::Quaterniond& orientation() const { return Q_; }
+  const Eigen::Quaterniond& modelOrientation() const { return modelBall_.orientation(); }
+  // The real ball's base-frame angular velocity over the last step, rad/s.
+  const Eigen::Vector3d& omegaBase() const { return omegaBase_; }
+  const std::string& lastError() const { return lastError_; }
+  const model::Params& params() const { return solver_.params(); }
+
+ private:
+  ImuReading idealReading() const;
+
+  model::EquilibriumSolver solver_;
+  ImuModel imu_;
+  double tS_ = 0.0;
+  Eigen::Vector2d zMm_;
+  model::Equilibrium eq_;
+  model::RollingBall modelBall_;
+  double modelTwistRad_ = 0.0;
+  Eigen::Quaterniond Q_ = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d omegaBase_ = Eigen::Vector3d::Zero();
+  std::deque<ImuReading> delayed_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+  std::string lastError_;
+};
+
+}  // namespace ballcloth::device
