@@ -100,11 +100,13 @@ class BusClient {
   const BusStats& stats() const { return stats_; }
 
  private:
-  struct Awaited;
-  // Sends packet and, when expectedIds is not empty, collects one status per id.
+  // Sends packet and collects one status per id in expectedIds, each with expectedParams bytes of
+  // params (-1: any). Retries the request while an id is missing or corrupt. failure is the first
+  // failed reply in id order, ok when every id answered well.
   std::vector<SyncReadReply> transact(const Bytes& packet, std::span<const std::uint8_t> expectedIds,
-                                      BusStatus& failure);
+                                      int expectedParams, BusStatus& failure);
   BusStatus sendOnly(const Bytes& packet, std::uint8_t id);
+  BusStatus transportFailure(std::uint8_t id, TransportError error, const char* doing);
 
   std::unique_ptr<Transport> transport_;
   BusOptions options_;
