@@ -1,0 +1,48 @@
+// Orbit mode: picks one of the tracking references of docs/model.md section 7 (line, ellipse,
+// Lissajous) or the spin circle of section 6, with its shape parameter, amplitude and frequency.
+#pragma once
+
+#include <QWidget>
+
+#include "model/orbit.h"
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+
+namespace ballcloth::widgets {
+
+class OrbitPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit OrbitPanel(QWidget* parent = nullptr);
+
+  model::Orbit orbit() const;
+  void setOrbit(const model::Orbit& orbit);
+
+ signals:
+  void orbitChanged(const ballcloth::model::Orbit& orbit);
+
+ protected:
+  void changeEvent(QEvent* event) override;
+
+ private:
+  void onTypeChanged();
+  void retranslate();
+
+  QComboBox* type_ = nullptr;
+  QLabel* paramLabel_ = nullptr;
+  QDoubleSpinBox* param_ = nullptr;
+  QComboBox* presets_ = nullptr;  // the values the paper's experiments use
+  QDoubleSpinBox* amplitude_ = nullptr;
+  QDoubleSpinBox* frequency_ = nullptr;
+  QLabel* periodLabel_ = nullptr;
+  QLabel* typeLabel_ = nullptr;
+  QLabel* amplitudeLabel_ = nullptr;
+  QLabel* frequencyLabel_ = nullptr;
+  QLabel* presetsLabel_ = nullptr;
+  bool updating_ = false;
+};
+
+}  // namespace ballcloth::widgets

@@ -1,0 +1,157 @@
+#include "widgets/spin_panel.h"
+
+#include <QDoubleSpinBox>
+#include <QEvent>
+#include <QFormLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QStringList>
+#include <cmath>
+#include <numbers>
+
+namespace ballcloth::widgets {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+
+// Rounds f up to the spin box's resolution so that the suggested value really fits.
+double roundUpHz(double fHz) { return std::ceil(fHz * 100.0 - 1e-9) / 100.0; }
+
+}  // namespace
+
+SpinPanel::SpinPanel(QWidget* parent) : QWidget(parent) {
+  omega_ = new QDoubleSpinBox(this);
+  omega_->setObjectName(QStringLiteral("spinRate"));
+  omega_->setRange(0.0, 720.0);
+  omega_->setDecimals(1);
+  omega_->setSingleStep(5.0);
+  omega_->setSuffix(QStringLiteral(" °/s"));
+  omega_->setValue(30.0);
+  f_ = new QDoubleSpinBox(this);
+  f_->setObjectName(QStringLiteral("spinFrequency"));
+  f_->setRange(0.05, 3.0);
+  f_->setDecimals(2);
+  f_->setSingleStep(0.05);
+  f_->setSuffix(QStringLiteral(" Hz"));
+  f_->setValue(0.5);
+  omegaLabel_ = new QLabel(this);
+  fLabel_ = new QLabel(this);
+  result_ = new QLabel(this);
+  result_->setTextFormat(Qt::RichText);
+  result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  warning_ = new QLabel(this);
+  warning_->setWordWrap(true);
+  warning_->setStyleSheet(QStringLiteral("color: #b26a00;"));
+  warning_->setObjectName(QStringLiteral("spinWarning"));
+  useFMin_ = new QPushButton(this);
+  useFMin_->setObjectName(QStringLiteral("useSuggestedF"));
+
+  auto* form = new QFormLayout(this);
+  form->addRow(omegaLabel_, omega_);
+  form->addRow(fLabel_, f_);
+  form->addRow(result_);
+  form->addRow(warning_);
+  form->addRow(useFMin_);
+
+  connect(omega_, &QDoubleSpinBox::valueChanged, this, &SpinPanel::replan);
+  connect(f_, &QDoubleSpinBox::valueChanged, this, &SpinPanel::replan);
+  connect(useFMin_, &QPushButton::clicked, this,
+          [this] { f_->setValue(roundUpHz(plan_.fMinHz)); });
+
+  retranslate();
+  replan();
+}
+
+void SpinPanel::setLinearMap(const model::LinearMap& map, double RMm) {
+  request_.k = map.k;
+  request_.B = map.B;
+  request_.R = RMm;
+  replan();
+}
+
+void SpinPanel::setTravelMm(double zLimitMm) {
+  request_.zLimitMm = zLimitMm;
+  replan();
+}
+
+void SpinPanel::setTarget(double omegaDegPerS, double fHz) {
+  {
+    const QSignalBlocker blockOmega(omega_);
+    const QSignalBlocker blockF(f_);
+    omega_->setValue(omegaDegPerS);
+    f_->setValue(fHz);
+  }
+  replan();
+}
+
+void SpinPanel::replan() {
+  request_.omegaDegPerS = omega_->value();
+  request_.fHz = f_->value();
+  if (request_.k > 0.0) {
+    plan_ = model::planSpin(request_);
+  } else {
+    plan_ = model::SpinPlan{};
+    plan_.request = request_;
+  }
+  showPlan();
+  emit planChanged(plan_);
+}
+
+void SpinPanel::showPlan() {
+  useFMin_->setVisible(false);
+  if (request_.k <= 0.0) {
+    result_->setText(tr("Waiting for the fitted map (k, B) of this geometry…"));
+    warning_->clear();
+    return;
+  }
+  if (!plan_.ok) {
+    result_->setText(tr("No plan: %1").arg(QString::fromStdString(plan_.error).toHtmlEscaped()));
+    warning_->clear();
+    return;
+  }
+  const auto row = [](const QString& name, const QString& value) {
+    return QStringLiteral("<tr><td>%1</td><td align=right>&nbsp;%2</td></tr>").arg(name, value);
+  };
+  QString html = QStringLiteral("<table>");
+  html += row(tr("Circle radius C"), tr("%1 mm").arg(plan_.CMm, 0, 'f', 2));
+  html += row(tr("Finger amplitude P1, P2"), tr("%1, %2 mm")
+                                                 .arg(plan_.amplitudeMm[0], 0, 'f', 2)
+                                                 .arg(plan_.amplitudeMm[1], 0, 'f', 2));
+  html += row(tr("Phases"), tr("%1°, %2°")
+                                .arg(plan_.phaseRad[0] * kDegPerRad, 0, 'f', 1)
+                                .arg(plan_.phaseRad[1] * kDegPerRad, 0, 'f', 1));
+  html += row(tr("Predicted angle per cycle"),
+              tr("%1°").arg(plan_.dthetaRadPerCycle * kDegPerRad, 0, 'f', 2));
+  html += row(tr("Axis tilt from vertical"), tr("%1°").arg(plan_.axisTiltRad * kDegPerRad, 0, 'f', 2));
+  html += QStringLiteral("</table>");
+  result_->setText(html);
+
+  QStringList warnings;
+  for (const std::string& w : plan_.warnings) warnings << QString::fromStdString(w);
+  if (!plan_.fits) {
+    warnings.prepend(tr("P = %1 mm exceeds the travel of ±%2 mm.")
+                         .arg(plan_.PMm, 0, 'f', 2)
+                         .arg(request_.zLimitMm, 0, 'f', 1));
+    const double suggested = roundUpHz(plan_.fMinHz);
+    if (plan_.fMinHz > 0.0 && suggested <= f_->maximum()) {
+      useFMin_->setText(tr("Use f = %1 Hz (lowest that fits)").arg(suggested, 0, 'f', 2));
+      useFMin_->setVisible(true);
+    }
+  }
+  warning_->setText(warnings.join(QLatin1Char('\n')));
+}
+
+void SpinPanel::retranslate() {
+  omegaLabel_->setText(tr("Target spin rate"));
+  fLabel_->setText(tr("Contact frequency f"));
+  omega_->setToolTip(tr("Counter-clockwise spin about the vertical, seen from above"));
+  showPlan();
+}
+
+void SpinPanel::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) retranslate();
+  QWidget::changeEvent(event);
+}
+
+}  // namespace ballcloth::widgets
