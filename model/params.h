@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace ballcloth::model {
 
@@ -13,7 +14,7 @@ struct Params {
   double R = 30.0;      // ball radius, mm
   double massKg = 0.1;  // ball mass M
   double gMPerS2 = 9.81;
-  double z3 = 0.0;      // height of the fixed back anchor, mm
+  double z3 = 0.0;  // height of the fixed back anchor, mm
 };
 
 // The grid of inputs z1, z2 in {-range, -range + step, ..., range} used for the linear fit.
@@ -26,5 +27,8 @@ struct Grid {
 // holds the ball.
 std::optional<std::string> validate(const Params& p);
 std::optional<std::string> validate(const Grid& g);
+
+// The values -range, -range + step, ..., range of a valid grid, in increasing order.
+std::vector<double> gridValues(const Grid& g);
 
 }  // namespace ballcloth::model
