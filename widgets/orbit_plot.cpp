@@ -1,0 +1,188 @@
+#include "widgets/orbit_plot.h"
+
+#include <QMouseEvent>
+#include <QPainter>
+#include <QWheelEvent>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "widgets/csv_table.h"
+
+namespace ballcloth::widgets {
+
+namespace {
+const QColor kReference(30, 150, 60);
+const QColor kMeasured(200, 50, 170);
+constexpr double kMinSpanMm = 10.0;
+}  // namespace
+
+OrbitPlot::OrbitPlot(QWidget* parent) : QWidget(parent) {
+  setAttribute(Qt::WA_OpaquePaintEvent);
+  setToolTip(tr("Wheel: zoom. Double-click: automatic range."));
+}
+
+void OrbitPlot::appendSamples(std::span<const PlotSample> samples) {
+  for (const PlotSample& s : samples) {
+    if (!std::isfinite(s.tS) || (!samples_.empty() && s.tS < samples_.back().tS)) continue;
+    samples_.push_back(s);
+  }
+  // Keep the tail only, except while paused: then the frozen picture must stay complete.
+  if (!paused_ && !samples_.empty()) {
+    const double keepFrom = samples_.back().tS - tailS_;
+    while (!samples_.empty() && samples_.front().tS < keepFrom) samples_.pop_front();
+  }
+  if (!paused_) update();
+}
+
+void OrbitPlot::clear() {
+  samples_.clear();
+  update();
+}
+
+void OrbitPlot::setTailSeconds(double s) {
+  tailS_ = std::clamp(s, 0.1, 60.0);
+  update();
+}
+
+double OrbitPlot::viewEnd() const {
+  if (paused_) return pausedEndS_;
+  return samples_.empty() ? 0.0 : samples_.back().tS;
+}
+
+std::deque<PlotSample>::const_iterator OrbitPlot::firstVisible() const {
+  const double t0 = viewEnd() - tailS_;
+  return std::lower_bound(samples_.begin(), samples_.end(), t0,
+                          [](const PlotSample& s, double t) { return s.tS < t; });
+}
+
+std::size_t OrbitPlot::visibleCount() const {
+  const double end = viewEnd();
+  std::size_t n = 0;
+  for (auto it = firstVisible(); it != samples_.end() && it->tS <= end; ++it) ++n;
+  return n;
+}
+
+std::size_t OrbitPlot::visibleReferenceCount() const {
+  const double end = viewEnd();
+  std::size_t n = 0;
+  for (auto it = firstVisible(); it != samples_.end() && it->tS <= end; ++it) {
+    n += it->XcrMm.allFinite() ? 1 : 0;
+  }
+  return n;
+}
+
+std::size_t OrbitPlot::visibleMeasuredCount() const {
+  const double end = viewEnd();
+  std::size_t n = 0;
+  for (auto it = firstVisible(); it != samples_.end() && it->tS <= end; ++it) {
+    n += it->XceMm.allFinite() ? 1 : 0;
+  }
+  return n;
+}
+
+AxisRange OrbitPlot::range() const {
+  double m = 0.0;
+  const double end = viewEnd();
+  for (auto it = firstVisible(); it != samples_.end() && it->tS <= end; ++it) {
+    for (const Eigen::Vector2d* p : {&it->XcrMm, &it->XceMm}) {
+      if (p->allFinite()) m = std::max(m, p->cwiseAbs().maxCoeff());
+    }
+  }
+  const double half = std::max(m * 1.15, kMinSpanMm / 2) / zoom_;
+  return {-half, half};
+}
+
+QString OrbitPlot::exportCsv(const QString& path) const {
+  std::vector<std::vector<double>> rows;
+  const double end = viewEnd();
+  for (auto it = firstVisible(); it != samples_.end() && it->tS <= end; ++it) {
+    rows.push_back({it->tS, it->XcrMm.x(), it->XcrMm.y(), it->XceMm.x(), it->XceMm.y()});
+  }
+  return writeCsv(path, {"t_s", "Xcr_mm", "Ycr_mm", "Xce_mm", "Yce_mm"}, rows);
+}
+
+void OrbitPlot::setPaused(bool paused) {
+  if (paused == paused_) return;
+  if (paused) pausedEndS_ = viewEnd();
+  paused_ = paused;
+  update();
+  emit pausedChanged(paused_);
+}
+
+void OrbitPlot::setZoom(double factor) {
+  zoom_ = std::clamp(factor, 0.1, 50.0);
+  update();
+}
+
+void OrbitPlot::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  p.fillRect(rect(), palette().window());
+  const QFontMetricsF fm(font());
+  QRectF area = plotAreaFor(rect(), fm);
+  // Equal scales: a square plot area centred in the space available.
+  const double side = std::min(area.width(), area.height());
+  area = QRectF(area.left() + (area.width() - side) / 2, area.top(), side, side);
+  const AxisRange r = range();
+  QString title = tr("Contact point orbit");
+  if (paused_) title += tr(" (paused)");
+  drawAxes(p, area, r, r, title, tr("Xc (mm)"), tr("Yc (mm)"));
+
+  p.setClipRect(area);
+  p.setRenderHint(QPainter::Antialiasing, true);
+  auto toPx = [&](const Eigen::Vector2d& v) {
+    return QPointF(area.left() + (v.x() - r.lo) / r.span() * area.width(),
+                   area.bottom() - (v.y() - r.lo) / r.span() * area.height());
+  };
+  const double end = viewEnd();
+  const auto first = firstVisible();
+  // Each segment's alpha falls linearly with its age over the tail, so the newest motion stands out.
+  auto drawTail = [&](const QColor& base, Eigen::Vector2d PlotSample::*field, double width) {
+    const Eigen::Vector2d* prev = nullptr;
+    const PlotSample* last = nullptr;
+    for (auto it = first; it != samples_.end() && it->tS <= end; ++it) {
+      const Eigen::Vector2d& v = (*it).*field;
+      if (!v.allFinite()) {
+        prev = nullptr;
+        continue;
+      }
+      if (prev != nullptr) {
+        QColor c = base;
+        c.setAlphaF(std::clamp(1.0 - (end - it->tS) / tailS_, 0.05, 1.0));
+        p.setPen(QPen(c, width, Qt::SolidLine, Qt::RoundCap));
+        p.drawLine(toPx(*prev), toPx(v));
+      }
+      prev = &v;
+      last = &*it;
+    }
+    if (last != nullptr) {  // the current point
+      p.setPen(Qt::NoPen);
+      p.setBrush(base);
+      p.drawEllipse(toPx((*last).*field), 4.5, 4.5);
+    }
+  };
+  drawTail(kReference, &PlotSample::XcrMm, 2.0);
+  drawTail(kMeasured, &PlotSample::XceMm, 2.0);
+
+  p.setClipping(false);
+  const double y = area.top() + fm.ascent() + 4;
+  double x = area.left() + 8;
+  for (const auto& [name, color] : {std::pair{tr("reference Xcr"), kReference},
+                                    std::pair{tr("measured Xce"), kMeasured}}) {
+    p.setPen(QPen(color, 2.5));
+    p.drawLine(QPointF(x, y - fm.ascent() / 3), QPointF(x + 18, y - fm.ascent() / 3));
+    p.setPen(palette().color(QPalette::Text));
+    p.drawText(QPointF(x + 22, y), name);
+    x += 34 + fm.horizontalAdvance(name);
+  }
+}
+
+void OrbitPlot::wheelEvent(QWheelEvent* event) {
+  const int dy = event->angleDelta().y();
+  if (dy != 0) setZoom(zoom_ * std::pow(1.25, dy / 120.0));
+  event->accept();
+}
+
+void OrbitPlot::mouseDoubleClickEvent(QMouseEvent*) { setZoom(1.0); }
+
+}  // namespace ballcloth::widgets

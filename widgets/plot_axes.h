@@ -1,0 +1,40 @@
+// Axis ticks and frame drawing shared by the QPainter plots (TimePlot, OrbitPlot).
+#pragma once
+
+#include <QColor>
+#include <QFontMetricsF>
+#include <QRectF>
+#include <QString>
+#include <vector>
+
+class QPainter;
+
+namespace ballcloth::widgets {
+
+struct AxisRange {
+  double lo = 0.0;
+  double hi = 1.0;
+  double span() const { return hi - lo; }
+};
+
+// "Nice" tick positions (1, 2, 5 times a power of ten) covering [lo, hi], at most about maxTicks.
+std::vector<double> niceTicks(double lo, double hi, int maxTicks);
+// Grows a data range by a margin, and gives an empty or degenerate range a usable width.
+AxisRange paddedRange(double lo, double hi, double minSpan);
+
+struct AxesStyle {
+  QColor background{250, 250, 250};
+  QColor frame{90, 90, 90};
+  QColor grid{225, 225, 225};
+  QColor text{40, 40, 40};
+};
+
+// Draws title, frame, grid, tick labels and axis labels around plotArea; returns nothing since the
+// caller already chose plotArea with plotAreaFor().
+void drawAxes(QPainter& p, const QRectF& plotArea, const AxisRange& x, const AxisRange& y,
+              const QString& title, const QString& xLabel, const QString& yLabel,
+              const AxesStyle& style = {});
+// The rectangle left for data inside a widget rectangle once margins for labels are taken.
+QRectF plotAreaFor(const QRectF& widgetRect, const QFontMetricsF& fm);
+
+}  // namespace ballcloth::widgets

@@ -1,0 +1,243 @@
+#include "widgets/time_plot.h"
+
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPainterPath>
+#include <QWheelEvent>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "widgets/csv_table.h"
+
+namespace ballcloth::widgets {
+
+namespace {
+constexpr double kMinWindowS = 0.5;
+constexpr double kMaxWindowS = 300.0;
+}  // namespace
+
+TimePlot::TimePlot(const QString& title, const QString& yLabel, std::vector<PlotChannel> channels,
+                   QWidget* parent)
+    : QWidget(parent),
+      title_(title),
+      yLabel_(yLabel),
+      channels_(std::move(channels)),
+      v_(channels_.size()) {
+  setAttribute(Qt::WA_OpaquePaintEvent);
+  setToolTip(tr("Wheel: zoom time. Drag while paused: pan. Double-click: reset zoom."));
+}
+
+void TimePlot::appendSamples(std::span<const double> tS, std::span<const double> values) {
+  const std::size_t n = channels_.size();
+  if (values.size() != tS.size() * n) return;  // malformed batch: nothing is half-appended
+  for (std::size_t r = 0; r < tS.size(); ++r) {
+    if (!std::isfinite(tS[r]) || (!t_.empty() && tS[r] < t_.back())) continue;
+    t_.push_back(tS[r]);
+    for (std::size_t c = 0; c < n; ++c) v_[c].push_back(values[r * n + c]);
+  }
+  trimHistory();
+  if (!paused_) update();
+}
+
+void TimePlot::clear() {
+  t_.clear();
+  for (auto& v : v_) v.clear();
+  update();
+}
+
+void TimePlot::trimHistory() {
+  if (t_.empty()) return;
+  const double keepFrom = t_.back() - historyS_;
+  while (!t_.empty() && t_.front() < keepFrom) {
+    t_.pop_front();
+    for (auto& v : v_) v.pop_front();
+  }
+}
+
+void TimePlot::setHistorySeconds(double s) {
+  historyS_ = std::clamp(s, kMinWindowS, 3600.0);
+  trimHistory();
+}
+
+double TimePlot::viewEnd() const {
+  if (paused_) return pausedEndS_;
+  return t_.empty() ? windowS_ : std::max(t_.back(), windowS_);
+}
+
+AxisRange TimePlot::visibleTimeRange() const {
+  const double end = viewEnd();
+  return {end - windowS_, end};
+}
+
+std::size_t TimePlot::firstVisible(double t0) const {
+  return static_cast<std::size_t>(std::lower_bound(t_.begin(), t_.end(), t0) - t_.begin());
+}
+
+std::size_t TimePlot::visiblePointCount(int c) const {
+  const AxisRange tw = visibleTimeRange();
+  std::size_t count = 0;
+  for (std::size_t i = firstVisible(tw.lo); i < t_.size() && t_[i] <= tw.hi; ++i) {
+    if (std::isfinite(v_.at(c)[i])) ++count;
+  }
+  return count;
+}
+
+AxisRange TimePlot::visibleValueRange() const {
+  const AxisRange tw = visibleTimeRange();
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -lo;
+  for (std::size_t i = firstVisible(tw.lo); i < t_.size() && t_[i] <= tw.hi; ++i) {
+    for (const auto& v : v_) {
+      if (std::isfinite(v[i])) {
+        lo = std::min(lo, v[i]);
+        hi = std::max(hi, v[i]);
+      }
+    }
+  }
+  return paddedRange(lo, hi, 1.0);
+}
+
+QStringList TimePlot::csvHeader() const {
+  QStringList h{QStringLiteral("t_s")};
+  for (const auto& c : channels_) h << c.name;
+  return h;
+}
+
+std::vector<std::vector<double>> TimePlot::visibleRows() const {
+  const AxisRange tw = visibleTimeRange();
+  std::vector<std::vector<double>> rows;
+  for (std::size_t i = firstVisible(tw.lo); i < t_.size() && t_[i] <= tw.hi; ++i) {
+    std::vector<double> row{t_[i]};
+    for (const auto& v : v_) row.push_back(v[i]);
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+QString TimePlot::exportCsv(const QString& path) const {
+  return writeCsv(path, csvHeader(), visibleRows());
+}
+
+void TimePlot::setPaused(bool paused) {
+  if (paused == paused_) return;
+  if (paused) pausedEndS_ = viewEnd();
+  paused_ = paused;
+  update();
+  emit pausedChanged(paused_);
+}
+
+void TimePlot::setWindowSeconds(double s) {
+  s = std::clamp(s, kMinWindowS, kMaxWindowS);
+  if (s == windowS_) return;
+  windowS_ = s;
+  update();
+  emit windowSecondsChanged(windowS_);
+}
+
+void TimePlot::setViewEnd(double endS) {
+  if (!paused_ || endS == pausedEndS_) return;
+  pausedEndS_ = endS;
+  update();
+  emit viewEndChanged(endS);
+}
+
+void TimePlot::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  p.fillRect(rect(), palette().window());
+  const QRectF area = plotAreaFor(rect(), QFontMetricsF(font()));
+  const AxisRange tw = visibleTimeRange();
+  const AxisRange yr = visibleValueRange();
+  QString title = title_;
+  if (paused_) title += tr(" (paused)");
+  drawAxes(p, area, tw, yr, title, tr("t (s)"), yLabel_);
+
+  p.setClipRect(area);
+  p.setRenderHint(QPainter::Antialiasing, true);
+  const std::size_t first = firstVisible(tw.lo);
+  const double xScale = area.width() / tw.span();
+  const double yScale = area.height() / yr.span();
+  for (std::size_t c = 0; c < channels_.size(); ++c) {
+    // Decimate to one min/max pair per pixel column: what the eye can see of 200 Hz data, at a cost
+    // bounded by the widget width rather than by the number of samples.
+    QPainterPath path;
+    bool penDown = false;
+    int column = std::numeric_limits<int>::min();
+    double colMin = 0, colMax = 0, colFirst = 0, colLast = 0;
+    auto flush = [&]() {
+      if (column == std::numeric_limits<int>::min()) return;
+      const double x = area.left() + column;
+      auto y = [&](double v) { return area.bottom() - (v - yr.lo) * yScale; };
+      if (!penDown) {
+        path.moveTo(x, y(colFirst));
+        penDown = true;
+      } else {
+        path.lineTo(x, y(colFirst));
+      }
+      if (colMax > colMin) {
+        path.lineTo(x, y(colMin));
+        path.lineTo(x, y(colMax));
+      }
+      path.lineTo(x, y(colLast));
+    };
+    for (std::size_t i = first; i < t_.size() && t_[i] <= tw.hi; ++i) {
+      const double v = v_[c][i];
+      if (!std::isfinite(v)) {  // a gap: lift the pen
+        flush();
+        column = std::numeric_limits<int>::min();
+        penDown = false;
+        continue;
+      }
+      const int col = static_cast<int>((t_[i] - tw.lo) * xScale);
+      if (col != column) {
+        flush();
+        column = col;
+        colMin = colMax = colFirst = v;
+      }
+      colMin = std::min(colMin, v);
+      colMax = std::max(colMax, v);
+      colLast = v;
+    }
+    flush();
+    p.setPen(QPen(channels_[c].color, 1.6, channels_[c].style));
+    p.drawPath(path);
+  }
+
+  // Legend, top right inside the plot.
+  p.setClipping(false);
+  const QFontMetricsF fm(font());
+  double x = area.right() - 6;
+  for (auto it = channels_.rbegin(); it != channels_.rend(); ++it) {
+    const double w = fm.horizontalAdvance(it->name);
+    x -= w;
+    p.setPen(palette().color(QPalette::Text));
+    p.drawText(QPointF(x, area.top() + fm.ascent() + 3), it->name);
+    x -= 22;
+    p.setPen(QPen(it->color, 2.0, it->style));
+    p.drawLine(QPointF(x, area.top() + fm.height() / 2 + 3),
+               QPointF(x + 18, area.top() + fm.height() / 2 + 3));
+    x -= 12;
+  }
+}
+
+void TimePlot::wheelEvent(QWheelEvent* event) {
+  const int dy = event->angleDelta().y();
+  if (dy != 0) setWindowSeconds(windowS_ * std::pow(0.8, dy / 120.0));
+  event->accept();
+}
+
+void TimePlot::mousePressEvent(QMouseEvent* event) {
+  dragStartX_ = event->position().x();
+  dragStartEndS_ = viewEnd();
+}
+
+void TimePlot::mouseMoveEvent(QMouseEvent* event) {
+  if (!paused_ || !(event->buttons() & Qt::LeftButton)) return;
+  const QRectF area = plotAreaFor(rect(), QFontMetricsF(font()));
+  const double dt = (event->position().x() - dragStartX_) / area.width() * windowS_;
+  setViewEnd(dragStartEndS_ - dt);
+}
+
+void TimePlot::mouseDoubleClickEvent(QMouseEvent*) { setWindowSeconds(10.0); }
+
+}  // namespace ballcloth::widgets

@@ -1,0 +1,25 @@
+// vtk_glew.h first: it must define the GL names before any other GL header is seen.
+#include <vtk_glew.h>
+
+#include "widgets/vtk_framebuffer_blit.h"
+
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLState.h>
+
+namespace ballcloth::widgets {
+
+void blitToFramebuffer(vtkOpenGLRenderWindow* window, unsigned int framebufferId) {
+  const int* size = window->GetSize();
+  vtkOpenGLState* state = window->GetState();
+  // Through VTK's state cache, so VTK's idea of the bound framebuffer stays true afterwards.
+  state->PushFramebufferBindings();
+  state->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebufferId);
+  state->vtkglDrawBuffer(GL_COLOR_ATTACHMENT0);
+  state->vtkglViewport(0, 0, size[0], size[1]);
+  state->vtkglScissor(0, 0, size[0], size[1]);
+  window->BlitDisplayFramebuffer(0, 0, 0, size[0], size[1], 0, 0, size[0], size[1],
+                                 GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  state->PopFramebufferBindings();
+}
+
+}  // namespace ballcloth::widgets

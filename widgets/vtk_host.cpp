@@ -1,0 +1,169 @@
+#include "widgets/vtk_host.h"
+
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QSurfaceFormat>
+#include <QWheelEvent>
+#include <chrono>
+#include <vtkCallbackCommand.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkGenericRenderWindowInteractor.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkRenderer.h>
+
+#include "widgets/vtk_framebuffer_blit.h"
+
+namespace ballcloth::widgets {
+
+namespace {
+
+template <typename F>
+void observe(vtkObject* subject, unsigned long event, F f) {
+  // The lambda lives in the command's client data for as long as the subject holds the command.
+  auto* fn = new F(std::move(f));
+  auto cmd = vtkSmartPointer<vtkCallbackCommand>::New();
+  cmd->SetClientData(fn);
+  cmd->SetCallback([](vtkObject*, unsigned long, void* client, void* callData) {
+    (*static_cast<F*>(client))(callData);
+  });
+  cmd->SetClientDataDeleteCallback([](void* client) { delete static_cast<F*>(client); });
+  subject->AddObserver(event, cmd);
+}
+
+}  // namespace
+
+void VtkHost::setDefaultSurfaceFormat() {
+  QSurfaceFormat fmt;
+  fmt.setRenderableType(QSurfaceFormat::OpenGL);
+  fmt.setVersion(3, 2);
+  fmt.setProfile(QSurfaceFormat::CoreProfile);
+  fmt.setSwapBehavior(QSurfaceFormat::DoubleBuffer);
+  fmt.setRedBufferSize(8);
+  fmt.setGreenBufferSize(8);
+  fmt.setBlueBufferSize(8);
+  fmt.setAlphaBufferSize(8);
+  fmt.setDepthBufferSize(24);
+  fmt.setStencilBufferSize(8);
+  fmt.setSamples(0);
+  QSurfaceFormat::setDefaultFormat(fmt);
+}
+
+VtkHost::VtkHost(QWidget* parent)
+    : QOpenGLWidget(parent),
+      window_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New()),
+      interactor_(vtkSmartPointer<vtkGenericRenderWindowInteractor>::New()) {
+  setFocusPolicy(Qt::StrongFocus);
+  setMinimumSize(160, 120);
+  window_->SetMultiSamples(0);
+  window_->SetOwnContext(false);
+  window_->SetFrameBlitModeToNoBlit();
+  window_->SetForceMaximumHardwareLineWidth(1);
+  // VTK may only draw inside paintGL(), where Qt has made our context current.
+  window_->SetReadyForRendering(false);
+
+  // VTK asks to make its context current: use the context directly. QOpenGLWidget::makeCurrent()
+  // would rebind the widget's framebuffer behind VTK's state cache (VTK's framebuffers then report
+  // incomplete attachments and the view stays black).
+  observe(window_, vtkCommand::WindowMakeCurrentEvent, [this](void*) {
+    if (QOpenGLContext* ctx = context()) ctx->makeCurrent(ctx->surface());
+  });
+  observe(window_, vtkCommand::WindowIsCurrentEvent, [this](void* callData) {
+    *static_cast<bool*>(callData) =
+        context() != nullptr && QOpenGLContext::currentContext() == context();
+  });
+  observe(window_, vtkCommand::WindowFrameEvent, [](void*) {});
+
+  interactor_->SetRenderWindow(window_);
+  auto style = vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
+  interactor_->SetInteractorStyle(style);
+  // The style asks for renders while dragging; turn them into Qt repaints.
+  interactor_->EnableRenderOff();
+  observe(interactor_, vtkCommand::RenderEvent, [this](void*) { update(); });
+  interactor_->Initialize();
+}
+
+VtkHost::~VtkHost() {
+  // Release VTK's GL objects while our context still exists.
+  if (context() != nullptr) {
+    makeCurrent();
+    window_->Finalize();
+    doneCurrent();
+  }
+}
+
+vtkGenericOpenGLRenderWindow* VtkHost::renderWindow() const { return window_; }
+
+void VtkHost::addRenderer(vtkRenderer* renderer) {
+  if (renderer->GetLayer() >= window_->GetNumberOfLayers()) {
+    window_->SetNumberOfLayers(renderer->GetLayer() + 1);
+  }
+  window_->AddRenderer(renderer);
+}
+
+void VtkHost::initializeGL() {
+  window_->SetMapped(true);
+  window_->SetIsDirect(true);
+  window_->SetSupportsOpenGL(true);
+  window_->InitializeFromCurrentContext();
+  const qreal dpr = devicePixelRatioF();
+  window_->SetSize(static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
+  interactor_->UpdateSize(static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
+}
+
+void VtkHost::resizeGL(int w, int h) {
+  const qreal dpr = devicePixelRatioF();
+  const int pw = static_cast<int>(w * dpr);
+  const int ph = static_cast<int>(h * dpr);
+  window_->SetSize(pw, ph);
+  interactor_->UpdateSize(pw, ph);
+}
+
+void VtkHost::paintGL() {
+  const auto start = std::chrono::steady_clock::now();
+  window_->SetReadyForRendering(true);
+  window_->Render();
+  // Copy VTK's resolved image into the framebuffer Qt composes the widget from.
+  blitToFramebuffer(window_, defaultFramebufferObject());
+  window_->SetReadyForRendering(false);
+  lastFrameMs_ =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void VtkHost::forwardMouse(QMouseEvent* event, unsigned long vtkEvent) {
+  const QPointF pos = event->position() * devicePixelRatioF();
+  interactor_->SetEventInformationFlipY(static_cast<int>(pos.x()), static_cast<int>(pos.y()),
+                                        (event->modifiers() & Qt::ControlModifier) ? 1 : 0,
+                                        (event->modifiers() & Qt::ShiftModifier) ? 1 : 0);
+  interactor_->InvokeEvent(vtkEvent, event);
+}
+
+void VtkHost::mousePressEvent(QMouseEvent* event) {
+  switch (event->button()) {
+    case Qt::LeftButton: forwardMouse(event, vtkCommand::LeftButtonPressEvent); break;
+    case Qt::MiddleButton: forwardMouse(event, vtkCommand::MiddleButtonPressEvent); break;
+    case Qt::RightButton: forwardMouse(event, vtkCommand::RightButtonPressEvent); break;
+    default: break;
+  }
+}
+
+void VtkHost::mouseReleaseEvent(QMouseEvent* event) {
+  switch (event->button()) {
+    case Qt::LeftButton: forwardMouse(event, vtkCommand::LeftButtonReleaseEvent); break;
+    case Qt::MiddleButton: forwardMouse(event, vtkCommand::MiddleButtonReleaseEvent); break;
+    case Qt::RightButton: forwardMouse(event, vtkCommand::RightButtonReleaseEvent); break;
+    default: break;
+  }
+}
+
+void VtkHost::mouseMoveEvent(QMouseEvent* event) { forwardMouse(event, vtkCommand::MouseMoveEvent); }
+
+void VtkHost::wheelEvent(QWheelEvent* event) {
+  const QPointF pos = event->position() * devicePixelRatioF();
+  interactor_->SetEventInformationFlipY(static_cast<int>(pos.x()), static_cast<int>(pos.y()));
+  const int dy = event->angleDelta().y();
+  if (dy > 0) interactor_->InvokeEvent(vtkCommand::MouseWheelForwardEvent, event);
+  if (dy < 0) interactor_->InvokeEvent(vtkCommand::MouseWheelBackwardEvent, event);
+  event->accept();
+}
+
+}  // namespace ballcloth::widgets

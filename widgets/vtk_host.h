@@ -1,0 +1,53 @@
+// Hosts a VTK render window inside a QOpenGLWidget. Debian's VTK Qt module is built for Qt5, so we
+// drive a vtkGenericOpenGLRenderWindow on the widget's own context the way VTK's
+// QVTKRenderWindowAdapter does: VTK renders into its own framebuffer, which paintGL() blits into the
+// widget's framebuffer. Qt mouse and wheel events are forwarded to a VTK interactor with a
+// trackball-camera style (left: orbit, middle or shift+left: pan, right or wheel: zoom).
+#pragma once
+
+#include <QOpenGLWidget>
+#include <vtkSmartPointer.h>
+
+class vtkGenericOpenGLRenderWindow;
+class vtkGenericRenderWindowInteractor;
+class vtkRenderer;
+
+namespace ballcloth::widgets {
+
+class VtkHost : public QOpenGLWidget {
+  Q_OBJECT
+
+ public:
+  // Must be called before the QApplication is constructed: OpenGL 3.2 core with a depth buffer,
+  // which VTK's OpenGL2 back end needs on every platform (and the only way it works under Xvfb).
+  static void setDefaultSurfaceFormat();
+
+  explicit VtkHost(QWidget* parent = nullptr);
+  ~VtkHost() override;
+
+  vtkGenericOpenGLRenderWindow* renderWindow() const;
+  // Adds a renderer to the window (layered renderers too); the host keeps it alive.
+  void addRenderer(vtkRenderer* renderer);
+
+  // Milliseconds spent in the last VTK Render() plus blit, for the status bar and the bench.
+  double lastFrameMs() const { return lastFrameMs_; }
+
+ protected:
+  void initializeGL() override;
+  void resizeGL(int w, int h) override;
+  void paintGL() override;
+
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+
+ private:
+  void forwardMouse(QMouseEvent* event, unsigned long vtkEvent);
+
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
+  vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor_;
+  double lastFrameMs_ = 0.0;
+};
+
+}  // namespace ballcloth::widgets
