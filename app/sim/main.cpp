@@ -1,0 +1,76 @@
+// ballcloth-sim: the bench on pseudo-terminals. Parses options, builds a BenchServer (device/sim/)
+// and serves until SIGINT or SIGTERM; the links are removed on the way out.
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+#include <iostream>
+
+#include "ballcloth_version.h"
+#include "device/sim/bench_server.h"
+
+namespace {
+
+std::atomic<bool> gStop{false};
+
+extern "C" void onSignal(int) { gStop.store(true); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using ballcloth::device::BenchOptions;
+  using ballcloth::device::BenchServer;
+
+  BenchOptions options;
+  double noiseDps = 0.0;
+  CLI::App app{"ballcloth-sim: two Dynamixel XM430-W210 servos and a WitMotion IMU on "
+               "pseudo-terminals, driven by the ball-on-cloth model"};
+  app.set_version_flag("--version", std::string("ballcloth-sim ") + ballcloth::kVersion);
+  app.add_option("--servo-link", options.servoLink, "path of the symlink to the servo bus pty")
+      ->required();
+  app.add_option("--imu-link", options.imuLink, "path of the symlink to the IMU pty")->required();
+  app.add_option("--imu-rate-hz", options.imuRateHz, "IMU output rate, Hz")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 1000.0));
+  app.add_option("--rolling-efficiency", options.imu.rollingEfficiency,
+                 "fraction of the model's spin the ball really makes, (0, 1]")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-6, 1.0));
+  app.add_option("--noise-dps", noiseDps, "gyro white noise, standard deviation per axis, deg/s")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--a", options.params.a, "fingertip triangle side, mm")->capture_default_str();
+  app.add_option("--A", options.params.A, "cloth triangle side, mm")->capture_default_str();
+  app.add_option("--R", options.params.R, "ball radius, mm")->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  options.imu.gyroNoiseDps = noiseDps;
+
+  std::string error;
+  auto server = BenchServer::create(options, &error);
+  if (!server) {
+    std::cerr << "ballcloth-sim: " << error << "\n";
+    return 1;
+  }
+  struct sigaction sa {};
+  sa.sa_handler = onSignal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  std::signal(SIGPIPE, SIG_IGN);
+
+  std::cout << "ballcloth-sim: servos (ids " << int(options.calibration.fingers[0].servoId) << ", "
+            << int(options.calibration.fingers[1].servoId) << ") on " << server->servoPort().linkPath()
+            << " -> " << server->servoPort().slavePath() << "; IMU at " << options.imuRateHz
+            << " Hz on " << server->imuPort().linkPath() << " -> " << server->imuPort().slavePath()
+            << std::endl;
+  server->run(gStop);
+  const auto c = server->counters();
+  std::cout << "ballcloth-sim: stopped; " << c.bus.instructions << " instructions, "
+            << c.bus.crcErrors << " CRC errors, " << c.busParser.discardedBytes
+            << " garbage bytes on the servo bus; " << c.imu.frameSets << " IMU frame sets ("
+            << c.droppedImuFrameSets << " with no client)" << std::endl;
+  return 0;
+}

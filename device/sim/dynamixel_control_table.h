@@ -1,0 +1,44 @@
+// The control table of a Dynamixel XM430-W210 (model 1030, firmware 38) as the simulator holds it:
+// where each field sits, how wide it is, whether it is EEPROM (writable only with torque off), RAM
+// or read-only, its factory default and its valid range. Addresses and defaults follow ROBOTIS'
+// X-series e-Manual (XM430-W210 page); hardware.md lists the ones ballcloth uses.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+
+#include "device/dynamixel/control_table.h"
+
+namespace ballcloth::device::xm430 {
+
+inline constexpr std::uint8_t kFirmwareVersion = 38;
+
+enum class Access { kReadOnly, kEeprom, kRam };
+
+struct Field {
+  std::uint16_t address;
+  std::uint8_t size;  // bytes, little-endian
+  Access access;
+  std::int64_t defaultValue;
+  std::int64_t minValue;
+  std::int64_t maxValue;
+};
+
+// Addresses the simulator needs beyond the driver's registers (device/dynamixel/control_table.h).
+inline constexpr std::uint16_t kAddrMovingThreshold = 24;
+inline constexpr std::uint16_t kAddrVelocityLimit = 44;
+inline constexpr std::uint16_t kAddrRealtimeTick = 120;
+inline constexpr std::uint16_t kAddrMovingStatus = 123;
+inline constexpr std::uint16_t kAddrPresentVelocity = 128;
+inline constexpr std::uint16_t kAddrVelocityTrajectory = 136;
+inline constexpr std::uint16_t kAddrPositionTrajectory = 140;
+inline constexpr std::uint16_t kAddrPresentInputVoltage = 144;
+inline constexpr std::uint16_t kTableSize = 147;  // one past Present Temperature
+
+// Every defined field, ordered by address.
+std::span<const Field> fields();
+// The field that holds address, if any (gaps between fields are reserved).
+std::optional<Field> fieldAt(std::uint16_t address);
+
+}  // namespace ballcloth::device::xm430
