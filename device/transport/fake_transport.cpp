@@ -84,6 +84,7 @@ IoResult FakeTransport::write(std::span<const std::uint8_t> bytes) {
 
 IoResult FakeTransport::read(std::span<std::uint8_t> buffer, std::chrono::milliseconds timeout) {
   std::unique_lock lock(mutex_);
+  ++readCount_;
   if (!open_) return {0, TransportError::kNotOpen};
   if (nextReadError_ != TransportError::kNone) {
     const TransportError e = nextReadError_;
@@ -202,6 +203,11 @@ std::size_t FakeTransport::pendingInput() const {
 int FakeTransport::flushCount() const {
   std::lock_guard lock(mutex_);
   return flushCount_;
+}
+
+int FakeTransport::readCount() const {
+  std::lock_guard lock(mutex_);
+  return readCount_;
 }
 
 int FakeTransport::openCount() const {

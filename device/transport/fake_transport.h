@@ -64,6 +64,7 @@ class FakeTransport final : public Transport {
   std::size_t pendingInput() const;
   int flushCount() const;
   int openCount() const;
+  int readCount() const;  // read() calls, including ones that timed out
 
  private:
   void setErrorLocked(TransportError error, std::string message);
@@ -84,6 +85,7 @@ class FakeTransport final : public Transport {
   int stalledReads_ = 0;
   int flushCount_ = 0;
   int openCount_ = 0;
+  int readCount_ = 0;
   Responder responder_;
   std::function<void(FakeTransport&, int)> baudListener_;
 };
