@@ -32,6 +32,7 @@ class Playback {
   virtual double speed() const = 0;
   virtual bool playing() const = 0;
   virtual double positionS() const = 0;
+  // Time stamp of the last sample (recordings start near 0).
   virtual double durationS() const = 0;
   virtual long generation() const = 0;
 };
@@ -76,6 +77,7 @@ class ReplayHand : public Hand, public Playback {
 
  private:
   void advanceLocked();
+  double durationEndS() const;  // time stamp of the last row
 
   RecordedSession session_;
   Clock clock_;

@@ -76,7 +76,6 @@ class SafetyLimits {
   bool torqueOn_ = false;
   bool emergencyStopped_ = false;
   SafetyTrip trip_ = SafetyTrip::kNone;
-  double tripAtS_ = 0.0;
 };
 
 }  // namespace ballcloth::device

@@ -76,7 +76,7 @@ class RunController {
  private:
   void fail(const std::string& message);
   void finish();
-  void beginRunning(double handTimeS);
+  void beginRunning(double handTimeS, bool hasModelXc);
 
   Hand& hand_;
   RunOptions options_;
@@ -90,6 +90,7 @@ class RunController {
   double startHandS_ = 0.0;
   double positioningSinceS_ = -1.0;
   long droppedAtStart_ = 0;
+  long finalDropped_ = 0;
   Eigen::Vector2d lastCommandMm_{0, 0};
 };
 

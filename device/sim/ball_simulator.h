@@ -8,12 +8,14 @@
 // A real cloth lets the ball turn less than the constraint says. With rolling efficiency eta < 1
 // the simulated ("real") ball keeps the model's rolling about the horizontal (so the contact point
 // still follows Xc0) but loses a fraction (1 - eta) of the spin that the rolling builds up about the
-// vertical: each step it turns by the model's rolling vector plus -(1 - eta) dpsi about e_z, where
-// dpsi is the step's change of the model ball's twist about the vertical (swing-twist
-// decomposition). Net spin over whole cycles is then eta times the model's; eta = 1 is the model.
+// vertical: each step it turns by the model's rolling vector, then about e_z by whatever keeps its
+// twist about the vertical (swing-twist decomposition, unwrapped) at eta times the model ball's.
+// Its horizontal angular velocity is exactly the model's, its spin about the vertical eta times the
+// model's (to first order in the axis tilt); eta = 1 is the model.
 //
-// The IMU reports, for the real ball: body-frame gyro omegaBody = Q^-1 omegaBase in deg/s plus a
-// constant bias and white Gaussian noise; the accelerometer reads the specific force of a ball at
+// The IMU reports, for the real ball: the body-frame gyro in deg/s as an ideal integrating gyro
+// does, the constant body rate that turns the ball from its orientation at the previous reading to
+// the current one (log(Q_prev^-1 Q) / dt), plus a constant bias and white Gaussian noise; the accelerometer reads the specific force of a ball at
 // quasi-static rest, "up" in the body frame, Q^-1 (0, 0, 1) g (plus noise); the device angles are
 // roll, pitch, yaw (Z-Y-X Euler of Q, deg). A latency delays all three by latencyS (whole steps).
 // Deterministic for a given seed and step sequence.
@@ -79,7 +81,10 @@ class BallSimulator {
   const model::Params& params() const { return solver_.params(); }
 
  private:
-  ImuReading idealReading() const;
+  struct Pose {
+    double tS;
+    Eigen::Quaterniond Q;
+  };
 
   model::EquilibriumSolver solver_;
   ImuModel imu_;
@@ -87,10 +92,12 @@ class BallSimulator {
   Eigen::Vector2d zMm_;
   model::Equilibrium eq_;
   model::RollingBall modelBall_;
-  double modelTwistRad_ = 0.0;
+  double modelTwistRad_ = 0.0;  // unwrapped twist of the model ball about e_z
+  double twistRad_ = 0.0;       // the same for the real ball
   Eigen::Quaterniond Q_ = Eigen::Quaterniond::Identity();
   Eigen::Vector3d omegaBase_ = Eigen::Vector3d::Zero();
-  std::deque<ImuReading> delayed_;
+  std::deque<Pose> history_;    // poses of the last latencyS (+ one), for the delayed IMU
+  Pose lastRead_{0.0, Eigen::Quaterniond::Identity()};
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
   std::string lastError_;

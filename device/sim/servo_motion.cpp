@@ -88,24 +88,27 @@ void ServoMotion::step(double dtS) {
   const double h = dtS / substeps;
   for (int i = 0; i < substeps; ++i) {
     const double distance = goal_ - position_;
-    if (distance == 0.0 && std::abs(velocity_) <= aMax * h) {
-      velocity_ = 0.0;
-      continue;
-    }
-    // The fastest velocity from which a brake at aMax still stops on the goal, capped by vMax.
-    const double vWanted = std::copysign(std::min(vMax, std::sqrt(2.0 * aMax * std::abs(distance))),
-                                         distance);
-    const double dv = std::clamp(vWanted - velocity_, -aMax * h, aMax * h);
-    const double vNew = velocity_ + dv;
-    const double move = 0.5 * (velocity_ + vNew) * h;
-    // Landing on (or crossing) the goal within this substep: stop there. The velocity there is at
-    // most about aMax * h, so the jump to zero is one substep's worth of braking.
-    if ((distance > 0.0 && move >= distance) || (distance < 0.0 && move <= distance)) {
+    const double dir = distance >= 0.0 ? 1.0 : -1.0;
+    const double d = std::abs(distance);
+    const double v = dir * velocity_;  // speed towards the goal (negative: moving away)
+    // The largest speed after this substep from which braking at aMax still stops on the goal:
+    // d - (v + vNew) h / 2 >= vNew^2 / (2 aMax). (The discrete brake, velocity falling by aMax h per
+    // substep with trapezoidal position updates, stops in exactly vNew^2 / (2 aMax).)
+    const double slack = d - 0.5 * v * h;
+    const double vBrake =
+        slack > 0.0 ? aMax * (std::sqrt(0.25 * h * h + 2.0 * slack / aMax) - 0.5 * h) : -vMax;
+    const double vNew = std::clamp(std::min(vBrake, vMax), v - aMax * h, v + aMax * h);
+    const double move = 0.5 * (v + vNew) * h;
+    if (d == 0.0 && std::abs(vNew) <= aMax * h && std::abs(v) <= aMax * h) {
+      velocity_ = 0.0;  // resting on the goal
+    } else if (d > 0.0 && (move >= d || (d <= aMax * h * h && std::abs(vNew) <= 2.0 * aMax * h))) {
+      // Reaches the goal within this substep (or is within rounding of it), at a speed of about
+      // aMax h: stop on it.
       position_ = goal_;
       velocity_ = 0.0;
     } else {
-      position_ += move;
-      velocity_ = vNew;
+      position_ += dir * move;
+      velocity_ = dir * vNew;
     }
   }
 }

@@ -1,0 +1,246 @@
+#include "device/hand/simulated_hand.h"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace ballcloth::device {
+
+namespace {
+using WallClock = std::chrono::steady_clock;
+
+std::chrono::duration<double> seconds(double s) { return std::chrono::duration<double>(s); }
+}  // namespace
+
+std::optional<std::string> validate(const SimulatedHandOptions& o) {
+  if (auto e = model::validate(o.params)) return e;
+  if (auto e = validate(o.imu)) return e;
+  if (auto e = validate(o.servo)) return e;
+  if (auto e = validate(o.safety)) return e;
+  if (!std::isfinite(o.imuRateHz) || o.imuRateHz < 1.0 || o.imuRateHz > 1000.0) {
+    return "simulated hand: IMU rate must be in [1, 1000] Hz, got " + std::to_string(o.imuRateHz);
+  }
+  if (!std::isfinite(o.controlRateHz) || o.controlRateHz < o.imuRateHz ||
+      o.controlRateHz > 20000.0) {
+    return "simulated hand: control rate must be in [IMU rate, 20000] Hz, got " +
+           std::to_string(o.controlRateHz);
+  }
+  if (!std::isfinite(o.timeScale) || o.timeScale < 0.0) {
+    return "simulated hand: time scale must be >= 0 (0 = as fast as it computes), got " +
+           std::to_string(o.timeScale);
+  }
+  if (o.maxQueuedSamples < 1) return "simulated hand: maxQueuedSamples must be at least 1";
+  return std::nullopt;
+}
+
+SimulatedHand::SimulatedHand(const SimulatedHandOptions& options)
+    : options_(options), servo1_(options.servo), servo2_(options.servo), safety_(options.safety) {
+  if (auto e = validate(options)) throw std::invalid_argument(*e);
+  ticksPerSample_ = static_cast<int>(std::ceil(options.controlRateHz / options.imuRateHz - 1e-9));
+  dtS_ = 1.0 / (options.imuRateHz * ticksPerSample_);
+  timeScale_ = options.timeScale;
+}
+
+SimulatedHand::~SimulatedHand() { disconnect(); }
+
+std::string SimulatedHand::describe() const {
+  std::ostringstream s;
+  s << "simulated hand (a " << options_.params.a << " mm, A " << options_.params.A << " mm, R "
+    << options_.params.R << " mm; IMU " << options_.imuRateHz << " Hz, rolling efficiency "
+    << options_.imu.rollingEfficiency << ")";
+  return s.str();
+}
+
+std::string SimulatedHand::connect() {
+  std::lock_guard lock(mutex_);
+  if (running_) return {};
+  if (!ball_) {
+    try {
+      ball_ = std::make_unique<BallSimulator>(options_.params, options_.imu);
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+    servo1_.reset(0.0);
+    servo2_.reset(0.0);
+    safety_.reset(simS_, Eigen::Vector2d::Zero());
+    if (options_.torqueOnConnect) safety_.setTorque(true, simS_);
+  } else {
+    // Reconnect: the clocks restart, the ball stays where it was.
+    safety_.reset(simS_, Eigen::Vector2d(servo1_.position(), servo2_.position()));
+  }
+  stopRequested_ = false;
+  running_ = true;
+  thread_ = std::thread([this] { run(); });
+  return {};
+}
+
+void SimulatedHand::disconnect() {
+  {
+    std::lock_guard lock(mutex_);
+    if (!running_) return;
+    stopRequested_ = true;
+  }
+  drained_.notify_all();
+  thread_.join();
+  std::lock_guard lock(mutex_);
+  running_ = false;
+}
+
+void SimulatedHand::setTargets(const Eigen::Vector2d& zMm) {
+  std::lock_guard lock(mutex_);
+  targetFunction_ = nullptr;
+  fixedTargetMm_ = zMm;
+}
+
+void SimulatedHand::setTargetFunction(TargetFunction f) {
+  std::lock_guard lock(mutex_);
+  targetFunction_ = std::move(f);
+}
+
+void SimulatedHand::setTorque(bool on) {
+  std::lock_guard lock(mutex_);
+  if (!safety_.setTorque(on, simS_)) message_ = "torque refused: clear the emergency stop first";
+}
+
+void SimulatedHand::emergencyStop() {
+  std::lock_guard lock(mutex_);
+  safety_.emergencyStop();
+  servo1_.hold();
+  servo2_.hold();
+}
+
+void SimulatedHand::clearEmergencyStop() {
+  std::lock_guard lock(mutex_);
+  safety_.clearEmergencyStop();
+}
+
+void SimulatedHand::setImuSilent(bool silent) {
+  std::lock_guard lock(mutex_);
+  imuSilent_ = silent;
+}
+
+void SimulatedHand::setTimeScale(double timeScale) {
+  if (std::isfinite(timeScale) && timeScale >= 0.0) timeScale_ = timeScale;
+  drained_.notify_all();
+}
+
+double SimulatedHand::timeS() const {
+  std::lock_guard lock(mutex_);
+  return simS_;
+}
+
+HandStatus SimulatedHand::status() const {
+  std::lock_guard lock(mutex_);
+  HandStatus s;
+  s.servoLink = running_ ? LinkState::kUp : LinkState::kDisconnected;
+  s.imuLink = !running_ ? LinkState::kDisconnected : imuSilent_ ? LinkState::kLost : LinkState::kUp;
+  s.torqueOn = safety_.torqueOn();
+  s.emergencyStopped = safety_.emergencyStopped();
+  s.sampleRateHz = static_cast<double>(recentSampleS_.size());
+  s.lastSampleAgeS = lastSampleS_ < 0.0 ? simS_ : simS_ - lastSampleS_;
+  s.droppedFrames = dropped_;
+  s.message = safety_.message();
+  if (s.message.empty()) s.message = message_;
+  return s;
+}
+
+std::size_t SimulatedHand::takeSamples(std::vector<Sample>& out) {
+  std::size_t n = 0;
+  {
+    std::lock_guard lock(mutex_);
+    n = queue_.size();
+    out.insert(out.end(), queue_.begin(), queue_.end());
+    queue_.clear();
+  }
+  drained_.notify_all();
+  return n;
+}
+
+void SimulatedHand::tick() {
+  Eigen::Vector2d desired = fixedTargetMm_;
+  if (targetFunction_) {
+    try {
+      desired = targetFunction_(simS_);
+    } catch (const std::exception& e) {
+      // No command this tick: the watchdog turns the torque off if it keeps failing.
+      desired.setConstant(std::nan(""));
+      message_ = std::string("target function failed: ") + e.what();
+    }
+  }
+  const Eigen::Vector2d command = safety_.limitCommand(simS_, desired);
+  if (safety_.update(simS_)) {
+    servo1_.setGoal(command.x());
+    servo2_.setGoal(command.y());
+  } else {
+    servo1_.hold();
+    servo2_.hold();
+  }
+  servo1_.step(dtS_);
+  servo2_.step(dtS_);
+  ++tick_;
+  simS_ = static_cast<double>(tick_) * dtS_;  // no drift from summing dt
+
+  const Eigen::Vector2d z(servo1_.position(), servo2_.position());
+  if (!ball_->step(dtS_, z)) message_ = ball_->lastError();
+
+  if (tick_ % ticksPerSample_ != 0) return;
+  const ImuReading imu = ball_->readImu();  // read even when silent, so the gyro window stays one period
+  if (imuSilent_) return;
+  safety_.noteImuSample(simS_);
+  Sample s;
+  s.tS = simS_;
+  s.zCmdMm = command;
+  s.zMm = z;
+  s.gyroDps = imu.gyroDps;
+  s.accG = imu.accG;
+  s.anglesDeg = imu.anglesDeg;
+  s.hasImu = true;
+  s.hasModelXc = true;
+  s.XcModelMm = ball_->contactMm();
+  queue_.push_back(s);
+  if (queue_.size() > options_.maxQueuedSamples) {
+    queue_.pop_front();
+    ++dropped_;
+  }
+  lastSampleS_ = simS_;
+  recentSampleS_.push_back(simS_);
+  while (!recentSampleS_.empty() && recentSampleS_.front() <= simS_ - 1.0) recentSampleS_.pop_front();
+}
+
+void SimulatedHand::run() {
+  std::unique_lock lock(mutex_);
+  double scale = timeScale_;
+  auto wallStart = WallClock::now();
+  double simStart = simS_;
+  while (!stopRequested_) {
+    if (timeScale_ != scale) {  // re-anchor the pacing when the scale changes
+      scale = timeScale_;
+      wallStart = WallClock::now();
+      simStart = simS_;
+    }
+    if (scale == 0.0) {
+      // As fast as it computes, but never more than maxQueuedSamples ahead of the consumer.
+      if (queue_.size() >= options_.maxQueuedSamples) {
+        drained_.wait(lock, [this] {
+          return stopRequested_ || queue_.size() < options_.maxQueuedSamples || timeScale_ != 0.0;
+        });
+        continue;
+      }
+      for (int i = 0; i < ticksPerSample_; ++i) tick();
+      continue;
+    }
+    // Real or scaled time: catch up to the wall clock, then sleep until the next sample is due.
+    const double simNow =
+        simStart + std::chrono::duration<double>(WallClock::now() - wallStart).count() * scale;
+    int guard = 0;
+    while (simS_ + 0.5 * dtS_ < simNow && guard++ < 100000) tick();
+    const double nextSampleS =
+        static_cast<double>((tick_ / ticksPerSample_ + 1) * ticksPerSample_) * dtS_;
+    const auto wake = wallStart + std::chrono::duration_cast<WallClock::duration>(
+                                      seconds((nextSampleS - simStart) / scale));
+    drained_.wait_until(lock, wake, [this, scale] { return stopRequested_ || timeScale_ != scale; });
+  }
+}
+
+}  // namespace ballcloth::device

@@ -1,0 +1,171 @@
+#include "device/recording/session_writer.h"
+
+#include <unistd.h>
+
+#include <array>
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+#include <system_error>
+
+#include "ballcloth_version.h"
+
+namespace ballcloth::device {
+
+namespace {
+
+std::string utcTimestamp(const char* format) {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  std::array<char, 64> buf{};
+  const std::size_t n = std::strftime(buf.data(), buf.size(), format, &tm);
+  return std::string(buf.data(), n);
+}
+
+// Shortest text that reads back as the same double (std::to_chars), so recorded figures
+// reproduce exactly.
+void appendNumber(std::string& line, double v) {
+  std::array<char, 32> buf{};
+  const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+  line.append(buf.data(), ec == std::errc() ? end : buf.data());
+}
+
+}  // namespace
+
+std::filesystem::path newSessionDir(const std::filesystem::path& parent) {
+  const std::string stamp = utcTimestamp("%Y%m%d-%H%M%S");
+  std::filesystem::path dir = parent / stamp;
+  for (int n = 2; std::filesystem::exists(dir); ++n) dir = parent / (stamp + "-" + std::to_string(n));
+  return dir;
+}
+
+SessionWriter::~SessionWriter() { close(); }
+
+std::string SessionWriter::open(const std::filesystem::path& dir, const SessionInfo& info) {
+  close();
+  error_.clear();
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return "cannot create the session folder " + dir.string() + ": " + ec.message();
+  if (std::filesystem::exists(dir / "samples.csv")) {
+    return "the folder " + dir.string() + " already holds a recording; choose another";
+  }
+  dir_ = dir;
+  hasModelXc_ = info.hasModelXc;
+  rows_ = 0;
+
+  nlohmann::json columns = nlohmann::json::array();
+  for (auto c : kSessionColumns) columns.push_back(c);
+  if (hasModelXc_) {
+    for (auto c : kSessionModelColumns) columns.push_back(c);
+  }
+  json_ = {{"format", "ballcloth-session"},
+           {"format_version", 1},
+           {"program_version", kVersion},
+           {"start_time", utcTimestamp("%Y-%m-%dT%H:%M:%SZ")},
+           {"parameters", info.parameters},
+           {"plan", info.plan},
+           {"ports", info.ports},
+           {"calibration", info.calibration},
+           {"samples_file", "samples.csv"},
+           {"columns", columns}};
+  writeJson(json_);
+  if (!error_.empty()) return error_;
+
+  file_ = std::fopen((dir / "samples.csv").c_str(), "w");
+  if (file_ == nullptr) {
+    return "cannot create " + (dir / "samples.csv").string() + ": " + std::strerror(errno);
+  }
+  std::string header;
+  for (const auto& c : columns) {
+    if (!header.empty()) header += ',';
+    header += c.get<std::string>();
+  }
+  header += '\n';
+  std::fputs(header.c_str(), file_);
+  flush();
+  return error_;
+}
+
+bool SessionWriter::append(const SessionRow& row) {
+  if (file_ == nullptr) {
+    if (error_.empty()) error_ = "the session is not open";
+    return false;
+  }
+  const Sample& s = row.sample;
+  const std::array<double, 18> values = {
+      s.tS,         s.zCmdMm.x(),   s.zCmdMm.y(),   s.zMm.x(),      s.zMm.y(),
+      s.gyroDps.x(), s.gyroDps.y(),  s.gyroDps.z(),  s.accG.x(),     s.accG.y(),
+      s.accG.z(),   s.anglesDeg.x(), s.anglesDeg.y(), s.anglesDeg.z(), row.XcrMm.x(),
+      row.XcrMm.y(), row.XceMm.x(),  row.XceMm.y()};
+  std::string line;
+  line.reserve(320);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i > 0) line += ',';
+    appendNumber(line, values[i]);
+  }
+  if (hasModelXc_) {
+    line += ',';
+    appendNumber(line, s.XcModelMm.x());
+    line += ',';
+    appendNumber(line, s.XcModelMm.y());
+  }
+  line += '\n';
+  if (std::fwrite(line.data(), 1, line.size(), file_) != line.size()) {
+    error_ = "writing " + (dir_ / "samples.csv").string() + " failed: " + std::strerror(errno);
+    return false;
+  }
+  ++rows_;
+  flushIfDue();
+  return true;
+}
+
+void SessionWriter::flushIfDue() {
+  if (file_ == nullptr) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (std::chrono::duration<double>(now - lastFlush_).count() >= flushIntervalS_) flush();
+}
+
+void SessionWriter::flush() {
+  lastFlush_ = std::chrono::steady_clock::now();
+  if (file_ == nullptr) return;
+  // fflush hands the rows to the kernel (enough for a crash); fsync puts them on the disk (a power
+  // cut).
+  if (std::fflush(file_) != 0 || ::fsync(::fileno(file_)) != 0) {
+    error_ = "flushing " + (dir_ / "samples.csv").string() + " failed: " + std::strerror(errno);
+  }
+}
+
+void SessionWriter::close(const nlohmann::json& summary) {
+  if (file_ == nullptr) return;
+  flush();
+  std::fclose(file_);
+  file_ = nullptr;
+  json_["end_time"] = utcTimestamp("%Y-%m-%dT%H:%M:%SZ");
+  json_["rows"] = rows_;
+  if (!summary.is_null()) json_["summary"] = summary;
+  writeJson(json_);
+}
+
+void SessionWriter::writeJson(const nlohmann::json& j) {
+  // Written beside and renamed over, so a crash leaves the old or the new file, never half of one.
+  const std::filesystem::path target = dir_ / "session.json";
+  const std::filesystem::path temp = dir_ / "session.json.tmp";
+  {
+    std::ofstream out(temp, std::ios::trunc);
+    out << j.dump(2) << '\n';
+    out.flush();
+    if (!out) {
+      error_ = "cannot write " + temp.string();
+      return;
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(temp, target, ec);
+  if (ec) error_ = "cannot write " + target.string() + ": " + ec.message();
+}
+
+}  // namespace ballcloth::device

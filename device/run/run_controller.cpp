@@ -1,0 +1,221 @@
+#include "device/run/run_controller.h"
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+namespace ballcloth::device {
+
+namespace {
+
+nlohmann::json parametersJson(const model::Params& p, const model::LinearMap& map,
+                              const RunOptions& o) {
+  return {{"a_mm", p.a},
+          {"A_mm", p.A},
+          {"R_mm", p.R},
+          {"mass_kg", p.massKg},
+          {"g_m_s2", p.gMPerS2},
+          {"z3_mm", p.z3},
+          {"k", map.k},
+          {"B", {{map.B(0, 0), map.B(0, 1)}, {map.B(1, 0), map.B(1, 1)}}},
+          {"duration_s", o.durationS},
+          {"z_limit_mm", o.zLimitMm}};
+}
+
+}  // namespace
+
+RunController::RunController(Hand& hand, RunOptions options)
+    : hand_(hand), options_(std::move(options)) {}
+
+RunController::~RunController() { stop(); }
+
+std::string RunController::start() {
+  if (state_ != RunState::kIdle) return "the run has already been started";
+  if (auto e = model::validate(options_.params)) {
+    fail(*e);
+    return error_;
+  }
+  if (!std::isfinite(options_.durationS) || options_.durationS <= 0.0) {
+    fail("the run duration must be positive, got " + std::to_string(options_.durationS) + " s");
+    return error_;
+  }
+  if (options_.map) {
+    map_ = *options_.map;
+  } else {
+    const model::LinearFit fit = model::fitLinearMap(options_.params);
+    if (!fit.ok) {
+      fail("fitting the linear map failed: " + fit.error);
+      return error_;
+    }
+    map_ = fit.map;
+  }
+  resolved_ = resolvePlan(options_.plan, map_, options_.params.R, options_.zLimitMm);
+  if (!resolved_.ok) {
+    fail(resolved_.error);
+    return error_;
+  }
+  evaluator_ = std::make_unique<RunEvaluator>(options_.params.R, resolved_.periodS);
+  droppedAtStart_ = hand_.status().droppedFrames;
+  hand_.setTorque(true);
+  hand_.setTargets(resolved_.inputAt(0.0));
+  lastCommandMm_ = resolved_.inputAt(0.0);
+  state_ = RunState::kPositioning;
+  return {};
+}
+
+void RunController::beginRunning(double handTimeS, bool hasModelXc) {
+  startHandS_ = handTimeS;
+  const model::InputPlan input = *resolved_.input;
+  hand_.setTargetFunction([input, handTimeS](double tS) { return input.inputAt(tS - handTimeS); });
+  state_ = RunState::kRunning;
+  if (options_.recordParent.empty()) return;
+  SessionInfo info;
+  info.parameters = parametersJson(options_.params, map_, options_);
+  info.plan = toJson(options_.plan);
+  info.plan["period_s"] = resolved_.periodS;
+  info.plan["reference_amplitude_mm"] = resolved_.reference.amplitudeMm;
+  info.ports = options_.ports;
+  info.calibration = options_.calibration;
+  info.hasModelXc = hasModelXc;
+  const std::string error = writer_.open(newSessionDir(options_.recordParent), info);
+  if (!error.empty()) fail("recording: " + error);
+}
+
+std::vector<SessionRow> RunController::poll() {
+  std::vector<SessionRow> rows;
+  if (state_ != RunState::kPositioning && state_ != RunState::kRunning) return rows;
+  buffer_.clear();
+  hand_.takeSamples(buffer_);
+  for (const Sample& s : buffer_) {
+    if (!s.hasImu) continue;
+    if (state_ == RunState::kPositioning) {
+      if (positioningSinceS_ < 0.0) positioningSinceS_ = s.tS;
+      const Eigen::Vector2d u0 = resolved_.inputAt(0.0);
+      if ((s.zMm - u0).cwiseAbs().maxCoeff() <= options_.positionToleranceMm &&
+          (s.zCmdMm - u0).cwiseAbs().maxCoeff() <= 1e-9) {
+        beginRunning(s.tS, s.hasModelXc);
+      } else if (s.tS - positioningSinceS_ > options_.positionTimeoutS) {
+        fail("the fingertips did not reach the start position (" + std::to_string(u0.x()) + ", " +
+             std::to_string(u0.y()) + ") mm within " + std::to_string(options_.positionTimeoutS) +
+             " s");
+      }
+      continue;
+    }
+    if (state_ != RunState::kRunning) break;
+    const double t = s.tS - startHandS_;
+    if (t <= 0.0) continue;
+    if (t > options_.durationS + 1e-9) {
+      finish();
+      break;
+    }
+    Sample runSample = s;
+    runSample.tS = t;
+    const SessionRow row =
+        evaluator_->add(runSample, resolved_.referenceAt(t), map_.forward(s.zMm));
+    lastCommandMm_ = s.zCmdMm;
+    if (writer_.isOpen() && !writer_.append(row)) {
+      rows.push_back(row);
+      fail("recording: " + writer_.error());
+      return rows;
+    }
+    rows.push_back(row);
+    if (t >= options_.durationS - 1e-9) {
+      finish();
+      break;
+    }
+  }
+  if (state_ == RunState::kPositioning || state_ == RunState::kRunning) {
+    const HandStatus status = hand_.status();
+    if (!status.torqueOn) {
+      fail("torque went off during the run" +
+           (status.message.empty() ? std::string() : ": " + status.message));
+    }
+  }
+  writer_.flushIfDue();
+  return rows;
+}
+
+RunSummary RunController::summary() const {
+  RunSummary s = evaluator_ ? evaluator_->summary() : RunSummary{};
+  s.droppedFrames = done() ? finalDropped_ : hand_.status().droppedFrames - droppedAtStart_;
+  s.session = writer_.dir().empty() ? std::string() : writer_.dir().string();
+  return s;
+}
+
+Eigen::Quaterniond RunController::orientation() const {
+  return evaluator_ && evaluator_->samples() > 0 ? evaluator_->orientation()
+                                                  : Eigen::Quaterniond::Identity();
+}
+
+void RunController::stop() {
+  if (state_ == RunState::kPositioning || state_ == RunState::kRunning) finish();
+}
+
+void RunController::finish() {
+  finalDropped_ = hand_.status().droppedFrames - droppedAtStart_;
+  state_ = RunState::kFinished;
+  hand_.setTargets(lastCommandMm_);  // hold where the plan ended
+  if (writer_.isOpen()) writer_.close(toJson(summary()));
+}
+
+void RunController::fail(const std::string& message) {
+  const bool wasActive = state_ == RunState::kPositioning || state_ == RunState::kRunning;
+  finalDropped_ = hand_.status().droppedFrames - droppedAtStart_;
+  error_ = message;
+  state_ = RunState::kFailed;
+  if (wasActive) hand_.setTargets(lastCommandMm_);
+  if (writer_.isOpen()) {
+    nlohmann::json summary = toJson(this->summary());
+    summary["error"] = message;
+    writer_.close(summary);
+  }
+}
+
+RunSummary RunController::runFor() {
+  if (state_ == RunState::kIdle && !start().empty()) return summary();
+  using Clock = std::chrono::steady_clock;
+  auto lastRows = Clock::now();
+  while (!done()) {
+    const bool progressed = !poll().empty() || !buffer_.empty();
+    const auto now = Clock::now();
+    if (progressed) {
+      lastRows = now;
+    } else if (std::chrono::duration<double>(now - lastRows).count() > options_.stallTimeoutS) {
+      fail("no samples from the hand for " + std::to_string(options_.stallTimeoutS) + " s");
+      break;
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+  }
+  return summary();
+}
+
+RunSummary summarizeSession(const RecordedSession& session) {
+  const nlohmann::json& info = session.info;
+  double R = 0.0;
+  double periodS = 0.0;
+  try {
+    R = info.at("parameters").at("R_mm").get<double>();
+    periodS = info.at("plan").at("period_s").get<double>();
+  } catch (const nlohmann::json::exception&) {
+    throw std::invalid_argument("session.json lacks parameters.R_mm or plan.period_s");
+  }
+  RunEvaluator evaluator(R, periodS);
+  const auto& rows = session.samples.rows;
+  for (const SessionRow& row : rows) evaluator.add(row.sample, row.XcrMm, rows.front().XceMm);
+  RunSummary s = evaluator.summary();
+  s.session = session.dir.string();
+  if (info.contains("summary") && info["summary"].contains("dropped_frames")) {
+    s.droppedFrames = info["summary"]["dropped_frames"].get<long>();
+  } else if (rows.size() >= 3) {
+    // A session cut short has no summary: count the gaps in the sample times instead.
+    const double nominal = rows[1].sample.tS - rows[0].sample.tS;
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+      const double gap = rows[i].sample.tS - rows[i - 1].sample.tS;
+      if (nominal > 0.0) s.droppedFrames += std::max(0L, std::lround(gap / nominal) - 1);
+    }
+  }
+  return s;
+}
+
+}  // namespace ballcloth::device

@@ -1,0 +1,75 @@
+#include "device/run/run_evaluator.h"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace ballcloth::device {
+
+namespace {
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+}  // namespace
+
+nlohmann::json toJson(const RunSummary& s) {
+  return {{"samples", s.samples},
+          {"duration_s", s.durationS},
+          {"tracking_error_mm", s.trackingErrorMm},
+          {"mean_spin_deg_s", s.meanSpinDegPerS},
+          {"net_rotation_deg", s.netRotationDeg},
+          {"net_axis", {s.netAxis.x(), s.netAxis.y(), s.netAxis.z()}},
+          {"cycles", s.cycles},
+          {"dropped_frames", s.droppedFrames},
+          {"session", s.session}};
+}
+
+RunEvaluator::RunEvaluator(double R, double periodS) : R_(R), periodS_(periodS) {
+  if (!std::isfinite(R) || R <= 0.0) throw std::invalid_argument("run evaluator: R must be > 0");
+  if (!std::isfinite(periodS) || periodS <= 0.0) {
+    throw std::invalid_argument("run evaluator: the reference period must be > 0 s");
+  }
+}
+
+SessionRow RunEvaluator::add(const Sample& s, const Eigen::Vector2d& XcrMm,
+                             const Eigen::Vector2d& Xce0Mm) {
+  if (!reckoner_) {
+    reckoner_.emplace(R_, model::OrientationEstimatorGains{}, Eigen::Quaterniond::Identity(), Xce0Mm);
+  } else {
+    // The sample's rate holds over the period that ends at it (the IMU integrates up to its time
+    // stamp), so it turns the ball from the previous sample's orientation to this one's.
+    reckoner_->update(s.gyroDps * kRadPerDeg, s.accG, s.tS - lastTS_);
+  }
+  lastTS_ = s.tS;
+  SessionRow row{s, XcrMm, reckoner_->contactEstimate()};
+  series_.tS.push_back(s.tS);
+  series_.Q.push_back(reckoner_->orientation());
+  errorSumMm_ += (row.XcrMm - row.XceMm).norm();
+  return row;
+}
+
+RunSummary RunEvaluator::summary() const {
+  RunSummary r;
+  r.samples = samples();
+  if (r.samples == 0) return r;
+  r.durationS = series_.tS.back();
+  r.trackingErrorMm = errorSumMm_ / static_cast<double>(r.samples);
+  const double t0 = series_.tS.front();
+  const double span = series_.tS.back() - t0;
+  const int cycles = static_cast<int>(std::floor(span / periodS_ * (1.0 + 1e-12)));
+  if (cycles >= 1 && t0 + cycles * periodS_ <= series_.tS.back()) {
+    const model::SpinEvaluation e = model::evaluateSpin(series_, 1.0 / periodS_, cycles, t0);
+    r.cycles = cycles;
+    r.netRotationDeg = e.accumulatedAngleRad * kDegPerRad;
+    r.netAxis = e.accumulatedAxis;
+    r.meanSpinDegPerS = e.meanSpinRateRadPerS * kDegPerRad;
+  } else if (span > 0.0) {
+    const model::AxisAngle net = model::netRotation(series_.Q.front(), series_.Q.back());
+    const double sign = net.axis.z() >= 0.0 ? 1.0 : -1.0;
+    r.netRotationDeg = sign * net.angleRad * kDegPerRad;
+    r.netAxis = sign * net.axis;
+    r.meanSpinDegPerS = r.netRotationDeg / span;
+  }
+  return r;
+}
+
+}  // namespace ballcloth::device
