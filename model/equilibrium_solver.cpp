@@ -12,10 +12,11 @@ namespace ballcloth::model {
 namespace {
 
 constexpr int kMaxIterations = 60;
-constexpr int kMaxBacktracks = 40;
+constexpr int kMaxBacktracks = 24;
 constexpr double kStepToleranceMm = 1e-9;
 // Newton steps are capped so that a poor start does not throw the contact off the cloth.
 constexpr double kMaxStepMm = 10.0;
+constexpr double kNegativeCurvatureStepMm = 1.0;
 constexpr double kMaxResidualMm = 1e-9;
 // Armijo slack: at convergence zG differs by rounding only (~1e-14 of ~100 mm).
 constexpr double kArmijo = 1e-4;
@@ -45,6 +46,13 @@ Eigen::Vector2d newtonStep(const ReducedState& s) {
                             1.0 / std::max(std::abs(ev[1]), floor));
   Eigen::Vector2d p =
       -(eig.eigenvectors() * inv.asDiagonal() * eig.eigenvectors().transpose()) * s.g;
+  // Where zG curves down (a saddle or a maximum along the manifold) the gradient alone can lead
+  // onto the stationary point; stepping along the downward curvature leaves it.
+  if (ev[0] < 0.0) {
+    Eigen::Vector2d v = eig.eigenvectors().col(0);
+    if (v.dot(s.g) > 0.0) v = -v;
+    p += kNegativeCurvatureStepMm * v;
+  }
   const double n = p.norm();
   if (n > kMaxStepMm) p *= kMaxStepMm / n;
   return p;

@@ -28,7 +28,8 @@ struct LinearFit {
   double seconds = 0.0;
 };
 
-// Solves the equilibrium over the grid by continuation and fits k, B by Levenberg-Marquardt (Ceres).
+// Solves the equilibrium over the grid by continuation and fits k, B by Levenberg-Marquardt
+// (Ceres).
 LinearFit fitLinearMap(const Params& p, const Grid& g = {});
 
 }  // namespace ballcloth::model

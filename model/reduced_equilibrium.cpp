@@ -18,7 +18,7 @@ constexpr double kInnerToleranceMm = 1e-12;
 // the solver promises.
 constexpr double kInnerStallToleranceMm = 1e-11;
 constexpr int kMaxInnerIterations = 40;
-constexpr int kMaxBacktracks = 40;
+constexpr int kMaxBacktracks = 24;
 // |det T| of three unit tangents below this is numerically coplanar.
 constexpr double kMinTangentDeterminant = 1e-10;
 
