@@ -1,0 +1,236 @@
+// The serial hand against ballcloth-sim over pseudo-terminals: the whole device stack (pty
+// transport, Dynamixel bus client and fingertip driver, WitMotion parser, safety, recording) meeting
+// the protocol-true emulation, as it would meet the bench.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <thread>
+
+#include "device/hand/serial_hand.h"
+#include "device/hand/simulated_hand.h"
+#include "device/recording/session_reader.h"
+#include "device/run/run_controller.h"
+#include "sim_process_support.h"
+
+namespace ballcloth::device {
+namespace {
+
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+using ballcloth::testing::SimProcess;
+
+bool waitFor(const std::function<bool()>& condition, std::chrono::milliseconds timeout) {
+  const auto deadline = Clock::now() + timeout;
+  while (Clock::now() < deadline) {
+    if (condition()) return true;
+    std::this_thread::sleep_for(2ms);
+  }
+  return condition();
+}
+
+SerialHandOptions serialOptions(const SimProcess& sim, int imuBaud = 115200) {
+  SerialHandOptions o;
+  o.ports.servoPort = sim.servoLink();
+  o.ports.imuPort = sim.imuLink();
+  o.ports.imuBaud = imuBaud;
+  return o;
+}
+
+RunOptions runOptions(const RunPlan& plan, double seconds, const std::filesystem::path& record) {
+  RunOptions o;
+  o.plan = plan;
+  o.durationS = seconds;
+  o.recordParent = record;
+  return o;
+}
+
+RunPlan ellipseOrbit() {
+  RunPlan plan;
+  plan.kind = PlanKind::kOrbit;
+  plan.fHz = 0.5;
+  plan.orbit.type = model::OrbitType::kEllipse;
+  plan.orbit.param = 1.0;
+  plan.orbit.amplitudeMm = 10.0;
+  return plan;
+}
+
+class SerialHandSimTest : public ::testing::Test {
+ protected:
+  void SetUp() override { ASSERT_TRUE(sim_.start()) << sim_.error(); }
+  SimProcess sim_;
+};
+
+TEST_F(SerialHandSimTest, ConnectsWithBaudDetectionAndStreamsSamples) {
+  SerialHand hand(serialOptions(sim_, 0));
+  ASSERT_EQ(hand.connect(), "");
+  EXPECT_GT(hand.imuBaud(), 0);
+  ASSERT_TRUE(waitFor([&] { return hand.status().imuLink == LinkState::kUp; }, 1000ms));
+  std::this_thread::sleep_for(1100ms);
+  const HandStatus s = hand.status();
+  EXPECT_EQ(s.servoLink, LinkState::kUp);
+  EXPECT_TRUE(s.torqueOn);
+  EXPECT_NEAR(s.sampleRateHz, 50.0, 3.0);  // ballcloth-sim's default rate
+  EXPECT_EQ(s.droppedFrames, 0);
+  std::vector<Sample> samples;
+  hand.takeSamples(samples);
+  ASSERT_GT(samples.size(), 40u);
+  for (std::size_t i = 1; i < samples.size(); ++i) {
+    EXPECT_TRUE(samples[i].hasImu);
+    EXPECT_GT(samples[i].tS, samples[i - 1].tS);
+  }
+  // At rest on a level cloth the accelerometer reads 1 g up.
+  EXPECT_NEAR(samples.back().accG.norm(), 1.0, 0.01);
+  EXPECT_NEAR(samples.back().zMm.norm(), 0.0, 0.05);
+}
+
+TEST_F(SerialHandSimTest, ServosFollowTargetsWithinTravel) {
+  SerialHand hand(serialOptions(sim_));
+  ASSERT_EQ(hand.connect(), "");
+  hand.setTargets({5.0, -30.0});  // -30 is beyond the 20 mm travel: clamped
+  const double tick = 2.0 * M_PI * 10.0 / 4096.0;
+  std::vector<Sample> samples;
+  ASSERT_TRUE(waitFor(
+      [&] {
+        hand.takeSamples(samples);
+        return !samples.empty() && std::abs(samples.back().zMm.x() - 5.0) < tick &&
+               std::abs(samples.back().zMm.y() + 20.0) < tick;
+      },
+      2000ms))
+      << samples.back().zMm.transpose();
+  EXPECT_NEAR(samples.back().zCmdMm.y(), -20.0, 1e-9);
+}
+
+// A spin and an orbit through the serial hand, recorded; the replayed summary is the live one.
+TEST_F(SerialHandSimTest, SpinAndOrbitAreRecordedAndReplayIdentically) {
+  const auto record = ballcloth::testing::makeTempDir("record");
+  SerialHand hand(serialOptions(sim_));
+  ASSERT_EQ(hand.connect(), "");
+  RunPlan spin;
+  spin.kind = PlanKind::kSpin;
+  spin.spinDegPerS = 30.0;
+  spin.fHz = 1.5;  // 30 deg/s at 1 Hz needs more than the 20 mm travel
+  for (const RunPlan& plan : {spin, ellipseOrbit()}) {
+    RunController run(hand, runOptions(plan, 2.0, record));
+    const RunSummary live = run.runFor();
+    ASSERT_EQ(run.state(), RunState::kFinished) << run.error();
+    EXPECT_NEAR(live.samples, 100, 6) << "2 s at 50 Hz";
+    const RecordedSession session = readSession(run.sessionDir());
+    ASSERT_TRUE(session.ok) << session.error;
+    EXPECT_EQ(static_cast<long>(session.samples.rows.size()), live.samples);
+    const RunSummary replayed = summarizeSession(session);
+    EXPECT_EQ(replayed.samples, live.samples);
+    EXPECT_NEAR(replayed.trackingErrorMm, live.trackingErrorMm, 1e-3);
+    EXPECT_NEAR(replayed.meanSpinDegPerS, live.meanSpinDegPerS, 1e-3);
+    if (plan.kind == PlanKind::kSpin) {
+      EXPECT_GT(live.netRotationDeg, 0.0);
+    }
+  }
+  std::filesystem::remove_all(record);
+}
+
+// The promise: a run through ballcloth-sim tracks as well as the in-process simulated hand.
+// The serial path adds the 100 Hz servo loop and the servos' own profile, so the tracking errors
+// may differ by the lag that adds: at most 0.5 mm, or 20 % of the simulated hand's error.
+TEST_F(SerialHandSimTest, TracksAsWellAsTheSimulatedHand) {
+  SerialHand serial(serialOptions(sim_));
+  ASSERT_EQ(serial.connect(), "");
+  RunController serialRun(serial, runOptions(ellipseOrbit(), 4.0, {}));
+  const RunSummary viaSim = serialRun.runFor();
+  ASSERT_EQ(serialRun.state(), RunState::kFinished) << serialRun.error();
+
+  SimulatedHandOptions simOptions;
+  simOptions.timeScale = 1.0;  // the same wall-clock pacing as the serial run
+  SimulatedHand inProcess(simOptions);
+  ASSERT_EQ(inProcess.connect(), "");
+  RunController simRun(inProcess, runOptions(ellipseOrbit(), 4.0, {}));
+  const RunSummary direct = simRun.runFor();
+  ASSERT_EQ(simRun.state(), RunState::kFinished) << simRun.error();
+
+  RecordProperty("tracking_error_serial_mm", std::to_string(viaSim.trackingErrorMm));
+  RecordProperty("tracking_error_simulated_mm", std::to_string(direct.trackingErrorMm));
+  const double tolerance = std::max(0.5, 0.2 * direct.trackingErrorMm);
+  EXPECT_NEAR(viaSim.trackingErrorMm, direct.trackingErrorMm, tolerance)
+      << "serial " << viaSim.trackingErrorMm << " mm, simulated " << direct.trackingErrorMm << " mm";
+  EXPECT_LT(viaSim.trackingErrorMm, 3.0);
+}
+
+// Pull the plug mid-run: torque off and both losses reported within 200 ms, the recording intact up
+// to the loss; then plug back in: the hand reconnects and stays limp until torque is asked for.
+TEST_F(SerialHandSimTest, PullingThePlugTurnsTorqueOffAndReportsTheLoss) {
+  const auto record = ballcloth::testing::makeTempDir("plug");
+  SerialHand hand(serialOptions(sim_));
+  ASSERT_EQ(hand.connect(), "");
+  RunController run(hand, runOptions(ellipseOrbit(), 30.0, record));
+  ASSERT_EQ(run.start(), "");
+  std::size_t rows = 0;
+  const auto runUntil = Clock::now() + 1500ms;
+  while (Clock::now() < runUntil) {
+    rows += run.poll().size();
+    std::this_thread::sleep_for(5ms);
+  }
+  ASSERT_EQ(run.state(), RunState::kRunning);
+  ASSERT_TRUE(hand.status().torqueOn);
+
+  const auto pulled = Clock::now();
+  sim_.stop();
+  ASSERT_TRUE(waitFor(
+      [&] {
+        const HandStatus s = hand.status();
+        return s.imuLink == LinkState::kLost && s.servoLink == LinkState::kLost && !s.torqueOn;
+      },
+      1000ms));
+  const double detectedS = std::chrono::duration<double>(Clock::now() - pulled).count();
+  RecordProperty("loss_detected_ms", std::to_string(detectedS * 1000));
+  EXPECT_LT(detectedS, 0.2);
+  const HandStatus lost = hand.status();
+  EXPECT_FALSE(lost.message.empty());
+
+  rows += run.poll().size();
+  run.stop();
+  const RecordedSession session = readSession(run.sessionDir());
+  ASSERT_TRUE(session.ok) << session.error;
+  EXPECT_EQ(session.samples.rows.size(), rows);
+  EXPECT_GT(rows, 60u);
+  EXPECT_FALSE(session.samples.tornLastLine);
+
+  ASSERT_TRUE(sim_.start()) << sim_.error();
+  ASSERT_TRUE(waitFor(
+      [&] {
+        const HandStatus s = hand.status();
+        return s.imuLink == LinkState::kUp && s.servoLink == LinkState::kUp;
+      },
+      2000ms));
+  std::this_thread::sleep_for(100ms);
+  EXPECT_FALSE(hand.status().torqueOn);  // latched off by the loss
+  hand.setTorque(true);
+  EXPECT_TRUE(waitFor([&] { return hand.status().torqueOn; }, 500ms));
+  std::filesystem::remove_all(record);
+}
+
+TEST_F(SerialHandSimTest, EmergencyStopTurnsTorqueOffUntilCleared) {
+  SerialHand hand(serialOptions(sim_));
+  ASSERT_EQ(hand.connect(), "");
+  ASSERT_TRUE(waitFor([&] { return hand.status().torqueOn; }, 500ms));
+  hand.emergencyStop();
+  EXPECT_TRUE(waitFor([&] { return !hand.status().torqueOn; }, 50ms));
+  EXPECT_TRUE(hand.status().emergencyStopped);
+  hand.setTorque(true);
+  std::this_thread::sleep_for(100ms);
+  EXPECT_FALSE(hand.status().torqueOn);
+  hand.clearEmergencyStop();
+  hand.setTorque(true);
+  EXPECT_TRUE(waitFor([&] { return hand.status().torqueOn; }, 500ms));
+}
+
+TEST(SerialHandConnect, SaysWhichPortIsMissing) {
+  SimProcess sim;  // never started: no links
+  SerialHand hand(serialOptions(sim));
+  const std::string error = hand.connect();
+  EXPECT_NE(error.find("servo bus on " + sim.servoLink()), std::string::npos) << error;
+  EXPECT_EQ(hand.status().servoLink, LinkState::kDisconnected);
+}
+
+}  // namespace
+}  // namespace ballcloth::device

@@ -1,0 +1,109 @@
+#include "sim_process_support.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+namespace ballcloth::testing {
+
+namespace fs = std::filesystem;
+
+fs::path makeTempDir(const std::string& name) {
+  static std::atomic<int> counter{0};
+  const fs::path dir = fs::temp_directory_path() /
+                       ("ballcloth_it_" + std::to_string(getpid()) + "_" + name + "_" +
+                        std::to_string(counter++));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+SimProcess::SimProcess(std::vector<std::string> extraArgs)
+    : dir_(makeTempDir("sim")), extraArgs_(std::move(extraArgs)) {}
+
+SimProcess::~SimProcess() {
+  stop();
+  std::error_code ignored;
+  fs::remove_all(dir_, ignored);
+}
+
+bool SimProcess::start() {
+  if (running()) return true;
+  std::vector<std::string> args{BALLCLOTH_SIM_PATH, "--servo-link", servoLink(), "--imu-link",
+                                imuLink()};
+  args.insert(args.end(), extraArgs_.begin(), extraArgs_.end());
+  const std::string log = (dir_ / ("sim_" + std::to_string(runs_++) + ".log")).string();
+  const pid_t pid = fork();
+  if (pid < 0) {
+    error_ = "fork failed";
+    return false;
+  }
+  if (pid == 0) {
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      dup2(fd, STDOUT_FILENO);
+      dup2(fd, STDERR_FILENO);
+    }
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  pid_ = pid;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (fs::is_symlink(servoLink()) && fs::is_symlink(imuLink())) return true;
+    if (!running()) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  error_ = "ballcloth-sim did not create its links; it printed: " + output();
+  stop();
+  return false;
+}
+
+bool SimProcess::running() {
+  if (pid_ <= 0) return false;
+  int status = 0;
+  if (waitpid(pid_, &status, WNOHANG) == pid_) {
+    pid_ = -1;
+    return false;
+  }
+  return true;
+}
+
+int SimProcess::stop() {
+  if (pid_ <= 0) return 0;
+  kill(pid_, SIGTERM);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+  int status = 0;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (waitpid(pid_, &status, WNOHANG) == pid_) {
+      pid_ = -1;
+      return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  kill(pid_, SIGKILL);
+  waitpid(pid_, &status, 0);
+  pid_ = -1;
+  return -1;
+}
+
+std::string SimProcess::output() const {
+  std::ostringstream all;
+  for (int i = 0; i < runs_; ++i) {
+    std::ifstream in(dir_ / ("sim_" + std::to_string(i) + ".log"));
+    all << in.rdbuf();
+  }
+  return all.str();
+}
+
+}  // namespace ballcloth::testing

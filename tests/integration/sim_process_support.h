@@ -1,0 +1,48 @@
+// Runs the built ballcloth-sim (BALLCLOTH_SIM_PATH) as a child process on pseudo-terminal links in a
+// private temporary folder, for the integration tests: start, wait for the links, stop ("pull the
+// plug"), restart on the same links.
+#pragma once
+
+#include <sys/types.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace ballcloth::testing {
+
+class SimProcess {
+ public:
+  // Makes a fresh folder; nothing runs yet.
+  explicit SimProcess(std::vector<std::string> extraArgs = {});
+  ~SimProcess();  // stops the simulator, removes the folder
+  SimProcess(const SimProcess&) = delete;
+  SimProcess& operator=(const SimProcess&) = delete;
+
+  // Starts ballcloth-sim and waits (up to 5 s) until both links exist. False with a message in
+  // error() when it does not come up.
+  bool start();
+  // SIGTERM, then waits for the exit; returns the exit status (-1 when it had to be killed).
+  int stop();
+  // True while the child has not exited.
+  bool running();
+
+  std::string servoLink() const { return (dir_ / "servo").string(); }
+  std::string imuLink() const { return (dir_ / "imu").string(); }
+  const std::filesystem::path& dir() const { return dir_; }
+  const std::string& error() const { return error_; }
+  // What the simulator printed so far.
+  std::string output() const;
+
+ private:
+  std::filesystem::path dir_;
+  std::vector<std::string> extraArgs_;
+  pid_t pid_ = -1;
+  int runs_ = 0;
+  std::string error_;
+};
+
+// A folder under the system temp dir, unique to this process and name; removed by the caller.
+std::filesystem::path makeTempDir(const std::string& name);
+
+}  // namespace ballcloth::testing
