@@ -160,6 +160,14 @@ IoResult PtyTransport::read(std::span<std::uint8_t> buffer, std::chrono::millise
   for (;;) {
     const ssize_t n = ::read(fd_, buffer.data(), buffer.size());
     if (n > 0) return {static_cast<std::size_t>(n), TransportError::kNone};
+    if (n == 0) {
+      // O_NONBLOCK makes "no data" EAGAIN, so 0 is end of file: the tty was hung up (the pty
+      // master closed). Confirm with poll before calling it a disconnect.
+      pollfd hup{fd_, POLLIN, 0};
+      if (::poll(&hup, 1, 0) > 0 && (hup.revents & (POLLHUP | POLLERR | POLLNVAL))) {
+        return {0, fail(TransportError::kDisconnected, disconnectedMessage(path_))};
+      }
+    }
     if (n < 0 && errno == EINTR) continue;
     if (n < 0 && errno != EAGAIN) {
       // A pty slave reads EIO once the master (the simulator) has closed.
