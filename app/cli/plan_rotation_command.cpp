@@ -1,0 +1,152 @@
+// ballcloth-cli plan-rotation: the circle-based spin plan of docs/model.md section 6, its travel
+// check and (P, f) trade-off, and a simulation of the rolling constraint along the planned circle.
+#include <cmath>
+#include <iomanip>
+#include <memory>
+#include <numbers>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "app/cli/command.h"
+#include "model/evaluation.h"
+#include "model/rolling.h"
+#include "model/spin_plan.h"
+
+namespace ballcloth::cli {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+// Straight-segment rolling steps per revolution: the simulated angle is off by about
+// 0.5 (C/R)^2 (2 pi / 10000)^2 rad per cycle: about 1e-5 deg for C = R.
+constexpr int kStepsPerCycle = 10000;
+
+struct PlanRotationOptions {
+  model::SpinRequest request;
+  int cycles = 1;
+  bool json = false;
+};
+
+// Rolls the ball round the planned circle from t = 0 for `cycles` revolutions and evaluates the spin
+// from the orientations at the cycle boundaries.
+model::SpinEvaluation simulate(const model::SpinPlan& plan, int cycles) {
+  const double f = plan.request.fHz;
+  model::RollingBall ball(plan.request.R, plan.contactAt(0.0));
+  model::OrientationSeries series;
+  series.tS.push_back(0.0);
+  series.Q.push_back(ball.orientation());
+  for (int c = 0; c < cycles; ++c) {
+    for (int i = 1; i <= kStepsPerCycle; ++i) {
+      ball.rollTo(plan.contactAt((c + static_cast<double>(i) / kStepsPerCycle) / f));
+    }
+    series.tS.push_back((c + 1) / f);
+    series.Q.push_back(ball.orientation());
+  }
+  return model::evaluateSpin(series, f, cycles);
+}
+
+nlohmann::json vectorJson(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+nlohmann::json planJson(const model::SpinPlan& p, const model::SpinEvaluation& sim, int cycles) {
+  nlohmann::json tradeoff = nlohmann::json::array();
+  for (const model::TradeoffPoint& t : p.tradeoff) {
+    tradeoff.push_back({{"f_hz", t.fHz}, {"P_mm", t.PMm}, {"fits", t.fits}});
+  }
+  return {
+      {"R_mm", p.request.R},
+      {"k", p.request.k},
+      {"omega_deg_s", p.request.omegaDegPerS},
+      {"f_hz", p.request.fHz},
+      {"C_mm", p.CMm},
+      {"P_mm", p.PMm},
+      {"amplitudes_mm", {p.amplitudeMm(0), p.amplitudeMm(1)}},
+      {"Rc_mm", p.RcMm},
+      {"phase1_rad", p.phaseRad(0)},
+      {"phase2_rad", p.phaseRad(1)},
+      {"dtheta_deg_per_cycle", p.dthetaRadPerCycle * kDegPerRad},
+      {"axis_tilt_deg", p.axisTiltRad * kDegPerRad},
+      {"travel",
+       {{"fits", p.fits},
+        {"z_limit_mm", p.request.zLimitMm},
+        {"f_min_hz", p.fMinHz},
+        {"tradeoff", tradeoff}}},
+      {"warnings", p.warnings},
+      {"simulated",
+       {{"cycles", cycles},
+        {"angle_deg", sim.accumulatedAngleRad * kDegPerRad},
+        {"axis", vectorJson(sim.accumulatedAxis)},
+        {"mean_rate_deg_s", sim.meanSpinRateRadPerS * kDegPerRad},
+        {"net_angle_deg", sim.netAngleRad * kDegPerRad},
+        {"net_axis", vectorJson(sim.netAxis)}}},
+  };
+}
+
+void printPlan(std::ostream& out, const model::SpinPlan& p, const model::SpinEvaluation& sim,
+               int cycles) {
+  const auto& r = p.request;
+  out << std::fixed << std::setprecision(3);
+  out << "Spin plan: " << r.omegaDegPerS << " deg/s counter-clockwise about the vertical\n"
+      << "  ball R = " << r.R << " mm, k = " << r.k << ", circle f = " << r.fHz << " Hz\n"
+      << "  contact circle C      " << p.CMm << " mm (clockwise, seen on the ball as Rc = " << p.RcMm
+      << " mm)\n"
+      << "  per revolution        " << p.dthetaRadPerCycle * kDegPerRad << " deg, axis tilted "
+      << p.axisTiltRad * kDegPerRad << " deg from the vertical\n"
+      << "  input z_i = P_i sin(2 pi f t + phase_i)\n"
+      << "    z1: P = " << p.amplitudeMm(0) << " mm, phase = " << p.phaseRad(0) << " rad ("
+      << p.phaseRad(0) * kDegPerRad << " deg)\n"
+      << "    z2: P = " << p.amplitudeMm(1) << " mm, phase = " << p.phaseRad(1) << " rad ("
+      << p.phaseRad(1) * kDegPerRad << " deg)\n";
+  out << "  travel |z| <= " << r.zLimitMm << " mm: " << (p.fits ? "fits" : "DOES NOT FIT")
+      << "; lowest f for this spin " << p.fMinHz << " Hz\n"
+      << "  trade-off (f Hz -> P mm):";
+  for (const model::TradeoffPoint& t : p.tradeoff) {
+    out << "  " << t.fHz << " -> " << t.PMm << (t.fits ? "" : " (too far)");
+  }
+  out << "\n";
+  for (const std::string& w : p.warnings) out << "  warning: " << w << "\n";
+  const Eigen::Vector3d& a = sim.accumulatedAxis;
+  out << "  simulated rolling, " << cycles << " cycle(s) from t = 0: " << sim.accumulatedAngleRad * kDegPerRad
+      << " deg about (" << a.x() << ", " << a.y() << ", " << a.z() << "), mean "
+      << sim.meanSpinRateRadPerS * kDegPerRad << " deg/s\n";
+}
+
+}  // namespace
+
+void addPlanRotationCommand(CLI::App& app, Action& action) {
+  auto opts = std::make_shared<PlanRotationOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "plan-rotation",
+      "Plan a spin about the vertical by rolling the contact point round a circle (model.md 6)");
+  sub->add_option("--R", opts->request.R, "ball radius, mm")->capture_default_str();
+  sub->add_option("--k", opts->request.k, "gain k of the fitted linear map (see `fit`)")->required();
+  sub->add_option("--omega-deg", opts->request.omegaDegPerS,
+                  "target spin rate, deg/s, counter-clockwise about the vertical")
+      ->required();
+  sub->add_option("--f", opts->request.fHz, "revolutions of the contact circle per second, Hz")
+      ->capture_default_str();
+  sub->add_option("--z-limit", opts->request.zLimitMm, "fingertip travel limit |z|, mm")
+      ->capture_default_str();
+  sub->add_option("--cycles", opts->cycles,
+                  "cycles to simulate; angle_deg adds the per-cycle rotations, net_angle_deg is the "
+                  "rotation between the first and last orientation")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  sub->add_flag("--json", opts->json, "print one JSON object");
+  sub->callback([opts, &action] {
+    action = [opts](Io& io) {
+      const model::SpinPlan plan = model::planSpin(opts->request);
+      if (!plan.ok) {
+        io.err << "ballcloth-cli plan-rotation: " << plan.error << "\n";
+        return kExitUsage;
+      }
+      const model::SpinEvaluation sim = simulate(plan, opts->cycles);
+      if (opts->json) {
+        io.out << planJson(plan, sim, opts->cycles).dump(2) << "\n";
+      } else {
+        printPlan(io.out, plan, sim, opts->cycles);
+      }
+      return kExitOk;
+    };
+  });
+}
+
+}  // namespace ballcloth::cli

@@ -1,0 +1,120 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "app/cli/command.h"
+#include "tests/app/cli/run_cli_support.h"
+
+namespace ballcloth::cli {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+CliResult run(std::vector<std::string> args) {
+  args.insert(args.begin(), "plan-rotation");
+  return runCliCapture(args);
+}
+
+// The numbers of docs/model.md section 6 worked out here by hand for R = 30, k = 1.6,
+// 30 deg/s at 0.5 Hz: w = 1/6, C = 30 sqrt(1/36 + 1/3) = 5 sqrt(13), P = 2 C / (sqrt3 k).
+TEST(PlanRotationCommand, JsonCarriesThePlan) {
+  const CliResult r = run({"--R", "30", "--k", "1.6", "--omega-deg", "30", "--f", "0.5", "--json"});
+  ASSERT_EQ(r.status, kExitOk) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const double C = 5.0 * std::sqrt(13.0);
+  EXPECT_NEAR(j.at("C_mm").get<double>(), C, 1e-12);
+  EXPECT_NEAR(j.at("P_mm").get<double>(), 2 * C / (std::sqrt(3.0) * 1.6), 1e-12);
+  EXPECT_NEAR(j.at("Rc_mm").get<double>(), 30 * C / std::hypot(30.0, C), 1e-12);
+  EXPECT_NEAR(j.at("phase1_rad").get<double>(), 5 * kPi / 6, 1e-12);
+  EXPECT_NEAR(j.at("phase2_rad").get<double>(), 7 * kPi / 6, 1e-12);
+  EXPECT_NEAR(j.at("dtheta_deg_per_cycle").get<double>(), 60.0, 1e-10);
+  EXPECT_NEAR(j.at("axis_tilt_deg").get<double>(), std::atan(C / 30) * 180 / kPi, 1e-12);
+  EXPECT_TRUE(j.at("travel").at("fits").get<bool>());
+  EXPECT_EQ(j.at("travel").at("z_limit_mm").get<double>(), 20.0);
+  // The simulation rolls the ball round the circle: one cycle turns it 60 deg about n_r(0).
+  const auto& sim = j.at("simulated");
+  EXPECT_NEAR(sim.at("angle_deg").get<double>(), 60.0, 1e-4);
+  EXPECT_NEAR(sim.at("mean_rate_deg_s").get<double>(), 30.0, 1e-4);
+  const auto axis = sim.at("axis").get<std::vector<double>>();
+  ASSERT_EQ(axis.size(), 3u);
+  EXPECT_NEAR(axis[0], C / std::hypot(C, 30.0), 1e-6);
+  EXPECT_NEAR(axis[1], 0.0, 1e-6);
+  EXPECT_NEAR(axis[2], 30.0 / std::hypot(C, 30.0), 1e-6);
+}
+
+TEST(PlanRotationCommand, SimulatesSeveralCycles) {
+  const CliResult r = run({"--k", "1.6", "--omega-deg", "20", "--f", "0.5", "--cycles", "7", "--json"});
+  ASSERT_EQ(r.status, kExitOk) << r.err;
+  const auto sim = nlohmann::json::parse(r.out).at("simulated");
+  EXPECT_EQ(sim.at("cycles").get<int>(), 7);
+  EXPECT_NEAR(sim.at("angle_deg").get<double>(), 7 * 40.0, 1e-3);  // 40 deg per cycle
+  EXPECT_NEAR(sim.at("mean_rate_deg_s").get<double>(), 20.0, 1e-4);
+  EXPECT_NEAR(sim.at("net_angle_deg").get<double>(), 80.0, 1e-3);  // 280 deg = -80 deg
+}
+
+TEST(PlanRotationCommand, ReportsTheTradeoffWhenPDoesNotFit) {
+  const CliResult r = run({"--k", "0.72", "--omega-deg", "60", "--f", "0.5", "--json"});
+  ASSERT_EQ(r.status, kExitOk) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const auto& travel = j.at("travel");
+  EXPECT_FALSE(travel.at("fits").get<bool>());
+  EXPECT_GT(j.at("P_mm").get<double>(), 20.0);
+  // f_min from P(f) = 20 mm solved by hand: w = sqrt(1 + c^2) - 1, c = k 20 / (R * 2/sqrt3).
+  const double c = 0.72 * 20.0 / (30.0 * 2.0 / std::sqrt(3.0));
+  const double fMin = (60.0 * kPi / 180) / (2 * kPi * (std::sqrt(1 + c * c) - 1));
+  EXPECT_NEAR(travel.at("f_min_hz").get<double>(), fMin, 1e-9);
+  bool sawMin = false;
+  for (const auto& pt : travel.at("tradeoff")) {
+    const double f = pt.at("f_hz").get<double>();
+    EXPECT_EQ(pt.at("fits").get<bool>(), f >= fMin * (1 - 1e-12)) << f;
+    if (std::abs(f - fMin) < 1e-12) {
+      sawMin = true;
+      EXPECT_NEAR(pt.at("P_mm").get<double>(), 20.0, 1e-9);
+    }
+  }
+  EXPECT_TRUE(sawMin);
+  ASSERT_FALSE(j.at("warnings").empty());
+  EXPECT_NE(j.at("warnings")[0].get<std::string>().find("travel limit"), std::string::npos);
+}
+
+TEST(PlanRotationCommand, PrintsTheFactsForAPerson) {
+  const CliResult r = run({"--k", "0.72", "--omega-deg", "60", "--f", "0.5"});
+  ASSERT_EQ(r.status, kExitOk) << r.err;
+  for (const char* fact : {"contact circle C", "Rc =", "per revolution", "phase", "DOES NOT FIT",
+                           "lowest f", "trade-off", "simulated rolling", "warning:"}) {
+    EXPECT_NE(r.out.find(fact), std::string::npos) << fact << "\n" << r.out;
+  }
+}
+
+TEST(PlanRotationCommand, BadArgumentsExitWithUsage) {
+  const auto expectUsage = [](std::vector<std::string> args, const std::string& says) {
+    const CliResult r = run(std::move(args));
+    EXPECT_EQ(r.status, kExitUsage);
+    EXPECT_NE(r.err.find(says), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty());
+  };
+  expectUsage({"--R", "0", "--k", "1", "--omega-deg", "30"}, "radius R");
+  expectUsage({"--R", "-5", "--k", "1", "--omega-deg", "30"}, "radius R");
+  expectUsage({"--k", "0", "--omega-deg", "30"}, "gain k");
+  expectUsage({"--k", "1", "--omega-deg", "30", "--f", "0"}, "frequency f");
+  expectUsage({"--k", "1", "--omega-deg", "30", "--f", "-1"}, "frequency f");
+  expectUsage({"--k", "1", "--omega-deg", "inf"}, "finite");
+  expectUsage({"--k", "1", "--omega-deg", "-3"}, ">= 0");
+  expectUsage({"--k", "1", "--omega-deg", "30", "--cycles", "0"}, "--cycles");
+  expectUsage({"--k", "1"}, "--omega-deg");
+  expectUsage({"--omega-deg", "30"}, "--k");
+  expectUsage({"--k", "one", "--omega-deg", "30"}, "--k");
+}
+
+TEST(PlanRotationCommand, HasHelp) {
+  const CliResult r = run({"--help"});
+  EXPECT_EQ(r.status, kExitOk);
+  EXPECT_NE(r.out.find("--omega-deg"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace ballcloth::cli
