@@ -1,5 +1,6 @@
 #include "device/hand/simulated_hand.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -30,7 +31,9 @@ std::optional<std::string> validate(const SimulatedHandOptions& o) {
     return "simulated hand: time scale must be >= 0 (0 = as fast as it computes), got " +
            std::to_string(o.timeScale);
   }
-  if (o.maxQueuedSamples < 1) return "simulated hand: maxQueuedSamples must be at least 1";
+  if (o.maxQueuedSamples < 1 || o.fastModeLeadSamples < 1) {
+    return "simulated hand: maxQueuedSamples and fastModeLeadSamples must be at least 1";
+  }
   return std::nullopt;
 }
 
@@ -220,10 +223,11 @@ void SimulatedHand::run() {
       simStart = simS_;
     }
     if (scale == 0.0) {
-      // As fast as it computes, but never more than maxQueuedSamples ahead of the consumer.
-      if (queue_.size() >= options_.maxQueuedSamples) {
-        drained_.wait(lock, [this] {
-          return stopRequested_ || queue_.size() < options_.maxQueuedSamples || timeScale_ != 0.0;
+      // As fast as it computes, but never more than fastModeLeadSamples ahead of the consumer.
+      const std::size_t lead = std::min(options_.maxQueuedSamples, options_.fastModeLeadSamples);
+      if (queue_.size() >= lead) {
+        drained_.wait(lock, [this, lead] {
+          return stopRequested_ || queue_.size() < lead || timeScale_ != 0.0;
         });
         continue;
       }

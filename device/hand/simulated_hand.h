@@ -5,9 +5,11 @@
 // Each control tick of 1 / controlRateHz: evaluate the target (fixed or TargetFunction at hand time),
 // pass it through SafetyLimits, step the servos and the ball. One Sample per IMU period
 // (1 / imuRateHz) goes to the queue that takeSamples() drains. timeScale sets how simulated time runs
-// against the wall clock: 1 real time, X times real time, 0 as fast as it computes (then the thread
-// waits while more than maxQueuedSamples are undrained instead of dropping them). Samples always carry
-// simulated time.
+// against the wall clock: 1 real time, X times real time, 0 as fast as it computes. At 0 the thread
+// waits while fastModeLeadSamples are undrained, so simulated time never runs more than that ahead
+// of the consumer (commands such as setTargets() take effect within that lead) and nothing is
+// dropped. In paced modes a consumer that stops draining loses the oldest samples beyond
+// maxQueuedSamples (counted in droppedFrames). Samples always carry simulated time.
 #pragma once
 
 #include <atomic>
@@ -36,6 +38,7 @@ struct SimulatedHandOptions {
   double controlRateHz = 1000.0; // servo and ball steps; rounded up to a whole multiple of imuRateHz
   double timeScale = 1.0;        // 0 = as fast as it computes
   std::size_t maxQueuedSamples = 100000;
+  std::size_t fastModeLeadSamples = 4;
   bool torqueOnConnect = true;
 };
 

@@ -56,6 +56,10 @@ std::string RunController::start() {
   }
   evaluator_ = std::make_unique<RunEvaluator>(options_.params.R, resolved_.periodS);
   droppedAtStart_ = hand_.status().droppedFrames;
+  // Samples from before the run say nothing about it (and would start the positioning clock early).
+  buffer_.clear();
+  hand_.takeSamples(buffer_);
+  buffer_.clear();
   hand_.setTorque(true);
   hand_.setTargets(resolved_.inputAt(0.0));
   lastCommandMm_ = resolved_.inputAt(0.0);
@@ -93,17 +97,20 @@ std::vector<SessionRow> RunController::poll() {
       const Eigen::Vector2d u0 = resolved_.inputAt(0.0);
       if ((s.zMm - u0).cwiseAbs().maxCoeff() <= options_.positionToleranceMm &&
           (s.zCmdMm - u0).cwiseAbs().maxCoeff() <= 1e-9) {
-        beginRunning(s.tS, s.hasModelXc);
-      } else if (s.tS - positioningSinceS_ > options_.positionTimeoutS) {
-        fail("the fingertips did not reach the start position (" + std::to_string(u0.x()) + ", " +
-             std::to_string(u0.y()) + ") mm within " + std::to_string(options_.positionTimeoutS) +
-             " s");
+        beginRunning(s.tS, s.hasModelXc);  // this sample is the run's first row, at t = 0
+      } else {
+        if (s.tS - positioningSinceS_ > options_.positionTimeoutS) {
+          fail("the fingertips did not reach the start position (" + std::to_string(u0.x()) +
+               ", " + std::to_string(u0.y()) + ") mm within " +
+               std::to_string(options_.positionTimeoutS) + " s");
+        }
+        continue;
       }
-      continue;
     }
     if (state_ != RunState::kRunning) break;
-    const double t = s.tS - startHandS_;
-    if (t <= 0.0) continue;
+    // Run time, rounded to the nanosecond so that whole sample periods read as such in the CSV.
+    const double t = std::round((s.tS - startHandS_) * 1e9) * 1e-9;
+    if (t < 0.0) continue;
     if (t > options_.durationS + 1e-9) {
       finish();
       break;

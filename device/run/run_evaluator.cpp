@@ -11,6 +11,15 @@ constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 }  // namespace
 
+Eigen::Quaterniond orientationFromDeviceAngles(const Eigen::Vector3d& rollPitchYawDeg) {
+  if (!rollPitchYawDeg.allFinite()) return Eigen::Quaterniond::Identity();
+  const Eigen::Vector3d a = rollPitchYawDeg * kRadPerDeg;
+  return Eigen::Quaterniond(Eigen::AngleAxisd(a.z(), Eigen::Vector3d::UnitZ()) *
+                            Eigen::AngleAxisd(a.y(), Eigen::Vector3d::UnitY()) *
+                            Eigen::AngleAxisd(a.x(), Eigen::Vector3d::UnitX()))
+      .normalized();
+}
+
 nlohmann::json toJson(const RunSummary& s) {
   return {{"samples", s.samples},
           {"duration_s", s.durationS},
@@ -33,7 +42,8 @@ RunEvaluator::RunEvaluator(double R, double periodS) : R_(R), periodS_(periodS) 
 SessionRow RunEvaluator::add(const Sample& s, const Eigen::Vector2d& XcrMm,
                              const Eigen::Vector2d& Xce0Mm) {
   if (!reckoner_) {
-    reckoner_.emplace(R_, model::OrientationEstimatorGains{}, Eigen::Quaterniond::Identity(), Xce0Mm);
+    reckoner_.emplace(R_, model::OrientationEstimatorGains{}, orientationFromDeviceAngles(s.anglesDeg),
+                      Xce0Mm);
   } else {
     // The sample's rate holds over the period that ends at it (the IMU integrates up to its time
     // stamp), so it turns the ball from the previous sample's orientation to this one's.
@@ -55,8 +65,10 @@ RunSummary RunEvaluator::summary() const {
   r.trackingErrorMm = errorSumMm_ / static_cast<double>(r.samples);
   const double t0 = series_.tS.front();
   const double span = series_.tS.back() - t0;
-  const int cycles = static_cast<int>(std::floor(span / periodS_ * (1.0 + 1e-12)));
-  if (cycles >= 1 && t0 + cycles * periodS_ <= series_.tS.back()) {
+  // Whole cycles, allowing for the rounding of sample times (model::evaluateSpin allows 1 ns too).
+  constexpr double kSlackS = 1e-9;
+  const int cycles = static_cast<int>(std::floor((span + kSlackS) / periodS_));
+  if (cycles >= 1) {
     const model::SpinEvaluation e = model::evaluateSpin(series_, 1.0 / periodS_, cycles, t0);
     r.cycles = cycles;
     r.netRotationDeg = e.accumulatedAngleRad * kDegPerRad;

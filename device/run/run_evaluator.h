@@ -1,7 +1,9 @@
 // The run's figures (docs/model.md section 7), computed one sample at a time from what a recording
 // holds, so that a live run and the replay of its recording give the same summary:
 //
-//   orientation      Q from the gyro (model::DeadReckoner, exact per-sample integration), Q(first) = I
+//   orientation      Q from the gyro (model::DeadReckoner, exact per-sample integration), seeded at
+//                    the first sample from the IMU's own roll/pitch/yaw (the ball has usually rolled
+//                    while the fingertips moved to the start of the plan)
 //   tracking error   mean over samples of |Xcr - Xce|, mm
 //   net rotation     the accumulated signed rotation over the N = floor(duration f) whole cycles
 //                    from the first sample (model::evaluateSpin), deg; mean spin = that * f / N.
@@ -35,6 +37,9 @@ struct RunSummary {
 // The CLI's contract: samples, duration_s, tracking_error_mm, mean_spin_deg_s, net_rotation_deg,
 // dropped_frames, session (plus cycles and net_axis).
 nlohmann::json toJson(const RunSummary& s);
+
+// Body -> base from the IMU's roll, pitch, yaw (Z-Y-X Euler, deg): Rz(yaw) Ry(pitch) Rx(roll).
+Eigen::Quaterniond orientationFromDeviceAngles(const Eigen::Vector3d& rollPitchYawDeg);
 
 class RunEvaluator {
  public:

@@ -1,0 +1,221 @@
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "device/recording/session_reader.h"
+#include "device/recording/session_writer.h"
+
+namespace ballcloth::device {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() /
+                       ("ballcloth-rec-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+SessionRow makeRow(int i) {
+  SessionRow r;
+  Sample& s = r.sample;
+  s.tS = 0.02 * (i + 1);
+  s.zCmdMm = {std::sin(0.1 * i) * 12.345678901234, -0.1 * i};
+  s.zMm = {s.zCmdMm.x() - 1e-7, s.zCmdMm.y() + 3e-9};
+  s.gyroDps = {1.0 / 3.0 * i, -2.5, 1e-300};
+  s.accG = {0.01, -0.02, 0.999};
+  s.anglesDeg = {1.5, -2.25, 179.999};
+  s.hasImu = true;
+  s.hasModelXc = true;
+  s.XcModelMm = {0.1 * i, -0.2 * i};
+  r.XcrMm = {10.0 * std::cos(0.3 * i), -10.0 * std::sin(0.3 * i)};
+  r.XceMm = {r.XcrMm.x() + 0.01, r.XcrMm.y() - 0.02};
+  return r;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(SessionRecording, WriteReadRoundTripIsExact) {
+  const fs::path dir = freshDir("roundtrip");
+  SessionInfo info;
+  info.parameters = {{"R_mm", 30.0}};
+  info.plan = {{"kind", "spin"}};
+  info.hasModelXc = true;
+  SessionWriter w;
+  ASSERT_EQ(w.open(dir, info), "");
+  for (int i = 0; i < 500; ++i) ASSERT_TRUE(w.append(makeRow(i)));
+  w.close({{"samples", 500}});
+
+  const RecordedSession s = readSession(dir);
+  ASSERT_TRUE(s.ok) << s.error;
+  EXPECT_FALSE(s.samples.tornLastLine);
+  EXPECT_TRUE(s.samples.hasModelXc);
+  ASSERT_EQ(s.samples.rows.size(), 500u);
+  for (int i = 0; i < 500; ++i) {
+    const SessionRow want = makeRow(i);
+    const SessionRow& got = s.samples.rows[i];
+    ASSERT_EQ(got.sample.tS, want.sample.tS);
+    ASSERT_EQ(got.sample.zCmdMm, want.sample.zCmdMm);
+    ASSERT_EQ(got.sample.zMm, want.sample.zMm);
+    ASSERT_EQ(got.sample.gyroDps, want.sample.gyroDps);
+    ASSERT_EQ(got.sample.accG, want.sample.accG);
+    ASSERT_EQ(got.sample.anglesDeg, want.sample.anglesDeg);
+    ASSERT_EQ(got.sample.XcModelMm, want.sample.XcModelMm);
+    ASSERT_EQ(got.XcrMm, want.XcrMm);
+    ASSERT_EQ(got.XceMm, want.XceMm);
+  }
+  EXPECT_EQ(s.info["plan"]["kind"], "spin");
+  EXPECT_EQ(s.info["summary"]["samples"], 500);
+  EXPECT_EQ(s.info["rows"], 500);
+  EXPECT_TRUE(s.info.contains("program_version"));
+  EXPECT_TRUE(s.info.contains("start_time"));
+  EXPECT_TRUE(s.info.contains("end_time"));
+  fs::remove_all(dir);
+}
+
+TEST(SessionRecording, CsvIsPlainWithOneHeaderLineAndUnits) {
+  const fs::path dir = freshDir("plain");
+  SessionWriter w;
+  ASSERT_EQ(w.open(dir, SessionInfo{}), "");
+  w.append(makeRow(0));
+  w.close();
+  const std::string text = slurp(dir / "samples.csv");
+  const std::string header = text.substr(0, text.find('\n'));
+  EXPECT_EQ(header,
+            "t_s,z1_cmd_mm,z2_cmd_mm,z1_mm,z2_mm,gyro_x_dps,gyro_y_dps,gyro_z_dps,acc_x_g,acc_y_g,"
+            "acc_z_g,roll_deg,pitch_deg,yaw_deg,Xcr_mm,Ycr_mm,Xce_mm,Yce_mm");
+  // Numbers only after the header: digits, signs, points, exponents and commas.
+  const std::string body = text.substr(header.size() + 1);
+  EXPECT_EQ(body.find_first_not_of("0123456789.-+e,\n"), std::string::npos) << body;
+  fs::remove_all(dir);
+}
+
+TEST(SessionRecording, RefusesAnExistingRecording) {
+  const fs::path dir = freshDir("exists");
+  SessionWriter a, b;
+  ASSERT_EQ(a.open(dir, SessionInfo{}), "");
+  EXPECT_NE(b.open(dir, SessionInfo{}).find("already holds a recording"), std::string::npos);
+  a.close();
+  fs::remove_all(dir);
+}
+
+TEST(SessionRecording, FlushesWhileOpen) {
+  const fs::path dir = freshDir("flush");
+  SessionWriter w;
+  ASSERT_EQ(w.open(dir, SessionInfo{}), "");
+  const auto headerSize = fs::file_size(dir / "samples.csv");
+  EXPECT_GT(headerSize, 0u) << "the header is on disk at once";
+  for (int i = 0; i < 10; ++i) w.append(makeRow(i));
+  // Rows reach the disk within a second of wall time, while the writer stays open.
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+  w.append(makeRow(10));
+  const auto size = fs::file_size(dir / "samples.csv");
+  EXPECT_GT(size, headerSize);
+  const SamplesCsv onDisk = parseSamplesCsv(slurp(dir / "samples.csv"));
+  ASSERT_TRUE(onDisk.ok) << onDisk.error;
+  EXPECT_EQ(onDisk.rows.size(), 11u);
+  // flushIfDue() from a caller's poll also flushes without a new row.
+  w.append(makeRow(11));
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  w.flushIfDue();
+  EXPECT_EQ(parseSamplesCsv(slurp(dir / "samples.csv")).rows.size(), 12u);
+  w.close();
+  fs::remove_all(dir);
+}
+
+std::string csvWithRows(int n) {
+  std::string text;
+  for (auto c : kSessionColumns) text += (text.empty() ? "" : ",") + std::string(c);
+  text += '\n';
+  for (int i = 1; i <= n; ++i) {
+    text += std::to_string(0.02 * i);
+    for (int f = 1; f < 18; ++f) text += ",0.5";
+    text += '\n';
+  }
+  return text;
+}
+
+TEST(SessionRecording, ReaderRefusesADamagedLineWithItsNumber) {
+  std::string text = csvWithRows(5);
+  // Damage line 4 (header is line 1): a field that is not a number.
+  std::size_t pos = 0;
+  for (int i = 0; i < 3; ++i) pos = text.find('\n', pos) + 1;
+  text.replace(text.find("0.5", pos), 3, "0.x");
+  const SamplesCsv r = parseSamplesCsv(text);
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.errorLine, 4);
+  EXPECT_NE(r.error.find("line 4"), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("0.x"), std::string::npos) << r.error;
+
+  const std::string shortLine = csvWithRows(3) + "0.1,2\n";
+  const SamplesCsv fields = parseSamplesCsv(shortLine);
+  EXPECT_FALSE(fields.ok);
+  EXPECT_EQ(fields.errorLine, 5);
+  EXPECT_NE(fields.error.find("expected 18 fields, found 2"), std::string::npos) << fields.error;
+
+  std::string backwards = csvWithRows(2) + "0.01";  // t_s earlier than the row before
+  for (int f = 1; f < 18; ++f) backwards += ",1";
+  backwards += '\n';
+  const SamplesCsv order = parseSamplesCsv(backwards);
+  EXPECT_FALSE(order.ok);
+  EXPECT_EQ(order.errorLine, 4);
+
+  const SamplesCsv header = parseSamplesCsv("time,x\n1,2\n");
+  EXPECT_FALSE(header.ok);
+  EXPECT_EQ(header.errorLine, 1);
+}
+
+TEST(SessionRecording, ReaderSkipsATornLastLineAndSaysSo) {
+  std::string text = csvWithRows(6);
+  text += "0.14,0.5,0.5,0.";  // a write cut short
+  const SamplesCsv r = parseSamplesCsv(text);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.rows.size(), 6u);
+  EXPECT_TRUE(r.tornLastLine);
+  EXPECT_NE(r.note.find("line 8"), std::string::npos) << r.note;
+  // The same text with its newline is a damaged line, not a torn one.
+  EXPECT_FALSE(parseSamplesCsv(text + "\n").ok);
+}
+
+TEST(SessionRecording, ReadSessionNamesTheFileAndLine) {
+  const fs::path dir = freshDir("damaged");
+  SessionWriter w;
+  ASSERT_EQ(w.open(dir, SessionInfo{}), "");
+  for (int i = 0; i < 3; ++i) w.append(makeRow(i));
+  w.close();
+  {
+    std::ofstream out(dir / "samples.csv", std::ios::app);
+    out << "1e9,nonsense\n";
+  }
+  const RecordedSession s = readSession(dir);
+  EXPECT_FALSE(s.ok);
+  EXPECT_NE(s.error.find("samples.csv"), std::string::npos) << s.error;
+  EXPECT_NE(s.error.find("line 5"), std::string::npos) << s.error;
+  EXPECT_FALSE(readSession(dir / "missing").ok);
+  fs::remove_all(dir);
+}
+
+TEST(SessionRecording, NewSessionDirDoesNotReuseAFolder) {
+  const fs::path parent = freshDir("parent");
+  fs::create_directories(parent);
+  const fs::path a = newSessionDir(parent);
+  fs::create_directories(a);
+  const fs::path b = newSessionDir(parent);
+  EXPECT_NE(a, b);
+  EXPECT_EQ(a.parent_path(), parent);
+  fs::remove_all(parent);
+}
+
+}  // namespace
+}  // namespace ballcloth::device

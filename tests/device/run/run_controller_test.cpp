@@ -1,0 +1,160 @@
+#include "device/run/run_controller.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "device/hand/simulated_hand.h"
+#include "model/linear_map.h"
+
+namespace ballcloth::device {
+namespace {
+
+namespace fs = std::filesystem;
+
+const model::LinearMap& benchMap() {
+  static const model::LinearMap map = model::fitLinearMap(model::Params{}).map;
+  return map;
+}
+
+struct SpinRun {
+  RunSummary summary;
+  std::vector<SessionRow> rows;
+};
+
+SpinRun runSimulated(const RunPlan& plan, double seconds, double efficiency,
+                     const fs::path& recordParent = {}) {
+  SimulatedHandOptions o;
+  o.timeScale = 0.0;
+  o.imu.rollingEfficiency = efficiency;
+  SimulatedHand hand(o);
+  EXPECT_EQ(hand.connect(), "");
+  RunOptions r;
+  r.plan = plan;
+  r.durationS = seconds;
+  r.map = benchMap();
+  r.recordParent = recordParent;
+  RunController controller(hand, r);
+  SpinRun out;
+  EXPECT_EQ(controller.start(), "");
+  while (!controller.done()) {
+    auto rows = controller.poll();
+    out.rows.insert(out.rows.end(), rows.begin(), rows.end());
+  }
+  EXPECT_EQ(controller.state(), RunState::kFinished) << controller.error();
+  out.summary = controller.summary();
+  return out;
+}
+
+RunPlan spin(double degPerS, double fHz) {
+  RunPlan p;
+  p.kind = PlanKind::kSpin;
+  p.spinDegPerS = degPerS;
+  p.fHz = fHz;
+  return p;
+}
+
+// With rolling efficiency 1 and no noise the gyro dead reckoning follows the simulated ball's
+// contact point: the only error is integrating 50 Hz samples (rectangle rule) plus the linear map's
+// error in the start point Xce(0) = k B z(0).
+TEST(RunController, DeadReckoningTracksTheModelContactPoint) {
+  const SpinRun run = runSimulated(spin(20.0, 1.0), 4.0, 1.0);
+  ASSERT_EQ(run.rows.size(), 201u);  // t = 0, 0.02, ..., 4
+  const Eigen::Vector2d offset0 = run.rows.front().XceMm - run.rows.front().sample.XcModelMm;
+  double worst = 0.0;
+  for (const SessionRow& row : run.rows) {
+    ASSERT_TRUE(row.sample.hasModelXc);
+    worst = std::max(worst, (row.XceMm - row.sample.XcModelMm - offset0).norm());
+  }
+  EXPECT_LT(offset0.norm(), 0.5) << "start point from the linear map";
+  EXPECT_LT(worst, 0.3) << "drift of the dead-reckoned contact point over 4 s, mm";
+  EXPECT_EQ(run.summary.samples, 201);
+  EXPECT_NEAR(run.summary.durationS, 4.0, 1e-9);
+  EXPECT_EQ(run.summary.cycles, 4);
+  // The model ball spins at about the planned rate (the linear map is approximate).
+  EXPECT_NEAR(run.summary.meanSpinDegPerS, 20.0, 3.0);
+}
+
+TEST(RunController, HalfRollingEfficiencyHalvesTheSpin) {
+  const SpinRun full = runSimulated(spin(20.0, 1.0), 4.0, 1.0);
+  const SpinRun half = runSimulated(spin(20.0, 1.0), 4.0, 0.5);
+  EXPECT_NEAR(half.summary.meanSpinDegPerS / full.summary.meanSpinDegPerS, 0.5, 0.03);
+  // The orbit itself is kept: tracking is about as good.
+  EXPECT_NEAR(half.summary.trackingErrorMm, full.summary.trackingErrorMm, 0.5);
+}
+
+TEST(RunController, OrbitTrackingErrorIsSmallOnTheModel) {
+  RunPlan p;
+  p.kind = PlanKind::kOrbit;
+  p.fHz = 0.5;
+  p.orbit.type = model::OrbitType::kEllipse;
+  p.orbit.param = 2.0 / 3.0;
+  p.orbit.amplitudeMm = 10.0;
+  const SpinRun run = runSimulated(p, 4.0, 1.0);
+  EXPECT_EQ(run.summary.cycles, 2) << toJson(run.summary).dump() << " rows " << run.rows.size()
+                                   << " first t " << run.rows.front().sample.tS;
+  // Reference vs dead reckoning: the linear map's error (about 0.1..1 mm at 10 mm) dominates.
+  EXPECT_LT(run.summary.trackingErrorMm, 1.5);
+  EXPECT_GT(run.summary.trackingErrorMm, 0.0);
+}
+
+TEST(RunController, ReplaySummaryEqualsTheLiveSummary) {
+  const fs::path parent = fs::temp_directory_path() / ("ballcloth-run-" + std::to_string(::getpid()));
+  fs::remove_all(parent);
+  const SpinRun live = runSimulated(spin(20.0, 1.0), 3.0, 0.7, parent);
+  ASSERT_FALSE(live.summary.session.empty());
+  const RecordedSession recorded = readSession(live.summary.session);
+  ASSERT_TRUE(recorded.ok) << recorded.error;
+  ASSERT_EQ(recorded.samples.rows.size(), live.rows.size());
+  const RunSummary replay = summarizeSession(recorded);
+  EXPECT_EQ(replay.samples, live.summary.samples);
+  EXPECT_EQ(replay.durationS, live.summary.durationS);
+  EXPECT_EQ(replay.trackingErrorMm, live.summary.trackingErrorMm);
+  EXPECT_EQ(replay.meanSpinDegPerS, live.summary.meanSpinDegPerS);
+  EXPECT_EQ(replay.netRotationDeg, live.summary.netRotationDeg);
+  EXPECT_EQ(replay.cycles, live.summary.cycles);
+  EXPECT_EQ(replay.droppedFrames, live.summary.droppedFrames);
+  EXPECT_EQ(replay.session, live.summary.session);
+  EXPECT_EQ(toJson(replay), toJson(live.summary));
+  EXPECT_EQ(recorded.info["summary"], toJson(live.summary));
+  fs::remove_all(parent);
+}
+
+TEST(RunController, APlanBeyondTheTravelIsRefusedWithTheFrequencyThatFits) {
+  SimulatedHand hand([] {
+    SimulatedHandOptions o;
+    o.timeScale = 0.0;
+    return o;
+  }());
+  ASSERT_EQ(hand.connect(), "");
+  RunOptions r;
+  r.plan = spin(60.0, 0.5);
+  r.map = benchMap();
+  RunController controller(hand, r);
+  const std::string error = controller.start();
+  EXPECT_NE(error.find("f >= "), std::string::npos) << error;
+  EXPECT_EQ(controller.state(), RunState::kFailed);
+}
+
+TEST(RunController, EmergencyStopEndsTheRun) {
+  SimulatedHandOptions o;
+  o.timeScale = 0.0;
+  SimulatedHand hand(o);
+  ASSERT_EQ(hand.connect(), "");
+  RunOptions r;
+  r.plan = spin(20.0, 1.0);
+  r.durationS = 5.0;
+  r.map = benchMap();
+  RunController controller(hand, r);
+  ASSERT_EQ(controller.start(), "");
+  std::size_t rows = 0;
+  while (rows < 50 && !controller.done()) rows += controller.poll().size();
+  hand.emergencyStop();
+  while (!controller.done()) controller.poll();
+  EXPECT_EQ(controller.state(), RunState::kFailed);
+  EXPECT_NE(controller.error().find("emergency stop"), std::string::npos) << controller.error();
+}
+
+}  // namespace
+}  // namespace ballcloth::device
