@@ -10,6 +10,7 @@
 #include <cstring>
 
 #include "device/transport/open_failure.h"
+#include "device/transport/open_transport.h"
 
 namespace ballcloth::device {
 namespace {
@@ -50,6 +51,11 @@ TransportStatus SerialPortTransport::open(int baud) {
   close();
   if (baud <= 0) return {TransportError::kBadSettings, "unsupported baud rate for " + path_};
   if (TransportStatus pre = checkPortPath(path_); !pre.ok()) return pre;
+  if (isPseudoTerminal(path_)) {  // lookup or the modem-control ioctls would fail (hardware.md)
+    return {TransportError::kNotSerialDevice,
+            path_ + " is a pseudo-terminal, which libserialport cannot open: open it with "
+                    "makeTransport(), which picks the pty transport"};
+  }
   auto port = std::make_unique<Port>();
   if (sp_get_port_by_name(path_.c_str(), &port->port) != SP_OK) {
     port->port = nullptr;

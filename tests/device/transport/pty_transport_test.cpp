@@ -151,6 +151,14 @@ TEST_F(PtyPair, SymlinkToThePtyIsRecognisedAndGetsAPtyTransport) {
   EXPECT_EQ(t->path(), link);
 }
 
+TEST_F(PtyPair, LibserialportTransportOnAPtyExplainsWhyNot) {
+  SerialPortTransport t(slavePath_);
+  const TransportStatus s = t.open(57600);
+  EXPECT_EQ(s.error, TransportError::kNotSerialDevice);
+  EXPECT_NE(s.message.find("pseudo-terminal"), std::string::npos) << s.message;
+  EXPECT_NE(s.message.find("makeTransport"), std::string::npos) << s.message;
+}
+
 TEST(OpenTransport, RealPortPathsGetLibserialportAndMissingPathsSayWhatToDo) {
   EXPECT_FALSE(isPseudoTerminal("/dev/ttyUSB97"));
   EXPECT_FALSE(isPseudoTerminal("/dev/null"));
