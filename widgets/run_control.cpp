@@ -56,6 +56,10 @@ RunControl::RunControl(QWidget* parent) : QWidget(parent) {
 }
 
 void RunControl::setState(bool connected, bool running, bool torqueOn, bool emergencyStopped) {
+  const bool same = connected == connected_ && running == running_ && torqueOn == torqueOn_ &&
+                    emergencyStopped == stopped_;
+  if (same && initialized_) return;  // called at the poll rate: restyling costs a re-polish
+  initialized_ = true;
   connected_ = connected;
   running_ = running;
   torqueOn_ = torqueOn;

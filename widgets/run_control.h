@@ -48,6 +48,7 @@ class RunControl : public QWidget {
   bool running_ = false;
   bool torqueOn_ = false;
   bool stopped_ = false;
+  bool initialized_ = false;
 };
 
 }  // namespace ballcloth::widgets

@@ -56,8 +56,7 @@ SpinPanel::SpinPanel(QWidget* parent) : QWidget(parent) {
 
   connect(omega_, &QDoubleSpinBox::valueChanged, this, &SpinPanel::replan);
   connect(f_, &QDoubleSpinBox::valueChanged, this, &SpinPanel::replan);
-  connect(useFMin_, &QPushButton::clicked, this,
-          [this] { f_->setValue(roundUpHz(plan_.fMinHz)); });
+  connect(useFMin_, &QPushButton::clicked, this, &SpinPanel::useLowestFittingF);
 
   retranslate();
   replan();
@@ -83,6 +82,13 @@ void SpinPanel::setTarget(double omegaDegPerS, double fHz) {
     f_->setValue(fHz);
   }
   replan();
+}
+
+bool SpinPanel::useLowestFittingF() {
+  const double f = roundUpHz(plan_.fMinHz);
+  if (plan_.fMinHz <= 0.0 || f > f_->maximum()) return false;
+  f_->setValue(f);
+  return plan_.fits;
 }
 
 void SpinPanel::replan() {
@@ -130,9 +136,12 @@ void SpinPanel::showPlan() {
   QStringList warnings;
   for (const std::string& w : plan_.warnings) warnings << QString::fromStdString(w);
   if (!plan_.fits) {
-    warnings.prepend(tr("P = %1 mm exceeds the travel of ±%2 mm.")
-                         .arg(plan_.PMm, 0, 'f', 2)
-                         .arg(request_.zLimitMm, 0, 'f', 1));
+    // planSpin's warnings already say by how much P exceeds the travel; add it only if not.
+    if (warnings.isEmpty()) {
+      warnings << tr("P = %1 mm exceeds the travel of ±%2 mm.")
+                      .arg(plan_.PMm, 0, 'f', 2)
+                      .arg(request_.zLimitMm, 0, 'f', 1);
+    }
     const double suggested = roundUpHz(plan_.fMinHz);
     if (plan_.fMinHz > 0.0 && suggested <= f_->maximum()) {
       useFMin_->setText(tr("Use f = %1 Hz (lowest that fits)").arg(suggested, 0, 'f', 2));

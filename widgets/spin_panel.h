@@ -29,6 +29,9 @@ class SpinPanel : public QWidget {
   void setTarget(double omegaDegPerS, double fHz);
   const model::SpinPlan& plan() const { return plan_; }
 
+  // Raises f to the lowest value (at the spin box's resolution) at which P fits; false when no f
+  // in range does.
+  bool useLowestFittingF();
   QPushButton* useSuggestedFButton() const { return useFMin_; }
 
  signals:

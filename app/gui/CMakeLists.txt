@@ -1,6 +1,5 @@
 # The operator GUI `ballcloth`. Everything except main() lives in the static library ballcloth_gui,
 # so the GUI tests drive the real MainWindow in-process.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Concurrent)
 if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
   return()  # the program's sources are still being written
 endif()
@@ -12,19 +11,14 @@ file(GLOB BALLCLOTH_GUI_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 ballcloth_add_layer(gui
   SOURCES ${BALLCLOTH_GUI_SOURCES} ${BALLCLOTH_GUI_HEADERS}
   PUBLIC_DEPS ballcloth::widgets ballcloth::device ballcloth::model
-              Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent)
+              Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
 set_target_properties(ballcloth_gui PROPERTIES AUTOMOC ON)
 
 # Translations, embedded as resources under /i18n. In a static library Qt puts them in an object
 # library that travels with the target, so they reach the program and the tests without
 # Q_INIT_RESOURCE. The .ts sources live in
-# translations/; `cmake --build <dir> --target ballcloth_gui_lupdate` refreshes them from the code.
+# translations/ (refresh them from the code with translations/update_ts.sh).
 file(GLOB BALLCLOTH_TS_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/translations/*.ts)
-file(GLOB BALLCLOTH_TR_SOURCES CONFIGURE_DEPENDS
-  ${PROJECT_SOURCE_DIR}/widgets/*.cpp ${PROJECT_SOURCE_DIR}/widgets/*.h
-  ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
-qt_add_lupdate(ballcloth_gui TS_FILES ${BALLCLOTH_TS_FILES} SOURCES ${BALLCLOTH_TR_SOURCES}
-  OPTIONS -no-obsolete -locations none)
 qt_add_lrelease(ballcloth_gui TS_FILES ${BALLCLOTH_TS_FILES} QM_FILES_OUTPUT_VARIABLE BALLCLOTH_QM_FILES)
 qt_add_resources(ballcloth_gui ballcloth_translations
   PREFIX /i18n

@@ -1,0 +1,49 @@
+// What the GUI remembers between sessions (QSettings, INI format): the geometry, the chosen
+// connection, the last spin and orbit requests, the recording folder, the language, and the window
+// layout. Tests give a file of their own so they never touch the user's settings.
+#pragma once
+
+#include <QByteArray>
+#include <QString>
+#include <memory>
+
+#include "model/orbit.h"
+#include "model/params.h"
+#include "widgets/connection_panel.h"
+
+class QSettings;
+
+namespace ballcloth::gui {
+
+class AppSettings {
+ public:
+  // Empty path: the user's settings file (~/.config/ballcloth/ballcloth.conf).
+  explicit AppSettings(const QString& filePath = {});
+  ~AppSettings();
+
+  model::Params params() const;
+  void setParams(const model::Params& p);
+  widgets::ConnectionChoice connection() const;
+  void setConnection(const widgets::ConnectionChoice& c);
+  double spinDegPerS() const;
+  double spinFHz() const;
+  void setSpin(double degPerS, double fHz);
+  model::Orbit orbit() const;
+  void setOrbit(const model::Orbit& o);
+  // Default: the "sessions" folder in the user's application data.
+  QString recordDir() const;
+  void setRecordDir(const QString& dir);
+  QString language() const;  // empty: the system locale
+  void setLanguage(const QString& lang);
+  QByteArray windowGeometry() const;
+  QByteArray windowState() const;
+  void setWindowLayout(const QByteArray& geometry, const QByteArray& state);
+
+  void sync();
+  QString fileName() const;
+
+ private:
+  std::unique_ptr<QSettings> s_;
+};
+
+}  // namespace ballcloth::gui

@@ -1,0 +1,48 @@
+// The operator GUI's command line (issue 4):
+//   ballcloth [--simulated | --servo-port P --imu-port P] [--demo spin|orbit] [--spin-deg-s W]
+//             [--record-dir DIR] [--replay SESSION_DIR] [--quit-after S] [--screenshot FILE]
+//             [--lang ja] [--bench]
+// Parsed before the QApplication exists (the display check needs it), so this is plain C++ with no
+// Qt: the result is a struct or an error message for a person.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ballcloth::gui {
+
+enum class Demo { kNone, kSpin, kOrbit };
+
+struct GuiOptions {
+  bool simulated = false;  // explicitly asked for; the simulated hand is also the default
+  std::string servoPort;
+  std::string imuPort;
+  Demo demo = Demo::kNone;
+  std::optional<double> spinDegPerS;
+  std::string recordDir;   // empty: the settings' folder (default: a sessions folder in app data)
+  std::string replayDir;
+  std::optional<double> quitAfterS;
+  std::string screenshotPath;
+  std::string language;    // "ja", "en"; empty: the system locale
+  bool bench = false;      // print frame times and UI-thread stalls at exit
+  bool help = false;
+  bool version = false;
+};
+
+struct GuiOptionsParse {
+  std::optional<GuiOptions> options;
+  std::string error;  // set when options is empty
+};
+
+// Parses argv (argv[0] is the program). Qt's own options (-platform, -style, ...) are left for
+// QApplication and skipped here.
+GuiOptionsParse parseGuiOptions(const std::vector<std::string>& args);
+
+std::string guiUsage();
+
+// True when there is a display to open a window on: DISPLAY or WAYLAND_DISPLAY set, or a
+// -platform / QT_QPA_PLATFORM that needs none (offscreen, minimal, vnc...).
+bool hasDisplay(const std::vector<std::string>& args);
+
+}  // namespace ballcloth::gui

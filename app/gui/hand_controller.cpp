@@ -1,0 +1,179 @@
+#include "app/gui/hand_controller.h"
+
+#include "widgets/background_tasks.h"
+
+namespace ballcloth::gui {
+namespace {
+
+struct Connection {
+  std::unique_ptr<device::Hand> hand;
+  std::string error;
+};
+
+}  // namespace
+
+HandController::HandController(QObject* parent) : QObject(parent) {
+  tasks_ = new widgets::BackgroundTasks(this);
+  timer_.setTimerType(Qt::PreciseTimer);
+  timer_.setInterval(kDefaultPollMs);
+  connect(&timer_, &QTimer::timeout, this, &HandController::poll);
+}
+
+HandController::~HandController() {
+  run_.reset();  // holds the hand and closes the session while the hand still exists
+  if (hand_) hand_->disconnect();
+}
+
+void HandController::connectHand(const device::HandOptions& options) {
+  disconnectHand();
+  connecting_ = true;
+  const long generation = ++connectGeneration_;
+  tasks_->run(
+      [options] {
+        Connection c;
+        device::HandCreation created = device::createHand(options);
+        if (!created.hand) {
+          c.error = created.error;
+          return c;
+        }
+        c.error = created.hand->connect();
+        if (c.error.empty()) c.hand = std::move(created.hand);
+        return c;
+      },
+      [this, generation](Connection c) {
+        if (generation != connectGeneration_) {
+          if (c.hand) c.hand->disconnect();  // superseded while connecting
+          return;
+        }
+        connecting_ = false;
+        if (!c.hand) {
+          emit connectFailed(QString::fromStdString(c.error));
+          return;
+        }
+        hand_ = std::move(c.hand);
+        replayGeneration_ = -1;
+        status_ = hand_->status();
+        timer_.start();
+        emit connected(QString::fromStdString(hand_->describe()));
+        emit statusChanged(status_);
+      });
+}
+
+void HandController::disconnectHand() {
+  ++connectGeneration_;
+  connecting_ = false;
+  if (!hand_) return;
+  if (run_) finishRun();
+  run_.reset();
+  timer_.stop();
+  hand_->disconnect();
+  hand_.reset();
+  status_ = device::HandStatus{};
+  emit disconnected();
+  emit statusChanged(status_);
+}
+
+device::ReplayHand* HandController::replay() const {
+  if (!hand_ || hand_->kind() != device::HandKind::kReplay) return nullptr;
+  return static_cast<device::ReplayHand*>(hand_.get());
+}
+
+void HandController::setManualTargets(const Eigen::Vector2d& zMm) {
+  if (!hand_ || isRunning() || replay()) return;
+  hand_->setTargets(zMm);
+}
+
+QString HandController::startRun(const device::RunOptions& options) {
+  if (!hand_) return tr("Connect a hand first.");
+  if (replay()) return tr("A replay cannot run a plan; connect a hand.");
+  if (isRunning()) return tr("A run is already going.");
+  run_.reset();
+  run_ = std::make_unique<device::RunController>(*hand_, options);
+  const std::string error = run_->start();
+  if (!error.empty()) {
+    run_.reset();
+    return QString::fromStdString(error);
+  }
+  recordingReported_ = false;
+  emit runStarted(QString::fromStdString(run_->sessionDir().string()));
+  return {};
+}
+
+void HandController::stopRun() {
+  if (!isRunning()) return;
+  run_->stop();
+  poll();  // reports the end at once
+}
+
+void HandController::finishRun() {
+  emit runEnded(run_->state() == device::RunState::kFailed, QString::fromStdString(run_->error()),
+                QString::fromStdString(run_->sessionDir().string()));
+}
+
+void HandController::emergencyStop() {
+  if (!hand_) return;
+  hand_->emergencyStop();  // first: torque off before anything else happens
+  if (isRunning()) run_->stop();
+  poll();
+}
+
+void HandController::clearEmergencyStop() {
+  if (!hand_) return;
+  hand_->clearEmergencyStop();
+  poll();
+}
+
+void HandController::setTorque(bool on) {
+  if (!hand_) return;
+  hand_->setTorque(on);
+  poll();
+}
+
+void HandController::poll() {
+  if (!hand_) return;
+  if (replay()) {
+    pollReplay();
+  } else if (run_ && !run_->done()) {
+    std::vector<device::SessionRow> rows = run_->poll();
+    if (!rows.empty()) emit rowsArrived(rows, true);
+    if (!recordingReported_ && !run_->sessionDir().empty()) {
+      recordingReported_ = true;
+      emit recordingStarted(QString::fromStdString(run_->sessionDir().string()));
+    }
+    if (run_->done()) finishRun();
+  } else {
+    samples_.clear();
+    hand_->takeSamples(samples_);
+    if (!samples_.empty()) {
+      rows_.clear();
+      rows_.reserve(samples_.size());
+      for (const device::Sample& s : samples_) rows_.push_back(device::SessionRow{s, {0, 0}, {0, 0}});
+      emit rowsArrived(rows_, false);
+    }
+  }
+  status_ = hand_->status();
+  emit statusChanged(status_);
+}
+
+void HandController::pollReplay() {
+  device::ReplayHand* r = replay();
+  const long generation = r->generation();
+  samples_.clear();
+  r->takeSamples(samples_);
+  if (generation != replayGeneration_ || r->generation() != generation) {
+    replayGeneration_ = r->generation();
+    emit replayRestarted();
+  }
+  if (samples_.empty()) return;
+  // The replay hands out samples; their rows (with the recorded Xcr and Xce) are in the session.
+  const auto& recorded = r->session().samples.rows;
+  rows_.clear();
+  rows_.reserve(samples_.size());
+  for (const device::Sample& s : samples_) {
+    const std::size_t i = r->rowIndexAt(s.tS);
+    rows_.push_back(i < recorded.size() ? recorded[i] : device::SessionRow{s, {0, 0}, {0, 0}});
+  }
+  emit rowsArrived(rows_, true);
+}
+
+}  // namespace ballcloth::gui

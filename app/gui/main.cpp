@@ -1,0 +1,85 @@
+// ballcloth: the operator GUI. Parses the command line before Qt starts so that a missing display
+// is reported plainly (with the headless alternative) instead of Qt aborting.
+#include <QApplication>
+#include <QIcon>
+#include <QTimer>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "app/gui/app_settings.h"
+#include "app/gui/gui_options.h"
+#include "app/gui/main_window.h"
+#include "app/gui/translation.h"
+#include "app/gui/ui_stall_meter.h"
+#include "ballcloth_version.h"
+#include "widgets/cloth_view.h"
+#include "widgets/vtk_host.h"
+
+int main(int argc, char** argv) {
+  using namespace ballcloth;
+  const std::vector<std::string> args(argv, argv + argc);
+  const gui::GuiOptionsParse parsed = gui::parseGuiOptions(args);
+  if (!parsed.options) {
+    std::fprintf(stderr, "ballcloth: %s\n%s", parsed.error.c_str(), gui::guiUsage().c_str());
+    return 2;
+  }
+  const gui::GuiOptions& options = *parsed.options;
+  if (options.help) {
+    std::fputs(gui::guiUsage().c_str(), stdout);
+    return 0;
+  }
+  if (options.version) {
+    std::printf("ballcloth %s\n", kVersion);
+    return 0;
+  }
+  if (!gui::hasDisplay(args)) {
+    std::fprintf(stderr,
+                 "ballcloth: no display (DISPLAY and WAYLAND_DISPLAY are unset), so the GUI cannot "
+                 "open a window.\n"
+                 "  On a desktop, start it there; over ssh use 'ssh -X'; without a screen use\n"
+                 "    xvfb-run -a ballcloth --simulated --quit-after 5 --screenshot shot.png\n"
+                 "  or the headless program:\n"
+                 "    ballcloth-cli run --simulated --spin-deg-s 30 --duration 10\n");
+    return 1;
+  }
+
+  // VTK's OpenGL2 back end needs a 3.2 core context with a depth buffer: set before QApplication.
+  widgets::VtkHost::setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  QApplication::setApplicationName(QStringLiteral("ballcloth"));
+  QApplication::setOrganizationName(QStringLiteral("ballcloth"));
+  QApplication::setApplicationVersion(QString::fromLatin1(kVersion));
+  QApplication::setWindowIcon(QIcon(QStringLiteral(":/ballcloth.svg")));
+
+  gui::AppSettings settings;
+  const QString lang =
+      options.language.empty() ? settings.language() : QString::fromStdString(options.language);
+  QString languageError;
+  gui::installTranslation(app, lang, &languageError);
+  if (!languageError.isEmpty()) std::fprintf(stderr, "ballcloth: %s\n", qPrintable(languageError));
+  if (!options.language.empty()) settings.setLanguage(lang);
+
+  gui::MainWindow window(options, settings);
+  window.show();
+
+  gui::UiStallMeter meter;
+  if (options.bench) {
+    meter.attach(window.clothView());
+    meter.start();
+  }
+  if (options.quitAfterS) {
+    QTimer::singleShot(static_cast<int>(*options.quitAfterS * 1000.0), &window, [&] {
+      if (!options.screenshotPath.empty()) {
+        const QString path = QString::fromStdString(options.screenshotPath);
+        if (!window.grab().save(path)) {
+          std::fprintf(stderr, "ballcloth: could not write the screenshot %s\n", qPrintable(path));
+        }
+      }
+      if (options.bench) std::printf("%s\n", qPrintable(meter.report()));
+      window.close();
+      QApplication::quit();
+    });
+  }
+  return QApplication::exec();
+}

@@ -1,0 +1,526 @@
+#include "app/gui/main_window.h"
+
+#include <QAction>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QLabel>
+#include <QMenuBar>
+#include <QScrollArea>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QVBoxLayout>
+#include <nlohmann/json.hpp>
+
+#include "app/gui/about_dialog.h"
+#include "app/gui/app_settings.h"
+#include "app/gui/link_status.h"
+#include "device/dynamixel/fingertip_calibration.h"
+#include "widgets/cloth_view.h"
+#include "widgets/connection_panel.h"
+#include "widgets/manual_panel.h"
+#include "widgets/orbit_panel.h"
+#include "widgets/orbit_plot.h"
+#include "widgets/parameters_panel.h"
+#include "widgets/replay_timeline.h"
+#include "widgets/run_control.h"
+#include "widgets/spin_panel.h"
+#include "widgets/time_plots.h"
+
+namespace ballcloth::gui {
+namespace {
+
+// Interactive runs go on until Stop; the run controller needs an end, so give it an hour.
+constexpr double kInteractiveRunS = 3600.0;
+// IMU rate of the simulated hand: the bench IMU's 50 Hz, or 200 Hz for the --bench figures.
+constexpr double kSimImuHz = 50.0;
+constexpr double kBenchImuHz = 200.0;
+constexpr int kPlannedReferencePoints = 240;
+
+QScrollArea* scrolled(QWidget* w) {
+  auto* area = new QScrollArea;
+  area->setWidget(w);
+  area->setWidgetResizable(true);
+  area->setFrameShape(QFrame::NoFrame);
+  return area;
+}
+
+}  // namespace
+
+MainWindow::MainWindow(const GuiOptions& options, AppSettings& settings, QWidget* parent)
+    : QMainWindow(parent), options_(options), settings_(settings), live_(settings.params()) {
+  setObjectName(QStringLiteral("MainWindow"));
+  buildPanels();
+  buildMenus();
+  wireHand();
+  wireReplay();
+  retranslate();
+
+  // Restore what the operator had; the command line wins over the settings.
+  parameters_->setParams(settings_.params());
+  spin_->setTarget(options_.spinDegPerS.value_or(settings_.spinDegPerS()), settings_.spinFHz());
+  orbit_->setOrbit(settings_.orbit());
+  widgets::ConnectionChoice choice = settings_.connection();
+  if (!options_.servoPort.empty()) {
+    choice.kind = device::HandKind::kSerial;
+    choice.serial.servoPort = options_.servoPort;
+    choice.serial.imuPort = options_.imuPort;
+  } else if (options_.simulated || choice.serial.servoPort.empty()) {
+    choice.kind = device::HandKind::kSimulated;  // nothing configured: the simulated hand
+  }
+  connection_->setChoice(choice);
+  resize(1280, 800);
+  restoreGeometry(settings_.windowGeometry());
+  restoreState(settings_.windowState());
+  timelineDock_->hide();  // shown when a replay is open, whatever the saved layout says
+
+  if (options_.demo == Demo::kSpin) setMode(Mode::kSpin);
+  if (options_.demo == Demo::kOrbit) setMode(Mode::kOrbit);
+  pendingStart_ = options_.demo != Demo::kNone;
+  demoStart_ = pendingStart_;
+  parameters_->fitNow();
+  if (!options_.replayDir.empty()) {
+    openSession(QString::fromStdString(options_.replayDir));
+  } else {
+    connectChoice(choice);
+  }
+  connection_->refreshPorts();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildPanels() {
+  view_ = new widgets::ClothView;
+  orbitPlot_ = new widgets::OrbitPlot;
+  timePlots_ = new widgets::TimePlots;
+  auto* plots = new QSplitter(Qt::Vertical);
+  plots->addWidget(orbitPlot_);
+  plots->addWidget(timePlots_);
+  plots->setStretchFactor(0, 2);
+  plots->setStretchFactor(1, 3);
+  auto* centre = new QSplitter(Qt::Horizontal);
+  centre->setObjectName(QStringLiteral("centreSplitter"));
+  centre->addWidget(view_);
+  centre->addWidget(plots);
+  centre->setStretchFactor(0, 1);
+  centre->setStretchFactor(1, 1);
+  centre->setSizes({560, 440});
+  setCentralWidget(centre);
+
+  manual_ = new widgets::ManualPanel;
+  spin_ = new widgets::SpinPanel;
+  orbit_ = new widgets::OrbitPanel;
+  connection_ = new widgets::ConnectionPanel;
+  parameters_ = new widgets::ParametersPanel;
+  runControl_ = new widgets::RunControl;
+  tabs_ = new QTabWidget;
+  tabs_->setObjectName(QStringLiteral("modeTabs"));
+  tabs_->addTab(scrolled(manual_), QString());
+  tabs_->addTab(scrolled(spin_), QString());
+  tabs_->addTab(scrolled(orbit_), QString());
+  tabs_->addTab(scrolled(connection_), QString());
+  tabs_->addTab(scrolled(parameters_), QString());
+  auto* controls = new QWidget;
+  auto* layout = new QVBoxLayout(controls);
+  layout->setContentsMargins(4, 4, 4, 4);
+  layout->addWidget(runControl_);  // above the tabs: the emergency stop never scrolls away
+  layout->addWidget(tabs_, 1);
+  controlsDock_ = new QDockWidget;
+  controlsDock_->setObjectName(QStringLiteral("controlsDock"));
+  controlsDock_->setWidget(controls);
+  controlsDock_->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  controlsDock_->setMinimumWidth(380);
+  addDockWidget(Qt::LeftDockWidgetArea, controlsDock_);
+
+  timeline_ = new widgets::ReplayTimeline;
+  timelineDock_ = new QDockWidget;
+  timelineDock_->setObjectName(QStringLiteral("timelineDock"));
+  timelineDock_->setWidget(timeline_);
+  addDockWidget(Qt::BottomDockWidgetArea, timelineDock_);
+
+  linkStatus_ = new LinkStatus;
+  message_ = new QLabel;
+  statusBar()->addWidget(message_, 1);
+  statusBar()->addPermanentWidget(linkStatus_);
+
+  connect(tabs_, &QTabWidget::currentChanged, this, [this] {
+    updateRunControl();
+    showPlannedReference();
+    if (viewFollowsSlider()) view_->setEquilibrium(manual_->equilibrium());
+  });
+  connect(manual_, &widgets::ManualPanel::inputChanged, this,
+          [this](const Eigen::Vector2d& u) { controller_.setManualTargets(u); });
+  connect(manual_, &widgets::ManualPanel::equilibriumChanged, this,
+          [this](const model::Equilibrium& eq) {
+            if (viewFollowsSlider()) view_->setEquilibrium(eq);
+          });
+  connect(parameters_, &widgets::ParametersPanel::paramsChanged, this, &MainWindow::onParamsChanged);
+  connect(parameters_, &widgets::ParametersPanel::fitFinished, this,
+          [this](const model::LinearFit& fit, const model::Params& p) {
+            if (!fit.ok) {
+              message_->setText(tr("The linear fit failed: %1").arg(QString::fromStdString(fit.error)));
+              return;
+            }
+            map_ = fit.map;
+            spin_->setLinearMap(fit.map, p.R);
+            showPlannedReference();
+            tryPendingStart();
+          });
+  connect(spin_, &widgets::SpinPanel::planChanged, this, [this] { showPlannedReference(); });
+  connect(orbit_, &widgets::OrbitPanel::orbitChanged, this, [this] { showPlannedReference(); });
+  connect(connection_, &widgets::ConnectionPanel::connectRequested, this, &MainWindow::connectChoice);
+  connect(connection_, &widgets::ConnectionPanel::disconnectRequested, &controller_,
+          &HandController::disconnectHand);
+  connect(view_, &QOpenGLWidget::frameSwapped, this,
+          [this] { linkStatus_->setFrameMs(view_->lastFrameMs()); });
+}
+
+void MainWindow::buildMenus() {
+  auto add = [this](QMenu* menu, const QKeySequence& key, auto slot) {
+    auto* a = menu->addAction(QString());
+    a->setShortcut(key);
+    connect(a, &QAction::triggered, this, slot);
+    return a;
+  };
+  QMenu* file = menuBar()->addMenu(QString());
+  QMenu* hand = menuBar()->addMenu(QString());
+  QMenu* view = menuBar()->addMenu(QString());
+  QMenu* help = menuBar()->addMenu(QString());
+  menus_ = {file, hand, view, help};
+  actions_.open = add(file, QKeySequence::Open, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Open session"), settings_.recordDir());
+    if (!dir.isEmpty()) openSession(dir);
+  });
+  actions_.exportCsv = add(file, QKeySequence(Qt::CTRL | Qt::Key_E), [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export plots"),
+                                                      QStringLiteral("plots.csv"), tr("CSV (*.csv)"));
+    if (path.isEmpty()) return;
+    QString error = timePlots_->exportCsv(path);
+    if (error.isEmpty()) error = orbitPlot_->exportCsv(path + QStringLiteral(".orbit.csv"));
+    message_->setText(error.isEmpty() ? tr("Exported %1").arg(path) : error);
+  });
+  actions_.screenshot = add(file, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S), [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save 3-D view"),
+                                                      QStringLiteral("ballcloth.png"), tr("PNG (*.png)"));
+    if (!path.isEmpty() && !view_->saveScreenshot(path)) message_->setText(tr("Could not write %1").arg(path));
+  });
+  file->addSeparator();
+  actions_.quit = add(file, QKeySequence::Quit, [this] { close(); });
+
+  actions_.connectSim = add(hand, QKeySequence(Qt::CTRL | Qt::Key_K), &MainWindow::connectSimulated);
+  actions_.disconnect = add(hand, QKeySequence(), [this] { controller_.disconnectHand(); });
+  hand->addSeparator();
+  actions_.start = add(hand, QKeySequence(Qt::Key_F5), &MainWindow::requestStart);
+  actions_.stop = add(hand, QKeySequence(Qt::SHIFT | Qt::Key_F5), [this] { controller_.stopRun(); });
+  // Esc itself belongs to the run control's application-wide shortcut; the menu shows it.
+  actions_.estop = add(hand, QKeySequence(), [this] { controller_.emergencyStop(); });
+
+  actions_.resetView = add(view, QKeySequence(Qt::CTRL | Qt::Key_R), [this] { view_->resetView(); });
+  actions_.pausePlots = add(view, QKeySequence(Qt::Key_P), [this] {
+    const bool paused = !timePlots_->isPaused();
+    timePlots_->setPaused(paused);
+    orbitPlot_->setPaused(paused);
+  });
+  actions_.playPause = add(view, QKeySequence(Qt::Key_Space), [this] {
+    if (auto* r = controller_.replay()) r->playing() ? r->pause() : r->play();
+  });
+  actions_.about = add(help, QKeySequence::HelpContents, [this] { showAboutDialog(this); });
+}
+
+void MainWindow::wireHand() {
+  connect(runControl_, &widgets::RunControl::startRequested, this, &MainWindow::requestStart);
+  connect(runControl_, &widgets::RunControl::stopRequested, &controller_, &HandController::stopRun);
+  connect(runControl_, &widgets::RunControl::emergencyStopRequested, &controller_,
+          &HandController::emergencyStop);
+  connect(runControl_, &widgets::RunControl::clearEmergencyStopRequested, &controller_,
+          &HandController::clearEmergencyStop);
+  connect(runControl_, &widgets::RunControl::torqueRequested, &controller_, &HandController::setTorque);
+
+  connect(&controller_, &HandController::connected, this, [this](const QString& description) {
+    connection_->setConnected(true, description);
+    live_.reset();
+    orbitPlot_->clear();
+    timePlots_->clear();
+    message_->setText(tr("Connected: %1").arg(description));
+    const bool replay = controller_.replay() != nullptr;
+    timelineDock_->setVisible(replay);
+    manual_->setEnabled(!replay);
+    if (replay) {
+      timeline_->setDurationS(controller_.replay()->durationS());
+      timeline_->setTimeS(0.0);
+    } else {
+      controller_.setManualTargets(manual_->input());
+    }
+    tryPendingStart();
+  });
+  connect(&controller_, &HandController::connectFailed, this, [this](const QString& error) {
+    connection_->setConnected(false, QString());
+    message_->setText(tr("Could not connect: %1").arg(error));
+  });
+  connect(&controller_, &HandController::disconnected, this, [this] {
+    connection_->setConnected(false, QString());
+    timelineDock_->hide();
+    manual_->setEnabled(true);
+  });
+  connect(&controller_, &HandController::rowsArrived, this, &MainWindow::onRows);
+  connect(&controller_, &HandController::statusChanged, this, [this](const device::HandStatus& s) {
+    linkStatus_->setStatus(s, controller_.isConnected());
+    updateRunControl();
+    const QString message = QString::fromStdString(s.message);
+    if (!message.isEmpty() && message != lastHandMessage_) message_->setText(message);
+    lastHandMessage_ = message;
+  });
+  connect(&controller_, &HandController::runStarted, this, [this](const QString& dir) {
+    linkStatus_->setRecording(!dir.isEmpty(), dir);
+    live_.reset();
+    live_.setSpinTarget(runningSpin_ ? std::optional<double>(spin_->plan().request.omegaDegPerS)
+                                     : std::nullopt);
+    orbitPlot_->clear();
+    timePlots_->clear();
+    message_->setText(dir.isEmpty() ? tr("Running") : tr("Running, recording to %1").arg(dir));
+    updateRunControl();
+  });
+  connect(&controller_, &HandController::recordingStarted, this, [this](const QString& dir) {
+    linkStatus_->setRecording(true, dir);
+    message_->setText(tr("Running, recording to %1").arg(dir));
+  });
+  connect(&controller_, &HandController::runEnded, this,
+          [this](bool failed, const QString& error, const QString& dir) {
+            linkStatus_->setRecording(false, dir);
+            live_.setSpinTarget(std::nullopt);
+            message_->setText(failed ? tr("Run failed: %1").arg(error)
+                                     : tr("Run finished; recorded in %1").arg(dir));
+            updateRunControl();
+          });
+}
+
+void MainWindow::wireReplay() {
+  connect(timeline_, &widgets::ReplayTimeline::playRequested, this, [this](bool play) {
+    if (auto* r = controller_.replay()) play ? r->play() : r->pause();
+  });
+  connect(timeline_, &widgets::ReplayTimeline::stepRequested, this, [this](int direction) {
+    auto* r = controller_.replay();
+    if (!r) return;
+    if (direction > 0) {
+      r->step();
+      return;
+    }
+    // One sample back: seek to the row before the one shown and emit it.
+    const auto& rows = r->session().samples.rows;
+    const std::size_t i = r->rowIndexAt(live_.hasSample() ? live_.lastSample().tS : 0.0);
+    if (rows.empty()) return;
+    r->seek(rows[i > 0 ? i - 1 : 0].sample.tS);
+    r->step();
+  });
+  connect(timeline_, &widgets::ReplayTimeline::seekRequested, this, [this](double tS) {
+    if (auto* r = controller_.replay()) {
+      const bool wasPlaying = r->playing();
+      r->seek(tS);
+      if (!wasPlaying) r->step();  // paused: show the sample at the new time at once
+    }
+  });
+  connect(timeline_, &widgets::ReplayTimeline::speedChanged, this, [this](double speed) {
+    if (auto* r = controller_.replay()) r->setSpeed(speed);
+  });
+  connect(&controller_, &HandController::replayRestarted, this, [this] {
+    live_.reset();
+    orbitPlot_->clear();
+    timePlots_->clear();
+  });
+  connect(&controller_, &HandController::statusChanged, this, [this] {
+    if (auto* r = controller_.replay()) {
+      timeline_->setTimeS(r->positionS());
+      timeline_->setPlaying(r->playing());
+    }
+  });
+}
+
+void MainWindow::connectChoice(const widgets::ConnectionChoice& choice) {
+  settings_.setConnection(choice);
+  message_->setText(tr("Connecting…"));
+  controller_.connectHand(handOptions(choice));
+}
+
+void MainWindow::connectSimulated() {
+  widgets::ConnectionChoice c = connection_->choice();
+  c.kind = device::HandKind::kSimulated;
+  connection_->setChoice(c);
+  connectChoice(c);
+}
+
+void MainWindow::openSession(const QString& dir) {
+  device::HandOptions o;
+  o.kind = device::HandKind::kReplay;
+  o.replayDir = dir.toStdString();
+  message_->setText(tr("Opening %1…").arg(dir));
+  controller_.connectHand(o);
+}
+
+device::HandOptions MainWindow::handOptions(const widgets::ConnectionChoice& choice) const {
+  device::HandOptions o;
+  o.kind = choice.kind;
+  o.serial = choice.serial;
+  o.params = parameters_->params();
+  o.simulated.params = o.params;
+  o.simulated.imuRateHz = options_.bench ? kBenchImuHz : kSimImuHz;
+  return o;
+}
+
+MainWindow::Mode MainWindow::mode() const {
+  switch (tabs_->currentIndex()) {
+    case 1:
+      return Mode::kSpin;
+    case 2:
+      return Mode::kOrbit;
+    default:
+      return Mode::kManual;
+  }
+}
+
+void MainWindow::setMode(Mode m) { tabs_->setCurrentIndex(static_cast<int>(m)); }
+
+void MainWindow::requestStart() {
+  if (mode() == Mode::kManual) {
+    message_->setText(tr("Choose Spin or Orbit to start a run; Manual follows the sliders."));
+    return;
+  }
+  pendingStart_ = true;
+  tryPendingStart();
+  if (pendingStart_) message_->setText(tr("Starting as soon as the hand and the fit are ready…"));
+}
+
+void MainWindow::tryPendingStart() {
+  if (!pendingStart_ || !controller_.isConnected() || !map_ || controller_.replay()) return;
+  pendingStart_ = false;
+  device::RunOptions run;
+  run.params = parameters_->params();
+  run.map = map_;
+  run.durationS = kInteractiveRunS;
+  run.recordParent = (options_.recordDir.empty() ? settings_.recordDir()
+                                                 : QString::fromStdString(options_.recordDir))
+                         .toStdString();
+  run.ports = {{"hand", controller_.hand()->describe()}};
+  run.calibration = nlohmann::json::parse(device::dxl::toJson(parameters_->calibration()));
+  runningSpin_ = mode() == Mode::kSpin;
+  if (runningSpin_ && demoStart_ && !spin_->plan().fits && spin_->plan().fMinHz > 0.0) {
+    // A demo should run, not stop at the travel check: take the lowest f that fits.
+    spin_->useLowestFittingF();
+  }
+  demoStart_ = false;
+  if (runningSpin_) {
+    run.plan.kind = device::PlanKind::kSpin;
+    run.plan.spinDegPerS = spin_->plan().request.omegaDegPerS;
+    run.plan.fHz = spin_->plan().request.fHz;
+    settings_.setSpin(run.plan.spinDegPerS, run.plan.fHz);
+  } else {
+    run.plan.kind = device::PlanKind::kOrbit;
+    run.plan.orbit = orbit_->orbit();
+    run.plan.fHz = run.plan.orbit.fHz;
+    settings_.setOrbit(run.plan.orbit);
+  }
+  const QString error = controller_.startRun(run);
+  if (!error.isEmpty()) message_->setText(tr("Cannot start: %1").arg(error));
+}
+
+void MainWindow::onRows(const std::vector<device::SessionRow>& rows, bool hasReference) {
+  const std::vector<widgets::PlotSample> samples = live_.add(rows, hasReference);
+  orbitPlot_->appendSamples(samples);
+  timePlots_->appendSamples(samples);
+  if (viewFollowsSlider()) return;
+  view_->setEquilibrium(live_.equilibrium());
+  view_->setBallOrientation(live_.orientation());
+  if (hasReference) view_->setReferenceOrbit(live_.referenceTail());
+  view_->setMeasuredOrbit(live_.measuredTail());
+}
+
+bool MainWindow::viewFollowsSlider() const {
+  return mode() == Mode::kManual && !controller_.isRunning() && !controller_.replay();
+}
+
+void MainWindow::showPlannedReference() {
+  if (controller_.isRunning() || controller_.replay()) return;  // the live tail is shown then
+  std::vector<Eigen::Vector2d> pts;
+  model::Orbit o;
+  if (mode() == Mode::kSpin && spin_->plan().ok) {
+    o = spin_->plan().orbit();
+  } else if (mode() == Mode::kOrbit) {
+    o = orbit_->orbit();
+  } else {
+    view_->setReferenceOrbit(pts);
+    return;
+  }
+  const double period = std::isfinite(o.periodS()) ? o.periodS() : 10.0 / o.fHz;
+  for (int i = 0; i <= kPlannedReferencePoints; ++i) pts.push_back(o.at(period * i / kPlannedReferencePoints));
+  view_->setReferenceOrbit(pts);
+}
+
+void MainWindow::updateRunControl() {
+  const device::HandStatus& s = controller_.status();
+  const bool live = controller_.isConnected() && !controller_.replay();
+  runControl_->setState(live && mode() != Mode::kManual, controller_.isRunning(), s.torqueOn,
+                        s.emergencyStopped);
+  actions_.start->setEnabled(live && !controller_.isRunning());
+  actions_.stop->setEnabled(controller_.isRunning());
+  actions_.playPause->setEnabled(controller_.replay() != nullptr);
+}
+
+void MainWindow::onParamsChanged(const model::Params& p) {
+  settings_.setParams(p);
+  map_.reset();
+  spin_->setLinearMap(model::LinearMap{0.0, model::idealB()}, p.R);  // waits for the new fit
+  manual_->setParams(p);
+  live_.setParams(p);
+  view_->setBallRadius(p.R);
+  // The simulated ball must sit on the same geometry; a replay keeps what was recorded.
+  if (controller_.isConnected() && controller_.hand()->kind() == device::HandKind::kSimulated &&
+      !controller_.isRunning()) {
+    connectChoice(connection_->choice());
+  }
+}
+
+void MainWindow::saveLayout() {
+  settings_.setWindowLayout(saveGeometry(), saveState());
+  settings_.sync();
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  saveLayout();
+  controller_.disconnectHand();  // closes a recording cleanly
+  event->accept();
+}
+
+void MainWindow::retranslate() {
+  setWindowTitle(tr("ballcloth — ball on cloth bench"));
+  tabs_->setTabText(0, tr("Manual"));
+  tabs_->setTabText(1, tr("Spin"));
+  tabs_->setTabText(2, tr("Orbit"));
+  tabs_->setTabText(3, tr("Connection"));
+  tabs_->setTabText(4, tr("Parameters"));
+  controlsDock_->setWindowTitle(tr("Control"));
+  timelineDock_->setWindowTitle(tr("Replay"));
+  menus_[0]->setTitle(tr("&File"));
+  menus_[1]->setTitle(tr("&Hand"));
+  menus_[2]->setTitle(tr("&View"));
+  menus_[3]->setTitle(tr("&Help"));
+  actions_.open->setText(tr("&Open session…"));
+  actions_.exportCsv->setText(tr("&Export plots as CSV…"));
+  actions_.screenshot->setText(tr("Save 3-D view as &PNG…"));
+  actions_.quit->setText(tr("&Quit"));
+  actions_.connectSim->setText(tr("Connect &simulated hand"));
+  actions_.disconnect->setText(tr("&Disconnect"));
+  actions_.start->setText(tr("&Start"));
+  actions_.stop->setText(tr("S&top"));
+  actions_.estop->setText(tr("&Emergency stop") + QStringLiteral("\tEsc"));
+  actions_.resetView->setText(tr("&Reset 3-D view"));
+  actions_.pausePlots->setText(tr("&Pause plots"));
+  actions_.playPause->setText(tr("Replay: play / pause"));
+  actions_.about->setText(tr("&About ballcloth"));
+}
+
+void MainWindow::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) retranslate();
+  QMainWindow::changeEvent(event);
+}
+
+}  // namespace ballcloth::gui

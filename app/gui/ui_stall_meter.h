@@ -1,0 +1,52 @@
+// Figures for the --bench mode: how late a 5 ms UI-thread timer fires (any work that blocks the UI
+// thread shows up as lateness: a stall), and the 3-D view's frame rate and frame times (VtkHost's
+// Render + blit time per frame). Reported at exit; the limits are 50 ms stalls and 30 fps.
+#pragma once
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QString>
+#include <QTimer>
+#include <vector>
+
+class QOpenGLWidget;
+
+namespace ballcloth::widgets {
+class VtkHost;
+}
+
+namespace ballcloth::gui {
+
+class UiStallMeter : public QObject {
+  Q_OBJECT
+
+ public:
+  static constexpr int kTickMs = 5;
+
+  explicit UiStallMeter(QObject* parent = nullptr);
+
+  // Counts the frames the view swaps and records their render times.
+  void attach(widgets::VtkHost* view);
+  void start();
+
+  double maxStallMs() const { return maxStallMs_; }
+  double fps() const;
+  // p in 0..100 of the recorded frame render times, ms (0 with no frames).
+  double frameMsPercentile(double p) const;
+  int frames() const { return static_cast<int>(frameMs_.size()); }
+  QString report() const;
+
+ private:
+  void tick();
+
+  QTimer timer_;
+  QElapsedTimer clock_;
+  qint64 lastTickNs_ = 0;
+  double maxStallMs_ = 0.0;
+  std::vector<double> stallMs_;
+  std::vector<double> frameMs_;
+  qint64 firstFrameNs_ = -1;
+  qint64 lastFrameNs_ = -1;
+};
+
+}  // namespace ballcloth::gui

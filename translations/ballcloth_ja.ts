@@ -1,0 +1,803 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="ja">
+<context>
+    <name>AboutDialog</name>
+    <message>
+        <source>In-hand rolling manipulation of a ball on a cloth: model, planning, the bench hand, recording and replay.</source>
+        <translation>布の上のボールの手内転がし操作：モデル、計画、実験台のハンド、記録と再生。</translation>
+    </message>
+    <message>
+        <source>Known limits of the model</source>
+        <translation>モデルの既知の限界</translation>
+    </message>
+    <message>
+        <source>The model is quasi-static: it ignores the cloth&apos;s bending viscosity and micro-slip at the contact. A real ball therefore spins markedly slower than the model predicts, while the orbit radius comes out only slightly smaller.</source>
+        <translation>このモデルは準静的で、布の曲げ粘性と接触点での微小すべりを無視しています。そのため実際のボールはモデルの予測よりかなり遅く回転し、軌道半径はわずかに小さくなるだけです。</translation>
+    </message>
+    <message>
+        <source>The linear map Xc = k B u is a good approximation only for |Xc| up to about 10 mm. Compare measured against model in the live plots: that comparison is their point.</source>
+        <translation>線形写像 Xc = k B u がよい近似となるのは |Xc| が約 10 mm までです。ライブプロットで計測値とモデルを比較してください。その比較こそがプロットの目的です。</translation>
+    </message>
+    <message>
+        <source>About ballcloth</source>
+        <translation>ballcloth について</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::widgets::ClothView</name>
+    <message>
+        <source>Left drag: orbit. Middle or Shift+left drag: pan. Wheel or right drag: zoom.</source>
+        <translation>左ドラッグ：回転。中ドラッグまたは Shift+左ドラッグ：平行移動。ホイールまたは右ドラッグ：ズーム。</translation>
+    </message>
+    <message>
+        <source>No equilibrium: %1</source>
+        <translation>平衡なし：%1</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::widgets::ConnectionPanel</name>
+    <message>
+        <source>%1
+serial number: %2</source>
+        <translation>%1
+シリアル番号：%2</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>不明</translation>
+    </message>
+    <message>
+        <source>Simulated hand</source>
+        <translation>シミュレーションハンド</translation>
+    </message>
+    <message>
+        <source>Bench (serial)</source>
+        <translation>実験台（シリアル）</translation>
+    </message>
+    <message>
+        <source>Servo port</source>
+        <translation>サーボポート</translation>
+    </message>
+    <message>
+        <source>IMU port</source>
+        <translation>IMU ポート</translation>
+    </message>
+    <message>
+        <source>Servo baud</source>
+        <translation>サーボ通信速度</translation>
+    </message>
+    <message>
+        <source>IMU baud</source>
+        <translation>IMU 通信速度</translation>
+    </message>
+    <message>
+        <source>Auto-detect</source>
+        <translation>自動検出</translation>
+    </message>
+    <message>
+        <source>Refresh ports</source>
+        <translation>ポートを再検索</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>接続</translation>
+    </message>
+    <message>
+        <source>Disconnect</source>
+        <translation>切断</translation>
+    </message>
+    <message>
+        <source>Connected: %1</source>
+        <translation>接続中：%1</translation>
+    </message>
+    <message>
+        <source>Not connected</source>
+        <translation>未接続</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::gui::HandController</name>
+    <message>
+        <source>Connect a hand first.</source>
+        <translation>先にハンドを接続してください。</translation>
+    </message>
+    <message>
+        <source>A replay cannot run a plan; connect a hand.</source>
+        <translation>再生中は計画を実行できません。ハンドを接続してください。</translation>
+    </message>
+    <message>
+        <source>A run is already going.</source>
+        <translation>すでに実行中です。</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::gui::LinkStatus</name>
+    <message>
+        <source>off</source>
+        <translation>オフ</translation>
+    </message>
+    <message>
+        <source>connecting</source>
+        <translation>接続中</translation>
+    </message>
+    <message>
+        <source>up</source>
+        <translation>正常</translation>
+    </message>
+    <message>
+        <source>LOST</source>
+        <translation>切断</translation>
+    </message>
+    <message>
+        <source>3-D %1 ms</source>
+        <translation>3D %1 ms</translation>
+    </message>
+    <message>
+        <source>No hand</source>
+        <translation>ハンドなし</translation>
+    </message>
+    <message>
+        <source>Servo %1 · IMU %2</source>
+        <translation>サーボ %1 · IMU %2</translation>
+    </message>
+    <message>
+        <source>%1 Hz · last %2 ms ago · %3 dropped</source>
+        <translation>%1 Hz · 最終 %2 ms 前 · 欠落 %3</translation>
+    </message>
+    <message>
+        <source>● REC</source>
+        <translation>● 記録中</translation>
+    </message>
+    <message>
+        <source>Recording to %1</source>
+        <translation>%1 に記録中</translation>
+    </message>
+    <message>
+        <source>Saved</source>
+        <translation>保存済み</translation>
+    </message>
+    <message>
+        <source>Last run recorded in %1</source>
+        <translation>前回の実行は %1 に記録されました</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::gui::MainWindow</name>
+    <message>
+        <source>The linear fit failed: %1</source>
+        <translation>線形フィットに失敗しました：%1</translation>
+    </message>
+    <message>
+        <source>Open session</source>
+        <translation>セッションを開く</translation>
+    </message>
+    <message>
+        <source>Export plots</source>
+        <translation>プロットを書き出す</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>%1 に書き出しました</translation>
+    </message>
+    <message>
+        <source>Save 3-D view</source>
+        <translation>3D ビューを保存</translation>
+    </message>
+    <message>
+        <source>PNG (*.png)</source>
+        <translation>PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>Could not write %1</source>
+        <translation>%1 に書き込めませんでした</translation>
+    </message>
+    <message>
+        <source>Connected: %1</source>
+        <translation>接続中：%1</translation>
+    </message>
+    <message>
+        <source>Could not connect: %1</source>
+        <translation>接続できませんでした：%1</translation>
+    </message>
+    <message>
+        <source>Running, recording to %1</source>
+        <translation>実行中、%1 に記録しています</translation>
+    </message>
+    <message>
+        <source>Run failed: %1</source>
+        <translation>実行に失敗しました：%1</translation>
+    </message>
+    <message>
+        <source>Run finished; recorded in %1</source>
+        <translation>実行が終了しました。%1 に記録しました</translation>
+    </message>
+    <message>
+        <source>Connecting…</source>
+        <translation>接続しています…</translation>
+    </message>
+    <message>
+        <source>Opening %1…</source>
+        <translation>%1 を開いています…</translation>
+    </message>
+    <message>
+        <source>Choose Spin or Orbit to start a run; Manual follows the sliders.</source>
+        <translation>実行を開始するには「回転」か「軌道」を選んでください。「手動」はスライダーに従います。</translation>
+    </message>
+    <message>
+        <source>Starting as soon as the hand and the fit are ready…</source>
+        <translation>ハンドとフィットの準備ができしだい開始します…</translation>
+    </message>
+    <message>
+        <source>Cannot start: %1</source>
+        <translation>開始できません：%1</translation>
+    </message>
+    <message>
+        <source>ballcloth — ball on cloth bench</source>
+        <translation>ballcloth — 布上ボール実験台</translation>
+    </message>
+    <message>
+        <source>Manual</source>
+        <translation>手動</translation>
+    </message>
+    <message>
+        <source>Spin</source>
+        <translation>回転</translation>
+    </message>
+    <message>
+        <source>Orbit</source>
+        <translation>軌道</translation>
+    </message>
+    <message>
+        <source>Connection</source>
+        <translation>接続</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>パラメータ</translation>
+    </message>
+    <message>
+        <source>Control</source>
+        <translation>操作</translation>
+    </message>
+    <message>
+        <source>Replay</source>
+        <translation>再生</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>ファイル(&amp;F)</translation>
+    </message>
+    <message>
+        <source>&amp;Hand</source>
+        <translation>ハンド(&amp;H)</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>表示(&amp;V)</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>ヘルプ(&amp;H)</translation>
+    </message>
+    <message>
+        <source>&amp;Open session…</source>
+        <translation>セッションを開く(&amp;O)…</translation>
+    </message>
+    <message>
+        <source>&amp;Export plots as CSV…</source>
+        <translation>プロットを CSV に書き出す(&amp;E)…</translation>
+    </message>
+    <message>
+        <source>Save 3-D view as &amp;PNG…</source>
+        <translation>3D ビューを PNG で保存(&amp;P)…</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>終了(&amp;Q)</translation>
+    </message>
+    <message>
+        <source>Connect &amp;simulated hand</source>
+        <translation>シミュレーションハンドに接続(&amp;S)</translation>
+    </message>
+    <message>
+        <source>&amp;Disconnect</source>
+        <translation>切断(&amp;D)</translation>
+    </message>
+    <message>
+        <source>&amp;Start</source>
+        <translation>開始(&amp;S)</translation>
+    </message>
+    <message>
+        <source>S&amp;top</source>
+        <translation>停止(&amp;T)</translation>
+    </message>
+    <message>
+        <source>&amp;Emergency stop</source>
+        <translation>非常停止(&amp;E)</translation>
+    </message>
+    <message>
+        <source>&amp;Reset 3-D view</source>
+        <translation>3D ビューをリセット(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Pause plots</source>
+        <translation>プロットを一時停止(&amp;P)</translation>
+    </message>
+    <message>
+        <source>Replay: play / pause</source>
+        <translation>再生：再生／一時停止</translation>
+    </message>
+    <message>
+        <source>&amp;About ballcloth</source>
+        <translation>ballcloth について(&amp;A)</translation>
+    </message>
+    <message>
+        <source>Running</source>
+        <translation>実行中</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::widgets::ManualPanel</name>
+    <message>
+        <source>Contact point Xc = (%1, %2) mm, |Xc| = %3 mm</source>
+        <translation>接触点 Xc = (%1, %2) mm、|Xc| = %3 mm</translation>
+    </message>
+    <message>
+        <source>Ball centre height zG = %1 mm</source>
+        <translation>ボール中心の高さ zG = %1 mm</translation>
+    </message>
+    <message numerus="yes">
+        <source>Equilibrium found (%n iteration(s))</source>
+        <translation><numerusform>平衡が見つかりました（反復 %n 回）</numerusform></translation>
+    </message>
+    <message>
+        <source>Contact point Xc = —</source>
+        <translation>接触点 Xc = —</translation>
+    </message>
+    <message>
+        <source>Ball centre height zG = —</source>
+        <translation>ボール中心の高さ zG = —</translation>
+    </message>
+    <message>
+        <source>No equilibrium: %1</source>
+        <translation>平衡なし：%1</translation>
+    </message>
+    <message>
+        <source>z1 (front left)</source>
+        <translation>z1（左前）</translation>
+    </message>
+    <message>
+        <source>z2 (front right)</source>
+        <translation>z2（右前）</translation>
+    </message>
+    <message>
+        <source>Fingertip height. Arrow keys and the wheel move 0.1 mm, Page Up/Down 1 mm; double-click sets 0.</source>
+        <translation>指先の高さ。矢印キーとホイールで 0.1 mm、Page Up/Down で 1 mm 動きます。ダブルクリックで 0 に戻ります。</translation>
+    </message>
+    <message>
+        <source>Arrow keys / wheel: 0.1 mm steps. Double-click a control to zero it.</source>
+        <translation>矢印キー／ホイール：0.1 mm 刻み。ダブルクリックで 0 に戻ります。</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::widgets::OrbitPanel</name>
+    <message>
+        <source>Repeats every %1 s</source>
+        <translation>%1 秒ごとに繰り返し</translation>
+    </message>
+    <message>
+        <source>Direction φ</source>
+        <translation>方向 φ</translation>
+    </message>
+    <message>
+        <source>Aspect η (Y/X)</source>
+        <translation>縦横比 η (Y/X)</translation>
+    </message>
+    <message>
+        <source>Frequency ratio κ</source>
+        <translation>周波数比 κ</translation>
+    </message>
+    <message>
+        <source>(no shape parameter)</source>
+        <translation>（形状パラメータなし）</translation>
+    </message>
+    <message>
+        <source>Line</source>
+        <translation>直線</translation>
+    </message>
+    <message>
+        <source>Ellipse</source>
+        <translation>楕円</translation>
+    </message>
+    <message>
+        <source>Lissajous</source>
+        <translation>リサジュー</translation>
+    </message>
+    <message>
+        <source>Circle</source>
+        <translation>円</translation>
+    </message>
+    <message>
+        <source>Shape</source>
+        <translation>形状</translation>
+    </message>
+    <message>
+        <source>Paper&apos;s values</source>
+        <translation>論文の値</translation>
+    </message>
+    <message>
+        <source>Amplitude</source>
+        <translation>振幅</translation>
+    </message>
+    <message>
+        <source>Frequency f</source>
+        <translation>周波数 f</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::widgets::OrbitPlot</name>
+    <message>
+        <source>Wheel: zoom. Double-click: automatic range.</source>
+        <translation>ホイール：ズーム。ダブルクリック：自動範囲。</translation>
+    </message>
+    <message>
+        <source>Contact point orbit</source>
+        <translation>接触点の軌道</translation>
+    </message>
+    <message>
+        <source> (paused)</source>
+        <translation>（一時停止中）</translation>
+    </message>
+    <message>
+        <source>Xc (mm)</source>
+        <translation>Xc (mm)</translation>
+    </message>
+    <message>
+        <source>Yc (mm)</source>
+        <translation>Yc (mm)</translation>
+    </message>
+    <message>
+        <source>reference Xcr</source>
+        <translation>目標 Xcr</translation>
+    </message>
+    <message>
+        <source>measured Xce</source>
+        <translation>計測 Xce</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::widgets::ParametersPanel</name>
+    <message>
+        <source>Not a usable geometry: %1</source>
+        <translation>使用できない形状です：%1</translation>
+    </message>
+    <message>
+        <source>Fitting k and B for a = %1 mm, R = %2 mm…</source>
+        <translation>a = %1 mm、R = %2 mm の k と B をフィット中…</translation>
+    </message>
+    <message>
+        <source>Fit failed: %1</source>
+        <translation>フィットに失敗しました：%1</translation>
+    </message>
+    <message>
+        <source>k = %1
+B = [[%2, %3], [%4, %5]]
+RMSE %6 mm over %7 of %8 inputs (%9 s)</source>
+        <translation>k = %1
+B = [[%2, %3], [%4, %5]]
+RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
+    </message>
+    <message>
+        <source>Load calibration</source>
+        <translation>キャリブレーションを読み込む</translation>
+    </message>
+    <message>
+        <source>Calibration (*.json)</source>
+        <translation>キャリブレーション (*.json)</translation>
+    </message>
+    <message>
+        <source>Could not load %1: %2</source>
+        <translation>%1 を読み込めませんでした：%2</translation>
+    </message>
+    <message>
+        <source>Loaded %1</source>
+        <translation>%1 を読み込みました</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>保存されていません：%1</translation>
+    </message>
+    <message>
+        <source>Save calibration</source>
+        <translation>キャリブレーションを保存</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 を保存しました</translation>
+    </message>
+    <message>
+        <source>Could not save %1: %2</source>
+        <translation>%1 を保存できませんでした：%2</translation>
+    </message>
+    <message>
+        <source>Geometry</source>
+        <translation>形状</translation>
+    </message>
+    <message>
+        <source>Fingertip spacing a</source>
+        <translation>指先間隔 a</translation>
+    </message>
+    <message>
+        <source>Cloth side A</source>
+        <translation>布の辺 A</translation>
+    </message>
+    <message>
+        <source>Ball radius R</source>
+        <translation>ボール半径 R</translation>
+    </message>
+    <message>
+        <source>Linear map Xc = k B u</source>
+        <translation>線形写像 Xc = k B u</translation>
+    </message>
+    <message>
+        <source>Servo calibration</source>
+        <translation>サーボのキャリブレーション</translation>
+    </message>
+    <message>
+        <source>Zero (ticks)</source>
+        <translation>ゼロ点（tick）</translation>
+    </message>
+    <message>
+        <source>Sign</source>
+        <translation>符号</translation>
+    </message>
+    <message>
+        <source>mm per tick</source>
+        <translation>mm/tick</translation>
+    </message>
+    <message>
+        <source>Finger 1</source>
+        <translation>指 1</translation>
+    </message>
+    <message>
+        <source>Finger 2</source>
+        <translation>指 2</translation>
+    </message>
+    <message>
+        <source>Load…</source>
+        <translation>読み込み…</translation>
+    </message>
+    <message>
+        <source>Save…</source>
+        <translation>保存…</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::widgets::ReplayTimeline</name>
+    <message>
+        <source>Pause (Space)</source>
+        <translation>一時停止（Space）</translation>
+    </message>
+    <message>
+        <source>Play (Space)</source>
+        <translation>再生（Space）</translation>
+    </message>
+    <message>
+        <source>Step back one sample</source>
+        <translation>1 サンプル戻る</translation>
+    </message>
+    <message>
+        <source>Step forward one sample</source>
+        <translation>1 サンプル進む</translation>
+    </message>
+    <message>
+        <source>Seek</source>
+        <translation>シーク</translation>
+    </message>
+    <message>
+        <source>Playback speed</source>
+        <translation>再生速度</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::widgets::RunControl</name>
+    <message>
+        <source>Start</source>
+        <translation>開始</translation>
+    </message>
+    <message>
+        <source>Start the selected mode (F5)</source>
+        <translation>選択したモードを開始（F5）</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>停止</translation>
+    </message>
+    <message>
+        <source>Stop the run and hold the fingertips where they are (Shift+F5)</source>
+        <translation>実行を停止し、指先をその位置に保持（Shift+F5）</translation>
+    </message>
+    <message>
+        <source>Torque off</source>
+        <translation>トルクオフ</translation>
+    </message>
+    <message>
+        <source>Torque on</source>
+        <translation>トルクオン</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP (Esc)</source>
+        <translation>非常停止（Esc）</translation>
+    </message>
+    <message>
+        <source>Torque off at once. The hand stays stopped until you reset.</source>
+        <translation>ただちにトルクを切ります。リセットするまでハンドは停止したままです。</translation>
+    </message>
+    <message>
+        <source>Reset stop</source>
+        <translation>停止を解除</translation>
+    </message>
+    <message>
+        <source>Emergency stop: torque OFF</source>
+        <translation>非常停止：トルク オフ</translation>
+    </message>
+    <message>
+        <source>Not connected</source>
+        <translation>未接続</translation>
+    </message>
+    <message>
+        <source>Torque ON</source>
+        <translation>トルク オン</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::widgets::SpinPanel</name>
+    <message>
+        <source>Waiting for the fitted map (k, B) of this geometry…</source>
+        <translation>この形状のフィット結果（k, B）を待っています…</translation>
+    </message>
+    <message>
+        <source>No plan: %1</source>
+        <translation>計画なし：%1</translation>
+    </message>
+    <message>
+        <source>Circle radius C</source>
+        <translation>円の半径 C</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <source>Finger amplitude P1, P2</source>
+        <translation>指の振幅 P1, P2</translation>
+    </message>
+    <message>
+        <source>%1, %2 mm</source>
+        <translation>%1, %2 mm</translation>
+    </message>
+    <message>
+        <source>Phases</source>
+        <translation>位相</translation>
+    </message>
+    <message>
+        <source>%1°, %2°</source>
+        <translation>%1°, %2°</translation>
+    </message>
+    <message>
+        <source>Predicted angle per cycle</source>
+        <translation>1 周期あたりの予測回転角</translation>
+    </message>
+    <message>
+        <source>%1°</source>
+        <translation>%1°</translation>
+    </message>
+    <message>
+        <source>Axis tilt from vertical</source>
+        <translation>回転軸の鉛直からの傾き</translation>
+    </message>
+    <message>
+        <source>P = %1 mm exceeds the travel of ±%2 mm.</source>
+        <translation>P = %1 mm がストローク ±%2 mm を超えています。</translation>
+    </message>
+    <message>
+        <source>Use f = %1 Hz (lowest that fits)</source>
+        <translation>f = %1 Hz を使う（収まる最小値）</translation>
+    </message>
+    <message>
+        <source>Target spin rate</source>
+        <translation>目標回転速度</translation>
+    </message>
+    <message>
+        <source>Contact frequency f</source>
+        <translation>接触点の周波数 f</translation>
+    </message>
+    <message>
+        <source>Counter-clockwise spin about the vertical, seen from above</source>
+        <translation>上から見て鉛直軸まわりの反時計回りの回転</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::widgets::TimePlot</name>
+    <message>
+        <source>Wheel: zoom time. Drag while paused: pan. Double-click: reset zoom.</source>
+        <translation>ホイール：時間軸ズーム。一時停止中にドラッグ：平行移動。ダブルクリック：ズームをリセット。</translation>
+    </message>
+    <message>
+        <source> (paused)</source>
+        <translation>（一時停止中）</translation>
+    </message>
+    <message>
+        <source>t (s)</source>
+        <translation>t (s)</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::widgets::TimePlots</name>
+    <message>
+        <source>Xc</source>
+        <translation>Xc</translation>
+    </message>
+    <message>
+        <source>Xc (mm)</source>
+        <translation>Xc (mm)</translation>
+    </message>
+    <message>
+        <source>reference</source>
+        <translation>目標</translation>
+    </message>
+    <message>
+        <source>measured</source>
+        <translation>計測</translation>
+    </message>
+    <message>
+        <source>Yc</source>
+        <translation>Yc</translation>
+    </message>
+    <message>
+        <source>Yc (mm)</source>
+        <translation>Yc (mm)</translation>
+    </message>
+    <message>
+        <source>Spin rate</source>
+        <translation>回転速度</translation>
+    </message>
+    <message>
+        <source>rate (deg/s)</source>
+        <translation>速度 (deg/s)</translation>
+    </message>
+    <message>
+        <source>target</source>
+        <translation>目標</translation>
+    </message>
+    <message>
+        <source>Ball orientation</source>
+        <translation>ボールの姿勢</translation>
+    </message>
+    <message>
+        <source>angle (deg)</source>
+        <translation>角度 (deg)</translation>
+    </message>
+    <message>
+        <source>roll</source>
+        <translation>ロール</translation>
+    </message>
+    <message>
+        <source>pitch</source>
+        <translation>ピッチ</translation>
+    </message>
+    <message>
+        <source>yaw</source>
+        <translation>ヨー</translation>
+    </message>
+    <message>
+        <source>plots disagree on the visible samples (%1 vs %2 rows)</source>
+        <translation>表示中のサンプル数がプロット間で一致しません（%1 行と %2 行）</translation>
+    </message>
+</context>
+</TS>
