@@ -81,7 +81,8 @@ std::vector<SyncReadReply> BusClient::transact(const Bytes& packet,
     }
     const auto deadline = Clock::now() + options_.timeout;
     while (std::find(answered.begin(), answered.end(), false) != answered.end()) {
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
       if (left.count() <= 0) break;
       const IoResult r = transport_->read(buffer, left);
       if (!r.ok()) {
@@ -107,7 +108,8 @@ std::vector<SyncReadReply> BusClient::transact(const Bytes& packet,
         reply.status = {BusError::kNone, res.packet.id, res.packet.error, {}};
         if (statusErrorCode(res.packet.error) != StatusErrorCode::kNone) {
           reply.status.error = BusError::kServoError;
-          reply.status.message = servoName(res.packet.id) + ": " + describeStatusError(res.packet.error);
+          reply.status.message =
+              servoName(res.packet.id) + ": " + describeStatusError(res.packet.error);
         } else if (expectedParams >= 0 &&
                    res.packet.params.size() != static_cast<std::size_t>(expectedParams)) {
           reply.status.error = BusError::kBadReply;
@@ -116,7 +118,8 @@ std::vector<SyncReadReply> BusClient::transact(const Bytes& packet,
                                  std::to_string(expectedParams);
         } else {
           if (hasHardwareAlert(res.packet.error)) {
-            reply.status.message = servoName(res.packet.id) + ": " + describeStatusError(res.packet.error);
+            reply.status.message =
+                servoName(res.packet.id) + ": " + describeStatusError(res.packet.error);
           }
           reply.data = std::move(res.packet.params);
         }
@@ -137,8 +140,7 @@ std::vector<SyncReadReply> BusClient::transact(const Bytes& packet,
                                transport_->path() + ")";
       if (sawCorrupt) {
         reply.status = {BusError::kCorrupt, reply.id, 0,
-                        servoName(reply.id) +
-                            " replied only with corrupted packets" + tail +
+                        servoName(reply.id) + " replied only with corrupted packets" + tail +
                             ": check the cable and connectors, or lower the baud rate"};
       } else {
         reply.status = {BusError::kTimeout, reply.id, 0,
@@ -172,8 +174,9 @@ BusResult<PingReply> BusClient::ping(std::uint8_t id) {
 BusResult<Bytes> BusClient::read(std::uint8_t id, std::uint16_t address, std::uint16_t length) {
   BusResult<Bytes> result;
   if (!validUnicastId(id)) {
-    result.status = invalid(id, "READ needs a servo id 0..252 (a broadcast READ gets no reply), got " +
-                                    std::to_string(id));
+    result.status =
+        invalid(id, "READ needs a servo id 0..252 (a broadcast READ gets no reply), got " +
+                        std::to_string(id));
     return result;
   }
   if (length == 0) {
@@ -225,8 +228,9 @@ BusResult<std::vector<SyncReadReply>> BusClient::syncRead(std::uint16_t address,
     return result;
   }
   for (std::size_t i = 0; i < ids.size(); ++i) {
-    if (!validUnicastId(ids[i]) || std::find(ids.begin(), ids.begin() + static_cast<std::ptrdiff_t>(i),
-                                             ids[i]) != ids.begin() + static_cast<std::ptrdiff_t>(i)) {
+    if (!validUnicastId(ids[i]) ||
+        std::find(ids.begin(), ids.begin() + static_cast<std::ptrdiff_t>(i), ids[i]) !=
+            ids.begin() + static_cast<std::ptrdiff_t>(i)) {
       result.status = invalid(ids[i], "SYNC READ ids must be distinct servo ids 0..252");
       return result;
     }
@@ -254,7 +258,8 @@ BusStatus BusClient::syncWrite(std::uint16_t address, std::uint16_t length,
 BusStatus BusClient::reboot(std::uint8_t id) {
   if (id == kBroadcastId) return sendOnly(rebootPacket(id), id);
   if (!validUnicastId(id)) {
-    return invalid(id, "REBOOT needs a servo id 0..252 or broadcast 254, got " + std::to_string(id));
+    return invalid(id,
+                   "REBOOT needs a servo id 0..252 or broadcast 254, got " + std::to_string(id));
   }
   const std::array<std::uint8_t, 1> ids{id};
   BusStatus status;

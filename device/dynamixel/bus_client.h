@@ -25,12 +25,12 @@ struct BusOptions {
 
 enum class BusError {
   kNone,
-  kTimeout,         // no (complete) status packet in time, after all retries
-  kCorrupt,         // only CRC/stuffing failures, after all retries
-  kTransport,       // the transport failed (closed, unplugged, I/O error)
-  kServoError,      // the servo answered with ERR bits 0..6 set
-  kBadReply,        // a valid packet that does not answer the request (wrong length)
-  kInvalidArgument, // the request itself is impossible (bad id, empty sync list, ...)
+  kTimeout,          // no (complete) status packet in time, after all retries
+  kCorrupt,          // only CRC/stuffing failures, after all retries
+  kTransport,        // the transport failed (closed, unplugged, I/O error)
+  kServoError,       // the servo answered with ERR bits 0..6 set
+  kBadReply,         // a valid packet that does not answer the request (wrong length)
+  kInvalidArgument,  // the request itself is impossible (bad id, empty sync list, ...)
 };
 
 const char* toString(BusError error);
@@ -103,8 +103,9 @@ class BusClient {
   // Sends packet and collects one status per id in expectedIds, each with expectedParams bytes of
   // params (-1: any). Retries the request while an id is missing or corrupt. failure is the first
   // failed reply in id order, ok when every id answered well.
-  std::vector<SyncReadReply> transact(const Bytes& packet, std::span<const std::uint8_t> expectedIds,
-                                      int expectedParams, BusStatus& failure);
+  std::vector<SyncReadReply> transact(const Bytes& packet,
+                                      std::span<const std::uint8_t> expectedIds, int expectedParams,
+                                      BusStatus& failure);
   BusStatus sendOnly(const Bytes& packet, std::uint8_t id);
   BusStatus transportFailure(std::uint8_t id, TransportError error, const char* doing);
 

@@ -69,7 +69,8 @@ std::optional<std::string> validate(const FingertipCalibration& c) {
     if (!std::isfinite(f.mmPerTick) || f.mmPerTick <= 0.0) {
       return where + "mm per tick must be a positive number";
     }
-    if (f.zeroTicks < 0 || f.zeroTicks > kMaxPositionTicks) return where + "zero ticks must be 0..4095";
+    if (f.zeroTicks < 0 || f.zeroTicks > kMaxPositionTicks)
+      return where + "zero ticks must be 0..4095";
   }
   if (c.fingers[0].servoId == c.fingers[1].servoId) {
     return "both fingers use servo id " + std::to_string(c.fingers[0].servoId);
@@ -99,7 +100,8 @@ CalibrationLoad parseCalibrationJson(std::string_view text) {
                    "\")");
   }
   const auto version = j.find("version");
-  if (version == j.end() || !version->is_number_integer() || version->get<std::int64_t>() != kVersion) {
+  if (version == j.end() || !version->is_number_integer() ||
+      version->get<std::int64_t>() != kVersion) {
     return failure("unsupported calibration version (this program reads version " +
                    std::to_string(kVersion) + ")");
   }

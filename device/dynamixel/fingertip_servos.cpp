@@ -131,13 +131,13 @@ BusStatus FingertipServos::writePositionLimits(double zMinMm, double zMaxMm) {
   }
   if (BusStatus s = setTorque(false); !s.ok()) return s;
   for (std::size_t i = 0; i < 2; ++i) {
-    if (BusStatus s = bus_.write(ids()[i], reg::kMinPositionLimit,
-                                 static_cast<std::uint32_t>(limits[i][0]));
+    if (BusStatus s =
+            bus_.write(ids()[i], reg::kMinPositionLimit, static_cast<std::uint32_t>(limits[i][0]));
         !s.ok()) {
       return s;
     }
-    if (BusStatus s = bus_.write(ids()[i], reg::kMaxPositionLimit,
-                                 static_cast<std::uint32_t>(limits[i][1]));
+    if (BusStatus s =
+            bus_.write(ids()[i], reg::kMaxPositionLimit, static_cast<std::uint32_t>(limits[i][1]));
         !s.ok()) {
       return s;
     }

@@ -1,8 +1,9 @@
 // FingertipServos: the driver for the two slider servos that raise and lower fingertips 1 and 2
-// (docs/hardware.md). Both goals go out in one SYNC WRITE and both present positions come back in one
-// SYNC READ, so the two fingers are commanded and sampled together; heights are in mm through the
-// per-finger calibration. The driver does not enforce travel limits in software (the hand's safety
-// layer does); writePositionLimits() programs the same limits into the servos as a second line.
+// (docs/hardware.md). Both goals go out in one SYNC WRITE and both present positions come back in
+// one SYNC READ, so the two fingers are commanded and sampled together; heights are in mm through
+// the per-finger calibration. The driver does not enforce travel limits in software (the hand's
+// safety layer does); writePositionLimits() programs the same limits into the servos as a second
+// line.
 #pragma once
 
 #include <Eigen/Core>

@@ -62,7 +62,8 @@ bool PacketParser::headerPlausible(std::size_t at) const {
   }
   if (avail > kInstructionAt) {
     const std::uint8_t inst = buffer_[at + kInstructionAt];
-    if (direction_ == Direction::kStatus ? inst != instruction::kStatus : !isKnownInstruction(inst)) {
+    if (direction_ == Direction::kStatus ? inst != instruction::kStatus
+                                         : !isKnownInstruction(inst)) {
       return false;
     }
   }
@@ -73,7 +74,8 @@ bool PacketParser::step(std::vector<ParseResult>& out) {
   // 1. Find the next FF FF FD; keep a trailing FF or FF FF that may be the start of one.
   const std::size_t end = buffer_.size();
   std::size_t p = start_;
-  while (p + 3 <= end && !(buffer_[p] == 0xFF && buffer_[p + 1] == 0xFF && buffer_[p + 2] == 0xFD)) {
+  while (p + 3 <= end &&
+         !(buffer_[p] == 0xFF && buffer_[p + 1] == 0xFF && buffer_[p + 2] == 0xFD)) {
     ++p;
   }
   if (p + 3 > end) {
@@ -102,7 +104,8 @@ bool PacketParser::step(std::vector<ParseResult>& out) {
 
   // 3. CRC over the stuffed bytes, then unstuff.
   const std::span<const std::uint8_t> packet(buffer_.data() + p, total);
-  const std::uint16_t received = static_cast<std::uint16_t>(packet[total - 2] | (packet[total - 1] << 8));
+  const std::uint16_t received =
+      static_cast<std::uint16_t>(packet[total - 2] | (packet[total - 1] << 8));
   ParseResult result;
   result.packet.id = packet[kIdAt];
   result.packet.instruction = packet[kInstructionAt];

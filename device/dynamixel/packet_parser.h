@@ -1,10 +1,10 @@
 // PacketParser: a pure, streaming receiver for Dynamixel Protocol 2.0 packets, fed byte chunks of
 // any size (one byte at a time works). It is the "robust receiver" of docs/hardware.md: it searches
 // for FF FF FD 00, rejects impossible headers (reserved byte != 0, ID > 252 (broadcast 0xFE is only
-// possible for instructions), LEN < minimum or > 1024, an instruction byte that this direction cannot
-// carry) by dropping one byte and searching again, waits for the full length, checks the CRC over
-// the stuffed bytes and then removes the stuffing. A packet that fails the CRC or the stuffing is
-// reported as an error result and the search restarts one byte after its start, so a real packet
+// possible for instructions), LEN < minimum or > 1024, an instruction byte that this direction
+// cannot carry) by dropping one byte and searching again, waits for the full length, checks the CRC
+// over the stuffed bytes and then removes the stuffing. A packet that fails the CRC or the stuffing
+// is reported as an error result and the search restarts one byte after its start, so a real packet
 // hiding behind a false header is still found.
 //
 // A bus master parses statuses (Direction::kStatus); a simulated servo parses instructions
@@ -29,8 +29,8 @@ struct Packet {
 
 enum class ParseError {
   kNone,
-  kCrcMismatch,   // header and length plausible, CRC wrong
-  kBadStuffing,   // CRC right, but FF FF FD inside the packet was not stuffed
+  kCrcMismatch,  // header and length plausible, CRC wrong
+  kBadStuffing,  // CRC right, but FF FF FD inside the packet was not stuffed
 };
 
 struct ParseResult {

@@ -1,8 +1,8 @@
 // FakeTransport: an in-memory Transport for unit tests. Input is scripted as chunks (a read returns
-// at most one chunk, so tests control how a stream is split), output is captured per write call, and
-// errors, stalls and unplugging can be injected. A responder hook lets a test play the device: it is
-// called after every write with the bytes written and may queue a reply. Thread-safe: another thread
-// may push input while a read waits for it.
+// at most one chunk, so tests control how a stream is split), output is captured per write call,
+// and errors, stalls and unplugging can be injected. A responder hook lets a test play the device:
+// it is called after every write with the bytes written and may queue a reply. Thread-safe: another
+// thread may push input while a read waits for it.
 #pragma once
 
 #include <condition_variable>

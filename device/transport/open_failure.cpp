@@ -37,9 +37,10 @@ TransportStatus openFailure(const std::string& path, int errnoValue) {
     case ENODEV:
     case ENXIO:
       return {TransportError::kNotFound,
-              path + " does not exist: check that the device is plugged in and powered, and the "
-                     "port name (ls /dev/ttyUSB* /dev/ttyACM* /dev/rfcomm*); after a replug the "
-                     "port may have a new name"};
+              path +
+                  " does not exist: check that the device is plugged in and powered, and the "
+                  "port name (ls /dev/ttyUSB* /dev/ttyACM* /dev/rfcomm*); after a replug the "
+                  "port may have a new name"};
     case EACCES:
     case EPERM:
       return {TransportError::kPermissionDenied,
@@ -49,21 +50,23 @@ TransportStatus openFailure(const std::string& path, int errnoValue) {
     case EBUSY:
     case EWOULDBLOCK:
       return {TransportError::kBusy,
-              path + " is busy: another program holds it open with an exclusive lock (another "
-                     "ballcloth, a serial monitor, ModemManager); close it, `fuser " +
+              path +
+                  " is busy: another program holds it open with an exclusive lock (another "
+                  "ballcloth, a serial monitor, ModemManager); close it, `fuser " +
                   path + "` shows which process"};
     case ENOTTY:
     case EINVAL:
       return {TransportError::kNotSerialDevice,
-              path + " is not a serial device: choose a serial port (/dev/ttyUSB*, /dev/ttyACM*, "
-                     "/dev/rfcomm*) or a pseudo-terminal"};
+              path +
+                  " is not a serial device: choose a serial port (/dev/ttyUSB*, /dev/ttyACM*, "
+                  "/dev/rfcomm*) or a pseudo-terminal"};
     default:
       return {TransportError::kIo, "cannot open " + path + ": " + std::strerror(errnoValue)};
   }
 }
 
 TransportStatus checkPortPath(const std::string& path) {
-  struct stat st{};
+  struct stat st {};
   if (::stat(path.c_str(), &st) != 0) return openFailure(path, errno);
   if (!S_ISCHR(st.st_mode)) return openFailure(path, ENOTTY);
   return {};

@@ -22,7 +22,7 @@ bool isPseudoTerminal(const std::string& path) {
   const std::filesystem::path resolved = std::filesystem::canonical(path, ec);
   if (ec) return false;
   if (resolved.string().rfind("/dev/pts/", 0) == 0) return true;
-  struct stat st{};
+  struct stat st {};
   if (::stat(resolved.c_str(), &st) != 0 || !S_ISCHR(st.st_mode)) return false;
   const unsigned major = ::major(st.st_rdev);
   return major >= kPtySlaveMajorFirst && major <= kPtySlaveMajorLast;

@@ -14,7 +14,7 @@ struct PortInfo {
   std::string path;         // /dev/ttyUSB0
   std::string description;  // libserialport's human description
   PortKind kind = PortKind::kUnknown;
-  int usbVid = -1;          // -1 when not USB
+  int usbVid = -1;  // -1 when not USB
   int usbPid = -1;
   std::string serialNumber;  // USB serial number, empty when unknown
   std::string manufacturer;

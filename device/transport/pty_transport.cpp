@@ -104,8 +104,8 @@ TransportStatus PtyTransport::setBaud(int baud) {
   termios tio{};
   if (::tcgetattr(fd_, &tio) != 0 || ::cfsetispeed(&tio, speed) != 0 ||
       ::cfsetospeed(&tio, speed) != 0 || ::tcsetattr(fd_, TCSANOW, &tio) != 0) {
-    return {TransportError::kIo,
-            "cannot set " + std::to_string(baud) + " baud on " + path_ + ": " + std::strerror(errno)};
+    return {TransportError::kIo, "cannot set " + std::to_string(baud) + " baud on " + path_ + ": " +
+                                     std::strerror(errno)};
   }
   baud_ = baud;
   return {};
@@ -138,7 +138,8 @@ IoResult PtyTransport::write(std::span<const std::uint8_t> bytes) {
       if (errno == EIO || errno == ENXIO || errno == ENODEV) {
         return {done, fail(TransportError::kDisconnected, disconnectedMessage(path_))};
       }
-      return {done, fail(TransportError::kIo, "write to " + path_ + " failed: " + std::strerror(errno))};
+      return {done,
+              fail(TransportError::kIo, "write to " + path_ + " failed: " + std::strerror(errno))};
     }
     pollfd pfd{fd_, POLLOUT, 0};
     const int left = remainingMs(deadline);
@@ -174,7 +175,8 @@ IoResult PtyTransport::read(std::span<std::uint8_t> buffer, std::chrono::millise
       if (errno == EIO || errno == ENXIO || errno == ENODEV) {
         return {0, fail(TransportError::kDisconnected, disconnectedMessage(path_))};
       }
-      return {0, fail(TransportError::kIo, "read from " + path_ + " failed: " + std::strerror(errno))};
+      return {0,
+              fail(TransportError::kIo, "read from " + path_ + " failed: " + std::strerror(errno))};
     }
     pollfd pfd{fd_, POLLIN, 0};
     const int left = remainingMs(deadline);
@@ -182,7 +184,8 @@ IoResult PtyTransport::read(std::span<std::uint8_t> buffer, std::chrono::millise
     const int ready = ::poll(&pfd, 1, left);
     if (ready < 0 && errno == EINTR) continue;
     if (ready < 0) {
-      return {0, fail(TransportError::kIo, "poll on " + path_ + " failed: " + std::strerror(errno))};
+      return {0,
+              fail(TransportError::kIo, "poll on " + path_ + " failed: " + std::strerror(errno))};
     }
     if (ready == 0) return {};
     if ((pfd.revents & POLLIN) == 0 && (pfd.revents & (POLLHUP | POLLERR | POLLNVAL))) {

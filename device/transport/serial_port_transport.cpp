@@ -53,8 +53,9 @@ TransportStatus SerialPortTransport::open(int baud) {
   if (TransportStatus pre = checkPortPath(path_); !pre.ok()) return pre;
   if (isPseudoTerminal(path_)) {  // lookup or the modem-control ioctls would fail (hardware.md)
     return {TransportError::kNotSerialDevice,
-            path_ + " is a pseudo-terminal, which libserialport cannot open: open it with "
-                    "makeTransport(), which picks the pty transport"};
+            path_ +
+                " is a pseudo-terminal, which libserialport cannot open: open it with "
+                "makeTransport(), which picks the pty transport"};
   }
   auto port = std::make_unique<Port>();
   if (sp_get_port_by_name(path_.c_str(), &port->port) != SP_OK) {
@@ -139,11 +140,10 @@ IoResult SerialPortTransport::read(std::span<std::uint8_t> buffer,
   if (!port_) return {0, TransportError::kNotOpen};
   if (buffer.empty()) return {};
   // sp_blocking_read_next treats 0 as "wait forever"; a zero timeout is a poll.
-  const sp_return r =
-      timeout.count() <= 0
-          ? sp_nonblocking_read(port_->port, buffer.data(), buffer.size())
-          : sp_blocking_read_next(port_->port, buffer.data(), buffer.size(),
-                                  static_cast<unsigned>(timeout.count()));
+  const sp_return r = timeout.count() <= 0
+                          ? sp_nonblocking_read(port_->port, buffer.data(), buffer.size())
+                          : sp_blocking_read_next(port_->port, buffer.data(), buffer.size(),
+                                                  static_cast<unsigned>(timeout.count()));
   if (r < 0) {
     const int err = lastErrno(r);
     if (err == EIO || err == ENXIO || err == ENODEV || gone(path_)) {

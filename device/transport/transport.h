@@ -1,11 +1,11 @@
 // The byte Transport seam: moves bytes to and from one serial link and nothing else. Framing and
-// parsing live in separate pure classes (device/dynamixel, device/witmotion), so protocol code never
-// knows whether it talks to a real port (SerialPortTransport, libserialport), a pseudo-terminal
-// (PtyTransport, POSIX termios; libserialport cannot open ptys, see docs/hardware.md) or the
-// in-memory FakeTransport of the unit tests.
+// parsing live in separate pure classes (device/dynamixel, device/witmotion), so protocol code
+// never knows whether it talks to a real port (SerialPortTransport, libserialport), a
+// pseudo-terminal (PtyTransport, POSIX termios; libserialport cannot open ptys, see
+// docs/hardware.md) or the in-memory FakeTransport of the unit tests.
 //
-// Threading: one thread may read while another writes (the OS allows it on a file descriptor and the
-// fake locks); open(), setBaud() and close() must not race with read() or write().
+// Threading: one thread may read while another writes (the OS allows it on a file descriptor and
+// the fake locks); open(), setBaud() and close() must not race with read() or write().
 #pragma once
 
 #include <chrono>

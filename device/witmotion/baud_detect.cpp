@@ -34,12 +34,13 @@ BaudDetectResult detectBaud(Transport& transport, std::span<const int> rates,
     const auto deadline = Clock::now() + options.listenPerRate;
     int seen = 0;
     while (seen < options.framesNeeded) {
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
       if (left.count() <= 0) break;
       const IoResult r = transport.read(buffer, left);
       if (!r.ok()) {
-        result.error = "cannot detect the IMU baud rate: reading " + transport.path() + " failed (" +
-                       toString(r.error) + ")";
+        result.error = "cannot detect the IMU baud rate: reading " + transport.path() +
+                       " failed (" + toString(r.error) + ")";
         return result;
       }
       frames.clear();

@@ -1,7 +1,7 @@
 // WitMotion baud-rate auto-detection through the Transport interface: for each candidate rate,
-// switch the open transport to it, discard what arrived before, listen for a short window and accept
-// the rate when the FrameParser sees enough checksum-valid frames. At a wrong rate the bytes are
-// garbage, so an 8-bit sum passing by chance on several consecutive frames is very unlikely.
+// switch the open transport to it, discard what arrived before, listen for a short window and
+// accept the rate when the FrameParser sees enough checksum-valid frames. At a wrong rate the bytes
+// are garbage, so an 8-bit sum passing by chance on several consecutive frames is very unlikely.
 #pragma once
 
 #include <chrono>

@@ -32,7 +32,8 @@ Command outputRateCommand(OutputRate rate) {
 }
 
 std::optional<OutputRate> outputRateForHz(int frequency) {
-  for (OutputRate r : {OutputRate::k10Hz, OutputRate::k50Hz, OutputRate::k100Hz, OutputRate::k200Hz}) {
+  for (OutputRate r :
+       {OutputRate::k10Hz, OutputRate::k50Hz, OutputRate::k100Hz, OutputRate::k200Hz}) {
     if (hz(r) == frequency) return r;
   }
   return std::nullopt;

@@ -10,7 +10,7 @@ std::int16_t toRaw(double value, double fullScale) {
   const double raw = std::round(value / fullScale * 32768.0);
   if (!(raw == raw)) return 0;  // NaN
   return static_cast<std::int16_t>(std::clamp(raw, double{std::numeric_limits<std::int16_t>::min()},
-                                               double{std::numeric_limits<std::int16_t>::max()}));
+                                              double{std::numeric_limits<std::int16_t>::max()}));
 }
 
 FrameBytes encodeFrame(std::uint8_t type, const std::array<std::int16_t, 4>& raw) {

@@ -28,7 +28,10 @@ std::vector<Frame> FrameParser::feed(std::span<const std::uint8_t> bytes) {
   return out;
 }
 
-void FrameParser::reset() { size_ = 0; }
+void FrameParser::reset() {
+  size_ = 0;
+  discarding_ = false;
+}
 
 void FrameParser::discardOne() {
   ++stats_.discardedBytes;

@@ -1,6 +1,7 @@
-// Throughput of the wire parsers (device/dynamixel/packet_parser.h, device/witmotion/frame_parser.h)
-// in MB/s (bytes_per_second) and frames/s (items_per_second), fed in chunks of the given size:
-// 1 byte (worst case, a byte-wise reader), 64 bytes (a typical USB-serial read), 4096 bytes.
+// Throughput of the wire parsers (device/dynamixel/packet_parser.h,
+// device/witmotion/frame_parser.h) in MB/s (bytes_per_second) and frames/s (items_per_second), fed
+// in chunks of the given size: 1 byte (worst case, a byte-wise reader), 64 bytes (a typical
+// USB-serial read), 4096 bytes.
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -32,7 +33,8 @@ Bytes dxlStream(bool noisy, int& packets) {
     stream.insert(stream.end(), p.begin(), p.end());
     ++packets;
     if (noisy) {
-      for (int n = static_cast<int>(rng() % 6); n > 0; --n) stream.push_back(rng() % 2 ? 0xFF : 0x13);
+      for (int n = static_cast<int>(rng() % 6); n > 0; --n)
+        stream.push_back(rng() % 2 ? 0xFF : 0x13);
     }
   }
   return stream;

@@ -26,8 +26,8 @@ bool same(const ParseResult& a, const ParseResult& b) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
-  const auto direction = (data[0] & 1) ? PacketParser::Direction::kInstruction
-                                       : PacketParser::Direction::kStatus;
+  const auto direction =
+      (data[0] & 1) ? PacketParser::Direction::kInstruction : PacketParser::Direction::kStatus;
   unsigned seed = data[0] | 1u;
   const std::span<const std::uint8_t> stream(data + 1, size - 1);
 
@@ -51,9 +51,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const ParseResult& r : expected) {
     if (!r.ok()) continue;
     using namespace ballcloth::device::dxl;
-    const Bytes rebuilt = direction == PacketParser::Direction::kStatus
-                              ? buildStatus(r.packet.id, r.packet.error, r.packet.params)
-                              : buildInstruction(r.packet.id, r.packet.instruction, r.packet.params);
+    const Bytes rebuilt =
+        direction == PacketParser::Direction::kStatus
+            ? buildStatus(r.packet.id, r.packet.error, r.packet.params)
+            : buildInstruction(r.packet.id, r.packet.instruction, r.packet.params);
     PacketParser again(direction);
     const std::vector<ParseResult> back = again.feed(rebuilt);
     if (back.size() != 1 || !same(back[0], r)) __builtin_trap();

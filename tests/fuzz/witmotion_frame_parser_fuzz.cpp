@@ -35,7 +35,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (s.frames != chunked.stats().frames || s.discardedBytes != chunked.stats().discardedBytes) {
     __builtin_trap();
   }
-  if (s.frames * kFrameSize + s.discardedBytes + whole.buffered() != stream.size()) __builtin_trap();
+  if (s.frames * kFrameSize + s.discardedBytes + whole.buffered() != stream.size())
+    __builtin_trap();
   for (const Frame& f : expected) {
     FrameParser again;
     const std::vector<Frame> back = again.feed(encodeFrame(f.type, f.raw));

@@ -92,7 +92,8 @@ TEST_F(BusClientTest, BroadcastWriteAndRebootAwaitNoReply) {
 }
 
 TEST_F(BusClientTest, BroadcastReadAndBadIdsAreRefusedWithoutSending) {
-  EXPECT_EQ(bus_->read(kBroadcastId, reg::kPresentPosition).status.error, BusError::kInvalidArgument);
+  EXPECT_EQ(bus_->read(kBroadcastId, reg::kPresentPosition).status.error,
+            BusError::kInvalidArgument);
   EXPECT_EQ(bus_->ping(253).status.error, BusError::kInvalidArgument);
   const std::uint8_t dup[] = {1, 1};
   EXPECT_EQ(bus_->syncRead(132, 4, dup).status.error, BusError::kInvalidArgument);

@@ -33,13 +33,11 @@ TEST(Crc16, StandardCheckValueOfCrc16Buypass) {
 
 TEST(Crc16, KnownAnswerVectorsOfHardwareMd) {
   // The last two bytes of each packet are its CRC, low byte first.
-  for (const char* packet : {"FF FF FD 00 01 03 00 01 19 4E",
-                             "FF FF FD 00 01 07 00 55 00 06 04 26 65 5D",
-                             "FF FF FD 00 01 07 00 02 84 00 04 00 1D 15",
-                             "FF FF FD 00 01 08 00 55 00 A6 00 00 00 8C C0",
-                             "FF FF FD 00 01 09 00 03 74 00 00 02 00 00 CA 89",
-                             "FF FF FD 00 01 04 00 55 00 A1 0C",
-                             "FF FF FD 00 FE 09 00 82 84 00 04 00 01 02 CE FA"}) {
+  for (const char* packet :
+       {"FF FF FD 00 01 03 00 01 19 4E", "FF FF FD 00 01 07 00 55 00 06 04 26 65 5D",
+        "FF FF FD 00 01 07 00 02 84 00 04 00 1D 15", "FF FF FD 00 01 08 00 55 00 A6 00 00 00 8C C0",
+        "FF FF FD 00 01 09 00 03 74 00 00 02 00 00 CA 89", "FF FF FD 00 01 04 00 55 00 A1 0C",
+        "FF FF FD 00 FE 09 00 82 84 00 04 00 01 02 CE FA"}) {
     const test::Bytes p = hex(packet);
     const std::uint16_t expected = static_cast<std::uint16_t>(p[p.size() - 2] | (p.back() << 8));
     EXPECT_EQ(crc16(std::span(p).first(p.size() - 2)), expected) << packet;

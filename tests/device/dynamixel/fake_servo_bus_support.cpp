@@ -8,7 +8,8 @@ namespace ballcloth::device::test {
 using namespace dxl;
 
 FakeServoBus::FakeServoBus(FakeTransport& transport) {
-  transport.setResponder([this](FakeTransport& t, std::span<const std::uint8_t> b) { onWrite(t, b); });
+  transport.setResponder(
+      [this](FakeTransport& t, std::span<const std::uint8_t> b) { onWrite(t, b); });
 }
 
 void FakeServoBus::addServo(std::uint8_t id, std::uint16_t modelNumber, std::uint8_t firmware) {
@@ -126,7 +127,8 @@ void FakeServoBus::handle(FakeTransport& t, const Packet& p) {
         const auto address = static_cast<std::uint16_t>(readLe(std::span(prm).first(2)));
         const auto length = static_cast<std::size_t>(readLe(std::span(prm).subspan(2, 2)));
         for (std::size_t i = 4; i + length < prm.size() + 1; i += length + 1) {
-          if (tables_.count(prm[i])) writeAt(prm[i], address, std::span(prm).subspan(i + 1, length));
+          if (tables_.count(prm[i]))
+            writeAt(prm[i], address, std::span(prm).subspan(i + 1, length));
         }
       }
       break;

@@ -1,7 +1,7 @@
 // FakeServoBus: X-series servos played on a FakeTransport for the bus client and driver tests. It
 // answers PING, READ, WRITE, SYNC READ, SYNC WRITE and REBOOT from a byte control table per servo,
-// refuses EEPROM writes with torque on (access error), and misbehaves on request: silence, corrupted
-// CRCs, truncated replies, garbage, byte-at-a-time delivery, a sticky ERR byte.
+// refuses EEPROM writes with torque on (access error), and misbehaves on request: silence,
+// corrupted CRCs, truncated replies, garbage, byte-at-a-time delivery, a sticky ERR byte.
 #pragma once
 
 #include <array>

@@ -1,7 +1,6 @@
 #include "device/dynamixel/fingertip_calibration.h"
 
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <filesystem>
@@ -67,8 +66,10 @@ TEST(FingertipCalibration, DamagedInputIsRefusedWithAClearReason) {
       {replace("ballcloth-fingertip-calibration", "something-else"), "not a fingertip calibration"},
       {replace("\"version\": 1", "\"version\": 7"), "unsupported calibration version"},
       {replace("\"sign\": 1", "\"sign\": 2"), "fingers[0].sign must be 1 or -1"},
-      {replace("\"zero_ticks\": 2048", "\"zero_ticks\": 5000"), "fingers[0].zero_ticks must be 0..4095"},
-      {replace("\"zero_ticks\": 2048", "\"zero_ticks\": \"2048\""), "fingers[0].zero_ticks must be an integer"},
+      {replace("\"zero_ticks\": 2048", "\"zero_ticks\": 5000"),
+       "fingers[0].zero_ticks must be 0..4095"},
+      {replace("\"zero_ticks\": 2048", "\"zero_ticks\": \"2048\""),
+       "fingers[0].zero_ticks must be an integer"},
       {replace("\"servo_id\": 2", "\"servo_id\": 1"), "both fingers use servo id 1"},
       {replace("\"servo_id\": 1", "\"id\": 1"), "fingers[0].servo_id is missing"},
   };
@@ -83,7 +84,8 @@ TEST(FingertipCalibration, DamagedInputIsRefusedWithAClearReason) {
   negative.insert(at, "-");
   const CalibrationLoad load = parseCalibrationJson(negative);
   EXPECT_FALSE(load.calibration);
-  EXPECT_NE(load.error.find("mm per tick must be a positive number"), std::string::npos) << load.error;
+  EXPECT_NE(load.error.find("mm per tick must be a positive number"), std::string::npos)
+      << load.error;
 }
 
 TEST(FingertipCalibration, SaveAndLoadFile) {

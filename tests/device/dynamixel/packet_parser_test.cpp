@@ -165,9 +165,10 @@ TEST(PacketParser, UnstuffedHeaderPatternInsidePacketIsAStuffingError) {
 
 TEST(PacketParser, InstructionDirectionParsesRequestsAndBroadcast) {
   PacketParser parser(PacketParser::Direction::kInstruction);
-  const auto results = parser.feed(concat({hex("FF FF FD 00 01 03 00 01 19 4E"),
-                                           kPingReply,  // a status: impossible here, skipped
-                                           hex("FF FF FD 00 FE 09 00 82 84 00 04 00 01 02 CE FA")}));
+  const auto results =
+      parser.feed(concat({hex("FF FF FD 00 01 03 00 01 19 4E"),
+                          kPingReply,  // a status: impossible here, skipped
+                          hex("FF FF FD 00 FE 09 00 82 84 00 04 00 01 02 CE FA")}));
   ASSERT_EQ(results.size(), 2u);
   EXPECT_EQ(results[0].packet.instruction, instruction::kPing);
   EXPECT_EQ(results[1].packet.id, kBroadcastId);

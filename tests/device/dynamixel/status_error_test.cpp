@@ -35,16 +35,21 @@ TEST(StatusError, HardwareAlertAloneAndCombined) {
 }
 
 TEST(HardwareError, EachBitIsNamedAndUnknownBitsAreReported) {
-  EXPECT_NE(describeHardwareError(hardware_error::kInputVoltage).find("voltage"), std::string::npos);
+  EXPECT_NE(describeHardwareError(hardware_error::kInputVoltage).find("voltage"),
+            std::string::npos);
   EXPECT_NE(describeHardwareError(hardware_error::kOverheating).find("overheating"),
             std::string::npos);
-  EXPECT_NE(describeHardwareError(hardware_error::kMotorEncoder).find("encoder"), std::string::npos);
-  EXPECT_NE(describeHardwareError(hardware_error::kElectricalShock).find("shock"), std::string::npos);
+  EXPECT_NE(describeHardwareError(hardware_error::kMotorEncoder).find("encoder"),
+            std::string::npos);
+  EXPECT_NE(describeHardwareError(hardware_error::kElectricalShock).find("shock"),
+            std::string::npos);
   EXPECT_NE(describeHardwareError(hardware_error::kOverload).find("overload"), std::string::npos);
-  const std::string two = describeHardwareError(hardware_error::kOverheating | hardware_error::kOverload);
+  const std::string two =
+      describeHardwareError(hardware_error::kOverheating | hardware_error::kOverload);
   EXPECT_NE(two.find("overheating"), std::string::npos);
   EXPECT_NE(two.find("; overload"), std::string::npos);
-  EXPECT_NE(describeHardwareError(0x42).find("unknown hardware error bits 0x42"), std::string::npos);
+  EXPECT_NE(describeHardwareError(0x42).find("unknown hardware error bits 0x42"),
+            std::string::npos);
 }
 
 }  // namespace

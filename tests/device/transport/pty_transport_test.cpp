@@ -40,8 +40,9 @@ class PtyPair : public ::testing::Test {
     master_ = -1;
   }
   std::string makeLink() {
-    link_ = (std::filesystem::temp_directory_path() / ("ballcloth_pty_" + std::to_string(::getpid())))
-                .string();
+    link_ =
+        (std::filesystem::temp_directory_path() / ("ballcloth_pty_" + std::to_string(::getpid())))
+            .string();
     std::filesystem::create_symlink(slavePath_, link_);
     return link_;
   }
