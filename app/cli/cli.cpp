@@ -22,6 +22,8 @@ int runCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   addInverseCommand(app, action);
   addPlanRotationCommand(app, action);
   addOrbitCommand(app, action);
+  addRunCommand(app, action);
+  addReplayCommand(app, action);
 
   try {
     app.parse(argc, argv);

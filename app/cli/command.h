@@ -32,6 +32,8 @@ void addFitCommand(CLI::App& app, Action& action);
 void addInverseCommand(CLI::App& app, Action& action);
 void addPlanRotationCommand(CLI::App& app, Action& action);
 void addOrbitCommand(CLI::App& app, Action& action);
+void addRunCommand(CLI::App& app, Action& action);
+void addReplayCommand(CLI::App& app, Action& action);
 
 // Parses argv, runs the chosen subcommand and returns the exit status. Never throws.
 int runCli(int argc, const char* const* argv, std::ostream& out, std::ostream& err);

@@ -28,6 +28,7 @@ std::string utcTimestamp(const char* format) {
 // Shortest text that reads back as the same double (std::to_chars), so recorded figures
 // reproduce exactly.
 void appendNumber(std::string& line, double v) {
+  v += 0.0;  // -0 (e.g. -C sin 0) reads as 0
   std::array<char, 32> buf{};
   const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), v);
   line.append(buf.data(), ec == std::errc() ? end : buf.data());
