@@ -18,10 +18,11 @@ namespace {
 
 constexpr std::size_t kMaxQueuedSamples = 200000;  // about 15 min at 200 Hz undrained
 // Per-attempt reply timeout and retries on the servo bus: a lost link shows within
-// linkTimeoutS + 2 x 20 ms of the last good reply.
+// servoTimeoutS + 2 x 20 ms of the last good reply.
 constexpr dxl::BusOptions kBusOptions{std::chrono::milliseconds(20), 1};
 constexpr auto kImuReadTimeout = std::chrono::milliseconds(5);
 constexpr auto kTorqueConfirmTimeout = std::chrono::milliseconds(200);
+constexpr double kMinSampleSpacingS = 1e-4;
 
 std::string portMessage(const char* what, const std::string& path, const std::string& detail) {
   return std::string(what) + " on " + path + ": " + detail;
@@ -126,7 +127,8 @@ std::optional<std::string> validate(const SerialHandOptions& o) {
   if (auto e = validate(o.safety)) return e;
   if (auto e = dxl::validate(o.calibration)) return e;
   if (!(o.servoRateHz >= 1.0 && o.servoRateHz <= 1000.0)) return "servo rate must be 1..1000 Hz";
-  if (!(o.linkTimeoutS > 0.0 && o.linkTimeoutS < 10.0)) return "link timeout must be in (0, 10) s";
+  if (!(o.imuTimeoutS > 0.0 && o.imuTimeoutS < 10.0)) return "IMU timeout must be in (0, 10) s";
+  if (!(o.servoTimeoutS > 0.0 && o.servoTimeoutS < 10.0)) return "servo timeout must be in (0, 10) s";
   if (!(o.reconnectIntervalS > 0.0 && o.reconnectIntervalS < 60.0)) {
     return "reconnect interval must be in (0, 60) s";
   }
@@ -317,14 +319,16 @@ void SerialHand::servoLoop() {
       }
     } else {
       servoTick(now);
+      const double after = timeS();  // a failing tick takes the bus timeouts
       std::lock_guard lock(mutex_);
       if (status_.servoLink == LinkState::kUp) {
-        lastGoodS = now;
-      } else if (status_.servoLink == LinkState::kConnecting && now - lastGoodS > options_.linkTimeoutS) {
+        lastGoodS = after;
+      } else if (status_.servoLink == LinkState::kConnecting &&
+                 after - lastGoodS > options_.servoTimeoutS) {
         noteLoss(status_.servoLink,
                  portMessage("servo bus", options_.ports.servoPort,
-                             "no reply for " + std::to_string(int((now - lastGoodS) * 1000)) + " ms"),
-                 now);
+                             "no reply for " + std::to_string(int((after - lastGoodS) * 1000)) + " ms"),
+                 after);
         servoTorqueOn_ = false;
         servo_->close();
       }
@@ -338,7 +342,7 @@ void SerialHand::servoLoop() {
 }
 
 // One control step. A failed exchange moves the link from kUp to kConnecting ("in doubt");
-// servoLoop() declares it lost once in doubt for longer than linkTimeoutS, or at once when the
+// servoLoop() declares it lost once in doubt for longer than servoTimeoutS, or at once when the
 // transport itself failed.
 void SerialHand::servoTick(double nowS) {
   TargetFunction f;
@@ -399,9 +403,17 @@ void SerialHand::servoTick(double nowS) {
   }
 }
 
+// The IMU's output interval, measured over the last second's sets (not their count, so that it is
+// right from the second set on); 0 while unknown. mutex_ held.
+double SerialHand::sampleIntervalS() const {
+  const std::size_t n = recentSampleS_.size();
+  return n >= 2 ? (recentSampleS_.back() - recentSampleS_.front()) / double(n - 1) : 0.0;
+}
+
 void SerialHand::imuLoop() {
   std::array<std::uint8_t, 512> buf{};
   std::vector<wit::Frame> frames;
+  std::vector<ImuFrameSet> sets;
   double lastFrameS = timeS();
   double nextAttemptS = 0.0;
   while (!stop_) {
@@ -417,7 +429,8 @@ void SerialHand::imuLoop() {
       if (!e.empty()) continue;
       lastFrameS = timeS();
       std::lock_guard lock(mutex_);
-      status_.imuLink = LinkState::kConnecting;
+      // A lost link stays reported lost until frames flow again: an open port proves nothing.
+      if (status_.imuLink != LinkState::kLost) status_.imuLink = LinkState::kConnecting;
       continue;
     }
     const IoResult r = imu_->transport().read(buf, kImuReadTimeout);
@@ -431,30 +444,35 @@ void SerialHand::imuLoop() {
     }
     frames.clear();
     imu_->parser().feed(std::span<const std::uint8_t>(buf.data(), r.bytes), frames);
-    std::lock_guard lock(mutex_);
+    sets.clear();
     for (const wit::Frame& frame : frames) {
-      lastFrameS = t;
-      const auto set = imu_->assembler().add(frame);
-      if (!set) continue;
+      if (auto set = imu_->assembler().add(frame)) sets.push_back(*set);
+    }
+    if (!frames.empty()) lastFrameS = t;
+    std::lock_guard lock(mutex_);
+    const double interval = sampleIntervalS();
+    for (std::size_t k = 0; k < sets.size(); ++k) {
+      // Sets that arrive together (the reader was late) were sent an interval apart: date them so,
+      // and never at or before the previous sample, so time stays strictly increasing.
+      const double tS = std::max(t - double(sets.size() - 1 - k) * interval, lastSampleS_ + kMinSampleSpacingS);
       Sample s;
-      s.tS = t;
+      s.tS = tS;
       s.zCmdMm = lastCmdMm_;
       s.zMm = lastPresentMm_;
-      s.gyroDps = set->gyroDps;
-      s.accG = set->accG;
-      s.anglesDeg = set->anglesDeg;
+      s.gyroDps = sets[k].gyroDps;
+      s.accG = sets[k].accG;
+      s.anglesDeg = sets[k].anglesDeg;
       s.hasImu = true;
       if (queue_.size() < kMaxQueuedSamples) queue_.push_back(s);
       safety_.noteImuSample(t);
-      lastSampleS_ = t;
-      recentSampleS_.push_back(t);
-      while (!recentSampleS_.empty() && recentSampleS_.front() < t - 1.0) recentSampleS_.pop_front();
+      lastSampleS_ = tS;
+      recentSampleS_.push_back(tS);
+      while (!recentSampleS_.empty() && recentSampleS_.front() < tS - 1.0) recentSampleS_.pop_front();
       if (status_.imuLink != LinkState::kUp) status_.imuLink = LinkState::kUp;
     }
     status_.droppedFrames = imu_->dropped();
     // A sensor that sends frames in bursts at a low rate gets 2.5 periods before it counts as lost.
-    const auto recent = static_cast<double>(recentSampleS_.size());  // samples in the last second
-    const double timeout = std::max(options_.linkTimeoutS, recent > 0 ? 2.5 / recent : 0.0);
+    const double timeout = std::max(options_.imuTimeoutS, 2.5 * interval);
     if (t - lastFrameS > timeout && status_.imuLink != LinkState::kLost) {
       noteLoss(status_.imuLink,
                portMessage("IMU", options_.ports.imuPort,

@@ -10,8 +10,8 @@
 //     TargetFunction at hand time), passes it through SafetyLimits (travel, speed, e-stop, command
 //     and IMU watchdogs), sends both goals in one SYNC WRITE and reads both positions in one SYNC
 //     READ; it switches torque as the safety layer decides.
-// Each link is watched: a transport error, or silence longer than linkTimeoutS (IMU: no valid
-// frame; servos: no valid reply), marks it kLost in HandStatus with a message, closes it and retries
+// Each link is watched: a transport error, or silence (IMU: no valid frame for imuTimeoutS, or 2.5
+// output periods at low rates; servos: no valid reply for servoTimeoutS), marks it kLost in HandStatus with a message, closes it and retries
 // opening every reconnectIntervalS; a link that comes back is kUp again. Losing either link latches
 // the torque off (the servo link: because the hand no longer knows what the servos do); the
 // operator turns it back on with setTorque(true).
@@ -39,7 +39,10 @@ struct SerialHandOptions {
   SafetyConfig safety;
   dxl::FingertipCalibration calibration;
   double servoRateHz = 100.0;
-  double linkTimeoutS = 0.15;        // silence that counts as a lost link (< the 0.2 s promise)
+  // Silence that counts as a lost link; both stay under the 200 ms. The IMU gets more
+  // slack: a Bluetooth SPP link delivers in bursts, a servo answers within a millisecond.
+  double imuTimeoutS = 0.15;
+  double servoTimeoutS = 0.1;
   double reconnectIntervalS = 0.1;
   bool torqueOnConnect = true;
   // Makes the transport for a port path; makeTransport() (pty or libserialport) by default. Tests
@@ -88,6 +91,7 @@ class SerialHand : public Hand {
   void imuLoop();
   void servoTick(double nowS);
   void noteLoss(LinkState& state, const std::string& message, double nowS);
+  double sampleIntervalS() const;
 
   SerialHandOptions options_;
   std::chrono::steady_clock::time_point epoch_;

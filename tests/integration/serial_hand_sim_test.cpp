@@ -70,7 +70,7 @@ TEST_F(SerialHandSimTest, ConnectsWithBaudDetectionAndStreamsSamples) {
   std::this_thread::sleep_for(1100ms);
   const HandStatus s = hand.status();
   EXPECT_EQ(s.servoLink, LinkState::kUp);
-  EXPECT_TRUE(s.torqueOn);
+  EXPECT_TRUE(s.torqueOn) << s.message;
   EXPECT_NEAR(s.sampleRateHz, 50.0, 3.0);  // ballcloth-sim's default rate
   EXPECT_EQ(s.droppedFrames, 0);
   std::vector<Sample> samples;
@@ -170,20 +170,22 @@ TEST_F(SerialHandSimTest, PullingThePlugTurnsTorqueOffAndReportsTheLoss) {
     rows += run.poll().size();
     std::this_thread::sleep_for(5ms);
   }
-  ASSERT_EQ(run.state(), RunState::kRunning);
-  ASSERT_TRUE(hand.status().torqueOn);
+  ASSERT_EQ(run.state(), RunState::kRunning) << run.error();
+  ASSERT_TRUE(hand.status().torqueOn) << hand.status().message;
 
   const auto pulled = Clock::now();
   sim_.stop();
-  ASSERT_TRUE(waitFor(
-      [&] {
-        const HandStatus s = hand.status();
-        return s.imuLink == LinkState::kLost && s.servoLink == LinkState::kLost && !s.torqueOn;
-      },
-      1000ms));
-  const double detectedS = std::chrono::duration<double>(Clock::now() - pulled).count();
-  RecordProperty("loss_detected_ms", std::to_string(detectedS * 1000));
-  EXPECT_LT(detectedS, 0.2);
+  auto lostAfterS = [&](LinkState HandStatus::*link) {
+    EXPECT_TRUE(waitFor([&] { return hand.status().*link == LinkState::kLost; }, 1000ms));
+    return std::chrono::duration<double>(Clock::now() - pulled).count();
+  };
+  const double imuLostS = lostAfterS(&HandStatus::imuLink);
+  const double servoLostS = lostAfterS(&HandStatus::servoLink);
+  EXPECT_FALSE(hand.status().torqueOn);
+  RecordProperty("imu_loss_detected_ms", std::to_string(imuLostS * 1000));
+  RecordProperty("servo_loss_detected_ms", std::to_string(servoLostS * 1000));
+  EXPECT_LT(imuLostS, 0.2);
+  EXPECT_LT(servoLostS, 0.2);
   const HandStatus lost = hand.status();
   EXPECT_FALSE(lost.message.empty());
 
@@ -192,7 +194,7 @@ TEST_F(SerialHandSimTest, PullingThePlugTurnsTorqueOffAndReportsTheLoss) {
   const RecordedSession session = readSession(run.sessionDir());
   ASSERT_TRUE(session.ok) << session.error;
   EXPECT_EQ(session.samples.rows.size(), rows);
-  EXPECT_GT(rows, 60u);
+  EXPECT_GT(rows, 25u);  // 1.5 s at 50 Hz less the positioning
   EXPECT_FALSE(session.samples.tornLastLine);
 
   ASSERT_TRUE(sim_.start()) << sim_.error();
@@ -207,6 +209,37 @@ TEST_F(SerialHandSimTest, PullingThePlugTurnsTorqueOffAndReportsTheLoss) {
   hand.setTorque(true);
   EXPECT_TRUE(waitFor([&] { return hand.status().torqueOn; }, 500ms));
   std::filesystem::remove_all(record);
+}
+
+// A simulator that hangs (SIGSTOP) keeps its ports open: the loss shows only as silence and must
+// still be reported within 200 ms; when it resumes, both links come back by themselves.
+TEST_F(SerialHandSimTest, ASilentLinkIsDetectedByItsSilence) {
+  SerialHand hand(serialOptions(sim_));
+  ASSERT_EQ(hand.connect(), "");
+  ASSERT_TRUE(waitFor([&] { return hand.status().imuLink == LinkState::kUp; }, 1000ms));
+  const auto frozen = Clock::now();
+  sim_.freeze();
+  ASSERT_TRUE(waitFor(
+      [&] {
+        const HandStatus s = hand.status();
+        return s.imuLink == LinkState::kLost && s.servoLink == LinkState::kLost;
+      },
+      1000ms))
+      << "imu " << int(hand.status().imuLink) << ", servo " << int(hand.status().servoLink) << ": "
+      << hand.status().message;
+  const double detectedS = std::chrono::duration<double>(Clock::now() - frozen).count();
+  RecordProperty("silence_detected_ms", std::to_string(detectedS * 1000));
+  EXPECT_LT(detectedS, 0.2);
+  EXPECT_FALSE(hand.status().torqueOn);
+  EXPECT_NE(hand.status().message.find("no "), std::string::npos) << hand.status().message;
+  sim_.thaw();
+  EXPECT_TRUE(waitFor(
+      [&] {
+        const HandStatus s = hand.status();
+        return s.imuLink == LinkState::kUp && s.servoLink == LinkState::kUp;
+      },
+      2000ms))
+      << hand.status().message;
 }
 
 TEST_F(SerialHandSimTest, EmergencyStopTurnsTorqueOffUntilCleared) {

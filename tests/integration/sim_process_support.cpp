@@ -69,6 +69,14 @@ bool SimProcess::start() {
   return false;
 }
 
+void SimProcess::freeze() {
+  if (pid_ > 0) kill(pid_, SIGSTOP);
+}
+
+void SimProcess::thaw() {
+  if (pid_ > 0) kill(pid_, SIGCONT);
+}
+
 bool SimProcess::running() {
   if (pid_ <= 0) return false;
   int status = 0;
@@ -81,6 +89,7 @@ bool SimProcess::running() {
 
 int SimProcess::stop() {
   if (pid_ <= 0) return 0;
+  kill(pid_, SIGCONT);  // a frozen simulator cannot act on SIGTERM
   kill(pid_, SIGTERM);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(3);
   int status = 0;

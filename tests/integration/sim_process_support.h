@@ -24,6 +24,10 @@ class SimProcess {
   bool start();
   // SIGTERM, then waits for the exit; returns the exit status (-1 when it had to be killed).
   int stop();
+  // Freezes / thaws the simulator (SIGSTOP / SIGCONT): its ports stay open but fall silent, as a
+  // hung USB adapter or a Bluetooth link out of range does.
+  void freeze();
+  void thaw();
   // True while the child has not exited.
   bool running();
 
