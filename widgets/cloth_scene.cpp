@@ -351,8 +351,9 @@ void ClothScene::resetCamera() {
   vtkCamera* cam = renderer_->GetActiveCamera();
   const Eigen::Vector3d focus = hasShape_ ? Eigen::Vector3d(0, 0, eq_.xG.z() * 0.5)
                                           : Eigen::Vector3d(0, 0, -20);
-  // From the front (the two moving fingers face -y) and 35 degrees above the horizontal.
-  const double elev = 35.0 * M_PI / 180.0;
+  // From the front (the two moving fingers face -y) and steeply above: the ball hangs in the cloth
+  // below the fingertips, so a flatter view would show the front panel of the cloth, not the ball.
+  const double elev = 62.0 * M_PI / 180.0;
   const Eigen::Vector3d dir(0.0, -std::cos(elev), std::sin(elev));
   const Eigen::Vector3d pos = focus + 400.0 * dir;
   cam->SetFocalPoint(focus.x(), focus.y(), focus.z());

@@ -6,19 +6,34 @@
 
 namespace ballcloth::widgets {
 
+namespace {
+
+// The 1-2-5 step n places below or above 10^e: steps(e, 0) = 1e, 1 -> 2e, 2 -> 5e, 3 -> 10e ...
+double niceStep(int index) {
+  static constexpr double kMant[3] = {1.0, 2.0, 5.0};
+  const int e = index >= 0 ? index / 3 : -((-index + 2) / 3);
+  return kMant[index - 3 * e] * std::pow(10.0, e);
+}
+
+int tickCount(double lo, double hi, double step) {
+  return static_cast<int>(std::floor(hi / step + 1e-9) - std::ceil(lo / step - 1e-9)) + 1;
+}
+
+}  // namespace
+
 std::vector<double> niceTicks(double lo, double hi, int maxTicks) {
   std::vector<double> ticks;
   if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi) || maxTicks < 2) return ticks;
-  const double raw = (hi - lo) / (maxTicks - 1);
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  double step = 10.0 * mag;
-  for (double m : {1.0, 2.0, 5.0, 10.0}) {
-    if (m * mag >= raw) {
-      step = m * mag;
-      break;
-    }
-  }
-  for (double t = std::ceil(lo / step) * step; t <= hi + 1e-9 * step; t += step) {
+  // The finest 1-2-5 step that gives at most maxTicks ticks; if the range then holds fewer than two
+  // (a short range between two coarse multiples), the coarsest step that gives two.
+  int index = 3 * static_cast<int>(std::floor(std::log10((hi - lo) / (maxTicks - 1)))) - 3;
+  while (tickCount(lo, hi, niceStep(index)) > maxTicks) ++index;
+  while (tickCount(lo, hi, niceStep(index)) < 2) --index;
+  const double step = niceStep(index);
+  const double first = std::ceil(lo / step - 1e-9);
+  const int n = tickCount(lo, hi, step);
+  for (int k = 0; k < n; ++k) {
+    const double t = (first + k) * step;
     ticks.push_back(std::abs(t) < 1e-12 * step ? 0.0 : t);
   }
   return ticks;

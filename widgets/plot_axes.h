@@ -17,7 +17,9 @@ struct AxisRange {
   double span() const { return hi - lo; }
 };
 
-// "Nice" tick positions (1, 2, 5 times a power of ten) covering [lo, hi], at most about maxTicks.
+// "Nice" tick positions: multiples of the finest 1, 2 or 5 times 10^n step that puts at most
+// maxTicks of them in [lo, hi], or, when that leaves fewer than two, of the coarsest step that puts
+// two there (an axis always gets two labels). Empty for an empty or non-finite range.
 std::vector<double> niceTicks(double lo, double hi, int maxTicks);
 // Grows a data range by a margin, and gives an empty or degenerate range a usable width.
 AxisRange paddedRange(double lo, double hi, double minSpan);

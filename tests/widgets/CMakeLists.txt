@@ -1,0 +1,26 @@
+# Widget tests (label gui). They need a display: run them under Xvfb, e.g.
+#   xvfb-run -a -s "-screen 0 1920x1080x24" ctest --test-dir <build> -L gui
+# The test main creates the QApplication (after setting the OpenGL surface format VTK needs), so the
+# suite links gmock without gtest_main.
+file(GLOB BALLCLOTH_WIDGETS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+if(NOT BALLCLOTH_WIDGETS_TEST_SOURCES)
+  return()
+endif()
+file(GLOB BALLCLOTH_WIDGETS_TEST_SUPPORT CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/*_support.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*_support.h)
+add_executable(ballcloth_widgets_tests
+  ${BALLCLOTH_WIDGETS_TEST_SOURCES} ${BALLCLOTH_WIDGETS_TEST_SUPPORT})
+target_link_libraries(ballcloth_widgets_tests PRIVATE ballcloth::widgets Qt6::Test GTest::gmock)
+target_include_directories(ballcloth_widgets_tests PRIVATE ${PROJECT_SOURCE_DIR})
+set_target_properties(ballcloth_widgets_tests PROPERTIES AUTOMOC ON)
+ballcloth_target_defaults(ballcloth_widgets_tests)
+gtest_discover_tests(ballcloth_widgets_tests
+  DISCOVERY_MODE PRE_TEST
+  PROPERTIES LABELS gui TIMEOUT 120)
+
+# Frame-rate figures of the 3-D view and plots fed at 200 Hz (not a test: prints fps and
+# frame-time percentiles). Run under Xvfb: xvfb-run -a -s "-screen 0 1920x1080x24" ballcloth-view-bench
+add_executable(ballcloth-view-bench view_bench_main.cpp)
+target_link_libraries(ballcloth-view-bench PRIVATE ballcloth::widgets)
+target_include_directories(ballcloth-view-bench PRIVATE ${PROJECT_SOURCE_DIR})
+ballcloth_target_defaults(ballcloth-view-bench)

@@ -1,0 +1,15 @@
+// Shared set-up of the widget tests: solved equilibria of the bench parameters.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "model/equilibrium.h"
+#include "model/params.h"
+
+namespace ballcloth::widgets::testing {
+
+model::Params benchParams();
+// Solves the equilibrium for u; fails the calling test (ADD_FAILURE) if the solver finds none.
+model::Equilibrium solvedEquilibrium(const Eigen::Vector2d& u);
+
+}  // namespace ballcloth::widgets::testing

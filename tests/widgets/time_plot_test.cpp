@@ -1,0 +1,126 @@
+#include "widgets/time_plot.h"
+
+#include <gtest/gtest.h>
+
+#include <QImage>
+#include <QTemporaryDir>
+#include <cmath>
+#include <limits>
+
+#include "csv_read_support.h"
+
+namespace ballcloth::widgets {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+const QColor kRed(220, 0, 0);
+const QColor kBlue(0, 0, 220);
+
+// Feeds 200 Hz rows (t, sin t, cos t) from t0 for durationS, in batches of 10 like the GUI's timer.
+void feed(TimePlot& plot, double t0, double durationS) {
+  const int n = static_cast<int>(std::lround(durationS * 200));
+  for (int start = 0; start < n; start += 10) {
+    std::vector<double> t, v;
+    for (int i = start; i < std::min(n, start + 10); ++i) {
+      const double ti = t0 + i * 0.005;
+      t.push_back(ti);
+      v.insert(v.end(), {std::sin(ti), std::cos(ti)});
+    }
+    plot.appendSamples(t, v);
+  }
+}
+
+class TimePlotTest : public ::testing::Test {
+ protected:
+  TimePlot plot_{"Xc", "Xc (mm)", {{"reference", kRed}, {"measured", kBlue}}};
+};
+
+TEST_F(TimePlotTest, ShowsTheLastWindowOfBothChannels) {
+  feed(plot_, 0.0, 15.0);  // t = 0 .. 14.995
+  EXPECT_EQ(plot_.sampleCount(), 3000u);
+  const AxisRange tr = plot_.visibleTimeRange();
+  EXPECT_NEAR(tr.hi, 14.995, 1e-9);
+  EXPECT_NEAR(tr.lo, 4.995, 1e-9);
+  // 10 s at 200 Hz: 2001 samples, or 2000 when rounding puts the one on the window's start outside.
+  EXPECT_NEAR(static_cast<double>(plot_.visiblePointCount(0)), 2001, 1);
+  EXPECT_NEAR(static_cast<double>(plot_.visiblePointCount(1)), 2001, 1);
+  const AxisRange yr = plot_.visibleValueRange();
+  EXPECT_LT(yr.lo, -0.99);
+  EXPECT_GT(yr.hi, 0.99);
+}
+
+TEST_F(TimePlotTest, BothCurvesArePainted) {
+  plot_.resize(600, 220);
+  feed(plot_, 0.0, 12.0);
+  const QImage img = plot_.grab().toImage().convertToFormat(QImage::Format_RGB32);
+  int red = 0, blue = 0;
+  for (int y = 0; y < img.height(); ++y) {
+    for (int x = 0; x < img.width(); ++x) {
+      const QRgb c = img.pixel(x, y);
+      red += (qRed(c) > 180 && qGreen(c) < 90 && qBlue(c) < 90) ? 1 : 0;
+      blue += (qBlue(c) > 180 && qGreen(c) < 90 && qRed(c) < 90) ? 1 : 0;
+    }
+  }
+  // A sine over ~10 s on a ~500 px wide plot is a line of at least ~500 pixels, minus the legend.
+  EXPECT_GT(red, 400);
+  EXPECT_GT(blue, 400);
+}
+
+TEST_F(TimePlotTest, NaNIsAGapAndOlderRowsAreDropped) {
+  plot_.appendSamples(std::vector<double>{0.0, 0.005, 0.01},
+                      std::vector<double>{1, kNaN, 2, kNaN, 3, 4});
+  EXPECT_EQ(plot_.visiblePointCount(0), 3u);
+  EXPECT_EQ(plot_.visiblePointCount(1), 1u);
+  plot_.appendSamples(std::vector<double>{0.002}, std::vector<double>{9, 9});  // older: dropped
+  EXPECT_EQ(plot_.sampleCount(), 3u);
+  plot_.appendSamples(std::vector<double>{1.0}, std::vector<double>{9});  // wrong width: ignored
+  EXPECT_EQ(plot_.sampleCount(), 3u);
+}
+
+TEST_F(TimePlotTest, PauseFreezesTheViewWhileDataKeepArriving) {
+  feed(plot_, 0.0, 12.0);
+  plot_.setPaused(true);
+  const AxisRange frozen = plot_.visibleTimeRange();
+  feed(plot_, 12.0, 3.0);
+  EXPECT_EQ(plot_.sampleCount(), 3000u);
+  EXPECT_EQ(plot_.visibleTimeRange().hi, frozen.hi);
+  plot_.setViewEnd(8.0);  // pan back while paused
+  EXPECT_NEAR(plot_.visibleTimeRange().hi, 8.0, 1e-12);
+  plot_.setPaused(false);
+  EXPECT_NEAR(plot_.visibleTimeRange().hi, 14.995, 1e-9);
+}
+
+TEST_F(TimePlotTest, ZoomNarrowsTheWindowWithinLimits) {
+  feed(plot_, 0.0, 12.0);
+  plot_.setWindowSeconds(2.0);
+  EXPECT_NEAR(static_cast<double>(plot_.visiblePointCount(0)), 401, 1);
+  plot_.setWindowSeconds(0.01);
+  EXPECT_EQ(plot_.windowSeconds(), 0.5);
+}
+
+TEST_F(TimePlotTest, HistoryIsBounded) {
+  plot_.setHistorySeconds(5.0);
+  feed(plot_, 0.0, 12.0);
+  EXPECT_LE(plot_.sampleCount(), 1001u);
+}
+
+TEST_F(TimePlotTest, ExportWritesExactlyTheVisibleRows) {
+  feed(plot_, 0.0, 15.0);
+  plot_.setWindowSeconds(1.0);
+  QTemporaryDir dir;
+  const QString path = dir.filePath("xc.csv");
+  ASSERT_EQ(plot_.exportCsv(path), "");
+  const auto t = testing::readCsv(path);
+  EXPECT_EQ(t.header, (QStringList{"t_s", "reference", "measured"}));
+  ASSERT_NEAR(static_cast<double>(t.rows.size()), 201, 1);
+  for (const auto& r : t.rows) {
+    ASSERT_EQ(r.size(), 3u);
+    EXPECT_GE(r[0], 13.995 - 1e-6);
+    EXPECT_NEAR(r[1], std::sin(r[0]), 1e-8);
+    EXPECT_NEAR(r[2], std::cos(r[0]), 1e-8);
+  }
+  EXPECT_NEAR(t.rows.back()[0], 14.995, 1e-9);
+}
+
+}  // namespace
+}  // namespace ballcloth::widgets

@@ -1,0 +1,152 @@
+// Frame-rate figures of the GUI's views: a 1280x800 window with the 3-D ClothView beside the orbit
+// plot and the time plots, fed like the live GUI: 200 Hz samples arrive, and each frame appends the
+// new batch to the plots, moves the ball to the next equilibrium of a spin input, rotates it and
+// updates the orbits, then repaints. Prints fps, frame-time percentiles and the longest frame.
+// Not a unit test: run under Xvfb, e.g.
+//   xvfb-run -a -s "-screen 0 1920x1080x24" ballcloth-view-bench [seconds]
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QHBoxLayout>
+#include <QSplitter>
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstdio>
+#include <ctime>
+#include <vector>
+
+#include "model/equilibrium_solver.h"
+#include "widgets/cloth_view.h"
+#include "widgets/orbit_plot.h"
+#include "widgets/plot_sample.h"
+#include "widgets/time_plots.h"
+
+using namespace ballcloth;
+
+namespace {
+
+double percentile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  const std::size_t i = std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5));
+  return v[i];
+}
+
+// CPU time of the whole process (all threads, so llvmpipe's render threads count too), ms. Under a
+// loaded machine wall time per frame says little; CPU time per frame says what the views cost.
+double processCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  widgets::VtkHost::setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  const double seconds = argc > 1 ? std::atof(argv[1]) : 10.0;
+  if (!(seconds > 0)) {
+    std::fprintf(stderr, "usage: ballcloth-view-bench [seconds > 0]\n");
+    return 2;
+  }
+
+  // Equilibria along a spin input u(t) = P (cos(2 pi f t + 5pi/6), cos(2 pi f t + 7pi/6)), solved
+  // up front: the bench measures drawing, not solving.
+  const model::Params params;
+  const model::EquilibriumSolver solver(params);
+  const double fHz = 0.5, pMm = 12.0;
+  const int kSteps = 120;
+  std::vector<model::Equilibrium> eqs;
+  model::Equilibrium warm = solver.solve({0, 0});
+  for (int i = 0; i < kSteps; ++i) {
+    const double ph = 2 * M_PI * i / kSteps;
+    const Eigen::Vector2d u(pMm * std::cos(ph + 5 * M_PI / 6), pMm * std::cos(ph + 7 * M_PI / 6));
+    model::Equilibrium eq = solver.solve(u, warm);
+    if (!eq.ok()) {
+      std::fprintf(stderr, "no equilibrium at u = (%g, %g): %s\n", u.x(), u.y(), eq.reason.c_str());
+      return 1;
+    }
+    warm = eq;
+    eqs.push_back(std::move(eq));
+  }
+
+  QWidget window;
+  auto* layout = new QHBoxLayout(&window);
+  auto* view = new widgets::ClothView;
+  auto* orbit = new widgets::OrbitPlot;
+  auto* plots = new widgets::TimePlots;
+  auto* right = new QSplitter(Qt::Vertical);
+  right->addWidget(orbit);
+  right->addWidget(plots);
+  layout->addWidget(view, 3);
+  layout->addWidget(right, 2);
+  view->setBallRadius(params.R);
+  window.resize(1280, 800);
+  window.show();
+  app.processEvents();
+
+  std::vector<double> frameMs, renderMs, cpuMs, updateMs, paintMs;
+  std::vector<Eigen::Vector2d> refTrail, measTrail;
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+  QElapsedTimer clock;
+  clock.start();
+  double fedS = 0.0;
+  long samples = 0;
+  while (clock.nsecsElapsed() * 1e-9 < seconds) {
+    QElapsedTimer frame;
+    frame.start();
+    const double cpu0 = processCpuMs();
+    // Every 5 ms sample that has come due since the last frame, as one batch (as the GUI does).
+    const double now = clock.nsecsElapsed() * 1e-9;
+    std::vector<widgets::PlotSample> batch;
+    for (; fedS + 0.005 <= now; fedS += 0.005) {
+      widgets::PlotSample s;
+      s.tS = fedS;
+      const double w = 2 * M_PI * fHz * fedS;
+      s.XcrMm = {10 * std::cos(w), -10 * std::sin(w)};
+      s.XceMm = 0.85 * s.XcrMm + Eigen::Vector2d(0.3 * std::sin(7 * w), 0.2);
+      s.spinTargetDegPerS = 30.0;
+      s.spinDegPerS = 22.0 + 3.0 * std::sin(3 * w);
+      s.eulerDeg = {5 * std::sin(w), 5 * std::cos(w), std::fmod(22.0 * fedS, 360.0) - 180.0};
+      batch.push_back(s);
+      refTrail.push_back(s.XcrMm);
+      measTrail.push_back(s.XceMm);
+    }
+    samples += static_cast<long>(batch.size());
+    orbit->appendSamples(batch);
+    plots->appendSamples(batch);
+    const std::size_t keep = 600;  // 3 s of trail on the cloth
+    if (refTrail.size() > keep) refTrail.erase(refTrail.begin(), refTrail.end() - keep);
+    if (measTrail.size() > keep) measTrail.erase(measTrail.begin(), measTrail.end() - keep);
+    const int step = static_cast<int>(std::fmod(now * fHz, 1.0) * kSteps) % kSteps;
+    view->setEquilibrium(eqs[step]);
+    q = Eigen::Quaterniond(Eigen::AngleAxisd(0.02, Eigen::Vector3d(0.2, 0.1, 1).normalized())) * q;
+    view->setBallOrientation(q);
+    view->setReferenceOrbit(refTrail);
+    view->setMeasuredOrbit(measTrail);
+    updateMs.push_back(frame.nsecsElapsed() * 1e-6);
+    window.repaint();  // synchronous: the frame is on screen when this returns
+    app.processEvents();
+    frameMs.push_back(frame.nsecsElapsed() * 1e-6);
+    paintMs.push_back(frameMs.back() - updateMs.back());
+    cpuMs.push_back(processCpuMs() - cpu0);
+    renderMs.push_back(view->lastFrameMs());
+  }
+  const double total = clock.nsecsElapsed() * 1e-9;
+  std::printf("ballcloth-view-bench: 1280x800 window, 3-D view %dx%d + orbit plot + 4 time plots\n",
+              view->width(), view->height());
+  std::printf("frames %zu in %.2f s: %.1f fps; %ld samples fed (%.0f Hz)\n", frameMs.size(), total,
+              frameMs.size() / total, samples, samples / total);
+  std::printf("frame ms: p50 %.1f  p90 %.1f  p99 %.1f  max %.1f\n", percentile(frameMs, 0.5),
+              percentile(frameMs, 0.9), percentile(frameMs, 0.99), percentile(frameMs, 1.0));
+  std::printf("  of which data+scene update ms: p50 %.1f  p90 %.1f; repaint ms: p50 %.1f  p90 %.1f\n",
+              percentile(updateMs, 0.5), percentile(updateMs, 0.9), percentile(paintMs, 0.5),
+              percentile(paintMs, 0.9));
+  std::printf("process CPU ms per frame: p50 %.1f  p90 %.1f  p99 %.1f\n", percentile(cpuMs, 0.5),
+              percentile(cpuMs, 0.9), percentile(cpuMs, 0.99));
+  double load[1] = {0};
+  if (getloadavg(load, 1) == 1) std::printf("machine load average (1 min): %.1f\n", load[0]);
+  std::printf("VTK render+blit ms: p50 %.1f  p90 %.1f  p99 %.1f\n", percentile(renderMs, 0.5),
+              percentile(renderMs, 0.9), percentile(renderMs, 0.99));
+  return 0;
+}
