@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
                  "  On a desktop, start it there; over ssh use 'ssh -X'; without a screen use\n"
                  "    xvfb-run -a ballcloth --simulated --quit-after 5 --screenshot shot.png\n"
                  "  or the headless program:\n"
-                 "    ballcloth-cli run --simulated --spin-deg-s 30 --duration 10\n");
+                 "    ballcloth-cli run --simulated --spin-deg-s 30 --f 1.1 --seconds 10\n");
     return 1;
   }
 

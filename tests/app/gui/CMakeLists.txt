@@ -1,0 +1,19 @@
+# Tests of the GUI program (label gui): the real MainWindow, HandController and LiveModel on the
+# simulated hand and on recorded sessions, under Xvfb:
+#   xvfb-run -a -s "-screen 0 1920x1080x24" ctest --test-dir <build> -L gui
+# The test main creates the QApplication after setting the OpenGL surface format VTK needs.
+file(GLOB BALLCLOTH_GUI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+if(NOT BALLCLOTH_GUI_TEST_SOURCES OR NOT TARGET ballcloth_gui)
+  return()
+endif()
+file(GLOB BALLCLOTH_GUI_TEST_SUPPORT CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/*_support.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*_support.h)
+add_executable(ballcloth_gui_tests ${BALLCLOTH_GUI_TEST_SOURCES} ${BALLCLOTH_GUI_TEST_SUPPORT})
+target_link_libraries(ballcloth_gui_tests PRIVATE ballcloth::gui Qt6::Test GTest::gmock)
+target_include_directories(ballcloth_gui_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(ballcloth_gui_tests PRIVATE BALLCLOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(ballcloth_gui_tests PROPERTIES AUTOMOC ON)
+ballcloth_target_defaults(ballcloth_gui_tests)
+gtest_discover_tests(ballcloth_gui_tests
+  DISCOVERY_MODE PRE_TEST
+  PROPERTIES LABELS gui TIMEOUT 120)

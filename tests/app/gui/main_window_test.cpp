@@ -1,0 +1,201 @@
+// The main window on the simulated hand and on a recorded session, checked through real state and
+// real pixels: the slider moves the ball in the rendered image, a spin demo records and plots both
+// curves, a replay seek moves the view, Esc turns the torque off.
+#include "app/gui/main_window.h"
+
+#include <gtest/gtest.h>
+
+#include <QKeyEvent>
+#include <QSlider>
+#include <QTemporaryDir>
+#include <QTest>
+#include <filesystem>
+#include <memory>
+
+#include "app/gui/app_settings.h"
+#include "app/gui/link_status.h"
+#include "device/hand/simulated_hand.h"
+#include "device/recording/session_reader.h"
+#include "device/run/run_controller.h"
+#include "widgets/cloth_scene.h"
+#include "widgets/cloth_view.h"
+#include "widgets/manual_panel.h"
+#include "widgets/orbit_plot.h"
+#include "widgets/parameters_panel.h"
+#include "widgets/replay_timeline.h"
+
+namespace ballcloth::gui {
+namespace {
+
+constexpr int kConnectTimeoutMs = 20000;
+
+struct Fixture {
+  QTemporaryDir dir;
+  std::unique_ptr<AppSettings> settings;
+  std::unique_ptr<MainWindow> window;
+
+  explicit Fixture(GuiOptions options) {
+    settings = std::make_unique<AppSettings>(dir.filePath(QStringLiteral("settings.ini")));
+    if (options.recordDir.empty()) options.recordDir = dir.filePath(QStringLiteral("sessions")).toStdString();
+    window = std::make_unique<MainWindow>(options, *settings);
+    window->resize(1024, 640);
+    window->show();
+    EXPECT_TRUE(QTest::qWaitForWindowExposed(window.get()));
+    EXPECT_TRUE(QTest::qWaitFor([&] { return window->controller().isConnected(); }, kConnectTimeoutMs));
+  }
+};
+
+// Centroid of the ball's pixels: its red and yellow octants are the only warm, low-blue colours in
+// the scene (the cloth and fingertips are blue, the orbits green and magenta, the background grey).
+std::optional<QPointF> ballCentroid(const QImage& image, int* count = nullptr) {
+  double sx = 0, sy = 0;
+  int n = 0;
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
+      const QColor c = image.pixelColor(x, y);
+      if (c.red() > 100 && c.blue() < 0.5 * c.red()) {
+        sx += x;
+        sy += y;
+        ++n;
+      }
+    }
+  }
+  if (count) *count = n;
+  if (n == 0) return std::nullopt;
+  return QPointF(sx / n, sy / n);
+}
+
+QImage renderedView(MainWindow& w) {
+  QCoreApplication::processEvents();
+  return w.clothView()->grabFramebuffer();
+}
+
+TEST(MainWindow, MovingASliderResolvesTheEquilibriumAndMovesTheBallInTheImage) {
+  GuiOptions options;
+  options.simulated = true;
+  Fixture f(options);
+  MainWindow& w = *f.window;
+  w.setMode(MainWindow::Mode::kManual);
+  widgets::ManualPanel* manual = w.manualPanel();
+  manual->setInput({0, 0});
+  const model::Equilibrium eq0 = manual->equilibrium();
+  ASSERT_TRUE(eq0.ok());
+  int pixels0 = 0;
+  const auto c0 = ballCentroid(renderedView(w), &pixels0);
+  ASSERT_TRUE(c0) << "no ball pixels in the rendered view";
+  ASSERT_GT(pixels0, 500);
+
+  manual->slider(0)->setValue(150);  // z1 = 15 mm (0.1 mm per tick)
+  const model::Equilibrium eq1 = manual->equilibrium();
+  ASSERT_TRUE(eq1.ok());
+  EXPECT_DOUBLE_EQ(eq1.u.x(), 15.0);
+  // Independent check: a cold solve of the same input gives the same contact point.
+  const model::Equilibrium cold = model::EquilibriumSolver(w.parametersPanel()->params()).solve(eq1.u);
+  ASSERT_TRUE(cold.ok());
+  EXPECT_LT((eq1.Xc - cold.Xc).norm(), 1e-6);
+  // Raising z1 pushes the ball away from anchor 1, towards (+0.87, +0.50) (docs/model.md section 3).
+  const Eigen::Vector2d moved = eq1.Xc - eq0.Xc;
+  EXPECT_GT(moved.norm(), 1.0);
+  EXPECT_GT(moved.normalized().dot(Eigen::Vector2d(0.87, 0.5)), 0.8);
+
+  const auto c1 = ballCentroid(renderedView(w));
+  ASSERT_TRUE(c1);
+  const QPointF shift = *c1 - *c0;
+  const QPointF projected = w.clothView()->project(eq1.xG) - w.clothView()->project(eq0.xG);
+  ASSERT_GT(std::hypot(projected.x(), projected.y()), 3.0);
+  EXPECT_GT(std::hypot(shift.x(), shift.y()), 3.0) << "the ball did not move on screen";
+  const double cosine = (shift.x() * projected.x() + shift.y() * projected.y()) /
+                        (std::hypot(shift.x(), shift.y()) * std::hypot(projected.x(), projected.y()));
+  EXPECT_GT(cosine, 0.7) << "the ball moved the wrong way on screen";
+}
+
+TEST(MainWindow, SpinDemoRecordsSamplesAndTheXyPlotHoldsBothCurves) {
+  GuiOptions options;
+  options.simulated = true;
+  options.demo = Demo::kSpin;
+  options.spinDegPerS = 20.0;
+  Fixture f(options);
+  MainWindow& w = *f.window;
+  widgets::OrbitPlot* plot = w.orbitPlot();
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] { return plot->visibleReferenceCount() > 50 && plot->visibleMeasuredCount() > 50; }, 60000))
+      << "reference " << plot->visibleReferenceCount() << ", measured " << plot->visibleMeasuredCount();
+  EXPECT_TRUE(w.controller().isRunning());
+  EXPECT_TRUE(w.linkStatus()->recordingShown());
+  const std::filesystem::path session = w.controller().run()->sessionDir();
+  ASSERT_FALSE(session.empty());
+  w.controller().stopRun();
+  ASSERT_FALSE(w.controller().isRunning());
+  const device::RecordedSession recorded = device::readSession(session);
+  ASSERT_TRUE(recorded.ok) << recorded.error;
+  EXPECT_GT(recorded.samples.rows.size(), 50u);
+}
+
+TEST(MainWindow, EscapeIsTheEmergencyStopAndTurnsTheTorqueOff) {
+  GuiOptions options;
+  options.simulated = true;
+  Fixture f(options);
+  MainWindow& w = *f.window;
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.controller().status().torqueOn; }, 5000));
+  // Esc is an application-wide shortcut: it needs one of our windows active, as at the bench.
+  w.activateWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(&w));
+  QTest::keyClick(w.manualPanel()->slider(1), Qt::Key_Escape);  // from whatever has focus
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.controller().status().emergencyStopped; }, 5000));
+  EXPECT_FALSE(w.controller().status().torqueOn);
+  EXPECT_FALSE(w.controller().hand()->status().torqueOn);  // the hand itself, not only the label
+  // Torque stays off until the stop is reset.
+  w.controller().setTorque(true);
+  EXPECT_FALSE(w.controller().hand()->status().torqueOn);
+}
+
+// A short orbit run on the simulated hand, as fast as it computes, recorded to parent.
+std::filesystem::path recordOrbitSession(const std::filesystem::path& parent) {
+  device::SimulatedHandOptions sim;
+  sim.timeScale = 0.0;
+  device::SimulatedHand hand(sim);
+  EXPECT_EQ(hand.connect(), "");
+  device::RunOptions run;
+  run.plan.kind = device::PlanKind::kOrbit;
+  run.plan.orbit.type = model::OrbitType::kCircle;
+  run.plan.orbit.amplitudeMm = 4.0;
+  run.plan.fHz = 0.5;
+  run.durationS = 4.0;
+  run.recordParent = parent;
+  device::RunController controller(hand, run);
+  controller.runFor();
+  EXPECT_EQ(controller.error(), "");
+  const std::filesystem::path dir = controller.sessionDir();
+  return dir;
+}
+
+TEST(MainWindow, ReplaySeeksToATimeAndTheViewFollows) {
+  QTemporaryDir sessions;
+  const std::filesystem::path dir = recordOrbitSession(sessions.path().toStdString());
+  ASSERT_FALSE(dir.empty());
+  GuiOptions options;
+  options.replayDir = dir.string();
+  Fixture f(options);
+  MainWindow& w = *f.window;
+  device::ReplayHand* replay = w.controller().replay();
+  ASSERT_NE(replay, nullptr);
+  EXPECT_NEAR(w.timeline()->durationS(), replay->durationS(), 1e-3);
+  ASSERT_GT(replay->durationS(), 3.0);
+
+  w.timeline()->seekSlider()->setValue(2000);  // 2.000 s
+  const auto& rows = replay->session().samples.rows;
+  const device::SessionRow& expected = rows[replay->rowIndexAt(2.0)];
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] {
+        const model::Equilibrium& shown = w.clothView()->scene().equilibrium();
+        return (shown.u - expected.sample.zMm).norm() < 0.05 && shown.ok();
+      },
+      5000))
+      << "the view shows u = " << w.clothView()->scene().equilibrium().u.transpose()
+      << ", the recording at 2 s has " << expected.sample.zMm.transpose();
+  EXPECT_NEAR(w.timeline()->timeS(), 2.0, 0.05);
+  EXPECT_FALSE(replay->playing());  // a seek while paused shows one sample and stays paused
+}
+
+}  // namespace
+}  // namespace ballcloth::gui

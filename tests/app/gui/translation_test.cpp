@@ -1,0 +1,55 @@
+#include "app/gui/translation.h"
+
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QFile>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QTranslator>
+
+#include "app/gui/about_dialog.h"
+#include "widgets/run_control.h"
+
+namespace ballcloth::gui {
+namespace {
+
+void removeTranslations() {
+  for (QTranslator* t : qApp->findChildren<QTranslator*>()) {
+    QCoreApplication::removeTranslator(t);
+    delete t;
+  }
+}
+
+TEST(Translation, JapaneseLoadsAndReachesTheWidgets) {
+  QString error;
+  EXPECT_EQ(installTranslation(*qApp, QStringLiteral("ja"), &error), QStringLiteral("ja")) << error.toStdString();
+  widgets::RunControl control;
+  EXPECT_EQ(control.startButton()->text(), QStringLiteral("開始"));
+  EXPECT_EQ(control.emergencyStopButton()->text(), QStringLiteral("非常停止（Esc）"));
+  EXPECT_TRUE(aboutText().contains(QStringLiteral("モデルの既知の限界")));
+  removeTranslations();
+  widgets::RunControl english;
+  EXPECT_EQ(english.startButton()->text(), QStringLiteral("Start"));
+}
+
+TEST(Translation, EnglishNeedsNoFileAndAnUnknownLanguageSaysSo) {
+  EXPECT_EQ(installTranslation(*qApp, QStringLiteral("en")), QStringLiteral("en"));
+  QString error;
+  EXPECT_EQ(installTranslation(*qApp, QStringLiteral("sw"), &error), QStringLiteral("en"));
+  EXPECT_TRUE(error.contains(QStringLiteral("sw"))) << error.toStdString();
+  removeTranslations();
+}
+
+TEST(Translation, EveryJapaneseMessageIsTranslated) {
+  QFile ts(QStringLiteral(BALLCLOTH_SOURCE_DIR "/translations/ballcloth_ja.ts"));
+  ASSERT_TRUE(ts.open(QIODevice::ReadOnly));
+  const QString text = QString::fromUtf8(ts.readAll());
+  const qsizetype messages = text.count(QStringLiteral("<message"));
+  EXPECT_GT(messages, 150);
+  EXPECT_EQ(text.count(QStringLiteral("type=\"unfinished\"")), 0);
+  EXPECT_EQ(text.count(QRegularExpression(QStringLiteral("<translation>\\s*</translation>"))), 0);
+}
+
+}  // namespace
+}  // namespace ballcloth::gui
