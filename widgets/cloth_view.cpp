@@ -48,8 +48,8 @@ void ClothView::setMeasuredOrbit(const std::vector<Eigen::Vector2d>& clothPoints
 
 QPointF ClothView::project(const Eigen::Vector3d& xMm) const {
   const Eigen::Vector2d d = scene_->worldToDisplay(xMm);
-  const qreal dpr = devicePixelRatioF();
-  return {d.x() / dpr, (renderWindow()->GetSize()[1] - d.y()) / dpr};
+  const qreal px = devicePixelRatioF() * renderScale();
+  return {d.x() / px, (renderWindow()->GetSize()[1] - d.y()) / px};
 }
 
 void ClothView::resetView() {

@@ -7,6 +7,8 @@ class vtkOpenGLRenderWindow;
 
 namespace ballcloth::widgets {
 
-void blitToFramebuffer(vtkOpenGLRenderWindow* window, unsigned int framebufferId);
+// Scales VTK's image (the window's size) to width x height, linearly filtered when they differ.
+void blitToFramebuffer(vtkOpenGLRenderWindow* window, unsigned int framebufferId, int width,
+                       int height);
 
 }  // namespace ballcloth::widgets

@@ -4,6 +4,7 @@
 #include <QOpenGLContext>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
+#include <algorithm>
 #include <chrono>
 #include <vtkCallbackCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -105,17 +106,26 @@ void VtkHost::initializeGL() {
   window_->SetIsDirect(true);
   window_->SetSupportsOpenGL(true);
   window_->InitializeFromCurrentContext();
-  const qreal dpr = devicePixelRatioF();
-  window_->SetSize(static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
-  interactor_->UpdateSize(static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
+  updateRenderSize();
 }
 
-void VtkHost::resizeGL(int w, int h) {
-  const qreal dpr = devicePixelRatioF();
-  const int pw = static_cast<int>(w * dpr);
-  const int ph = static_cast<int>(h * dpr);
-  window_->SetSize(pw, ph);
-  interactor_->UpdateSize(pw, ph);
+void VtkHost::resizeGL(int, int) { updateRenderSize(); }
+
+QSize VtkHost::renderSize() const {
+  const qreal px = devicePixelRatioF() * renderScale_;
+  return {std::max(1, static_cast<int>(width() * px)), std::max(1, static_cast<int>(height() * px))};
+}
+
+void VtkHost::updateRenderSize() {
+  const QSize s = renderSize();
+  window_->SetSize(s.width(), s.height());
+  interactor_->UpdateSize(s.width(), s.height());
+}
+
+void VtkHost::setRenderScale(double scale) {
+  renderScale_ = std::clamp(scale, 0.25, 1.0);
+  updateRenderSize();
+  update();
 }
 
 void VtkHost::paintGL() {
@@ -123,17 +133,23 @@ void VtkHost::paintGL() {
   window_->SetReadyForRendering(true);
   window_->Render();
   // Copy VTK's resolved image into the framebuffer Qt composes the widget from.
-  blitToFramebuffer(window_, defaultFramebufferObject());
+  const qreal dpr = devicePixelRatioF();
+  blitToFramebuffer(window_, defaultFramebufferObject(), static_cast<int>(width() * dpr),
+                    static_cast<int>(height() * dpr));
   window_->SetReadyForRendering(false);
   lastFrameMs_ =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
+void VtkHost::setEventPosition(const QPointF& pos, Qt::KeyboardModifiers modifiers) {
+  const QPointF p = pos * devicePixelRatioF() * renderScale_;
+  interactor_->SetEventInformationFlipY(static_cast<int>(p.x()), static_cast<int>(p.y()),
+                                        (modifiers & Qt::ControlModifier) ? 1 : 0,
+                                        (modifiers & Qt::ShiftModifier) ? 1 : 0);
+}
+
 void VtkHost::forwardMouse(QMouseEvent* event, unsigned long vtkEvent) {
-  const QPointF pos = event->position() * devicePixelRatioF();
-  interactor_->SetEventInformationFlipY(static_cast<int>(pos.x()), static_cast<int>(pos.y()),
-                                        (event->modifiers() & Qt::ControlModifier) ? 1 : 0,
-                                        (event->modifiers() & Qt::ShiftModifier) ? 1 : 0);
+  setEventPosition(event->position(), event->modifiers());
   interactor_->InvokeEvent(vtkEvent, event);
 }
 
@@ -158,8 +174,7 @@ void VtkHost::mouseReleaseEvent(QMouseEvent* event) {
 void VtkHost::mouseMoveEvent(QMouseEvent* event) { forwardMouse(event, vtkCommand::MouseMoveEvent); }
 
 void VtkHost::wheelEvent(QWheelEvent* event) {
-  const QPointF pos = event->position() * devicePixelRatioF();
-  interactor_->SetEventInformationFlipY(static_cast<int>(pos.x()), static_cast<int>(pos.y()));
+  setEventPosition(event->position(), event->modifiers());
   const int dy = event->angleDelta().y();
   if (dy > 0) interactor_->InvokeEvent(vtkCommand::MouseWheelForwardEvent, event);
   if (dy < 0) interactor_->InvokeEvent(vtkCommand::MouseWheelBackwardEvent, event);

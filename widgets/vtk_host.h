@@ -32,6 +32,14 @@ class VtkHost : public QOpenGLWidget {
   // Milliseconds spent in the last VTK Render() plus blit, for the status bar and the bench.
   double lastFrameMs() const { return lastFrameMs_; }
 
+  // VTK renders at this fraction of the widget's pixel size (0.25..1) and the blit scales the
+  // image up to fill the widget. 1 is full quality; with software OpenGL (Xvfb, llvmpipe) fragment
+  // shading dominates the frame time, and 0.5 shades a quarter of the pixels.
+  void setRenderScale(double scale);
+  double renderScale() const { return renderScale_; }
+  // Size of VTK's render window in pixels (the widget's device pixels times renderScale()).
+  QSize renderSize() const;
+
  protected:
   void initializeGL() override;
   void resizeGL(int w, int h) override;
@@ -44,10 +52,13 @@ class VtkHost : public QOpenGLWidget {
 
  private:
   void forwardMouse(QMouseEvent* event, unsigned long vtkEvent);
+  void setEventPosition(const QPointF& pos, Qt::KeyboardModifiers modifiers);
+  void updateRenderSize();
 
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
   vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor_;
   double lastFrameMs_ = 0.0;
+  double renderScale_ = 1.0;
 };
 
 }  // namespace ballcloth::widgets

@@ -100,6 +100,21 @@ TEST_F(ClothViewTest, BallColourIsWhereTheCameraProjectsTheCentre) {
   img.save(QDir::tempPath() + "/ballcloth-widgets/cloth_view_u0.png");
 }
 
+TEST_F(ClothViewTest, AtHalfRenderScaleTheImageStillFillsTheViewAndTheBallIsInPlace) {
+  const model::Equilibrium eq = solvedEquilibrium({0, 0});
+  view_.setEquilibrium(eq);
+  const Blob full = blobOf(render(), isBall);
+  view_.setRenderScale(0.5);
+  EXPECT_EQ(view_.renderSize(), view_.size() * view_.devicePixelRatio() / 2);
+  const QImage img = render();
+  ASSERT_EQ(img.size(), view_.size() * view_.devicePixelRatio());
+  EXPECT_TRUE(isBall(img.pixel(view_.project(eq.xG).toPoint())));
+  const Blob half = blobOf(img, isBall);
+  EXPECT_NEAR(half.count, full.count, 0.05 * full.count);
+  EXPECT_NEAR(half.centroid.x(), full.centroid.x(), 2.0);
+  EXPECT_NEAR(half.centroid.y(), full.centroid.y(), 2.0);
+}
+
 TEST_F(ClothViewTest, MovingTheInputMovesTheBallInTheImage) {
   const model::Equilibrium eq0 = solvedEquilibrium({0, 0});
   const model::Equilibrium eq1 = solvedEquilibrium({18, -18});

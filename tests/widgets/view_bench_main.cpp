@@ -3,7 +3,9 @@
 // new batch to the plots, moves the ball to the next equilibrium of a spin input, rotates it and
 // updates the orbits, then repaints. Prints fps, frame-time percentiles and the longest frame.
 // Not a unit test: run under Xvfb, e.g.
-//   xvfb-run -a -s "-screen 0 1920x1080x24" ballcloth-view-bench [seconds]
+//   xvfb-run -a -s "-screen 0 1920x1080x24" ballcloth-view-bench [seconds [all|view|plots [scale]]]
+// "view" and "plots" hide the other half of the window, to see what each costs; scale is the 3-D
+// view's render scale (VtkHost::setRenderScale, default 1).
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QHBoxLayout>
@@ -11,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <string>
 #include <cstdio>
 #include <ctime>
 #include <vector>
@@ -45,8 +48,12 @@ int main(int argc, char** argv) {
   widgets::VtkHost::setDefaultSurfaceFormat();
   QApplication app(argc, argv);
   const double seconds = argc > 1 ? std::atof(argv[1]) : 10.0;
-  if (!(seconds > 0)) {
-    std::fprintf(stderr, "usage: ballcloth-view-bench [seconds > 0]\n");
+  const std::string mode = argc > 2 ? argv[2] : "all";
+  const double scale = argc > 3 ? std::atof(argv[3]) : 1.0;
+  if (!(seconds > 0) || (mode != "all" && mode != "view" && mode != "plots") ||
+      !(scale >= 0.25 && scale <= 1.0)) {
+    std::fprintf(stderr,
+                 "usage: ballcloth-view-bench [seconds > 0 [all|view|plots [scale 0.25..1]]]\n");
     return 2;
   }
 
@@ -81,6 +88,9 @@ int main(int argc, char** argv) {
   layout->addWidget(view, 3);
   layout->addWidget(right, 2);
   view->setBallRadius(params.R);
+  view->setRenderScale(scale);
+  view->setVisible(mode != "plots");
+  right->setVisible(mode != "view");
   window.resize(1280, 800);
   window.show();
   app.processEvents();
@@ -133,8 +143,11 @@ int main(int argc, char** argv) {
     renderMs.push_back(view->lastFrameMs());
   }
   const double total = clock.nsecsElapsed() * 1e-9;
-  std::printf("ballcloth-view-bench: 1280x800 window, 3-D view %dx%d + orbit plot + 4 time plots\n",
-              view->width(), view->height());
+  std::printf("ballcloth-view-bench (%s, render scale %.2f): 1280x800 window, 3-D view %dx%d, "
+              "plots %dx%d\n",
+              mode.c_str(), scale, view->isVisible() ? view->width() : 0,
+              view->isVisible() ? view->height() : 0, right->isVisible() ? right->width() : 0,
+              right->isVisible() ? right->height() : 0);
   std::printf("frames %zu in %.2f s: %.1f fps; %ld samples fed (%.0f Hz)\n", frameMs.size(), total,
               frameMs.size() / total, samples, samples / total);
   std::printf("frame ms: p50 %.1f  p90 %.1f  p99 %.1f  max %.1f\n", percentile(frameMs, 0.5),
