@@ -1,0 +1,118 @@
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/app/cli/run_cli_support.h"
+
+namespace ballcloth::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path freshDir(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("ballcloth-cli-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+TEST(RunCommand, SimulatedSpinPrintsTheSummaryAndReplayReproducesIt) {
+  const fs::path dir = freshDir("spin");
+  const CliResult run = runCliCapture({"run", "--simulated", "--spin-deg-s", "20", "--f", "1",
+                                       "--seconds", "3", "--time-scale", "0", "--record-dir",
+                                       dir.string(), "--json"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto live = nlohmann::json::parse(run.out);
+  EXPECT_EQ(live["samples"], 151);  // 50 Hz, t = 0 .. 3 s
+  EXPECT_DOUBLE_EQ(live["duration_s"].get<double>(), 3.0);
+  EXPECT_NEAR(live["mean_spin_deg_s"].get<double>(), 20.0, 3.0);
+  EXPECT_NEAR(live["net_rotation_deg"].get<double>(), 60.0, 9.0);
+  EXPECT_LT(live["tracking_error_mm"].get<double>(), 1.5);
+  EXPECT_EQ(live["dropped_frames"], 0);
+  const fs::path session = live["session"].get<std::string>();
+  ASSERT_TRUE(fs::exists(session / "session.json"));
+  ASSERT_TRUE(fs::exists(session / "samples.csv"));
+  EXPECT_EQ(session.parent_path(), dir);
+
+  const CliResult replay = runCliCapture({"replay", session.string(), "--json"});
+  ASSERT_EQ(replay.status, 0) << replay.err;
+  EXPECT_EQ(nlohmann::json::parse(replay.out), live);
+
+  const CliResult text = runCliCapture({"replay", session.string()});
+  ASSERT_EQ(text.status, 0);
+  EXPECT_NE(text.out.find("tracking error:"), std::string::npos) << text.out;
+  fs::remove_all(dir);
+}
+
+TEST(RunCommand, SimulatedOrbitRuns) {
+  const fs::path dir = freshDir("orbit");
+  // kappa = 1/2 repeats after 2 / f = 4 s.
+  const CliResult run = runCliCapture({"run", "--simulated", "--orbit", "lissajous", "--param",
+                                       "0.5", "--seconds", "4", "--time-scale", "0", "--record-dir",
+                                       dir.string(), "--json"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto live = nlohmann::json::parse(run.out);
+  EXPECT_EQ(live["samples"], 201);
+  EXPECT_EQ(live["cycles"], 1);
+  EXPECT_LT(live["tracking_error_mm"].get<double>(), 1.5);
+  fs::remove_all(dir);
+}
+
+TEST(RunCommand, BadChoicesAreUsageErrors) {
+  // Hand and plan must each be chosen exactly once.
+  EXPECT_EQ(runCliCapture({"run", "--spin-deg-s", "10", "--seconds", "1"}).status, 2);
+  EXPECT_EQ(runCliCapture({"run", "--simulated", "--seconds", "1"}).status, 2);
+  const CliResult both = runCliCapture(
+      {"run", "--simulated", "--spin-deg-s", "10", "--orbit", "line", "--seconds", "1", "--json"});
+  EXPECT_EQ(both.status, 2);
+  EXPECT_EQ(nlohmann::json::parse(both.out)["ok"], false);
+  EXPECT_EQ(runCliCapture({"run", "--simulated", "--spin-deg-s", "10"}).status, 2)
+      << "--seconds is required";
+  EXPECT_EQ(runCliCapture({"run", "--simulated", "--orbit", "square", "--seconds", "1"}).status, 2);
+  const CliResult serial =
+      runCliCapture({"run", "--servo-port", "/dev/ttyUSB0", "--spin-deg-s", "5", "--seconds", "1"});
+  EXPECT_EQ(serial.status, 2);
+  EXPECT_NE(serial.err.find("--imu-port"), std::string::npos) << serial.err;
+}
+
+TEST(RunCommand, AnOrbitBeyondTheTravelFailsWithTheAmplitudeThatFits) {
+  const CliResult r = runCliCapture({"run", "--simulated", "--orbit", "lissajous", "--param", "2",
+                                     "--seconds", "1", "--time-scale", "0", "--record-dir",
+                                     freshDir("orbit-travel").string()});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("reduce the amplitude"), std::string::npos) << r.err;
+}
+
+TEST(RunCommand, ASpinBeyondTheTravelFailsWithTheFrequencyThatFits) {
+  const fs::path dir = freshDir("travel");
+  const CliResult r = runCliCapture({"run", "--simulated", "--spin-deg-s", "60", "--f", "0.5",
+                                     "--seconds", "1", "--time-scale", "0", "--record-dir",
+                                     dir.string()});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("f >= "), std::string::npos) << r.err;
+  fs::remove_all(dir);
+}
+
+TEST(ReplayCommand, RefusesADamagedSessionWithTheLine) {
+  const fs::path dir = freshDir("damaged");
+  const CliResult run = runCliCapture({"run", "--simulated", "--spin-deg-s", "10", "--f", "1",
+                                       "--seconds", "1", "--time-scale", "0", "--record-dir",
+                                       dir.string(), "--json"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const fs::path session = nlohmann::json::parse(run.out)["session"].get<std::string>();
+  {
+    std::ofstream out(session / "samples.csv", std::ios::app);
+    out << "2.0,broken\n";
+  }
+  const CliResult replay = runCliCapture({"replay", session.string()});
+  EXPECT_EQ(replay.status, 1);
+  EXPECT_NE(replay.err.find("line 53"), std::string::npos) << replay.err;  // header + 51 rows + 1
+  EXPECT_EQ(runCliCapture({"replay", (dir / "nothing-here").string()}).status, 1);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace ballcloth::cli
