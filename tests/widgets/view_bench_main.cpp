@@ -3,9 +3,9 @@
 // new batch to the plots, moves the ball to the next equilibrium of a spin input, rotates it and
 // updates the orbits, then repaints. Prints fps, frame-time percentiles and the longest frame.
 // Not a unit test: run under Xvfb, e.g.
-//   xvfb-run -a -s "-screen 0 1920x1080x24" ballcloth-view-bench [seconds [all|view|plots [scale]]]
+//   xvfb-run -a -s "-screen 0 1920x1080x24" ballcloth-view-bench [seconds [all|view|plots [scale [window.png]]]]
 // "view" and "plots" hide the other half of the window, to see what each costs; scale is the 3-D
-// view's render scale (VtkHost::setRenderScale, default 1).
+// view's render scale (VtkHost::setRenderScale, default 1); window.png saves the last frame.
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QHBoxLayout>
@@ -143,6 +143,9 @@ int main(int argc, char** argv) {
     renderMs.push_back(view->lastFrameMs());
   }
   const double total = clock.nsecsElapsed() * 1e-9;
+  if (argc > 4 && !window.grab().save(QString::fromLocal8Bit(argv[4]))) {
+    std::fprintf(stderr, "cannot write %s\n", argv[4]);
+  }
   std::printf("ballcloth-view-bench (%s, render scale %.2f): 1280x800 window, 3-D view %dx%d, "
               "plots %dx%d\n",
               mode.c_str(), scale, view->isVisible() ? view->width() : 0,
