@@ -19,13 +19,17 @@ DeadReckoner::DeadReckoner(double R, const OrientationEstimatorGains& gains,
 
 bool DeadReckoner::update(const Eigen::Vector3d& gyroBodyRadPerS, const Eigen::Vector3d& accelBodyG,
                           double dtS) {
-  if (!estimator_.update(gyroBodyRadPerS, accelBodyG, dtS)) return false;
+  if (!estimator_.update(gyroBodyRadPerS, accelBodyG, dtS)) {
+    return false;
+  }
   Xce_ += dtS * contactVelocityFromOmega(estimator_.lastOmegaBase(), R_);
   return true;
 }
 
 bool DeadReckoner::update(const Eigen::Vector3d& gyroBodyRadPerS, double dtS) {
-  if (!estimator_.update(gyroBodyRadPerS, dtS)) return false;
+  if (!estimator_.update(gyroBodyRadPerS, dtS)) {
+    return false;
+  }
   Xce_ += dtS * contactVelocityFromOmega(estimator_.lastOmegaBase(), R_);
   return true;
 }

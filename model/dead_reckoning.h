@@ -22,7 +22,8 @@ class DeadReckoner {
 
   // One IMU sample held over dt: gyro body rad/s, accelerometer body g. Returns false and changes
   // nothing for a non-finite sample or dt <= 0.
-  bool update(const Eigen::Vector3d& gyroBodyRadPerS, const Eigen::Vector3d& accelBodyG, double dtS);
+  bool update(const Eigen::Vector3d& gyroBodyRadPerS, const Eigen::Vector3d& accelBodyG,
+              double dtS);
   bool update(const Eigen::Vector3d& gyroBodyRadPerS, double dtS);
 
   const Eigen::Vector2d& contactEstimate() const { return Xce_; }  // Xce, mm

@@ -31,9 +31,13 @@ double trackingErrorMm(const std::vector<Eigen::Vector2d>& XcrMm,
                                 std::to_string(XcrMm.size()) + " vs " +
                                 std::to_string(XceMm.size()) + ")");
   }
-  if (XcrMm.empty()) throw std::invalid_argument("tracking error of an empty run is undefined");
+  if (XcrMm.empty()) {
+    throw std::invalid_argument("tracking error of an empty run is undefined");
+  }
   double sum = 0.0;
-  for (std::size_t i = 0; i < XcrMm.size(); ++i) sum += (XcrMm[i] - XceMm[i]).norm();
+  for (std::size_t i = 0; i < XcrMm.size(); ++i) {
+    sum += (XcrMm[i] - XceMm[i]).norm();
+  }
   return sum / static_cast<double>(XcrMm.size());
 }
 
@@ -48,31 +52,40 @@ double meanSpinRateRadPerS(double dthetaRad, double fHz, int cycles) {
 
 Eigen::Quaterniond OrientationSeries::at(double t) const {
   if (tS.empty() || tS.size() != Q.size()) {
-    throw std::invalid_argument("orientation series is empty or its times and orientations differ "
-                                "in length");
+    throw std::invalid_argument(
+        "orientation series is empty or its times and orientations differ "
+        "in length");
   }
   if (!(t >= tS.front() - kTimeSlackS && t <= tS.back() + kTimeSlackS)) {
     throw std::out_of_range("time " + std::to_string(t) + " s is outside the orientation series [" +
                             std::to_string(tS.front()) + ", " + std::to_string(tS.back()) + "] s");
   }
-  if (t <= tS.front()) return Q.front().normalized();
-  if (t >= tS.back()) return Q.back().normalized();
+  if (t <= tS.front()) {
+    return Q.front().normalized();
+  }
+  if (t >= tS.back()) {
+    return Q.back().normalized();
+  }
   const auto hi = std::upper_bound(tS.begin(), tS.end(), t);
   const std::size_t j = static_cast<std::size_t>(hi - tS.begin());
   const double span = tS[j] - tS[j - 1];
-  if (!(span > 0.0)) throw std::invalid_argument("orientation series times must increase strictly");
+  if (!(span > 0.0)) {
+    throw std::invalid_argument("orientation series times must increase strictly");
+  }
   return Q[j - 1].normalized().slerp((t - tS[j - 1]) / span, Q[j].normalized());
 }
 
 SpinEvaluation evaluateSpin(const OrientationSeries& series, double fHz, int cycles, double t0S) {
   requireCycles(fHz, cycles);
-  if (!std::isfinite(t0S)) throw std::invalid_argument("spin evaluation start time is not finite");
+  if (!std::isfinite(t0S)) {
+    throw std::invalid_argument("spin evaluation start time is not finite");
+  }
   const double t1S = t0S + cycles / fHz;
   if (series.tS.empty() || t0S < series.tS.front() - kTimeSlackS ||
       t1S > series.tS.back() + kTimeSlackS) {
-    throw std::invalid_argument(
-        "the orientation series does not cover the " + std::to_string(cycles) +
-        " cycles from t = " + std::to_string(t0S) + " s to " + std::to_string(t1S) + " s");
+    throw std::invalid_argument("the orientation series does not cover the " +
+                                std::to_string(cycles) + " cycles from t = " + std::to_string(t0S) +
+                                " s to " + std::to_string(t1S) + " s");
   }
   SpinEvaluation e;
   const AxisAngle net = netRotation(series.at(t0S), series.at(t1S));
@@ -93,7 +106,9 @@ SpinEvaluation evaluateSpin(const OrientationSeries& series, double fHz, int cyc
     axisSum += cycle.axis;
     start = end;
   }
-  if (axisSum.norm() > 0.0) e.accumulatedAxis = axisSum.normalized();
+  if (axisSum.norm() > 0.0) {
+    e.accumulatedAxis = axisSum.normalized();
+  }
   e.meanSpinRateRadPerS = meanSpinRateRadPerS(e.accumulatedAngleRad, fHz, cycles);
   return e;
 }

@@ -22,20 +22,22 @@ AxisAngle netRotation(const Eigen::Quaterniond& QStart, const Eigen::Quaterniond
 // |omega| = dtheta f / N, rad/s. Throws std::invalid_argument for f <= 0 or cycles < 1.
 double meanSpinRateRadPerS(double dthetaRad, double fHz, int cycles);
 
-// A timestamped orientation series (body -> base), e.g. from an OrientationEstimator per IMU sample.
+// A timestamped orientation series (body -> base), e.g. from an OrientationEstimator per IMU
+// sample.
 struct OrientationSeries {
-  std::vector<double> tS;               // strictly increasing
-  std::vector<Eigen::Quaterniond> Q;    // same length
+  std::vector<double> tS;             // strictly increasing
+  std::vector<Eigen::Quaterniond> Q;  // same length
   // Q at time t by slerp between the two bracketing samples. Throws std::out_of_range outside
   // [tS.front(), tS.back()].
   Eigen::Quaterniond at(double t) const;
 };
 
-// Spin over N cycles starting at t0. netAxis/netAngleRad is the rotation between the orientations at
-// t0 and t0 + N/f, as docs/model.md defines it (angle in [0, pi], so it wraps once N dtheta passes
-// 180 deg). accumulatedAngleRad adds the N per-cycle net rotations, each signed positive when it
-// turns the ball counter-clockwise about the vertical (axis with z >= 0): it does not wrap as long as
-// one cycle turns the ball by less than 180 deg, and meanSpinRateRadPerS = accumulated f / N.
+// Spin over N cycles starting at t0. netAxis/netAngleRad is the rotation between the orientations
+// at t0 and t0 + N/f, as docs/model.md defines it (angle in [0, pi], so it wraps once N dtheta
+// passes 180 deg). accumulatedAngleRad adds the N per-cycle net rotations, each signed positive
+// when it turns the ball counter-clockwise about the vertical (axis with z >= 0): it does not wrap
+// as long as one cycle turns the ball by less than 180 deg, and meanSpinRateRadPerS = accumulated f
+// / N.
 struct SpinEvaluation {
   Eigen::Vector3d netAxis{0.0, 0.0, 1.0};
   double netAngleRad = 0.0;
@@ -47,8 +49,9 @@ struct SpinEvaluation {
   double maxCycleAngleRad = 0.0;
 };
 
-// Throws std::invalid_argument for f <= 0, cycles < 1, a malformed series, or a series that does not
-// cover [t0, t0 + cycles / f].
-SpinEvaluation evaluateSpin(const OrientationSeries& series, double fHz, int cycles, double t0S = 0.0);
+// Throws std::invalid_argument for f <= 0, cycles < 1, a malformed series, or a series that does
+// not cover [t0, t0 + cycles / f].
+SpinEvaluation evaluateSpin(const OrientationSeries& series, double fHz, int cycles,
+                            double t0S = 0.0);
 
 }  // namespace ballcloth::model

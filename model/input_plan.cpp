@@ -19,9 +19,12 @@ double lissajousPeak(const Orbit& o, const Eigen::RowVector2d& m) {
   const double periodS = o.periodS();
   // kappa with no small denominator: the curve fills the torus, so the supremum is reached in the
   // limit where both sines line up.
-  if (!std::isfinite(periodS)) return A * (std::abs(m(0)) + std::abs(m(1)));
+  if (!std::isfinite(periodS)) {
+    return A * (std::abs(m(0)) + std::abs(m(1)));
+  }
   const auto value = [&](double th) {
-    return std::abs(m(0) * A * std::sin(o.param * th - std::numbers::pi / 2) + m(1) * A * std::sin(th));
+    return std::abs(m(0) * A * std::sin(o.param * th - std::numbers::pi / 2) +
+                    m(1) * A * std::sin(th));
   };
   const double span = kTwoPi * o.fHz * periodS;
   const int n = static_cast<int>(std::ceil(512.0 * std::max(1.0, o.param) * span / kTwoPi));
@@ -35,10 +38,12 @@ double lissajousPeak(const Orbit& o, const Eigen::RowVector2d& m) {
       bestTh = i * h;
     }
   }
-  double lo = bestTh - h, hi = bestTh + h;
+  double lo = bestTh - h;
+  double hi = bestTh + h;
   const double g = (std::sqrt(5.0) - 1.0) / 2.0;
   for (int i = 0; i < 80; ++i) {
-    const double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
+    const double a = hi - g * (hi - lo);
+    const double b = lo + g * (hi - lo);
     if (value(a) > value(b)) {
       hi = b;
     } else {
@@ -51,7 +56,8 @@ double lissajousPeak(const Orbit& o, const Eigen::RowVector2d& m) {
 Eigen::Vector2d peakInput(const Orbit& o, const Eigen::Matrix2d& inverse) {
   const double A = o.amplitudeMm;
   // The single-frequency orbits are Xcr = a sin th + b cos th, so z_i = (M a)_i sin + (M b)_i cos.
-  Eigen::Vector2d a = Eigen::Vector2d::Zero(), b = Eigen::Vector2d::Zero();
+  Eigen::Vector2d a = Eigen::Vector2d::Zero();
+  Eigen::Vector2d b = Eigen::Vector2d::Zero();
   switch (o.type) {
     case OrbitType::kLine:
       a = A * Eigen::Vector2d(std::cos(o.param), std::sin(o.param));
@@ -67,7 +73,8 @@ Eigen::Vector2d peakInput(const Orbit& o, const Eigen::Matrix2d& inverse) {
     case OrbitType::kLissajous:
       return {lissajousPeak(o, inverse.row(0)), lissajousPeak(o, inverse.row(1))};
   }
-  const Eigen::Vector2d Ma = inverse * a, Mb = inverse * b;
+  const Eigen::Vector2d Ma = inverse * a;
+  const Eigen::Vector2d Mb = inverse * b;
   return {std::hypot(Ma(0), Mb(0)), std::hypot(Ma(1), Mb(1))};
 }
 
@@ -75,7 +82,9 @@ Eigen::Vector2d peakInput(const Orbit& o, const Eigen::Matrix2d& inverse) {
 
 InputPlan::InputPlan(const Orbit& orbit, const LinearMap& map, double zLimitMm)
     : orbit_(orbit), map_(map), zLimitMm_(zLimitMm) {
-  if (auto error = validate(orbit)) throw std::invalid_argument(*error);
+  if (auto error = validate(orbit)) {
+    throw std::invalid_argument(*error);
+  }
   if (!std::isfinite(map.k) || map.k <= 0.0) {
     std::ostringstream m;
     m << "linear-map gain k must be positive and finite, got " << map.k;
@@ -98,8 +107,8 @@ InputPlan::InputPlan(const Orbit& orbit, const LinearMap& map, double zLimitMm)
     std::ostringstream m;
     m.precision(4);
     const int finger = peakMm_(0) >= peakMm_(1) ? 1 : 2;
-    m << "z" << finger << " would reach " << peakMm_.maxCoeff() << " mm, beyond the travel limit of "
-      << zLimitMm_ << " mm: reduce the amplitude to at most "
+    m << "z" << finger << " would reach " << peakMm_.maxCoeff()
+      << " mm, beyond the travel limit of " << zLimitMm_ << " mm: reduce the amplitude to at most "
       << orbit_.amplitudeMm * zLimitMm_ / peakMm_.maxCoeff() << " mm";
     travelMessage_ = m.str();
   }
@@ -127,8 +136,9 @@ std::vector<InputSample> InputPlan::sample(double seconds, double rateHz) const 
   // The small slack keeps the last sample of e.g. 2 s at 50 Hz despite 2 * 50 rounding down.
   const double count = std::floor(seconds * rateHz + 1e-9) + 1.0;
   if (count > kMaxSamples) {
-    throw std::invalid_argument("that is " + std::to_string(static_cast<long long>(count)) +
-                                " samples, more than the limit of 10^7; lower the rate or duration");
+    throw std::invalid_argument(
+        "that is " + std::to_string(static_cast<long long>(count)) +
+        " samples, more than the limit of 10^7; lower the rate or duration");
   }
   std::vector<InputSample> out;
   out.reserve(static_cast<std::size_t>(count));

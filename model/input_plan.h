@@ -26,12 +26,13 @@ class InputPlan {
 
   Eigen::Vector2d inputAt(double tS) const;  // (z1, z2), mm
   InputSample sampleAt(double tS) const;
-  // Samples at t = i / rateHz for i = 0 .. floor(seconds * rateHz). Throws std::invalid_argument for
-  // seconds < 0, rateHz <= 0 or more than 10^7 samples.
+  // Samples at t = i / rateHz for i = 0 .. floor(seconds * rateHz). Throws std::invalid_argument
+  // for seconds < 0, rateHz <= 0 or more than 10^7 samples.
   std::vector<InputSample> sample(double seconds, double rateHz) const;
 
-  // Largest |z_i| over one period of the orbit, per finger, mm (closed form for the single-frequency
-  // orbits, a dense scan for Lissajous), and whether both stay within the travel limit.
+  // Largest |z_i| over one period of the orbit, per finger, mm (closed form for the
+  // single-frequency orbits, a dense scan for Lissajous), and whether both stay within the travel
+  // limit.
   const Eigen::Vector2d& peakMm() const { return peakMm_; }
   bool fits() const { return fits_; }
   // Empty when it fits, else which finger exceeds the limit and by how much.

@@ -26,13 +26,19 @@ long lissajousDenominator(double kappa) {
   constexpr long kMaxDenominator = 1000;
   constexpr double kTolerance = 1e-9;
   double x = kappa;
-  long h0 = 1, h1 = 0, q0 = 0, q1 = 1;  // convergents h/q
+  // Convergents h/q: the last two of each.
+  long h0 = 1;
+  long h1 = 0;
+  long q0 = 0;
+  long q1 = 1;
   for (int i = 0; i < 64; ++i) {
     const double a = std::floor(x);
     const long ai = static_cast<long>(a);
     const long h = ai * h0 + h1;
     const long q = ai * q0 + q1;
-    if (q > kMaxDenominator) return 0;
+    if (q > kMaxDenominator) {
+      return 0;
+    }
     if (std::abs(kappa - static_cast<double>(h) / static_cast<double>(q)) <=
         kTolerance * std::max(1.0, kappa)) {
       return q;
@@ -42,7 +48,9 @@ long lissajousDenominator(double kappa) {
     q1 = q0;
     q0 = q;
     const double frac = x - a;
-    if (frac < 1e-15) return 0;
+    if (frac < 1e-15) {
+      return 0;
+    }
     x = 1.0 / frac;
   }
   return 0;
@@ -52,14 +60,18 @@ long lissajousDenominator(double kappa) {
 
 std::string_view toString(OrbitType t) {
   for (const auto& n : kNames) {
-    if (n.type == t) return n.name;
+    if (n.type == t) {
+      return n.name;
+    }
   }
   return "unknown";
 }
 
 std::optional<OrbitType> orbitTypeFromString(std::string_view s) {
   for (const auto& n : kNames) {
-    if (n.name == s) return n.type;
+    if (n.name == s) {
+      return n.type;
+    }
   }
   return std::nullopt;
 }
@@ -98,9 +110,13 @@ Eigen::Vector2d Orbit::velocityAt(double tS) const {
 }
 
 double Orbit::periodS() const {
-  if (type != OrbitType::kLissajous) return 1.0 / fHz;
+  if (type != OrbitType::kLissajous) {
+    return 1.0 / fHz;
+  }
   const long q = lissajousDenominator(param);
-  if (q == 0) return std::numeric_limits<double>::infinity();
+  if (q == 0) {
+    return std::numeric_limits<double>::infinity();
+  }
   return static_cast<double>(q) / fHz;
 }
 

@@ -20,7 +20,9 @@ Eigen::Vector3d rotationVectorFromQuaternion(const Eigen::Quaterniond& q) {
   Eigen::Quaterniond h = q.w() < 0.0 ? Eigen::Quaterniond(-q.coeffs()) : q;
   const double s = h.vec().norm();
   const double angle = 2.0 * std::atan2(s, h.w());
-  if (s < 1e-12) return (2.0 / h.w()) * h.vec();  // angle ~ 2 s / w
+  if (s < 1e-12) {
+    return (2.0 / h.w()) * h.vec();  // angle ~ 2 s / w
+  }
   return (angle / s) * h.vec();
 }
 
@@ -28,7 +30,9 @@ AxisAngle axisAngleFromQuaternion(const Eigen::Quaterniond& q) {
   const Eigen::Vector3d v = rotationVectorFromQuaternion(q);
   AxisAngle r;
   r.angleRad = v.norm();
-  if (r.angleRad > 0.0) r.axis = v / r.angleRad;
+  if (r.angleRad > 0.0) {
+    r.axis = v / r.angleRad;
+  }
   return r;
 }
 

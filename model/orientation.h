@@ -8,8 +8,8 @@
 //
 // With omega constant over a step of length dt the solution is exact:
 //     Q(t + dt) = exp(omegaBase dt) Q(t) = Q(t) exp(omegaBody dt),
-// where exp maps a rotation vector (axis * angle) to the quaternion (cos(angle/2), axis sin(angle/2)).
-// Every step renormalises, so the quaternion stays unit over millions of steps.
+// where exp maps a rotation vector (axis * angle) to the quaternion (cos(angle/2), axis
+// sin(angle/2)). Every step renormalises, so the quaternion stays unit over millions of steps.
 #pragma once
 
 #include <Eigen/Core>

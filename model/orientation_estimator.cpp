@@ -41,7 +41,9 @@ void OrientationEstimator::reset(const Eigen::Quaterniond& Q0) {
 }
 
 bool OrientationEstimator::update(const Eigen::Vector3d& gyroBodyRadPerS, double dtS) {
-  if (!finite(gyroBodyRadPerS) || !std::isfinite(dtS) || dtS <= 0.0) return false;
+  if (!finite(gyroBodyRadPerS) || !std::isfinite(dtS) || dtS <= 0.0) {
+    return false;
+  }
   const Eigen::Vector3d omegaBody = gyroBodyRadPerS + integral_;
   omegaBase_ = Q_ * omegaBody;
   Q_ = stepWithBodyOmega(Q_, omegaBody, dtS);

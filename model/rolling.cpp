@@ -46,14 +46,18 @@ Eigen::Vector3d RollingBall::rollTo(const Eigen::Vector2d& XcMm) {
 Eigen::Quaterniond integrateRolling(const std::function<Eigen::Vector2d(double tS)>& XcMm, double R,
                                     double t0S, double t1S, int steps,
                                     const Eigen::Quaterniond& Q0) {
-  if (steps < 1) throw std::invalid_argument("integrateRolling needs at least one step");
+  if (steps < 1) {
+    throw std::invalid_argument("integrateRolling needs at least one step");
+  }
   if (!std::isfinite(t0S) || !std::isfinite(t1S)) {
     throw std::invalid_argument("integrateRolling needs a finite time span");
   }
   RollingBall ball(R, XcMm(t0S), Q0);
   const double dt = (t1S - t0S) / steps;
   // t from the index, not by accumulation, so that long runs do not drift in time.
-  for (int i = 1; i <= steps; ++i) ball.rollTo(XcMm(t0S + i * dt));
+  for (int i = 1; i <= steps; ++i) {
+    ball.rollTo(XcMm(t0S + i * dt));
+  }
   return ball.orientation();
 }
 

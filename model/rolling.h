@@ -52,8 +52,8 @@ Eigen::Quaterniond integrateRolling(const std::function<Eigen::Vector2d(double t
                                     const Eigen::Quaterniond& Q0 = Eigen::Quaterniond::Identity());
 
 // Closed-form orientation (Q(0) = identity) of a ball of radius R rolled round the clockwise circle
-// Xc(t) = (C cos 2 pi f t, -C sin 2 pi f t) of docs/model.md section 6. Seen in the frame that turns
-// with the contact point, omega is constant, so
+// Xc(t) = (C cos 2 pi f t, -C sin 2 pi f t) of docs/model.md section 6. Seen in the frame that
+// turns with the contact point, omega is constant, so
 //     Q(t) = Rz(-2 pi f t) exp(t (2 pi f C / R, 0, 2 pi f)),
 // which after one period is the rotation by 2 pi sqrt(C^2 + R^2) / R (= dtheta_r modulo 2 pi) about
 // (C, 0, R) / sqrt(C^2 + R^2). The independent check of the integrator and of the spin plan.

@@ -84,7 +84,9 @@ SpinPlan planSpin(const SpinRequest& request) {
   for (int i = 0; i < 2; ++i) {
     plan.amplitudeMm(i) = C / request.k * M.row(i).norm();
     double phase = std::atan2(M(i, 0), -M(i, 1));
-    if (phase < 0.0) phase += kTwoPi;
+    if (phase < 0.0) {
+      phase += kTwoPi;
+    }
     plan.phaseRad(i) = phase;
   }
   plan.PMm = plan.amplitudeMm.maxCoeff();
@@ -96,11 +98,14 @@ SpinPlan planSpin(const SpinRequest& request) {
   plan.fits = plan.PMm <= request.zLimitMm;
 
   std::vector<double> fs{f, 0.25, 0.5, 1.0, 2.0};
-  if (plan.fMinHz > 0.0) fs.push_back(plan.fMinHz);
+  if (plan.fMinHz > 0.0) {
+    fs.push_back(plan.fMinHz);
+  }
   std::sort(fs.begin(), fs.end());
-  fs.erase(std::unique(fs.begin(), fs.end(),
-                       [](double x, double y) { return std::abs(x - y) <= 1e-12 * std::max(x, y); }),
-           fs.end());
+  fs.erase(
+      std::unique(fs.begin(), fs.end(),
+                  [](double x, double y) { return std::abs(x - y) <= 1e-12 * std::max(x, y); }),
+      fs.end());
   for (double fi : fs) {
     const double P = spinAmplitudeMm(request, fi);
     // The point at fMin fits by construction; compare with a relative slack for rounding.
@@ -111,8 +116,9 @@ SpinPlan planSpin(const SpinRequest& request) {
   if (!plan.fits) {
     m.precision(4);
     m << "P = " << plan.PMm << " mm exceeds the travel limit of " << request.zLimitMm
-      << " mm at f = " << f << " Hz; for " << request.omegaDegPerS << " deg/s use f >= "
-      << plan.fMinHz << " Hz (higher f shrinks the circle but makes slip on the cloth more likely)";
+      << " mm at f = " << f << " Hz; for " << request.omegaDegPerS
+      << " deg/s use f >= " << plan.fMinHz
+      << " Hz (higher f shrinks the circle but makes slip on the cloth more likely)";
     plan.warnings.push_back(m.str());
     m.str("");
   }

@@ -1,10 +1,12 @@
 // Circle-based planning of a spin about the vertical (docs/model.md section 6).
 //
-// Rolling the contact point clockwise round Xc(t) = (C cos 2 pi f t, -C sin 2 pi f t) turns the ball
-// per revolution by dtheta_r = 2 pi (sqrt(C^2 + R^2) / R - 1) about
-// n_r(t) = (C cos 2 pi f t, -C sin 2 pi f t, R) / sqrt(C^2 + R^2), tilted atan(C / R) from the
-// vertical. For a target spin omega (rad/s), w = omega / (2 pi f), C = R sqrt(w^2 + 2 w) (so that
-// dtheta_r = 2 pi w = omega / f), and the contact sees a circle of radius Rc = R C / sqrt(R^2 + C^2).
+// Rolling the contact point clockwise round Xc(t) = (C cos 2 pi f t, -C sin 2 pi f t) turns the
+// ball per revolution by
+//     dtheta_r = 2 pi (sqrt(C^2 + R^2) / R - 1)
+// about n_r(t) = (C cos 2 pi f t, -C sin 2 pi f t, R) / sqrt(C^2 + R^2), tilted atan(C / R) from
+// the vertical. For a target spin omega (rad/s), w = omega / (2 pi f) and C = R sqrt(w^2 + 2 w),
+// so that dtheta_r = 2 pi w = omega / f; the contact point draws a circle of radius
+// Rc = R C / sqrt(R^2 + C^2) on the ball.
 //
 // Input, quasi-statically through the linear inverse of section 4: u(t) = (1/k) B^-1 Xc(t). Writing
 // M = B^-1, u(t) = (C/k) (M_:0 cos th - M_:1 sin th), th = 2 pi f t, so finger i moves as
@@ -30,12 +32,12 @@ namespace ballcloth::model {
 Eigen::Matrix2d idealB();
 
 struct SpinRequest {
-  double R = 30.0;                 // ball radius, mm
-  double k = 0.0;                  // fitted gain of the linear map (mm of Xc per mm of u)
-  Eigen::Matrix2d B = idealB();    // a fitted B may be given instead
-  double omegaDegPerS = 0.0;       // target spin about the vertical, counter-clockwise, >= 0
-  double fHz = 0.5;                // revolutions of the contact point per second
-  double zLimitMm = 20.0;          // anchor travel |z_i| <= zLimit
+  double R = 30.0;               // ball radius, mm
+  double k = 0.0;                // fitted gain of the linear map (mm of Xc per mm of u)
+  Eigen::Matrix2d B = idealB();  // a fitted B may be given instead
+  double omegaDegPerS = 0.0;     // target spin about the vertical, counter-clockwise, >= 0
+  double fHz = 0.5;              // revolutions of the contact point per second
+  double zLimitMm = 20.0;        // anchor travel |z_i| <= zLimit
 };
 
 // One point of the (P, f) trade-off for the requested omega.
@@ -57,7 +59,7 @@ struct SpinPlan {
   double axisTiltRad = 0.0;        // atan(C / R)
   Eigen::Vector2d amplitudeMm{0.0, 0.0};  // P_1, P_2
   Eigen::Vector2d phaseRad{0.0, 0.0};     // phase_1, phase_2 in [0, 2 pi)
-  double PMm = 0.0;                // max(P_1, P_2); = P_1 = P_2 for the ideal B
+  double PMm = 0.0;                       // max(P_1, P_2); = P_1 = P_2 for the ideal B
 
   // Travel check.
   bool fits = false;

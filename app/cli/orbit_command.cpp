@@ -1,5 +1,6 @@
-// ballcloth-cli orbit: a reference orbit of docs/model.md sections 6 and 7 sampled in time, with the
-// anchor input planned for it through the bench's fitted linear map, as CSV for scripts and plots.
+// ballcloth-cli orbit: a reference orbit of docs/model.md sections 6 and 7 sampled in time, with
+// the anchor input planned for it through the bench's fitted linear map, as CSV for scripts and
+// plots.
 #include <iomanip>
 #include <memory>
 #include <stdexcept>
@@ -29,19 +30,29 @@ int runOrbit(const OrbitOptions& o, Io& io) {
     return status;
   };
   const auto type = model::orbitTypeFromString(o.type);
-  if (!type) return fail("unknown orbit type '" + o.type + "'", kExitUsage);
+  if (!type) {
+    return fail("unknown orbit type '" + o.type + "'", kExitUsage);
+  }
   model::Orbit orbit = o.orbit;
   orbit.type = *type;
-  if (auto error = model::validate(orbit)) return fail(*error, kExitUsage);
-  if (auto error = model::validate(o.params)) return fail(*error, kExitUsage);
+  if (auto error = model::validate(orbit)) {
+    return fail(*error, kExitUsage);
+  }
+  if (auto error = model::validate(o.params)) {
+    return fail(*error, kExitUsage);
+  }
 
   const model::LinearFit fit = model::fitLinearMap(o.params);
-  if (!fit.ok) return fail("cannot fit the linear map: " + fit.error, kExitNoEquilibrium);
+  if (!fit.ok) {
+    return fail("cannot fit the linear map: " + fit.error, kExitNoEquilibrium);
+  }
 
   std::vector<model::InputSample> samples;
   try {
     const model::InputPlan plan(orbit, fit.map, o.zLimitMm);
-    if (!plan.fits()) io.err << "ballcloth-cli orbit: warning: " << plan.travelMessage() << "\n";
+    if (!plan.fits()) {
+      io.err << "ballcloth-cli orbit: warning: " << plan.travelMessage() << "\n";
+    }
     samples = plan.sample(o.seconds, o.rateHz);
   } catch (const std::invalid_argument& e) {
     return fail(e.what(), kExitUsage);

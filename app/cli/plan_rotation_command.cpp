@@ -3,8 +3,8 @@
 #include <cmath>
 #include <iomanip>
 #include <memory>
-#include <numbers>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <vector>
 
 #include "app/cli/command.h"
@@ -26,8 +26,8 @@ struct PlanRotationOptions {
   bool json = false;
 };
 
-// Rolls the ball round the planned circle from t = 0 for `cycles` revolutions and evaluates the spin
-// from the orientations at the cycle boundaries.
+// Rolls the ball round the planned circle from t = 0 for `cycles` revolutions and evaluates the
+// spin from the orientations at the cycle boundaries.
 model::SpinEvaluation simulate(const model::SpinPlan& plan, int cycles) {
   const double f = plan.request.fHz;
   model::RollingBall ball(plan.request.R, plan.contactAt(0.0));
@@ -86,8 +86,8 @@ void printPlan(std::ostream& out, const model::SpinPlan& p, const model::SpinEva
   out << std::fixed << std::setprecision(3);
   out << "Spin plan: " << r.omegaDegPerS << " deg/s counter-clockwise about the vertical\n"
       << "  ball R = " << r.R << " mm, k = " << r.k << ", circle f = " << r.fHz << " Hz\n"
-      << "  contact circle C      " << p.CMm << " mm (clockwise, seen on the ball as Rc = " << p.RcMm
-      << " mm)\n"
+      << "  contact circle C      " << p.CMm
+      << " mm (clockwise, seen on the ball as Rc = " << p.RcMm << " mm)\n"
       << "  per revolution        " << p.dthetaRadPerCycle * kDegPerRad << " deg, axis tilted "
       << p.axisTiltRad * kDegPerRad << " deg from the vertical\n"
       << "  input z_i = P_i sin(2 pi f t + phase_i)\n"
@@ -102,11 +102,14 @@ void printPlan(std::ostream& out, const model::SpinPlan& p, const model::SpinEva
     out << "  " << t.fHz << " -> " << t.PMm << (t.fits ? "" : " (too far)");
   }
   out << "\n";
-  for (const std::string& w : p.warnings) out << "  warning: " << w << "\n";
+  for (const std::string& w : p.warnings) {
+    out << "  warning: " << w << "\n";
+  }
   const Eigen::Vector3d& a = sim.accumulatedAxis;
-  out << "  simulated rolling, " << cycles << " cycle(s) from t = 0: " << sim.accumulatedAngleRad * kDegPerRad
-      << " deg about (" << a.x() << ", " << a.y() << ", " << a.z() << "), mean "
-      << sim.meanSpinRateRadPerS * kDegPerRad << " deg/s\n";
+  out << "  simulated rolling, " << cycles
+      << " cycle(s) from t = 0: " << sim.accumulatedAngleRad * kDegPerRad << " deg about (" << a.x()
+      << ", " << a.y() << ", " << a.z() << "), mean " << sim.meanSpinRateRadPerS * kDegPerRad
+      << " deg/s\n";
 }
 
 }  // namespace
@@ -117,7 +120,8 @@ void addPlanRotationCommand(CLI::App& app, Action& action) {
       "plan-rotation",
       "Plan a spin about the vertical by rolling the contact point round a circle (model.md 6)");
   sub->add_option("--R", opts->request.R, "ball radius, mm")->capture_default_str();
-  sub->add_option("--k", opts->request.k, "gain k of the fitted linear map (see `fit`)")->required();
+  sub->add_option("--k", opts->request.k, "gain k of the fitted linear map (see `fit`)")
+      ->required();
   sub->add_option("--omega-deg", opts->request.omegaDegPerS,
                   "target spin rate, deg/s, counter-clockwise about the vertical")
       ->required();
@@ -125,9 +129,10 @@ void addPlanRotationCommand(CLI::App& app, Action& action) {
       ->capture_default_str();
   sub->add_option("--z-limit", opts->request.zLimitMm, "fingertip travel limit |z|, mm")
       ->capture_default_str();
-  sub->add_option("--cycles", opts->cycles,
-                  "cycles to simulate; angle_deg adds the per-cycle rotations, net_angle_deg is the "
-                  "rotation between the first and last orientation")
+  sub->add_option(
+         "--cycles", opts->cycles,
+         "cycles to simulate; angle_deg adds the per-cycle rotations, net_angle_deg is the "
+         "rotation between the first and last orientation")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   sub->add_flag("--json", opts->json, "print one JSON object");

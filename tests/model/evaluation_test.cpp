@@ -56,7 +56,8 @@ TEST(Evaluation, SeriesInterpolatesBySlerp) {
   s.Q = {Eigen::Quaterniond::Identity(),
          Eigen::Quaterniond(Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitZ())),
          Eigen::Quaterniond(Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ()))};
-  EXPECT_LT(s.at(2.0).angularDistance(Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()))),
+  EXPECT_LT(s.at(2.0).angularDistance(
+                Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()))),
             1e-14);
   EXPECT_LT(s.at(0.0).angularDistance(s.Q[0]), 1e-15);
   EXPECT_LT(s.at(3.0).angularDistance(s.Q[2]), 1e-15);
@@ -91,9 +92,10 @@ TEST(Evaluation, SpinFromAnyStartTime) {
   const double dtheta = 2 * kPi * (std::hypot(C, R) / R - 1.0);
   EXPECT_NEAR(e.accumulatedAngleRad, 3 * dtheta, 1e-6);  // slerp between 5 ms samples
   const double th = 2 * kPi * f * t0;
-  EXPECT_LT((e.accumulatedAxis - Eigen::Vector3d(C * std::cos(th), -C * std::sin(th), R).normalized())
-                .norm(),
-            1e-5);
+  EXPECT_LT(
+      (e.accumulatedAxis - Eigen::Vector3d(C * std::cos(th), -C * std::sin(th), R).normalized())
+          .norm(),
+      1e-5);
 }
 
 TEST(Evaluation, SpinRefusesBadRequests) {

@@ -46,7 +46,8 @@ TEST(InputPlan, CircleAgreesWithTheSpinPlan) {
   r.omegaDegPerS = 20.0;
   const SpinPlan spin = planSpin(r);
   const InputPlan plan(spin.orbit(), benchMap());
-  for (double t = 0.0; t < 4.0; t += 0.05) EXPECT_LT((plan.inputAt(t) - spin.inputAt(t)).norm(), 1e-12);
+  for (double t = 0.0; t < 4.0; t += 0.05)
+    EXPECT_LT((plan.inputAt(t) - spin.inputAt(t)).norm(), 1e-12);
   EXPECT_NEAR(plan.peakMm()(0), spin.PMm, 1e-12);
   EXPECT_NEAR(plan.peakMm()(1), spin.PMm, 1e-12);
 }
@@ -100,14 +101,16 @@ TEST(InputPlan, SamplesAtTheRate) {
 }
 
 TEST(InputPlan, BadInputIsRefused) {
-  EXPECT_THROW(InputPlan(Orbit{OrbitType::kCircle, 0.0, 10.0, 0.0}, benchMap()), std::invalid_argument);
+  EXPECT_THROW(InputPlan(Orbit{OrbitType::kCircle, 0.0, 10.0, 0.0}, benchMap()),
+               std::invalid_argument);
   EXPECT_THROW(InputPlan(makeOrbit(OrbitType::kCircle, 0.0), LinearMap{0.0, idealB()}),
                std::invalid_argument);
   Eigen::Matrix2d singular;
   singular << 1, 1, 0, 0;
   EXPECT_THROW(InputPlan(makeOrbit(OrbitType::kCircle, 0.0), LinearMap{1.0, singular}),
                std::invalid_argument);
-  EXPECT_THROW(InputPlan(makeOrbit(OrbitType::kCircle, 0.0), benchMap(), -1.0), std::invalid_argument);
+  EXPECT_THROW(InputPlan(makeOrbit(OrbitType::kCircle, 0.0), benchMap(), -1.0),
+               std::invalid_argument);
   try {
     InputPlan(makeOrbit(OrbitType::kLissajous, -1.0), benchMap());
     FAIL();

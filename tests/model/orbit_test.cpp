@@ -20,8 +20,8 @@ Orbit makeOrbit(OrbitType type, double param, double amplitudeMm = 10.0, double 
 }
 
 TEST(Orbit, NamesRoundTrip) {
-  for (OrbitType t : {OrbitType::kLine, OrbitType::kEllipse, OrbitType::kLissajous,
-                      OrbitType::kCircle}) {
+  for (OrbitType t :
+       {OrbitType::kLine, OrbitType::kEllipse, OrbitType::kLissajous, OrbitType::kCircle}) {
     const auto back = orbitTypeFromString(toString(t));
     ASSERT_TRUE(back.has_value()) << toString(t);
     EXPECT_EQ(*back, t);
@@ -69,7 +69,8 @@ TEST(Orbit, VelocityMatchesFiniteDifferences) {
   const double h = 1e-3;
   for (const Orbit& o :
        {makeOrbit(OrbitType::kLine, kPi / 6), makeOrbit(OrbitType::kEllipse, 4.0 / 3),
-        makeOrbit(OrbitType::kLissajous, 1.5, 12.0, 0.8), makeOrbit(OrbitType::kCircle, 0.0, 5.0, 2.0)}) {
+        makeOrbit(OrbitType::kLissajous, 1.5, 12.0, 0.8),
+        makeOrbit(OrbitType::kCircle, 0.0, 5.0, 2.0)}) {
     for (double t : {0.0, 0.21, 1.3, 3.77}) {
       const Eigen::Vector2d fd =
           (-o.at(t + 2 * h) + 8 * o.at(t + h) - 8 * o.at(t - h) + o.at(t - 2 * h)) / (12 * h);
@@ -91,8 +92,9 @@ TEST(Orbit, RepeatsAfterItsPeriod) {
   EXPECT_DOUBLE_EQ(makeOrbit(OrbitType::kLissajous, 2.0).periodS(), 2.0);
   EXPECT_TRUE(std::isinf(makeOrbit(OrbitType::kLissajous, std::numbers::sqrt2).periodS()));
 
-  for (const Orbit& o : {makeOrbit(OrbitType::kLissajous, 2.0 / 3), makeOrbit(OrbitType::kLissajous, 0.5),
-                         makeOrbit(OrbitType::kEllipse, 1.0 / 3)}) {
+  for (const Orbit& o :
+       {makeOrbit(OrbitType::kLissajous, 2.0 / 3), makeOrbit(OrbitType::kLissajous, 0.5),
+        makeOrbit(OrbitType::kEllipse, 1.0 / 3)}) {
     const double T = o.periodS();
     for (double t : {0.0, 0.4, 1.7}) {
       EXPECT_NEAR((o.at(t + T) - o.at(t)).norm(), 0.0, 1e-9);

@@ -33,8 +33,8 @@ TEST(OrientationEstimator, ConstantRateGivesExactRotation) {
     ASSERT_TRUE(gyroOnly.update(omega, dt));
     ASSERT_TRUE(ignoringAccel.update(omega, Eigen::Vector3d(0.3, 0.2, 0.9), dt));
   }
-  const Eigen::Quaterniond expected = Q0 * Eigen::Quaterniond(Eigen::AngleAxisd(
-                                               omega.norm() * n * dt, omega.normalized()));
+  const Eigen::Quaterniond expected =
+      Q0 * Eigen::Quaterniond(Eigen::AngleAxisd(omega.norm() * n * dt, omega.normalized()));
   EXPECT_LT(gyroOnly.orientation().angularDistance(expected), 1e-12);
   EXPECT_LT(ignoringAccel.orientation().angularDistance(expected), 1e-12);
   EXPECT_LT((gyroOnly.lastOmegaBase() - gyroOnly.orientation() * omega).norm(), 1e-12);

@@ -36,7 +36,8 @@ TEST(Orientation, ExpIsAccurateForTinyAngles) {
     const Eigen::Quaterniond q = quaternionFromRotationVector(angle * axis);
     // Reference: the series sin(x)/x to x^6 evaluated in long double.
     const long double h = 0.5L * angle;
-    const long double s = 0.5L * (1 - h * h / 6 + h * h * h * h / 120 - h * h * h * h * h * h / 5040);
+    const long double s =
+        0.5L * (1 - h * h / 6 + h * h * h * h / 120 - h * h * h * h * h * h / 5040);
     for (int k = 0; k < 3; ++k) {
       EXPECT_NEAR(q.vec()(k), static_cast<double>(s * angle * axis(k)), 1e-18 + 1e-15 * angle);
     }
@@ -64,15 +65,16 @@ TEST(Orientation, LogInvertsExpUpToPi) {
             1e-12);
   EXPECT_LT(rotationVectorFromQuaternion(Eigen::Quaterniond::Identity()).norm(), 1e-300);
   const Eigen::Vector3d tiny(1e-14, -2e-14, 3e-15);
-  EXPECT_LT((rotationVectorFromQuaternion(quaternionFromRotationVector(tiny)) - tiny).norm(), 1e-28);
+  EXPECT_LT((rotationVectorFromQuaternion(quaternionFromRotationVector(tiny)) - tiny).norm(),
+            1e-28);
 }
 
 TEST(Orientation, AxisAngleOfIdentityIsZeroAboutZ) {
   const AxisAngle a = axisAngleFromQuaternion(Eigen::Quaterniond::Identity());
   EXPECT_EQ(a.angleRad, 0.0);
   EXPECT_EQ(a.axis, Eigen::Vector3d::UnitZ());
-  const AxisAngle b =
-      axisAngleFromQuaternion(Eigen::Quaterniond(Eigen::AngleAxisd(1.2, -Eigen::Vector3d::UnitX())));
+  const AxisAngle b = axisAngleFromQuaternion(
+      Eigen::Quaterniond(Eigen::AngleAxisd(1.2, -Eigen::Vector3d::UnitX())));
   EXPECT_NEAR(b.angleRad, 1.2, 1e-14);
   EXPECT_LT((b.axis + Eigen::Vector3d::UnitX()).norm(), 1e-14);
 }

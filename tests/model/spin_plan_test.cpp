@@ -82,7 +82,8 @@ TEST(SpinPlan, IdealAmplitude) {
   EXPECT_NEAR(p.PMm, 2 * p.CMm / (std::sqrt(3.0) * 1.6), 1e-12);
   // Brute force: the largest |z_i| over a fine sweep of one period.
   double peak = 0.0;
-  for (int i = 0; i < 100000; ++i) peak = std::max(peak, p.inputAt(i * 2.0 / 100000).cwiseAbs().maxCoeff());
+  for (int i = 0; i < 100000; ++i)
+    peak = std::max(peak, p.inputAt(i * 2.0 / 100000).cwiseAbs().maxCoeff());
   EXPECT_NEAR(peak, p.PMm, 1e-6);
 }
 
@@ -93,7 +94,8 @@ TEST(SpinPlan, PlannedCircleSpinsAtTheTarget) {
     const SpinPlan p = planSpin(bench(omegaDegPerS));
     ASSERT_TRUE(p.ok);
     const auto path = [&](double t) { return p.contactAt(t); };
-    const Eigen::Quaterniond Q = integrateRolling(path, p.request.R, 0.0, 1.0 / p.request.fHz, 20000);
+    const Eigen::Quaterniond Q =
+        integrateRolling(path, p.request.R, 0.0, 1.0 / p.request.fHz, 20000);
     const AxisAngle a = netRotation(Eigen::Quaterniond::Identity(), Q);
     EXPECT_NEAR(a.angleRad, p.dthetaRadPerCycle, 1e-7);
     EXPECT_NEAR(std::acos(a.axis.z()), p.axisTiltRad, 1e-6);

@@ -42,8 +42,8 @@ std::vector<Row> parseCsv(const std::string& text, std::string& header) {
 }
 
 TEST(OrbitCommand, WritesTheReferenceOrbitAsCsv) {
-  const CliResult r = run({"--type", "ellipse", "--param", "0.6666666667", "--f", "0.5", "--seconds", "2",
-                     "--rate-hz", "25"});
+  const CliResult r = run({"--type", "ellipse", "--param", "0.6666666667", "--f", "0.5",
+                           "--seconds", "2", "--rate-hz", "25"});
   ASSERT_EQ(r.status, kExitOk) << r.err;
   std::string header;
   const auto rows = parseCsv(r.out, header);
@@ -63,7 +63,8 @@ TEST(OrbitCommand, WritesTheReferenceOrbitAsCsv) {
 // (z1, z2) puts the ball on the reference to within the linear map's accuracy (docs/model.md
 // section 4: good for |Xc0| <= 10 mm; measured 0.14 mm worst at 5 mm, 0.43 mm at 10 mm).
 TEST(OrbitCommand, PlannedInputPutsTheBallOnTheReference) {
-  const CliResult r = run({"--type", "circle", "--amplitude", "5", "--seconds", "2", "--rate-hz", "10"});
+  const CliResult r =
+      run({"--type", "circle", "--amplitude", "5", "--seconds", "2", "--rate-hz", "10"});
   ASSERT_EQ(r.status, kExitOk) << r.err;
   std::string header;
   const auto rows = parseCsv(r.out, header);
@@ -78,7 +79,8 @@ TEST(OrbitCommand, PlannedInputPutsTheBallOnTheReference) {
 
 TEST(OrbitCommand, EveryOrbitTypeRuns) {
   for (const char* type : {"line", "ellipse", "lissajous", "circle"}) {
-    const CliResult r = run({"--type", type, "--param", "1.5", "--seconds", "1", "--rate-hz", "100"});
+    const CliResult r =
+        run({"--type", type, "--param", "1.5", "--seconds", "1", "--rate-hz", "100"});
     EXPECT_EQ(r.status, kExitOk) << type << ": " << r.err;
     std::string header;
     EXPECT_EQ(parseCsv(r.out, header).size(), 101u) << type;
@@ -86,8 +88,8 @@ TEST(OrbitCommand, EveryOrbitTypeRuns) {
 }
 
 TEST(OrbitCommand, WarnsOnStderrBeyondTheTravelLimit) {
-  const CliResult r = run({"--type", "line", "--param", "1.5707963", "--amplitude", "40", "--seconds",
-                     "0.5", "--rate-hz", "10"});
+  const CliResult r = run({"--type", "line", "--param", "1.5707963", "--amplitude", "40",
+                           "--seconds", "0.5", "--rate-hz", "10"});
   ASSERT_EQ(r.status, kExitOk);
   EXPECT_NE(r.err.find("travel limit"), std::string::npos) << r.err;
   std::string header;

@@ -47,7 +47,8 @@ TEST(PlanRotationCommand, JsonCarriesThePlan) {
 }
 
 TEST(PlanRotationCommand, SimulatesSeveralCycles) {
-  const CliResult r = run({"--k", "1.6", "--omega-deg", "20", "--f", "0.5", "--cycles", "7", "--json"});
+  const CliResult r =
+      run({"--k", "1.6", "--omega-deg", "20", "--f", "0.5", "--cycles", "7", "--json"});
   ASSERT_EQ(r.status, kExitOk) << r.err;
   const auto sim = nlohmann::json::parse(r.out).at("simulated");
   EXPECT_EQ(sim.at("cycles").get<int>(), 7);
