@@ -22,7 +22,7 @@ struct ExactInverseOptions {
 struct ExactInverse {
   bool ok = false;
   std::string error;                 // why not, when !ok
-  Eigen::Vector2d u{0, 0};           // the input found (z1, z2), mm; the best one tried when !ok
+  Eigen::Vector2d u{0, 0};           // the input found (z1, z2), mm; when !ok the last one tried
   Eigen::Vector2d XcAchieved{0, 0};  // Xc0(u), mm
   int iterations = 0;                // Newton iterations
   Equilibrium equilibrium;           // the full equilibrium at u

@@ -79,13 +79,18 @@ GridSolution solveGrid(const EquilibriumSolver& solver, const std::vector<double
 LinearFit fitLinearMap(const Params& p, const Grid& g) {
   const auto t0 = std::chrono::steady_clock::now();
   LinearFit fit;
+  // Every return, failed or not, says how long it took.
+  const auto done = [&]() -> const LinearFit& {
+    fit.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return fit;
+  };
   if (auto e = validate(p)) {
     fit.error = *e;
-    return fit;
+    return done();
   }
   if (auto e = validate(g)) {
     fit.error = *e;
-    return fit;
+    return done();
   }
   const EquilibriumSolver solver(p);
   const GridSolution grid = solveGrid(solver, gridValues(g));
@@ -104,7 +109,7 @@ LinearFit fitLinearMap(const Params& p, const Grid& g) {
   if (std::abs(uu.determinant()) < 1e-12 * std::max(1.0, uu.squaredNorm())) {
     fit.error = "only " + std::to_string(fit.solved) + " of " + std::to_string(fit.inputs) +
                 " grid inputs have an equilibrium: too few to fit k and B";
-    return fit;
+    return done();
   }
   const Eigen::Matrix2d M = xu * uu.inverse();
   double k = 0.5 * (M.col(0).norm() + M.col(1).norm());
@@ -130,7 +135,7 @@ LinearFit fitLinearMap(const Params& p, const Grid& g) {
   ceres::Solve(options, &problem, &summary);
   if (!summary.IsSolutionUsable()) {
     fit.error = "Levenberg-Marquardt failed: " + summary.message;
-    return fit;
+    return done();
   }
   // (k, B) and (-k, -B) are the same map; report k > 0.
   if (k < 0.0) {
@@ -146,8 +151,7 @@ LinearFit fitLinearMap(const Params& p, const Grid& g) {
   }
   fit.rmseMm = std::sqrt(sumSquares / fit.solved);
   fit.ok = true;
-  fit.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return fit;
+  return done();
 }
 
 }  // namespace ballcloth::model
