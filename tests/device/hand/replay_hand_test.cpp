@@ -1,0 +1,156 @@
+#include "device/hand/replay_hand.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+namespace ballcloth::device {
+namespace {
+
+// A recording of n samples at 50 Hz (t = 0, 0.02, ...), no files needed.
+RecordedSession recording(int n) {
+  RecordedSession s;
+  s.ok = true;
+  s.dir = "/sessions/test";
+  s.samples.ok = true;
+  for (int i = 0; i < n; ++i) {
+    SessionRow row;
+    row.sample.tS = 0.02 * i;
+    row.sample.zMm = {0.1 * i, 0.0};
+    row.sample.hasImu = true;
+    s.samples.rows.push_back(row);
+  }
+  return s;
+}
+
+struct FakeClock {
+  double now = 100.0;
+  ReplayHand::Clock clock() {
+    return [this] { return now; };
+  }
+};
+
+std::vector<Sample> take(ReplayHand& hand) {
+  std::vector<Sample> out;
+  hand.takeSamples(out);
+  return out;
+}
+
+TEST(ReplayHand, PlaysAtRecordedPaceAndSpeed) {
+  FakeClock clock;
+  ReplayHand hand(recording(101), clock.clock());  // 0 .. 2 s
+  ASSERT_EQ(hand.connect(), "");
+  EXPECT_FALSE(hand.playing());
+  EXPECT_EQ(take(hand).size(), 1u) << "paused at the first sample, which is due at once";
+  hand.play();
+  clock.now += 0.5;
+  auto s = take(hand);
+  ASSERT_EQ(s.size(), 25u);  // t = 0.02 .. 0.5
+  EXPECT_DOUBLE_EQ(s.back().tS, 0.5);
+  hand.setSpeed(2.0);
+  clock.now += 0.25;
+  s = take(hand);
+  EXPECT_EQ(s.size(), 25u);  // 0.5 s of recording in 0.25 s
+  EXPECT_NEAR(hand.positionS(), 1.0, 1e-12);
+  hand.setSpeed(0.1);
+  clock.now += 1.0;
+  s = take(hand);
+  EXPECT_EQ(s.size(), 5u);  // 0.1 s of recording
+  clock.now += 100.0;
+  take(hand);
+  EXPECT_FALSE(hand.playing()) << "stops at the end";
+  EXPECT_DOUBLE_EQ(hand.positionS(), 2.0);
+  EXPECT_DOUBLE_EQ(hand.durationS(), 2.0);
+}
+
+TEST(ReplayHand, SamplesComeOutInOrderOnce) {
+  FakeClock clock;
+  ReplayHand hand(recording(200), clock.clock());
+  hand.connect();
+  hand.play();
+  std::vector<Sample> all;
+  for (int i = 0; i < 120; ++i) {  // 4.44 s of wall time for 3.98 s of recording
+    clock.now += 0.037;
+    hand.takeSamples(all);
+  }
+  ASSERT_EQ(all.size(), 200u);
+  for (std::size_t i = 1; i < all.size(); ++i) ASSERT_GT(all[i].tS, all[i - 1].tS);
+}
+
+TEST(ReplayHand, PauseAndStep) {
+  FakeClock clock;
+  ReplayHand hand(recording(50), clock.clock());
+  hand.connect();
+  take(hand);  // the sample at 0
+  hand.play();
+  clock.now += 0.1;
+  EXPECT_EQ(take(hand).size(), 5u);
+  hand.pause();
+  clock.now += 10.0;
+  EXPECT_TRUE(take(hand).empty());
+  hand.step();
+  auto s = take(hand);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_DOUBLE_EQ(s[0].tS, 0.12);
+  hand.step();
+  hand.step();
+  s = take(hand);
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_DOUBLE_EQ(s[1].tS, 0.16);
+  EXPECT_FALSE(hand.playing());
+  EXPECT_DOUBLE_EQ(hand.positionS(), 0.16);
+}
+
+TEST(ReplayHand, SeekStartsANewRunOfSamples) {
+  FakeClock clock;
+  ReplayHand hand(recording(100), clock.clock());
+  hand.connect();
+  const long g0 = hand.generation();
+  hand.seek(1.0);
+  EXPECT_EQ(hand.generation(), g0 + 1);
+  auto s = take(hand);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_DOUBLE_EQ(s[0].tS, 1.0);
+  hand.seek(0.031);  // between samples: the next one is at 0.04
+  EXPECT_TRUE(take(hand).empty());
+  hand.play();
+  clock.now += 0.01;
+  s = take(hand);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_DOUBLE_EQ(s[0].tS, 0.04);
+  hand.seek(-5.0);
+  EXPECT_DOUBLE_EQ(hand.positionS(), 0.0);
+  hand.seek(99.0);
+  EXPECT_DOUBLE_EQ(hand.positionS(), 1.98);
+  EXPECT_EQ(hand.rowIndexAt(1.005), 50u);
+  EXPECT_EQ(hand.rowIndexAt(-1.0), 0u);
+}
+
+TEST(ReplayHand, SpeedIsClampedAndEmergencyStopPauses) {
+  FakeClock clock;
+  ReplayHand hand(recording(10), clock.clock());
+  hand.connect();
+  hand.setSpeed(50.0);
+  EXPECT_DOUBLE_EQ(hand.speed(), ReplayHand::kMaxSpeed);
+  hand.setSpeed(0.0);
+  EXPECT_DOUBLE_EQ(hand.speed(), ReplayHand::kMinSpeed);
+  hand.play();
+  hand.emergencyStop();
+  EXPECT_FALSE(hand.playing());
+  EXPECT_TRUE(hand.status().emergencyStopped);
+  EXPECT_FALSE(hand.status().torqueOn);
+  hand.play();
+  EXPECT_FALSE(hand.playing()) << "latched until cleared";
+  hand.clearEmergencyStop();
+  hand.play();
+  EXPECT_TRUE(hand.playing());
+}
+
+TEST(ReplayHand, RefusesASessionThatDidNotLoad) {
+  RecordedSession bad;
+  bad.error = "samples.csv is damaged at line 7";
+  EXPECT_THROW(ReplayHand{bad}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ballcloth::device
