@@ -38,7 +38,7 @@ struct SimulatedHandOptions {
   double controlRateHz = 1000.0; // servo and ball steps; rounded up to a whole multiple of imuRateHz
   double timeScale = 1.0;        // 0 = as fast as it computes
   std::size_t maxQueuedSamples = 100000;
-  std::size_t fastModeLeadSamples = 4;
+  std::size_t fastModeLeadSamples = 16;
   bool torqueOnConnect = true;
 };
 

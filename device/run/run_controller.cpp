@@ -191,7 +191,7 @@ RunSummary RunController::runFor() {
       fail("no samples from the hand for " + std::to_string(options_.stallTimeoutS) + " s");
       break;
     } else {
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      std::this_thread::sleep_for(std::chrono::microseconds(500));
     }
   }
   return summary();
