@@ -32,6 +32,8 @@ void LiveModel::setParams(const model::Params& p) {
 
 void LiveModel::reset() {
   reckoner_.emplace(params_.R);
+  twistDeg_ = 0.0;
+  twistTimes_.clear();
   hasSample_ = false;
   equilibriumStale_ = true;
   refTimes_.clear();
@@ -54,7 +56,14 @@ std::vector<widgets::PlotSample> LiveModel::add(std::span<const device::SessionR
     if (s.hasImu) {
       const double dt = hasSample_ ? s.tS - lastTS_ : 0.0;
       if (dt > 0.0 && dt <= kMaxStepS) reckoner_->update(s.gyroDps * kRadPerDeg, s.accG, dt);
-      p.spinDegPerS = reckoner_->estimator().lastOmegaBase().z() / kRadPerDeg;
+      const Eigen::Quaterniond& q = reckoner_->orientation();
+      const double twist = 2.0 * std::atan2(q.z(), q.w()) / kRadPerDeg;
+      const double previous = twistTimes_.empty() ? 0.0 : std::remainder(twistDeg_, 360.0);
+      twistDeg_ += std::remainder(twist - previous, 360.0);
+      twistTimes_.emplace_back(s.tS, twistDeg_);
+      while (twistTimes_.size() > 2 && twistTimes_[1].first <= s.tS - spinWindowS_) twistTimes_.pop_front();
+      const double span = s.tS - twistTimes_.front().first;
+      if (span >= 0.5 * spinWindowS_) p.spinDegPerS = (twistDeg_ - twistTimes_.front().second) / span;
       // Roll, pitch, yaw of the ball (ZYX convention), wrapped to +-180 deg.
       const Eigen::Vector3d ypr = reckoner_->orientation().toRotationMatrix().eulerAngles(2, 1, 0);
       p.eulerDeg = Eigen::Vector3d(ypr[2], ypr[1], ypr[0]) / kRadPerDeg;

@@ -2,8 +2,11 @@
 // orientation and the orbit tails for the 3-D view, and the equilibrium at the measured fingertip
 // heights. The interpretation (docs/model.md section 5) lives here rather than in the main window:
 //
-//   omegaBase = Q gyroBody (OrientationEstimator::lastOmegaBase, exact per-sample integration, no
-//   tilt gain, as the run evaluator does), spin rate = omegaBase_z; Euler angles from Q (roll, pitch, yaw, ZYX);
+//   Q from the gyro (OrientationEstimator, exact per-sample integration, no tilt gain, as the run
+//   evaluator does). Spin rate: the rate of the twist of Q about the vertical (2 atan2(q_z, q_w),
+//   unwrapped) over the last spinWindowS: rolling round the circle spins the ball by the geometric
+//   phase of section 6 while omega_z stays near zero, so omega_z itself would not show the spin.
+//   Euler angles from Q (roll, pitch, yaw, ZYX);
 //   Xce: the row's own dead-reckoned estimate in runs and replays, else our DeadReckoner.
 #pragma once
 
@@ -33,6 +36,8 @@ class LiveModel {
   // The spin target shown against the measured rate; empty for none.
   void setSpinTarget(std::optional<double> degPerS) { spinTargetDegPerS_ = degPerS; }
   void setTailSeconds(double s) { tailS_ = s; }
+  // Window of the spin rate; one period of the contact circle (1/f) averages out its wobble.
+  void setSpinWindowSeconds(double s) { spinWindowS_ = s; }
 
   // hasReference: the rows carry Xcr and Xce (run or replay).
   std::vector<widgets::PlotSample> add(std::span<const device::SessionRow> rows, bool hasReference);
@@ -54,6 +59,9 @@ class LiveModel {
   std::optional<model::DeadReckoner> reckoner_;
   std::optional<double> spinTargetDegPerS_;
   double tailS_ = 3.0;
+  double spinWindowS_ = 1.0;
+  double twistDeg_ = 0.0;  // unwrapped twist of Q about the vertical
+  std::deque<std::pair<double, double>> twistTimes_;
   bool hasSample_ = false;
   device::Sample last_;
   double lastTS_ = 0.0;

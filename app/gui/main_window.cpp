@@ -276,6 +276,7 @@ void MainWindow::wireHand() {
     live_.reset();
     live_.setSpinTarget(runningSpin_ ? std::optional<double>(spin_->plan().request.omegaDegPerS)
                                      : std::nullopt);
+    if (runningSpin_) live_.setSpinWindowSeconds(1.0 / spin_->plan().request.fHz);
     orbitPlot_->clear();
     timePlots_->clear();
     message_->setText(dir.isEmpty() ? tr("Running") : tr("Running, recording to %1").arg(dir));

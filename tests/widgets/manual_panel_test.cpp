@@ -54,14 +54,15 @@ TEST(ManualPanel, ClampsToTheTravel) {
 
 TEST(ManualPanel, SaysNoEquilibriumAtOnce) {
   ManualPanel panel;
-  model::Params p;
-  p.a = 140.0;  // fingertips nearly at the cloth's corners: no taut cloth can hold the ball
-  p.A = 150.0;
-  panel.setParams(p);
+  panel.setTravelMm(80.0);       // far beyond the bench's travel, to reach a slack strand
+  panel.setInput({60.0, 0.0});  // z1 = 60 mm: strand 1 would be slack (bench geometry)
   ASSERT_FALSE(panel.equilibrium().ok());
   const auto* status = panel.findChild<QLabel*>(QStringLiteral("equilibriumStatus"));
   ASSERT_NE(status, nullptr);
   EXPECT_TRUE(status->text().startsWith(QStringLiteral("No equilibrium"))) << status->text().toStdString();
+  EXPECT_TRUE(status->text().contains(QString::fromStdString(panel.equilibrium().reason)));
+  panel.setInput({5.0, 0.0});  // and recovers as soon as there is one again
+  EXPECT_TRUE(panel.equilibrium().ok());
 }
 
 }  // namespace

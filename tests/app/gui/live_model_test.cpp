@@ -34,13 +34,20 @@ TEST(LiveModel, DeadReckonsTheContactPointOfAConstantRoll) {
   EXPECT_NEAR(out.back().spinDegPerS, 0.0, 1e-9);
 }
 
+// Spin is the rate of the ball's twist about the vertical over the window: with the ball upright and
+// a constant gyro z it is that gyro rate, past a full turn as well (the twist is unwrapped).
 TEST(LiveModel, SpinAboutTheVerticalIsTheGyroZWhileUpright) {
   LiveModel live;
   live.setSpinTarget(30.0);
   std::vector<device::SessionRow> rows;
   for (int i = 0; i <= 100; ++i) rows.push_back(imuRow(i * 0.02, {0, 0, 30.0}));
   const auto out = live.add(rows, false);
-  EXPECT_NEAR(out.back().spinDegPerS, 30.0, 1e-9);
+  EXPECT_NEAR(out.back().spinDegPerS, 30.0, 1e-6);
+  LiveModel fast;
+  std::vector<device::SessionRow> turns;
+  for (int i = 0; i <= 500; ++i) turns.push_back(imuRow(i * 0.01, {0, 0, 400.0}));
+  EXPECT_NEAR(fast.add(turns, false).back().spinDegPerS, 400.0, 1e-6);
+  EXPECT_TRUE(std::isnan(out[10].spinDegPerS));  // 0.2 s: less than half the 1 s window yet
   EXPECT_DOUBLE_EQ(out.back().spinTargetDegPerS, 30.0);
   // Yaw after 2 s at 30 deg/s: 60 deg, the other angles untouched.
   EXPECT_NEAR(out.back().eulerDeg[2], 60.0, 1e-6);
