@@ -8,11 +8,10 @@
 #include <chrono>
 #include <vtkCallbackCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkGenericRenderWindowInteractor.h>
-#include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkRenderer.h>
 
 #include "widgets/vtk_framebuffer_blit.h"
+#include "widgets/vtk_mouse_bridge.h"
 
 namespace ballcloth::widgets {
 
@@ -51,8 +50,7 @@ void VtkHost::setDefaultSurfaceFormat() {
 
 VtkHost::VtkHost(QWidget* parent)
     : QOpenGLWidget(parent),
-      window_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New()),
-      interactor_(vtkSmartPointer<vtkGenericRenderWindowInteractor>::New()) {
+      window_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New()) {
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(160, 120);
   window_->SetMultiSamples(0);
@@ -74,13 +72,7 @@ VtkHost::VtkHost(QWidget* parent)
   });
   observe(window_, vtkCommand::WindowFrameEvent, [](void*) {});
 
-  interactor_->SetRenderWindow(window_);
-  auto style = vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
-  interactor_->SetInteractorStyle(style);
-  // The style asks for renders while dragging; turn them into Qt repaints.
-  interactor_->EnableRenderOff();
-  observe(interactor_, vtkCommand::RenderEvent, [this](void*) { update(); });
-  interactor_->Initialize();
+  mouse_ = std::make_unique<VtkMouseBridge>(window_, [this] { update(); });
 }
 
 VtkHost::~VtkHost() {
@@ -119,7 +111,7 @@ QSize VtkHost::renderSize() const {
 void VtkHost::updateRenderSize() {
   const QSize s = renderSize();
   window_->SetSize(s.width(), s.height());
-  interactor_->UpdateSize(s.width(), s.height());
+  mouse_->setSize(s.width(), s.height());
 }
 
 void VtkHost::setRenderScale(double scale) {
@@ -141,44 +133,12 @@ void VtkHost::paintGL() {
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-void VtkHost::setEventPosition(const QPointF& pos, Qt::KeyboardModifiers modifiers) {
-  const QPointF p = pos * devicePixelRatioF() * renderScale_;
-  interactor_->SetEventInformationFlipY(static_cast<int>(p.x()), static_cast<int>(p.y()),
-                                        (modifiers & Qt::ControlModifier) ? 1 : 0,
-                                        (modifiers & Qt::ShiftModifier) ? 1 : 0);
-}
+void VtkHost::mousePressEvent(QMouseEvent* event) { mouse_->press(event, pixelsPerPoint()); }
 
-void VtkHost::forwardMouse(QMouseEvent* event, unsigned long vtkEvent) {
-  setEventPosition(event->position(), event->modifiers());
-  interactor_->InvokeEvent(vtkEvent, event);
-}
+void VtkHost::mouseReleaseEvent(QMouseEvent* event) { mouse_->release(event, pixelsPerPoint()); }
 
-void VtkHost::mousePressEvent(QMouseEvent* event) {
-  switch (event->button()) {
-    case Qt::LeftButton: forwardMouse(event, vtkCommand::LeftButtonPressEvent); break;
-    case Qt::MiddleButton: forwardMouse(event, vtkCommand::MiddleButtonPressEvent); break;
-    case Qt::RightButton: forwardMouse(event, vtkCommand::RightButtonPressEvent); break;
-    default: break;
-  }
-}
+void VtkHost::mouseMoveEvent(QMouseEvent* event) { mouse_->move(event, pixelsPerPoint()); }
 
-void VtkHost::mouseReleaseEvent(QMouseEvent* event) {
-  switch (event->button()) {
-    case Qt::LeftButton: forwardMouse(event, vtkCommand::LeftButtonReleaseEvent); break;
-    case Qt::MiddleButton: forwardMouse(event, vtkCommand::MiddleButtonReleaseEvent); break;
-    case Qt::RightButton: forwardMouse(event, vtkCommand::RightButtonReleaseEvent); break;
-    default: break;
-  }
-}
-
-void VtkHost::mouseMoveEvent(QMouseEvent* event) { forwardMouse(event, vtkCommand::MouseMoveEvent); }
-
-void VtkHost::wheelEvent(QWheelEvent* event) {
-  setEventPosition(event->position(), event->modifiers());
-  const int dy = event->angleDelta().y();
-  if (dy > 0) interactor_->InvokeEvent(vtkCommand::MouseWheelForwardEvent, event);
-  if (dy < 0) interactor_->InvokeEvent(vtkCommand::MouseWheelBackwardEvent, event);
-  event->accept();
-}
+void VtkHost::wheelEvent(QWheelEvent* event) { mouse_->wheel(event, pixelsPerPoint()); }
 
 }  // namespace ballcloth::widgets

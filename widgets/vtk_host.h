@@ -6,13 +6,15 @@
 #pragma once
 
 #include <QOpenGLWidget>
+#include <memory>
 #include <vtkSmartPointer.h>
 
 class vtkGenericOpenGLRenderWindow;
-class vtkGenericRenderWindowInteractor;
 class vtkRenderer;
 
 namespace ballcloth::widgets {
+
+class VtkMouseBridge;
 
 class VtkHost : public QOpenGLWidget {
   Q_OBJECT
@@ -51,12 +53,11 @@ class VtkHost : public QOpenGLWidget {
   void wheelEvent(QWheelEvent* event) override;
 
  private:
-  void forwardMouse(QMouseEvent* event, unsigned long vtkEvent);
-  void setEventPosition(const QPointF& pos, Qt::KeyboardModifiers modifiers);
   void updateRenderSize();
+  double pixelsPerPoint() const { return devicePixelRatioF() * renderScale_; }
 
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
-  vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor_;
+  std::unique_ptr<VtkMouseBridge> mouse_;
   double lastFrameMs_ = 0.0;
   double renderScale_ = 1.0;
 };

@@ -5,10 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include <QApplication>
 #include <QDir>
 #include <QImage>
-#include <QMouseEvent>
 #include <QTemporaryDir>
 #include <QTest>
 #include <cmath>
@@ -213,19 +211,7 @@ TEST_F(ClothViewTest, MouseDragOrbitsTheCameraAndResetViewRestoresIt) {
   render();
   vtkCamera* cam = view_.scene().renderer()->GetActiveCamera();
   const Eigen::Vector3d start(cam->GetPosition());
-  const QPointF from(400, 300), to(520, 300);
-  QMouseEvent press(QEvent::MouseButtonPress, from, view_.mapToGlobal(from), Qt::LeftButton,
-                    Qt::LeftButton, Qt::NoModifier);
-  QApplication::sendEvent(&view_, &press);
-  for (int i = 1; i <= 6; ++i) {
-    const QPointF p = from + (to - from) * i / 6.0;
-    QMouseEvent move(QEvent::MouseMove, p, view_.mapToGlobal(p), Qt::NoButton, Qt::LeftButton,
-                     Qt::NoModifier);
-    QApplication::sendEvent(&view_, &move);
-  }
-  QMouseEvent release(QEvent::MouseButtonRelease, to, view_.mapToGlobal(to), Qt::LeftButton,
-                      Qt::NoButton, Qt::NoModifier);
-  QApplication::sendEvent(&view_, &release);
+  testing::dragLeft(&view_, {400, 300}, {520, 300}, 6);
   const Eigen::Vector3d moved(cam->GetPosition());
   // Orbiting turns the camera about its focal point: it moves, but keeps its distance.
   const Eigen::Vector3d focus(cam->GetFocalPoint());

@@ -3,8 +3,10 @@
 // new batch to the plots, moves the ball to the next equilibrium of a spin input, rotates it and
 // updates the orbits, then repaints. Prints fps, frame-time percentiles and the longest frame.
 // Not a unit test: run under Xvfb, e.g.
-//   xvfb-run -a -s "-screen 0 1920x1080x24" ballcloth-view-bench [seconds [all|view|plots [scale [window.png]]]]
-// "view" and "plots" hide the other half of the window, to see what each costs; scale is the 3-D
+//   xvfb-run -a -s "-screen 0 1920x1080x24" ballcloth-view-bench [seconds [all|view|plots|raster|raster-view [scale [window.png]]]]
+// "view" and "plots" hide the other half of the window, to see what each costs; "raster" and
+// "raster-view" host the same ClothScene in a VtkImageHost instead of ClothView's QOpenGLWidget
+// (offscreen VTK, image painted by QPainter: no OpenGL compositing of the window); scale is the 3-D
 // view's render scale (VtkHost::setRenderScale, default 1); window.png saves the last frame.
 #include <QApplication>
 #include <QElapsedTimer>
@@ -19,10 +21,12 @@
 #include <vector>
 
 #include "model/equilibrium_solver.h"
+#include "widgets/cloth_scene.h"
 #include "widgets/cloth_view.h"
 #include "widgets/orbit_plot.h"
 #include "widgets/plot_sample.h"
 #include "widgets/time_plots.h"
+#include "widgets/vtk_image_host.h"
 
 using namespace ballcloth;
 
@@ -50,10 +54,14 @@ int main(int argc, char** argv) {
   const double seconds = argc > 1 ? std::atof(argv[1]) : 10.0;
   const std::string mode = argc > 2 ? argv[2] : "all";
   const double scale = argc > 3 ? std::atof(argv[3]) : 1.0;
-  if (!(seconds > 0) || (mode != "all" && mode != "view" && mode != "plots") ||
+  const bool raster = mode == "raster" || mode == "raster-view";
+  const bool showView = mode != "plots";
+  const bool showPlots = mode == "all" || mode == "plots" || mode == "raster";
+  if (!(seconds > 0) || (mode != "all" && mode != "view" && mode != "plots" && !raster) ||
       !(scale >= 0.25 && scale <= 1.0)) {
     std::fprintf(stderr,
-                 "usage: ballcloth-view-bench [seconds > 0 [all|view|plots [scale 0.25..1]]]\n");
+                 "usage: ballcloth-view-bench [seconds > 0 [all|view|plots|raster|raster-view "
+                 "[scale 0.25..1 [window.png]]]]\n");
     return 2;
   }
 
@@ -79,18 +87,32 @@ int main(int argc, char** argv) {
 
   QWidget window;
   auto* layout = new QHBoxLayout(&window);
-  auto* view = new widgets::ClothView;
+  // Only one host exists: a QOpenGLWidget anywhere in the window, even hidden, would switch the
+  // window to OpenGL compositing and spoil the raster figures.
+  widgets::ClothView* view = raster ? nullptr : new widgets::ClothView;
+  widgets::VtkImageHost* imageHost = raster ? new widgets::VtkImageHost : nullptr;
+  widgets::ClothScene rasterScene;
+  if (raster) {
+    imageHost->addRenderer(rasterScene.renderer());
+    imageHost->addRenderer(rasterScene.overlayRenderer());
+    rasterScene.setBallRadius(params.R);
+    rasterScene.setEquilibrium(eqs[0]);
+    rasterScene.resetCamera();
+    imageHost->setRenderScale(scale);
+  } else {
+    view->setBallRadius(params.R);
+    view->setRenderScale(scale);
+  }
+  QWidget* shown = raster ? static_cast<QWidget*>(imageHost) : view;
   auto* orbit = new widgets::OrbitPlot;
   auto* plots = new widgets::TimePlots;
   auto* right = new QSplitter(Qt::Vertical);
   right->addWidget(orbit);
   right->addWidget(plots);
-  layout->addWidget(view, 3);
+  layout->addWidget(shown, 3);
   layout->addWidget(right, 2);
-  view->setBallRadius(params.R);
-  view->setRenderScale(scale);
-  view->setVisible(mode != "plots");
-  right->setVisible(mode != "view");
+  shown->setVisible(showView);
+  right->setVisible(showPlots);
   window.resize(1280, 800);
   window.show();
   app.processEvents();
@@ -129,18 +151,26 @@ int main(int argc, char** argv) {
     if (refTrail.size() > keep) refTrail.erase(refTrail.begin(), refTrail.end() - keep);
     if (measTrail.size() > keep) measTrail.erase(measTrail.begin(), measTrail.end() - keep);
     const int step = static_cast<int>(std::fmod(now * fHz, 1.0) * kSteps) % kSteps;
-    view->setEquilibrium(eqs[step]);
     q = Eigen::Quaterniond(Eigen::AngleAxisd(0.02, Eigen::Vector3d(0.2, 0.1, 1).normalized())) * q;
-    view->setBallOrientation(q);
-    view->setReferenceOrbit(refTrail);
-    view->setMeasuredOrbit(measTrail);
+    if (raster) {
+      rasterScene.setEquilibrium(eqs[step]);
+      rasterScene.setBallOrientation(q);
+      rasterScene.setReferenceOrbit(refTrail);
+      rasterScene.setMeasuredOrbit(measTrail);
+      imageHost->update();
+    } else {
+      view->setEquilibrium(eqs[step]);
+      view->setBallOrientation(q);
+      view->setReferenceOrbit(refTrail);
+      view->setMeasuredOrbit(measTrail);
+    }
     updateMs.push_back(frame.nsecsElapsed() * 1e-6);
     window.repaint();  // synchronous: the frame is on screen when this returns
     app.processEvents();
     frameMs.push_back(frame.nsecsElapsed() * 1e-6);
     paintMs.push_back(frameMs.back() - updateMs.back());
     cpuMs.push_back(processCpuMs() - cpu0);
-    renderMs.push_back(view->lastFrameMs());
+    renderMs.push_back(raster ? imageHost->lastFrameMs() : view->lastFrameMs());
   }
   const double total = clock.nsecsElapsed() * 1e-9;
   if (argc > 4 && !window.grab().save(QString::fromLocal8Bit(argv[4]))) {
@@ -148,8 +178,8 @@ int main(int argc, char** argv) {
   }
   std::printf("ballcloth-view-bench (%s, render scale %.2f): 1280x800 window, 3-D view %dx%d, "
               "plots %dx%d\n",
-              mode.c_str(), scale, view->isVisible() ? view->width() : 0,
-              view->isVisible() ? view->height() : 0, right->isVisible() ? right->width() : 0,
+              mode.c_str(), scale, shown->isVisible() ? shown->width() : 0,
+              shown->isVisible() ? shown->height() : 0, right->isVisible() ? right->width() : 0,
               right->isVisible() ? right->height() : 0);
   std::printf("frames %zu in %.2f s: %.1f fps; %ld samples fed (%.0f Hz)\n", frameMs.size(), total,
               frameMs.size() / total, samples, samples / total);
@@ -162,7 +192,7 @@ int main(int argc, char** argv) {
               percentile(cpuMs, 0.9), percentile(cpuMs, 0.99));
   double load[1] = {0};
   if (getloadavg(load, 1) == 1) std::printf("machine load average (1 min): %.1f\n", load[0]);
-  std::printf("VTK render+blit ms: p50 %.1f  p90 %.1f  p99 %.1f\n", percentile(renderMs, 0.5),
+  std::printf("VTK render+blit (raster: render+read-back) ms: p50 %.1f  p90 %.1f  p99 %.1f\n", percentile(renderMs, 0.5),
               percentile(renderMs, 0.9), percentile(renderMs, 0.99));
   return 0;
 }
