@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/cli/command.h"
+#include "app/cli/json_output.h"
 #include "model/input_plan.h"
 #include "model/linear_map.h"
 #include "model/orbit.h"
@@ -26,8 +27,7 @@ struct OrbitOptions {
 
 int runOrbit(const OrbitOptions& o, Io& io) {
   const auto fail = [&](const std::string& message, int status) {
-    io.err << "ballcloth-cli orbit: " << message << "\n";
-    return status;
+    return reportFailure(io, "orbit", message, status, false);
   };
   const auto type = model::orbitTypeFromString(o.type);
   if (!type) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/cli/command.h"
+#include "app/cli/json_output.h"
 #include "model/evaluation.h"
 #include "model/rolling.h"
 #include "model/spin_plan.h"
@@ -15,6 +16,7 @@
 namespace ballcloth::cli {
 namespace {
 
+constexpr const char* kName = "plan-rotation";
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 // Straight-segment rolling steps per revolution: the simulated angle is off by about
 // 0.5 (C/R)^2 (2 pi / 10000)^2 rad per cycle: about 1e-5 deg for C = R.
@@ -22,6 +24,7 @@ constexpr int kStepsPerCycle = 10000;
 
 struct PlanRotationOptions {
   model::SpinRequest request;
+  std::vector<double> B;  // --B, row-major; empty: the ideal B
   int cycles = 1;
   bool json = false;
 };
@@ -44,16 +47,16 @@ model::SpinEvaluation simulate(const model::SpinPlan& plan, int cycles) {
   return model::evaluateSpin(series, f, cycles);
 }
 
-nlohmann::json vectorJson(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-
 nlohmann::json planJson(const model::SpinPlan& p, const model::SpinEvaluation& sim, int cycles) {
   nlohmann::json tradeoff = nlohmann::json::array();
   for (const model::TradeoffPoint& t : p.tradeoff) {
     tradeoff.push_back({{"f_hz", t.fHz}, {"P_mm", t.PMm}, {"fits", t.fits}});
   }
   return {
+      {"ok", true},
       {"R_mm", p.request.R},
       {"k", p.request.k},
+      {"B", toJson(p.request.B)},
       {"omega_deg_s", p.request.omegaDegPerS},
       {"f_hz", p.request.fHz},
       {"C_mm", p.CMm},
@@ -73,10 +76,10 @@ nlohmann::json planJson(const model::SpinPlan& p, const model::SpinEvaluation& s
       {"simulated",
        {{"cycles", cycles},
         {"angle_deg", sim.accumulatedAngleRad * kDegPerRad},
-        {"axis", vectorJson(sim.accumulatedAxis)},
+        {"axis", toJson(sim.accumulatedAxis)},
         {"mean_rate_deg_s", sim.meanSpinRateRadPerS * kDegPerRad},
         {"net_angle_deg", sim.netAngleRad * kDegPerRad},
-        {"net_axis", vectorJson(sim.netAxis)}}},
+        {"net_axis", toJson(sim.netAxis)}}},
   };
 }
 
@@ -105,10 +108,9 @@ void printPlan(std::ostream& out, const model::SpinPlan& p, const model::SpinEva
   for (const std::string& w : p.warnings) {
     out << "  warning: " << w << "\n";
   }
-  const Eigen::Vector3d& a = sim.accumulatedAxis;
   out << "  simulated rolling, " << cycles
-      << " cycle(s) from t = 0: " << sim.accumulatedAngleRad * kDegPerRad << " deg about (" << a.x()
-      << ", " << a.y() << ", " << a.z() << "), mean " << sim.meanSpinRateRadPerS * kDegPerRad
+      << " cycle(s) from t = 0: " << sim.accumulatedAngleRad * kDegPerRad << " deg about "
+      << formatVector(sim.accumulatedAxis) << ", mean " << sim.meanSpinRateRadPerS * kDegPerRad
       << " deg/s\n";
 }
 
@@ -117,7 +119,7 @@ void printPlan(std::ostream& out, const model::SpinPlan& p, const model::SpinEva
 void addPlanRotationCommand(CLI::App& app, Action& action) {
   auto opts = std::make_shared<PlanRotationOptions>();
   CLI::App* sub = app.add_subcommand(
-      "plan-rotation",
+      kName,
       "Plan a spin about the vertical by rolling the contact point round a circle (model.md 6)");
   sub->add_option("--R", opts->request.R, "ball radius, mm")->capture_default_str();
   sub->add_option("--k", opts->request.k, "gain k of the fitted linear map (see `fit`)")
@@ -133,19 +135,24 @@ void addPlanRotationCommand(CLI::App& app, Action& action) {
          "--cycles", opts->cycles,
          "cycles to simulate; angle_deg adds the per-cycle rotations, net_angle_deg is the "
          "rotation between the first and last orientation")
-      ->check(CLI::Range(1, 100000))
+      ->check(CLI::Range(1, 1000))
       ->capture_default_str();
+  sub->add_option(
+         "--B", opts->B,
+         "a fitted B instead of the ideal one, row-major b11 b12 b21 b22 (as `fit` prints)")
+      ->expected(4);
   sub->add_flag("--json", opts->json, "print one JSON object");
   sub->callback([opts, &action] {
     action = [opts](Io& io) {
-      const model::SpinPlan plan = model::planSpin(opts->request);
-      if (!plan.ok) {
-        io.err << "ballcloth-cli plan-rotation: " << plan.error << "\n";
-        return kExitUsage;
+      model::SpinRequest request = opts->request;
+      if (!opts->B.empty()) {
+        request.B << opts->B[0], opts->B[1], opts->B[2], opts->B[3];
       }
+      const model::SpinPlan plan = model::planSpin(request);
+      if (!plan.ok) return reportFailure(io, kName, plan.error, kExitUsage, opts->json);
       const model::SpinEvaluation sim = simulate(plan, opts->cycles);
       if (opts->json) {
-        io.out << planJson(plan, sim, opts->cycles).dump(2) << "\n";
+        printJson(io.out, planJson(plan, sim, opts->cycles));
       } else {
         printPlan(io.out, plan, sim, opts->cycles);
       }

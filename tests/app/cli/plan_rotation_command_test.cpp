@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -25,6 +27,7 @@ TEST(PlanRotationCommand, JsonCarriesThePlan) {
   const CliResult r = run({"--R", "30", "--k", "1.6", "--omega-deg", "30", "--f", "0.5", "--json"});
   ASSERT_EQ(r.status, kExitOk) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j.at("ok").get<bool>());
   const double C = 5.0 * std::sqrt(13.0);
   EXPECT_NEAR(j.at("C_mm").get<double>(), C, 1e-12);
   EXPECT_NEAR(j.at("P_mm").get<double>(), 2 * C / (std::sqrt(3.0) * 1.6), 1e-12);
@@ -80,6 +83,41 @@ TEST(PlanRotationCommand, ReportsTheTradeoffWhenPDoesNotFit) {
   EXPECT_TRUE(sawMin);
   ASSERT_FALSE(j.at("warnings").empty());
   EXPECT_NE(j.at("warnings")[0].get<std::string>().find("travel limit"), std::string::npos);
+}
+
+// A fitted B from `fit` (row-major): the two fingers get their own amplitudes,
+// P_i = (C / k) |row i of B^-1|, computed here with Eigen's inverse.
+TEST(PlanRotationCommand, TakesAFittedB) {
+  Eigen::Matrix2d B;
+  B << 0.867783, -0.867783, 0.496944, 0.506944;
+  const CliResult r = run({"--k", "0.72", "--omega-deg", "10", "--B", "0.867783", "-0.867783",
+                           "0.496944", "0.506944", "--json"});
+  ASSERT_EQ(r.status, kExitOk) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const double C = j.at("C_mm").get<double>();
+  const Eigen::Matrix2d M = B.inverse();
+  const auto P = j.at("amplitudes_mm").get<std::vector<double>>();
+  ASSERT_EQ(P.size(), 2u);
+  EXPECT_NEAR(P[0], C / 0.72 * M.row(0).norm(), 1e-9);
+  EXPECT_NEAR(P[1], C / 0.72 * M.row(1).norm(), 1e-9);
+  EXPECT_GT(std::abs(P[0] - P[1]), 0.01);
+  EXPECT_NEAR(j.at("P_mm").get<double>(), std::max(P[0], P[1]), 1e-12);
+  EXPECT_NEAR(j.at("B")[1][1].get<double>(), 0.506944, 1e-15);
+
+  const CliResult three = run({"--k", "0.72", "--omega-deg", "10", "--B", "1", "0", "0"});
+  EXPECT_EQ(three.status, kExitUsage);
+  const CliResult singular = run({"--k", "0.72", "--omega-deg", "10", "--B", "1", "1", "1", "1"});
+  EXPECT_EQ(singular.status, kExitUsage);
+  EXPECT_NE(singular.err.find("invertible"), std::string::npos) << singular.err;
+}
+
+// Failures keep the --json contract: {"ok": false, "error": ...} on stdout as well.
+TEST(PlanRotationCommand, JsonFailureIsAnObject) {
+  const CliResult r = run({"--R", "0", "--k", "1", "--omega-deg", "30", "--json"});
+  EXPECT_EQ(r.status, kExitUsage);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j.at("ok").get<bool>());
+  EXPECT_NE(j.at("error").get<std::string>().find("radius R"), std::string::npos);
 }
 
 TEST(PlanRotationCommand, PrintsTheFactsForAPerson) {
