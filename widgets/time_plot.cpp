@@ -203,9 +203,14 @@ void TimePlot::paintEvent(QPaintEvent*) {
     p.drawPath(path);
   }
 
-  // Legend, top right inside the plot.
+  // Legend, top right inside the plot, on a translucent box so curves under it stay readable.
   p.setClipping(false);
   const QFontMetricsF fm(font());
+  double legendWidth = 6;
+  for (const auto& ch : channels_) legendWidth += fm.horizontalAdvance(ch.name) + 34;
+  p.setPen(Qt::NoPen);
+  p.setBrush(QColor(255, 255, 255, 200));
+  p.drawRect(QRectF(area.right() - legendWidth, area.top() + 1, legendWidth - 1, fm.height() + 4));
   double x = area.right() - 6;
   for (auto it = channels_.rbegin(); it != channels_.rend(); ++it) {
     const double w = fm.horizontalAdvance(it->name);
