@@ -83,6 +83,11 @@ nlohmann::json planJson(const model::SpinPlan& p, const model::SpinEvaluation& s
   };
 }
 
+// Rounding leaves components like -2e-15 that print as "-0.000"; a person should read 0.000.
+Eigen::Vector3d withoutNegativeZero(const Eigen::Vector3d& v) {
+  return v.unaryExpr([](double x) { return std::abs(x) < 1e-12 ? 0.0 : x; });
+}
+
 void printPlan(std::ostream& out, const model::SpinPlan& p, const model::SpinEvaluation& sim,
                int cycles) {
   const auto& r = p.request;
@@ -110,8 +115,8 @@ void printPlan(std::ostream& out, const model::SpinPlan& p, const model::SpinEva
   }
   out << "  simulated rolling, " << cycles
       << " cycle(s) from t = 0: " << sim.accumulatedAngleRad * kDegPerRad << " deg about "
-      << formatVector(sim.accumulatedAxis) << ", mean " << sim.meanSpinRateRadPerS * kDegPerRad
-      << " deg/s\n";
+      << formatVector(withoutNegativeZero(sim.accumulatedAxis)) << ", mean "
+      << sim.meanSpinRateRadPerS * kDegPerRad << " deg/s\n";
 }
 
 }  // namespace
