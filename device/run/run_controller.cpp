@@ -1,5 +1,6 @@
 #include "device/run/run_controller.h"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <thread>
@@ -67,10 +68,20 @@ std::string RunController::start() {
   return {};
 }
 
-void RunController::beginRunning(double handTimeS, bool hasModelXc) {
-  startHandS_ = handTimeS;
+void RunController::beginRunning(bool hasModelXc) {
+  // The plan's clock starts when the hand first evaluates the function: a hand may be ahead of the
+  // samples we have seen (a fast simulation) or behind (a serial bus), and either way the input
+  // starts at u(0) without a jump. Samples from before that instant are not part of the run.
+  planStart_ = std::make_shared<std::atomic<double>>(std::nan(""));
   const model::InputPlan input = *resolved_.input;
-  hand_.setTargetFunction([input, handTimeS](double tS) { return input.inputAt(tS - handTimeS); });
+  hand_.setTargetFunction([input, start = planStart_](double tS) {
+    double t0 = start->load();
+    if (std::isnan(t0)) {
+      start->store(tS);
+      t0 = tS;
+    }
+    return input.inputAt(tS - t0);
+  });
   state_ = RunState::kRunning;
   if (options_.recordParent.empty()) return;
   SessionInfo info;
@@ -97,21 +108,21 @@ std::vector<SessionRow> RunController::poll() {
       const Eigen::Vector2d u0 = resolved_.inputAt(0.0);
       if ((s.zMm - u0).cwiseAbs().maxCoeff() <= options_.positionToleranceMm &&
           (s.zCmdMm - u0).cwiseAbs().maxCoeff() <= 1e-9) {
-        beginRunning(s.tS, s.hasModelXc);  // this sample is the run's first row, at t = 0
-      } else {
-        if (s.tS - positioningSinceS_ > options_.positionTimeoutS) {
-          fail("the fingertips did not reach the start position (" + std::to_string(u0.x()) +
-               ", " + std::to_string(u0.y()) + ") mm within " +
-               std::to_string(options_.positionTimeoutS) + " s");
-        }
-        continue;
+        beginRunning(s.hasModelXc);
+      } else if (s.tS - positioningSinceS_ > options_.positionTimeoutS) {
+        fail("the fingertips did not reach the start position (" + std::to_string(u0.x()) + ", " +
+             std::to_string(u0.y()) + ") mm within " + std::to_string(options_.positionTimeoutS) +
+             " s");
       }
+      continue;
     }
     if (state_ != RunState::kRunning) break;
-    // Run time, rounded to the nanosecond so that whole sample periods read as such in the CSV.
-    const double t = std::round((s.tS - startHandS_) * 1e9) * 1e-9;
-    if (t < 0.0) continue;
-    if (t > options_.durationS + 1e-9) {
+    const double t0 = planStart_->load();
+    if (std::isnan(t0) || s.tS < t0) continue;  // produced before the plan started
+    // Plan time, rounded to the nanosecond so that whole sample periods read as such in the CSV.
+    const double t = std::round((s.tS - t0) * 1e9) * 1e-9;
+    if (firstRowS_ < 0.0) firstRowS_ = t;
+    if (t - firstRowS_ > options_.durationS + 1e-9) {
       finish();
       break;
     }
@@ -126,7 +137,7 @@ std::vector<SessionRow> RunController::poll() {
       return rows;
     }
     rows.push_back(row);
-    if (t >= options_.durationS - 1e-9) {
+    if (t - firstRowS_ >= options_.durationS - 1e-9) {
       finish();
       break;
     }

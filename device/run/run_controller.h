@@ -2,17 +2,19 @@
 //
 //   1. positioning: torque on, fixed target u(0); waits until both fingertips are within
 //      positionToleranceMm of it (or positionTimeoutS passes), so the run starts from rest;
-//   2. running: the plan's input as the hand's TargetFunction, run time t = hand time - start;
-//      every IMU sample becomes a row: reference Xcr(t), dead-reckoned Xce (RunEvaluator), written to
-//      the session folder as it comes;
-//   3. finished at t >= durationS: the hand holds the last command, the session is closed with the
-//      summary.
+//   2. running: the plan's input as the hand's TargetFunction; plan time t = hand time - the hand
+//      time at which the hand first evaluated it. Every IMU sample from then on becomes a row:
+//      reference Xcr(t), dead-reckoned Xce (RunEvaluator), written to the session folder as it
+//      comes (t_s is plan time, so the first row is within one IMU period of 0);
+//   3. finished durationS after the first row: the hand holds the last command, the session is
+//      closed with the summary.
 //
 // Non-blocking use (the GUI, from a Qt timer): start(), then poll() as often as you like; poll()
 // drains the hand and returns the new rows. Blocking use (the CLI): runFor(). Not thread-safe: call
 // it from one thread; the hand does its own threading.
 #pragma once
 
+#include <atomic>
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -76,7 +78,7 @@ class RunController {
  private:
   void fail(const std::string& message);
   void finish();
-  void beginRunning(double handTimeS, bool hasModelXc);
+  void beginRunning(bool hasModelXc);
 
   Hand& hand_;
   RunOptions options_;
@@ -87,7 +89,8 @@ class RunController {
   std::unique_ptr<RunEvaluator> evaluator_;
   SessionWriter writer_;
   std::vector<Sample> buffer_;
-  double startHandS_ = 0.0;
+  std::shared_ptr<std::atomic<double>> planStart_;  // hand time of t = 0; NaN until it starts
+  double firstRowS_ = -1.0;
   double positioningSinceS_ = -1.0;
   long droppedAtStart_ = 0;
   long finalDropped_ = 0;

@@ -61,7 +61,8 @@ RunSummary RunEvaluator::summary() const {
   RunSummary r;
   r.samples = samples();
   if (r.samples == 0) return r;
-  r.durationS = series_.tS.back();
+  // Rounded to the nanosecond, like the sample times.
+  r.durationS = std::round((series_.tS.back() - series_.tS.front()) * 1e9) * 1e-9;
   r.trackingErrorMm = errorSumMm_ / static_cast<double>(r.samples);
   const double t0 = series_.tS.front();
   const double span = series_.tS.back() - t0;

@@ -24,7 +24,7 @@ namespace ballcloth::device {
 
 struct RunSummary {
   long samples = 0;
-  double durationS = 0.0;        // run time of the last sample
+  double durationS = 0.0;        // from the first to the last sample
   double trackingErrorMm = 0.0;
   double meanSpinDegPerS = 0.0;
   double netRotationDeg = 0.0;   // signed: positive = counter-clockwise about the vertical
