@@ -88,7 +88,13 @@ MainWindow::MainWindow(const GuiOptions& options, AppSettings& settings, QWidget
   connection_->refreshPorts();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  // The members (controller_, live_) die before QMainWindow deletes the child widgets, and a dying
+  // QTabWidget still emits currentChanged: cut every connection into this window first so no
+  // handler runs against a destroyed member.
+  for (QObject* child : findChildren<QObject*>()) QObject::disconnect(child, nullptr, this, nullptr);
+  QObject::disconnect(&controller_, nullptr, this, nullptr);
+}
 
 void MainWindow::buildPanels() {
   view_ = new widgets::ClothView;
@@ -459,8 +465,8 @@ void MainWindow::showPlannedReference() {
 void MainWindow::updateRunControl() {
   const device::HandStatus& s = controller_.status();
   const bool live = controller_.isConnected() && !controller_.replay();
-  runControl_->setState(live && mode() != Mode::kManual, controller_.isRunning(), s.torqueOn,
-                        s.emergencyStopped);
+  // In manual mode Start explains that it needs Spin or Orbit; the torque state shows in every mode.
+  runControl_->setState(live, controller_.isRunning(), s.torqueOn, s.emergencyStopped);
   actions_.start->setEnabled(live && !controller_.isRunning());
   actions_.stop->setEnabled(controller_.isRunning());
   actions_.playPause->setEnabled(controller_.replay() != nullptr);
