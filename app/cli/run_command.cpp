@@ -96,9 +96,10 @@ int runRun(const RunCommandOptions& o, Io& io) {
   const device::RunSummary summary = controller.runFor();
   hand.disconnect();
   if (controller.state() != device::RunState::kFinished) {
-    return fail("the run failed: " + controller.error() +
-                    (summary.session.empty() ? "" : " (partial recording in " + summary.session + ")"),
-                kExitFailure);
+    return fail(
+        "the run failed: " + controller.error() +
+            (summary.session.empty() ? "" : " (partial recording in " + summary.session + ")"),
+        kExitFailure);
   }
   printRunSummary(io.out, summary, o.json);
   return kExitOk;
@@ -124,8 +125,9 @@ void addRunCommand(CLI::App& app, Action& action) {
       ->capture_default_str();
   sub->add_option("--f", opts->fHz, "frequency of the contact point's cycle, Hz")
       ->capture_default_str();
-  sub->add_option("--seconds", opts->seconds, "run time, s")->required()->check(
-      CLI::PositiveNumber);
+  sub->add_option("--seconds", opts->seconds, "run time, s")
+      ->required()
+      ->check(CLI::PositiveNumber);
   sub->add_option("--record-dir", opts->recordDir,
                   "folder for the session folders (each run makes a new one)")
       ->capture_default_str();

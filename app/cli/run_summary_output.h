@@ -1,5 +1,5 @@
-// How ballcloth-cli run and replay print a run's summary: JSON for scripts (device::toJson) or lines
-// for a person.
+// How ballcloth-cli run and replay print a run's summary: JSON for scripts (device::toJson) or
+// lines for a person.
 #pragma once
 
 #include <ostream>

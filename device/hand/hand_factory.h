@@ -16,10 +16,10 @@
 namespace ballcloth::device {
 
 struct SerialHandPorts {
-  std::string servoPort;   // e.g. /dev/ttyUSB0, or a pty symlink made by ballcloth-sim
+  std::string servoPort;  // e.g. /dev/ttyUSB0, or a pty symlink made by ballcloth-sim
   std::string imuPort;
-  int servoBaud = 57600;   // Dynamixel default
-  int imuBaud = 0;         // 0 = auto-detect over the common WitMotion rates
+  int servoBaud = 57600;  // Dynamixel default
+  int imuBaud = 0;        // 0 = auto-detect over the common WitMotion rates
 };
 
 struct HandOptions {

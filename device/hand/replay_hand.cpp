@@ -15,7 +15,8 @@ double steadySeconds() {
 
 ReplayHand::ReplayHand(RecordedSession session, Clock clock)
     : session_(std::move(session)), clock_(clock ? std::move(clock) : Clock(steadySeconds)) {
-  if (!session_.ok) throw std::invalid_argument("replay: the session did not load: " + session_.error);
+  if (!session_.ok)
+    throw std::invalid_argument("replay: the session did not load: " + session_.error);
   const auto& rows = session_.samples.rows;
   positionS_ = rows.empty() ? 0.0 : rows.front().sample.tS;
 }
@@ -62,10 +63,10 @@ HandStatus ReplayHand::status() const {
   s.imuLink = link;
   s.torqueOn = false;
   s.emergencyStopped = emergencyStopped_;
-  const double durationS = session_.samples.rows.empty()
-                               ? 0.0
-                               : session_.samples.rows.back().sample.tS -
-                                     session_.samples.rows.front().sample.tS;
+  const double durationS =
+      session_.samples.rows.empty()
+          ? 0.0
+          : session_.samples.rows.back().sample.tS - session_.samples.rows.front().sample.tS;
   const double n = static_cast<double>(session_.samples.rows.size());
   s.sampleRateHz = durationS > 0.0 && playing_ ? (n - 1.0) / durationS * speed_ : 0.0;
   if (session_.info.contains("summary") && session_.info["summary"].contains("dropped_frames")) {
@@ -94,7 +95,8 @@ std::size_t ReplayHand::takeSamples(std::vector<Sample>& out) {
   advanceLocked();
   const auto& rows = session_.samples.rows;
   std::size_t n = 0;
-  while (next_ < rows.size() && (rows[next_].sample.tS <= positionS_ + 1e-12 || pendingSteps_ > 0)) {
+  while (next_ < rows.size() &&
+         (rows[next_].sample.tS <= positionS_ + 1e-12 || pendingSteps_ > 0)) {
     if (pendingSteps_ > 0) {
       --pendingSteps_;
       positionS_ = std::max(positionS_, rows[next_].sample.tS);

@@ -1,7 +1,7 @@
-// A Hand that plays a recorded session back (issue 3): the samples come out in recorded order, paced
-// by the recording's own time stamps at a playback speed of 0.1x..10x, paused, stepped one sample at
-// a time, or moved with seek(). It has no actuators: targets and torque are ignored (torque reads
-// off), the emergency stop pauses playback and latches like on a real hand.
+// A Hand that plays a recorded session back (issue 3): the samples come out in recorded order,
+// paced by the recording's own time stamps at a playback speed of 0.1x..10x, paused, stepped one
+// sample at a time, or moved with seek(). It has no actuators: targets and torque are ignored
+// (torque reads off), the emergency stop pauses playback and latches like on a real hand.
 //
 // No thread: takeSamples() advances the playback position by the wall time elapsed since the last
 // call times the speed, and hands out every sample up to there. The clock is injectable for tests.
@@ -25,7 +25,8 @@ class Playback {
   virtual void pause() = 0;
   // Pauses and emits the next sample at the next takeSamples().
   virtual void step() = 0;
-  // Moves to the first sample at or after tS (clamped to the recording) without emitting those before.
+  // Moves to the first sample at or after tS (clamped to the recording) without emitting those
+  // before.
   virtual void seek(double tS) = 0;
   // 0.1 .. 10; values outside are clamped.
   virtual void setSpeed(double speed) = 0;
@@ -86,8 +87,8 @@ class ReplayHand : public Hand, public Playback {
   bool playing_ = false;
   bool emergencyStopped_ = false;
   double speed_ = 1.0;
-  double positionS_ = 0.0;    // recording time of the playback head
-  std::size_t next_ = 0;      // next row to emit
+  double positionS_ = 0.0;  // recording time of the playback head
+  std::size_t next_ = 0;    // next row to emit
   long pendingSteps_ = 0;
   double lastWallS_ = 0.0;
   long generation_ = 0;

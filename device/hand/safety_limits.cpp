@@ -36,8 +36,7 @@ void SafetyLimits::reset(double nowS, const Eigen::Vector2d& zMm) {
 
 Eigen::Vector2d SafetyLimits::limitCommand(double nowS, const Eigen::Vector2d& desiredMm) {
   if (!desiredMm.allFinite()) return lastCommandMm_;
-  const Eigen::Vector2d clamped =
-      desiredMm.cwiseMax(-config_.travelMm).cwiseMin(config_.travelMm);
+  const Eigen::Vector2d clamped = desiredMm.cwiseMax(-config_.travelMm).cwiseMin(config_.travelMm);
   const double maxStep = config_.maxSpeedMmPerS * std::max(0.0, nowS - lastCommandS_);
   const Eigen::Vector2d step = (clamped - lastCommandMm_).cwiseMax(-maxStep).cwiseMin(maxStep);
   lastCommandMm_ += step;

@@ -2,18 +2,19 @@
 // speed limits on the fingertip commands, an emergency-stop latch, and a watchdog that turns the
 // torque off when the command stream or the IMU link falls silent.
 //
-// Pure and clock-free: the hand passes its own time (hand time, s) into every call, so tests drive it
-// with an injected clock. A hand uses it like this, once per control tick:
+// Pure and clock-free: the hand passes its own time (hand time, s) into every call, so tests drive
+// it with an injected clock. A hand uses it like this, once per control tick:
 //
 //     zCmd = safety.limitCommand(now, desired);   // clamped; feeds the command watchdog
 //     if (imu sample arrived) safety.noteImuSample(now);
 //     bool torque = safety.update(now);            // false: drive nothing, torque off
 //
 // "Commands stop" means the hand's control loop stops issuing commands (a stalled thread, a target
-// function that throws or returns non-finite values): limitCommand() with a non-finite desired value
-// holds the last command and does not feed the watchdog. Silence longer than watchdogS (default
-// 0.2 s, so loss is detected within 200 ms) trips it. Every trip and the emergency stop latch the
-// torque off; only setTorque(true) (after clearEmergencyStop() for an emergency stop) re-arms.
+// function that throws or returns non-finite values): limitCommand() with a non-finite desired
+// value holds the last command and does not feed the watchdog. Silence longer than watchdogS
+// (default 0.2 s, so loss is detected within 200 ms) trips it. Every trip and the emergency stop
+// latch the torque off; only setTorque(true) (after clearEmergencyStop() for an emergency stop)
+// re-arms.
 #pragma once
 
 #include <Eigen/Core>
@@ -23,10 +24,10 @@
 namespace ballcloth::device {
 
 struct SafetyConfig {
-  double travelMm = 20.0;          // |z_i| <= travelMm
-  double maxSpeedMmPerS = 100.0;   // |dz_i/dt| of the commands
-  double watchdogS = 0.2;          // command or IMU silence longer than this turns torque off
-  bool requireImu = true;          // false for a hand without an IMU link (servo-only bench tests)
+  double travelMm = 20.0;         // |z_i| <= travelMm
+  double maxSpeedMmPerS = 100.0;  // |dz_i/dt| of the commands
+  double watchdogS = 0.2;         // command or IMU silence longer than this turns torque off
+  bool requireImu = true;         // false for a hand without an IMU link (servo-only bench tests)
 };
 
 // A message naming the bad value, or nothing.
@@ -41,8 +42,8 @@ class SafetyLimits {
 
   const SafetyConfig& config() const { return config_; }
 
-  // Where the fingertips are when the hand starts (or reconnects): the speed limit starts from here,
-  // the watchdog clocks start at nowS. Torque stays as it was.
+  // Where the fingertips are when the hand starts (or reconnects): the speed limit starts from
+  // here, the watchdog clocks start at nowS. Torque stays as it was.
   void reset(double nowS, const Eigen::Vector2d& zMm);
 
   // The command to send: desired clamped to the travel, then rate-limited from the previous command
@@ -54,8 +55,8 @@ class SafetyLimits {
   // Runs the watchdog at nowS; returns whether torque may be on.
   bool update(double nowS);
 
-  // Operator torque request; setTorque(true) re-arms a tripped watchdog (clocks restart at nowS) but
-  // is refused (returns false) while the emergency stop is latched.
+  // Operator torque request; setTorque(true) re-arms a tripped watchdog (clocks restart at nowS)
+  // but is refused (returns false) while the emergency stop is latched.
   bool setTorque(bool on, double nowS);
   void emergencyStop();
   void clearEmergencyStop();

@@ -188,7 +188,8 @@ void SimulatedHand::tick() {
   if (!ball_->step(dtS_, z)) message_ = ball_->lastError();
 
   if (tick_ % ticksPerSample_ != 0) return;
-  const ImuReading imu = ball_->readImu();  // read even when silent, so the gyro window stays one period
+  const ImuReading imu =
+      ball_->readImu();  // read even when silent, so the gyro window stays one period
   if (imuSilent_) return;
   safety_.noteImuSample(simS_);
   Sample s;
@@ -208,7 +209,8 @@ void SimulatedHand::tick() {
   }
   lastSampleS_ = simS_;
   recentSampleS_.push_back(simS_);
-  while (!recentSampleS_.empty() && recentSampleS_.front() <= simS_ - 1.0) recentSampleS_.pop_front();
+  while (!recentSampleS_.empty() && recentSampleS_.front() <= simS_ - 1.0)
+    recentSampleS_.pop_front();
 }
 
 void SimulatedHand::run() {
@@ -243,7 +245,8 @@ void SimulatedHand::run() {
         static_cast<double>((tick_ / ticksPerSample_ + 1) * ticksPerSample_) * dtS_;
     const auto wake = wallStart + std::chrono::duration_cast<WallClock::duration>(
                                       seconds((nextSampleS - simStart) / scale));
-    drained_.wait_until(lock, wake, [this, scale] { return stopRequested_ || timeScale_ != scale; });
+    drained_.wait_until(lock, wake,
+                        [this, scale] { return stopRequested_ || timeScale_ != scale; });
   }
 }
 

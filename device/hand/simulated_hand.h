@@ -1,10 +1,10 @@
 // The in-process simulated hand, the embedded default: two fingertip servos (ServoMotion), the ball
-// on the quasi-static model with its IMU (BallSimulator), and the safety layer, stepped by one thread
-// at a fixed control rate in simulated time.
+// on the quasi-static model with its IMU (BallSimulator), and the safety layer, stepped by one
+// thread at a fixed control rate in simulated time.
 //
-// Each control tick of 1 / controlRateHz: evaluate the target (fixed or TargetFunction at hand time),
-// pass it through SafetyLimits, step the servos and the ball. One Sample per IMU period
-// (1 / imuRateHz) goes to the queue that takeSamples() drains. timeScale sets how simulated time runs
+// Each control tick of 1 / controlRateHz: evaluate the target (fixed or TargetFunction at hand
+// time), pass it through SafetyLimits, step the servos and the ball. One Sample per IMU period (1 /
+// imuRateHz) goes to the queue that takeSamples() drains. timeScale sets how simulated time runs
 // against the wall clock: 1 real time, X times real time, 0 as fast as it computes. At 0 the thread
 // waits while fastModeLeadSamples are undrained, so simulated time never runs more than that ahead
 // of the consumer (commands such as setTargets() take effect within that lead) and nothing is
@@ -34,9 +34,10 @@ struct SimulatedHandOptions {
   // Fingertip servos in mm: XM430-like, fast enough to follow anything the default safety allows.
   ServoProfile servo{200.0, 5000.0};
   SafetyConfig safety;
-  double imuRateHz = 50.0;       // one Sample per IMU period; 1..1000
-  double controlRateHz = 1000.0; // servo and ball steps; rounded up to a whole multiple of imuRateHz
-  double timeScale = 1.0;        // 0 = as fast as it computes
+  double imuRateHz = 50.0;  // one Sample per IMU period; 1..1000
+  double controlRateHz =
+      1000.0;              // servo and ball steps; rounded up to a whole multiple of imuRateHz
+  double timeScale = 1.0;  // 0 = as fast as it computes
   std::size_t maxQueuedSamples = 100000;
   std::size_t fastModeLeadSamples = 16;
   bool torqueOnConnect = true;

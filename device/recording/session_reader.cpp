@@ -10,7 +10,8 @@ namespace {
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
   return s;
 }
 
@@ -120,8 +121,8 @@ SamplesCsv parseSamplesCsv(std::string_view text) {
     }
     for (std::size_t f = 0; f < fields.size(); ++f) {
       if (!parseNumber(fields[f], values[f])) {
-        return refuse(lineNo, "column " + std::string(header[f]) + ": \"" +
-                                  std::string(fields[f]) + "\" is not a number");
+        return refuse(lineNo, "column " + std::string(header[f]) + ": \"" + std::string(fields[f]) +
+                                  "\" is not a number");
       }
     }
     if (!result.rows.empty() && !(values[0] > result.rows.back().sample.tS)) {

@@ -18,12 +18,12 @@ namespace ballcloth::device {
 
 struct SamplesCsv {
   bool ok = false;
-  std::string error;     // for a person, includes the line number
-  int errorLine = 0;     // 1-based; 0 when ok
+  std::string error;  // for a person, includes the line number
+  int errorLine = 0;  // 1-based; 0 when ok
   std::vector<SessionRow> rows;
   bool hasModelXc = false;
   bool tornLastLine = false;
-  std::string note;      // e.g. the torn last line that was skipped
+  std::string note;  // e.g. the torn last line that was skipped
 };
 
 SamplesCsv parseSamplesCsv(std::string_view text);
@@ -32,7 +32,7 @@ struct RecordedSession {
   bool ok = false;
   std::string error;
   std::filesystem::path dir;
-  nlohmann::json info;   // session.json as written
+  nlohmann::json info;  // session.json as written
   SamplesCsv samples;
 };
 

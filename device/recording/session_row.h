@@ -18,15 +18,15 @@
 namespace ballcloth::device {
 
 struct SessionRow {
-  Sample sample;               // tS is the run's time (0 at the start of the plan)
+  Sample sample;                // tS is the run's time (0 at the start of the plan)
   Eigen::Vector2d XcrMm{0, 0};  // reference contact point
   Eigen::Vector2d XceMm{0, 0};  // dead-reckoned contact point from the gyro
 };
 
 inline constexpr std::array<std::string_view, 18> kSessionColumns = {
-    "t_s",     "z1_cmd_mm", "z2_cmd_mm", "z1_mm",    "z2_mm",      "gyro_x_dps",
-    "gyro_y_dps", "gyro_z_dps", "acc_x_g", "acc_y_g", "acc_z_g",   "roll_deg",
-    "pitch_deg", "yaw_deg",   "Xcr_mm",  "Ycr_mm",   "Xce_mm",     "Yce_mm"};
+    "t_s",        "z1_cmd_mm",  "z2_cmd_mm", "z1_mm",   "z2_mm",   "gyro_x_dps",
+    "gyro_y_dps", "gyro_z_dps", "acc_x_g",   "acc_y_g", "acc_z_g", "roll_deg",
+    "pitch_deg",  "yaw_deg",    "Xcr_mm",    "Ycr_mm",  "Xce_mm",  "Yce_mm"};
 inline constexpr std::array<std::string_view, 2> kSessionModelColumns = {"Xc_model_mm",
                                                                          "Yc_model_mm"};
 

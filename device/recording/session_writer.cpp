@@ -39,7 +39,8 @@ void appendNumber(std::string& line, double v) {
 std::filesystem::path newSessionDir(const std::filesystem::path& parent) {
   const std::string stamp = utcTimestamp("%Y%m%d-%H%M%S");
   std::filesystem::path dir = parent / stamp;
-  for (int n = 2; std::filesystem::exists(dir); ++n) dir = parent / (stamp + "-" + std::to_string(n));
+  for (int n = 2; std::filesystem::exists(dir); ++n)
+    dir = parent / (stamp + "-" + std::to_string(n));
   return dir;
 }
 
@@ -63,16 +64,11 @@ std::string SessionWriter::open(const std::filesystem::path& dir, const SessionI
   if (hasModelXc_) {
     for (auto c : kSessionModelColumns) columns.push_back(c);
   }
-  json_ = {{"format", "ballcloth-session"},
-           {"format_version", 1},
-           {"program_version", kVersion},
-           {"start_time", utcTimestamp("%Y-%m-%dT%H:%M:%SZ")},
-           {"parameters", info.parameters},
-           {"plan", info.plan},
-           {"ports", info.ports},
-           {"calibration", info.calibration},
-           {"samples_file", "samples.csv"},
-           {"columns", columns}};
+  json_ = {{"format", "ballcloth-session"}, {"format_version", 1},
+           {"program_version", kVersion},   {"start_time", utcTimestamp("%Y-%m-%dT%H:%M:%SZ")},
+           {"parameters", info.parameters}, {"plan", info.plan},
+           {"ports", info.ports},           {"calibration", info.calibration},
+           {"samples_file", "samples.csv"}, {"columns", columns}};
   writeJson(json_);
   if (!error_.empty()) return error_;
 
@@ -98,10 +94,10 @@ bool SessionWriter::append(const SessionRow& row) {
   }
   const Sample& s = row.sample;
   const std::array<double, 18> values = {
-      s.tS,         s.zCmdMm.x(),   s.zCmdMm.y(),   s.zMm.x(),      s.zMm.y(),
-      s.gyroDps.x(), s.gyroDps.y(),  s.gyroDps.z(),  s.accG.x(),     s.accG.y(),
-      s.accG.z(),   s.anglesDeg.x(), s.anglesDeg.y(), s.anglesDeg.z(), row.XcrMm.x(),
-      row.XcrMm.y(), row.XceMm.x(),  row.XceMm.y()};
+      s.tS,          s.zCmdMm.x(),    s.zCmdMm.y(),    s.zMm.x(),       s.zMm.y(),
+      s.gyroDps.x(), s.gyroDps.y(),   s.gyroDps.z(),   s.accG.x(),      s.accG.y(),
+      s.accG.z(),    s.anglesDeg.x(), s.anglesDeg.y(), s.anglesDeg.z(), row.XcrMm.x(),
+      row.XcrMm.y(), row.XceMm.x(),   row.XceMm.y()};
   std::string line;
   line.reserve(320);
   for (std::size_t i = 0; i < values.size(); ++i) {

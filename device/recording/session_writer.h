@@ -6,8 +6,8 @@
 //                      CSV with numbers only, so pandas.read_csv and PlotJuggler load it as it is
 //
 // Rows are buffered and flushed to the disk (fflush + fsync) whenever the last flush is older than
-// flushIntervalS of wall time (default 0.5 s), on flushIfDue() and on close(): a crash or a power cut
-// loses at most the last second. Not thread-safe; one writer per session.
+// flushIntervalS of wall time (default 0.5 s), on flushIfDue() and on close(): a crash or a power
+// cut loses at most the last second. Not thread-safe; one writer per session.
 #pragma once
 
 #include <chrono>

@@ -162,7 +162,7 @@ RunSummary RunController::summary() const {
 
 Eigen::Quaterniond RunController::orientation() const {
   return evaluator_ && evaluator_->samples() > 0 ? evaluator_->orientation()
-                                                  : Eigen::Quaterniond::Identity();
+                                                 : Eigen::Quaterniond::Identity();
 }
 
 void RunController::stop() {

@@ -36,14 +36,14 @@ struct RunOptions {
   model::Params params;
   RunPlan plan;
   double durationS = 10.0;
-  double zLimitMm = 20.0;                  // the planner's travel check (the hand clamps anyway)
-  std::optional<model::LinearMap> map;     // a fit the caller already has; else fitted at start()
-  std::filesystem::path recordParent;      // sessions go to recordParent/<timestamp>; empty: none
-  nlohmann::json ports;                    // hand description for session.json
+  double zLimitMm = 20.0;               // the planner's travel check (the hand clamps anyway)
+  std::optional<model::LinearMap> map;  // a fit the caller already has; else fitted at start()
+  std::filesystem::path recordParent;   // sessions go to recordParent/<timestamp>; empty: none
+  nlohmann::json ports;                 // hand description for session.json
   nlohmann::json calibration;
   double positionToleranceMm = 0.2;
-  double positionTimeoutS = 5.0;           // hand time allowed for positioning
-  double stallTimeoutS = 2.0;              // runFor(): wall time without samples before it fails
+  double positionTimeoutS = 5.0;  // hand time allowed for positioning
+  double stallTimeoutS = 2.0;     // runFor(): wall time without samples before it fails
 };
 
 enum class RunState { kIdle, kPositioning, kRunning, kFinished, kFailed };

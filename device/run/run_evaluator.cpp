@@ -42,8 +42,8 @@ RunEvaluator::RunEvaluator(double R, double periodS) : R_(R), periodS_(periodS) 
 SessionRow RunEvaluator::add(const Sample& s, const Eigen::Vector2d& XcrMm,
                              const Eigen::Vector2d& Xce0Mm) {
   if (!reckoner_) {
-    reckoner_.emplace(R_, model::OrientationEstimatorGains{}, orientationFromDeviceAngles(s.anglesDeg),
-                      Xce0Mm);
+    reckoner_.emplace(R_, model::OrientationEstimatorGains{},
+                      orientationFromDeviceAngles(s.anglesDeg), Xce0Mm);
   } else {
     // The sample's rate holds over the period that ends at it (the IMU integrates up to its time
     // stamp), so it turns the ball from the previous sample's orientation to this one's.

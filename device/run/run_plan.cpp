@@ -85,8 +85,8 @@ ResolvedPlan resolvePlan(const RunPlan& plan, const model::LinearMap& map, doubl
       return r;
     }
     if (!spin.fits) {
-      r.error = "the spin of " + std::to_string(plan.spinDegPerS) + " deg/s at f = " +
-                std::to_string(plan.fHz) + " Hz needs a finger amplitude of " +
+      r.error = "the spin of " + std::to_string(plan.spinDegPerS) +
+                " deg/s at f = " + std::to_string(plan.fHz) + " Hz needs a finger amplitude of " +
                 std::to_string(spin.PMm) + " mm, beyond the travel of " + std::to_string(zLimitMm) +
                 " mm; f >= " + std::to_string(spin.fMinHz) + " Hz fits";
       return r;

@@ -1,6 +1,6 @@
-// What a run does: spin the ball about the vertical (circle-based planning, docs/model.md section 6)
-// or track a reference orbit (section 7), both turned into fingertip inputs through the fitted linear
-// inverse u = (1/k) B^-1 Xcr(t) (model/spin_plan.h, model/input_plan.h).
+// What a run does: spin the ball about the vertical (circle-based planning, docs/model.md section
+// 6) or track a reference orbit (section 7), both turned into fingertip inputs through the fitted
+// linear inverse u = (1/k) B^-1 Xcr(t) (model/spin_plan.h, model/input_plan.h).
 #pragma once
 
 #include <Eigen/Core>
@@ -32,11 +32,11 @@ RunPlan runPlanFromJson(const nlohmann::json& j);
 // A plan resolved against one fitted map: the reference and the input as functions of run time.
 struct ResolvedPlan {
   bool ok = false;
-  std::string error;         // why the plan cannot run (travel exceeded, bad input)
+  std::string error;  // why the plan cannot run (travel exceeded, bad input)
   RunPlan plan;
-  model::Orbit reference;    // the spin's circle, or the orbit
+  model::Orbit reference;  // the spin's circle, or the orbit
   std::optional<model::InputPlan> input;
-  double periodS = 0.0;      // the reference repeats after this
+  double periodS = 0.0;  // the reference repeats after this
 
   Eigen::Vector2d referenceAt(double tS) const { return reference.at(tS); }
   Eigen::Vector2d inputAt(double tS) const { return input->inputAt(tS); }

@@ -91,7 +91,8 @@ bool BallSimulator::step(double dtS, const Eigen::Vector2d& zMm) {
       (model::quaternionFromRotationVector(rollingBase) * Q_).normalized();
   const double rolledTwist = unwrapTo(twistRad_, twistAboutVertical(rolled));
   const double slip = imu_.rollingEfficiency * modelTwistRad_ - rolledTwist;
-  Q_ = (Eigen::Quaterniond(Eigen::AngleAxisd(slip, Eigen::Vector3d::UnitZ())) * rolled).normalized();
+  Q_ =
+      (Eigen::Quaterniond(Eigen::AngleAxisd(slip, Eigen::Vector3d::UnitZ())) * rolled).normalized();
   twistRad_ = rolledTwist + slip;
   omegaBase_ = (rollingBase + slip * Eigen::Vector3d::UnitZ()) / dtS;
 

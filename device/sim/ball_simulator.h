@@ -1,5 +1,5 @@
-// The ball of the simulated bench on the quasi-static model (docs/model.md sections 3 and 5), and the
-// IMU inside it.
+// The ball of the simulated bench on the quasi-static model (docs/model.md sections 3 and 5), and
+// the IMU inside it.
 //
 // At every step the contact point is the static equilibrium Xc0(z) at the current fingertip heights
 // (EquilibriumSolver, warm-started from the previous step). The ball rolls between steps by the
@@ -7,18 +7,19 @@
 //
 // A real cloth lets the ball turn less than the constraint says. With rolling efficiency eta < 1
 // the simulated ("real") ball keeps the model's rolling about the horizontal (so the contact point
-// still follows Xc0) but loses a fraction (1 - eta) of the spin that the rolling builds up about the
-// vertical: each step it turns by the model's rolling vector, then about e_z by whatever keeps its
-// twist about the vertical (swing-twist decomposition, unwrapped) at eta times the model ball's.
-// Its horizontal angular velocity is exactly the model's, its spin about the vertical eta times the
-// model's (to first order in the axis tilt); eta = 1 is the model.
+// still follows Xc0) but loses a fraction (1 - eta) of the spin that the rolling builds up about
+// the vertical: each step it turns by the model's rolling vector, then about e_z by whatever keeps
+// its twist about the vertical (swing-twist decomposition, unwrapped) at eta times the model
+// ball's. Its horizontal angular velocity is exactly the model's, its spin about the vertical eta
+// times the model's (to first order in the axis tilt); eta = 1 is the model.
 //
 // The IMU reports, for the real ball: the body-frame gyro in deg/s as an ideal integrating gyro
 // does, the constant body rate that turns the ball from its orientation at the previous reading to
-// the current one (log(Q_prev^-1 Q) / dt), plus a constant bias and white Gaussian noise; the accelerometer reads the specific force of a ball at
-// quasi-static rest, "up" in the body frame, Q^-1 (0, 0, 1) g (plus noise); the device angles are
-// roll, pitch, yaw (Z-Y-X Euler of Q, deg). A latency delays all three by latencyS (whole steps).
-// Deterministic for a given seed and step sequence.
+// the current one (log(Q_prev^-1 Q) / dt), plus a constant bias and white Gaussian noise; the
+// accelerometer reads the specific force of a ball at quasi-static rest, "up" in the body frame,
+// Q^-1 (0, 0, 1) g (plus noise); the device angles are roll, pitch, yaw (Z-Y-X Euler of Q, deg). A
+// latency delays all three by latencyS (whole steps). Deterministic for a given seed and step
+// sequence.
 #pragma once
 
 #include <Eigen/Core>
@@ -37,11 +38,11 @@
 namespace ballcloth::device {
 
 struct ImuModel {
-  double rollingEfficiency = 1.0;   // eta in (0, 1]
-  double gyroNoiseDps = 0.0;        // standard deviation per axis, deg/s
+  double rollingEfficiency = 1.0;  // eta in (0, 1]
+  double gyroNoiseDps = 0.0;       // standard deviation per axis, deg/s
   Eigen::Vector3d gyroBiasDps{0, 0, 0};
-  double accNoiseG = 0.0;           // standard deviation per axis, g
-  double latencyS = 0.0;            // >= 0
+  double accNoiseG = 0.0;  // standard deviation per axis, g
+  double latencyS = 0.0;   // >= 0
   std::uint64_t seed = 1;
 };
 
@@ -96,7 +97,7 @@ class BallSimulator {
   double twistRad_ = 0.0;       // the same for the real ball
   Eigen::Quaterniond Q_ = Eigen::Quaterniond::Identity();
   Eigen::Vector3d omegaBase_ = Eigen::Vector3d::Zero();
-  std::deque<Pose> history_;    // poses of the last latencyS (+ one), for the delayed IMU
+  std::deque<Pose> history_;  // poses of the last latencyS (+ one), for the delayed IMU
   Pose lastRead_{0.0, Eigen::Quaterniond::Identity()};
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};

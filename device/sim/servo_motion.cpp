@@ -8,8 +8,8 @@
 namespace ballcloth::device {
 
 namespace {
-constexpr double kRevPerMinPerProfileVelocity = 0.229;    // Profile Velocity unit, rev/min
-constexpr double kRevPerMin2PerProfileAccel = 214.577;    // Profile Acceleration unit, rev/min^2
+constexpr double kRevPerMinPerProfileVelocity = 0.229;  // Profile Velocity unit, rev/min
+constexpr double kRevPerMin2PerProfileAccel = 214.577;  // Profile Acceleration unit, rev/min^2
 // Long steps are split so that braking lands on the goal within a small fraction of a unit.
 constexpr double kMaxSubstepS = 1e-3;
 
@@ -92,8 +92,8 @@ void ServoMotion::step(double dtS) {
     const double d = std::abs(distance);
     const double v = dir * velocity_;  // speed towards the goal (negative: moving away)
     // The largest speed after this substep from which braking at aMax still stops on the goal:
-    // d - (v + vNew) h / 2 >= vNew^2 / (2 aMax). (The discrete brake, velocity falling by aMax h per
-    // substep with trapezoidal position updates, stops in exactly vNew^2 / (2 aMax).)
+    // d - (v + vNew) h / 2 >= vNew^2 / (2 aMax). (The discrete brake, velocity falling by aMax h
+    // per substep with trapezoidal position updates, stops in exactly vNew^2 / (2 aMax).)
     const double slack = d - 0.5 * v * h;
     const double vBrake =
         slack > 0.0 ? aMax * (std::sqrt(0.25 * h * h + 2.0 * slack / aMax) - 0.5 * h) : -vMax;

@@ -4,8 +4,8 @@
 // changes mid-motion, stepped in time.
 //
 // Each step is time-optimal under |v| <= vMax, |a| <= aMax: accelerate towards the goal while the
-// braking distance v^2 / (2 aMax) is shorter than the remaining distance, otherwise brake; land on the
-// goal exactly when it is reachable within the step. A limit of 0 means unlimited (as Profile
+// braking distance v^2 / (2 aMax) is shorter than the remaining distance, otherwise brake; land on
+// the goal exactly when it is reachable within the step. A limit of 0 means unlimited (as Profile
 // Velocity 0 / Profile Acceleration 0 do on the servo).
 //
 // Units are the caller's: mm for the simulated hand, encoder ticks for the protocol-true servo

@@ -70,9 +70,8 @@ void BM_SimulatedSpinRun(benchmark::State& state) {
     const RunSummary s = controller.runFor();
     benchmark::DoNotOptimize(s.meanSpinDegPerS);
   }
-  state.counters["x_real_time"] =
-      benchmark::Counter(simulatedS * static_cast<double>(state.iterations()),
-                         benchmark::Counter::kIsRate);
+  state.counters["x_real_time"] = benchmark::Counter(
+      simulatedS * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SimulatedSpinRun)->Arg(50)->Arg(200)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -90,7 +89,8 @@ SessionRow benchRow(int i) {
 }
 
 void BM_SessionWriterAppend(benchmark::State& state) {
-  const fs::path dir = fs::temp_directory_path() / ("ballcloth-bench-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("ballcloth-bench-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   SessionWriter w;
   w.open(dir, SessionInfo{});
@@ -103,7 +103,8 @@ void BM_SessionWriterAppend(benchmark::State& state) {
 BENCHMARK(BM_SessionWriterAppend);
 
 void BM_ParseSamplesCsv(benchmark::State& state) {
-  const fs::path dir = fs::temp_directory_path() / ("ballcloth-bench-p-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("ballcloth-bench-p-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   {
     SessionWriter w;

@@ -21,9 +21,9 @@ fs::path freshDir(const std::string& name) {
 
 TEST(RunCommand, SimulatedSpinPrintsTheSummaryAndReplayReproducesIt) {
   const fs::path dir = freshDir("spin");
-  const CliResult run = runCliCapture({"run", "--simulated", "--spin-deg-s", "20", "--f", "1",
-                                       "--seconds", "3", "--time-scale", "0", "--record-dir",
-                                       dir.string(), "--json"});
+  const CliResult run =
+      runCliCapture({"run", "--simulated", "--spin-deg-s", "20", "--f", "1", "--seconds", "3",
+                     "--time-scale", "0", "--record-dir", dir.string(), "--json"});
   ASSERT_EQ(run.status, 0) << run.err;
   const auto live = nlohmann::json::parse(run.out);
   EXPECT_EQ(live["samples"], 151);  // 50 Hz, t = 0 .. 3 s
@@ -50,9 +50,9 @@ TEST(RunCommand, SimulatedSpinPrintsTheSummaryAndReplayReproducesIt) {
 TEST(RunCommand, SimulatedOrbitRuns) {
   const fs::path dir = freshDir("orbit");
   // kappa = 1/2 repeats after 2 / f = 4 s.
-  const CliResult run = runCliCapture({"run", "--simulated", "--orbit", "lissajous", "--param",
-                                       "0.5", "--seconds", "4", "--time-scale", "0", "--record-dir",
-                                       dir.string(), "--json"});
+  const CliResult run =
+      runCliCapture({"run", "--simulated", "--orbit", "lissajous", "--param", "0.5", "--seconds",
+                     "4", "--time-scale", "0", "--record-dir", dir.string(), "--json"});
   ASSERT_EQ(run.status, 0) << run.err;
   const auto live = nlohmann::json::parse(run.out);
   EXPECT_EQ(live["samples"], 201);
@@ -79,18 +79,18 @@ TEST(RunCommand, BadChoicesAreUsageErrors) {
 }
 
 TEST(RunCommand, AnOrbitBeyondTheTravelFailsWithTheAmplitudeThatFits) {
-  const CliResult r = runCliCapture({"run", "--simulated", "--orbit", "lissajous", "--param", "2",
-                                     "--seconds", "1", "--time-scale", "0", "--record-dir",
-                                     freshDir("orbit-travel").string()});
+  const CliResult r =
+      runCliCapture({"run", "--simulated", "--orbit", "lissajous", "--param", "2", "--seconds", "1",
+                     "--time-scale", "0", "--record-dir", freshDir("orbit-travel").string()});
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("reduce the amplitude"), std::string::npos) << r.err;
 }
 
 TEST(RunCommand, ASpinBeyondTheTravelFailsWithTheFrequencyThatFits) {
   const fs::path dir = freshDir("travel");
-  const CliResult r = runCliCapture({"run", "--simulated", "--spin-deg-s", "60", "--f", "0.5",
-                                     "--seconds", "1", "--time-scale", "0", "--record-dir",
-                                     dir.string()});
+  const CliResult r =
+      runCliCapture({"run", "--simulated", "--spin-deg-s", "60", "--f", "0.5", "--seconds", "1",
+                     "--time-scale", "0", "--record-dir", dir.string()});
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("f >= "), std::string::npos) << r.err;
   fs::remove_all(dir);
@@ -98,9 +98,9 @@ TEST(RunCommand, ASpinBeyondTheTravelFailsWithTheFrequencyThatFits) {
 
 TEST(ReplayCommand, RefusesADamagedSessionWithTheLine) {
   const fs::path dir = freshDir("damaged");
-  const CliResult run = runCliCapture({"run", "--simulated", "--spin-deg-s", "10", "--f", "1",
-                                       "--seconds", "1", "--time-scale", "0", "--record-dir",
-                                       dir.string(), "--json"});
+  const CliResult run =
+      runCliCapture({"run", "--simulated", "--spin-deg-s", "10", "--f", "1", "--seconds", "1",
+                     "--time-scale", "0", "--record-dir", dir.string(), "--json"});
   ASSERT_EQ(run.status, 0) << run.err;
   const fs::path session = nlohmann::json::parse(run.out)["session"].get<std::string>();
   {

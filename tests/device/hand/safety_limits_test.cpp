@@ -32,8 +32,8 @@ TEST(SafetyLimits, SpeedIsLimitedFromThePreviousCommand) {
   EXPECT_NEAR(z.x(), 1.0, 1e-12);
   EXPECT_NEAR(z.y(), -1.0, 1e-12);
   z = s.limitCommand(0.03, Eigen::Vector2d(10.0, -1.5));
-  EXPECT_NEAR(z.x(), 3.0, 1e-12);  // 2 mm more in 20 ms
-  EXPECT_NEAR(z.y(), -1.5, 1e-12); // within reach: exact
+  EXPECT_NEAR(z.x(), 3.0, 1e-12);   // 2 mm more in 20 ms
+  EXPECT_NEAR(z.y(), -1.5, 1e-12);  // within reach: exact
   // Speed is limited per finger, so one fast finger does not slow the other.
   z = s.limitCommand(0.04, Eigen::Vector2d(3.5, 15.0));
   EXPECT_NEAR(z.x(), 3.5, 1e-12);

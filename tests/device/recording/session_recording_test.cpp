@@ -16,8 +16,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("ballcloth-rec-" + name + "-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("ballcloth-rec-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   return dir;
 }

@@ -100,7 +100,8 @@ TEST(RunController, OrbitTrackingErrorIsSmallOnTheModel) {
 }
 
 TEST(RunController, ReplaySummaryEqualsTheLiveSummary) {
-  const fs::path parent = fs::temp_directory_path() / ("ballcloth-run-" + std::to_string(::getpid()));
+  const fs::path parent =
+      fs::temp_directory_path() / ("ballcloth-run-" + std::to_string(::getpid()));
   fs::remove_all(parent);
   const SpinRun live = runSimulated(spin(20.0, 1.0), 3.0, 0.7, parent);
   ASSERT_FALSE(live.summary.session.empty());

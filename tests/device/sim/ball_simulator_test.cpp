@@ -27,8 +27,8 @@ TEST(BallSimulator, AtRestTheImuReadsGravityAndNoRate) {
 }
 
 // Drives the fingertips along a smooth path and checks the IMU against the simulator's own pose:
-// integrating the reported gyro (an independent integrator, model::stepWithBodyOmega) reproduces the
-// orientation, and the accelerometer is "up" in the body frame.
+// integrating the reported gyro (an independent integrator, model::stepWithBodyOmega) reproduces
+// the orientation, and the accelerometer is "up" in the body frame.
 TEST(BallSimulator, GyroIntegratesBackToTheOrientation) {
   BallSimulator ball(model::Params{});
   Eigen::Quaterniond Q = Eigen::Quaterniond::Identity();
@@ -62,8 +62,8 @@ double spinOverCycles(double efficiency, int cycles) {
   request.omegaDegPerS = 20.0;
   request.fHz = 1.0;
   const model::SpinPlan plan = model::planSpin(request);
-  EXPECT_TRUE(plan.ok && plan.fits) << plan.error << " P " << plan.PMm << " mm, fMin "
-                                    << plan.fMinHz << " Hz, k " << fit.map.k;
+  EXPECT_TRUE(plan.ok && plan.fits)
+      << plan.error << " P " << plan.PMm << " mm, fMin " << plan.fMinHz << " Hz, k " << fit.map.k;
   ImuModel imu;
   imu.rollingEfficiency = efficiency;
   BallSimulator ball(p, imu, plan.inputAt(0.0));
@@ -94,7 +94,8 @@ TEST(BallSimulator, EfficiencyKeepsTheRollingAboutTheHorizontal) {
   BallSimulator ball(model::Params{}, imu);
   for (int i = 1; i <= 1000; ++i) {
     const double t = i * 0.001;
-    ASSERT_TRUE(ball.step(0.001, Eigen::Vector2d(10.0 * std::sin(6.0 * t), 10.0 * std::cos(6.0 * t) - 10.0)));
+    ASSERT_TRUE(ball.step(
+        0.001, Eigen::Vector2d(10.0 * std::sin(6.0 * t), 10.0 * std::cos(6.0 * t) - 10.0)));
     // dXc/dt = R (omega_y, -omega_x): the horizontal rate is the model's rolling, whatever eta.
     const Eigen::Vector3d w = ball.omegaBase();
     ASSERT_TRUE(w.allFinite());
@@ -124,8 +125,8 @@ TEST(BallSimulator, NoiseAndBiasAreDeterministicPerSeed) {
     sumSq += x * x;
   }
   EXPECT_TRUE(differs);
-  EXPECT_NEAR(sum / n, 0.0, 0.05);                // mean: bias only (5 sigma of the mean: 0.04)
-  EXPECT_NEAR(std::sqrt(sumSq / n), 0.5, 0.03);   // standard deviation as configured
+  EXPECT_NEAR(sum / n, 0.0, 0.05);               // mean: bias only (5 sigma of the mean: 0.04)
+  EXPECT_NEAR(std::sqrt(sumSq / n), 0.5, 0.03);  // standard deviation as configured
 }
 
 TEST(BallSimulator, LatencyDelaysTheReadings) {

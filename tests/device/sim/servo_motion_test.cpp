@@ -47,7 +47,8 @@ TEST(ServoMotion, TrapezoidMatchesTheClosedForm) {
   double previousV = 0.0;
   for (int i = 1; i <= 800; ++i) {
     m.step(dt);
-    maxError = std::max(maxError, std::abs(m.position() - trapezoidPosition(D, vMax, aMax, i * dt)));
+    maxError =
+        std::max(maxError, std::abs(m.position() - trapezoidPosition(D, vMax, aMax, i * dt)));
     EXPECT_LE(std::abs(m.velocity()), vMax + 1e-9);
     EXPECT_LE(std::abs(m.velocity() - previousV), aMax * dt + 1e-9) << "at step " << i;
     previousV = m.velocity();
