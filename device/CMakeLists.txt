@@ -3,4 +3,5 @@ file(GLOB_RECURSE BALLCLOTH_DEVICE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOU
 ballcloth_add_layer(device
   SOURCES ${BALLCLOTH_DEVICE_SOURCES}
   PUBLIC_DEPS ballcloth::model Threads::Threads nlohmann_json::nlohmann_json
-  PRIVATE_DEPS PkgConfig::LIBSERIALPORT)
+  PRIVATE_DEPS PkgConfig::LIBSERIALPORT
+  PRECOMPILE <Eigen/Dense> <nlohmann/json.hpp>)

@@ -2,4 +2,5 @@
 file(GLOB BALLCLOTH_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 ballcloth_add_layer(model
   SOURCES ${BALLCLOTH_MODEL_SOURCES}
-  PUBLIC_DEPS Eigen3::Eigen Ceres::ceres)
+  PUBLIC_DEPS Eigen3::Eigen Ceres::ceres
+  PRECOMPILE <Eigen/Dense>)

@@ -18,6 +18,7 @@ function(ballcloth_add_test_suite name dir label timeout)
     BALLCLOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     BALLCLOTH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   ballcloth_target_defaults(${target})
+  ballcloth_precompile(${target} <gtest/gtest.h> <gmock/gmock.h> <Eigen/Dense>)
   gtest_discover_tests(${target}
     DISCOVERY_MODE PRE_TEST
     PROPERTIES LABELS ${label} TIMEOUT ${timeout})
