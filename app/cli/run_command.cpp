@@ -29,6 +29,7 @@ struct RunCommandOptions {
   double rollingEfficiency = 1.0;
   double noiseDps = 0.0;
   std::uint64_t seed = 1;
+  std::string calibrationFile;
   model::Params params;
 };
 
@@ -69,6 +70,12 @@ int runRun(const RunCommandOptions& o, Io& io) {
   handOptions.simulated.imu.seed = o.seed;
   handOptions.serial.servoPort = o.servoPort;
   handOptions.serial.imuPort = o.imuPort;
+  if (!o.calibrationFile.empty()) {
+    if (o.simulated) return fail("--calibration is for the serial hand", kExitUsage);
+    device::dxl::CalibrationLoad loaded = device::dxl::loadCalibration(o.calibrationFile);
+    if (!loaded.calibration) return fail(o.calibrationFile + ": " + loaded.error, kExitUsage);
+    handOptions.calibration = *loaded.calibration;
+  }
   device::HandCreation created = device::createHand(handOptions);
   if (!created.hand) return fail(created.error, kExitUsage);
   device::Hand& hand = *created.hand;
@@ -91,6 +98,7 @@ int runRun(const RunCommandOptions& o, Io& io) {
   } else {
     runOptions.ports["servo_port"] = o.servoPort;
     runOptions.ports["imu_port"] = o.imuPort;
+    runOptions.calibration = nlohmann::json::parse(device::dxl::toJson(handOptions.calibration));
   }
   device::RunController controller(hand, runOptions);
   const device::RunSummary summary = controller.runFor();
@@ -114,6 +122,8 @@ void addRunCommand(CLI::App& app, Action& action) {
   sub->add_flag("--simulated", opts->simulated, "use the in-process simulated hand");
   sub->add_option("--servo-port", opts->servoPort, "Dynamixel bus port of the bench hand");
   sub->add_option("--imu-port", opts->imuPort, "IMU port of the bench hand");
+  sub->add_option("--calibration", opts->calibrationFile,
+                  "serial hand: fingertip calibration JSON (zero ticks, sign, mm per tick)");
   sub->add_option("--spin-deg-s", opts->spinDegPerS, "spin the ball about the vertical, deg/s")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--orbit", opts->orbitType, "track an orbit: line, ellipse, lissajous or circle")

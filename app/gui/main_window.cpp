@@ -368,6 +368,7 @@ device::HandOptions MainWindow::handOptions(const widgets::ConnectionChoice& cho
   device::HandOptions o;
   o.kind = choice.kind;
   o.serial = choice.serial;
+  o.calibration = parameters_->calibration();
   o.params = parameters_->params();
   o.simulated.params = o.params;
   o.simulated.imuRateHz = options_.bench ? kBenchImuHz : kSimImuHz;

@@ -25,8 +25,12 @@ HandCreation createSerial(const HandOptions& options) {
             "--imu-port (the IMU's serial or Bluetooth port)"};
   }
   if (auto error = validate(options.safety)) return {nullptr, *error};
+  if (auto error = dxl::validate(options.calibration)) {
+    return {nullptr, "fingertip calibration: " + *error};
+  }
   SerialHandOptions serial;
   serial.ports = options.serial;
+  serial.calibration = options.calibration;
   serial.safety = options.safety;
   if (auto error = validate(serial)) return {nullptr, *error};
   return {std::make_unique<SerialHand>(std::move(serial)), {}};

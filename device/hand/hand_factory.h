@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "device/dynamixel/fingertip_calibration.h"
 #include "device/hand/hand.h"
 #include "device/hand/safety_limits.h"
 #include "device/hand/simulated_hand.h"
@@ -26,6 +27,7 @@ struct HandOptions {
   HandKind kind = HandKind::kSimulated;
   SimulatedHandOptions simulated;   // kind == kSimulated (its safety field is replaced by safety)
   SerialHandPorts serial;           // kind == kSerial
+  dxl::FingertipCalibration calibration;  // kind == kSerial: ticks <-> mm per finger
   std::filesystem::path replayDir;  // kind == kReplay
   model::Params params;             // the bench geometry (also copied into the simulated options)
   SafetyConfig safety;

@@ -47,6 +47,29 @@ TEST(RunCommand, SimulatedSpinPrintsTheSummaryAndReplayReproducesIt) {
   fs::remove_all(dir);
 }
 
+TEST(RunCommand, ADamagedCalibrationFileIsRefusedBeforeAnyPortIsOpened) {
+  const fs::path dir = freshDir("calibration");
+  fs::create_directories(dir);
+  const fs::path file = dir / "calibration.json";
+  std::ofstream(file) << R"({"format": "ballcloth-fingertip-calibration", "version": 1,
+    "fingers": [{"servo_id": 1, "zero_ticks": 2048, "sign": 3, "mm_per_tick": 0.0153},
+                {"servo_id": 2, "zero_ticks": 2048, "sign": 1, "mm_per_tick": 0.0153}]})";
+  const CliResult run =
+      runCliCapture({"run", "--servo-port", (dir / "no-servo").string(), "--imu-port",
+                     (dir / "no-imu").string(), "--calibration", file.string(), "--spin-deg-s",
+                     "10", "--seconds", "1", "--record-dir", dir.string()});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find(file.string()), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("sign"), std::string::npos) << run.err;
+  EXPECT_EQ(run.err.find("no-servo"), std::string::npos) << "no port may be tried: " << run.err;
+
+  const CliResult simulated = runCliCapture({"run", "--simulated", "--calibration", file.string(),
+                                             "--spin-deg-s", "10", "--seconds", "1"});
+  EXPECT_EQ(simulated.status, 2);
+  EXPECT_NE(simulated.err.find("serial hand"), std::string::npos) << simulated.err;
+  fs::remove_all(dir);
+}
+
 TEST(RunCommand, SimulatedOrbitRuns) {
   const fs::path dir = freshDir("orbit");
   // kappa = 1/2 repeats after 2 / f = 4 s.
