@@ -18,9 +18,13 @@ if [[ -x "$gui" ]]; then
 else
   echo "run.sh: the GUI was not built (BALLCLOTH_BUILD_GUI=OFF)."
 fi
+cli="$bin/cli/ballcloth-cli"
 echo "run.sh: the headless demo on the bench parameters (a=75, A=150, R=30 mm):"
 echo
-"$bin/cli/ballcloth-cli" fit --a 75 --A 150 --R 30
+"$cli" fit --a 75 --A 150 --R 30
 echo
-k="$("$bin/cli/ballcloth-cli" fit --a 75 --A 150 --R 30 --json | sed -E 's/.*"k": *([-0-9.eE+]+).*/\1/')"
-"$bin/cli/ballcloth-cli" plan-rotation --R 30 --k "$k" --omega-deg 30 --f 0.5 --cycles 4
+k="$("$cli" fit --a 75 --A 150 --R 30 --json | grep -oE '"k": *[-+0-9.eE]+' | grep -oE '[-+0-9.eE]+$')"
+"$cli" plan-rotation --R 30 --k "$k" --omega-deg 30 --f 1.1 --cycles 4
+echo
+echo "run.sh: 10 s of that spin on the simulated hand, recorded under ./ballcloth-sessions:"
+"$cli" run --simulated --spin-deg-s 30 --f 1.1 --seconds 10 --time-scale 0
