@@ -6,6 +6,7 @@
 #include <QFileDialog>
 #include <QLabel>
 #include <QMenuBar>
+#include <QScreen>
 #include <QScrollArea>
 #include <QSplitter>
 #include <QStatusBar>
@@ -72,6 +73,14 @@ MainWindow::MainWindow(const GuiOptions& options, AppSettings& settings, QWidget
   connection_->setChoice(choice);
   resize(1280, 800);
   restoreGeometry(settings_.windowGeometry());
+  // Neither the default size nor a layout saved on a bigger monitor may leave the window larger
+  // than this screen (a 1024x640 projector at a demo, say).
+  if (const QScreen* s = screen()) {
+    const QSize available = s->availableGeometry().size();
+    if (width() > available.width() || height() > available.height()) {
+      resize(size().boundedTo(available));
+    }
+  }
   restoreState(settings_.windowState());
   timelineDock_->hide();  // shown when a replay is open, whatever the saved layout says
 
