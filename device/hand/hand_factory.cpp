@@ -24,14 +24,11 @@ HandCreation createSerial(const HandOptions& options) {
             "the serial hand needs both ports: --servo-port (the Dynamixel bus adapter) and "
             "--imu-port (the IMU's serial or Bluetooth port)"};
   }
-  if (auto error = validate(options.safety)) return {nullptr, *error};
-  if (auto error = dxl::validate(options.calibration)) {
-    return {nullptr, "fingertip calibration: " + *error};
-  }
   SerialHandOptions serial;
   serial.ports = options.serial;
   serial.calibration = options.calibration;
   serial.safety = options.safety;
+  // Checks the safety limits and the calibration too.
   if (auto error = validate(serial)) return {nullptr, *error};
   return {std::make_unique<SerialHand>(std::move(serial)), {}};
 }
