@@ -1,60 +1,80 @@
 #include "widgets/cloth_view.h"
 
 #include <QImage>
-#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
 
 #include "widgets/cloth_scene.h"
 
 namespace ballcloth::widgets {
 
-ClothView::ClothView(QWidget* parent) : VtkHost(parent), scene_(std::make_unique<ClothScene>()) {
+ClothView::ClothView(QWidget* parent) : VtkThreadHost(parent), scene_(std::make_unique<ClothScene>()) {
   addRenderer(scene_->renderer());
   addRenderer(scene_->overlayRenderer());
   setToolTip(tr("Left drag: orbit. Middle or Shift+left drag: pan. Wheel or right drag: zoom."));
 }
 
-ClothView::~ClothView() = default;
+ClothView::~ClothView() {
+  // The scene's VTK objects belong to the render thread until it has stopped.
+  stopRendering();
+}
 
 void ClothView::setBallRadius(double radiusMm) {
-  scene_->setBallRadius(radiusMm);
-  update();
+  post([this, radiusMm] { scene_->setBallRadius(radiusMm); }, "radius");
 }
 
 void ClothView::setEquilibrium(const model::Equilibrium& eq) {
-  const bool first = !scene_->hasEquilibrium();
-  scene_->setEquilibrium(eq);
-  scene_->setMessage(eq.ok() ? std::string()
-                             : tr("No equilibrium: %1")
-                                   .arg(QString::fromStdString(eq.reason))
-                                   .toStdString());
-  if (first && scene_->hasEquilibrium()) scene_->resetCamera();
-  update();
+  const bool first = !hasShape_ && eq.ok();
+  if (eq.ok()) {
+    eq_ = eq;
+    hasShape_ = true;
+  }
+  const std::string message =
+      eq.ok() ? std::string()
+              : tr("No equilibrium: %1").arg(QString::fromStdString(eq.reason)).toStdString();
+  // The first solved shape also frames the camera, so it must not be merged away.
+  post(
+      [this, eq, message, first] {
+        scene_->setEquilibrium(eq);
+        scene_->setMessage(message);
+        if (first) scene_->resetCamera();
+      },
+      first ? std::string() : std::string("equilibrium"));
 }
 
 void ClothView::setBallOrientation(const Eigen::Quaterniond& q) {
-  scene_->setBallOrientation(q);
-  update();
+  post([this, q] { scene_->setBallOrientation(q); }, "orientation");
 }
 
 void ClothView::setReferenceOrbit(const std::vector<Eigen::Vector2d>& clothPointsMm) {
-  scene_->setReferenceOrbit(clothPointsMm);
-  update();
+  post([this, clothPointsMm] { scene_->setReferenceOrbit(clothPointsMm); }, "reference");
 }
 
 void ClothView::setMeasuredOrbit(const std::vector<Eigen::Vector2d>& clothPointsMm) {
-  scene_->setMeasuredOrbit(clothPointsMm);
-  update();
+  post([this, clothPointsMm] { scene_->setMeasuredOrbit(clothPointsMm); }, "measured");
 }
 
-QPointF ClothView::project(const Eigen::Vector3d& xMm) const {
-  const Eigen::Vector2d d = scene_->worldToDisplay(xMm);
+QPointF ClothView::project(const Eigen::Vector3d& xMm) {
+  Eigen::Vector2d d = Eigen::Vector2d::Zero();
+  const double heightPx = renderSize().height();
+  runSync([&] { d = scene_->worldToDisplay(xMm); });
   const qreal px = devicePixelRatioF() * renderScale();
-  return {d.x() / px, (renderWindow()->GetSize()[1] - d.y()) / px};
+  return {d.x() / px, (heightPx - d.y()) / px};
+}
+
+ClothView::CameraPose ClothView::cameraPose() {
+  CameraPose pose;
+  runSync([&] {
+    vtkCamera* cam = scene_->renderer()->GetActiveCamera();
+    pose.position = Eigen::Vector3d(cam->GetPosition());
+    pose.focalPoint = Eigen::Vector3d(cam->GetFocalPoint());
+    pose.viewUp = Eigen::Vector3d(cam->GetViewUp());
+  });
+  return pose;
 }
 
 void ClothView::resetView() {
-  scene_->resetCamera();
-  update();
+  post([this] { scene_->resetCamera(); }, "camera-reset");
 }
 
 bool ClothView::saveScreenshot(const QString& path) {

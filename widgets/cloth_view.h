@@ -1,6 +1,7 @@
-// The 3-D view of the bench: a ClothScene (cloth, ball, fingertips, lowest point, orbits) hosted in
-// a VtkHost. It shows whatever it is given: the live hand, the slider model or a replay; it computes
-// no model itself.
+// The 3-D view of the bench: a ClothScene (cloth, ball, fingertips, lowest point, orbits) rendered
+// by a VtkThreadHost on its own thread. It shows whatever it is given: the live hand, the slider
+// model or a replay; it computes no model itself. The setters only hand copies to the render thread
+// (the newest of each kind wins), so they cost the UI thread microseconds at any sample rate.
 #pragma once
 
 #include <Eigen/Core>
@@ -10,13 +11,13 @@
 #include <vector>
 
 #include "model/equilibrium.h"
-#include "widgets/vtk_host.h"
+#include "widgets/vtk_thread_host.h"
 
 namespace ballcloth::widgets {
 
 class ClothScene;
 
-class ClothView : public VtkHost {
+class ClothView : public VtkThreadHost {
   Q_OBJECT
 
  public:
@@ -34,9 +35,22 @@ class ClothView : public VtkHost {
   void setReferenceOrbit(const std::vector<Eigen::Vector2d>& clothPointsMm);
   void setMeasuredOrbit(const std::vector<Eigen::Vector2d>& clothPointsMm);
 
-  // Pixel position in the widget (origin top-left, logical pixels) of a base-frame point, for tests.
-  QPointF project(const Eigen::Vector3d& xMm) const;
-  const ClothScene& scene() const { return *scene_; }
+  // The solved equilibrium whose shape is on screen (a failed one keeps the last good shape), and
+  // whether there is one yet.
+  const model::Equilibrium& equilibrium() const { return eq_; }
+  bool hasEquilibrium() const { return hasShape_; }
+
+  // The camera of the newest frame, base frame, mm; waits for the render thread.
+  struct CameraPose {
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
+    Eigen::Vector3d focalPoint = Eigen::Vector3d::Zero();
+    Eigen::Vector3d viewUp = Eigen::Vector3d::UnitZ();
+  };
+  CameraPose cameraPose();
+
+  // Pixel position in the widget (origin top-left, logical pixels) of a base-frame point, with the
+  // camera of the newest frame; waits for the render thread (for tests and overlays, not per frame).
+  QPointF project(const Eigen::Vector3d& xMm);
 
  public slots:
   void resetView();
@@ -44,7 +58,9 @@ class ClothView : public VtkHost {
   bool saveScreenshot(const QString& path);
 
  private:
-  std::unique_ptr<ClothScene> scene_;
+  std::unique_ptr<ClothScene> scene_;  // touched only on the render thread after construction
+  model::Equilibrium eq_;
+  bool hasShape_ = false;
 };
 
 }  // namespace ballcloth::widgets

@@ -133,12 +133,21 @@ void VtkHost::paintGL() {
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-void VtkHost::mousePressEvent(QMouseEvent* event) { mouse_->press(event, pixelsPerPoint()); }
+void VtkHost::mousePressEvent(QMouseEvent* event) {
+  mouse_->apply(pointerInput(*event, PointerInput::Kind::kPress, pixelsPerPoint()));
+}
 
-void VtkHost::mouseReleaseEvent(QMouseEvent* event) { mouse_->release(event, pixelsPerPoint()); }
+void VtkHost::mouseReleaseEvent(QMouseEvent* event) {
+  mouse_->apply(pointerInput(*event, PointerInput::Kind::kRelease, pixelsPerPoint()));
+}
 
-void VtkHost::mouseMoveEvent(QMouseEvent* event) { mouse_->move(event, pixelsPerPoint()); }
+void VtkHost::mouseMoveEvent(QMouseEvent* event) {
+  mouse_->apply(pointerInput(*event, PointerInput::Kind::kMove, pixelsPerPoint()));
+}
 
-void VtkHost::wheelEvent(QWheelEvent* event) { mouse_->wheel(event, pixelsPerPoint()); }
+void VtkHost::wheelEvent(QWheelEvent* event) {
+  mouse_->apply(pointerInput(*event, pixelsPerPoint()));
+  event->accept();
+}
 
 }  // namespace ballcloth::widgets

@@ -1,7 +1,8 @@
-// Maps Qt mouse and wheel events onto a VTK interactor with a trackball-camera style (left: orbit,
-// middle or shift+left: pan, right or wheel: zoom). The interactor never renders itself: when the
-// style wants a new frame it calls requestFrame, and the hosting widget schedules a repaint.
-// Shared by both hosts of a VTK scene (VtkHost on a QOpenGLWidget, VtkImageHost on a QImage).
+// Maps pointer input onto a VTK interactor with a trackball-camera style (left: orbit, middle or
+// shift+left: pan, right or wheel: zoom). The interactor never renders itself: when the style wants
+// a new frame it calls requestFrame, and the host schedules one.
+// Qt events are first copied into PointerInput (pointerInput()), a plain value that can cross to the
+// thread that owns the VTK objects (VtkThreadHost) or be applied at once (VtkHost).
 #pragma once
 
 #include <QPointF>
@@ -15,6 +16,21 @@ class vtkRenderWindow;
 
 namespace ballcloth::widgets {
 
+struct PointerInput {
+  enum class Kind { kPress, kRelease, kMove, kWheel };
+  enum class Button { kNone, kLeft, kMiddle, kRight };
+  Kind kind = Kind::kMove;
+  Button button = Button::kNone;
+  QPointF renderPos;  // in render-window pixels, origin top-left
+  bool control = false;
+  bool shift = false;
+  int wheelSteps = 0;  // > 0 forward (zoom in), < 0 backward
+};
+
+// pixelsPerPoint converts widget coordinates into render-window pixels.
+PointerInput pointerInput(const QMouseEvent& event, PointerInput::Kind kind, double pixelsPerPoint);
+PointerInput pointerInput(const QWheelEvent& event, double pixelsPerPoint);
+
 class VtkMouseBridge {
  public:
   VtkMouseBridge(vtkRenderWindow* window, std::function<void()> requestFrame);
@@ -24,16 +40,9 @@ class VtkMouseBridge {
 
   // Size of the render window in pixels, for VTK's flipped y.
   void setSize(int width, int height);
-  // Event positions are in widget coordinates; pixelsPerPoint converts them to render pixels.
-  void press(QMouseEvent* event, double pixelsPerPoint);
-  void release(QMouseEvent* event, double pixelsPerPoint);
-  void move(QMouseEvent* event, double pixelsPerPoint);
-  void wheel(QWheelEvent* event, double pixelsPerPoint);
+  void apply(const PointerInput& input);
 
  private:
-  void setPosition(const QPointF& pos, int modifiers, double pixelsPerPoint);
-  void button(QMouseEvent* event, double pixelsPerPoint, bool pressed);
-
   vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor_;
 };
 

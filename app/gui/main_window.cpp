@@ -187,7 +187,7 @@ void MainWindow::buildPanels() {
   connect(connection_, &widgets::ConnectionPanel::connectRequested, this, &MainWindow::connectChoice);
   connect(connection_, &widgets::ConnectionPanel::disconnectRequested, &controller_,
           &HandController::disconnectHand);
-  connect(view_, &QOpenGLWidget::frameSwapped, this,
+  connect(view_, &widgets::ClothView::frameShown, this,
           [this] { linkStatus_->setFrameMs(view_->lastFrameMs()); });
 }
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "widgets/vtk_host.h"
+#include "widgets/vtk_thread_host.h"
 
 namespace ballcloth::gui {
 namespace {
@@ -23,8 +23,8 @@ UiStallMeter::UiStallMeter(QObject* parent) : QObject(parent) {
   connect(&timer_, &QTimer::timeout, this, &UiStallMeter::tick);
 }
 
-void UiStallMeter::attach(widgets::VtkHost* view) {
-  connect(view, &QOpenGLWidget::frameSwapped, this, [this, view] {
+void UiStallMeter::attach(widgets::VtkThreadHost* view) {
+  connect(view, &widgets::VtkThreadHost::frameShown, this, [this, view] {
     const qint64 now = clock_.isValid() ? clock_.nsecsElapsed() : 0;
     if (firstFrameNs_ < 0) firstFrameNs_ = now;
     lastFrameNs_ = now;

@@ -1,6 +1,6 @@
 // Figures for the --bench mode: how late a 5 ms UI-thread timer fires (any work that blocks the UI
-// thread shows up as lateness: a stall), and the 3-D view's frame rate and frame times (VtkHost's
-// Render + blit time per frame). Reported at exit; the limits are 50 ms stalls and 30 fps.
+// thread shows up as lateness: a stall), and the 3-D view's frame rate and frame times (the render
+// thread's time per frame: changes, Render and read-back). Reported at exit; the limits are 50 ms stalls and 30 fps.
 #pragma once
 
 #include <QElapsedTimer>
@@ -9,10 +9,9 @@
 #include <QTimer>
 #include <vector>
 
-class QOpenGLWidget;
 
 namespace ballcloth::widgets {
-class VtkHost;
+class VtkThreadHost;
 }
 
 namespace ballcloth::gui {
@@ -26,7 +25,7 @@ class UiStallMeter : public QObject {
   explicit UiStallMeter(QObject* parent = nullptr);
 
   // Counts the frames the view swaps and records their render times.
-  void attach(widgets::VtkHost* view);
+  void attach(widgets::VtkThreadHost* view);
   void start();
 
   double maxStallMs() const { return maxStallMs_; }

@@ -11,11 +11,8 @@
 #include <QTest>
 #include <cmath>
 #include <cstdio>
-#include <vtkCamera.h>
-#include <vtkRenderer.h>
 
 #include "scene_support.h"
-#include "widgets/cloth_scene.h"
 
 namespace ballcloth::widgets {
 namespace {
@@ -195,8 +192,8 @@ TEST_F(ClothViewTest, NoEquilibriumKeepsTheLastShapeAndSaysSo) {
   bad.status = model::EquilibriumStatus::kNoEquilibrium;
   bad.reason = "d_1 <= R";
   view_.setEquilibrium(bad);
-  EXPECT_TRUE(view_.scene().hasEquilibrium());
-  EXPECT_EQ(view_.scene().equilibrium().xG, eq.xG);
+  EXPECT_TRUE(view_.hasEquilibrium());
+  EXPECT_EQ(view_.equilibrium().xG, eq.xG);
   const QImage img = render();
   // The dimmed ball still shows where it was.
   const QRgb c = img.pixel(view_.project(eq.xG).toPoint());
@@ -209,16 +206,16 @@ TEST_F(ClothViewTest, NoEquilibriumKeepsTheLastShapeAndSaysSo) {
 TEST_F(ClothViewTest, MouseDragOrbitsTheCameraAndResetViewRestoresIt) {
   view_.setEquilibrium(solvedEquilibrium({0, 0}));
   render();
-  vtkCamera* cam = view_.scene().renderer()->GetActiveCamera();
-  const Eigen::Vector3d start(cam->GetPosition());
+  const Eigen::Vector3d start = view_.cameraPose().position;
   testing::dragLeft(&view_, {400, 300}, {520, 300}, 6);
-  const Eigen::Vector3d moved(cam->GetPosition());
+  const ClothView::CameraPose moved = view_.cameraPose();
   // Orbiting turns the camera about its focal point: it moves, but keeps its distance.
-  const Eigen::Vector3d focus(cam->GetFocalPoint());
-  EXPECT_GT((moved - start).norm(), 20.0);
-  EXPECT_NEAR((moved - focus).norm(), (start - focus).norm(), 1e-6 * (start - focus).norm());
+  const Eigen::Vector3d focus = moved.focalPoint;
+  EXPECT_GT((moved.position - start).norm(), 20.0);
+  EXPECT_NEAR((moved.position - focus).norm(), (start - focus).norm(),
+              1e-6 * (start - focus).norm());
   view_.resetView();
-  EXPECT_LT((Eigen::Vector3d(cam->GetPosition()) - start).norm(), 1e-6);
+  EXPECT_LT((view_.cameraPose().position - start).norm(), 1e-6);
 }
 
 TEST_F(ClothViewTest, ScreenshotWritesAPngOfTheView) {
@@ -229,7 +226,7 @@ TEST_F(ClothViewTest, ScreenshotWritesAPngOfTheView) {
   const QImage png(path);
   ASSERT_FALSE(png.isNull());
   EXPECT_EQ(png.size(), view_.size() * view_.devicePixelRatio());
-  EXPECT_TRUE(isBall(png.pixel(view_.project(view_.scene().equilibrium().xG).toPoint())));
+  EXPECT_TRUE(isBall(png.pixel(view_.project(view_.equilibrium().xG).toPoint())));
   EXPECT_FALSE(view_.saveScreenshot(dir.filePath("no/such/dir/view.png")));
 }
 

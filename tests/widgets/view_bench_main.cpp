@@ -3,11 +3,12 @@
 // new batch to the plots, moves the ball to the next equilibrium of a spin input, rotates it and
 // updates the orbits, then repaints. Prints fps, frame-time percentiles and the longest frame.
 // Not a unit test: run under Xvfb, e.g.
-//   xvfb-run -a -s "-screen 0 1920x1080x24" ballcloth-view-bench [seconds [all|view|plots|raster|raster-view [scale [window.png]]]]
-// "view" and "plots" hide the other half of the window, to see what each costs; "raster" and
-// "raster-view" host the same ClothScene in a VtkImageHost instead of ClothView's QOpenGLWidget
-// (offscreen VTK, image painted by QPainter: no OpenGL compositing of the window); scale is the 3-D
-// view's render scale (VtkHost::setRenderScale, default 1); window.png saves the last frame.
+//   xvfb-run -a -s "-screen 0 1920x1080x24" ballcloth-view-bench [seconds [all|view|plots|gl|gl-view [scale [window.png]]]]
+// "view" and "plots" hide the other half of the window, to see what each costs. ClothView renders
+// on its own thread (VtkThreadHost), so "UI frames" count the UI thread's loop and "3-D frames" the
+// render thread's. "gl" and "gl-view" host the same ClothScene in a VtkHost instead (QOpenGLWidget:
+// VTK renders inside paintGL on the UI thread and the window is composited through OpenGL), for
+// comparison. scale is the 3-D view's render scale (default 1); window.png saves the last frame.
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QHBoxLayout>
@@ -26,7 +27,7 @@
 #include "widgets/orbit_plot.h"
 #include "widgets/plot_sample.h"
 #include "widgets/time_plots.h"
-#include "widgets/vtk_image_host.h"
+#include "widgets/vtk_host.h"
 
 using namespace ballcloth;
 
@@ -54,13 +55,13 @@ int main(int argc, char** argv) {
   const double seconds = argc > 1 ? std::atof(argv[1]) : 10.0;
   const std::string mode = argc > 2 ? argv[2] : "all";
   const double scale = argc > 3 ? std::atof(argv[3]) : 1.0;
-  const bool raster = mode == "raster" || mode == "raster-view";
+  const bool gl = mode == "gl" || mode == "gl-view";
   const bool showView = mode != "plots";
-  const bool showPlots = mode == "all" || mode == "plots" || mode == "raster";
-  if (!(seconds > 0) || (mode != "all" && mode != "view" && mode != "plots" && !raster) ||
+  const bool showPlots = mode == "all" || mode == "plots" || mode == "gl";
+  if (!(seconds > 0) || (mode != "all" && mode != "view" && mode != "plots" && !gl) ||
       !(scale >= 0.25 && scale <= 1.0)) {
     std::fprintf(stderr,
-                 "usage: ballcloth-view-bench [seconds > 0 [all|view|plots|raster|raster-view "
+                 "usage: ballcloth-view-bench [seconds > 0 [all|view|plots|gl|gl-view "
                  "[scale 0.25..1 [window.png]]]]\n");
     return 2;
   }
@@ -88,22 +89,22 @@ int main(int argc, char** argv) {
   QWidget window;
   auto* layout = new QHBoxLayout(&window);
   // Only one host exists: a QOpenGLWidget anywhere in the window, even hidden, would switch the
-  // window to OpenGL compositing and spoil the raster figures.
-  widgets::ClothView* view = raster ? nullptr : new widgets::ClothView;
-  widgets::VtkImageHost* imageHost = raster ? new widgets::VtkImageHost : nullptr;
-  widgets::ClothScene rasterScene;
-  if (raster) {
-    imageHost->addRenderer(rasterScene.renderer());
-    imageHost->addRenderer(rasterScene.overlayRenderer());
-    rasterScene.setBallRadius(params.R);
-    rasterScene.setEquilibrium(eqs[0]);
-    rasterScene.resetCamera();
-    imageHost->setRenderScale(scale);
+  // window to OpenGL compositing and spoil the figures of the threaded view.
+  widgets::ClothView* view = gl ? nullptr : new widgets::ClothView;
+  widgets::VtkHost* glHost = gl ? new widgets::VtkHost : nullptr;
+  widgets::ClothScene glScene;
+  if (gl) {
+    glHost->addRenderer(glScene.renderer());
+    glHost->addRenderer(glScene.overlayRenderer());
+    glScene.setBallRadius(params.R);
+    glScene.setEquilibrium(eqs[0]);
+    glScene.resetCamera();
+    glHost->setRenderScale(scale);
   } else {
     view->setBallRadius(params.R);
     view->setRenderScale(scale);
   }
-  QWidget* shown = raster ? static_cast<QWidget*>(imageHost) : view;
+  QWidget* shown = gl ? static_cast<QWidget*>(glHost) : view;
   auto* orbit = new widgets::OrbitPlot;
   auto* plots = new widgets::TimePlots;
   auto* right = new QSplitter(Qt::Vertical);
@@ -152,12 +153,12 @@ int main(int argc, char** argv) {
     if (measTrail.size() > keep) measTrail.erase(measTrail.begin(), measTrail.end() - keep);
     const int step = static_cast<int>(std::fmod(now * fHz, 1.0) * kSteps) % kSteps;
     q = Eigen::Quaterniond(Eigen::AngleAxisd(0.02, Eigen::Vector3d(0.2, 0.1, 1).normalized())) * q;
-    if (raster) {
-      rasterScene.setEquilibrium(eqs[step]);
-      rasterScene.setBallOrientation(q);
-      rasterScene.setReferenceOrbit(refTrail);
-      rasterScene.setMeasuredOrbit(measTrail);
-      imageHost->update();
+    if (gl) {
+      glScene.setEquilibrium(eqs[step]);
+      glScene.setBallOrientation(q);
+      glScene.setReferenceOrbit(refTrail);
+      glScene.setMeasuredOrbit(measTrail);
+      glHost->update();
     } else {
       view->setEquilibrium(eqs[step]);
       view->setBallOrientation(q);
@@ -170,7 +171,7 @@ int main(int argc, char** argv) {
     frameMs.push_back(frame.nsecsElapsed() * 1e-6);
     paintMs.push_back(frameMs.back() - updateMs.back());
     cpuMs.push_back(processCpuMs() - cpu0);
-    renderMs.push_back(raster ? imageHost->lastFrameMs() : view->lastFrameMs());
+    renderMs.push_back(gl ? glHost->lastFrameMs() : view->lastFrameMs());
   }
   const double total = clock.nsecsElapsed() * 1e-9;
   if (argc > 4 && !window.grab().save(QString::fromLocal8Bit(argv[4]))) {
@@ -181,9 +182,14 @@ int main(int argc, char** argv) {
               mode.c_str(), scale, shown->isVisible() ? shown->width() : 0,
               shown->isVisible() ? shown->height() : 0, right->isVisible() ? right->width() : 0,
               right->isVisible() ? right->height() : 0);
-  std::printf("frames %zu in %.2f s: %.1f fps; %ld samples fed (%.0f Hz)\n", frameMs.size(), total,
-              frameMs.size() / total, samples, samples / total);
-  std::printf("frame ms: p50 %.1f  p90 %.1f  p99 %.1f  max %.1f\n", percentile(frameMs, 0.5),
+  std::printf("UI frames %zu in %.2f s: %.1f fps; %ld samples fed (%.0f Hz)\n", frameMs.size(),
+              total, frameMs.size() / total, samples, samples / total);
+  if (view != nullptr) {
+    std::printf("3-D frames on the render thread: %llu, %.1f fps (capped at %.0f)\n",
+                static_cast<unsigned long long>(view->framesRendered()),
+                view->framesRendered() / total, view->maxFps());
+  }
+  std::printf("UI frame ms: p50 %.1f  p90 %.1f  p99 %.1f  max %.1f\n", percentile(frameMs, 0.5),
               percentile(frameMs, 0.9), percentile(frameMs, 0.99), percentile(frameMs, 1.0));
   std::printf("  of which data+scene update ms: p50 %.1f  p90 %.1f; repaint ms: p50 %.1f  p90 %.1f\n",
               percentile(updateMs, 0.5), percentile(updateMs, 0.9), percentile(paintMs, 0.5),
@@ -192,7 +198,7 @@ int main(int argc, char** argv) {
               percentile(cpuMs, 0.9), percentile(cpuMs, 0.99));
   double load[1] = {0};
   if (getloadavg(load, 1) == 1) std::printf("machine load average (1 min): %.1f\n", load[0]);
-  std::printf("VTK render+blit (raster: render+read-back) ms: p50 %.1f  p90 %.1f  p99 %.1f\n", percentile(renderMs, 0.5),
+  std::printf("VTK frame ms (gl: render+blit on the UI thread; threaded: changes+render+read-back): p50 %.1f  p90 %.1f  p99 %.1f\n", percentile(renderMs, 0.5),
               percentile(renderMs, 0.9), percentile(renderMs, 0.99));
   return 0;
 }

@@ -187,11 +187,11 @@ TEST(MainWindow, ReplaySeeksToATimeAndTheViewFollows) {
   const device::SessionRow& expected = rows[replay->rowIndexAt(2.0)];
   ASSERT_TRUE(QTest::qWaitFor(
       [&] {
-        const model::Equilibrium& shown = w.clothView()->scene().equilibrium();
+        const model::Equilibrium& shown = w.clothView()->equilibrium();
         return (shown.u - expected.sample.zMm).norm() < 0.05 && shown.ok();
       },
       5000))
-      << "the view shows u = " << w.clothView()->scene().equilibrium().u.transpose()
+      << "the view shows u = " << w.clothView()->equilibrium().u.transpose()
       << ", the recording at 2 s has " << expected.sample.zMm.transpose();
   EXPECT_NEAR(w.timeline()->timeS(), 2.0, 0.05);
   EXPECT_FALSE(replay->playing());  // a seek while paused shows one sample and stays paused

@@ -1,6 +1,6 @@
-// The raster host renders the same scene as ClothView: the ball's colour is where the camera
+// The QOpenGLWidget host renders the same scene as ClothView: the ball's colour is where the camera
 // projects xG, the image fills the widget at any render scale, and a mouse drag orbits the camera.
-#include "widgets/vtk_image_host.h"
+#include "widgets/vtk_host.h"
 
 #include <gtest/gtest.h>
 
@@ -16,7 +16,7 @@ namespace {
 
 bool isBall(QRgb c) { return qRed(c) > 90 && qRed(c) > 1.6 * qBlue(c) + 20; }
 
-class VtkImageHostTest : public ::testing::Test {
+class VtkHostTest : public ::testing::Test {
  protected:
   void SetUp() override {
     host_.addRenderer(scene_.renderer());
@@ -38,11 +38,11 @@ class VtkImageHostTest : public ::testing::Test {
   }
 
   ClothScene scene_;
-  VtkImageHost host_;
+  VtkHost host_;
   model::Equilibrium eq_;
 };
 
-TEST_F(VtkImageHostTest, BallIsWhereTheCameraProjectsItsCentre) {
+TEST_F(VtkHostTest, BallIsWhereTheCameraProjectsItsCentre) {
   const QImage img = host_.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
   ASSERT_EQ(img.size(), host_.size() * host_.devicePixelRatio());
   EXPECT_TRUE(isBall(img.pixel(project(eq_.xG).toPoint())));
@@ -50,7 +50,7 @@ TEST_F(VtkImageHostTest, BallIsWhereTheCameraProjectsItsCentre) {
   EXPECT_GE(host_.lastFrameMs(), 0.0);
 }
 
-TEST_F(VtkImageHostTest, HalfRenderScaleStillFillsTheWidget) {
+TEST_F(VtkHostTest, HalfRenderScaleStillFillsTheWidget) {
   host_.setRenderScale(0.5);
   EXPECT_EQ(host_.renderSize(), host_.size() * host_.devicePixelRatio() / 2);
   const QImage img = host_.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
@@ -59,7 +59,7 @@ TEST_F(VtkImageHostTest, HalfRenderScaleStillFillsTheWidget) {
   EXPECT_TRUE(isBall(img.pixel(c.toPoint())));
 }
 
-TEST_F(VtkImageHostTest, MouseDragOrbitsTheCamera) {
+TEST_F(VtkHostTest, MouseDragOrbitsTheCamera) {
   host_.grabFramebuffer();
   vtkCamera* cam = scene_.renderer()->GetActiveCamera();
   const Eigen::Vector3d start(cam->GetPosition());
