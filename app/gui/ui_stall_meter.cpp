@@ -43,7 +43,11 @@ void UiStallMeter::tick() {
   const double lateMs = static_cast<double>(now - lastTickNs_) / 1e6 - kTickMs;
   lastTickNs_ = now;
   stallMs_.push_back(std::max(0.0, lateMs));
-  maxStallMs_ = std::max(maxStallMs_, lateMs);
+  if (lateMs > kStallLimitMs) ++stallsOverLimit_;
+  if (lateMs > maxStallMs_) {
+    maxStallMs_ = lateMs;
+    maxStallAtS_ = static_cast<double>(now) / 1e9;
+  }
 }
 
 double UiStallMeter::fps() const {
@@ -56,7 +60,7 @@ double UiStallMeter::frameMsPercentile(double p) const { return percentile(frame
 QString UiStallMeter::report() const {
   return QStringLiteral(
              "bench: frames %1, fps %2, 3-D frame ms p50 %3 p95 %4 p99 %5 max %6; "
-             "UI-thread timer lateness ms p50 %7 p99 %8 max %9")
+             "UI-thread timer lateness ms p50 %7 p99 %8 max %9 (at %10 s), %11 over %12 ms")
       .arg(frames())
       .arg(fps(), 0, 'f', 1)
       .arg(frameMsPercentile(50), 0, 'f', 1)
@@ -65,7 +69,10 @@ QString UiStallMeter::report() const {
       .arg(frameMsPercentile(100), 0, 'f', 1)
       .arg(percentile(stallMs_, 50), 0, 'f', 1)
       .arg(percentile(stallMs_, 99), 0, 'f', 1)
-      .arg(maxStallMs_, 0, 'f', 1);
+      .arg(maxStallMs_, 0, 'f', 1)
+      .arg(maxStallAtS_, 0, 'f', 2)
+      .arg(stallsOverLimit_)
+      .arg(kStallLimitMs, 0, 'f', 0);
 }
 
 }  // namespace ballcloth::gui

@@ -28,7 +28,12 @@ class UiStallMeter : public QObject {
   void attach(widgets::VtkThreadHost* view);
   void start();
 
+  static constexpr double kStallLimitMs = 50.0;
+
   double maxStallMs() const { return maxStallMs_; }
+  // Seconds after start() of the worst stall, and how many ticks came later than kStallLimitMs.
+  double maxStallAtS() const { return maxStallAtS_; }
+  int stallsOverLimit() const { return stallsOverLimit_; }
   double fps() const;
   // p in 0..100 of the recorded frame render times, ms (0 with no frames).
   double frameMsPercentile(double p) const;
@@ -42,6 +47,8 @@ class UiStallMeter : public QObject {
   QElapsedTimer clock_;
   qint64 lastTickNs_ = 0;
   double maxStallMs_ = 0.0;
+  double maxStallAtS_ = 0.0;
+  int stallsOverLimit_ = 0;
   std::vector<double> stallMs_;
   std::vector<double> frameMs_;
   qint64 firstFrameNs_ = -1;
