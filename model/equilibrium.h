@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "model/equilibrium_reason.h"
 #include "model/params.h"
 
 namespace ballcloth::model {
@@ -21,7 +22,8 @@ enum class EquilibriumStatus {
 
 struct Equilibrium {
   EquilibriumStatus status = EquilibriumStatus::kNoEquilibrium;
-  std::string reason;        // empty when ok
+  std::string reason;        // English, = describe(why); empty when ok
+  NoEquilibriumReason why;   // the same as data, for front ends that word it themselves
   Eigen::Vector2d u{0, 0};   // the input solved for (z1, z2)
   Eigen::Vector2d Xc{0, 0};  // cloth coordinates of the contact (lowest) point
   Eigen::Vector3d xG{0, 0, 0};

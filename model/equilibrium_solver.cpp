@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "model/cloth_constraints.h"
-#include "model/number_text.h"
 #include "model/reduced_equilibrium.h"
 
 namespace ballcloth::model {
@@ -28,14 +27,18 @@ constexpr double kMinCurvatureRatio = 1e-9;
 constexpr double kMinContinuationStep = 1.0 / 1024.0;
 constexpr int kMaxContinuationSteps = 64;
 
-std::string fmt(double v) { return numberText(v); }
-
 struct Descent {
   bool converged = false;
   ReducedState state;
   int iterations = 0;
-  std::string reason;
+  NoEquilibriumReason why;
 };
+
+NoEquilibriumReason because(NoEquilibriumCode code) {
+  NoEquilibriumReason r;
+  r.code = code;
+  return r;
+}
 
 // The Newton step -H^-1 g with H's eigenvalues made positive (so it always descends), capped.
 Eigen::Vector2d newtonStep(const ReducedState& s) {
@@ -61,8 +64,9 @@ Eigen::Vector2d newtonStep(const ReducedState& s) {
 Descent descend(const StrandGeometry& geo, const Eigen::Vector2d& Xc, const Eigen::Vector3d& xG) {
   Descent out;
   if (auto f = evaluateReduced(geo, Xc, xG, out.state); f != ReducedFailure::kNone) {
-    out.reason = std::string(describe(f)) + " (at the start, Xc = (" + fmt(Xc.x()) + ", " +
-                 fmt(Xc.y()) + ") mm)";
+    out.why = because(NoEquilibriumCode::kInfeasibleStart);
+    out.why.geometry = f;
+    out.why.XcMm = Xc;
     return out;
   }
   ReducedState trial;
@@ -86,10 +90,9 @@ Descent descend(const StrandGeometry& geo, const Eigen::Vector2d& Xc, const Eige
     }
     if (accepted) lastFailure = computeDerivatives(geo, trial);
     if (!accepted || lastFailure != ReducedFailure::kNone) {
-      out.reason = "no lower feasible point near Xc = (" + fmt(s.Xc.x()) + ", " + fmt(s.Xc.y()) +
-                   ") mm" +
-                   (lastFailure != ReducedFailure::kNone ? std::string(": ") + describe(lastFailure)
-                                                         : std::string());
+      out.why = because(NoEquilibriumCode::kNoLowerPoint);
+      out.why.XcMm = s.Xc;
+      out.why.geometry = lastFailure;
       return out;
     }
     const double stepMm = alpha * p.norm();
@@ -99,8 +102,9 @@ Descent descend(const StrandGeometry& geo, const Eigen::Vector2d& Xc, const Eige
       return out;
     }
   }
-  out.reason = "no convergence in " + std::to_string(kMaxIterations) +
-               " Newton iterations (|dzG/dXc| = " + fmt(out.state.g.norm()) + ")";
+  out.why = because(NoEquilibriumCode::kNoConvergence);
+  out.why.count = kMaxIterations;
+  out.why.value = out.state.g.norm();
   return out;
 }
 
@@ -111,15 +115,16 @@ Descent continueTo(const Params& p, const Descent& from, const Eigen::Vector2d& 
   Descent current = from;
   Eigen::Vector2d uCurrent = uFrom;
   int iterations = from.iterations;
-  std::string lastReason;
+  NoEquilibriumReason lastWhy;
   double t = 0.0;
   double dt = 1.0;
   for (int attempt = 0; t < 1.0; ++attempt) {
     if (dt < kMinContinuationStep || attempt == kMaxContinuationSteps) {
       current.converged = false;
-      current.reason = "followed from u = (" + fmt(uFrom[0]) + ", " + fmt(uFrom[1]) +
-                       ") mm, the equilibrium ends near u = (" + fmt(uCurrent[0]) + ", " +
-                       fmt(uCurrent[1]) + ") mm: " + lastReason;
+      current.why = lastWhy;
+      current.why.context = NoEquilibriumContext::kContinuation;
+      current.why.uFromMm = uFrom;
+      current.why.uEndMm = uCurrent;
       current.iterations = iterations;
       return current;
     }
@@ -143,7 +148,7 @@ Descent continueTo(const Params& p, const Descent& from, const Eigen::Vector2d& 
       t = tNext;
       dt *= 2.0;
     } else {
-      lastReason = std::move(next.reason);
+      lastWhy = next.why;
       dt *= 0.5;
     }
   }
@@ -153,25 +158,29 @@ Descent continueTo(const Params& p, const Descent& from, const Eigen::Vector2d& 
 
 // The only proven obstruction that is cheap to test: the cloth between anchors i and j runs through
 // the contact point, so |x_i - x_j| <= l_i + l_j, and l_i + l_j <= 2 A over the whole cloth.
-std::optional<std::string> anchorsOutOfReach(const Params& p, const StrandGeometry& geo) {
+std::optional<NoEquilibriumReason> anchorsOutOfReach(const Params& p, const StrandGeometry& geo) {
   for (int i = 0; i < 3; ++i) {
     for (int j = i + 1; j < 3; ++j) {
       const double gap = (geo.x[i] - geo.x[j]).norm();
       if (gap >= 2.0 * p.A) {
-        return "anchors " + std::to_string(i + 1) + " and " + std::to_string(j + 1) + " are " +
-               fmt(gap) + " mm apart, more than the 2A = " + fmt(2.0 * p.A) +
-               " mm of cloth between them: the cloth cannot reach";
+        NoEquilibriumReason r = because(NoEquilibriumCode::kAnchorsOutOfReach);
+        r.anchor = i + 1;
+        r.otherAnchor = j + 1;
+        r.valueMm = gap;
+        r.limitMm = 2.0 * p.A;
+        return r;
       }
     }
   }
   return std::nullopt;
 }
 
-Equilibrium failure(const Eigen::Vector2d& u, EquilibriumStatus status, std::string reason,
+Equilibrium failure(const Eigen::Vector2d& u, EquilibriumStatus status, NoEquilibriumReason why,
                     int iterations) {
   Equilibrium e;
   e.status = status;
-  e.reason = std::move(reason);
+  e.reason = describe(why);
+  e.why = std::move(why);
   e.u = u;
   e.iterations = iterations;
   return e;
@@ -181,7 +190,13 @@ Equilibrium failure(const Eigen::Vector2d& u, EquilibriumStatus status, std::str
 Equilibrium finish(const Params& p, const Eigen::Vector2d& u, const StrandGeometry& geo,
                    const Descent& d) {
   const ReducedState& s = d.state;
-  auto fail = [&](std::string why) {
+  auto fail = [&](NoEquilibriumCode code, int anchor, double value, double value2 = 0.0) {
+    NoEquilibriumReason why = because(code);
+    why.anchor = anchor;
+    why.value = value;
+    why.value2 = value2;
+    why.valueMm = value;
+    why.XcMm = s.Xc;
     return failure(u, EquilibriumStatus::kNoEquilibrium, std::move(why), d.iterations);
   };
   Equilibrium e;
@@ -193,28 +208,20 @@ Equilibrium finish(const Params& p, const Eigen::Vector2d& u, const StrandGeomet
   for (int i = 0; i < 3; ++i) {
     const Eigen::Vector3d r = geo.x[i] - s.xG;
     e.gamma[i] = strandGamma(r.data(), p.R);
-    const std::string strand = "strand " + std::to_string(i + 1);
     if (!(s.lambda[i] > 0.0)) {
-      return fail(strand + " would be slack (tension " + fmt(s.lambda[i] * p.massKg * p.gMPerS2) +
-                  " N): no taut equilibrium");
+      return fail(NoEquilibriumCode::kSlackStrand, i + 1, s.lambda[i] * p.massKg * p.gMPerS2);
     }
-    if (e.gamma[i] < 0.0) {
-      return fail(strand + " leaves the ball before its lowest point (gamma = " + fmt(e.gamma[i]) +
-                  " rad): anchor " + std::to_string(i + 1) +
-                  " is too low for the ball to rest on the cloth");
-    }
+    if (e.gamma[i] < 0.0) return fail(NoEquilibriumCode::kStrandLeavesBall, i + 1, e.gamma[i]);
   }
   const Eigen::Vector2d curvature =
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(s.H, Eigen::EigenvaluesOnly).eigenvalues();
   if (!(curvature[0] > kMinCurvatureRatio * std::abs(curvature[1]))) {
-    return fail("the stationary point at Xc = (" + fmt(s.Xc.x()) + ", " + fmt(s.Xc.y()) +
-                ") mm is not a strict minimum (curvatures " + fmt(curvature[0]) + ", " +
-                fmt(curvature[1]) + " 1/mm)");
+    return fail(NoEquilibriumCode::kNotStrictMinimum, 0, curvature[0], curvature[1]);
   }
   e.tensionN = s.lambda * (p.massKg * p.gMPerS2);
   e.maxResidualMm = constraintResiduals(p, e).lpNorm<Eigen::Infinity>();
   if (!(e.maxResidualMm < kMaxResidualMm)) {
-    return fail("the constraints hold only to " + fmt(e.maxResidualMm) + " mm");
+    return fail(NoEquilibriumCode::kConstraintsUnmet, 0, e.maxResidualMm);
   }
   e.status = EquilibriumStatus::kOk;
   for (int i = 0; i < 3; ++i) e.curves[i] = strandCurve(p, e, i);
@@ -226,10 +233,15 @@ Equilibrium finish(const Params& p, const Eigen::Vector2d& u, const StrandGeomet
 EquilibriumSolver::EquilibriumSolver(const Params& p) : params_(p) {}
 
 Equilibrium EquilibriumSolver::solve(const Eigen::Vector2d& u) const {
-  if (auto e = validate(params_)) return failure(u, EquilibriumStatus::kInvalidParams, *e, 0);
+  if (auto e = validate(params_)) {
+    NoEquilibriumReason why = because(NoEquilibriumCode::kInvalidParams);
+    why.paramsError = *e;
+    return failure(u, EquilibriumStatus::kInvalidParams, std::move(why), 0);
+  }
   if (!u.allFinite()) {
-    return failure(u, EquilibriumStatus::kInvalidInput,
-                   "the input u = (" + fmt(u[0]) + ", " + fmt(u[1]) + ") mm is not finite", 0);
+    NoEquilibriumReason why = because(NoEquilibriumCode::kInputNotFinite);
+    why.uMm = u;
+    return failure(u, EquilibriumStatus::kInvalidInput, std::move(why), 0);
   }
   const StrandGeometry geo = StrandGeometry::make(params_, u);
   if (auto e = anchorsOutOfReach(params_, geo)) {
@@ -244,11 +256,12 @@ Equilibrium EquilibriumSolver::solve(const Eigen::Vector2d& u) const {
   for (int i = 0; i < 3; ++i) l[i] = geoSymmetric.X[i].norm();
   Descent d = descend(geoSymmetric, Eigen::Vector2d::Zero(), symmetricBallCentre(geoSymmetric, l));
   if (!d.converged) {
-    return failure(u, EquilibriumStatus::kNoEquilibrium,
-                   "no equilibrium even with level anchors: " + d.reason, d.iterations);
+    NoEquilibriumReason why = d.why;
+    why.context = NoEquilibriumContext::kLevelAnchors;
+    return failure(u, EquilibriumStatus::kNoEquilibrium, std::move(why), d.iterations);
   }
   if (u != uSymmetric) d = continueTo(params_, d, uSymmetric, u);
-  if (!d.converged) return failure(u, EquilibriumStatus::kNoEquilibrium, d.reason, d.iterations);
+  if (!d.converged) return failure(u, EquilibriumStatus::kNoEquilibrium, d.why, d.iterations);
   return finish(params_, u, geo, d);
 }
 

@@ -7,7 +7,8 @@
 // feasible. A result is kOk only when the step has converged (< 1e-9 mm), all nine residuals are
 // below 1e-9 mm, every strand is taut (positive tension), every wrap angle is >= 0 and the Hessian
 // on the constraint manifold is positive definite (a strict minimum, not just a stationary point).
-// Iterations are allocation-free; only the result's curves and a failure's reason allocate.
+// Iterations are allocation-free; only the result's curves and a failure's English reason
+// allocate.
 #pragma once
 
 #include <Eigen/Core>

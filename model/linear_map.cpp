@@ -1,5 +1,6 @@
 #include "model/linear_map.h"
 
+#include <ceres/iteration_callback.h>
 #include <ceres/problem.h>
 #include <ceres/solver.h>
 
@@ -19,12 +20,33 @@ struct GridSolution {
   std::vector<Eigen::Vector2d> u;
   std::vector<Equilibrium> eq;
   int solved = 0;
+  bool cancelled = false;
+  int done = 0;  // inputs tried
+};
+
+// Reports each Levenberg-Marquardt iteration and stops the solver when the caller cancels.
+class ProgressIterationCallback : public ceres::IterationCallback {
+ public:
+  ProgressIterationCallback(const FitProgressCallback& progress, int total, bool& cancelled)
+      : progress_(progress), total_(total), cancelled_(cancelled) {}
+
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
+    if (progress_({FitStage::kFittingMap, total_, total_})) return ceres::SOLVER_CONTINUE;
+    cancelled_ = true;
+    return ceres::SOLVER_ABORT;
+  }
+
+ private:
+  const FitProgressCallback& progress_;
+  int total_;
+  bool& cancelled_;
 };
 
 // Solves every grid input by continuation: breadth-first from the input nearest u = 0, each input
 // warm-started from the solved neighbour that reached it (the solver falls back to a cold start by
 // itself); inputs no solved neighbour reaches get a cold solve.
-GridSolution solveGrid(const EquilibriumSolver& solver, const std::vector<double>& values) {
+GridSolution solveGrid(const EquilibriumSolver& solver, const std::vector<double>& values,
+                       const FitProgressCallback& progress) {
   const int n = static_cast<int>(values.size());
   GridSolution out;
   out.u.resize(static_cast<std::size_t>(n * n));
@@ -51,17 +73,20 @@ GridSolution solveGrid(const EquilibriumSolver& solver, const std::vector<double
       queue.emplace_back(ii * n + jj, index);
     }
   };
+  const int total = static_cast<int>(out.u.size());
   const auto solveAt = [&](int index, int from) {
     out.eq[index] =
         from < 0 ? solver.solve(out.u[index]) : solver.solve(out.u[index], out.eq[from]);
+    ++out.done;
+    if (progress && !progress({FitStage::kSolvingGrid, out.done, total})) out.cancelled = true;
     if (!out.eq[index].ok()) return;
     ++out.solved;
     enqueueNeighbours(index);
   };
-  for (int index = centre * n + centre; index >= 0;) {
+  for (int index = centre * n + centre; index >= 0 && !out.cancelled;) {
     visited[index] = 1;
     solveAt(index, -1);
-    while (!queue.empty()) {
+    while (!queue.empty() && !out.cancelled) {
       const auto [next, from] = queue.front();
       queue.pop_front();
       solveAt(next, from);
@@ -76,7 +101,7 @@ GridSolution solveGrid(const EquilibriumSolver& solver, const std::vector<double
 
 }  // namespace
 
-LinearFit fitLinearMap(const Params& p, const Grid& g) {
+LinearFit fitLinearMap(const Params& p, const Grid& g, const FitProgressCallback& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   LinearFit fit;
   // Every return, failed or not, says how long it took.
@@ -85,17 +110,29 @@ LinearFit fitLinearMap(const Params& p, const Grid& g) {
     return fit;
   };
   if (auto e = validate(p)) {
+    fit.status = FitStatus::kInvalidParams;
     fit.error = *e;
     return done();
   }
   if (auto e = validate(g)) {
+    fit.status = FitStatus::kInvalidGrid;
     fit.error = *e;
     return done();
   }
   const EquilibriumSolver solver(p);
-  const GridSolution grid = solveGrid(solver, gridValues(g));
+  const GridSolution grid = solveGrid(solver, gridValues(g), progress);
   fit.inputs = static_cast<int>(grid.u.size());
   fit.solved = grid.solved;
+  const auto cancelled = [&](int inputsDone) -> const LinearFit& {
+    fit.status = FitStatus::kCancelled;
+    fit.error = "cancelled after " + std::to_string(inputsDone) + " of " +
+                std::to_string(fit.inputs) + " grid inputs";
+    return done();
+  };
+  if (grid.cancelled) return cancelled(grid.done);
+  if (progress && !progress({FitStage::kFittingMap, fit.inputs, fit.inputs})) {
+    return cancelled(fit.inputs);
+  }
 
   // Start Levenberg-Marquardt at the unconstrained least-squares map M = sum Xc u^T (sum u u^T)^-1,
   // split into a common column norm and the two column angles.
@@ -107,6 +144,7 @@ LinearFit fitLinearMap(const Params& p, const Grid& g) {
     xu += grid.eq[k].Xc * grid.u[k].transpose();
   }
   if (std::abs(uu.determinant()) < 1e-12 * std::max(1.0, uu.squaredNorm())) {
+    fit.status = FitStatus::kTooFewSolved;
     fit.error = "only " + std::to_string(fit.solved) + " of " + std::to_string(fit.inputs) +
                 " grid inputs have an equilibrium: too few to fit k and B";
     return done();
@@ -131,9 +169,14 @@ LinearFit fitLinearMap(const Params& p, const Grid& g) {
   options.gradient_tolerance = 1e-14;
   options.parameter_tolerance = 1e-12;
   options.max_num_iterations = 100;
+  bool lmCancelled = false;
+  ProgressIterationCallback iterationCallback(progress, fit.inputs, lmCancelled);
+  if (progress) options.callbacks.push_back(&iterationCallback);
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
+  if (lmCancelled) return cancelled(fit.inputs);
   if (!summary.IsSolutionUsable()) {
+    fit.status = FitStatus::kSolverFailed;
     fit.error = "Levenberg-Marquardt failed: " + summary.message;
     return done();
   }
@@ -151,6 +194,7 @@ LinearFit fitLinearMap(const Params& p, const Grid& g) {
   }
   fit.rmseMm = std::sqrt(sumSquares / fit.solved);
   fit.ok = true;
+  fit.status = FitStatus::kOk;
   return done();
 }
 

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <functional>
 #include <string>
 
 #include "model/params.h"
@@ -18,9 +19,19 @@ struct LinearMap {
   Eigen::Vector2d inverse(const Eigen::Vector2d& Xc) const { return B.inverse() * Xc / k; }
 };
 
+enum class FitStatus {
+  kOk,
+  kInvalidParams,  // Params failed validate(); error says which value
+  kInvalidGrid,    // Grid failed validate()
+  kTooFewSolved,   // too few grid inputs have an equilibrium to fit k and B
+  kSolverFailed,   // Levenberg-Marquardt found no usable solution
+  kCancelled,      // the progress callback asked to stop
+};
+
 struct LinearFit {
   bool ok = false;
-  std::string error;
+  FitStatus status = FitStatus::kInvalidParams;
+  std::string error;  // English, for the CLI; empty when ok
   LinearMap map;
   double rmseMm = 0.0;  // sqrt(mean |Xc0 - k B u|^2) over solved inputs
   int inputs = 0;       // grid size, 121 for the bench grid
@@ -28,8 +39,24 @@ struct LinearFit {
   double seconds = 0.0;
 };
 
+// Where a running fit is. Grid inputs are solved one by one (solved counts inputs done, with or
+// without an equilibrium; total is the grid size), then k and B are fitted (one call on entering
+// the stage, one per Levenberg-Marquardt iteration, solved = total).
+enum class FitStage { kSolvingGrid, kFittingMap };
+
+struct FitProgress {
+  FitStage stage = FitStage::kSolvingGrid;
+  int solved = 0;
+  int total = 0;
+};
+
+// Called on the fitting thread after every grid input and every LM iteration; returning false
+// cancels the fit, which then returns status kCancelled (ok = false) at once.
+using FitProgressCallback = std::function<bool(const FitProgress&)>;
+
 // Solves the equilibrium over the grid by continuation and fits k, B by Levenberg-Marquardt
-// (Ceres).
-LinearFit fitLinearMap(const Params& p, const Grid& g = {});
+// (Ceres). The callback is optional; it costs one call per input (~20 us of solving each).
+LinearFit fitLinearMap(const Params& p, const Grid& g = {},
+                       const FitProgressCallback& progress = {});
 
 }  // namespace ballcloth::model

@@ -112,31 +112,46 @@ SpinPlan planSpin(const SpinRequest& request) {
     plan.tradeoff.push_back({fi, P, P <= request.zLimitMm * (1.0 + 1e-12)});
   }
 
-  std::ostringstream m;
-  if (!plan.fits) {
-    m.precision(4);
-    m << "P = " << plan.PMm << " mm exceeds the travel limit of " << request.zLimitMm
-      << " mm at f = " << f << " Hz; for " << request.omegaDegPerS
-      << " deg/s use f >= " << plan.fMinHz
-      << " Hz (higher f shrinks the circle but makes slip on the cloth more likely)";
-    plan.warnings.push_back(m.str());
-    m.str("");
-  }
-  if (C > kLinearMapRangeMm) {
-    m.precision(4);
-    m << "C = " << C << " mm is beyond the ~" << kLinearMapRangeMm
-      << " mm where the linear map holds; the real circle will differ from the plan";
-    plan.warnings.push_back(m.str());
-    m.str("");
-  }
-  if (plan.dthetaRadPerCycle >= kPi) {
-    m.precision(4);
-    m << "the ball turns " << plan.dthetaRadPerCycle * 180.0 / kPi
-      << " deg per cycle, 180 deg or more: the net rotation of one cycle cannot tell the spin's "
-         "size or sign; raise f";
-    plan.warnings.push_back(m.str());
+  SpinWarning w;
+  w.PMm = plan.PMm;
+  w.zLimitMm = request.zLimitMm;
+  w.fHz = f;
+  w.omegaDegPerS = request.omegaDegPerS;
+  w.fMinHz = plan.fMinHz;
+  w.CMm = C;
+  w.limitMm = kLinearMapRangeMm;
+  w.dthetaDeg = plan.dthetaRadPerCycle * 180.0 / kPi;
+  for (const auto& [applies, code] :
+       {std::pair{!plan.fits, SpinWarningCode::kExceedsTravel},
+        std::pair{C > kLinearMapRangeMm, SpinWarningCode::kBeyondLinearMap},
+        std::pair{plan.dthetaRadPerCycle >= kPi, SpinWarningCode::kAmbiguousCycle}}) {
+    if (!applies) continue;
+    w.code = code;
+    plan.warnings.push_back(w);
   }
   return plan;
+}
+
+std::string describe(const SpinWarning& w) {
+  std::ostringstream m;
+  m.precision(4);
+  switch (w.code) {
+    case SpinWarningCode::kExceedsTravel:
+      m << "P = " << w.PMm << " mm exceeds the travel limit of " << w.zLimitMm
+        << " mm at f = " << w.fHz << " Hz; for " << w.omegaDegPerS << " deg/s use f >= " << w.fMinHz
+        << " Hz (higher f shrinks the circle but makes slip on the cloth more likely)";
+      break;
+    case SpinWarningCode::kBeyondLinearMap:
+      m << "C = " << w.CMm << " mm is beyond the ~" << w.limitMm
+        << " mm where the linear map holds; the real circle will differ from the plan";
+      break;
+    case SpinWarningCode::kAmbiguousCycle:
+      m << "the ball turns " << w.dthetaDeg
+        << " deg per cycle, 180 deg or more: the net rotation of one cycle cannot tell the spin's "
+           "size or sign; raise f";
+      break;
+  }
+  return m.str();
 }
 
 Orbit SpinPlan::orbit() const {

@@ -47,6 +47,32 @@ struct TradeoffPoint {
   bool fits = false;
 };
 
+// A caveat about a plan, as data; describe() words it in English (the CLI), the GUI with tr().
+enum class SpinWarningCode {
+  kExceedsTravel,     // P = PMm > zLimitMm at fHz; for omegaDegPerS, f >= fMinHz fits
+  kBeyondLinearMap,   // C = CMm beyond the ~limitMm where the linear map holds
+  kAmbiguousCycle,    // the ball turns dthetaDeg >= 180 deg per cycle
+};
+
+inline constexpr SpinWarningCode kAllSpinWarningCodes[] = {
+    SpinWarningCode::kExceedsTravel, SpinWarningCode::kBeyondLinearMap,
+    SpinWarningCode::kAmbiguousCycle};
+
+struct SpinWarning {
+  SpinWarningCode code = SpinWarningCode::kExceedsTravel;
+  double PMm = 0.0;
+  double zLimitMm = 0.0;
+  double fHz = 0.0;
+  double omegaDegPerS = 0.0;
+  double fMinHz = 0.0;
+  double CMm = 0.0;
+  double limitMm = 0.0;
+  double dthetaDeg = 0.0;
+};
+
+// E.g. "C = 11.9 mm is beyond the ~10 mm where the linear map holds; ...".
+std::string describe(const SpinWarning& w);
+
 struct SpinPlan {
   bool ok = false;
   std::string error;  // says which input is wrong when !ok
@@ -65,8 +91,8 @@ struct SpinPlan {
   bool fits = false;
   double fMinHz = 0.0;  // lowest f at which P fits for this omega (0 when omega = 0)
   std::vector<TradeoffPoint> tradeoff;  // P at the requested f, fMin and a few common f, by f
-  // For a person: why it does not fit, and caveats (C beyond the linear map's 10 mm, ...).
-  std::vector<std::string> warnings;
+  // Why it does not fit, and caveats (C beyond the linear map's 10 mm, ...).
+  std::vector<SpinWarning> warnings;
 
   // The reference circle as an Orbit (type circle, amplitude C, frequency f).
   Orbit orbit() const;

@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "widgets/model_text.h"
+
 namespace ballcloth::widgets {
 namespace {
 
@@ -133,7 +135,7 @@ void ManualPanel::showResult() {
   } else {
     xcLabel_->setText(tr("Contact point Xc = —"));
     zgLabel_->setText(tr("Ball centre height zG = —"));
-    statusLabel_->setText(tr("No equilibrium: %1").arg(QString::fromStdString(eq_.reason)));
+    statusLabel_->setText(tr("No equilibrium: %1").arg(ModelText::noEquilibrium(eq_)));
     statusLabel_->setStyleSheet(QStringLiteral("color: #c62828; font-weight: bold;"));
   }
 }

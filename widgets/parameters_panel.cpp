@@ -12,16 +12,24 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QStringList>
 #include <QTimer>
 #include <QVBoxLayout>
 
 #include "widgets/background_tasks.h"
+#include "widgets/model_text.h"
 
 namespace ballcloth::widgets {
 namespace {
 
 // Wait this long after the last edit before fitting, so that typing "105" fits once, not thrice.
 constexpr int kFitDebounceMs = 400;
+// The progress bar reads the fit's counters at this period (the fit never posts to the UI).
+constexpr int kProgressPollMs = 50;
+
+bool sameGeometry(const model::Params& x, const model::Params& y) {
+  return x.a == y.a && x.A == y.A && x.R == y.R;
+}
 
 QDoubleSpinBox* lengthBox(QWidget* parent, double lo, double hi, const char* name) {
   auto* box = new QDoubleSpinBox(parent);
@@ -42,6 +50,9 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
   debounce_->setSingleShot(true);
   debounce_->setInterval(kFitDebounceMs);
   connect(debounce_, &QTimer::timeout, this, &ParametersPanel::fitNow);
+  progressTimer_ = new QTimer(this);
+  progressTimer_->setInterval(kProgressPollMs);
+  connect(progressTimer_, &QTimer::timeout, this, &ParametersPanel::showProgress);
 
   // Geometry.
   geometryBox_ = new QGroupBox(this);
@@ -66,13 +77,22 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
   fitLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   fitLabel_->setObjectName(QStringLiteral("fitResult"));
   fitLabel_->setWordWrap(true);
+  fitStatus_ = new QLabel(fitBox_);
+  fitStatus_->setObjectName(QStringLiteral("fitStatus"));
+  fitStatus_->setWordWrap(true);
   progress_ = new QProgressBar(fitBox_);
-  progress_->setRange(0, 0);  // the fit reports no fraction done: a busy bar while it runs
-  progress_->setTextVisible(false);
-  progress_->setMaximumHeight(8);
+  progress_->setObjectName(QStringLiteral("fitProgress"));
+  progress_->setRange(0, 0);  // busy until the fit reports its grid size
+  cancel_ = new QPushButton(fitBox_);
+  cancel_->setObjectName(QStringLiteral("cancelFit"));
+  connect(cancel_, &QPushButton::clicked, this, &ParametersPanel::cancelFit);
+  auto* progressRow = new QHBoxLayout;
+  progressRow->addWidget(progress_, 1);
+  progressRow->addWidget(cancel_);
   auto* fitLayout = new QVBoxLayout(fitBox_);
   fitLayout->addWidget(fitLabel_);
-  fitLayout->addWidget(progress_);
+  fitLayout->addWidget(fitStatus_);
+  fitLayout->addLayout(progressRow);
 
   // Calibration.
   calibrationBox_ = new QGroupBox(this);
@@ -177,62 +197,126 @@ void ParametersPanel::onGeometryEdited() {
   }
   geometryError_->hide();
   params_ = p;
-  fit_.reset();
   emit paramsChanged(params_);
   debounce_->start();
   showFit();
 }
 
+bool ParametersPanel::fitIsCurrent() const {
+  return fit_ && !fitting_ && !debounce_->isActive() && sameGeometry(fitParams_, params_);
+}
+
+std::optional<std::string> ParametersPanel::setGrid(const model::Grid& g) {
+  if (auto error = model::validate(g)) return error;
+  if (g.range == grid_.range && g.step == grid_.step) return std::nullopt;
+  grid_ = g;
+  fitNow();
+  return std::nullopt;
+}
+
 void ParametersPanel::fitNow() {
   debounce_->stop();
   if (fitting_) {
-    refitPending_ = true;  // the running fit is for older params; fit again when it ends
+    // The running fit is for older params: stop it and fit again when it returns.
+    refitPending_ = true;
+    fitProgress_->cancel();
     return;
   }
   fitting_ = true;
   refitPending_ = false;
   const model::Params p = params_;
+  const model::Grid g = grid_;
+  fitProgress_ = std::make_shared<TaskProgress>();
   emit fitStarted(p);
+  progressTimer_->start();
   showFit();
-  tasks_->run([p] { return model::fitLinearMap(p); },
-              [this, p](model::LinearFit fit) { onFitDone(fit, p); });
+  tasks_->run(
+      [p, g, progress = fitProgress_] {
+        return model::fitLinearMap(p, g, [&progress](const model::FitProgress& at) {
+          progress->set(at.solved, at.total);
+          return !progress->cancelled();
+        });
+      },
+      [this, p](model::LinearFit fit) { onFitDone(fit, p); }, fitProgress_);
+}
+
+void ParametersPanel::cancelFit() {
+  if (!fitting_) return;
+  refitPending_ = false;
+  fitProgress_->cancel();
+  showFit();
 }
 
 void ParametersPanel::onFitDone(const model::LinearFit& fit, const model::Params& p) {
   fitting_ = false;
-  const bool current = p.a == params_.a && p.A == params_.A && p.R == params_.R && !refitPending_;
-  if (current) {
-    fit_ = fit;
-    emit fitFinished(fit, p);
-  } else {
-    fitNow();
+  progressTimer_->stop();
+  if (refitPending_) {
+    fitNow();  // superseded: its result, even a good one, is for older params
+    return;
   }
+  if (fit.ok) {
+    fit_ = fit;
+    fitParams_ = p;
+    lastFailure_.reset();
+  } else {
+    lastFailure_ = fit;
+  }
+  // A cancel is the operator's own doing; failures are news to the rest of the program.
+  if (fit.status != model::FitStatus::kCancelled) emit fitFinished(fit, p);
   showFit();
 }
 
+void ParametersPanel::showProgress() {
+  if (!fitting_ || !fitProgress_) return;
+  const int total = fitProgress_->total();
+  if (total <= 0) return;
+  progress_->setRange(0, total);
+  progress_->setValue(fitProgress_->done());
+}
+
 void ParametersPanel::showFit() {
-  progress_->setVisible(fitting_ || debounce_->isActive());
-  if (!fit_) {
-    fitLabel_->setText(tr("Fitting k and B for a = %1 mm, R = %2 mm…")
-                           .arg(params_.a, 0, 'f', 1)
-                           .arg(params_.R, 0, 'f', 1));
-    return;
+  const bool busy = fitting_ || debounce_->isActive();
+  progress_->setVisible(busy);
+  cancel_->setVisible(fitting_);
+  cancel_->setEnabled(fitting_ && !fitProgress_->cancelled());
+  if (fitting_) {
+    progress_->setRange(0, 0);
+    showProgress();
+    progress_->setFormat(tr("%v of %m inputs"));
   }
-  if (!fit_->ok) {
-    fitLabel_->setText(tr("Fit failed: %1").arg(QString::fromStdString(fit_->error)));
-    return;
+  if (fit_) {
+    const Eigen::Matrix2d& B = fit_->map.B;
+    fitLabel_->setText(tr("k = %1\nB = [[%2, %3], [%4, %5]]\nRMSE %6 mm over %7 of %8 inputs (%9 s)")
+                           .arg(fit_->map.k, 0, 'f', 4)
+                           .arg(B(0, 0), 0, 'f', 3)
+                           .arg(B(0, 1), 0, 'f', 3)
+                           .arg(B(1, 0), 0, 'f', 3)
+                           .arg(B(1, 1), 0, 'f', 3)
+                           .arg(fit_->rmseMm, 0, 'f', 3)
+                           .arg(fit_->solved)
+                           .arg(fit_->inputs)
+                           .arg(fit_->seconds, 0, 'f', 2));
+  } else {
+    fitLabel_->setText(tr("No fit yet."));
   }
-  const Eigen::Matrix2d& B = fit_->map.B;
-  fitLabel_->setText(tr("k = %1\nB = [[%2, %3], [%4, %5]]\nRMSE %6 mm over %7 of %8 inputs (%9 s)")
-                         .arg(fit_->map.k, 0, 'f', 4)
-                         .arg(B(0, 0), 0, 'f', 3)
-                         .arg(B(0, 1), 0, 'f', 3)
-                         .arg(B(1, 0), 0, 'f', 3)
-                         .arg(B(1, 1), 0, 'f', 3)
-                         .arg(fit_->rmseMm, 0, 'f', 3)
-                         .arg(fit_->solved)
-                         .arg(fit_->inputs)
-                         .arg(fit_->seconds, 0, 'f', 2));
+  QStringList status;
+  if (busy) {
+    status << tr("Fitting k and B for a = %1 mm, R = %2 mm…")
+                  .arg(params_.a, 0, 'f', 1)
+                  .arg(params_.R, 0, 'f', 1);
+  } else if (lastFailure_) {
+    status << (lastFailure_->status == model::FitStatus::kCancelled
+                   ? ModelText::fitStatus(*lastFailure_)
+                   : tr("Fit failed: %1").arg(ModelText::fitStatus(*lastFailure_)));
+  }
+  if (fit_ && !sameGeometry(fitParams_, params_)) {
+    status << tr("The k and B shown are for a = %1 mm, A = %2 mm, R = %3 mm.")
+                  .arg(fitParams_.a, 0, 'f', 1)
+                  .arg(fitParams_.A, 0, 'f', 1)
+                  .arg(fitParams_.R, 0, 'f', 1);
+  }
+  fitStatus_->setText(status.join(QLatin1Char('\n')));
+  fitStatus_->setVisible(!status.isEmpty());
 }
 
 void ParametersPanel::loadCalibrationFile() {
@@ -275,6 +359,7 @@ void ParametersPanel::retranslate() {
   geometryLabels_[1]->setText(tr("Cloth side A"));
   geometryLabels_[2]->setText(tr("Ball radius R"));
   fitBox_->setTitle(tr("Linear map Xc = k B u"));
+  cancel_->setText(tr("Cancel"));
   calibrationBox_->setTitle(tr("Servo calibration"));
   calibrationHeaders_[0]->setText(tr("Zero (ticks)"));
   calibrationHeaders_[1]->setText(tr("Sign"));

@@ -1,12 +1,15 @@
 // Parameters: the bench geometry a, A, R (docs/model.md sections 1 and 8), the per-finger servo
 // calibration (docs/hardware.md, "Slider mapping") and the fitted linear map k, B of section 4 for
-// the current geometry. The fit takes about a second of Ceres work, so it runs on a background
-// thread (BackgroundTasks) after the operator stops editing; a newer edit supersedes a running fit.
+// the current geometry. The fit runs on a background thread (BackgroundTasks) after the operator
+// stops editing, with a determinate progress bar (grid inputs solved) and a Cancel button; a newer
+// edit cancels a running fit and starts another. A cancelled or failed fit keeps the previous k, B.
 #pragma once
 
 #include <QWidget>
 #include <array>
+#include <memory>
 #include <optional>
+#include <string>
 
 #include "device/dynamixel/fingertip_calibration.h"
 #include "model/linear_map.h"
@@ -24,6 +27,7 @@ class QTimer;
 namespace ballcloth::widgets {
 
 class BackgroundTasks;
+class TaskProgress;
 
 class ParametersPanel : public QWidget {
   Q_OBJECT
@@ -36,11 +40,21 @@ class ParametersPanel : public QWidget {
   device::dxl::FingertipCalibration calibration() const;
   void setCalibration(const device::dxl::FingertipCalibration& c);
 
-  // The last fit that finished for the current params; empty while fitting or after an edit.
+  // The last fit that succeeded, for fitParams(); it stays while a newer fit runs, and after one
+  // is cancelled or fails. Empty until the first fit succeeds.
   const std::optional<model::LinearFit>& fit() const { return fit_; }
+  const model::Params& fitParams() const { return fitParams_; }
+  // True when fit() belongs to params() (no edit since, no newer fit pending).
+  bool fitIsCurrent() const;
   bool fitting() const { return fitting_; }
   // Starts fitting now instead of after the edit pause (tests, start-up).
   void fitNow();
+  // Stops the running fit; the previous k, B stay. No refit until the next edit or fitNow().
+  void cancelFit();
+  // The inputs fitted over (default: the bench grid, 11 x 11 over +-20 mm); a finer grid fits more
+  // slowly. Starts a new fit when it changes. Invalid grids are refused (returns the message).
+  std::optional<std::string> setGrid(const model::Grid& g);
+  const model::Grid& grid() const { return grid_; }
 
  signals:
   void paramsChanged(const ballcloth::model::Params& p);
@@ -60,6 +74,7 @@ class ParametersPanel : public QWidget {
 
   void onGeometryEdited();
   void onFitDone(const model::LinearFit& fit, const model::Params& p);
+  void showProgress();
   void loadCalibrationFile();
   void saveCalibrationFile();
   void showFit();
@@ -71,6 +86,9 @@ class ParametersPanel : public QWidget {
   QLabel* geometryError_ = nullptr;
   QLabel* fitLabel_ = nullptr;
   QProgressBar* progress_ = nullptr;
+  QPushButton* cancel_ = nullptr;
+  QLabel* fitStatus_ = nullptr;  // running, cancelled or failed; the previous fit stays above
+  QTimer* progressTimer_ = nullptr;
   QGroupBox* geometryBox_ = nullptr;
   QGroupBox* fitBox_ = nullptr;
   QGroupBox* calibrationBox_ = nullptr;
@@ -85,7 +103,11 @@ class ParametersPanel : public QWidget {
   BackgroundTasks* tasks_ = nullptr;
 
   model::Params params_;
+  model::Grid grid_;
   std::optional<model::LinearFit> fit_;
+  model::Params fitParams_;
+  std::optional<model::LinearFit> lastFailure_;  // the last fit that failed or was cancelled
+  std::shared_ptr<TaskProgress> fitProgress_;     // of the running fit
   bool fitting_ = false;
   bool refitPending_ = false;  // params changed while a fit was running
   bool updating_ = false;

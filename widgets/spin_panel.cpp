@@ -10,6 +10,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "widgets/model_text.h"
+
 namespace ballcloth::widgets {
 namespace {
 
@@ -134,7 +136,7 @@ void SpinPanel::showPlan() {
   result_->setText(html);
 
   QStringList warnings;
-  for (const std::string& w : plan_.warnings) warnings << QString::fromStdString(w);
+  for (const model::SpinWarning& w : plan_.warnings) warnings << ModelText::spinWarning(w);
   if (!plan_.fits) {
     // planSpin's warnings already say by how much P exceeds the travel; add it only if not.
     if (warnings.isEmpty()) {

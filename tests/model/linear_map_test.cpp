@@ -169,5 +169,63 @@ TEST(FitLinearMap, CountsInputsWithoutEquilibrium) {
   EXPECT_GT(fit.solved, 40);
 }
 
+TEST(FitLinearMap, ReportsEveryGridInputThenTheFittingStage) {
+  const Grid g{20, 5};  // 9 x 9 inputs
+  std::vector<FitProgress> calls;
+  const LinearFit fit = fitLinearMap(Params{}, g, [&](const FitProgress& p) {
+    calls.push_back(p);
+    return true;
+  });
+  ASSERT_TRUE(fit.ok) << fit.error;
+  EXPECT_EQ(fit.status, FitStatus::kOk);
+  EXPECT_EQ(fit.inputs, 81);
+  int gridCalls = 0;
+  for (std::size_t i = 0; i < calls.size(); ++i) {
+    EXPECT_EQ(calls[i].total, 81);
+    if (calls[i].stage == FitStage::kSolvingGrid) {
+      ++gridCalls;
+      EXPECT_EQ(calls[i].solved, gridCalls) << "inputs are counted one by one, in order";
+    } else {
+      EXPECT_EQ(calls[i].solved, 81);
+      EXPECT_EQ(gridCalls, 81) << "the map is fitted only after the whole grid";
+    }
+  }
+  EXPECT_EQ(gridCalls, 81);
+  ASSERT_FALSE(calls.empty());
+  EXPECT_EQ(calls.back().stage, FitStage::kFittingMap);
+  // The callback changes nothing in the result.
+  const LinearFit plain = fitLinearMap(Params{}, g);
+  EXPECT_EQ(plain.map.k, fit.map.k);
+  EXPECT_EQ(plain.map.B, fit.map.B);
+}
+
+TEST(FitLinearMap, CancelStopsAtOnceAndSaysSo) {
+  int calls = 0;
+  const LinearFit fit = fitLinearMap(Params{}, Grid{}, [&](const FitProgress& p) {
+    ++calls;
+    return p.solved < 10;
+  });
+  EXPECT_FALSE(fit.ok);
+  EXPECT_EQ(fit.status, FitStatus::kCancelled);
+  EXPECT_EQ(calls, 10) << "no input is solved after the callback says stop";
+  EXPECT_EQ(fit.error, "cancelled after 10 of 121 grid inputs");
+  EXPECT_EQ(fit.map.k, 0.0) << "a cancelled fit has no map";
+}
+
+TEST(FitLinearMap, CancelDuringTheFittingStage) {
+  const LinearFit fit = fitLinearMap(Params{}, Grid{}, [](const FitProgress& p) {
+    return p.stage == FitStage::kSolvingGrid;
+  });
+  EXPECT_EQ(fit.status, FitStatus::kCancelled);
+  EXPECT_EQ(fit.error, "cancelled after 121 of 121 grid inputs");
+}
+
+TEST(FitLinearMap, StatusNamesTheFailure) {
+  Params p;
+  p.R = -1;
+  EXPECT_EQ(fitLinearMap(p).status, FitStatus::kInvalidParams);
+  EXPECT_EQ(fitLinearMap(Params{}, Grid{20, 3}).status, FitStatus::kInvalidGrid);
+}
+
 }  // namespace
 }  // namespace ballcloth::model

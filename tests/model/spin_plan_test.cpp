@@ -120,7 +120,10 @@ TEST(SpinPlan, TravelTradeoff) {
   EXPECT_TRUE(planSpin(bench(120.0, tooBig.fMinHz * 1.001)).fits);
   EXPECT_FALSE(planSpin(bench(120.0, tooBig.fMinHz * 0.999)).fits);
   ASSERT_FALSE(tooBig.warnings.empty());
-  EXPECT_NE(tooBig.warnings.front().find("travel limit"), std::string::npos);
+  EXPECT_EQ(tooBig.warnings.front().code, SpinWarningCode::kExceedsTravel);
+  EXPECT_EQ(tooBig.warnings.front().PMm, tooBig.PMm);
+  EXPECT_EQ(tooBig.warnings.front().fMinHz, tooBig.fMinHz);
+  EXPECT_NE(describe(tooBig.warnings.front()).find("travel limit"), std::string::npos);
   // The trade-off table: sorted by f, P falling as f rises, fits exactly from fMin on.
   ASSERT_GE(tooBig.tradeoff.size(), 5u);
   for (std::size_t i = 1; i < tooBig.tradeoff.size(); ++i) {
@@ -147,13 +150,51 @@ TEST(SpinPlan, WarnsBeyondTheLinearRangeAndAtHalfATurnPerCycle) {
   const SpinPlan p = planSpin(bench(100.0, 0.5));  // 200 deg per cycle, C ~ 41 mm
   ASSERT_TRUE(p.ok);
   bool linear = false, aliasing = false;
-  for (const std::string& w : p.warnings) {
-    linear |= w.find("linear map") != std::string::npos;
-    aliasing |= w.find("180 deg") != std::string::npos;
+  for (const SpinWarning& w : p.warnings) {
+    if (w.code == SpinWarningCode::kBeyondLinearMap) {
+      linear = true;
+      EXPECT_EQ(w.CMm, p.CMm);
+      EXPECT_EQ(w.limitMm, 10.0);
+      EXPECT_NE(describe(w).find("linear map"), std::string::npos);
+    }
+    if (w.code == SpinWarningCode::kAmbiguousCycle) {
+      aliasing = true;
+      EXPECT_NEAR(w.dthetaDeg, 200.0, 1e-9);
+      EXPECT_NE(describe(w).find("180 deg"), std::string::npos);
+    }
   }
   EXPECT_TRUE(linear);
   EXPECT_TRUE(aliasing);
   EXPECT_TRUE(planSpin(bench(5.0, 0.5)).warnings.empty());
+}
+
+// The English text of each code, with its numbers (the CLI prints these unchanged).
+TEST(SpinPlan, EveryWarningCodeHasItsEnglishText) {
+  SpinWarning w;
+  w.PMm = 23.5;
+  w.zLimitMm = 20;
+  w.fHz = 0.3;
+  w.omegaDegPerS = 60;
+  w.fMinHz = 0.41;
+  w.CMm = 11.9;
+  w.limitMm = 10;
+  w.dthetaDeg = 200;
+  for (SpinWarningCode code : kAllSpinWarningCodes) {
+    w.code = code;
+    EXPECT_FALSE(describe(w).empty());
+  }
+  w.code = SpinWarningCode::kExceedsTravel;
+  EXPECT_EQ(describe(w),
+            "P = 23.5 mm exceeds the travel limit of 20 mm at f = 0.3 Hz; for 60 deg/s use f >= "
+            "0.41 Hz (higher f shrinks the circle but makes slip on the cloth more likely)");
+  w.code = SpinWarningCode::kBeyondLinearMap;
+  EXPECT_EQ(describe(w),
+            "C = 11.9 mm is beyond the ~10 mm where the linear map holds; the real circle will "
+            "differ from the plan");
+  w.code = SpinWarningCode::kAmbiguousCycle;
+  EXPECT_EQ(describe(w),
+            "the ball turns 200 deg per cycle, 180 deg or more: the net rotation of one cycle "
+            "cannot tell the spin's size or sign; raise f");
 }
 
 TEST(SpinPlan, BadInputGetsAClearError) {

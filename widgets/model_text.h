@@ -1,0 +1,34 @@
+// The model's messages in the operator's language. The model returns its reasons and caveats as
+// codes with numbers (model/equilibrium_reason.h, model::SpinWarning, model::FitStatus) plus an
+// English text for the CLI; these functions word the same data through tr(), so a translated UI
+// (--lang ja) shows no English. Every code has a text here; tests/widgets/model_text_test.cpp
+// checks that each one goes through the translator.
+#pragma once
+
+#include <QCoreApplication>
+#include <QString>
+
+#include "model/equilibrium.h"
+#include "model/equilibrium_reason.h"
+#include "model/linear_map.h"
+#include "model/spin_plan.h"
+
+namespace ballcloth::widgets {
+
+class ModelText {
+  Q_DECLARE_TR_FUNCTIONS(ModelText)
+
+ public:
+  // Why there is no equilibrium, e.g. "strand 1 would be slack (tension -0.01 N)…".
+  static QString noEquilibrium(const model::NoEquilibriumReason& why);
+  // The reason of a failed solve; empty for an equilibrium.
+  static QString noEquilibrium(const model::Equilibrium& eq) { return noEquilibrium(eq.why); }
+  static QString reducedFailure(model::ReducedFailure f);
+  static QString spinWarning(const model::SpinWarning& w);
+  // Why a fit did not succeed (cancelled, too few inputs, ...); "" for a good fit.
+  static QString fitStatus(const model::LinearFit& fit);
+  // A number as the model's English texts write it: 6 significant digits.
+  static QString number(double v);
+};
+
+}  // namespace ballcloth::widgets
