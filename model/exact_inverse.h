@@ -19,9 +19,21 @@ struct ExactInverseOptions {
   int maxIterations = 30;
 };
 
+enum class ExactInverseStatus {
+  kOk,
+  kNotFinite,        // the target Xc is not finite
+  kBadStart,         // the linear map is degenerate, or the start equilibrium is not solved
+  kNoEquilibrium,    // none near the linear inverse; equilibrium.why says why
+  kSingular,         // dXc0/du is singular at u
+  kOutOfReach,       // no step gets closer: the closest equilibrium is missMm off
+  kNoConvergence,    // maxIterations used, missMm off
+};
+
 struct ExactInverse {
   bool ok = false;
-  std::string error;                 // why not, when !ok
+  ExactInverseStatus status = ExactInverseStatus::kNotFinite;
+  std::string error;                 // why not, when !ok (English)
+  double missMm = 0.0;               // |Xc0(u) - Xc| at the end
   Eigen::Vector2d u{0, 0};           // the input found (z1, z2), mm; when !ok the last one tried
   Eigen::Vector2d XcAchieved{0, 0};  // Xc0(u), mm
   int iterations = 0;                // Newton iterations
@@ -30,5 +42,11 @@ struct ExactInverse {
 
 ExactInverse exactInverse(const EquilibriumSolver& solver, const LinearMap& start,
                           const Eigen::Vector2d& Xc, const ExactInverseOptions& options = {});
+
+// The same Newton iteration started from a solved equilibrium near the answer (the previous point
+// of a path, for instance) instead of the linear inverse: its first step uses the Jacobian there,
+// so a path of close targets costs one or two equilibrium solves per point. `from` must be ok.
+ExactInverse exactInverseFrom(const EquilibriumSolver& solver, const Equilibrium& from,
+                              const Eigen::Vector2d& Xc, const ExactInverseOptions& options = {});
 
 }  // namespace ballcloth::model

@@ -102,6 +102,33 @@ InputPlan::InputPlan(const Orbit& orbit, const LinearMap& map, double zLimitMm)
   }
   inverse_ = map.B.inverse() / map.k;
   peakMm_ = peakInput(orbit_, inverse_);
+  checkTravel();
+}
+
+InputPlan InputPlan::interpolating(const Orbit& orbit, const LinearMap& map,
+                                   std::shared_ptr<const PeriodicSpline> input, double zLimitMm) {
+  InputPlan plan(orbit, map, zLimitMm);
+  if (!input) throw std::invalid_argument("no input spline to interpolate");
+  const double periodS = orbit.periodS();
+  if (!std::isfinite(periodS) ||
+      std::abs(input->periodS() - periodS) > 1e-12 * std::max(1.0, periodS)) {
+    std::ostringstream m;
+    m << "the input spline's period " << input->periodS() << " s is not the orbit's period "
+      << periodS << " s";
+    throw std::invalid_argument(m.str());
+  }
+  // A cubic between samples overshoots them by O(h^2 |u''|): scan 16 points per interval.
+  const int n = input->size() * 16;
+  Eigen::Vector2d peak = Eigen::Vector2d::Zero();
+  for (int i = 0; i < n; ++i) peak = peak.cwiseMax(input->at(periodS * i / n).cwiseAbs());
+  plan.spline_ = std::move(input);
+  plan.peakMm_ = peak;
+  plan.travelMessage_.clear();
+  plan.checkTravel();
+  return plan;
+}
+
+void InputPlan::checkTravel() {
   fits_ = peakMm_.maxCoeff() <= zLimitMm_;
   if (!fits_) {
     std::ostringstream m;
@@ -114,13 +141,15 @@ InputPlan::InputPlan(const Orbit& orbit, const LinearMap& map, double zLimitMm)
   }
 }
 
-Eigen::Vector2d InputPlan::inputAt(double tS) const { return inverse_ * orbit_.at(tS); }
+Eigen::Vector2d InputPlan::inputAt(double tS) const {
+  return spline_ ? spline_->at(tS) : Eigen::Vector2d(inverse_ * orbit_.at(tS));
+}
 
 InputSample InputPlan::sampleAt(double tS) const {
   InputSample s;
   s.tS = tS;
   s.XcrMm = orbit_.at(tS);
-  s.uMm = inverse_ * s.XcrMm;
+  s.uMm = spline_ ? spline_->at(tS) : Eigen::Vector2d(inverse_ * s.XcrMm);
   return s;
 }
 

@@ -1,15 +1,20 @@
 // ballcloth-cli plan-rotation: the circle-based spin plan of docs/model.md section 6, its travel
 // check and (P, f) trade-off, and a simulation of the rolling constraint along the planned circle.
+// With --exact, also the input through the exact inverse of the equilibrium map
+// (model/exact_input_plan.h): its peaks, travel check and interpolation error.
 #include <cmath>
 #include <iomanip>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "app/cli/command.h"
 #include "app/cli/json_output.h"
 #include "model/evaluation.h"
+#include "model/exact_input_plan.h"
 #include "model/rolling.h"
 #include "model/spin_plan.h"
 
@@ -27,6 +32,9 @@ struct PlanRotationOptions {
   std::vector<double> B;  // --B, row-major; empty: the ideal B
   int cycles = 1;
   bool json = false;
+  bool exact = false;
+  int exactPoints = 256;
+  model::Params params;  // --a, --A for the exact inverse; R is request.R
 };
 
 // Rolls the ball round the planned circle from t = 0 for `cycles` revolutions and evaluates the
@@ -45,6 +53,36 @@ model::SpinEvaluation simulate(const model::SpinPlan& plan, int cycles) {
     series.Q.push_back(ball.orientation());
   }
   return model::evaluateSpin(series, f, cycles);
+}
+
+std::vector<std::string> warningTexts(const model::SpinPlan& p) {
+  std::vector<std::string> out;
+  for (const model::SpinWarning& w : p.warnings) out.push_back(model::describe(w));
+  return out;
+}
+
+nlohmann::json exactJson(const model::ExactPlan& e) {
+  const model::ExactPlanReport& r = e.report;
+  return {{"points", r.points},
+          {"peak_mm", {e.plan->peakMm()(0), e.plan->peakMm()(1)}},
+          {"fits", e.plan->fits()},
+          {"max_input_error_mm", r.maxInputErrorMm},
+          {"max_contact_error_mm", r.maxContactErrorMm},
+          {"linear_contact_error_mm", r.linearContactErrorMm},
+          {"newton_iterations", r.newtonIterations},
+          {"seconds", r.seconds}};
+}
+
+void printExact(std::ostream& out, const model::ExactPlan& e) {
+  const model::ExactPlanReport& r = e.report;
+  out << "  exact inverse, " << r.points << " points per period (" << r.seconds * 1e3
+      << " ms): z1 peak " << e.plan->peakMm()(0) << " mm, z2 peak " << e.plan->peakMm()(1)
+      << " mm: " << (e.plan->fits() ? "fits" : "DOES NOT FIT") << "\n"
+      << std::scientific << std::setprecision(1)
+      << "    interpolation at the midpoints: |u - u_exact| <= " << r.maxInputErrorMm
+      << " mm, |Xc0(u) - Xcr| <= " << r.maxContactErrorMm << " mm\n"
+      << std::fixed << std::setprecision(3)
+      << "    the linear input misses the circle by up to " << r.linearContactErrorMm << " mm\n";
 }
 
 nlohmann::json planJson(const model::SpinPlan& p, const model::SpinEvaluation& sim, int cycles) {
@@ -72,7 +110,7 @@ nlohmann::json planJson(const model::SpinPlan& p, const model::SpinEvaluation& s
         {"z_limit_mm", p.request.zLimitMm},
         {"f_min_hz", p.fMinHz},
         {"tradeoff", tradeoff}}},
-      {"warnings", p.warnings},
+      {"warnings", warningTexts(p)},
       {"simulated",
        {{"cycles", cycles},
         {"angle_deg", sim.accumulatedAngleRad * kDegPerRad},
@@ -110,7 +148,7 @@ void printPlan(std::ostream& out, const model::SpinPlan& p, const model::SpinEva
     out << "  " << t.fHz << " -> " << t.PMm << (t.fits ? "" : " (too far)");
   }
   out << "\n";
-  for (const std::string& w : p.warnings) {
+  for (const std::string& w : warningTexts(p)) {
     out << "  warning: " << w << "\n";
   }
   out << "  simulated rolling, " << cycles
@@ -147,6 +185,16 @@ void addPlanRotationCommand(CLI::App& app, Action& action) {
          "a fitted B instead of the ideal one, row-major b11 b12 b21 b22 (as `fit` prints)")
       ->expected(4);
   sub->add_flag("--json", opts->json, "print one JSON object");
+  sub->add_flag("--exact", opts->exact,
+                "also plan the input through the exact inverse of the equilibrium map, from k and "
+                "B as the start (needs the geometry: --a, --A, --R)");
+  sub->add_option("--exact-points", opts->exactPoints, "exact inverses per period")
+      ->check(CLI::Range(8, 65536))
+      ->capture_default_str();
+  sub->add_option("--a", opts->params.a, "fingertip triangle side, mm (--exact)")
+      ->capture_default_str();
+  sub->add_option("--A", opts->params.A, "cloth triangle side, mm (--exact)")
+      ->capture_default_str();
   sub->callback([opts, &action] {
     action = [opts](Io& io) {
       model::SpinRequest request = opts->request;
@@ -155,11 +203,33 @@ void addPlanRotationCommand(CLI::App& app, Action& action) {
       }
       const model::SpinPlan plan = model::planSpin(request);
       if (!plan.ok) return reportFailure(io, kName, plan.error, kExitUsage, opts->json);
+      std::optional<model::ExactPlan> exact;
+      if (opts->exact) {
+        model::Params params = opts->params;
+        params.R = request.R;
+        if (auto error = model::validate(params)) {
+          return reportFailure(io, kName, *error, kExitUsage, opts->json);
+        }
+        model::ExactPlanOptions options;
+        options.points = opts->exactPoints;
+        exact = model::planExactInput(plan.orbit(), model::LinearMap{request.k, request.B}, params,
+                                      request.zLimitMm, options);
+        if (!exact->ok) {
+          return reportFailure(io, kName, "exact inverse: " + exact->error,
+                               exact->status == model::ExactPlanStatus::kInvalidInput
+                                   ? kExitUsage
+                                   : kExitNoEquilibrium,
+                               opts->json);
+        }
+      }
       const model::SpinEvaluation sim = simulate(plan, opts->cycles);
       if (opts->json) {
-        printJson(io.out, planJson(plan, sim, opts->cycles));
+        nlohmann::json j = planJson(plan, sim, opts->cycles);
+        if (exact) j["exact"] = exactJson(*exact);
+        printJson(io.out, j);
       } else {
         printPlan(io.out, plan, sim, opts->cycles);
+        if (exact) printExact(io.out, *exact);
       }
       return kExitOk;
     };

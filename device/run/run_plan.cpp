@@ -6,10 +6,33 @@
 #include "model/spin_plan.h"
 
 namespace ballcloth::device {
+namespace {
+
+constexpr int kMinExactPoints = 8;
+constexpr int kMaxExactPoints = 4096;
+
+ResolvedPlan resolve(const RunPlan& plan, const model::LinearMap& map,
+                     const std::optional<model::Params>& params, double R, double zLimitMm);
+
+}  // namespace
+
+std::string_view toString(InverseKind k) { return k == InverseKind::kExact ? "exact" : "linear"; }
+
+std::optional<InverseKind> inverseKindFromString(std::string_view s) {
+  if (s == "linear") return InverseKind::kLinear;
+  if (s == "exact") return InverseKind::kExact;
+  return std::nullopt;
+}
 
 std::optional<std::string> validate(const RunPlan& p) {
   if (!std::isfinite(p.fHz) || p.fHz <= 0.0 || p.fHz > 10.0) {
     return "plan: f must be in (0, 10] Hz, got " + std::to_string(p.fHz);
+  }
+  if (p.inverse == InverseKind::kExact &&
+      (p.exactPoints < kMinExactPoints || p.exactPoints > kMaxExactPoints)) {
+    return "plan: the exact inverse needs " + std::to_string(kMinExactPoints) + " to " +
+           std::to_string(kMaxExactPoints) + " points per period, got " +
+           std::to_string(p.exactPoints);
   }
   if (p.kind == PlanKind::kSpin) {
     if (!std::isfinite(p.spinDegPerS) || p.spinDegPerS < 0.0) {
@@ -35,6 +58,8 @@ nlohmann::json toJson(const RunPlan& p) {
     j["param"] = p.orbit.param;
     j["amplitude_mm"] = p.orbit.amplitudeMm;
   }
+  j["inverse"] = std::string(toString(p.inverse));
+  if (p.inverse == InverseKind::kExact) j["exact_points"] = p.exactPoints;
   return j;
 }
 
@@ -57,6 +82,16 @@ RunPlan runPlanFromJson(const nlohmann::json& j) {
     } else {
       throw std::invalid_argument("unknown plan kind \"" + kind + "\"");
     }
+    if (j.contains("inverse")) {
+      const std::string inverse = j.at("inverse").get<std::string>();
+      const auto k = inverseKindFromString(inverse);
+      if (!k) {
+        throw std::invalid_argument("plan: unknown inverse \"" + inverse +
+                                    "\" (linear or exact)");
+      }
+      p.inverse = *k;
+    }
+    if (j.contains("exact_points")) p.exactPoints = j.at("exact_points").get<int>();
     return p;
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(std::string("plan: ") + e.what());
@@ -65,6 +100,18 @@ RunPlan runPlanFromJson(const nlohmann::json& j) {
 
 ResolvedPlan resolvePlan(const RunPlan& plan, const model::LinearMap& map, double R,
                          double zLimitMm) {
+  return resolve(plan, map, std::nullopt, R, zLimitMm);
+}
+
+ResolvedPlan resolvePlan(const RunPlan& plan, const model::LinearMap& map,
+                         const model::Params& params, double zLimitMm) {
+  return resolve(plan, map, params, params.R, zLimitMm);
+}
+
+namespace {
+
+ResolvedPlan resolve(const RunPlan& plan, const model::LinearMap& map,
+                     const std::optional<model::Params>& params, double R, double zLimitMm) {
   ResolvedPlan r;
   r.plan = plan;
   if (auto e = validate(plan)) {
@@ -84,7 +131,8 @@ ResolvedPlan resolvePlan(const RunPlan& plan, const model::LinearMap& map, doubl
       r.error = spin.error;
       return r;
     }
-    if (!spin.fits) {
+    // The exact inverse checks the travel on its own input below.
+    if (!spin.fits && plan.inverse == InverseKind::kLinear) {
       r.error = "the spin of " + std::to_string(plan.spinDegPerS) +
                 " deg/s at f = " + std::to_string(plan.fHz) + " Hz needs a finger amplitude of " +
                 std::to_string(spin.PMm) + " mm, beyond the travel of " + std::to_string(zLimitMm) +
@@ -96,11 +144,27 @@ ResolvedPlan resolvePlan(const RunPlan& plan, const model::LinearMap& map, doubl
     r.reference = plan.orbit;
     r.reference.fHz = plan.fHz;
   }
-  try {
-    r.input.emplace(r.reference, map, zLimitMm);
-  } catch (const std::invalid_argument& e) {
-    r.error = e.what();
-    return r;
+  if (plan.inverse == InverseKind::kExact) {
+    if (!params) {
+      r.error = "plan: the exact inverse needs the whole geometry (a, A, R), not only R";
+      return r;
+    }
+    model::ExactPlanOptions options;
+    options.points = plan.exactPoints;
+    model::ExactPlan exact = model::planExactInput(r.reference, map, *params, zLimitMm, options);
+    if (!exact.ok) {
+      r.error = "exact inverse: " + exact.error;
+      return r;
+    }
+    r.exact = exact.report;
+    r.input = std::move(exact.plan);
+  } else {
+    try {
+      r.input.emplace(r.reference, map, zLimitMm);
+    } catch (const std::invalid_argument& e) {
+      r.error = e.what();
+      return r;
+    }
   }
   if (!r.input->fits()) {
     r.error = r.input->travelMessage();
@@ -110,5 +174,7 @@ ResolvedPlan resolvePlan(const RunPlan& plan, const model::LinearMap& map, doubl
   r.ok = true;
   return r;
 }
+
+}  // namespace
 
 }  // namespace ballcloth::device

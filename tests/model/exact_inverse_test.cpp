@@ -57,6 +57,27 @@ TEST_F(ExactInverseTest, SaysWhenTheTargetIsOutOfReach) {
   const ExactInverse degenerate = exactInverse(solver_, LinearMap{}, {1, 1});
   EXPECT_FALSE(degenerate.ok);
   EXPECT_NE(degenerate.error.find("degenerate"), std::string::npos);
+  EXPECT_EQ(nan.status, ExactInverseStatus::kNotFinite);
+  EXPECT_EQ(degenerate.status, ExactInverseStatus::kBadStart);
+  EXPECT_NE(far.status, ExactInverseStatus::kOk);
+  EXPECT_GT(far.missMm, 1.0);
+}
+
+// Started from a neighbour's equilibrium, Newton lands on the same input as from the linear start,
+// and needs fewer iterations for a close target.
+TEST_F(ExactInverseTest, WarmStartFromANeighbourAgreesAndIsCheaper) {
+  const ExactInverse first = exactInverse(solver_, fit_.map, {11.9, 0});
+  ASSERT_TRUE(first.ok) << first.error;
+  const Eigen::Vector2d next(11.9 * std::cos(0.02), -11.9 * std::sin(0.02));
+  const ExactInverse cold = exactInverse(solver_, fit_.map, next);
+  const ExactInverse warm = exactInverseFrom(solver_, first.equilibrium, next);
+  ASSERT_TRUE(cold.ok && warm.ok) << cold.error << warm.error;
+  EXPECT_EQ(warm.status, ExactInverseStatus::kOk);
+  EXPECT_LT((warm.u - cold.u).norm(), 1e-8);
+  EXPECT_LT(warm.iterations, cold.iterations);
+  EXPECT_LE(warm.iterations, 3);
+  const ExactInverse unsolved = exactInverseFrom(solver_, Equilibrium{}, next);
+  EXPECT_EQ(unsolved.status, ExactInverseStatus::kBadStart);
 }
 
 }  // namespace

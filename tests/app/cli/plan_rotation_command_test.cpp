@@ -149,6 +149,47 @@ TEST(PlanRotationCommand, BadArgumentsExitWithUsage) {
   expectUsage({"--k", "one", "--omega-deg", "30"}, "--k");
 }
 
+// The circle, C = 11.9 mm at 30 deg/s and 1.1 Hz, with the bench's fitted map: the
+// linear input misses the circle by millimetres, the exact one by the interpolation error only.
+TEST(PlanRotationCommand, ExactInverseReportsItsInputAndError) {
+  const CliResult r = run({"--k", "0.7204", "--B", "0.8678", "-0.8678", "0.4969", "0.4969",
+                           "--omega-deg", "30", "--f", "1.1", "--exact", "--json"});
+  ASSERT_EQ(r.status, kExitOk) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j.at("C_mm").get<double>(), 11.9, 0.01);
+  const auto& exact = j.at("exact");
+  EXPECT_EQ(exact.at("points").get<int>(), 256);
+  EXPECT_LT(exact.at("max_contact_error_mm").get<double>(), 1e-4);
+  EXPECT_LT(exact.at("max_input_error_mm").get<double>(), 1e-4);
+  EXPECT_GT(exact.at("linear_contact_error_mm").get<double>(), 0.5);
+  const auto peak = exact.at("peak_mm").get<std::vector<double>>();
+  ASSERT_EQ(peak.size(), 2u);
+  EXPECT_EQ(exact.at("fits").get<bool>(), std::max(peak[0], peak[1]) <= 20.0);
+  // The exact input differs from the linear sinusoids by more than rounding.
+  EXPECT_GT(std::abs(peak[0] - j.at("amplitudes_mm")[0].get<double>()), 0.1);
+
+  const CliResult text = run({"--k", "0.7204", "--B", "0.8678", "-0.8678", "0.4969", "0.4969",
+                              "--omega-deg", "30", "--f", "1.1", "--exact", "--exact-points",
+                              "64"});
+  ASSERT_EQ(text.status, kExitOk) << text.err;
+  EXPECT_NE(text.out.find("exact inverse, 64 points per period"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("the linear input misses the circle by up to"), std::string::npos);
+}
+
+TEST(PlanRotationCommand, ExactInverseFailuresSayWhy) {
+  // 400 deg/s at 0.3 Hz asks for a circle far off the cloth.
+  const CliResult far = run({"--k", "0.72", "--omega-deg", "400", "--f", "0.3", "--exact"});
+  EXPECT_EQ(far.status, kExitNoEquilibrium) << far.err;
+  EXPECT_NE(far.err.find("exact inverse: no exact inverse at t = 0 s"), std::string::npos)
+      << far.err;
+  const CliResult few = run({"--k", "0.72", "--omega-deg", "30", "--exact", "--exact-points", "4"});
+  EXPECT_EQ(few.status, kExitUsage);
+  EXPECT_NE(few.err.find("--exact-points"), std::string::npos) << few.err;
+  const CliResult geometry = run({"--k", "0.72", "--omega-deg", "30", "--exact", "--a", "0"});
+  EXPECT_EQ(geometry.status, kExitUsage);
+  EXPECT_NE(geometry.err.find("a (fingertip"), std::string::npos) << geometry.err;
+}
+
 TEST(PlanRotationCommand, HasHelp) {
   const CliResult r = run({"--help"});
   EXPECT_EQ(r.status, kExitOk);
