@@ -58,6 +58,7 @@ std::string SessionWriter::open(const std::filesystem::path& dir, const SessionI
   dir_ = dir;
   hasModelXc_ = info.hasModelXc;
   rows_ = 0;
+  durableRows_ = 0;
 
   nlohmann::json columns = nlohmann::json::array();
   for (auto c : kSessionColumns) columns.push_back(c);
@@ -82,8 +83,12 @@ std::string SessionWriter::open(const std::filesystem::path& dir, const SessionI
     header += c.get<std::string>();
   }
   header += '\n';
-  std::fputs(header.c_str(), file_);
-  flush();
+  // Handed to the kernel only: an fsync here would stall the caller (the GUI opens sessions on its
+  // UI thread); the first periodic flush puts the header on the disk with the first rows.
+  if (std::fputs(header.c_str(), file_) < 0 || std::fflush(file_) != 0) {
+    error_ = "writing " + (dir / "samples.csv").string() + " failed: " + std::strerror(errno);
+  }
+  lastFlush_ = std::chrono::steady_clock::now();
   return error_;
 }
 
@@ -126,14 +131,17 @@ void SessionWriter::flushIfDue() {
   if (std::chrono::duration<double>(now - lastFlush_).count() >= flushIntervalS_) flush();
 }
 
-void SessionWriter::flush() {
+bool SessionWriter::flush() {
   lastFlush_ = std::chrono::steady_clock::now();
-  if (file_ == nullptr) return;
+  if (file_ == nullptr) return false;
   // fflush hands the rows to the kernel (enough for a crash); fsync puts them on the disk (a power
   // cut).
   if (std::fflush(file_) != 0 || ::fsync(::fileno(file_)) != 0) {
     error_ = "flushing " + (dir_ / "samples.csv").string() + " failed: " + std::strerror(errno);
+    return false;
   }
+  durableRows_ = rows_;
+  return true;
 }
 
 void SessionWriter::close(const nlohmann::json& summary) {
@@ -142,7 +150,8 @@ void SessionWriter::close(const nlohmann::json& summary) {
   std::fclose(file_);
   file_ = nullptr;
   json_["end_time"] = utcTimestamp("%Y-%m-%dT%H:%M:%SZ");
-  json_["rows"] = rows_;
+  // Only what reached the disk: after a write error the rows still buffered are not in the file.
+  json_["rows"] = error_.empty() ? rows_ : durableRows_;
   if (!summary.is_null()) json_["summary"] = summary;
   writeJson(json_);
 }

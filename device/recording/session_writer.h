@@ -6,8 +6,10 @@
 //                      CSV with numbers only, so pandas.read_csv and PlotJuggler load it as it is
 //
 // Rows are buffered and flushed to the disk (fflush + fsync) whenever the last flush is older than
-// flushIntervalS of wall time (default 0.5 s), on flushIfDue() and on close(): a crash or a power
-// cut loses at most the last second. Not thread-safe; one writer per session.
+// flushIntervalS of wall time (default 0.5 s), on flushIfDue(), flush() and on close(): a crash or a
+// power cut loses at most the last second. An fsync can take tens of milliseconds, so a thread
+// that must not stall (the GUI's) records through SessionRecorder (session_recorder.h), which runs
+// this writer on a thread of its own. Not thread-safe; one writer per session.
 #pragma once
 
 #include <chrono>
@@ -39,24 +41,26 @@ class SessionWriter {
   SessionWriter(const SessionWriter&) = delete;
   SessionWriter& operator=(const SessionWriter&) = delete;
 
-  // Creates dir (and parents), writes session.json and the CSV header. Returns an error message,
-  // empty on success.
+  // Creates dir (and parents), writes session.json and the CSV header (handed to the kernel; the
+  // first flush puts it on the disk). Returns an error message, empty on success.
   std::string open(const std::filesystem::path& dir, const SessionInfo& info);
   bool isOpen() const { return file_ != nullptr; }
 
   // Appends one row; returns false after a write error (error() says which).
   bool append(const SessionRow& row);
   void flushIfDue();
+  // fflush + fsync now; returns false on a write error (error() says which).
+  bool flush();
   // Flushes, closes the CSV and rewrites session.json with end_time and the summary (may be null).
   void close(const nlohmann::json& summary = nullptr);
 
   const std::filesystem::path& dir() const { return dir_; }
-  long rowsWritten() const { return rows_; }
+  long rowsWritten() const { return rows_; }  // appended (handed to the C library)
+  long rowsDurable() const { return durableRows_; }  // on the disk at the last good flush
   const std::string& error() const { return error_; }
   void setFlushIntervalS(double s) { flushIntervalS_ = s; }
 
  private:
-  void flush();
   void writeJson(const nlohmann::json& j);
 
   std::filesystem::path dir_;
@@ -64,6 +68,7 @@ class SessionWriter {
   bool hasModelXc_ = false;
   std::FILE* file_ = nullptr;
   long rows_ = 0;
+  long durableRows_ = 0;
   std::string error_;
   double flushIntervalS_ = 0.5;
   std::chrono::steady_clock::time_point lastFlush_;

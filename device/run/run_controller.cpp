@@ -92,7 +92,7 @@ void RunController::beginRunning(bool hasModelXc) {
   info.ports = options_.ports;
   info.calibration = options_.calibration;
   info.hasModelXc = hasModelXc;
-  const std::string error = writer_.open(newSessionDir(options_.recordParent), info);
+  const std::string error = recorder_.open(newSessionDir(options_.recordParent), info);
   if (!error.empty()) fail("recording: " + error);
 }
 
@@ -131,16 +131,15 @@ std::vector<SessionRow> RunController::poll() {
     const SessionRow row =
         evaluator_->add(runSample, resolved_.referenceAt(t), map_.forward(s.zMm));
     lastCommandMm_ = s.zCmdMm;
-    if (writer_.isOpen() && !writer_.append(row)) {
-      rows.push_back(row);
-      fail("recording: " + writer_.error());
-      return rows;
-    }
+    recorder_.append(row);
     rows.push_back(row);
     if (t - firstRowS_ >= options_.durationS - 1e-9) {
       finish();
       break;
     }
+  }
+  if (state_ == RunState::kRunning && recorder_.isOpen()) {
+    if (std::string e = recorder_.error(); !e.empty()) fail("recording: " + e);
   }
   if (state_ == RunState::kPositioning || state_ == RunState::kRunning) {
     const HandStatus status = hand_.status();
@@ -149,14 +148,13 @@ std::vector<SessionRow> RunController::poll() {
            (status.message.empty() ? std::string() : ": " + status.message));
     }
   }
-  writer_.flushIfDue();
   return rows;
 }
 
 RunSummary RunController::summary() const {
   RunSummary s = evaluator_ ? evaluator_->summary() : RunSummary{};
   s.droppedFrames = done() ? finalDropped_ : hand_.status().droppedFrames - droppedAtStart_;
-  s.session = writer_.dir().empty() ? std::string() : writer_.dir().string();
+  s.session = recorder_.dir().empty() ? std::string() : recorder_.dir().string();
   return s;
 }
 
@@ -173,7 +171,12 @@ void RunController::finish() {
   finalDropped_ = hand_.status().droppedFrames - droppedAtStart_;
   state_ = RunState::kFinished;
   hand_.setTargets(lastCommandMm_);  // hold where the plan ended
-  if (writer_.isOpen()) writer_.close(toJson(summary()));
+  if (!recorder_.isOpen()) return;
+  // The last rows may still have been queued when the disk failed: the run did not record.
+  if (std::string e = recorder_.close(toJson(summary())); !e.empty()) {
+    error_ = "recording: " + e;
+    state_ = RunState::kFailed;
+  }
 }
 
 void RunController::fail(const std::string& message) {
@@ -182,10 +185,10 @@ void RunController::fail(const std::string& message) {
   error_ = message;
   state_ = RunState::kFailed;
   if (wasActive) hand_.setTargets(lastCommandMm_);
-  if (writer_.isOpen()) {
+  if (recorder_.isOpen()) {
     nlohmann::json summary = toJson(this->summary());
     summary["error"] = message;
-    writer_.close(summary);
+    recorder_.close(summary);
   }
 }
 

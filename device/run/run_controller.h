@@ -9,6 +9,10 @@
 //   3. finished durationS after the first row: the hand holds the last command, the session is
 //      closed with the summary.
 //
+// The rows go to the disk on the recorder's own thread (session_recorder.h): poll() only queues
+// them, so a slow disk never stalls the caller. A write error fails the run on the next poll()
+// ("recording: ..."), and finishing waits for the last rows and session.json.
+//
 // Non-blocking use (the GUI, from a Qt timer): start(), then poll() as often as you like; poll()
 // drains the hand and returns the new rows. Blocking use (the CLI): runFor(). Not thread-safe: call
 // it from one thread; the hand does its own threading.
@@ -24,7 +28,7 @@
 
 #include "device/hand/hand.h"
 #include "device/recording/session_reader.h"
-#include "device/recording/session_writer.h"
+#include "device/recording/session_recorder.h"
 #include "device/run/run_evaluator.h"
 #include "device/run/run_plan.h"
 #include "model/linear_map.h"
@@ -73,7 +77,7 @@ class RunController {
   const model::LinearMap& map() const { return map_; }
   // The ball orientation estimated from the gyro so far (body -> base).
   Eigen::Quaterniond orientation() const;
-  std::filesystem::path sessionDir() const { return writer_.dir(); }
+  std::filesystem::path sessionDir() const { return recorder_.dir(); }
 
  private:
   void fail(const std::string& message);
@@ -87,7 +91,7 @@ class RunController {
   model::LinearMap map_;
   ResolvedPlan resolved_;
   std::unique_ptr<RunEvaluator> evaluator_;
-  SessionWriter writer_;
+  SessionRecorder recorder_;
   std::vector<Sample> buffer_;
   std::shared_ptr<std::atomic<double>> planStart_;  // hand time of t = 0; NaN until it starts
   double firstRowS_ = -1.0;

@@ -1,50 +1,21 @@
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <thread>
 
 #include "device/recording/session_reader.h"
 #include "device/recording/session_writer.h"
+#include "tests/device/recording/session_rows_support.h"
 
 namespace ballcloth::device {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path freshDir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("ballcloth-rec-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  return dir;
-}
-
-SessionRow makeRow(int i) {
-  SessionRow r;
-  Sample& s = r.sample;
-  s.tS = 0.02 * (i + 1);
-  s.zCmdMm = {std::sin(0.1 * i) * 12.345678901234, -0.1 * i};
-  s.zMm = {s.zCmdMm.x() - 1e-7, s.zCmdMm.y() + 3e-9};
-  s.gyroDps = {1.0 / 3.0 * i, -2.5, 1e-300};
-  s.accG = {0.01, -0.02, 0.999};
-  s.anglesDeg = {1.5, -2.25, 179.999};
-  s.hasImu = true;
-  s.hasModelXc = true;
-  s.XcModelMm = {0.1 * i, -0.2 * i};
-  r.XcrMm = {10.0 * std::cos(0.3 * i), -10.0 * std::sin(0.3 * i)};
-  r.XceMm = {r.XcrMm.x() + 0.01, r.XcrMm.y() - 0.02};
-  return r;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+SessionRow makeRow(int i) { return makeTestRow(i); }
+fs::path freshDir(const std::string& name) { return freshTestDir(name); }
 
 TEST(SessionRecording, WriteReadRoundTripIsExact) {
   const fs::path dir = freshDir("roundtrip");
@@ -63,17 +34,8 @@ TEST(SessionRecording, WriteReadRoundTripIsExact) {
   EXPECT_TRUE(s.samples.hasModelXc);
   ASSERT_EQ(s.samples.rows.size(), 500u);
   for (int i = 0; i < 500; ++i) {
-    const SessionRow want = makeRow(i);
-    const SessionRow& got = s.samples.rows[i];
-    ASSERT_EQ(got.sample.tS, want.sample.tS);
-    ASSERT_EQ(got.sample.zCmdMm, want.sample.zCmdMm);
-    ASSERT_EQ(got.sample.zMm, want.sample.zMm);
-    ASSERT_EQ(got.sample.gyroDps, want.sample.gyroDps);
-    ASSERT_EQ(got.sample.accG, want.sample.accG);
-    ASSERT_EQ(got.sample.anglesDeg, want.sample.anglesDeg);
-    ASSERT_EQ(got.sample.XcModelMm, want.sample.XcModelMm);
-    ASSERT_EQ(got.XcrMm, want.XcrMm);
-    ASSERT_EQ(got.XceMm, want.XceMm);
+    SCOPED_TRACE(i);
+    expectSameRow(s.samples.rows[i], makeRow(i));
   }
   EXPECT_EQ(s.info["plan"]["kind"], "spin");
   EXPECT_EQ(s.info["summary"]["samples"], 500);

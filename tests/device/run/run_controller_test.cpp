@@ -5,8 +5,12 @@
 
 #include <filesystem>
 
+#include <chrono>
+#include <thread>
+
 #include "device/hand/simulated_hand.h"
 #include "model/linear_map.h"
+#include "tests/device/recording/dev_full_support.h"
 
 namespace ballcloth::device {
 namespace {
@@ -138,23 +142,73 @@ TEST(RunController, APlanBeyondTheTravelIsRefusedWithTheFrequencyThatFits) {
   EXPECT_EQ(controller.state(), RunState::kFailed);
 }
 
-TEST(RunController, EmergencyStopEndsTheRun) {
-  SimulatedHandOptions o;
-  o.timeScale = 0.0;
-  SimulatedHand hand(o);
-  ASSERT_EQ(hand.connect(), "");
+// A 20 deg/s spin at 1 Hz for seconds on the bench map, recorded under recordParent if given.
+RunOptions spinRun(double seconds, const fs::path& recordParent = {}) {
   RunOptions r;
   r.plan = spin(20.0, 1.0);
-  r.durationS = 5.0;
+  r.durationS = seconds;
   r.map = benchMap();
-  RunController controller(hand, r);
-  ASSERT_EQ(controller.start(), "");
+  r.recordParent = recordParent;
+  return r;
+}
+
+SimulatedHandOptions asFastAsItComputes() {
+  SimulatedHandOptions o;
+  o.timeScale = 0.0;
+  return o;
+}
+
+// Polls until at least n rows came (or the run ended); returns how many.
+std::size_t pollRows(RunController& controller, std::size_t n) {
   std::size_t rows = 0;
-  while (rows < 50 && !controller.done()) rows += controller.poll().size();
+  while (rows < n && !controller.done()) rows += controller.poll().size();
+  return rows;
+}
+
+TEST(RunController, EmergencyStopEndsTheRun) {
+  SimulatedHand hand(asFastAsItComputes());
+  ASSERT_EQ(hand.connect(), "");
+  RunController controller(hand, spinRun(5.0));
+  ASSERT_EQ(controller.start(), "");
+  pollRows(controller, 50);
   hand.emergencyStop();
   while (!controller.done()) controller.poll();
   EXPECT_EQ(controller.state(), RunState::kFailed);
   EXPECT_NE(controller.error().find("emergency stop"), std::string::npos) << controller.error();
+}
+
+// The disk fills mid-run (the session's CSV now writes to /dev/full): the recorder's thread finds
+// out, the next poll fails the run with the cause, the hand holds, and the rows already on the
+// disk stay readable with session.json saying what happened.
+TEST(RunController, AFullDiskFailsTheRunCleanly) {
+  const fs::path parent =
+      fs::temp_directory_path() / ("ballcloth-run-full-" + std::to_string(::getpid()));
+  fs::remove_all(parent);
+  SimulatedHand hand(asFastAsItComputes());
+  ASSERT_EQ(hand.connect(), "");
+  RunController controller(hand, spinRun(60.0, parent));
+  ASSERT_EQ(controller.start(), "");
+  std::size_t rows = pollRows(controller, 50);
+  ASSERT_EQ(controller.state(), RunState::kRunning);
+  const fs::path session = controller.sessionDir();
+  ASSERT_EQ(redirectOpenFileToDevFull(session / "samples.csv"), "");
+  // Poll as the GUI does, every 20 ms; the recorder writes every 0.5 s.
+  while (!controller.done()) {
+    rows += controller.poll().size();
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  EXPECT_EQ(controller.state(), RunState::kFailed);
+  const std::string error = controller.error();
+  EXPECT_EQ(error.rfind("recording: ", 0), 0u) << error;
+  EXPECT_NE(error.find("No space left on device"), std::string::npos) << error;
+  EXPECT_LT(controller.summary().durationS, 50.0) << "the run stopped at the error";
+
+  const RecordedSession recorded = readSession(session);
+  ASSERT_TRUE(recorded.ok) << recorded.error;
+  EXPECT_LE(recorded.samples.rows.size(), rows);
+  EXPECT_EQ(recorded.info["rows"], recorded.samples.rows.size());
+  EXPECT_EQ(recorded.info["summary"]["error"], error);
+  fs::remove_all(parent);
 }
 
 }  // namespace
