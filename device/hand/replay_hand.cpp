@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "device/hand/safety_limits.h"
+
 namespace ballcloth::device {
 
 namespace {
@@ -42,7 +44,11 @@ void ReplayHand::disconnect() {
 // A recording cannot be steered: the commands a live hand would take are accepted and ignored.
 void ReplayHand::setTargets(const Eigen::Vector2d&) {}
 void ReplayHand::setTargetFunction(TargetFunction) {}
-void ReplayHand::setTorque(bool) {}
+
+void ReplayHand::setTorque(bool on) {
+  std::lock_guard lock(mutex_);
+  if (on && emergencyStopped_) torqueRefused_ = true;
+}
 
 void ReplayHand::emergencyStop() {
   std::lock_guard lock(mutex_);
@@ -53,6 +59,7 @@ void ReplayHand::emergencyStop() {
 void ReplayHand::clearEmergencyStop() {
   std::lock_guard lock(mutex_);
   emergencyStopped_ = false;
+  torqueRefused_ = false;
 }
 
 HandStatus ReplayHand::status() const {
@@ -72,7 +79,7 @@ HandStatus ReplayHand::status() const {
   if (session_.info.contains("summary") && session_.info["summary"].contains("dropped_frames")) {
     s.droppedFrames = session_.info["summary"]["dropped_frames"].get<long>();
   }
-  s.message = session_.samples.note;
+  s.message = torqueRefused_ ? std::string(kTorqueRefusedMessage) : session_.samples.note;
   return s;
 }
 

@@ -1,7 +1,8 @@
 // A Hand that plays a recorded session back (issue 3): the samples come out in recorded order,
 // paced by the recording's own time stamps at a playback speed of 0.1x..10x, paused, stepped one
 // sample at a time, or moved with seek(). It has no actuators: targets and torque are ignored
-// (torque reads off), the emergency stop pauses playback and latches like on a real hand.
+// (torque reads off), the emergency stop pauses playback and latches like on a real hand, and a
+// torque request during it is refused with the words every hand uses (kTorqueRefusedMessage).
 //
 // No thread: takeSamples() advances the playback position by the wall time elapsed since the last
 // call times the speed, and hands out every sample up to there. The clock is injectable for tests.
@@ -86,6 +87,7 @@ class ReplayHand : public Hand, public Playback {
   bool connected_ = false;
   bool playing_ = false;
   bool emergencyStopped_ = false;
+  bool torqueRefused_ = false;
   double speed_ = 1.0;
   double positionS_ = 0.0;  // recording time of the playback head
   std::size_t next_ = 0;    // next row to emit

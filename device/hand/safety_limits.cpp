@@ -67,7 +67,10 @@ bool SafetyLimits::setTorque(bool on, double nowS) {
     torqueOn_ = false;
     return true;
   }
-  if (emergencyStopped_) return false;
+  if (emergencyStopped_) {
+    torqueRefused_ = true;
+    return false;
+  }
   trip_ = SafetyTrip::kNone;
   lastFedS_ = nowS;
   lastImuS_ = nowS;
@@ -85,6 +88,7 @@ void SafetyLimits::emergencyStop() {
 void SafetyLimits::clearEmergencyStop() {
   // The trip stays recorded (message() says to turn the torque on) until setTorque(true).
   emergencyStopped_ = false;
+  torqueRefused_ = false;
 }
 
 std::string SafetyLimits::message() const {
@@ -92,8 +96,9 @@ std::string SafetyLimits::message() const {
     case SafetyTrip::kNone:
       return {};
     case SafetyTrip::kEmergencyStop:
-      return emergencyStopped_ ? "emergency stop: torque off until the stop is cleared"
-                               : "emergency stop cleared: turn the torque on to continue";
+      if (!emergencyStopped_) return "emergency stop cleared: turn the torque on to continue";
+      return torqueRefused_ ? std::string(kTorqueRefusedMessage)
+                            : "emergency stop: torque off until the stop is cleared";
     case SafetyTrip::kCommandSilence:
       return "watchdog: no fingertip command for more than " +
              std::to_string(static_cast<int>(std::lround(config_.watchdogS * 1000))) +

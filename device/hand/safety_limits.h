@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace ballcloth::device {
 
@@ -29,6 +30,11 @@ struct SafetyConfig {
   double watchdogS = 0.2;         // command or IMU silence longer than this turns torque off
   bool requireImu = true;         // false for a hand without an IMU link (servo-only bench tests)
 };
+
+// What every hand reports (HandStatus::message) after setTorque(true) was refused because the
+// emergency stop is latched, until the stop is cleared: the same words whichever hand it is.
+inline constexpr std::string_view kTorqueRefusedMessage =
+    "torque refused: clear the emergency stop first";
 
 // A message naming the bad value, or nothing.
 std::optional<std::string> validate(const SafetyConfig& c);
@@ -64,7 +70,8 @@ class SafetyLimits {
   bool torqueOn() const { return torqueOn_; }
   bool emergencyStopped() const { return emergencyStopped_; }
   SafetyTrip trip() const { return trip_; }
-  // Why the torque is off, for a person; empty while all is well.
+  // Why the torque is off, for a person; empty while all is well. kTorqueRefusedMessage after a
+  // refused setTorque(true), until clearEmergencyStop().
   std::string message() const;
   const Eigen::Vector2d& lastCommandMm() const { return lastCommandMm_; }
 
@@ -76,6 +83,7 @@ class SafetyLimits {
   double lastImuS_ = 0.0;
   bool torqueOn_ = false;
   bool emergencyStopped_ = false;
+  bool torqueRefused_ = false;  // setTorque(true) during the latched stop
   SafetyTrip trip_ = SafetyTrip::kNone;
 };
 

@@ -183,8 +183,8 @@ std::string SerialHand::connect() {
     safety_ = SafetyLimits(options_.safety);
     safety_.reset(now, present.value);
     // Hold where the fingertips are until told otherwise, clamped into the travel.
-    fixedTargetMm_ = present.value.cwiseMax(-options_.safety.travelMm).cwiseMin(options_.safety.travelMm);
-    targetFunction_ = nullptr;
+    targets_.setFixed(
+        present.value.cwiseMax(-options_.safety.travelMm).cwiseMin(options_.safety.travelMm));
     lastPresentMm_ = present.value;
     lastCmdMm_ = present.value;
     servoTorqueOn_ = false;
@@ -226,21 +226,22 @@ void SerialHand::disconnect() {
 
 void SerialHand::setTargets(const Eigen::Vector2d& zMm) {
   std::lock_guard lock(mutex_);
-  fixedTargetMm_ = zMm;
-  targetFunction_ = nullptr;
+  targets_.setFixed(zMm);
 }
 
 void SerialHand::setTargetFunction(TargetFunction f) {
   std::lock_guard lock(mutex_);
-  targetFunction_ = std::move(f);
+  targets_.setFunction(std::move(f));
 }
 
 // Torque requests wait (briefly) for the servos to confirm, so that status() right after them
 // tells the truth and a caller never mistakes "requested" for "done".
 void SerialHand::setTorque(bool on) {
   std::unique_lock lock(mutex_);
-  if (!safety_.setTorque(on, timeS()) && on) {
-    status_.message = "torque stays off: clear the emergency stop first";
+  if (!safety_.setTorque(on, timeS())) {
+    // The safety layer's message says so (kTorqueRefusedMessage), as on every hand; an older link
+    // message must not hide it.
+    status_.message.clear();
     return;
   }
   torqueRequestPending_ = true;
@@ -345,20 +346,13 @@ void SerialHand::servoLoop() {
 // servoLoop() declares it lost once in doubt for longer than servoTimeoutS, or at once when the
 // transport itself failed.
 void SerialHand::servoTick(double nowS) {
-  TargetFunction f;
-  Eigen::Vector2d desired;
+  HandTargets targets;  // copied out, so the caller's function runs without the lock
   {
     std::lock_guard lock(mutex_);
-    f = targetFunction_;
-    desired = fixedTargetMm_;
+    targets = targets_;
   }
-  if (f) {
-    try {
-      desired = f(nowS);
-    } catch (...) {
-      desired.setConstant(std::nan(""));  // holds the command and starves the watchdog
-    }
-  }
+  // A throwing function gives NaN: holds the command and starves the watchdog.
+  const Eigen::Vector2d desired = targets.desiredAt(nowS);
   Eigen::Vector2d cmd;
   bool allowed = false;
   bool torqueNow = false;

@@ -28,6 +28,7 @@
 
 #include "device/dynamixel/fingertip_calibration.h"
 #include "device/hand/hand.h"
+#include "device/hand/hand_targets.h"
 #include "device/hand/hand_factory.h"
 #include "device/hand/safety_limits.h"
 #include "device/transport/transport.h"
@@ -106,8 +107,7 @@ class SerialHand : public Hand {
   std::condition_variable wake_;  // servo loop: e-stop and torque requests act at once
   // Guarded by mutex_.
   SafetyLimits safety_;
-  Eigen::Vector2d fixedTargetMm_{0, 0};
-  TargetFunction targetFunction_;
+  HandTargets targets_;
   Eigen::Vector2d lastCmdMm_{0, 0};
   Eigen::Vector2d lastPresentMm_{0, 0};
   bool servoTorqueOn_ = false;  // what the servos were last told (and acknowledged)

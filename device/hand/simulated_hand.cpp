@@ -92,18 +92,18 @@ void SimulatedHand::disconnect() {
 
 void SimulatedHand::setTargets(const Eigen::Vector2d& zMm) {
   std::lock_guard lock(mutex_);
-  targetFunction_ = nullptr;
-  fixedTargetMm_ = zMm;
+  targets_.setFixed(zMm);
 }
 
 void SimulatedHand::setTargetFunction(TargetFunction f) {
   std::lock_guard lock(mutex_);
-  targetFunction_ = std::move(f);
+  targets_.setFunction(std::move(f));
 }
 
+// A refusal (emergency stop latched) shows in status().message through the safety layer.
 void SimulatedHand::setTorque(bool on) {
   std::lock_guard lock(mutex_);
-  if (!safety_.setTorque(on, simS_)) message_ = "torque refused: clear the emergency stop first";
+  safety_.setTorque(on, simS_);
 }
 
 void SimulatedHand::emergencyStop() {
@@ -161,16 +161,9 @@ std::size_t SimulatedHand::takeSamples(std::vector<Sample>& out) {
 }
 
 void SimulatedHand::tick() {
-  Eigen::Vector2d desired = fixedTargetMm_;
-  if (targetFunction_) {
-    try {
-      desired = targetFunction_(simS_);
-    } catch (const std::exception& e) {
-      // No command this tick: the watchdog turns the torque off if it keeps failing.
-      desired.setConstant(std::nan(""));
-      message_ = std::string("target function failed: ") + e.what();
-    }
-  }
+  // A failing target function gives no command this tick: the watchdog turns the torque off if it
+  // keeps failing.
+  const Eigen::Vector2d desired = targets_.desiredAt(simS_, &message_);
   const Eigen::Vector2d command = safety_.limitCommand(simS_, desired);
   if (safety_.update(simS_)) {
     servo1_.setGoal(command.x());

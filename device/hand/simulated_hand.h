@@ -21,6 +21,7 @@
 #include <thread>
 
 #include "device/hand/hand.h"
+#include "device/hand/hand_targets.h"
 #include "device/hand/safety_limits.h"
 #include "device/sim/ball_simulator.h"
 #include "device/sim/servo_motion.h"
@@ -96,8 +97,7 @@ class SimulatedHand : public Hand {
   std::unique_ptr<BallSimulator> ball_;
   ServoMotion servo1_, servo2_;
   SafetyLimits safety_;
-  Eigen::Vector2d fixedTargetMm_{0, 0};
-  TargetFunction targetFunction_;
+  HandTargets targets_;
   long tick_ = 0;
   double simS_ = 0.0;
   bool imuSilent_ = false;

@@ -252,6 +252,7 @@ TEST_F(SerialHandSimTest, EmergencyStopTurnsTorqueOffUntilCleared) {
   hand.setTorque(true);
   std::this_thread::sleep_for(100ms);
   EXPECT_FALSE(hand.status().torqueOn);
+  EXPECT_EQ(hand.status().message, kTorqueRefusedMessage) << "the words every hand uses";
   hand.clearEmergencyStop();
   hand.setTorque(true);
   EXPECT_TRUE(waitFor([&] { return hand.status().torqueOn; }, 500ms));

@@ -4,6 +4,8 @@
 
 #include <stdexcept>
 
+#include "device/hand/safety_limits.h"
+
 namespace ballcloth::device {
 namespace {
 
@@ -141,7 +143,11 @@ TEST(ReplayHand, SpeedIsClampedAndEmergencyStopPauses) {
   EXPECT_FALSE(hand.status().torqueOn);
   hand.play();
   EXPECT_FALSE(hand.playing()) << "latched until cleared";
+  hand.setTorque(true);
+  EXPECT_FALSE(hand.status().torqueOn);
+  EXPECT_EQ(hand.status().message, kTorqueRefusedMessage) << "the words every hand uses";
   hand.clearEmergencyStop();
+  EXPECT_NE(hand.status().message, kTorqueRefusedMessage);
   hand.play();
   EXPECT_TRUE(hand.playing());
 }

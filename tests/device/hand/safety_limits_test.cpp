@@ -46,9 +46,12 @@ TEST(SafetyLimits, EmergencyStopLatchesUntilClearedAndReenabled) {
   EXPECT_FALSE(s.torqueOn());
   EXPECT_TRUE(s.emergencyStopped());
   EXPECT_EQ(s.trip(), SafetyTrip::kEmergencyStop);
+  EXPECT_NE(s.message(), kTorqueRefusedMessage) << "nothing was refused yet";
   EXPECT_FALSE(s.setTorque(true, 1.0)) << "torque must be refused while the stop is latched";
+  EXPECT_EQ(s.message(), kTorqueRefusedMessage);
   EXPECT_FALSE(s.update(1.0));
   s.clearEmergencyStop();
+  EXPECT_NE(s.message(), kTorqueRefusedMessage) << "the refusal ends with the stop";
   EXPECT_FALSE(s.torqueOn()) << "clearing the stop does not turn the torque back on by itself";
   EXPECT_FALSE(s.message().empty());
   EXPECT_TRUE(s.setTorque(true, 1.0));

@@ -81,6 +81,7 @@ TEST(SimulatedHand, EmergencyStopHoldsTheFingersUntilClearedAndReenabled) {
   EXPECT_EQ(samples.back().zMm, held) << "torque off: the fingertips do not move";
   hand.setTorque(true);
   EXPECT_FALSE(hand.status().torqueOn) << "refused while the stop is latched";
+  EXPECT_EQ(hand.status().message, kTorqueRefusedMessage);
   hand.clearEmergencyStop();
   hand.setTorque(true);
   samples = collectUntil(hand, hand.timeS() + 2.0);
