@@ -347,18 +347,34 @@ void ClothScene::setMessage(const std::string& text) {
   message_->SetVisibility(!text.empty());
 }
 
-void ClothScene::resetCamera() {
+void ClothScene::resetCamera(ViewPreset preset) {
   vtkCamera* cam = renderer_->GetActiveCamera();
   const Eigen::Vector3d focus = hasShape_ ? Eigen::Vector3d(0, 0, eq_.xG.z() * 0.5)
                                           : Eigen::Vector3d(0, 0, -20);
-  // From the front (the two moving fingers face -y) and steeply above: the ball hangs in the cloth
-  // below the fingertips, so a flatter view would show the front panel of the cloth, not the ball.
-  const double elev = 62.0 * M_PI / 180.0;
-  const Eigen::Vector3d dir(0.0, -std::cos(elev), std::sin(elev));
+  Eigen::Vector3d dir = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  switch (preset) {
+    case ViewPreset::kFront: {
+      // Steeply above: the ball hangs in the cloth below the fingertips, so a flatter view would
+      // show the front panel of the cloth, not the ball.
+      const double elev = 62.0 * M_PI / 180.0;
+      dir = Eigen::Vector3d(0.0, -std::cos(elev), std::sin(elev));
+      break;
+    }
+    case ViewPreset::kTop:
+      dir = Eigen::Vector3d::UnitZ();
+      up = Eigen::Vector3d::UnitY();
+      break;
+    case ViewPreset::kSide: {
+      const double elev = 20.0 * M_PI / 180.0;
+      dir = Eigen::Vector3d(std::cos(elev), 0.0, std::sin(elev));
+      break;
+    }
+  }
   const Eigen::Vector3d pos = focus + 400.0 * dir;
   cam->SetFocalPoint(focus.x(), focus.y(), focus.z());
   cam->SetPosition(pos.x(), pos.y(), pos.z());
-  cam->SetViewUp(0, 0, 1);
+  cam->SetViewUp(up.x(), up.y(), up.z());
   cam->SetViewAngle(30);
   if (hasShape_) {
     renderer_->ResetCamera();

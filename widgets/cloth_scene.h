@@ -69,8 +69,11 @@ class ClothScene {
   // A line of text over the view (status, "no equilibrium: ..."); empty hides it.
   void setMessage(const std::string& text);
 
-  // Camera looking at the ball from the front and above, the whole hand in view.
-  void resetCamera();
+  // Camera presets, each framing the whole hand: kFront looks from the front (the two moving
+  // fingers face -y) and steeply above, kTop straight down (x right, y up, as the XY plot),
+  // kSide from +x and a little above.
+  enum class ViewPreset { kFront, kTop, kSide };
+  void resetCamera(ViewPreset preset = ViewPreset::kFront);
   // Display coordinates (pixels, origin bottom-left) of a base-frame point; needs the renderer in a
   // window of known size.
   Eigen::Vector2d worldToDisplay(const Eigen::Vector3d& xMm) const;

@@ -24,7 +24,7 @@ void ClothView::setBallRadius(double radiusMm) {
 }
 
 void ClothView::setEquilibrium(const model::Equilibrium& eq) {
-  const bool first = !hasShape_ && eq.ok();
+  const bool first = !hasShape_ && eq.ok() && !cameraChosen_;
   if (eq.ok()) {
     eq_ = eq;
     hasShape_ = true;
@@ -73,8 +73,36 @@ ClothView::CameraPose ClothView::cameraPose() {
   return pose;
 }
 
-void ClothView::resetView() {
-  post([this] { scene_->resetCamera(); }, "camera-reset");
+void ClothView::setCameraPose(const CameraPose& pose) {
+  if ((pose.position - pose.focalPoint).norm() < 1e-9 || !pose.position.allFinite() ||
+      !pose.focalPoint.allFinite() || !(pose.viewUp.norm() > 0)) {
+    return;
+  }
+  cameraChosen_ = true;
+  post(
+      [this, pose] {
+        vtkCamera* cam = scene_->renderer()->GetActiveCamera();
+        cam->SetPosition(pose.position.data());
+        cam->SetFocalPoint(pose.focalPoint.data());
+        cam->SetViewUp(pose.viewUp.data());
+        cam->OrthogonalizeViewUp();
+        scene_->renderer()->ResetCameraClippingRange();
+      },
+      "camera");
+}
+
+void ClothView::resetView() { viewFromFront(); }
+
+void ClothView::viewFromFront() {
+  post([this] { scene_->resetCamera(ClothScene::ViewPreset::kFront); }, "camera");
+}
+
+void ClothView::viewFromTop() {
+  post([this] { scene_->resetCamera(ClothScene::ViewPreset::kTop); }, "camera");
+}
+
+void ClothView::viewFromSide() {
+  post([this] { scene_->resetCamera(ClothScene::ViewPreset::kSide); }, "camera");
 }
 
 bool ClothView::saveScreenshot(const QString& path) {

@@ -47,6 +47,9 @@ class ClothView : public VtkThreadHost {
     Eigen::Vector3d viewUp = Eigen::Vector3d::UnitZ();
   };
   CameraPose cameraPose();
+  // Puts the camera there (a saved view), also over the framing of the first shape. A pose that
+  // is not finite or has position == focal point is ignored.
+  void setCameraPose(const CameraPose& pose);
 
   // Pixel position in the widget (origin top-left, logical pixels) of a base-frame point, with the
   // camera of the newest frame; waits for the render thread (for tests and overlays, not per frame).
@@ -54,6 +57,10 @@ class ClothView : public VtkThreadHost {
 
  public slots:
   void resetView();
+  // The camera presets of ClothScene::ViewPreset, each framing the whole hand.
+  void viewFromFront();
+  void viewFromTop();
+  void viewFromSide();
   // Renders the view and saves it as PNG. Returns false (and leaves no file) when it cannot write.
   bool saveScreenshot(const QString& path);
 
@@ -61,6 +68,7 @@ class ClothView : public VtkThreadHost {
   std::unique_ptr<ClothScene> scene_;  // touched only on the render thread after construction
   model::Equilibrium eq_;
   bool hasShape_ = false;
+  bool cameraChosen_ = false;  // a saved pose was set: the first shape keeps it
 };
 
 }  // namespace ballcloth::widgets

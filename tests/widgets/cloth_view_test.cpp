@@ -218,6 +218,49 @@ TEST_F(ClothViewTest, MouseDragOrbitsTheCameraAndResetViewRestoresIt) {
   EXPECT_LT((view_.cameraPose().position - start).norm(), 1e-6);
 }
 
+TEST_F(ClothViewTest, TopViewLooksStraightDownWithYUp) {
+  const model::Equilibrium eq = solvedEquilibrium({0, 0});
+  view_.setEquilibrium(eq);
+  view_.viewFromTop();
+  render();
+  const ClothView::CameraPose pose = view_.cameraPose();
+  const Eigen::Vector3d look = (pose.focalPoint - pose.position).normalized();
+  EXPECT_NEAR(look.z(), -1.0, 1e-9);
+  EXPECT_NEAR(pose.viewUp.y(), 1.0, 1e-9);
+  // Seen from above, +x runs right and +y up the screen.
+  const QPointF c = view_.project(eq.xG);
+  EXPECT_GT(view_.project(eq.xG + Eigen::Vector3d(10, 0, 0)).x(), c.x() + 5);
+  EXPECT_LT(view_.project(eq.xG + Eigen::Vector3d(0, 10, 0)).y(), c.y() - 5);
+  // The ball fills the middle (its centre itself shows the lowest-point marker, drawn over it).
+  const QImage img = render();
+  img.save(QDir::tempPath() + "/ballcloth-widgets/cloth_view_top.png");
+  const QPointF off = view_.project(eq.xG + Eigen::Vector3d(15, 0, 0));
+  EXPECT_TRUE(isBall(img.pixel(off.toPoint()))) << std::hex << img.pixel(off.toPoint());
+  // The side view looks from +x: +y runs right.
+  view_.viewFromSide();
+  EXPECT_GT(view_.project(eq.xG + Eigen::Vector3d(0, 10, 0)).x(), view_.project(eq.xG).x() + 5);
+}
+
+TEST_F(ClothViewTest, ASavedCameraPoseComesBackAndSurvivesTheFirstShape) {
+  ClothView::CameraPose saved;
+  saved.position = {120, -260, 240};
+  saved.focalPoint = {0, 0, -40};
+  saved.viewUp = {0, 0, 1};
+  view_.setCameraPose(saved);
+  view_.setEquilibrium(solvedEquilibrium({0, 0}));  // would frame the camera if none was chosen
+  render();
+  const ClothView::CameraPose back = view_.cameraPose();
+  EXPECT_LT((back.position - saved.position).norm(), 1e-9);
+  EXPECT_LT((back.focalPoint - saved.focalPoint).norm(), 1e-9);
+  // VTK keeps the view-up orthogonal to the view direction.
+  EXPECT_NEAR(back.viewUp.dot(saved.focalPoint - saved.position), 0.0, 1e-9);
+  // A degenerate pose is ignored.
+  ClothView::CameraPose bad = saved;
+  bad.focalPoint = bad.position;
+  view_.setCameraPose(bad);
+  EXPECT_LT((view_.cameraPose().position - saved.position).norm(), 1e-9);
+}
+
 TEST_F(ClothViewTest, ScreenshotWritesAPngOfTheView) {
   view_.setEquilibrium(solvedEquilibrium({0, 0}));
   QTemporaryDir dir;
