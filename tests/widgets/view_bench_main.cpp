@@ -1,11 +1,12 @@
 // Frame-rate figures of the GUI's views: a 1280x800 window with the 3-D ClothView beside the orbit
-// plot and the time plots, fed like the live GUI: 200 Hz samples arrive, and each frame appends the
-// new batch to the plots, moves the ball to the next equilibrium of a spin input, rotates it and
-// updates the orbits, then repaints. Prints fps, frame-time percentiles and the longest frame.
+// plot and the time plots, fed like the live GUI: 200 Hz samples arrive, and every 20 ms (the GUI's
+// poll) the new batch is appended to the plots, the ball moves to the next equilibrium of a spin
+// input, rotates, the orbits grow, and the window repaints. Prints rates, time percentiles and the
+// longest poll.
 // Not a unit test: run under Xvfb, e.g.
 //   xvfb-run -a -s "-screen 0 1920x1080x24" ballcloth-view-bench [seconds [all|view|plots|gl|gl-view [scale [window.png]]]]
 // "view" and "plots" hide the other half of the window, to see what each costs. ClothView renders
-// on its own thread (VtkThreadHost), so "UI frames" count the UI thread's loop and "3-D frames" the
+// on its own thread (VtkThreadHost), so "UI polls" count the UI thread's loop and "3-D frames" the
 // render thread's. "gl" and "gl-view" host the same ClothScene in a VtkHost instead (QOpenGLWidget:
 // VTK renders inside paintGL on the UI thread and the window is composited through OpenGL), for
 // comparison. scale is the 3-D view's render scale (default 1); window.png saves the last frame.
@@ -13,6 +14,7 @@
 #include <QElapsedTimer>
 #include <QHBoxLayout>
 #include <QSplitter>
+#include <QThread>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -125,6 +127,7 @@ int main(int argc, char** argv) {
   clock.start();
   double fedS = 0.0;
   long samples = 0;
+  constexpr qint64 kPollNs = 20'000'000;
   while (clock.nsecsElapsed() * 1e-9 < seconds) {
     QElapsedTimer frame;
     frame.start();
@@ -172,6 +175,11 @@ int main(int argc, char** argv) {
     paintMs.push_back(frameMs.back() - updateMs.back());
     cpuMs.push_back(processCpuMs() - cpu0);
     renderMs.push_back(gl ? glHost->lastFrameMs() : view->lastFrameMs());
+    // The GUI polls the hand every 20 ms; keep handling events until the next poll is due.
+    while (frame.nsecsElapsed() < kPollNs) {
+      app.processEvents();
+      QThread::usleep(500);
+    }
   }
   const double total = clock.nsecsElapsed() * 1e-9;
   if (argc > 4 && !window.grab().save(QString::fromLocal8Bit(argv[4]))) {
@@ -182,14 +190,14 @@ int main(int argc, char** argv) {
               mode.c_str(), scale, shown->isVisible() ? shown->width() : 0,
               shown->isVisible() ? shown->height() : 0, right->isVisible() ? right->width() : 0,
               right->isVisible() ? right->height() : 0);
-  std::printf("UI frames %zu in %.2f s: %.1f fps; %ld samples fed (%.0f Hz)\n", frameMs.size(),
+  std::printf("UI polls %zu in %.2f s: %.1f per s; %ld samples fed (%.0f Hz)\n", frameMs.size(),
               total, frameMs.size() / total, samples, samples / total);
   if (view != nullptr) {
     std::printf("3-D frames on the render thread: %llu, %.1f fps (capped at %.0f)\n",
                 static_cast<unsigned long long>(view->framesRendered()),
                 view->framesRendered() / total, view->maxFps());
   }
-  std::printf("UI frame ms: p50 %.1f  p90 %.1f  p99 %.1f  max %.1f\n", percentile(frameMs, 0.5),
+  std::printf("UI work per poll (update + synchronous repaint) ms: p50 %.1f  p90 %.1f  p99 %.1f  max %.1f\n", percentile(frameMs, 0.5),
               percentile(frameMs, 0.9), percentile(frameMs, 0.99), percentile(frameMs, 1.0));
   std::printf("  of which data+scene update ms: p50 %.1f  p90 %.1f; repaint ms: p50 %.1f  p90 %.1f\n",
               percentile(updateMs, 0.5), percentile(updateMs, 0.9), percentile(paintMs, 0.5),
