@@ -29,6 +29,8 @@ std::optional<std::string> validateRequest(const SpinRequest& r) {
     m << "circle frequency f must be positive and finite, got " << r.fHz << " Hz";
   } else if (!std::isfinite(r.zLimitMm) || r.zLimitMm <= 0.0) {
     m << "travel limit must be positive and finite, got " << r.zLimitMm << " mm";
+  } else if (!std::isfinite(r.maxSpeedMmPerS) || r.maxSpeedMmPerS < 0.0) {
+    m << "speed limit must be >= 0 and finite (0: none), got " << r.maxSpeedMmPerS << " mm/s";
   } else if (!r.B.allFinite() || std::abs(r.B.determinant()) < 1e-9) {
     m << "matrix B must be finite and invertible, got det(B) = " << r.B.determinant();
   } else {
@@ -90,6 +92,7 @@ SpinPlan planSpin(const SpinRequest& request) {
     plan.phaseRad(i) = phase;
   }
   plan.PMm = plan.amplitudeMm.maxCoeff();
+  plan.peakSpeedMmPerS = kTwoPi * f * plan.PMm;
 
   // Travel: P = (R / k) rowNorm sqrt(w^2 + 2w) <= zLimit  <=>  w <= sqrt(1 + c^2) - 1.
   const double c = request.k * request.zLimitMm / (R * maxInverseRowNorm(request.B));
@@ -121,10 +124,14 @@ SpinPlan planSpin(const SpinRequest& request) {
   w.CMm = C;
   w.limitMm = kLinearMapRangeMm;
   w.dthetaDeg = plan.dthetaRadPerCycle * 180.0 / kPi;
+  w.speedMmPerS = plan.peakSpeedMmPerS;
+  w.maxSpeedMmPerS = request.maxSpeedMmPerS;
   for (const auto& [applies, code] :
        {std::pair{!plan.fits, SpinWarningCode::kExceedsTravel},
         std::pair{C > kLinearMapRangeMm, SpinWarningCode::kBeyondLinearMap},
-        std::pair{plan.dthetaRadPerCycle >= kPi, SpinWarningCode::kAmbiguousCycle}}) {
+        std::pair{plan.dthetaRadPerCycle >= kPi, SpinWarningCode::kAmbiguousCycle},
+        std::pair{request.maxSpeedMmPerS > 0.0 && plan.peakSpeedMmPerS > request.maxSpeedMmPerS,
+                  SpinWarningCode::kExceedsSpeed}}) {
     if (!applies) continue;
     w.code = code;
     plan.warnings.push_back(w);
@@ -149,6 +156,11 @@ std::string describe(const SpinWarning& w) {
       m << "the ball turns " << w.dthetaDeg
         << " deg per cycle, 180 deg or more: the net rotation of one cycle cannot tell the spin's "
            "size or sign; raise f";
+      break;
+    case SpinWarningCode::kExceedsSpeed:
+      m << "the fingers must move at up to " << w.speedMmPerS << " mm/s at f = " << w.fHz
+        << " Hz, faster than the hand's limit of " << w.maxSpeedMmPerS
+        << " mm/s: the hand slows them, the circle shrinks and the spin falls short";
       break;
   }
   return m.str();

@@ -38,6 +38,10 @@ struct SpinRequest {
   double omegaDegPerS = 0.0;     // target spin about the vertical, counter-clockwise, >= 0
   double fHz = 0.5;              // revolutions of the contact point per second
   double zLimitMm = 20.0;        // anchor travel |z_i| <= zLimit
+  // The hand's command speed limit (device SafetyConfig::maxSpeedMmPerS); a plan whose fingers
+  // must move faster is slowed by the hand, its circle shrinks and the spin falls short. 0: no
+  // check.
+  double maxSpeedMmPerS = 100.0;
 };
 
 // One point of the (P, f) trade-off for the requested omega.
@@ -52,11 +56,12 @@ enum class SpinWarningCode {
   kExceedsTravel,     // P = PMm > zLimitMm at fHz; for omegaDegPerS, f >= fMinHz fits
   kBeyondLinearMap,   // C = CMm beyond the ~limitMm where the linear map holds
   kAmbiguousCycle,    // the ball turns dthetaDeg >= 180 deg per cycle
+  kExceedsSpeed,      // the fingers must move at speedMmPerS > maxSpeedMmPerS at fHz
 };
 
 inline constexpr SpinWarningCode kAllSpinWarningCodes[] = {
     SpinWarningCode::kExceedsTravel, SpinWarningCode::kBeyondLinearMap,
-    SpinWarningCode::kAmbiguousCycle};
+    SpinWarningCode::kAmbiguousCycle, SpinWarningCode::kExceedsSpeed};
 
 struct SpinWarning {
   SpinWarningCode code = SpinWarningCode::kExceedsTravel;
@@ -68,6 +73,8 @@ struct SpinWarning {
   double CMm = 0.0;
   double limitMm = 0.0;
   double dthetaDeg = 0.0;
+  double speedMmPerS = 0.0;
+  double maxSpeedMmPerS = 0.0;
 };
 
 // E.g. "C = 11.9 mm is beyond the ~10 mm where the linear map holds; ...".
@@ -86,6 +93,7 @@ struct SpinPlan {
   Eigen::Vector2d amplitudeMm{0.0, 0.0};  // P_1, P_2
   Eigen::Vector2d phaseRad{0.0, 0.0};     // phase_1, phase_2 in [0, 2 pi)
   double PMm = 0.0;                       // max(P_1, P_2); = P_1 = P_2 for the ideal B
+  double peakSpeedMmPerS = 0.0;           // 2 pi f P, the fastest finger's peak speed
 
   // Travel check.
   bool fits = false;

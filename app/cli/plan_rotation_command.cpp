@@ -108,6 +108,8 @@ nlohmann::json planJson(const model::SpinPlan& p, const model::SpinEvaluation& s
       {"travel",
        {{"fits", p.fits},
         {"z_limit_mm", p.request.zLimitMm},
+        {"peak_speed_mm_s", p.peakSpeedMmPerS},
+        {"speed_limit_mm_s", p.request.maxSpeedMmPerS},
         {"f_min_hz", p.fMinHz},
         {"tradeoff", tradeoff}}},
       {"warnings", warningTexts(p)},
@@ -143,6 +145,8 @@ void printPlan(std::ostream& out, const model::SpinPlan& p, const model::SpinEva
       << p.phaseRad(1) * kDegPerRad << " deg)\n";
   out << "  travel |z| <= " << r.zLimitMm << " mm: " << (p.fits ? "fits" : "DOES NOT FIT")
       << "; lowest f for this spin " << p.fMinHz << " Hz\n"
+      << "  peak finger speed     " << p.peakSpeedMmPerS << " mm/s (hand limit "
+      << r.maxSpeedMmPerS << " mm/s)\n"
       << "  trade-off (f Hz -> P mm):";
   for (const model::TradeoffPoint& t : p.tradeoff) {
     out << "  " << t.fHz << " -> " << t.PMm << (t.fits ? "" : " (too far)");
@@ -173,6 +177,9 @@ void addPlanRotationCommand(CLI::App& app, Action& action) {
   sub->add_option("--f", opts->request.fHz, "revolutions of the contact circle per second, Hz")
       ->capture_default_str();
   sub->add_option("--z-limit", opts->request.zLimitMm, "fingertip travel limit |z|, mm")
+      ->capture_default_str();
+  sub->add_option("--speed-limit", opts->request.maxSpeedMmPerS,
+                  "the hand's fingertip speed limit, mm/s (0: no check)")
       ->capture_default_str();
   sub->add_option(
          "--cycles", opts->cycles,

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -179,6 +180,8 @@ TEST(SpinPlan, EveryWarningCodeHasItsEnglishText) {
   w.CMm = 11.9;
   w.limitMm = 10;
   w.dthetaDeg = 200;
+  w.speedMmPerS = 132.2;
+  w.maxSpeedMmPerS = 100;
   for (SpinWarningCode code : kAllSpinWarningCodes) {
     w.code = code;
     EXPECT_FALSE(describe(w).empty());
@@ -195,6 +198,40 @@ TEST(SpinPlan, EveryWarningCodeHasItsEnglishText) {
   EXPECT_EQ(describe(w),
             "the ball turns 200 deg per cycle, 180 deg or more: the net rotation of one cycle "
             "cannot tell the spin's size or sign; raise f");
+  w.code = SpinWarningCode::kExceedsSpeed;
+  EXPECT_EQ(describe(w),
+            "the fingers must move at up to 132.2 mm/s at f = 0.3 Hz, faster than the hand's limit "
+            "of 100 mm/s: the hand slows them, the circle shrinks and the spin falls short");
+}
+
+// The peak finger speed against a central difference of the planned input, and the warning when
+// it exceeds the hand's limit (30 deg/s at 1.1 Hz: the run, slowed by the 100 mm/s limit).
+TEST(SpinPlan, ChecksThePeakFingerSpeed) {
+  SpinRequest r = bench(30.0, 1.1);
+  r.k = 0.72;  // the bench's fitted gain
+  const SpinPlan p = planSpin(r);
+  ASSERT_TRUE(p.ok);
+  double fastest = 0.0;
+  const double h = 1e-6;
+  for (int i = 0; i < 20000; ++i) {
+    const double t = i / (20000 * 1.1);
+    const Eigen::Vector2d v = (p.inputAt(t + h) - p.inputAt(t - h)) / (2 * h);
+    fastest = std::max(fastest, v.cwiseAbs().maxCoeff());
+  }
+  EXPECT_NEAR(p.peakSpeedMmPerS, fastest, 1e-4 * fastest);
+  const auto speedWarning = [](const SpinPlan& plan) {
+    return std::count_if(plan.warnings.begin(), plan.warnings.end(), [](const SpinWarning& w) {
+      return w.code == SpinWarningCode::kExceedsSpeed;
+    });
+  };
+  ASSERT_GT(p.peakSpeedMmPerS, 100.0);
+  EXPECT_EQ(speedWarning(p), 1);
+  r.maxSpeedMmPerS = 0.0;  // no check
+  EXPECT_EQ(speedWarning(planSpin(r)), 0);
+  r.maxSpeedMmPerS = 1.01 * p.peakSpeedMmPerS;
+  EXPECT_EQ(speedWarning(planSpin(r)), 0);
+  r.maxSpeedMmPerS = -1.0;
+  EXPECT_FALSE(planSpin(r).ok);
 }
 
 TEST(SpinPlan, BadInputGetsAClearError) {
