@@ -115,6 +115,11 @@ QString ModelText::spinWarning(const model::SpinWarning& w) {
                  "the ball turns %1° per cycle, 180° or more: the net rotation of one cycle cannot "
                  "tell the spin's size or sign; raise f")
           .arg(n(w.dthetaDeg));
+    case model::SpinWarningCode::kExceedsSpeed:
+      return tr(
+                 "the fingers must move at up to %1 mm/s at f = %2 Hz, faster than the hand's limit "
+                 "of %3 mm/s: the hand slows them, the circle shrinks and the spin falls short")
+          .arg(n(w.speedMmPerS), n(w.fHz), n(w.maxSpeedMmPerS));
   }
   return tr("unknown warning");
 }
@@ -137,6 +142,48 @@ QString ModelText::fitStatus(const model::LinearFit& fit) {
       return tr("Fit cancelled; the previous k and B stay in use.");
   }
   return tr("unknown fit status");
+}
+
+QString ModelText::exactInverse(const model::ExactInverse& inverse) {
+  using model::ExactInverseStatus;
+  switch (inverse.status) {
+    case ExactInverseStatus::kOk:
+      return {};
+    case ExactInverseStatus::kNotFinite:
+      return tr("the target is not finite");
+    case ExactInverseStatus::kBadStart:
+      return tr("no usable start (linear map or equilibrium)");
+    case ExactInverseStatus::kNoEquilibrium:
+      return tr("no equilibrium near the linear inverse: %1")
+          .arg(noEquilibrium(inverse.equilibrium.why));
+    case ExactInverseStatus::kSingular:
+      return tr("the equilibrium map is singular at u = %1").arg(point(inverse.u));
+    case ExactInverseStatus::kOutOfReach:
+      return tr("out of reach: the closest equilibrium found is %1 mm off").arg(number(inverse.missMm));
+    case ExactInverseStatus::kNoConvergence:
+      return tr("Newton's method did not converge (%1 mm off)").arg(number(inverse.missMm));
+  }
+  return tr("unknown failure");
+}
+
+QString ModelText::exactPlan(const model::ExactPlan& plan) {
+  using model::ExactPlanStatus;
+  switch (plan.status) {
+    case ExactPlanStatus::kOk:
+      return {};
+    case ExactPlanStatus::kInvalidInput:
+      return tr("the plan's inputs are not usable");
+    case ExactPlanStatus::kNotPeriodic:
+      return tr("the orbit never repeats, so no period can be sampled");
+    case ExactPlanStatus::kInverseFailed:
+      return tr("no exact inverse at t = %1 s, Xcr = %2: %3")
+          .arg(number(plan.failedTS), point(plan.failedXcMm), exactInverse(plan.inverse));
+    case ExactPlanStatus::kInterpolationOff:
+      return tr("between its %1 points the input misses the orbit by up to %2 mm: use more points")
+          .arg(plan.report.points)
+          .arg(number(plan.report.maxContactErrorMm));
+  }
+  return tr("unknown failure");
 }
 
 }  // namespace ballcloth::widgets

@@ -10,6 +10,7 @@
 
 #include "model/equilibrium.h"
 #include "model/equilibrium_reason.h"
+#include "model/exact_input_plan.h"
 #include "model/linear_map.h"
 #include "model/spin_plan.h"
 
@@ -27,6 +28,9 @@ class ModelText {
   static QString spinWarning(const model::SpinWarning& w);
   // Why a fit did not succeed (cancelled, too few inputs, ...); "" for a good fit.
   static QString fitStatus(const model::LinearFit& fit);
+  // Why an exact-inverse plan failed; "" for a good one.
+  static QString exactPlan(const model::ExactPlan& plan);
+  static QString exactInverse(const model::ExactInverse& inverse);
   // A number as the model's English texts write it: 6 significant digits.
   static QString number(double v);
 };

@@ -1,5 +1,6 @@
 #include "widgets/spin_panel.h"
 
+#include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QEvent>
 #include <QFormLayout>
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "widgets/background_tasks.h"
 #include "widgets/model_text.h"
 
 namespace ballcloth::widgets {
@@ -48,10 +50,14 @@ SpinPanel::SpinPanel(QWidget* parent) : QWidget(parent) {
   warning_->setObjectName(QStringLiteral("spinWarning"));
   useFMin_ = new QPushButton(this);
   useFMin_->setObjectName(QStringLiteral("useSuggestedF"));
+  exactBox_ = new QCheckBox(this);
+  exactBox_->setObjectName(QStringLiteral("exactInverse"));
+  tasks_ = new BackgroundTasks(this);
 
   auto* form = new QFormLayout(this);
   form->addRow(omegaLabel_, omega_);
   form->addRow(fLabel_, f_);
+  form->addRow(exactBox_);
   form->addRow(result_);
   form->addRow(warning_);
   form->addRow(useFMin_);
@@ -59,6 +65,7 @@ SpinPanel::SpinPanel(QWidget* parent) : QWidget(parent) {
   connect(omega_, &QDoubleSpinBox::valueChanged, this, &SpinPanel::replan);
   connect(f_, &QDoubleSpinBox::valueChanged, this, &SpinPanel::replan);
   connect(useFMin_, &QPushButton::clicked, this, &SpinPanel::useLowestFittingF);
+  connect(exactBox_, &QCheckBox::toggled, this, &SpinPanel::replan);
 
   retranslate();
   replan();
@@ -74,6 +81,30 @@ void SpinPanel::setLinearMap(const model::LinearMap& map, double RMm) {
 void SpinPanel::setTravelMm(double zLimitMm) {
   request_.zLimitMm = zLimitMm;
   replan();
+}
+
+void SpinPanel::setParams(const model::Params& p) {
+  params_ = p;
+  request_.R = p.R;
+  replan();
+}
+
+void SpinPanel::setSpeedLimitMmPerS(double v) {
+  request_.maxSpeedMmPerS = v;
+  replan();
+}
+
+bool SpinPanel::exactInverse() const { return exactBox_->isChecked(); }
+
+void SpinPanel::setExactInverse(bool on) { exactBox_->setChecked(on); }
+
+device::RunPlan SpinPanel::runPlan() const {
+  device::RunPlan p;
+  p.kind = device::PlanKind::kSpin;
+  p.spinDegPerS = request_.omegaDegPerS;
+  p.fHz = request_.fHz;
+  p.inverse = exactInverse() ? device::InverseKind::kExact : device::InverseKind::kLinear;
+  return p;
 }
 
 void SpinPanel::setTarget(double omegaDegPerS, double fHz) {
@@ -102,8 +133,38 @@ void SpinPanel::replan() {
     plan_ = model::SpinPlan{};
     plan_.request = request_;
   }
+  exact_.reset();
+  if (exactInverse() && plan_.ok) planExact();
   showPlan();
   emit planChanged(plan_);
+}
+
+void SpinPanel::planExact() {
+  if (exactRunning_) {
+    exactPending_ = true;  // the running plan is for an older request
+    return;
+  }
+  exactRunning_ = true;
+  exactPending_ = false;
+  model::Params params = params_;
+  params.R = request_.R;
+  tasks_->run(
+      [orbit = plan_.orbit(), map = model::LinearMap{request_.k, request_.B}, params,
+       zLimit = request_.zLimitMm] {
+        return model::planExactInput(orbit, map, params, zLimit);
+      },
+      [this](model::ExactPlan result) {
+        exactRunning_ = false;
+        if (exactPending_ || !exactInverse() || !plan_.ok) {
+          exactPending_ = false;
+          if (exactInverse() && plan_.ok) planExact();
+          showPlan();
+          return;
+        }
+        exact_ = std::move(result);
+        showPlan();
+        emit planChanged(plan_);
+      });
 }
 
 void SpinPanel::showPlan() {
@@ -132,11 +193,26 @@ void SpinPanel::showPlan() {
   html += row(tr("Predicted angle per cycle"),
               tr("%1°").arg(plan_.dthetaRadPerCycle * kDegPerRad, 0, 'f', 2));
   html += row(tr("Axis tilt from vertical"), tr("%1°").arg(plan_.axisTiltRad * kDegPerRad, 0, 'f', 2));
+  html += row(tr("Peak finger speed"), tr("%1 mm/s").arg(plan_.peakSpeedMmPerS, 0, 'f', 0));
+  if (exactInverse()) html += exactRows();
   html += QStringLiteral("</table>");
   result_->setText(html);
 
   QStringList warnings;
-  for (const model::SpinWarning& w : plan_.warnings) warnings << ModelText::spinWarning(w);
+  for (const model::SpinWarning& w : plan_.warnings) {
+    // The exact inverse is the answer to the linear map's limited range.
+    if (exactInverse() && w.code == model::SpinWarningCode::kBeyondLinearMap) continue;
+    warnings << ModelText::spinWarning(w);
+  }
+  if (exactInverse() && exact_) {
+    if (!exact_->ok) {
+      warnings << tr("Exact inverse: %1").arg(ModelText::exactPlan(*exact_));
+    } else if (!exact_->plan->fits()) {
+      warnings << tr("The exact input reaches %1 mm, beyond the travel of ±%2 mm.")
+                      .arg(exact_->plan->peakMm().maxCoeff(), 0, 'f', 2)
+                      .arg(request_.zLimitMm, 0, 'f', 1);
+    }
+  }
   if (!plan_.fits) {
     // planSpin's warnings already say by how much P exceeds the travel; add it only if not.
     if (warnings.isEmpty()) {
@@ -153,7 +229,27 @@ void SpinPanel::showPlan() {
   warning_->setText(warnings.join(QLatin1Char('\n')));
 }
 
+QString SpinPanel::exactRows() const {
+  const auto row = [](const QString& name, const QString& value) {
+    return QStringLiteral("<tr><td>%1</td><td align=right>&nbsp;%2</td></tr>").arg(name, value);
+  };
+  if (!exact_) return row(tr("Exact inverse"), tr("planning…"));
+  if (!exact_->ok) return row(tr("Exact inverse"), tr("failed"));
+  const model::ExactPlanReport& r = exact_->report;
+  return row(tr("Exact input peaks z1, z2"), tr("%1, %2 mm")
+                                                 .arg(exact_->plan->peakMm()[0], 0, 'f', 2)
+                                                 .arg(exact_->plan->peakMm()[1], 0, 'f', 2)) +
+         row(tr("Linear input would miss the circle by"),
+             tr("%1 mm").arg(r.linearContactErrorMm, 0, 'f', 2)) +
+         row(tr("Interpolation error (%1 points)").arg(r.points),
+             tr("%1 µm").arg(r.maxContactErrorMm * 1e3, 0, 'g', 2));
+}
+
 void SpinPanel::retranslate() {
+  exactBox_->setText(tr("Exact inverse"));
+  exactBox_->setToolTip(
+      tr("Plan the fingertip input through the exact equilibrium model instead of the linear map "
+         "(better beyond C ≈ 10 mm)"));
   omegaLabel_->setText(tr("Target spin rate"));
   fLabel_->setText(tr("Contact frequency f"));
   omega_->setToolTip(tr("Counter-clockwise spin about the vertical, seen from above"));

@@ -1,19 +1,30 @@
 // Spin mode: the operator asks for a spin rate about the vertical and a contact frequency f; the
 // panel shows the circle-based plan of docs/model.md section 6 (C, the finger amplitude P and
 // phases, the predicted angle per cycle, the axis tilt), warns when P exceeds the travel and offers
-// the lowest f that fits. Planning is closed-form, so it runs on every edit.
+// the lowest f that fits. Planning is closed-form, so it runs on every edit. With "Exact inverse"
+// checked the input is also planned through the exact inverse of the equilibrium map
+// (model/exact_input_plan.h, ~10-25 ms at N = 256) on a background thread: the panel shows the
+// exact input's peaks and how far the linear input would miss the circle, and runPlan() asks for
+// the exact inverse.
 #pragma once
 
 #include <QWidget>
+#include <optional>
 
+#include "device/run/run_plan.h"
+#include "model/exact_input_plan.h"
 #include "model/linear_map.h"
+#include "model/params.h"
 #include "model/spin_plan.h"
 
+class QCheckBox;
 class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
 
 namespace ballcloth::widgets {
+
+class BackgroundTasks;
 
 class SpinPanel : public QWidget {
   Q_OBJECT
@@ -25,6 +36,18 @@ class SpinPanel : public QWidget {
   // is set the panel says that it waits for the fit.
   void setLinearMap(const model::LinearMap& map, double RMm);
   void setTravelMm(double zLimitMm);
+  // The whole geometry, for the exact inverse (its R replaces the one of setLinearMap).
+  void setParams(const model::Params& p);
+  // The hand's fingertip speed limit (device::SafetyConfig::maxSpeedMmPerS), 0 for none.
+  void setSpeedLimitMmPerS(double v);
+
+  bool exactInverse() const;
+  void setExactInverse(bool on);
+  // The exact plan for the current request, once computed (empty while planning, when unchecked).
+  const std::optional<model::ExactPlan>& exactPlan() const { return exact_; }
+  bool exactPlanning() const { return exactRunning_; }
+  // What a run of this panel's spin is: rate, f and the inverse chosen.
+  device::RunPlan runPlan() const;
 
   void setTarget(double omegaDegPerS, double fHz);
   const model::SpinPlan& plan() const { return plan_; }
@@ -42,7 +65,9 @@ class SpinPanel : public QWidget {
 
  private:
   void replan();
+  void planExact();
   void showPlan();
+  QString exactRows() const;
   void retranslate();
 
   QDoubleSpinBox* omega_ = nullptr;
@@ -52,9 +77,15 @@ class SpinPanel : public QWidget {
   QLabel* result_ = nullptr;
   QLabel* warning_ = nullptr;
   QPushButton* useFMin_ = nullptr;
+  QCheckBox* exactBox_ = nullptr;
+  BackgroundTasks* tasks_ = nullptr;
 
   model::SpinRequest request_;
   model::SpinPlan plan_;
+  model::Params params_;
+  std::optional<model::ExactPlan> exact_;
+  bool exactRunning_ = false;
+  bool exactPending_ = false;  // the request changed while the exact plan ran
 };
 
 }  // namespace ballcloth::widgets
