@@ -11,10 +11,14 @@
 //     and IMU watchdogs), sends both goals in one SYNC WRITE and reads both positions in one SYNC
 //     READ; it switches torque as the safety layer decides.
 // Each link is watched: a transport error, or silence (IMU: no valid frame for imuTimeoutS, or 2.5
-// output periods at low rates; servos: no valid reply for servoTimeoutS), marks it kLost in HandStatus with a message, closes it and retries
-// opening every reconnectIntervalS; a link that comes back is kUp again. Losing either link latches
-// the torque off (the servo link: because the hand no longer knows what the servos do); the
-// operator turns it back on with setTorque(true).
+// output periods at low rates; servos: no valid reply for servoTimeoutS), marks it kLost in
+// HandStatus with a message, closes it and retries opening every reconnectIntervalS; a link that
+// comes back is kUp again. Losing either link latches the torque off (the servo link: because the
+// hand no longer knows what the servos do); the operator turns it back on with setTorque(true).
+//
+// Files: this class's lifecycle, commands and status in serial_hand.cpp, its two threads in
+// serial_hand_servo_loop.cpp and serial_hand_imu_loop.cpp, the links they drive in
+// serial_servo_link.h and serial_imu_link.h.
 #pragma once
 
 #include <atomic>
@@ -28,12 +32,15 @@
 
 #include "device/dynamixel/fingertip_calibration.h"
 #include "device/hand/hand.h"
-#include "device/hand/hand_targets.h"
 #include "device/hand/hand_factory.h"
+#include "device/hand/hand_targets.h"
 #include "device/hand/safety_limits.h"
 #include "device/transport/transport.h"
 
 namespace ballcloth::device {
+
+class SerialServoLink;
+class SerialImuLink;
 
 struct SerialHandOptions {
   SerialHandPorts ports;
@@ -85,9 +92,9 @@ class SerialHand : public Hand {
   int imuBaud() const { return imuBaud_.load(); }
 
  private:
-  class ServoLink;
-  class ImuLink;
-
+  // "servo bus on /dev/ttyUSB0: <detail>".
+  static std::string portMessage(const char* what, const std::string& path,
+                                 const std::string& detail);
   void servoLoop();
   void imuLoop();
   void servoTick(double nowS);
@@ -96,8 +103,8 @@ class SerialHand : public Hand {
 
   SerialHandOptions options_;
   std::chrono::steady_clock::time_point epoch_;
-  std::unique_ptr<ServoLink> servo_;
-  std::unique_ptr<ImuLink> imu_;
+  std::unique_ptr<SerialServoLink> servo_;
+  std::unique_ptr<SerialImuLink> imu_;
   std::thread servoThread_;
   std::thread imuThread_;
   std::atomic<bool> stop_{false};
