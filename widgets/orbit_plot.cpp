@@ -15,6 +15,7 @@ namespace {
 const QColor kReference(30, 150, 60);
 const QColor kMeasured(200, 50, 170);
 constexpr double kMinSpanMm = 10.0;
+constexpr double kMinDataSide = 100.0;  // px
 }  // namespace
 
 OrbitPlot::OrbitPlot(QWidget* parent) : QWidget(parent) {
@@ -115,18 +116,34 @@ void OrbitPlot::setZoom(double factor) {
   update();
 }
 
+QString OrbitPlot::shownTitle() const {
+  const QString title = tr("Contact point orbit");
+  return paused_ ? title + tr(" (paused)") : title;
+}
+
+std::vector<LegendEntry> OrbitPlot::legendEntries() const {
+  return {{tr("reference Xcr"), kReference}, {tr("measured Xce"), kMeasured}};
+}
+
+PlotLayout OrbitPlot::plotLayout() const {
+  // Equal scales: the data area is the largest square, centred, under the header.
+  return layoutPlot(rect(), font(), shownTitle(), legendEntries(), {.square = true});
+}
+
+QSize OrbitPlot::minimumSizeHint() const {
+  return {200, static_cast<int>(std::ceil(minimumPlotWidgetHeight(font(), kMinDataSide)))};
+}
+
 void OrbitPlot::paintEvent(QPaintEvent*) {
   QPainter p(this);
   p.fillRect(rect(), palette().window());
-  const QFontMetricsF fm(font());
-  QRectF area = plotAreaFor(rect(), fm);
-  // Equal scales: a square plot area centred in the space available.
-  const double side = std::min(area.width(), area.height());
-  area = QRectF(area.left() + (area.width() - side) / 2, area.top(), side, side);
+  const std::vector<LegendEntry> legend = legendEntries();
+  const QString title = shownTitle();
+  const PlotLayout layout = layoutPlot(rect(), font(), title, legend, {.square = true});
+  const QRectF& area = layout.plot;
   const AxisRange r = range();
-  QString title = tr("Contact point orbit");
-  if (paused_) title += tr(" (paused)");
-  drawAxes(p, area, r, r, title, tr("Xc (mm)"), tr("Yc (mm)"));
+  drawAxes(p, area, r, r, QString(), tr("Xc (mm)"), tr("Yc (mm)"));
+  drawPlotHeader(p, layout, title, legend);
 
   p.setClipRect(area);
   p.setRenderHint(QPainter::Antialiasing, true);
@@ -136,7 +153,8 @@ void OrbitPlot::paintEvent(QPaintEvent*) {
   };
   const double end = viewEnd();
   const auto first = firstVisible();
-  // Each segment's alpha falls linearly with its age over the tail, so the newest motion stands out.
+  // Each segment's alpha falls linearly with its age over the tail, so the newest motion stands
+  // out.
   auto drawTail = [&](const QColor& base, Eigen::Vector2d PlotSample::*field, double width) {
     const Eigen::Vector2d* prev = nullptr;
     const PlotSample* last = nullptr;
@@ -163,18 +181,6 @@ void OrbitPlot::paintEvent(QPaintEvent*) {
   };
   drawTail(kReference, &PlotSample::XcrMm, 2.0);
   drawTail(kMeasured, &PlotSample::XceMm, 2.0);
-
-  p.setClipping(false);
-  const double y = area.top() + fm.ascent() + 4;
-  double x = area.left() + 8;
-  for (const auto& [name, color] : {std::pair{tr("reference Xcr"), kReference},
-                                    std::pair{tr("measured Xce"), kMeasured}}) {
-    p.setPen(QPen(color, 2.5));
-    p.drawLine(QPointF(x, y - fm.ascent() / 3), QPointF(x + 18, y - fm.ascent() / 3));
-    p.setPen(palette().color(QPalette::Text));
-    p.drawText(QPointF(x + 22, y), name);
-    x += 34 + fm.horizontalAdvance(name);
-  }
 }
 
 void OrbitPlot::wheelEvent(QWheelEvent* event) {

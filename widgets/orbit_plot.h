@@ -7,6 +7,7 @@
 #include <QWidget>
 #include <deque>
 #include <span>
+#include <vector>
 
 #include "widgets/plot_axes.h"
 #include "widgets/plot_sample.h"
@@ -36,8 +37,13 @@ class OrbitPlot : public QWidget {
   // Visible tail as rows t_s, Xcr_mm, Ycr_mm, Xce_mm, Yce_mm; empty string on success.
   QString exportCsv(const QString& path) const;
 
+  // Where the title, legend and the square data area go at the current size.
+  PlotLayout plotLayout() const;
+  // The legend's entries: reference Xcr, then measured Xce.
+  std::vector<LegendEntry> legendEntries() const;
+
   QSize sizeHint() const override { return {360, 360}; }
-  QSize minimumSizeHint() const override { return {200, 200}; }
+  QSize minimumSizeHint() const override;
 
  public slots:
   void setPaused(bool paused);
@@ -54,6 +60,7 @@ class OrbitPlot : public QWidget {
  private:
   std::deque<PlotSample>::const_iterator firstVisible() const;
   double viewEnd() const;
+  QString shownTitle() const;
 
   std::deque<PlotSample> samples_;
   double tailS_ = 3.0;

@@ -15,6 +15,10 @@ namespace ballcloth::widgets {
 namespace {
 constexpr double kMinWindowS = 0.5;
 constexpr double kMaxWindowS = 300.0;
+// Data heights (px) at the minimum and the preferred size: four plots and the orbit plot must
+// share a 640 px screen with the menu and status bars.
+constexpr double kMinDataHeight = 40.0;
+constexpr double kPreferredDataHeight = 110.0;
 }  // namespace
 
 TimePlot::TimePlot(const QString& title, const QString& yLabel, std::vector<PlotChannel> channels,
@@ -142,15 +146,49 @@ void TimePlot::setViewEnd(double endS) {
   emit viewEndChanged(endS);
 }
 
+void TimePlot::setTimeAxisLabelsShown(bool shown) {
+  if (shown == timeLabels_) return;
+  timeLabels_ = shown;
+  updateGeometry();
+  update();
+}
+
+QString TimePlot::shownTitle() const { return paused_ ? title_ + tr(" (paused)") : title_; }
+
+std::vector<LegendEntry> TimePlot::legendEntries() const {
+  std::vector<LegendEntry> entries;
+  for (const PlotChannel& c : channels_) entries.push_back({c.name, c.color, c.style});
+  return entries;
+}
+
+PlotLayout TimePlot::plotLayout() const {
+  return layoutPlot(rect(), font(), shownTitle(), legendEntries(), {.xTickLabels = timeLabels_});
+}
+
+QSize TimePlot::sizeHint() const {
+  const double h =
+      minimumPlotWidgetHeight(font(), kPreferredDataHeight, {.xTickLabels = timeLabels_});
+  return {480, static_cast<int>(std::ceil(h))};
+}
+
+QSize TimePlot::minimumSizeHint() const {
+  const double h = minimumPlotWidgetHeight(font(), kMinDataHeight, {.xTickLabels = timeLabels_});
+  return {240, static_cast<int>(std::ceil(h))};
+}
+
 void TimePlot::paintEvent(QPaintEvent*) {
   QPainter p(this);
   p.fillRect(rect(), palette().window());
-  const QRectF area = plotAreaFor(rect(), QFontMetricsF(font()));
+  const std::vector<LegendEntry> legend = legendEntries();
+  const QString title = shownTitle();
+  const PlotLayout layout = layoutPlot(rect(), font(), title, legend, {.xTickLabels = timeLabels_});
+  const QRectF& area = layout.plot;
   const AxisRange tw = visibleTimeRange();
   const AxisRange yr = visibleValueRange();
-  QString title = title_;
-  if (paused_) title += tr(" (paused)");
-  drawAxes(p, area, tw, yr, title, tr("t (s)"), yLabel_);
+  AxesStyle style;
+  style.xTickLabels = timeLabels_;
+  drawAxes(p, area, tw, yr, QString(), tr("t (s)"), yLabel_, style);
+  drawPlotHeader(p, layout, title, legend, style);
 
   p.setClipRect(area);
   p.setRenderHint(QPainter::Antialiasing, true);
@@ -202,27 +240,6 @@ void TimePlot::paintEvent(QPaintEvent*) {
     p.setPen(QPen(channels_[c].color, 1.6, channels_[c].style));
     p.drawPath(path);
   }
-
-  // Legend, top right inside the plot, on a translucent box so curves under it stay readable.
-  p.setClipping(false);
-  const QFontMetricsF fm(font());
-  double legendWidth = 6;
-  for (const auto& ch : channels_) legendWidth += fm.horizontalAdvance(ch.name) + 34;
-  p.setPen(Qt::NoPen);
-  p.setBrush(QColor(255, 255, 255, 200));
-  p.drawRect(QRectF(area.right() - legendWidth, area.top() + 1, legendWidth - 1, fm.height() + 4));
-  double x = area.right() - 6;
-  for (auto it = channels_.rbegin(); it != channels_.rend(); ++it) {
-    const double w = fm.horizontalAdvance(it->name);
-    x -= w;
-    p.setPen(palette().color(QPalette::Text));
-    p.drawText(QPointF(x, area.top() + fm.ascent() + 3), it->name);
-    x -= 22;
-    p.setPen(QPen(it->color, 2.0, it->style));
-    p.drawLine(QPointF(x, area.top() + fm.height() / 2 + 3),
-               QPointF(x + 18, area.top() + fm.height() / 2 + 3));
-    x -= 12;
-  }
 }
 
 void TimePlot::wheelEvent(QWheelEvent* event) {
@@ -238,7 +255,7 @@ void TimePlot::mousePressEvent(QMouseEvent* event) {
 
 void TimePlot::mouseMoveEvent(QMouseEvent* event) {
   if (!paused_ || !(event->buttons() & Qt::LeftButton)) return;
-  const QRectF area = plotAreaFor(rect(), QFontMetricsF(font()));
+  const QRectF area = plotLayout().plot;
   const double dt = (event->position().x() - dragStartX_) / area.width() * windowS_;
   setViewEnd(dragStartEndS_ - dt);
 }

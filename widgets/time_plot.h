@@ -1,7 +1,8 @@
 // A live time plot of a few channels (e.g. reference and measured Xc) drawn with QPainter.
-// Why not QtCharts: at 200 Hz several plots each receive thousands of points per window; QLineSeries
-// re-creates its geometry on every change and has no per-pixel decimation, while here each repaint
-// decimates to min/max per pixel column and costs O(visible points) with no allocation per sample.
+// Why not QtCharts: at 200 Hz several plots each receive thousands of points per window;
+// QLineSeries re-creates its geometry on every change and has no per-pixel decimation, while here
+// each repaint decimates to min/max per pixel column and costs O(visible points) with no allocation
+// per sample.
 //
 // The view shows the last windowSeconds() of data and follows the newest sample. Pause freezes the
 // view (data keep arriving and are kept for historySeconds()); while paused, dragging pans. The
@@ -57,8 +58,14 @@ class TimePlot : public QWidget {
   // Writes the visible rows; empty string on success, else the error.
   QString exportCsv(const QString& path) const;
 
-  QSize sizeHint() const override { return {480, 180}; }
-  QSize minimumSizeHint() const override { return {240, 110}; }
+  // Tick labels and "t (s)" under the data; off for the upper plots of a stack sharing one axis.
+  void setTimeAxisLabelsShown(bool shown);
+  bool timeAxisLabelsShown() const { return timeLabels_; }
+  // Where the title, legend and data go at the current size (the legend is never over the data).
+  PlotLayout plotLayout() const;
+
+  QSize sizeHint() const override;
+  QSize minimumSizeHint() const override;
 
  public slots:
   void setPaused(bool paused);
@@ -82,6 +89,8 @@ class TimePlot : public QWidget {
   std::size_t firstVisible(double t0) const;
   double viewEnd() const;
   void trimHistory();
+  QString shownTitle() const;
+  std::vector<LegendEntry> legendEntries() const;
 
   QString title_;
   QString yLabel_;
@@ -94,6 +103,7 @@ class TimePlot : public QWidget {
   double pausedEndS_ = 0.0;
   double dragStartX_ = 0.0;
   double dragStartEndS_ = 0.0;
+  bool timeLabels_ = true;
 };
 
 }  // namespace ballcloth::widgets

@@ -16,21 +16,23 @@ const QColor kThird(40, 110, 220);
 
 TimePlots::TimePlots(QWidget* parent)
     : QWidget(parent),
-      xc_(new TimePlot(tr("Xc"), tr("Xc (mm)"),
+      xc_(new TimePlot(tr("Xc"), tr("mm"),
                        {{tr("reference"), kReference, Qt::DashLine}, {tr("measured"), kMeasured}},
                        this)),
-      yc_(new TimePlot(tr("Yc"), tr("Yc (mm)"),
+      yc_(new TimePlot(tr("Yc"), tr("mm"),
                        {{tr("reference"), kReference, Qt::DashLine}, {tr("measured"), kMeasured}},
                        this)),
-      spin_(new TimePlot(tr("Spin rate"), tr("rate (deg/s)"),
+      spin_(new TimePlot(tr("Spin rate"), tr("deg/s"),
                          {{tr("target"), kReference, Qt::DashLine}, {tr("measured"), kMeasured}},
                          this)),
-      euler_(new TimePlot(tr("Ball orientation"), tr("angle (deg)"),
+      euler_(new TimePlot(tr("Ball orientation"), tr("deg"),
                           {{tr("roll"), kMeasured}, {tr("pitch"), kReference}, {tr("yaw"), kThird}},
                           this)) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(2);
+  // One time axis, labelled once under the bottom plot: the upper plots keep only its grid.
+  for (TimePlot* p : {xc_, yc_, spin_}) p->setTimeAxisLabelsShown(false);
   for (TimePlot* p : {xc_, yc_, spin_, euler_}) {
     layout->addWidget(p);
     // One time axis for all: zoom, pause and pan in any plot apply to every plot.

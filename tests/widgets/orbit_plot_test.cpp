@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "csv_read_support.h"
+#include "legend_pixels_support.h"
 
 namespace ballcloth::widgets {
 namespace {
@@ -23,6 +24,32 @@ std::vector<PlotSample> circle(double t0, double durationS) {
     out.push_back(s);
   }
   return out;
+}
+
+// Wide: legend beside the title; tall and narrow: on rows under it; short and wide: a column
+// beside the square. In every case off the data, with each orbit's exact colour in its entry.
+TEST(OrbitPlot, LegendIsBesideTheDataNeverOverIt) {
+  OrbitPlot plot;
+  plot.appendSamples(circle(0.0, 4.0));
+  const std::vector<LegendEntry> entries = plot.legendEntries();
+  ASSERT_EQ(entries.size(), 2u);
+  for (const QSize size : {QSize(460, 360), QSize(230, 320), QSize(330, 150)}) {
+    SCOPED_TRACE(size.width());
+    plot.resize(size);
+    const PlotLayout layout = plot.plotLayout();
+    EXPECT_FALSE(layout.legend.intersects(layout.plot));
+    EXPECT_TRUE(QRectF(plot.rect()).contains(layout.legend));
+    EXPECT_NEAR(layout.plot.width(), layout.plot.height(), 1e-9);
+    EXPECT_GT(layout.plot.width(), 60.0);
+    const QImage img = plot.grab().toImage().convertToFormat(QImage::Format_RGB32);
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      EXPECT_GE(testing::pixelsOfColour(img, layout.legendEntries[i], entries[i].color), 20);
+      EXPECT_EQ(testing::pixelsOfColour(img, layout.legendEntries[i], entries[1 - i].color), 0);
+    }
+  }
+  plot.resize(330, 150);
+  const PlotLayout beside = plot.plotLayout();
+  EXPECT_GE(beside.legend.left(), beside.plot.right());
 }
 
 TEST(OrbitPlot, KeepsTheTailOfBothOrbits) {
@@ -64,7 +91,8 @@ TEST(OrbitPlot, BothCurvesArePaintedAndTheTailFades) {
       magenta += m ? 1 : 0;
       // Old segments are drawn with low alpha over the near-white background: pale tints.
       const bool paleGreen = qRed(c) > 200 && qGreen(c) > qRed(c) + 6 && qGreen(c) > qBlue(c) + 6;
-      const bool paleMagenta = qGreen(c) > 200 && qRed(c) > qGreen(c) + 6 && qBlue(c) > qGreen(c) + 6;
+      const bool paleMagenta =
+          qGreen(c) > 200 && qRed(c) > qGreen(c) + 6 && qBlue(c) > qGreen(c) + 6;
       faint += paleGreen || paleMagenta ? 1 : 0;
     }
   }

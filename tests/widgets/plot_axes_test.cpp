@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <QFont>
 #include <cmath>
 
 namespace ballcloth::widgets {
@@ -81,6 +82,52 @@ TEST(PaddedRange, ContainsTheDataAndHasAtLeastTheMinimumSpan) {
   EXPECT_NEAR(flat.hi, 6, 1e-12);
   const AxisRange empty = paddedRange(INFINITY, -INFINITY, 2);
   EXPECT_NEAR(empty.span(), 2, 1e-12);
+}
+
+// Over a sweep of widget sizes, with and without a square data area: the legend entries never
+// touch the data area, the title or each other, and stay inside the widget when it is wide enough
+// for the widest entry.
+TEST(PlotLayout, LegendNeverOverlapsDataTitleOrItself) {
+  const QFont font;
+  const QFontMetricsF fm(font);
+  const QString title = QStringLiteral("Ball orientation");
+  const std::vector<LegendEntry> legend = {
+      {QStringLiteral("roll"), Qt::red},
+      {QStringLiteral("pitch"), Qt::green},
+      {QStringLiteral("a much longer name"), Qt::blue, Qt::DashLine}};
+  QFont bold = font;
+  bold.setBold(true);
+  const double titleWidth = QFontMetricsF(bold).horizontalAdvance(title);
+  int cases = 0;
+  for (int w = 160; w <= 820; w += 37) {
+    for (int h = 110; h <= 520; h += 41) {
+      for (bool square : {false, true}) {
+        const QRectF widget(0, 0, w, h);
+        const PlotLayout l = layoutPlot(widget, font, title, legend, {.square = square});
+        SCOPED_TRACE(QStringLiteral("%1x%2 square %3").arg(w).arg(h).arg(square).toStdString());
+        ASSERT_EQ(l.legendEntries.size(), legend.size());
+        const QRectF titleBox(l.titleBaseline.x(), l.titleBaseline.y() - fm.ascent(), titleWidth,
+                              fm.height());
+        for (std::size_t i = 0; i < legend.size(); ++i) {
+          const QRectF& e = l.legendEntries[i];
+          EXPECT_FALSE(e.intersects(l.plot));
+          EXPECT_FALSE(e.intersects(titleBox));
+          for (std::size_t j = i + 1; j < legend.size(); ++j) {
+            EXPECT_FALSE(e.intersects(l.legendEntries[j]));
+          }
+          if (w >= 300) {
+            EXPECT_TRUE(widget.contains(e));
+          }
+        }
+        if (square) {
+          EXPECT_NEAR(l.plot.width(), l.plot.height(), 1e-9);
+        }
+        EXPECT_TRUE(widget.contains(l.plot));
+        ++cases;
+      }
+    }
+  }
+  EXPECT_GT(cases, 300);
 }
 
 }  // namespace

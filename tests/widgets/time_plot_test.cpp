@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "csv_read_support.h"
+#include "legend_pixels_support.h"
 
 namespace ballcloth::widgets {
 namespace {
@@ -64,6 +65,46 @@ TEST_F(TimePlotTest, BothCurvesArePainted) {
   // A sine over ~10 s on a ~500 px wide plot is a line of at least ~500 pixels, minus the legend.
   EXPECT_GT(red, 400);
   EXPECT_GT(blue, 400);
+}
+
+// The legend sits in the header strip, beside the title when there is room and on a row of its
+// own when not, but never over the data; each channel's exact colour is in it and nowhere else in
+// the header (the data is all inside the plot area).
+TEST_F(TimePlotTest, LegendIsBesideTheDataNeverOverIt) {
+  feed(plot_, 0.0, 12.0);
+  for (const QSize size : {QSize(600, 220), QSize(200, 150)}) {
+    plot_.resize(size);
+    const PlotLayout layout = plot_.plotLayout();
+    SCOPED_TRACE(size.width());
+    ASSERT_FALSE(layout.legend.isEmpty());
+    EXPECT_FALSE(layout.legend.intersects(layout.plot));
+    EXPECT_LE(layout.legend.bottom(), layout.plot.top());
+    EXPECT_TRUE(QRectF(plot_.rect()).contains(layout.legend));
+    EXPECT_GT(layout.plot.height(), 30.0);
+    const QImage img = plot_.grab().toImage().convertToFormat(QImage::Format_RGB32);
+    ASSERT_EQ(layout.legendEntries.size(), 2u);
+    for (int c = 0; c < 2; ++c) {
+      const QRectF& entry = layout.legendEntries[c];
+      EXPECT_GE(testing::pixelsOfColour(img, entry, plot_.channel(c).color), 20) << "channel " << c;
+      // The swatch of one channel does not carry the other's colour.
+      EXPECT_EQ(testing::pixelsOfColour(img, entry, plot_.channel(1 - c).color), 0);
+    }
+  }
+  // Wide: one header row; narrow: the legend moves under the title and the data area shrinks.
+  plot_.resize(600, 220);
+  const PlotLayout wide = plot_.plotLayout();
+  EXPECT_LT(wide.legend.top(), wide.titleBaseline.y());
+  plot_.resize(200, 150);
+  const PlotLayout narrow = plot_.plotLayout();
+  EXPECT_GT(narrow.legend.top(), narrow.titleBaseline.y());
+}
+
+TEST_F(TimePlotTest, UpperPlotsOfAStackLeaveTheTimeLabelsToTheBottomOne) {
+  plot_.resize(400, 160);
+  const double withLabels = plot_.plotLayout().plot.height();
+  plot_.setTimeAxisLabelsShown(false);
+  EXPECT_GT(plot_.plotLayout().plot.height(), withLabels + 20);
+  EXPECT_LT(plot_.minimumSizeHint().height(), 100);
 }
 
 TEST_F(TimePlotTest, NaNIsAGapAndOlderRowsAreDropped) {
