@@ -19,7 +19,7 @@ RunControl::RunControl(QWidget* parent) : QWidget(parent) {
   torque_->setObjectName(QStringLiteral("torqueButton"));
   estop_ = new QPushButton(this);
   estop_->setObjectName(QStringLiteral("emergencyStopButton"));
-  estop_->setMinimumHeight(44);
+  estop_->setMinimumHeight(40);
   estop_->setStyleSheet(QStringLiteral(
       "QPushButton { background: #c62828; color: white; font-weight: bold; border-radius: 4px;"
       " padding: 6px 12px; } QPushButton:pressed { background: #8e0000; }"));
@@ -39,11 +39,14 @@ RunControl::RunControl(QWidget* parent) : QWidget(parent) {
   connect(clear_, &QPushButton::clicked, this, &RunControl::clearEmergencyStopRequested);
   connect(torque_, &QPushButton::clicked, this, &RunControl::torqueRequested);
 
+  // Three short rows: this sits above the scrolling tabs and must fit a 640 px high screen.
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(start_);
   buttons->addWidget(stop_);
   buttons->addWidget(torque_);
   auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(4);
   layout->addWidget(estop_);
   layout->addLayout(buttons);
   auto* state = new QHBoxLayout;

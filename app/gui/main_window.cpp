@@ -7,16 +7,16 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QScreen>
-#include <QScrollArea>
+#include <QShowEvent>
 #include <QSplitter>
 #include <QStatusBar>
-#include <QTabWidget>
-#include <QVBoxLayout>
+#include <QTimer>
 #include <nlohmann/json.hpp>
 
 #include "app/gui/about_dialog.h"
 #include "app/gui/app_settings.h"
 #include "app/gui/link_status.h"
+#include "app/gui/screen_fit.h"
 #include "device/dynamixel/fingertip_calibration.h"
 #include "widgets/cloth_view.h"
 #include "widgets/connection_panel.h"
@@ -39,14 +39,6 @@ constexpr double kSimImuHz = 50.0;
 constexpr double kBenchImuHz = 200.0;
 constexpr int kPlannedReferencePoints = 240;
 
-QScrollArea* scrolled(QWidget* w) {
-  auto* area = new QScrollArea;
-  area->setWidget(w);
-  area->setWidgetResizable(true);
-  area->setFrameShape(QFrame::NoFrame);
-  return area;
-}
-
 }  // namespace
 
 MainWindow::MainWindow(const GuiOptions& options, AppSettings& settings, QWidget* parent)
@@ -59,9 +51,10 @@ MainWindow::MainWindow(const GuiOptions& options, AppSettings& settings, QWidget
   retranslate();
 
   // Restore what the operator had; the command line wins over the settings.
-  parameters_->setParams(settings_.params());
-  spin_->setTarget(options_.spinDegPerS.value_or(settings_.spinDegPerS()), settings_.spinFHz());
-  orbit_->setOrbit(settings_.orbit());
+  controlsDock_->parameters()->setParams(settings_.params());
+  controlsDock_->spin()->setTarget(options_.spinDegPerS.value_or(settings_.spinDegPerS()),
+                                   settings_.spinFHz());
+  controlsDock_->orbit()->setOrbit(settings_.orbit());
   widgets::ConnectionChoice choice = settings_.connection();
   if (!options_.servoPort.empty()) {
     choice.kind = device::HandKind::kSerial;
@@ -70,17 +63,13 @@ MainWindow::MainWindow(const GuiOptions& options, AppSettings& settings, QWidget
   } else if (options_.simulated || choice.serial.servoPort.empty()) {
     choice.kind = device::HandKind::kSimulated;  // nothing configured: the simulated hand
   }
-  connection_->setChoice(choice);
+  controlsDock_->connection()->setChoice(choice);
   resize(1280, 800);
   restoreGeometry(settings_.windowGeometry());
   // Neither the default size nor a layout saved on a bigger monitor may leave the window larger
-  // than this screen (a 1024x640 projector at a demo, say).
-  if (const QScreen* s = screen()) {
-    const QSize available = s->availableGeometry().size();
-    if (width() > available.width() || height() > available.height()) {
-      resize(size().boundedTo(available));
-    }
-  }
+  // than this screen (a 1024x640 projector at a demo, say); showEvent() checks again with the
+  // window manager's frame.
+  fitToScreen();
   restoreState(settings_.windowState());
   timelineDock_->hide();  // shown when a replay is open, whatever the saved layout says
 
@@ -88,20 +77,21 @@ MainWindow::MainWindow(const GuiOptions& options, AppSettings& settings, QWidget
   if (options_.demo == Demo::kOrbit) setMode(Mode::kOrbit);
   pendingStart_ = options_.demo != Demo::kNone;
   demoStart_ = pendingStart_;
-  parameters_->fitNow();
+  controlsDock_->parameters()->fitNow();
   if (!options_.replayDir.empty()) {
     openSession(QString::fromStdString(options_.replayDir));
   } else {
     connectChoice(choice);
   }
-  connection_->refreshPorts();
+  controlsDock_->connection()->refreshPorts();
 }
 
 MainWindow::~MainWindow() {
   // The members (controller_, live_) die before QMainWindow deletes the child widgets, and a dying
   // QTabWidget still emits currentChanged: cut every connection into this window first so no
   // handler runs against a destroyed member.
-  for (QObject* child : findChildren<QObject*>()) QObject::disconnect(child, nullptr, this, nullptr);
+  for (QObject* child : findChildren<QObject*>())
+    QObject::disconnect(child, nullptr, this, nullptr);
   QObject::disconnect(&controller_, nullptr, this, nullptr);
 }
 
@@ -123,29 +113,7 @@ void MainWindow::buildPanels() {
   centre->setSizes({560, 440});
   setCentralWidget(centre);
 
-  manual_ = new widgets::ManualPanel;
-  spin_ = new widgets::SpinPanel;
-  orbit_ = new widgets::OrbitPanel;
-  connection_ = new widgets::ConnectionPanel;
-  parameters_ = new widgets::ParametersPanel;
-  runControl_ = new widgets::RunControl;
-  tabs_ = new QTabWidget;
-  tabs_->setObjectName(QStringLiteral("modeTabs"));
-  tabs_->addTab(scrolled(manual_), QString());
-  tabs_->addTab(scrolled(spin_), QString());
-  tabs_->addTab(scrolled(orbit_), QString());
-  tabs_->addTab(scrolled(connection_), QString());
-  tabs_->addTab(scrolled(parameters_), QString());
-  auto* controls = new QWidget;
-  auto* layout = new QVBoxLayout(controls);
-  layout->setContentsMargins(4, 4, 4, 4);
-  layout->addWidget(runControl_);  // above the tabs: the emergency stop never scrolls away
-  layout->addWidget(tabs_, 1);
-  controlsDock_ = new QDockWidget;
-  controlsDock_->setObjectName(QStringLiteral("controlsDock"));
-  controlsDock_->setWidget(controls);
-  controlsDock_->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
-  controlsDock_->setMinimumWidth(380);
+  controlsDock_ = new ControlDock(this);
   addDockWidget(Qt::LeftDockWidgetArea, controlsDock_);
 
   timeline_ = new widgets::ReplayTimeline;
@@ -159,33 +127,38 @@ void MainWindow::buildPanels() {
   statusBar()->addWidget(message_, 1);
   statusBar()->addPermanentWidget(linkStatus_);
 
-  connect(tabs_, &QTabWidget::currentChanged, this, [this] {
+  connect(controlsDock_, &ControlDock::modeChanged, this, [this] {
     updateRunControl();
     showPlannedReference();
-    if (viewFollowsSlider()) view_->setEquilibrium(manual_->equilibrium());
+    if (viewFollowsSlider()) view_->setEquilibrium(controlsDock_->manual()->equilibrium());
   });
-  connect(manual_, &widgets::ManualPanel::inputChanged, this,
+  connect(controlsDock_->manual(), &widgets::ManualPanel::inputChanged, this,
           [this](const Eigen::Vector2d& u) { controller_.setManualTargets(u); });
-  connect(manual_, &widgets::ManualPanel::equilibriumChanged, this,
+  connect(controlsDock_->manual(), &widgets::ManualPanel::equilibriumChanged, this,
           [this](const model::Equilibrium& eq) {
             if (viewFollowsSlider()) view_->setEquilibrium(eq);
           });
-  connect(parameters_, &widgets::ParametersPanel::paramsChanged, this, &MainWindow::onParamsChanged);
-  connect(parameters_, &widgets::ParametersPanel::fitFinished, this,
-          [this](const model::LinearFit& fit, const model::Params& p) {
-            if (!fit.ok) {
-              message_->setText(tr("The linear fit failed: %1").arg(QString::fromStdString(fit.error)));
-              return;
-            }
-            map_ = fit.map;
-            spin_->setLinearMap(fit.map, p.R);
-            showPlannedReference();
-            tryPendingStart();
-          });
-  connect(spin_, &widgets::SpinPanel::planChanged, this, [this] { showPlannedReference(); });
-  connect(orbit_, &widgets::OrbitPanel::orbitChanged, this, [this] { showPlannedReference(); });
-  connect(connection_, &widgets::ConnectionPanel::connectRequested, this, &MainWindow::connectChoice);
-  connect(connection_, &widgets::ConnectionPanel::disconnectRequested, &controller_,
+  connect(controlsDock_->parameters(), &widgets::ParametersPanel::paramsChanged, this,
+          &MainWindow::onParamsChanged);
+  connect(
+      controlsDock_->parameters(), &widgets::ParametersPanel::fitFinished, this,
+      [this](const model::LinearFit& fit, const model::Params& p) {
+        if (!fit.ok) {
+          message_->setText(tr("The linear fit failed: %1").arg(QString::fromStdString(fit.error)));
+          return;
+        }
+        map_ = fit.map;
+        controlsDock_->spin()->setLinearMap(fit.map, p.R);
+        showPlannedReference();
+        tryPendingStart();
+      });
+  connect(controlsDock_->spin(), &widgets::SpinPanel::planChanged, this,
+          [this] { showPlannedReference(); });
+  connect(controlsDock_->orbit(), &widgets::OrbitPanel::orbitChanged, this,
+          [this] { showPlannedReference(); });
+  connect(controlsDock_->connection(), &widgets::ConnectionPanel::connectRequested, this,
+          &MainWindow::connectChoice);
+  connect(controlsDock_->connection(), &widgets::ConnectionPanel::disconnectRequested, &controller_,
           &HandController::disconnectHand);
   connect(view_, &widgets::ClothView::frameShown, this,
           [this] { linkStatus_->setFrameMs(view_->lastFrameMs()); });
@@ -204,34 +177,39 @@ void MainWindow::buildMenus() {
   QMenu* help = menuBar()->addMenu(QString());
   menus_ = {file, hand, view, help};
   actions_.open = add(file, QKeySequence::Open, [this] {
-    const QString dir = QFileDialog::getExistingDirectory(this, tr("Open session"), settings_.recordDir());
+    const QString dir =
+        QFileDialog::getExistingDirectory(this, tr("Open session"), settings_.recordDir());
     if (!dir.isEmpty()) openSession(dir);
   });
   actions_.exportCsv = add(file, QKeySequence(Qt::CTRL | Qt::Key_E), [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export plots"),
-                                                      QStringLiteral("plots.csv"), tr("CSV (*.csv)"));
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export plots"), QStringLiteral("plots.csv"), tr("CSV (*.csv)"));
     if (path.isEmpty()) return;
     QString error = timePlots_->exportCsv(path);
     if (error.isEmpty()) error = orbitPlot_->exportCsv(path + QStringLiteral(".orbit.csv"));
     message_->setText(error.isEmpty() ? tr("Exported %1").arg(path) : error);
   });
   actions_.screenshot = add(file, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S), [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save 3-D view"),
-                                                      QStringLiteral("ballcloth.png"), tr("PNG (*.png)"));
-    if (!path.isEmpty() && !view_->saveScreenshot(path)) message_->setText(tr("Could not write %1").arg(path));
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Save 3-D view"), QStringLiteral("ballcloth.png"), tr("PNG (*.png)"));
+    if (!path.isEmpty() && !view_->saveScreenshot(path))
+      message_->setText(tr("Could not write %1").arg(path));
   });
   file->addSeparator();
   actions_.quit = add(file, QKeySequence::Quit, [this] { close(); });
 
-  actions_.connectSim = add(hand, QKeySequence(Qt::CTRL | Qt::Key_K), &MainWindow::connectSimulated);
+  actions_.connectSim =
+      add(hand, QKeySequence(Qt::CTRL | Qt::Key_K), &MainWindow::connectSimulated);
   actions_.disconnect = add(hand, QKeySequence(), [this] { controller_.disconnectHand(); });
   hand->addSeparator();
   actions_.start = add(hand, QKeySequence(Qt::Key_F5), &MainWindow::requestStart);
-  actions_.stop = add(hand, QKeySequence(Qt::SHIFT | Qt::Key_F5), [this] { controller_.stopRun(); });
+  actions_.stop =
+      add(hand, QKeySequence(Qt::SHIFT | Qt::Key_F5), [this] { controller_.stopRun(); });
   // Esc itself belongs to the run control's application-wide shortcut; the menu shows it.
   actions_.estop = add(hand, QKeySequence(), [this] { controller_.emergencyStop(); });
 
-  actions_.resetView = add(view, QKeySequence(Qt::CTRL | Qt::Key_R), [this] { view_->resetView(); });
+  actions_.resetView =
+      add(view, QKeySequence(Qt::CTRL | Qt::Key_R), [this] { view_->resetView(); });
   actions_.pausePlots = add(view, QKeySequence(Qt::Key_P), [this] {
     const bool paused = !timePlots_->isPaused();
     timePlots_->setPaused(paused);
@@ -244,39 +222,42 @@ void MainWindow::buildMenus() {
 }
 
 void MainWindow::wireHand() {
-  connect(runControl_, &widgets::RunControl::startRequested, this, &MainWindow::requestStart);
-  connect(runControl_, &widgets::RunControl::stopRequested, &controller_, &HandController::stopRun);
-  connect(runControl_, &widgets::RunControl::emergencyStopRequested, &controller_,
+  connect(controlsDock_->runControl(), &widgets::RunControl::startRequested, this,
+          &MainWindow::requestStart);
+  connect(controlsDock_->runControl(), &widgets::RunControl::stopRequested, &controller_,
+          &HandController::stopRun);
+  connect(controlsDock_->runControl(), &widgets::RunControl::emergencyStopRequested, &controller_,
           &HandController::emergencyStop);
-  connect(runControl_, &widgets::RunControl::clearEmergencyStopRequested, &controller_,
-          &HandController::clearEmergencyStop);
-  connect(runControl_, &widgets::RunControl::torqueRequested, &controller_, &HandController::setTorque);
+  connect(controlsDock_->runControl(), &widgets::RunControl::clearEmergencyStopRequested,
+          &controller_, &HandController::clearEmergencyStop);
+  connect(controlsDock_->runControl(), &widgets::RunControl::torqueRequested, &controller_,
+          &HandController::setTorque);
 
   connect(&controller_, &HandController::connected, this, [this](const QString& description) {
-    connection_->setConnected(true, description);
+    controlsDock_->connection()->setConnected(true, description);
     live_.reset();
     orbitPlot_->clear();
     timePlots_->clear();
     message_->setText(tr("Connected: %1").arg(description));
     const bool replay = controller_.replay() != nullptr;
     timelineDock_->setVisible(replay);
-    manual_->setEnabled(!replay);
+    controlsDock_->manual()->setEnabled(!replay);
     if (replay) {
       timeline_->setDurationS(controller_.replay()->durationS());
       timeline_->setTimeS(0.0);
     } else {
-      controller_.setManualTargets(manual_->input());
+      controller_.setManualTargets(controlsDock_->manual()->input());
     }
     tryPendingStart();
   });
   connect(&controller_, &HandController::connectFailed, this, [this](const QString& error) {
-    connection_->setConnected(false, QString());
+    controlsDock_->connection()->setConnected(false, QString());
     message_->setText(tr("Could not connect: %1").arg(error));
   });
   connect(&controller_, &HandController::disconnected, this, [this] {
-    connection_->setConnected(false, QString());
+    controlsDock_->connection()->setConnected(false, QString());
     timelineDock_->hide();
-    manual_->setEnabled(true);
+    controlsDock_->manual()->setEnabled(true);
   });
   connect(&controller_, &HandController::rowsArrived, this, &MainWindow::onRows);
   connect(&controller_, &HandController::statusChanged, this, [this](const device::HandStatus& s) {
@@ -289,9 +270,10 @@ void MainWindow::wireHand() {
   connect(&controller_, &HandController::runStarted, this, [this](const QString& dir) {
     linkStatus_->setRecording(!dir.isEmpty(), dir);
     live_.reset();
-    live_.setSpinTarget(runningSpin_ ? std::optional<double>(spin_->plan().request.omegaDegPerS)
-                                     : std::nullopt);
-    if (runningSpin_) live_.setSpinWindowSeconds(1.0 / spin_->plan().request.fHz);
+    live_.setSpinTarget(
+        runningSpin_ ? std::optional<double>(controlsDock_->spin()->plan().request.omegaDegPerS)
+                     : std::nullopt);
+    if (runningSpin_) live_.setSpinWindowSeconds(1.0 / controlsDock_->spin()->plan().request.fHz);
     orbitPlot_->clear();
     timePlots_->clear();
     message_->setText(dir.isEmpty() ? tr("Running") : tr("Running, recording to %1").arg(dir));
@@ -359,9 +341,9 @@ void MainWindow::connectChoice(const widgets::ConnectionChoice& choice) {
 }
 
 void MainWindow::connectSimulated() {
-  widgets::ConnectionChoice c = connection_->choice();
+  widgets::ConnectionChoice c = controlsDock_->connection()->choice();
   c.kind = device::HandKind::kSimulated;
-  connection_->setChoice(c);
+  controlsDock_->connection()->setChoice(c);
   connectChoice(c);
 }
 
@@ -377,25 +359,16 @@ device::HandOptions MainWindow::handOptions(const widgets::ConnectionChoice& cho
   device::HandOptions o;
   o.kind = choice.kind;
   o.serial = choice.serial;
-  o.calibration = parameters_->calibration();
-  o.params = parameters_->params();
+  o.calibration = controlsDock_->parameters()->calibration();
+  o.params = controlsDock_->parameters()->params();
   o.simulated.params = o.params;
   o.simulated.imuRateHz = options_.bench ? kBenchImuHz : kSimImuHz;
   return o;
 }
 
-MainWindow::Mode MainWindow::mode() const {
-  switch (tabs_->currentIndex()) {
-    case 1:
-      return Mode::kSpin;
-    case 2:
-      return Mode::kOrbit;
-    default:
-      return Mode::kManual;
-  }
-}
+MainWindow::Mode MainWindow::mode() const { return controlsDock_->mode(); }
 
-void MainWindow::setMode(Mode m) { tabs_->setCurrentIndex(static_cast<int>(m)); }
+void MainWindow::setMode(Mode m) { controlsDock_->setMode(m); }
 
 void MainWindow::requestStart() {
   if (mode() == Mode::kManual) {
@@ -411,28 +384,30 @@ void MainWindow::tryPendingStart() {
   if (!pendingStart_ || !controller_.isConnected() || !map_ || controller_.replay()) return;
   pendingStart_ = false;
   device::RunOptions run;
-  run.params = parameters_->params();
+  run.params = controlsDock_->parameters()->params();
   run.map = map_;
   run.durationS = kInteractiveRunS;
   run.recordParent = (options_.recordDir.empty() ? settings_.recordDir()
                                                  : QString::fromStdString(options_.recordDir))
                          .toStdString();
   run.ports = {{"hand", controller_.hand()->describe()}};
-  run.calibration = nlohmann::json::parse(device::dxl::toJson(parameters_->calibration()));
+  run.calibration =
+      nlohmann::json::parse(device::dxl::toJson(controlsDock_->parameters()->calibration()));
   runningSpin_ = mode() == Mode::kSpin;
-  if (runningSpin_ && demoStart_ && !spin_->plan().fits && spin_->plan().fMinHz > 0.0) {
+  if (runningSpin_ && demoStart_ && !controlsDock_->spin()->plan().fits &&
+      controlsDock_->spin()->plan().fMinHz > 0.0) {
     // A demo should run, not stop at the travel check: take the lowest f that fits.
-    spin_->useLowestFittingF();
+    controlsDock_->spin()->useLowestFittingF();
   }
   demoStart_ = false;
   if (runningSpin_) {
     run.plan.kind = device::PlanKind::kSpin;
-    run.plan.spinDegPerS = spin_->plan().request.omegaDegPerS;
-    run.plan.fHz = spin_->plan().request.fHz;
+    run.plan.spinDegPerS = controlsDock_->spin()->plan().request.omegaDegPerS;
+    run.plan.fHz = controlsDock_->spin()->plan().request.fHz;
     settings_.setSpin(run.plan.spinDegPerS, run.plan.fHz);
   } else {
     run.plan.kind = device::PlanKind::kOrbit;
-    run.plan.orbit = orbit_->orbit();
+    run.plan.orbit = controlsDock_->orbit()->orbit();
     run.plan.fHz = run.plan.orbit.fHz;
     settings_.setOrbit(run.plan.orbit);
   }
@@ -459,24 +434,27 @@ void MainWindow::showPlannedReference() {
   if (controller_.isRunning() || controller_.replay()) return;  // the live tail is shown then
   std::vector<Eigen::Vector2d> pts;
   model::Orbit o;
-  if (mode() == Mode::kSpin && spin_->plan().ok) {
-    o = spin_->plan().orbit();
+  if (mode() == Mode::kSpin && controlsDock_->spin()->plan().ok) {
+    o = controlsDock_->spin()->plan().orbit();
   } else if (mode() == Mode::kOrbit) {
-    o = orbit_->orbit();
+    o = controlsDock_->orbit()->orbit();
   } else {
     view_->setReferenceOrbit(pts);
     return;
   }
   const double period = std::isfinite(o.periodS()) ? o.periodS() : 10.0 / o.fHz;
-  for (int i = 0; i <= kPlannedReferencePoints; ++i) pts.push_back(o.at(period * i / kPlannedReferencePoints));
+  for (int i = 0; i <= kPlannedReferencePoints; ++i)
+    pts.push_back(o.at(period * i / kPlannedReferencePoints));
   view_->setReferenceOrbit(pts);
 }
 
 void MainWindow::updateRunControl() {
   const device::HandStatus& s = controller_.status();
   const bool live = controller_.isConnected() && !controller_.replay();
-  // In manual mode Start explains that it needs Spin or Orbit; the torque state shows in every mode.
-  runControl_->setState(live, controller_.isRunning(), s.torqueOn, s.emergencyStopped);
+  // In manual mode Start explains that it needs Spin or Orbit; the torque state shows in every
+  // mode.
+  controlsDock_->runControl()->setState(live, controller_.isRunning(), s.torqueOn,
+                                        s.emergencyStopped);
   actions_.start->setEnabled(live && !controller_.isRunning());
   actions_.stop->setEnabled(controller_.isRunning());
   actions_.playPause->setEnabled(controller_.replay() != nullptr);
@@ -485,15 +463,41 @@ void MainWindow::updateRunControl() {
 void MainWindow::onParamsChanged(const model::Params& p) {
   settings_.setParams(p);
   map_.reset();
-  spin_->setLinearMap(model::LinearMap{0.0, model::idealB()}, p.R);  // waits for the new fit
-  manual_->setParams(p);
+  controlsDock_->spin()->setLinearMap(model::LinearMap{0.0, model::idealB()},
+                                      p.R);  // waits for the new fit
+  controlsDock_->manual()->setParams(p);
   live_.setParams(p);
   view_->setBallRadius(p.R);
   // The simulated ball must sit on the same geometry; a replay keeps what was recorded.
   if (controller_.isConnected() && controller_.hand()->kind() == device::HandKind::kSimulated &&
       !controller_.isRunning()) {
-    connectChoice(connection_->choice());
+    connectChoice(controlsDock_->connection()->choice());
   }
+}
+
+void MainWindow::fitToScreen() {
+  const QScreen* s = screen();
+  if (s == nullptr) return;
+  const QRect g = geometry();
+  const QRect f = frameGeometry();
+  const QMargins frame(g.left() - f.left(), g.top() - f.top(), f.right() - g.right(),
+                       f.bottom() - g.bottom());
+  const QRect fitted = fitWindowToScreen(g, frame, s->availableGeometry(), minimumSizeHint());
+  if (fitted == g) return;
+  // Before the first show an unplaced window is only resized: the window manager places it.
+  if (isVisible() || testAttribute(Qt::WA_Moved)) {
+    setGeometry(fitted);
+  } else {
+    resize(fitted.size());
+  }
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+  QMainWindow::showEvent(event);
+  if (fittedOnShow_) return;
+  fittedOnShow_ = true;
+  // The frame margins are known once the window manager has framed the window.
+  QTimer::singleShot(0, this, &MainWindow::fitToScreen);
 }
 
 void MainWindow::saveLayout() {
@@ -509,12 +513,6 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 
 void MainWindow::retranslate() {
   setWindowTitle(tr("ballcloth — ball on cloth bench"));
-  tabs_->setTabText(0, tr("Manual"));
-  tabs_->setTabText(1, tr("Spin"));
-  tabs_->setTabText(2, tr("Orbit"));
-  tabs_->setTabText(3, tr("Connection"));
-  tabs_->setTabText(4, tr("Parameters"));
-  controlsDock_->setWindowTitle(tr("Control"));
   timelineDock_->setWindowTitle(tr("Replay"));
   menus_[0]->setTitle(tr("&File"));
   menus_[1]->setTitle(tr("&Hand"));

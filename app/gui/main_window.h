@@ -7,6 +7,7 @@
 #include <QMainWindow>
 #include <optional>
 
+#include "app/gui/control_dock.h"
 #include "app/gui/gui_options.h"
 #include "app/gui/hand_controller.h"
 #include "app/gui/live_model.h"
@@ -16,7 +17,6 @@
 class QAction;
 class QDockWidget;
 class QLabel;
-class QTabWidget;
 
 namespace ballcloth::widgets {
 class ClothView;
@@ -40,7 +40,7 @@ class MainWindow : public QMainWindow {
   Q_OBJECT
 
  public:
-  enum class Mode { kManual, kSpin, kOrbit };
+  using Mode = RunMode;
 
   // settings must outlive the window. Connects the hand the options (or the settings) name.
   MainWindow(const GuiOptions& options, AppSettings& settings, QWidget* parent = nullptr);
@@ -55,12 +55,13 @@ class MainWindow : public QMainWindow {
   widgets::ClothView* clothView() const { return view_; }
   widgets::OrbitPlot* orbitPlot() const { return orbitPlot_; }
   widgets::TimePlots* timePlots() const { return timePlots_; }
-  widgets::ManualPanel* manualPanel() const { return manual_; }
-  widgets::SpinPanel* spinPanel() const { return spin_; }
-  widgets::OrbitPanel* orbitPanel() const { return orbit_; }
-  widgets::RunControl* runControl() const { return runControl_; }
-  widgets::ParametersPanel* parametersPanel() const { return parameters_; }
+  widgets::ManualPanel* manualPanel() const { return controlsDock_->manual(); }
+  widgets::SpinPanel* spinPanel() const { return controlsDock_->spin(); }
+  widgets::OrbitPanel* orbitPanel() const { return controlsDock_->orbit(); }
+  widgets::RunControl* runControl() const { return controlsDock_->runControl(); }
+  widgets::ParametersPanel* parametersPanel() const { return controlsDock_->parameters(); }
   widgets::ReplayTimeline* timeline() const { return timeline_; }
+  ControlDock* controlDock() const { return controlsDock_; }
   LinkStatus* linkStatus() const { return linkStatus_; }
   const std::optional<model::LinearMap>& linearMap() const { return map_; }
 
@@ -71,6 +72,7 @@ class MainWindow : public QMainWindow {
  protected:
   void closeEvent(QCloseEvent* event) override;
   void changeEvent(QEvent* event) override;
+  void showEvent(QShowEvent* event) override;
 
  private:
   void buildPanels();
@@ -85,6 +87,7 @@ class MainWindow : public QMainWindow {
   void showPlannedReference();
   void updateRunControl();
   void onParamsChanged(const model::Params& p);
+  void fitToScreen();
   void saveLayout();
   void retranslate();
 
@@ -96,15 +99,8 @@ class MainWindow : public QMainWindow {
   widgets::ClothView* view_ = nullptr;
   widgets::OrbitPlot* orbitPlot_ = nullptr;
   widgets::TimePlots* timePlots_ = nullptr;
-  widgets::ManualPanel* manual_ = nullptr;
-  widgets::SpinPanel* spin_ = nullptr;
-  widgets::OrbitPanel* orbit_ = nullptr;
-  widgets::RunControl* runControl_ = nullptr;
-  widgets::ConnectionPanel* connection_ = nullptr;
-  widgets::ParametersPanel* parameters_ = nullptr;
   widgets::ReplayTimeline* timeline_ = nullptr;
-  QTabWidget* tabs_ = nullptr;
-  QDockWidget* controlsDock_ = nullptr;
+  ControlDock* controlsDock_ = nullptr;
   QDockWidget* timelineDock_ = nullptr;
   LinkStatus* linkStatus_ = nullptr;
   QLabel* message_ = nullptr;
@@ -127,6 +123,7 @@ class MainWindow : public QMainWindow {
   std::vector<QMenu*> menus_;
 
   std::optional<model::LinearMap> map_;
+  bool fittedOnShow_ = false;
   bool pendingStart_ = false;
   bool demoStart_ = false;  // the pending start is the --demo one
   bool runningSpin_ = false;

@@ -1,0 +1,71 @@
+// The control dock: the run control (emergency stop, Start/Stop, torque) pinned at the top, and
+// under it four tabs: the three modes (Manual, Spin, Orbit) and Setup (connection and
+// parameters). Each tab scrolls vertically on its own, so the dock fits a 640 px high screen while
+// the emergency stop and Start/Stop never scroll away; the tab bar never scrolls either (the dock
+// is as wide as its tabs and pages need). The mode is that of the last mode tab chosen: looking at
+// Setup keeps it.
+#pragma once
+
+#include <QDockWidget>
+
+class QGroupBox;
+class QTabWidget;
+
+namespace ballcloth::widgets {
+class ConnectionPanel;
+class ManualPanel;
+class OrbitPanel;
+class ParametersPanel;
+class RunControl;
+class SpinPanel;
+}  // namespace ballcloth::widgets
+
+namespace ballcloth::gui {
+
+enum class RunMode { kManual, kSpin, kOrbit };
+
+class ControlDock : public QDockWidget {
+  Q_OBJECT
+
+ public:
+  // Tab order; the mode tabs come first, in RunMode order.
+  enum class Page { kManual, kSpin, kOrbit, kSetup };
+
+  explicit ControlDock(QWidget* parent = nullptr);
+  ~ControlDock() override;
+
+  RunMode mode() const { return mode_; }
+  // Selects the mode's tab.
+  void setMode(RunMode m);
+  void showPage(Page page);
+
+  QTabWidget* tabs() const { return tabs_; }
+  widgets::RunControl* runControl() const { return runControl_; }
+  widgets::ManualPanel* manual() const { return manual_; }
+  widgets::SpinPanel* spin() const { return spin_; }
+  widgets::OrbitPanel* orbit() const { return orbit_; }
+  widgets::ConnectionPanel* connection() const { return connection_; }
+  widgets::ParametersPanel* parameters() const { return parameters_; }
+
+ signals:
+  void modeChanged(RunMode m);
+
+ protected:
+  void changeEvent(QEvent* event) override;
+
+ private:
+  void retranslate();
+  void fitWidthToContents();
+
+  widgets::RunControl* runControl_ = nullptr;
+  widgets::ManualPanel* manual_ = nullptr;
+  widgets::SpinPanel* spin_ = nullptr;
+  widgets::OrbitPanel* orbit_ = nullptr;
+  widgets::ConnectionPanel* connection_ = nullptr;
+  widgets::ParametersPanel* parameters_ = nullptr;
+  QGroupBox* connectionBox_ = nullptr;
+  QTabWidget* tabs_ = nullptr;
+  RunMode mode_ = RunMode::kManual;
+};
+
+}  // namespace ballcloth::gui
