@@ -1,6 +1,7 @@
 #include "device/recording/session_reader.h"
 
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -124,6 +125,11 @@ SamplesCsv parseSamplesCsv(std::string_view text) {
         return refuse(lineNo, "column " + std::string(header[f]) + ": \"" + std::string(fields[f]) +
                                   "\" is not a number");
       }
+    }
+    // from_chars reads "nan" and "inf", fine for the measurements but not for the clock: replay
+    // paces and seeks by t_s.
+    if (!std::isfinite(values[0])) {
+      return refuse(lineNo, "t_s: \"" + std::string(fields[0]) + "\" is not a finite time");
     }
     if (!result.rows.empty() && !(values[0] > result.rows.back().sample.tS)) {
       return refuse(lineNo, "t_s does not increase (" + std::string(fields[0]) + " after " +

@@ -2,7 +2,7 @@
 // an error out) so it can be fuzzed and tested without files.
 //
 // A damaged file is refused with the 1-based line number and what is wrong there (bad number, wrong
-// field count, unknown header). A last line without its newline is the torn tail of a write cut
+// field count, unknown header, t_s not finite or not increasing). A last line without its newline is the torn tail of a write cut
 // short by a crash: it is skipped and the result says so (tornLastLine, note).
 #pragma once
 

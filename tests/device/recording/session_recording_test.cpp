@@ -133,6 +133,18 @@ TEST(SessionRecording, ReaderRefusesADamagedLineWithItsNumber) {
   EXPECT_FALSE(order.ok);
   EXPECT_EQ(order.errorLine, 4);
 
+  // The clock must be a number: "nan" and "inf" read as doubles but cannot pace a replay (the
+  // fuzz target checks this too).
+  for (const char* t : {"nan", "inf", "-inf"}) {
+    std::string text = csvWithRows(0) + t;
+    for (int f = 1; f < 18; ++f) text += ",1";
+    text += '\n';
+    const SamplesCsv clock = parseSamplesCsv(text);
+    EXPECT_FALSE(clock.ok) << t;
+    EXPECT_EQ(clock.errorLine, 2) << t;
+    EXPECT_NE(clock.error.find("not a finite time"), std::string::npos) << clock.error;
+  }
+
   const SamplesCsv header = parseSamplesCsv("time,x\n1,2\n");
   EXPECT_FALSE(header.ok);
   EXPECT_EQ(header.errorLine, 1);
