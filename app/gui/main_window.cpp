@@ -16,7 +16,9 @@
 #include "app/gui/about_dialog.h"
 #include "app/gui/app_settings.h"
 #include "app/gui/link_status.h"
+#include "app/gui/main_menus.h"
 #include "app/gui/screen_fit.h"
+#include "app/gui/timeline_binding.h"
 #include "device/dynamixel/fingertip_calibration.h"
 #include "widgets/cloth_view.h"
 #include "widgets/connection_panel.h"
@@ -165,23 +167,14 @@ void MainWindow::buildPanels() {
 }
 
 void MainWindow::buildMenus() {
-  auto add = [this](QMenu* menu, const QKeySequence& key, auto slot) {
-    auto* a = menu->addAction(QString());
-    a->setShortcut(key);
-    connect(a, &QAction::triggered, this, slot);
-    return a;
-  };
-  QMenu* file = menuBar()->addMenu(QString());
-  QMenu* hand = menuBar()->addMenu(QString());
-  QMenu* view = menuBar()->addMenu(QString());
-  QMenu* help = menuBar()->addMenu(QString());
-  menus_ = {file, hand, view, help};
-  actions_.open = add(file, QKeySequence::Open, [this] {
+  menus_ = new MainMenus(menuBar(), this);
+  const MainMenus::Actions& a = menus_->actions();
+  connect(a.open, &QAction::triggered, this, [this] {
     const QString dir =
         QFileDialog::getExistingDirectory(this, tr("Open session"), settings_.recordDir());
     if (!dir.isEmpty()) openSession(dir);
   });
-  actions_.exportCsv = add(file, QKeySequence(Qt::CTRL | Qt::Key_E), [this] {
+  connect(a.exportCsv, &QAction::triggered, this, [this] {
     const QString path = QFileDialog::getSaveFileName(
         this, tr("Export plots"), QStringLiteral("plots.csv"), tr("CSV (*.csv)"));
     if (path.isEmpty()) return;
@@ -189,36 +182,28 @@ void MainWindow::buildMenus() {
     if (error.isEmpty()) error = orbitPlot_->exportCsv(path + QStringLiteral(".orbit.csv"));
     message_->setText(error.isEmpty() ? tr("Exported %1").arg(path) : error);
   });
-  actions_.screenshot = add(file, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S), [this] {
+  connect(a.screenshot, &QAction::triggered, this, [this] {
     const QString path = QFileDialog::getSaveFileName(
         this, tr("Save 3-D view"), QStringLiteral("ballcloth.png"), tr("PNG (*.png)"));
     if (!path.isEmpty() && !view_->saveScreenshot(path))
       message_->setText(tr("Could not write %1").arg(path));
   });
-  file->addSeparator();
-  actions_.quit = add(file, QKeySequence::Quit, [this] { close(); });
-
-  actions_.connectSim =
-      add(hand, QKeySequence(Qt::CTRL | Qt::Key_K), &MainWindow::connectSimulated);
-  actions_.disconnect = add(hand, QKeySequence(), [this] { controller_.disconnectHand(); });
-  hand->addSeparator();
-  actions_.start = add(hand, QKeySequence(Qt::Key_F5), &MainWindow::requestStart);
-  actions_.stop =
-      add(hand, QKeySequence(Qt::SHIFT | Qt::Key_F5), [this] { controller_.stopRun(); });
-  // Esc itself belongs to the run control's application-wide shortcut; the menu shows it.
-  actions_.estop = add(hand, QKeySequence(), [this] { controller_.emergencyStop(); });
-
-  actions_.resetView =
-      add(view, QKeySequence(Qt::CTRL | Qt::Key_R), [this] { view_->resetView(); });
-  actions_.pausePlots = add(view, QKeySequence(Qt::Key_P), [this] {
+  connect(a.quit, &QAction::triggered, this, &MainWindow::close);
+  connect(a.connectSim, &QAction::triggered, this, &MainWindow::connectSimulated);
+  connect(a.disconnect, &QAction::triggered, &controller_, &HandController::disconnectHand);
+  connect(a.start, &QAction::triggered, this, &MainWindow::requestStart);
+  connect(a.stop, &QAction::triggered, &controller_, &HandController::stopRun);
+  connect(a.estop, &QAction::triggered, &controller_, &HandController::emergencyStop);
+  connect(a.resetView, &QAction::triggered, view_, &widgets::ClothView::resetView);
+  connect(a.pausePlots, &QAction::triggered, this, [this] {
     const bool paused = !timePlots_->isPaused();
     timePlots_->setPaused(paused);
     orbitPlot_->setPaused(paused);
   });
-  actions_.playPause = add(view, QKeySequence(Qt::Key_Space), [this] {
+  connect(a.playPause, &QAction::triggered, this, [this] {
     if (auto* r = controller_.replay()) r->playing() ? r->pause() : r->play();
   });
-  actions_.about = add(help, QKeySequence::HelpContents, [this] { showAboutDialog(this); });
+  connect(a.about, &QAction::triggered, this, [this] { showAboutDialog(this); });
 }
 
 void MainWindow::wireHand() {
@@ -294,43 +279,13 @@ void MainWindow::wireHand() {
 }
 
 void MainWindow::wireReplay() {
-  connect(timeline_, &widgets::ReplayTimeline::playRequested, this, [this](bool play) {
-    if (auto* r = controller_.replay()) play ? r->play() : r->pause();
-  });
-  connect(timeline_, &widgets::ReplayTimeline::stepRequested, this, [this](int direction) {
-    auto* r = controller_.replay();
-    if (!r) return;
-    if (direction > 0) {
-      r->step();
-      return;
-    }
-    // One sample back: seek to the row before the one shown and emit it.
-    const auto& rows = r->session().samples.rows;
-    const std::size_t i = r->rowIndexAt(live_.hasSample() ? live_.lastSample().tS : 0.0);
-    if (rows.empty()) return;
-    r->seek(rows[i > 0 ? i - 1 : 0].sample.tS);
-    r->step();
-  });
-  connect(timeline_, &widgets::ReplayTimeline::seekRequested, this, [this](double tS) {
-    if (auto* r = controller_.replay()) {
-      const bool wasPlaying = r->playing();
-      r->seek(tS);
-      if (!wasPlaying) r->step();  // paused: show the sample at the new time at once
-    }
-  });
-  connect(timeline_, &widgets::ReplayTimeline::speedChanged, this, [this](double speed) {
-    if (auto* r = controller_.replay()) r->setSpeed(speed);
-  });
+  new TimelineBinding(
+      *timeline_, controller_, [this] { return live_.hasSample() ? live_.lastSample().tS : 0.0; },
+      this);
   connect(&controller_, &HandController::replayRestarted, this, [this] {
     live_.reset();
     orbitPlot_->clear();
     timePlots_->clear();
-  });
-  connect(&controller_, &HandController::statusChanged, this, [this] {
-    if (auto* r = controller_.replay()) {
-      timeline_->setTimeS(r->positionS());
-      timeline_->setPlaying(r->playing());
-    }
   });
 }
 
@@ -455,9 +410,9 @@ void MainWindow::updateRunControl() {
   // mode.
   controlsDock_->runControl()->setState(live, controller_.isRunning(), s.torqueOn,
                                         s.emergencyStopped);
-  actions_.start->setEnabled(live && !controller_.isRunning());
-  actions_.stop->setEnabled(controller_.isRunning());
-  actions_.playPause->setEnabled(controller_.replay() != nullptr);
+  menus_->actions().start->setEnabled(live && !controller_.isRunning());
+  menus_->actions().stop->setEnabled(controller_.isRunning());
+  menus_->actions().playPause->setEnabled(controller_.replay() != nullptr);
 }
 
 void MainWindow::onParamsChanged(const model::Params& p) {
@@ -514,23 +469,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 void MainWindow::retranslate() {
   setWindowTitle(tr("ballcloth — ball on cloth bench"));
   timelineDock_->setWindowTitle(tr("Replay"));
-  menus_[0]->setTitle(tr("&File"));
-  menus_[1]->setTitle(tr("&Hand"));
-  menus_[2]->setTitle(tr("&View"));
-  menus_[3]->setTitle(tr("&Help"));
-  actions_.open->setText(tr("&Open session…"));
-  actions_.exportCsv->setText(tr("&Export plots as CSV…"));
-  actions_.screenshot->setText(tr("Save 3-D view as &PNG…"));
-  actions_.quit->setText(tr("&Quit"));
-  actions_.connectSim->setText(tr("Connect &simulated hand"));
-  actions_.disconnect->setText(tr("&Disconnect"));
-  actions_.start->setText(tr("&Start"));
-  actions_.stop->setText(tr("S&top"));
-  actions_.estop->setText(tr("&Emergency stop") + QStringLiteral("\tEsc"));
-  actions_.resetView->setText(tr("&Reset 3-D view"));
-  actions_.pausePlots->setText(tr("&Pause plots"));
-  actions_.playPause->setText(tr("Replay: play / pause"));
-  actions_.about->setText(tr("&About ballcloth"));
+  menus_->retranslate();
 }
 
 void MainWindow::changeEvent(QEvent* event) {

@@ -34,6 +34,7 @@ class TimePlots;
 namespace ballcloth::gui {
 
 class AppSettings;
+class MainMenus;
 class LinkStatus;
 
 class MainWindow : public QMainWindow {
@@ -105,22 +106,7 @@ class MainWindow : public QMainWindow {
   LinkStatus* linkStatus_ = nullptr;
   QLabel* message_ = nullptr;
 
-  struct Actions {
-    QAction* open = nullptr;
-    QAction* exportCsv = nullptr;
-    QAction* screenshot = nullptr;
-    QAction* quit = nullptr;
-    QAction* connectSim = nullptr;
-    QAction* disconnect = nullptr;
-    QAction* start = nullptr;
-    QAction* stop = nullptr;
-    QAction* estop = nullptr;
-    QAction* resetView = nullptr;
-    QAction* pausePlots = nullptr;
-    QAction* playPause = nullptr;
-    QAction* about = nullptr;
-  } actions_;
-  std::vector<QMenu*> menus_;
+  MainMenus* menus_ = nullptr;
 
   std::optional<model::LinearMap> map_;
   bool fittedOnShow_ = false;

@@ -1,0 +1,46 @@
+// The main window's menu bar: File, Hand, View and Help with their actions, shortcuts and texts.
+// It holds no behaviour: the window connects each action's triggered() to what it does.
+#pragma once
+
+#include <QObject>
+#include <array>
+
+class QAction;
+class QMenu;
+class QMenuBar;
+
+namespace ballcloth::gui {
+
+class MainMenus : public QObject {
+  Q_OBJECT
+
+ public:
+  struct Actions {
+    QAction* open = nullptr;
+    QAction* exportCsv = nullptr;
+    QAction* screenshot = nullptr;
+    QAction* quit = nullptr;
+    QAction* connectSim = nullptr;
+    QAction* disconnect = nullptr;
+    QAction* start = nullptr;
+    QAction* stop = nullptr;
+    QAction* estop = nullptr;  // shows Esc, which the run control's own shortcut handles
+    QAction* resetView = nullptr;
+    QAction* pausePlots = nullptr;
+    QAction* playPause = nullptr;
+    QAction* about = nullptr;
+  };
+
+  // Adds the menus to bar; the actions belong to the menus, so to the bar's window.
+  explicit MainMenus(QMenuBar* bar, QObject* parent = nullptr);
+
+  const Actions& actions() const { return actions_; }
+  // Sets every title and text in the current language.
+  void retranslate();
+
+ private:
+  std::array<QMenu*, 4> menus_{};  // File, Hand, View, Help
+  Actions actions_;
+};
+
+}  // namespace ballcloth::gui

@@ -1,0 +1,34 @@
+// Drives the replay hand from the replay timeline and the timeline from the replay hand: play and
+// pause, step one sample either way, seek and speed; the timeline shows the hand's position.
+// It does nothing while the controller has no replay hand.
+#pragma once
+
+#include <QObject>
+#include <functional>
+
+namespace ballcloth::widgets {
+class ReplayTimeline;
+}
+
+namespace ballcloth::gui {
+
+class HandController;
+
+class TimelineBinding : public QObject {
+  Q_OBJECT
+
+ public:
+  // shownTimeS: the time of the sample the views show now (a step back goes to the one before).
+  // timeline and controller must outlive this object.
+  TimelineBinding(widgets::ReplayTimeline& timeline, HandController& controller,
+                  std::function<double()> shownTimeS, QObject* parent = nullptr);
+
+ private:
+  void stepBack();
+
+  widgets::ReplayTimeline& timeline_;
+  HandController& controller_;
+  std::function<double()> shownTimeS_;
+};
+
+}  // namespace ballcloth::gui
