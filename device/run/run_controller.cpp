@@ -172,9 +172,15 @@ void RunController::finish() {
   state_ = RunState::kFinished;
   hand_.setTargets(lastCommandMm_);  // hold where the plan ended
   if (!recorder_.isOpen()) return;
-  // The last rows may still have been queued when the disk failed: the run did not record.
-  if (std::string e = recorder_.close(toJson(summary())); !e.empty()) {
-    error_ = "recording: " + e;
+  // A write error the recorder met since the last poll means the run did not record: say so in
+  // session.json too.
+  std::string error = recorder_.error();
+  nlohmann::json summary = toJson(this->summary());
+  if (!error.empty()) summary["error"] = "recording: " + error;
+  const std::string closeError = recorder_.close(summary);
+  if (error.empty()) error = closeError;
+  if (!error.empty()) {
+    error_ = "recording: " + error;
     state_ = RunState::kFailed;
   }
 }

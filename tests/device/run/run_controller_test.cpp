@@ -3,9 +3,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <filesystem>
-
 #include <chrono>
+#include <filesystem>
 #include <thread>
 
 #include "device/hand/simulated_hand.h"
@@ -208,6 +207,30 @@ TEST(RunController, AFullDiskFailsTheRunCleanly) {
   EXPECT_LE(recorded.samples.rows.size(), rows);
   EXPECT_EQ(recorded.info["rows"], recorded.samples.rows.size());
   EXPECT_EQ(recorded.info["summary"]["error"], error);
+  fs::remove_all(parent);
+}
+
+// The disk fails between the last poll and the end of the run (the operator presses Stop): the
+// run still ends failed, and session.json says why, whichever of poll() and stop() saw it first.
+TEST(RunController, AWriteErrorBeforeStopFailsTheRun) {
+  const fs::path parent =
+      fs::temp_directory_path() / ("ballcloth-run-stop-" + std::to_string(::getpid()));
+  fs::remove_all(parent);
+  SimulatedHand hand(asFastAsItComputes());
+  ASSERT_EQ(hand.connect(), "");
+  RunController controller(hand, spinRun(60.0, parent));
+  ASSERT_EQ(controller.start(), "");
+  pollRows(controller, 50);
+  ASSERT_EQ(redirectOpenFileToDevFull(controller.sessionDir() / "samples.csv"), "");
+  ASSERT_GT(pollRows(controller, 1), 0u) << "rows queued for the full disk";
+  std::this_thread::sleep_for(std::chrono::milliseconds(1200));  // the recorder writes and fails
+  controller.stop();
+  EXPECT_EQ(controller.state(), RunState::kFailed);
+  EXPECT_NE(controller.error().find("No space left on device"), std::string::npos)
+      << controller.error();
+  const RecordedSession recorded = readSession(controller.sessionDir());
+  ASSERT_TRUE(recorded.ok) << recorded.error;
+  EXPECT_EQ(recorded.info["summary"]["error"], controller.error());
   fs::remove_all(parent);
 }
 
