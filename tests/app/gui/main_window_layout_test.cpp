@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <QAbstractButton>
+#include <QDir>
+#include <QDockWidget>
 #include <QPushButton>
 #include <QTabBar>
 #include <QTabWidget>
@@ -18,6 +20,7 @@
 #include "app/gui/main_window.h"
 #include "app/gui/translation.h"
 #include "widgets/orbit_plot.h"
+#include "widgets/replay_timeline.h"
 #include "widgets/run_control.h"
 #include "widgets/time_plot.h"
 #include "widgets/time_plots.h"
@@ -81,11 +84,17 @@ TEST_P(MainWindowLayout, FitsA1024x640ScreenWithTheStopsInSight) {
   EXPECT_LE(w.frameGeometry().height(), kSmallScreen.height());
   EXPECT_EQ(w.size(), kSmallScreen);  // nothing forced the window larger than asked
 
+  // BALLCLOTH_LAYOUT_SHOTS=DIR saves each page as DIR/layout_<lang>_<page>.png to look at.
+  const QString shots = qEnvironmentVariable("BALLCLOTH_LAYOUT_SHOTS");
   for (ControlDock::Page page : {ControlDock::Page::kManual, ControlDock::Page::kSpin,
                                  ControlDock::Page::kOrbit, ControlDock::Page::kSetup}) {
     w.controlDock()->showPage(page);
     QCoreApplication::processEvents();
     SCOPED_TRACE(static_cast<int>(page));
+    if (!shots.isEmpty()) {
+      w.grab().save(QDir(shots).filePath(
+          QStringLiteral("layout_%1_%2.png").arg(GetParam()).arg(static_cast<int>(page))));
+    }
     expectShownInside(w.runControl()->emergencyStopButton(), &w);
     expectShownInside(w.runControl()->startButton(), &w);
     expectShownInside(w.runControl()->stopButton(), &w);
@@ -100,6 +109,19 @@ TEST_P(MainWindowLayout, FitsA1024x640ScreenWithTheStopsInSight) {
   for (const QToolButton* scroll : bar->findChildren<QToolButton*>()) {
     EXPECT_FALSE(scroll->isVisible()) << "the tab bar scrolls";
   }
+}
+
+// A replay adds the timeline dock at the bottom: the window must still fit.
+TEST_P(MainWindowLayout, StillFitsWithTheReplayTimelineShown) {
+  MainWindow& w = *window_;
+  auto* timelineDock = qobject_cast<QDockWidget*>(w.timeline()->parentWidget());
+  ASSERT_NE(timelineDock, nullptr);
+  timelineDock->show();
+  QCoreApplication::processEvents();
+  EXPECT_LE(w.minimumSizeHint().height() + kFrameAllowance.height(), kSmallScreen.height());
+  EXPECT_EQ(w.size(), kSmallScreen);
+  expectShownInside(w.runControl()->emergencyStopButton(), &w);
+  expectShownInside(w.timeline(), &w);
 }
 
 TEST_P(MainWindowLayout, PlotLegendsStayOffTheDataAtTheSmallSize) {
