@@ -2,18 +2,16 @@
 // is reported plainly (with the headless alternative) instead of Qt aborting.
 #include <QApplication>
 #include <QIcon>
-#include <QTimer>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include "app/gui/app_settings.h"
+#include "app/gui/demo_driver.h"
 #include "app/gui/gui_options.h"
 #include "app/gui/main_window.h"
 #include "app/gui/translation.h"
-#include "app/gui/ui_stall_meter.h"
 #include "ballcloth_version.h"
-#include "widgets/cloth_view.h"
 #include "widgets/vtk_host.h"
 
 int main(int argc, char** argv) {
@@ -63,23 +61,8 @@ int main(int argc, char** argv) {
   gui::MainWindow window(options, settings);
   window.show();
 
-  gui::UiStallMeter meter;
-  if (options.bench) {
-    meter.attach(window.clothView());
-    meter.start();
-  }
-  if (options.quitAfterS) {
-    QTimer::singleShot(static_cast<int>(*options.quitAfterS * 1000.0), &window, [&] {
-      if (!options.screenshotPath.empty()) {
-        const QString path = QString::fromStdString(options.screenshotPath);
-        if (!window.grab().save(path)) {
-          std::fprintf(stderr, "ballcloth: could not write the screenshot %s\n", qPrintable(path));
-        }
-      }
-      if (options.bench) std::printf("%s\n", qPrintable(meter.report()));
-      window.close();
-      QApplication::quit();
-    });
-  }
+  gui::DemoDriver driver(options, window);
+  QObject::connect(&driver, &gui::DemoDriver::finished, &app, &QApplication::quit);
+  driver.start();
   return QApplication::exec();
 }

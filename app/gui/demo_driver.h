@@ -1,0 +1,43 @@
+// What --quit-after, --screenshot and --bench do around the main window, for demos, the README's
+// screenshot and the frame-time figures: after quitAfterS seconds it saves the whole window as PNG,
+// prints the UI-stall and frame-time report, closes the window and emits finished() (main() quits
+// the application on it). Without --quit-after it only measures, when --bench asks for it.
+#pragma once
+
+#include <QObject>
+#include <QString>
+
+#include "app/gui/gui_options.h"
+#include "app/gui/ui_stall_meter.h"
+
+namespace ballcloth::gui {
+
+class MainWindow;
+
+class DemoDriver : public QObject {
+  Q_OBJECT
+
+ public:
+  // window must outlive the driver.
+  DemoDriver(const GuiOptions& options, MainWindow& window, QObject* parent = nullptr);
+
+  // Starts the stall meter (--bench) and the quit timer (--quit-after).
+  void start();
+
+  // Why the last screenshot could not be written; empty when it was (or none was asked for).
+  const QString& screenshotError() const { return screenshotError_; }
+  const UiStallMeter& meter() const { return meter_; }
+
+ signals:
+  void finished();
+
+ private:
+  void finish();
+
+  GuiOptions options_;
+  MainWindow& window_;
+  UiStallMeter meter_;
+  QString screenshotError_;
+};
+
+}  // namespace ballcloth::gui
