@@ -31,42 +31,48 @@ struct Window {
   }
 };
 
-GuiOptions demoOptions(const QString& screenshot, const QTemporaryDir& dir) {
-  GuiOptions o;
-  o.simulated = true;
-  o.quitAfterS = 0.3;
-  o.screenshotPath = screenshot.toStdString();
-  o.recordDir = dir.filePath(QStringLiteral("sessions")).toStdString();
-  return o;
-}
+// Runs the driver with a 0.3 s --quit-after and the given --screenshot path on a shown window.
+struct DemoRun {
+  QTemporaryDir out;
+  GuiOptions options;
+  std::unique_ptr<Window> window;
+  std::unique_ptr<DemoDriver> driver;
+
+  explicit DemoRun(const QString& screenshotName) {
+    options.simulated = true;
+    options.quitAfterS = 0.3;
+    options.screenshotPath = out.filePath(screenshotName).toStdString();
+    options.recordDir = out.filePath(QStringLiteral("sessions")).toStdString();
+    window = std::make_unique<Window>(options);
+    driver = std::make_unique<DemoDriver>(options, *window->window);
+  }
+  QString path() const { return QString::fromStdString(options.screenshotPath); }
+  // True when finished() came, and not before quitAfterS.
+  bool run() {
+    QSignalSpy finished(driver.get(), &DemoDriver::finished);
+    driver->start();
+    QCoreApplication::processEvents();
+    return finished.count() == 0 && finished.wait(10000);
+  }
+};
 
 TEST(DemoDriver, SavesTheWholeWindowThenClosesIt) {
-  QTemporaryDir out;
-  const QString path = out.filePath(QStringLiteral("shot.png"));
-  const GuiOptions options = demoOptions(path, out);
-  Window w(options);
-  DemoDriver driver(options, *w.window);
-  QSignalSpy finished(&driver, &DemoDriver::finished);
-  driver.start();
-  EXPECT_EQ(finished.count(), 0);  // not before quitAfterS
-  ASSERT_TRUE(finished.wait(10000));
-  EXPECT_EQ(driver.screenshotError(), QString());
-  const QImage shot(path);
-  ASSERT_FALSE(shot.isNull()) << "no PNG at " << path.toStdString();
-  EXPECT_EQ(shot.size(), w.window->size() * w.window->devicePixelRatio());
-  EXPECT_FALSE(w.window->isVisible());
+  DemoRun demo(QStringLiteral("shot.png"));
+  ASSERT_TRUE(demo.run());
+  EXPECT_EQ(demo.driver->screenshotError(), QString());
+  const QImage shot(demo.path());
+  ASSERT_FALSE(shot.isNull()) << "no PNG at " << demo.path().toStdString();
+  const MainWindow& w = *demo.window->window;
+  EXPECT_EQ(shot.size(), w.size() * w.devicePixelRatio());
+  EXPECT_FALSE(w.isVisible());
 }
 
 TEST(DemoDriver, AnUnwritableScreenshotIsReportedByNameAndTheRunStillEnds) {
-  QTemporaryDir out;
-  const QString path = out.filePath(QStringLiteral("no/such/folder/shot.png"));
-  const GuiOptions options = demoOptions(path, out);
-  Window w(options);
-  DemoDriver driver(options, *w.window);
-  QSignalSpy finished(&driver, &DemoDriver::finished);
-  driver.start();
-  ASSERT_TRUE(finished.wait(10000));
-  EXPECT_TRUE(driver.screenshotError().contains(path)) << driver.screenshotError().toStdString();
+  DemoRun demo(QStringLiteral("no/such/folder/shot.png"));
+  ASSERT_TRUE(demo.run());
+  EXPECT_TRUE(demo.driver->screenshotError().contains(demo.path()))
+      << demo.driver->screenshotError().toStdString();
+  EXPECT_TRUE(QImage(demo.path()).isNull());
 }
 
 }  // namespace
