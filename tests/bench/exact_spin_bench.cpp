@@ -87,7 +87,14 @@ struct RunFigures {
 
 RunFigures runOnSimulatedHand(const ResolvedPlan& plan, double seconds, double maxSpeedMmPerS) {
   SimulatedHandOptions o;
-  o.safety.maxSpeedMmPerS = maxSpeedMmPerS;
+  if (maxSpeedMmPerS > 0.0) {
+    o.safety.maxSpeedMmPerS = maxSpeedMmPerS;
+  } else {
+    // Ideal fingers: a command speed limit far beyond the plan and servos that land on every
+    // command, so that only the inverse is left to miss the circle.
+    o.safety.maxSpeedMmPerS = 1e6;
+    o.servo = ServoProfile{0.0, 0.0};
+  }
   o.timeScale = 0.0;
   o.imuRateHz = 200.0;
   SimulatedHand hand(o);
@@ -144,7 +151,8 @@ RunFigures runOnSimulatedHand(const ResolvedPlan& plan, double seconds, double m
 }
 
 // Args: exact (0 linear, 1 exact), the hand's command speed limit in mm/s (SafetyConfig's default
-// is 100; the spin needs a peak of 2 pi f P = 132 mm/s).
+// is 100; the spin needs a peak of 2 pi f P = 132 mm/s; 0: ideal fingers, no limit and
+// servos without lag).
 void BM_SpinOnSimulatedHand(benchmark::State& state) {
   const InverseKind inverse = state.range(0) ? InverseKind::kExact : InverseKind::kLinear;
   // The hand's safety travel clamps anyway; the planner's own check is not the subject here.
@@ -164,7 +172,7 @@ void BM_SpinOnSimulatedHand(benchmark::State& state) {
 }
 BENCHMARK(BM_SpinOnSimulatedHand)
     ->ArgNames({"exact", "speed_mm_s"})
-    ->ArgsProduct({{0, 1}, {100, 200}})
+    ->ArgsProduct({{0, 1}, {100, 200, 0}})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
