@@ -11,15 +11,14 @@
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTimer>
-#include <nlohmann/json.hpp>
 
 #include "app/gui/about_dialog.h"
 #include "app/gui/app_settings.h"
 #include "app/gui/link_status.h"
 #include "app/gui/main_menus.h"
+#include "app/gui/run_launcher.h"
 #include "app/gui/screen_fit.h"
 #include "app/gui/timeline_binding.h"
-#include "device/dynamixel/fingertip_calibration.h"
 #include "widgets/cloth_view.h"
 #include "widgets/connection_panel.h"
 #include "widgets/manual_panel.h"
@@ -34,8 +33,6 @@
 namespace ballcloth::gui {
 namespace {
 
-// Interactive runs go on until Stop; the run controller needs an end, so give it an hour.
-constexpr double kInteractiveRunS = 3600.0;
 // IMU rate of the simulated hand: the bench IMU's 50 Hz, or 200 Hz for the --bench figures.
 constexpr double kSimImuHz = 50.0;
 constexpr double kBenchImuHz = 200.0;
@@ -47,6 +44,12 @@ MainWindow::MainWindow(const GuiOptions& options, AppSettings& settings, QWidget
     : QMainWindow(parent), options_(options), settings_(settings), live_(settings.params()) {
   setObjectName(QStringLiteral("MainWindow"));
   buildPanels();
+  launcher_ =
+      new RunLauncher(controller_, settings_,
+                      {controlsDock_->spin(), controlsDock_->orbit(), controlsDock_->parameters()},
+                      QString::fromStdString(options_.recordDir), this);
+  connect(launcher_, &RunLauncher::startFailed, this,
+          [this](const QString& error) { message_->setText(tr("Cannot start: %1").arg(error)); });
   buildMenus();
   wireHand();
   wireReplay();
@@ -77,8 +80,7 @@ MainWindow::MainWindow(const GuiOptions& options, AppSettings& settings, QWidget
 
   if (options_.demo == Demo::kSpin) setMode(Mode::kSpin);
   if (options_.demo == Demo::kOrbit) setMode(Mode::kOrbit);
-  pendingStart_ = options_.demo != Demo::kNone;
-  demoStart_ = pendingStart_;
+  if (options_.demo != Demo::kNone) launcher_->request(mode(), true);
   controlsDock_->parameters()->fitNow();
   if (!options_.replayDir.empty()) {
     openSession(QString::fromStdString(options_.replayDir));
@@ -149,10 +151,9 @@ void MainWindow::buildPanels() {
           message_->setText(tr("The linear fit failed: %1").arg(QString::fromStdString(fit.error)));
           return;
         }
-        map_ = fit.map;
         controlsDock_->spin()->setLinearMap(fit.map, p.R);
         showPlannedReference();
-        tryPendingStart();
+        launcher_->setLinearMap(fit.map);  // after the spin panel has planned with it
       });
   connect(controlsDock_->spin(), &widgets::SpinPanel::planChanged, this,
           [this] { showPlannedReference(); });
@@ -233,7 +234,7 @@ void MainWindow::wireHand() {
     } else {
       controller_.setManualTargets(controlsDock_->manual()->input());
     }
-    tryPendingStart();
+    launcher_->tryStart();
   });
   connect(&controller_, &HandController::connectFailed, this, [this](const QString& error) {
     controlsDock_->connection()->setConnected(false, QString());
@@ -256,9 +257,11 @@ void MainWindow::wireHand() {
     linkStatus_->setRecording(!dir.isEmpty(), dir);
     live_.reset();
     live_.setSpinTarget(
-        runningSpin_ ? std::optional<double>(controlsDock_->spin()->plan().request.omegaDegPerS)
-                     : std::nullopt);
-    if (runningSpin_) live_.setSpinWindowSeconds(1.0 / controlsDock_->spin()->plan().request.fHz);
+        launcher_->runningSpin()
+            ? std::optional<double>(controlsDock_->spin()->plan().request.omegaDegPerS)
+            : std::nullopt);
+    if (launcher_->runningSpin())
+      live_.setSpinWindowSeconds(1.0 / controlsDock_->spin()->plan().request.fHz);
     orbitPlot_->clear();
     timePlots_->clear();
     message_->setText(dir.isEmpty() ? tr("Running") : tr("Running, recording to %1").arg(dir));
@@ -321,6 +324,10 @@ device::HandOptions MainWindow::handOptions(const widgets::ConnectionChoice& cho
   return o;
 }
 
+const std::optional<model::LinearMap>& MainWindow::linearMap() const {
+  return launcher_->linearMap();
+}
+
 MainWindow::Mode MainWindow::mode() const { return controlsDock_->mode(); }
 
 void MainWindow::setMode(Mode m) { controlsDock_->setMode(m); }
@@ -330,44 +337,9 @@ void MainWindow::requestStart() {
     message_->setText(tr("Choose Spin or Orbit to start a run; Manual follows the sliders."));
     return;
   }
-  pendingStart_ = true;
-  tryPendingStart();
-  if (pendingStart_) message_->setText(tr("Starting as soon as the hand and the fit are ready…"));
-}
-
-void MainWindow::tryPendingStart() {
-  if (!pendingStart_ || !controller_.isConnected() || !map_ || controller_.replay()) return;
-  pendingStart_ = false;
-  device::RunOptions run;
-  run.params = controlsDock_->parameters()->params();
-  run.map = map_;
-  run.durationS = kInteractiveRunS;
-  run.recordParent = (options_.recordDir.empty() ? settings_.recordDir()
-                                                 : QString::fromStdString(options_.recordDir))
-                         .toStdString();
-  run.ports = {{"hand", controller_.hand()->describe()}};
-  run.calibration =
-      nlohmann::json::parse(device::dxl::toJson(controlsDock_->parameters()->calibration()));
-  runningSpin_ = mode() == Mode::kSpin;
-  if (runningSpin_ && demoStart_ && !controlsDock_->spin()->plan().fits &&
-      controlsDock_->spin()->plan().fMinHz > 0.0) {
-    // A demo should run, not stop at the travel check: take the lowest f that fits.
-    controlsDock_->spin()->useLowestFittingF();
-  }
-  demoStart_ = false;
-  if (runningSpin_) {
-    run.plan.kind = device::PlanKind::kSpin;
-    run.plan.spinDegPerS = controlsDock_->spin()->plan().request.omegaDegPerS;
-    run.plan.fHz = controlsDock_->spin()->plan().request.fHz;
-    settings_.setSpin(run.plan.spinDegPerS, run.plan.fHz);
-  } else {
-    run.plan.kind = device::PlanKind::kOrbit;
-    run.plan.orbit = controlsDock_->orbit()->orbit();
-    run.plan.fHz = run.plan.orbit.fHz;
-    settings_.setOrbit(run.plan.orbit);
-  }
-  const QString error = controller_.startRun(run);
-  if (!error.isEmpty()) message_->setText(tr("Cannot start: %1").arg(error));
+  launcher_->request(mode());
+  if (launcher_->pending())
+    message_->setText(tr("Starting as soon as the hand and the fit are ready…"));
 }
 
 void MainWindow::onRows(const std::vector<device::SessionRow>& rows, bool hasReference) {
@@ -417,10 +389,11 @@ void MainWindow::updateRunControl() {
 
 void MainWindow::onParamsChanged(const model::Params& p) {
   settings_.setParams(p);
-  map_.reset();
+  launcher_->setLinearMap(std::nullopt);
   controlsDock_->spin()->setLinearMap(model::LinearMap{0.0, model::idealB()},
                                       p.R);  // waits for the new fit
   controlsDock_->manual()->setParams(p);
+  controlsDock_->spin()->setParams(p);  // the exact inverse needs the whole geometry
   live_.setParams(p);
   view_->setBallRadius(p.R);
   // The simulated ball must sit on the same geometry; a replay keeps what was recorded.

@@ -35,6 +35,7 @@ namespace ballcloth::gui {
 
 class AppSettings;
 class MainMenus;
+class RunLauncher;
 class LinkStatus;
 
 class MainWindow : public QMainWindow {
@@ -64,7 +65,7 @@ class MainWindow : public QMainWindow {
   widgets::ReplayTimeline* timeline() const { return timeline_; }
   ControlDock* controlDock() const { return controlsDock_; }
   LinkStatus* linkStatus() const { return linkStatus_; }
-  const std::optional<model::LinearMap>& linearMap() const { return map_; }
+  const std::optional<model::LinearMap>& linearMap() const;
 
  public slots:
   void openSession(const QString& dir);
@@ -82,7 +83,6 @@ class MainWindow : public QMainWindow {
   void wireReplay();
   void connectChoice(const widgets::ConnectionChoice& choice);
   device::HandOptions handOptions(const widgets::ConnectionChoice& choice) const;
-  void tryPendingStart();
   void onRows(const std::vector<device::SessionRow>& rows, bool hasReference);
   bool viewFollowsSlider() const;
   void showPlannedReference();
@@ -108,11 +108,8 @@ class MainWindow : public QMainWindow {
 
   MainMenus* menus_ = nullptr;
 
-  std::optional<model::LinearMap> map_;
+  RunLauncher* launcher_ = nullptr;
   bool fittedOnShow_ = false;
-  bool pendingStart_ = false;
-  bool demoStart_ = false;  // the pending start is the --demo one
-  bool runningSpin_ = false;
   QString lastHandMessage_;
 };
 

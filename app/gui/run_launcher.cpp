@@ -1,0 +1,70 @@
+#include "app/gui/run_launcher.h"
+
+#include <nlohmann/json.hpp>
+#include <utility>
+
+#include "app/gui/app_settings.h"
+#include "app/gui/hand_controller.h"
+#include "device/dynamixel/fingertip_calibration.h"
+#include "widgets/orbit_panel.h"
+#include "widgets/parameters_panel.h"
+#include "widgets/spin_panel.h"
+
+namespace ballcloth::gui {
+namespace {
+
+// Interactive runs go on until Stop; the run controller needs an end, so give it an hour.
+constexpr double kInteractiveRunS = 3600.0;
+
+}  // namespace
+
+RunLauncher::RunLauncher(HandController& controller, AppSettings& settings, Panels panels,
+                         QString recordDir, QObject* parent)
+    : QObject(parent),
+      controller_(controller),
+      settings_(settings),
+      panels_(panels),
+      recordDir_(std::move(recordDir)) {}
+
+void RunLauncher::request(RunMode mode, bool demo) {
+  if (mode == RunMode::kManual) return;
+  pending_ = Request{mode, demo};
+  tryStart();
+}
+
+void RunLauncher::setLinearMap(const std::optional<model::LinearMap>& map) {
+  map_ = map;
+  tryStart();
+}
+
+void RunLauncher::tryStart() {
+  if (!pending_ || !controller_.isConnected() || !map_ || controller_.replay()) return;
+  const Request request = *pending_;
+  pending_.reset();
+  device::RunOptions run;
+  run.params = panels_.parameters->params();
+  run.map = map_;
+  run.durationS = kInteractiveRunS;
+  run.recordParent = (recordDir_.isEmpty() ? settings_.recordDir() : recordDir_).toStdString();
+  run.ports = {{"hand", controller_.hand()->describe()}};
+  run.calibration = nlohmann::json::parse(device::dxl::toJson(panels_.parameters->calibration()));
+  runningSpin_ = request.mode == RunMode::kSpin;
+  if (runningSpin_) {
+    widgets::SpinPanel& spin = *panels_.spin;
+    if (request.demo && !spin.plan().fits && spin.plan().fMinHz > 0.0) {
+      // A demo should run, not stop at the travel check: take the lowest f that fits.
+      spin.useLowestFittingF();
+    }
+    run.plan = spin.runPlan();
+    settings_.setSpin(run.plan.spinDegPerS, run.plan.fHz);
+  } else {
+    run.plan.kind = device::PlanKind::kOrbit;
+    run.plan.orbit = panels_.orbit->orbit();
+    run.plan.fHz = run.plan.orbit.fHz;
+    settings_.setOrbit(run.plan.orbit);
+  }
+  const QString error = controller_.startRun(run);
+  if (!error.isEmpty()) emit startFailed(error);
+}
+
+}  // namespace ballcloth::gui
