@@ -118,6 +118,10 @@ ExactPlan planExactInput(const Orbit& orbit, const LinearMap& map, const Params&
                 numberText(options.maxContactErrorMm) + " mm): use more points";
     return done();
   }
+  for (int i = 0; i < 16 * n; ++i) {
+    out.report.peakSpeedMmPerS = std::max(
+        out.report.peakSpeedMmPerS, spline->derivativeAt(periodS * i / (16 * n)).cwiseAbs().maxCoeff());
+  }
   out.plan = InputPlan::interpolating(orbit, map, std::move(spline), zLimitMm);
   out.ok = true;
   out.status = ExactPlanStatus::kOk;

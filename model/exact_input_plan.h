@@ -42,6 +42,7 @@ struct ExactPlanReport {
   double maxInputErrorMm = 0.0;       // max |u_spline - u_exact| at the midpoints
   double maxContactErrorMm = 0.0;     // max |Xc0(u_spline) - Xcr| at the midpoints
   double linearContactErrorMm = 0.0;  // max |Xc0(u_linear) - Xcr| at the nodes, for comparison
+  double peakSpeedMmPerS = 0.0;       // max |dz_i/dt| of the spline (the hand limits it)
   double seconds = 0.0;               // wall time of the planning
 };
 

@@ -59,15 +59,30 @@ PeriodicSpline::PeriodicSpline(std::vector<Eigen::Vector2d> samples, double peri
   for (std::size_t i = 0; i < n; ++i) m_[i] = rhs[i] - fact * z[i].x();
 }
 
-Eigen::Vector2d PeriodicSpline::at(double tS) const {
+void PeriodicSpline::locate(double tS, int& i, double& s) const {
   double t = std::fmod(tS, periodS_);
   if (t < 0.0) t += periodS_;
-  const int n = size();
-  int i = static_cast<int>(t / h_);
-  if (i >= n) i = n - 1;  // t just below the period rounds up
-  const double s = t - i * h_;
+  i = static_cast<int>(t / h_);
+  if (i >= size()) i = size() - 1;  // t just below the period rounds up
+  s = t - i * h_;
+}
+
+Eigen::Vector2d PeriodicSpline::derivativeAt(double tS) const {
+  int i = 0;
+  double s = 0.0;
+  locate(tS, i, s);
   const double r = h_ - s;
-  const int j = (i + 1) % n;
+  const int j = (i + 1) % size();
+  return -m_[i] * (r * r / (2.0 * h_)) + m_[j] * (s * s / (2.0 * h_)) + (y_[j] - y_[i]) / h_ -
+         (m_[j] - m_[i]) * (h_ / 6.0);
+}
+
+Eigen::Vector2d PeriodicSpline::at(double tS) const {
+  int i = 0;
+  double s = 0.0;
+  locate(tS, i, s);
+  const double r = h_ - s;
+  const int j = (i + 1) % size();
   return m_[i] * (r * r * r / (6.0 * h_)) + m_[j] * (s * s * s / (6.0 * h_)) +
          (y_[i] / h_ - m_[i] * (h_ / 6.0)) * r + (y_[j] / h_ - m_[j] * (h_ / 6.0)) * s;
 }

@@ -22,11 +22,16 @@ class PeriodicSpline {
 
   // Any t: the curve repeats with the period.
   Eigen::Vector2d at(double tS) const;
+  // dy/dt, per second.
+  Eigen::Vector2d derivativeAt(double tS) const;
   int size() const { return static_cast<int>(y_.size()); }
   double periodS() const { return periodS_; }
   const std::vector<Eigen::Vector2d>& samples() const { return y_; }
 
  private:
+  // The interval i of t and the offset s in it.
+  void locate(double tS, int& i, double& s) const;
+
   std::vector<Eigen::Vector2d> y_;
   std::vector<Eigen::Vector2d> m_;  // second derivatives at the samples
   double periodS_;

@@ -239,6 +239,7 @@ QString SpinPanel::exactRows() const {
   return row(tr("Exact input peaks z1, z2"), tr("%1, %2 mm")
                                                  .arg(exact_->plan->peakMm()[0], 0, 'f', 2)
                                                  .arg(exact_->plan->peakMm()[1], 0, 'f', 2)) +
+         row(tr("Exact input peak speed"), tr("%1 mm/s").arg(r.peakSpeedMmPerS, 0, 'f', 0)) +
          row(tr("Linear input would miss the circle by"),
              tr("%1 mm").arg(r.linearContactErrorMm, 0, 'f', 2)) +
          row(tr("Interpolation error (%1 points)").arg(r.points),

@@ -69,6 +69,7 @@ nlohmann::json exactJson(const model::ExactPlan& e) {
           {"max_input_error_mm", r.maxInputErrorMm},
           {"max_contact_error_mm", r.maxContactErrorMm},
           {"linear_contact_error_mm", r.linearContactErrorMm},
+          {"peak_speed_mm_s", r.peakSpeedMmPerS},
           {"newton_iterations", r.newtonIterations},
           {"seconds", r.seconds}};
 }
@@ -77,7 +78,8 @@ void printExact(std::ostream& out, const model::ExactPlan& e) {
   const model::ExactPlanReport& r = e.report;
   out << "  exact inverse, " << r.points << " points per period (" << r.seconds * 1e3
       << " ms): z1 peak " << e.plan->peakMm()(0) << " mm, z2 peak " << e.plan->peakMm()(1)
-      << " mm: " << (e.plan->fits() ? "fits" : "DOES NOT FIT") << "\n"
+      << " mm: " << (e.plan->fits() ? "fits" : "DOES NOT FIT") << "; peak speed "
+      << r.peakSpeedMmPerS << " mm/s\n"
       << std::scientific << std::setprecision(1)
       << "    interpolation at the midpoints: |u - u_exact| <= " << r.maxInputErrorMm
       << " mm, |Xc0(u) - Xcr| <= " << r.maxContactErrorMm << " mm\n"

@@ -53,6 +53,15 @@ TEST_F(ExactInputPlanTest, TheInputDrawsTheReferenceCircle) {
   EXPECT_LE(exact.report.maxContactErrorMm, 1e-4);
   EXPECT_LE(exact.report.maxInputErrorMm, 1e-4);
   EXPECT_EQ(exact.report.points, 256);
+  // The peak speed against central differences of the planned input.
+  double fastest = 0.0;
+  for (int i = 0; i < 4096; ++i) {
+    const double t = o.periodS() * i / 4096;
+    const Eigen::Vector2d v =
+        (exact.plan->inputAt(t + 1e-6) - exact.plan->inputAt(t - 1e-6)) / 2e-6;
+    fastest = std::max(fastest, v.cwiseAbs().maxCoeff());
+  }
+  EXPECT_NEAR(exact.report.peakSpeedMmPerS, fastest, 1e-3 * fastest);
   EXPECT_GT(exact.report.seconds, 0.0);
   // Warm starts: about one or two Newton steps per point (nodes and midpoints).
   EXPECT_LT(exact.report.newtonIterations, 3 * 2 * 256);

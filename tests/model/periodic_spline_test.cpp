@@ -61,6 +61,22 @@ TEST(PeriodicSpline, ErrorFollowsTheFourthOrderBound) {
   }
 }
 
+// The derivative against central differences of the spline itself (it is C1, so they agree to
+// O(d^2)) and against the curve's own derivative (O(h^3)).
+TEST(PeriodicSpline, DerivativeMatchesDifferencesAndTheCurve) {
+  const double T = 1.0;
+  const PeriodicSpline s(samples(128, T), T);
+  const double d = 1e-6;
+  for (int i = 0; i < 300; ++i) {
+    const double t = T * (i + 0.41) / 300;
+    const Eigen::Vector2d fd = (s.at(t + d) - s.at(t - d)) / (2 * d);
+    EXPECT_LT((s.derivativeAt(t) - fd).norm(), 1e-5 * (1.0 + fd.norm())) << t;
+    const Eigen::Vector2d exact = (curve(t + d, T) - curve(t - d, T)) / (2 * d);
+    EXPECT_LT((s.derivativeAt(t) - exact).norm(), 1e-2) << t;
+  }
+  EXPECT_LT((s.derivativeAt(0.25) - s.derivativeAt(2.25)).norm(), 1e-12);
+}
+
 TEST(PeriodicSpline, RefusesTooFewOrBadSamples) {
   EXPECT_THROW(PeriodicSpline(samples(2, 1.0), 1.0), std::invalid_argument);
   EXPECT_THROW(PeriodicSpline(samples(8, 1.0), 0.0), std::invalid_argument);
