@@ -16,6 +16,7 @@
 #include "app/gui/app_settings.h"
 #include "app/gui/link_status.h"
 #include "app/gui/main_menus.h"
+#include "app/gui/planned_reference.h"
 #include "app/gui/run_launcher.h"
 #include "app/gui/screen_fit.h"
 #include "app/gui/timeline_binding.h"
@@ -359,20 +360,15 @@ bool MainWindow::viewFollowsSlider() const {
 
 void MainWindow::showPlannedReference() {
   if (controller_.isRunning() || controller_.replay()) return;  // the live tail is shown then
-  std::vector<Eigen::Vector2d> pts;
-  model::Orbit o;
   if (mode() == Mode::kSpin && controlsDock_->spin()->plan().ok) {
-    o = controlsDock_->spin()->plan().orbit();
+    view_->setReferenceOrbit(
+        plannedReference(controlsDock_->spin()->plan().orbit(), kPlannedReferencePoints));
   } else if (mode() == Mode::kOrbit) {
-    o = controlsDock_->orbit()->orbit();
+    view_->setReferenceOrbit(
+        plannedReference(controlsDock_->orbit()->orbit(), kPlannedReferencePoints));
   } else {
-    view_->setReferenceOrbit(pts);
-    return;
+    view_->setReferenceOrbit({});
   }
-  const double period = std::isfinite(o.periodS()) ? o.periodS() : 10.0 / o.fHz;
-  for (int i = 0; i <= kPlannedReferencePoints; ++i)
-    pts.push_back(o.at(period * i / kPlannedReferencePoints));
-  view_->setReferenceOrbit(pts);
 }
 
 void MainWindow::updateRunControl() {
