@@ -5,6 +5,7 @@
 #include <vtkRenderer.h>
 
 #include "widgets/cloth_scene.h"
+#include "widgets/model_text.h"
 
 namespace ballcloth::widgets {
 
@@ -31,7 +32,7 @@ void ClothView::setEquilibrium(const model::Equilibrium& eq) {
   }
   const std::string message =
       eq.ok() ? std::string()
-              : tr("No equilibrium: %1").arg(QString::fromStdString(eq.reason)).toStdString();
+              : tr("No equilibrium: %1").arg(ModelText::noEquilibrium(eq)).toStdString();
   // The first solved shape also frames the camera, so it must not be merged away.
   post(
       [this, eq, message, first] {
