@@ -76,9 +76,13 @@ ControlDock::ControlDock(QWidget* parent) : QDockWidget(parent) {
   setWidget(controls);
 
   connect(tabs_, &QTabWidget::currentChanged, this, [this](int index) {
-    if (index < 0 || index == static_cast<int>(Page::kSetup)) return;
+    if (index < 0 || index == static_cast<int>(Page::kSetup)) {
+      return;
+    }
     const auto m = static_cast<RunMode>(index);
-    if (m == mode_) return;
+    if (m == mode_) {
+      return;
+    }
     mode_ = m;
     emit modeChanged(m);
   });
@@ -122,7 +126,9 @@ void ControlDock::retranslate() {
 }
 
 void ControlDock::changeEvent(QEvent* event) {
-  if (event->type() == QEvent::LanguageChange) retranslate();
+  if (event->type() == QEvent::LanguageChange) {
+    retranslate();
+  }
   QDockWidget::changeEvent(event);
 }
 

@@ -2,14 +2,15 @@
 
 #include <QTimer>
 #include <cstdio>
+#include <utility>
 
 #include "app/gui/main_window.h"
 #include "widgets/cloth_view.h"
 
 namespace ballcloth::gui {
 
-DemoDriver::DemoDriver(const GuiOptions& options, MainWindow& window, QObject* parent)
-    : QObject(parent), options_(options), window_(window) {}
+DemoDriver::DemoDriver(GuiOptions options, MainWindow& window, QObject* parent)
+    : QObject(parent), options_(std::move(options)), window_(window) {}
 
 void DemoDriver::start() {
   if (options_.bench) {
@@ -30,7 +31,9 @@ void DemoDriver::finish() {
       std::fprintf(stderr, "ballcloth: %s\n", qPrintable(screenshotError_));
     }
   }
-  if (options_.bench) std::printf("%s\n", qPrintable(meter_.report()));
+  if (options_.bench) {
+    std::printf("%s\n", qPrintable(meter_.report()));
+  }
   window_.close();
   emit finished();
 }

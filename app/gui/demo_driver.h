@@ -19,7 +19,7 @@ class DemoDriver : public QObject {
 
  public:
   // window must outlive the driver.
-  DemoDriver(const GuiOptions& options, MainWindow& window, QObject* parent = nullptr);
+  DemoDriver(GuiOptions  options, MainWindow& window, QObject* parent = nullptr);
 
   // Starts the stall meter (--bench) and the quit timer (--quit-after).
   void start();

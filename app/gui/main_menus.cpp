@@ -13,7 +13,9 @@ MainMenus::MainMenus(QMenuBar* bar, QObject* parent) : QObject(parent) {
     a->setShortcut(key);
     return a;
   };
-  for (QMenu*& m : menus_) m = bar->addMenu(QString());
+  for (QMenu*& m : menus_) {
+    m = bar->addMenu(QString());
+  }
   auto [file, hand, view, help] = menus_;
   actions_.open = add(file, QKeySequence::Open);
   actions_.exportCsv = add(file, QKeySequence(Qt::CTRL | Qt::Key_E));

@@ -27,7 +27,9 @@ RunLauncher::RunLauncher(HandController& controller, AppSettings& settings, Pane
       recordDir_(std::move(recordDir)) {}
 
 void RunLauncher::request(RunMode mode, bool demo) {
-  if (mode == RunMode::kManual) return;
+  if (mode == RunMode::kManual) {
+    return;
+  }
   pending_ = Request{mode, demo};
   tryStart();
 }
@@ -38,7 +40,9 @@ void RunLauncher::setLinearMap(const std::optional<model::LinearMap>& map) {
 }
 
 void RunLauncher::tryStart() {
-  if (!pending_ || !controller_.isConnected() || !map_ || controller_.replay()) return;
+  if (!pending_ || !controller_.isConnected() || !map_ || (controller_.replay() != nullptr)) {
+    return;
+  }
   const Request request = *pending_;
   pending_.reset();
   device::RunOptions run;
@@ -64,7 +68,9 @@ void RunLauncher::tryStart() {
     settings_.setOrbit(run.plan.orbit);
   }
   const QString error = controller_.startRun(run);
-  if (!error.isEmpty()) emit startFailed(error);
+  if (!error.isEmpty()) {
+    emit startFailed(error);
+  }
 }
 
 }  // namespace ballcloth::gui

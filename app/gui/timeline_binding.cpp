@@ -15,7 +15,9 @@ TimelineBinding::TimelineBinding(widgets::ReplayTimeline& timeline, HandControll
       shownTimeS_(std::move(shownTimeS)) {
   using widgets::ReplayTimeline;
   connect(&timeline_, &ReplayTimeline::playRequested, this, [this](bool play) {
-    if (auto* r = controller_.replay()) play ? r->play() : r->pause();
+    if (auto* r = controller_.replay()) {
+      play ? r->play() : r->pause();
+    }
   });
   connect(&timeline_, &ReplayTimeline::stepRequested, this, [this](int direction) {
     if (direction < 0) {
@@ -28,11 +30,15 @@ TimelineBinding::TimelineBinding(widgets::ReplayTimeline& timeline, HandControll
     if (auto* r = controller_.replay()) {
       const bool wasPlaying = r->playing();
       r->seek(tS);
-      if (!wasPlaying) r->step();  // paused: show the sample at the new time at once
+      if (!wasPlaying) {
+        r->step();  // paused: show the sample at the new time at once
+      }
     }
   });
   connect(&timeline_, &ReplayTimeline::speedChanged, this, [this](double speed) {
-    if (auto* r = controller_.replay()) r->setSpeed(speed);
+    if (auto* r = controller_.replay()) {
+      r->setSpeed(speed);
+    }
   });
   connect(&controller_, &HandController::statusChanged, this, [this] {
     if (auto* r = controller_.replay()) {
@@ -44,10 +50,14 @@ TimelineBinding::TimelineBinding(widgets::ReplayTimeline& timeline, HandControll
 
 void TimelineBinding::stepBack() {
   auto* r = controller_.replay();
-  if (!r) return;
+  if (r == nullptr) {
+    return;
+  }
   // One sample back: seek to the row before the one shown and emit it.
   const auto& rows = r->session().samples.rows;
-  if (rows.empty()) return;
+  if (rows.empty()) {
+    return;
+  }
   const std::size_t i = r->rowIndexAt(shownTimeS_());
   r->seek(rows[i > 0 ? i - 1 : 0].sample.tS);
   r->step();
