@@ -19,6 +19,7 @@
 #include "app/gui/control_dock.h"
 #include "app/gui/main_window.h"
 #include "app/gui/translation.h"
+#include "widgets/cloth_view.h"
 #include "widgets/orbit_plot.h"
 #include "widgets/replay_timeline.h"
 #include "widgets/run_control.h"
@@ -99,6 +100,12 @@ TEST_P(MainWindowLayout, FitsA1024x640ScreenWithTheStopsInSight) {
     expectShownInside(w.runControl()->startButton(), &w);
     expectShownInside(w.runControl()->stopButton(), &w);
   }
+
+  // The dock takes what its pages need, and leaves the 3-D view and the plots room to be useful.
+  const QWidget* view = w.clothView();
+  EXPECT_GE(view->width(), 300);
+  EXPECT_GE(view->height(), 400);
+  EXPECT_GE(w.timePlots()->width(), 240);
 
   const QTabBar* bar = w.controlDock()->tabs()->tabBar();
   ASSERT_EQ(bar->count(), 4);
