@@ -50,7 +50,7 @@ std::string RunController::start() {
     }
     map_ = fit.map;
   }
-  resolved_ = resolvePlan(options_.plan, map_, options_.params.R, options_.zLimitMm);
+  resolved_ = resolvePlan(options_.plan, map_, options_.params, options_.zLimitMm);
   if (!resolved_.ok) {
     fail(resolved_.error);
     return error_;
@@ -128,8 +128,12 @@ std::vector<SessionRow> RunController::poll() {
     }
     Sample runSample = s;
     runSample.tS = t;
-    const SessionRow row =
-        evaluator_->add(runSample, resolved_.referenceAt(t), map_.forward(s.zMm));
+    // Dead reckoning starts where the model puts the contact point at the first sample: through
+    // the map the plan was made with (the exact plan lands on the reference by construction).
+    const Eigen::Vector2d Xce0 = options_.plan.inverse == InverseKind::kExact
+                                     ? resolved_.referenceAt(t)
+                                     : map_.forward(s.zMm);
+    const SessionRow row = evaluator_->add(runSample, resolved_.referenceAt(t), Xce0);
     lastCommandMm_ = s.zCmdMm;
     recorder_.append(row);
     rows.push_back(row);

@@ -85,11 +85,6 @@ TEST_F(RunLauncherTest, TheExactInverseChosenInThePanelReachesTheRun) {
   QSignalSpy failed(&launcher_, &RunLauncher::startFailed);
   launcher_.request(RunMode::kSpin);
   const QString error = failed.isEmpty() ? QString() : failed.at(0).at(0).toString();
-  if (error.contains(QStringLiteral("needs the whole geometry"))) {
-    // The request did carry the exact inverse; the device layer's RunController still resolves
-    // plans with R alone (device/run/run_controller.cpp), which refuses it.
-    GTEST_SKIP() << "RunController cannot run exact-inverse plans yet: " << error.toStdString();
-  }
   ASSERT_TRUE(controller_.isRunning()) << error.toStdString();
   EXPECT_EQ(runningPlan().inverse, device::InverseKind::kExact);
 }

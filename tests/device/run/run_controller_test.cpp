@@ -58,6 +58,28 @@ RunPlan spin(double degPerS, double fHz) {
   return p;
 }
 
+// Mean distance of the simulated ball's model contact point from the reference, mm.
+double meanModelTrackingMm(const SpinRun& run) {
+  double sum = 0.0;
+  for (const SessionRow& row : run.rows) sum += (row.sample.XcModelMm - row.XcrMm).norm();
+  return sum / static_cast<double>(run.rows.size());
+}
+
+// An exact-inverse plan runs through the controller: the dead reckoning starts on the reference
+// (where the exact input puts the contact point), and the simulated ball follows the reference
+// more closely than under the linear inverse (both lag a little: the servos follow the command).
+TEST(RunController, AnExactInversePlanRunsAndStartsTheEstimateOnTheReference) {
+  RunPlan exact = spin(16.0, 1.0);
+  exact.inverse = InverseKind::kExact;
+  exact.exactPoints = 64;
+  const SpinRun e = runSimulated(exact, 3.0, 1.0);
+  const SpinRun l = runSimulated(spin(16.0, 1.0), 3.0, 1.0);
+  ASSERT_FALSE(e.rows.empty());
+  ASSERT_FALSE(l.rows.empty());
+  EXPECT_LT((e.rows.front().XceMm - e.rows.front().XcrMm).norm(), 1e-9);
+  EXPECT_LT(meanModelTrackingMm(e), meanModelTrackingMm(l));
+}
+
 // With rolling efficiency 1 and no noise the gyro dead reckoning follows the simulated ball's
 // contact point: the only error is integrating 50 Hz samples (rectangle rule) plus the linear map's
 // error in the start point Xce(0) = k B z(0).
