@@ -3,6 +3,8 @@
 #include <QDir>
 #include <QSettings>
 #include <QStandardPaths>
+#include <QVariantList>
+#include <cmath>
 
 namespace ballcloth::gui {
 
@@ -99,6 +101,31 @@ QByteArray AppSettings::windowState() const {
 void AppSettings::setWindowLayout(const QByteArray& geometry, const QByteArray& state) {
   s_->setValue(QStringLiteral("window/geometry"), geometry);
   s_->setValue(QStringLiteral("window/state"), state);
+}
+
+std::optional<widgets::ClothView::CameraPose> AppSettings::cameraPose() const {
+  const QVariantList v = s_->value(QStringLiteral("view/camera")).toList();
+  if (v.size() != 9) return std::nullopt;
+  double x[9];
+  for (int i = 0; i < 9; ++i) {
+    bool ok = false;
+    x[i] = v[i].toDouble(&ok);
+    if (!ok || !std::isfinite(x[i])) return std::nullopt;
+  }
+  widgets::ClothView::CameraPose pose;
+  pose.position = {x[0], x[1], x[2]};
+  pose.focalPoint = {x[3], x[4], x[5]};
+  pose.viewUp = {x[6], x[7], x[8]};
+  if ((pose.position - pose.focalPoint).norm() < 1e-9 || pose.viewUp.norm() < 1e-9) return std::nullopt;
+  return pose;
+}
+
+void AppSettings::setCameraPose(const widgets::ClothView::CameraPose& pose) {
+  QVariantList v;
+  for (const Eigen::Vector3d* p : {&pose.position, &pose.focalPoint, &pose.viewUp}) {
+    for (int i = 0; i < 3; ++i) v << (*p)[i];
+  }
+  s_->setValue(QStringLiteral("view/camera"), v);
 }
 
 void AppSettings::sync() { s_->sync(); }

@@ -1,14 +1,16 @@
 // What the GUI remembers between sessions (QSettings, INI format): the geometry, the chosen
-// connection, the last spin and orbit requests, the recording folder, the language, and the window
-// layout. Tests give a file of their own so they never touch the user's settings.
+// connection, the last spin and orbit requests, the recording folder, the language, the window
+// layout and the 3-D view's camera. Tests give a file of their own so they never touch the user's settings.
 #pragma once
 
 #include <QByteArray>
 #include <QString>
 #include <memory>
+#include <optional>
 
 #include "model/orbit.h"
 #include "model/params.h"
+#include "widgets/cloth_view.h"
 #include "widgets/connection_panel.h"
 
 class QSettings;
@@ -38,6 +40,9 @@ class AppSettings {
   QByteArray windowGeometry() const;
   QByteArray windowState() const;
   void setWindowLayout(const QByteArray& geometry, const QByteArray& state);
+  // The 3-D view's camera; nothing when none was saved or the saved one is damaged.
+  std::optional<widgets::ClothView::CameraPose> cameraPose() const;
+  void setCameraPose(const widgets::ClothView::CameraPose& pose);
 
   void sync();
   QString fileName() const;

@@ -32,6 +32,10 @@ MainMenus::MainMenus(QMenuBar* bar, QObject* parent) : QObject(parent) {
   actions_.estop = add(hand, QKeySequence());
 
   actions_.resetView = add(view, QKeySequence(Qt::CTRL | Qt::Key_R));
+  actions_.viewFront = add(view, QKeySequence(Qt::CTRL | Qt::Key_1));
+  actions_.viewTop = add(view, QKeySequence(Qt::CTRL | Qt::Key_2));
+  actions_.viewSide = add(view, QKeySequence(Qt::CTRL | Qt::Key_3));
+  view->addSeparator();
   actions_.pausePlots = add(view, QKeySequence(Qt::Key_P));
   actions_.playPause = add(view, QKeySequence(Qt::Key_Space));
   actions_.about = add(help, QKeySequence::HelpContents);
@@ -53,6 +57,9 @@ void MainMenus::retranslate() {
   actions_.stop->setText(tr("S&top"));
   actions_.estop->setText(tr("&Emergency stop") + QStringLiteral("\tEsc"));
   actions_.resetView->setText(tr("&Reset 3-D view"));
+  actions_.viewFront->setText(tr("3-D view from the &front"));
+  actions_.viewTop->setText(tr("3-D view from &above"));
+  actions_.viewSide->setText(tr("3-D view from the s&ide"));
   actions_.pausePlots->setText(tr("&Pause plots"));
   actions_.playPause->setText(tr("Replay: play / pause"));
   actions_.about->setText(tr("&About ballcloth"));

@@ -26,6 +26,9 @@ class MainMenus : public QObject {
     QAction* stop = nullptr;
     QAction* estop = nullptr;  // shows Esc, which the run control's own shortcut handles
     QAction* resetView = nullptr;
+    QAction* viewFront = nullptr;
+    QAction* viewTop = nullptr;
+    QAction* viewSide = nullptr;
     QAction* pausePlots = nullptr;
     QAction* playPause = nullptr;
     QAction* about = nullptr;

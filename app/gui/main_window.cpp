@@ -77,6 +77,7 @@ MainWindow::MainWindow(const GuiOptions& options, AppSettings& settings, QWidget
   // window manager's frame.
   fitToScreen();
   restoreState(settings_.windowState());
+  if (const auto pose = settings_.cameraPose()) view_->setCameraPose(*pose);
   timelineDock_->hide();  // shown when a replay is open, whatever the saved layout says
 
   if (options_.demo == Demo::kSpin) setMode(Mode::kSpin);
@@ -197,6 +198,9 @@ void MainWindow::buildMenus() {
   connect(a.stop, &QAction::triggered, &controller_, &HandController::stopRun);
   connect(a.estop, &QAction::triggered, &controller_, &HandController::emergencyStop);
   connect(a.resetView, &QAction::triggered, view_, &widgets::ClothView::resetView);
+  connect(a.viewFront, &QAction::triggered, view_, &widgets::ClothView::viewFromFront);
+  connect(a.viewTop, &QAction::triggered, view_, &widgets::ClothView::viewFromTop);
+  connect(a.viewSide, &QAction::triggered, view_, &widgets::ClothView::viewFromSide);
   connect(a.pausePlots, &QAction::triggered, this, [this] {
     const bool paused = !timePlots_->isPaused();
     timePlots_->setPaused(paused);
@@ -426,6 +430,7 @@ void MainWindow::showEvent(QShowEvent* event) {
 
 void MainWindow::saveLayout() {
   settings_.setWindowLayout(saveGeometry(), saveState());
+  settings_.setCameraPose(view_->cameraPose());
   settings_.sync();
 }
 

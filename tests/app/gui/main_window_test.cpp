@@ -197,5 +197,33 @@ TEST(MainWindow, ReplaySeeksToATimeAndTheViewFollows) {
   EXPECT_FALSE(replay->playing());  // a seek while paused shows one sample and stays paused
 }
 
+// Ctrl+2 looks straight down; the camera is saved on close and the next window starts with it.
+TEST(MainWindow, TheTopViewShortcutAndTheSavedCameraSurviveARestart) {
+  GuiOptions options;
+  options.simulated = true;
+  Fixture f(options);
+  MainWindow& w = *f.window;
+  w.activateWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(&w));
+  QTest::keyClick(w.manualPanel()->slider(1), Qt::Key_2, Qt::ControlModifier);
+  auto looksDown = [](const widgets::ClothView::CameraPose& p) {
+    return (p.focalPoint - p.position).normalized().z() < -0.999;
+  };
+  ASSERT_TRUE(looksDown(w.clothView()->cameraPose()));
+  w.close();
+  ASSERT_TRUE(f.settings->cameraPose().has_value());
+  MainWindow again(options, *f.settings);
+  again.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&again));
+  again.clothView()->grabFramebuffer();
+  EXPECT_TRUE(looksDown(again.clothView()->cameraPose()));
+  // Ctrl+1 goes back to the front view.
+  again.activateWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(&again));
+  QTest::keyClick(again.manualPanel()->slider(1), Qt::Key_1, Qt::ControlModifier);
+  EXPECT_FALSE(looksDown(again.clothView()->cameraPose()));
+  again.close();
+}
+
 }  // namespace
 }  // namespace ballcloth::gui
