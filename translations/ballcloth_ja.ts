@@ -97,6 +97,44 @@ serial number: %2</source>
     </message>
 </context>
 <context>
+    <name>ballcloth::gui::ControlDock</name>
+    <message>
+        <source>Control</source>
+        <translation>操作</translation>
+    </message>
+    <message>
+        <source>Manual</source>
+        <translation>手動</translation>
+    </message>
+    <message>
+        <source>Spin</source>
+        <translation>回転</translation>
+    </message>
+    <message>
+        <source>Orbit</source>
+        <translation>軌道</translation>
+    </message>
+    <message>
+        <source>Setup</source>
+        <translation>設定</translation>
+    </message>
+    <message>
+        <source>Connection, geometry, linear map and servo calibration</source>
+        <translation>接続、形状、線形写像、サーボのキャリブレーション</translation>
+    </message>
+    <message>
+        <source>Connection</source>
+        <translation>接続</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::gui::DemoDriver</name>
+    <message>
+        <source>could not write the screenshot %1</source>
+        <translation>スクリーンショット %1 を書き込めませんでした</translation>
+    </message>
+</context>
+<context>
     <name>ballcloth::gui::HandController</name>
     <message>
         <source>Connect a hand first.</source>
@@ -160,6 +198,77 @@ serial number: %2</source>
     <message>
         <source>Last run recorded in %1</source>
         <translation>前回の実行は %1 に記録されました</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::gui::MainMenus</name>
+    <message>
+        <source>&amp;File</source>
+        <translation>ファイル(&amp;F)</translation>
+    </message>
+    <message>
+        <source>&amp;Hand</source>
+        <translation>ハンド(&amp;H)</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>表示(&amp;V)</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>ヘルプ(&amp;H)</translation>
+    </message>
+    <message>
+        <source>&amp;Open session…</source>
+        <translation>セッションを開く(&amp;O)…</translation>
+    </message>
+    <message>
+        <source>&amp;Export plots as CSV…</source>
+        <translation>プロットを CSV に書き出す(&amp;E)…</translation>
+    </message>
+    <message>
+        <source>Save 3-D view as &amp;PNG…</source>
+        <translation>3D ビューを PNG で保存(&amp;P)…</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>終了(&amp;Q)</translation>
+    </message>
+    <message>
+        <source>Connect &amp;simulated hand</source>
+        <translation>シミュレーションハンドに接続(&amp;S)</translation>
+    </message>
+    <message>
+        <source>&amp;Disconnect</source>
+        <translation>切断(&amp;D)</translation>
+    </message>
+    <message>
+        <source>&amp;Start</source>
+        <translation>開始(&amp;S)</translation>
+    </message>
+    <message>
+        <source>S&amp;top</source>
+        <translation>停止(&amp;T)</translation>
+    </message>
+    <message>
+        <source>&amp;Emergency stop</source>
+        <translation>非常停止(&amp;E)</translation>
+    </message>
+    <message>
+        <source>&amp;Reset 3-D view</source>
+        <translation>3D ビューをリセット(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Pause plots</source>
+        <translation>プロットを一時停止(&amp;P)</translation>
+    </message>
+    <message>
+        <source>Replay: play / pause</source>
+        <translation>記録の再生／一時停止</translation>
+    </message>
+    <message>
+        <source>&amp;About ballcloth</source>
+        <translation>ballcloth について(&amp;A)</translation>
     </message>
 </context>
 <context>
@@ -241,100 +350,8 @@ serial number: %2</source>
         <translation>ballcloth — 布上ボール実験台</translation>
     </message>
     <message>
-        <source>Manual</source>
-        <translation>手動</translation>
-    </message>
-    <message>
-        <source>Spin</source>
-        <translation>回転</translation>
-    </message>
-    <message>
-        <source>Orbit</source>
-        <translation>軌道</translation>
-    </message>
-    <message>
-        <source>Connection</source>
-        <translation>接続</translation>
-    </message>
-    <message>
-        <source>Parameters</source>
-        <translation>パラメータ</translation>
-    </message>
-    <message>
-        <source>Control</source>
-        <translation>操作</translation>
-    </message>
-    <message>
         <source>Replay</source>
         <translation>再生</translation>
-    </message>
-    <message>
-        <source>&amp;File</source>
-        <translation>ファイル(&amp;F)</translation>
-    </message>
-    <message>
-        <source>&amp;Hand</source>
-        <translation>ハンド(&amp;H)</translation>
-    </message>
-    <message>
-        <source>&amp;View</source>
-        <translation>表示(&amp;V)</translation>
-    </message>
-    <message>
-        <source>&amp;Help</source>
-        <translation>ヘルプ(&amp;H)</translation>
-    </message>
-    <message>
-        <source>&amp;Open session…</source>
-        <translation>セッションを開く(&amp;O)…</translation>
-    </message>
-    <message>
-        <source>&amp;Export plots as CSV…</source>
-        <translation>プロットを CSV に書き出す(&amp;E)…</translation>
-    </message>
-    <message>
-        <source>Save 3-D view as &amp;PNG…</source>
-        <translation>3D ビューを PNG で保存(&amp;P)…</translation>
-    </message>
-    <message>
-        <source>&amp;Quit</source>
-        <translation>終了(&amp;Q)</translation>
-    </message>
-    <message>
-        <source>Connect &amp;simulated hand</source>
-        <translation>シミュレーションハンドに接続(&amp;S)</translation>
-    </message>
-    <message>
-        <source>&amp;Disconnect</source>
-        <translation>切断(&amp;D)</translation>
-    </message>
-    <message>
-        <source>&amp;Start</source>
-        <translation>開始(&amp;S)</translation>
-    </message>
-    <message>
-        <source>S&amp;top</source>
-        <translation>停止(&amp;T)</translation>
-    </message>
-    <message>
-        <source>&amp;Emergency stop</source>
-        <translation>非常停止(&amp;E)</translation>
-    </message>
-    <message>
-        <source>&amp;Reset 3-D view</source>
-        <translation>3D ビューをリセット(&amp;R)</translation>
-    </message>
-    <message>
-        <source>&amp;Pause plots</source>
-        <translation>プロットを一時停止(&amp;P)</translation>
-    </message>
-    <message>
-        <source>Replay: play / pause</source>
-        <translation>再生：再生／一時停止</translation>
-    </message>
-    <message>
-        <source>&amp;About ballcloth</source>
-        <translation>ballcloth について(&amp;A)</translation>
     </message>
     <message>
         <source>Running</source>
@@ -353,7 +370,9 @@ serial number: %2</source>
     </message>
     <message numerus="yes">
         <source>Equilibrium found (%n iteration(s))</source>
-        <translation><numerusform>平衡が見つかりました（反復 %n 回）</numerusform></translation>
+        <translation>
+            <numerusform>平衡が見つかりました（反復 %n 回）</numerusform>
+        </translation>
     </message>
     <message>
         <source>Contact point Xc = —</source>
@@ -382,6 +401,177 @@ serial number: %2</source>
     <message>
         <source>Arrow keys / wheel: 0.1 mm steps. Double-click a control to zero it.</source>
         <translation>矢印キー／ホイール：0.1 mm 刻み。ダブルクリックで 0 に戻ります。</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::widgets::ModelText</name>
+    <message>
+        <source>(%1, %2) mm</source>
+        <translation>(%1, %2) mm</translation>
+    </message>
+    <message>
+        <source>the geometry (a, A, R) is not usable</source>
+        <translation>形状 (a, A, R) が使用できません</translation>
+    </message>
+    <message>
+        <source>the input u = %1 is not finite</source>
+        <translation>入力 u = %1 が有限値ではありません</translation>
+    </message>
+    <message>
+        <source>anchors %1 and %2 are %3 mm apart, more than the 2A = %4 mm of cloth between them: the cloth cannot reach</source>
+        <translation>固定点 %1 と %2 の間隔 %3 mm が、その間の布の長さ 2A = %4 mm を超えています：布が届きません</translation>
+    </message>
+    <message>
+        <source>%1 (at the start, Xc = %2)</source>
+        <translation>%1（開始時、Xc = %2）</translation>
+    </message>
+    <message>
+        <source>no lower feasible point near Xc = %1</source>
+        <translation>Xc = %1 の近くにより低い実行可能点がありません</translation>
+    </message>
+    <message>
+        <source>no lower feasible point near Xc = %1: %2</source>
+        <translation>Xc = %1 の近くにより低い実行可能点がありません：%2</translation>
+    </message>
+    <message>
+        <source>no convergence in %1 Newton iterations (|dzG/dXc| = %2)</source>
+        <translation>ニュートン法が %1 回の反復で収束しません（|dzG/dXc| = %2）</translation>
+    </message>
+    <message>
+        <source>strand %1 would be slack (tension %2 N): no taut equilibrium</source>
+        <translation>ストランド %1 がたるみます（張力 %2 N）：布が張った平衡がありません</translation>
+    </message>
+    <message>
+        <source>strand %1 leaves the ball before its lowest point (gamma = %2 rad): anchor %1 is too low for the ball to rest on the cloth</source>
+        <translation>ストランド %1 が最下点の手前でボールから離れます（gamma = %2 rad）：固定点 %1 が低すぎてボールが布に載りません</translation>
+    </message>
+    <message>
+        <source>the stationary point at Xc = %1 is not a strict minimum (curvatures %2, %3 1/mm)</source>
+        <translation>Xc = %1 の停留点は狭義の極小ではありません（曲率 %2, %3 1/mm）</translation>
+    </message>
+    <message>
+        <source>the constraints hold only to %1 mm</source>
+        <translation>拘束条件が %1 mm の精度でしか満たされません</translation>
+    </message>
+    <message>
+        <source>unknown reason</source>
+        <translation>不明な理由</translation>
+    </message>
+    <message>
+        <source>no equilibrium even with level anchors: %1</source>
+        <translation>固定点を同じ高さにしても平衡がありません：%1</translation>
+    </message>
+    <message>
+        <source>followed from u = %1, the equilibrium ends near u = %2: %3</source>
+        <translation>u = %1 から追跡した平衡が u = %2 付近で途切れます：%3</translation>
+    </message>
+    <message>
+        <source>no failure</source>
+        <translation>失敗なし</translation>
+    </message>
+    <message>
+        <source>an anchor would lie inside the ball (d_i &lt;= R)</source>
+        <translation>固定点がボールの内部に入ります（d_i &lt;= R）</translation>
+    </message>
+    <message>
+        <source>an anchor lies straight above the ball&apos;s centre (h_i = 0), where the strand&apos;s plane is undefined</source>
+        <translation>固定点がボール中心の真上にあり（h_i = 0）、ストランドの平面が定まりません</translation>
+    </message>
+    <message>
+        <source>the cloth lengths cannot be met: no ball position makes all three strands as long as the cloth from the contact point to its corners</source>
+        <translation>布の長さを満たせません：3 本のストランドがすべて接触点から布の角までの長さと等しくなるボール位置がありません</translation>
+    </message>
+    <message>
+        <source>the three strand tangents are coplanar, so the cloth cannot carry the ball&apos;s weight</source>
+        <translation>3 本のストランドの接線が同一平面上にあるため、布がボールの重さを支えられません</translation>
+    </message>
+    <message>
+        <source>a non-finite value appeared in the solve</source>
+        <translation>求解中に非有限値が現れました</translation>
+    </message>
+    <message>
+        <source>unknown failure</source>
+        <translation>不明な失敗</translation>
+    </message>
+    <message>
+        <source>P = %1 mm exceeds the travel limit of %2 mm at f = %3 Hz; for %4 °/s use f ≥ %5 Hz (higher f shrinks the circle but makes slip on the cloth more likely)</source>
+        <translation>f = %3 Hz では P = %1 mm がストローク上限 %2 mm を超えます。%4 °/s には f ≥ %5 Hz を使ってください（f を上げると円は小さくなりますが、布の上で滑りやすくなります）</translation>
+    </message>
+    <message>
+        <source>C = %1 mm is beyond the ~%2 mm where the linear map holds; the real circle will differ from the plan (try Exact inverse)</source>
+        <translation>C = %1 mm は線形写像が成り立つ約 %2 mm を超えています。実際の円は計画と異なります（「厳密逆解」を試してください）</translation>
+    </message>
+    <message>
+        <source>the ball turns %1° per cycle, 180° or more: the net rotation of one cycle cannot tell the spin&apos;s size or sign; raise f</source>
+        <translation>ボールが 1 周期に %1° 回転し、180° 以上です：1 周期の正味の回転からは回転の大きさも向きも判別できません。f を上げてください</translation>
+    </message>
+    <message>
+        <source>the fingers must move at up to %1 mm/s at f = %2 Hz, faster than the hand&apos;s limit of %3 mm/s: the hand slows them, the circle shrinks and the spin falls short</source>
+        <translation>f = %2 Hz では指を最大 %1 mm/s で動かす必要があり、ハンドの上限 %3 mm/s を超えます：ハンドが減速するため円が小さくなり、回転が不足します</translation>
+    </message>
+    <message>
+        <source>unknown warning</source>
+        <translation>不明な警告</translation>
+    </message>
+    <message>
+        <source>the grid of inputs is not usable</source>
+        <translation>入力グリッドが使用できません</translation>
+    </message>
+    <message>
+        <source>only %1 of %2 grid inputs have an equilibrium: too few to fit k and B</source>
+        <translation>平衡があるのはグリッド入力 %2 個中 %1 個のみです：k と B をフィットするには少なすぎます</translation>
+    </message>
+    <message>
+        <source>Levenberg-Marquardt found no usable k and B</source>
+        <translation>Levenberg-Marquardt 法で使用可能な k と B が見つかりませんでした</translation>
+    </message>
+    <message>
+        <source>Fit cancelled; the previous k and B stay in use.</source>
+        <translation>フィットを中止しました。以前の k と B を引き続き使用します。</translation>
+    </message>
+    <message>
+        <source>unknown fit status</source>
+        <translation>不明なフィット状態</translation>
+    </message>
+    <message>
+        <source>the target is not finite</source>
+        <translation>目標が有限値ではありません</translation>
+    </message>
+    <message>
+        <source>no usable start (linear map or equilibrium)</source>
+        <translation>使用可能な初期値がありません（線形写像・平衡のいずれも）</translation>
+    </message>
+    <message>
+        <source>no equilibrium near the linear inverse: %1</source>
+        <translation>線形逆解の近くに平衡がありません：%1</translation>
+    </message>
+    <message>
+        <source>the equilibrium map is singular at u = %1</source>
+        <translation>平衡写像が u = %1 で特異です</translation>
+    </message>
+    <message>
+        <source>out of reach: the closest equilibrium found is %1 mm off</source>
+        <translation>到達不能：見つかった最も近い平衡でも %1 mm ずれています</translation>
+    </message>
+    <message>
+        <source>Newton&apos;s method did not converge (%1 mm off)</source>
+        <translation>ニュートン法が収束しませんでした（ずれ %1 mm）</translation>
+    </message>
+    <message>
+        <source>the plan&apos;s inputs are not usable</source>
+        <translation>計画の入力が使用できません</translation>
+    </message>
+    <message>
+        <source>the orbit never repeats, so no period can be sampled</source>
+        <translation>軌道が周期的に繰り返さないため、周期をサンプリングできません</translation>
+    </message>
+    <message>
+        <source>no exact inverse at t = %1 s, Xcr = %2: %3</source>
+        <translation>t = %1 s、Xcr = %2 で厳密逆解がありません：%3</translation>
+    </message>
+    <message>
+        <source>between its %1 points the input misses the orbit by up to %2 mm: use more points</source>
+        <translation>%1 点の間で入力が軌道から最大 %2 mm ずれます：点数を増やしてください</translation>
     </message>
 </context>
 <context>
@@ -576,6 +766,22 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
         <source>Save…</source>
         <translation>保存…</translation>
     </message>
+    <message>
+        <source>%v of %m inputs</source>
+        <translation>%m 入力中 %v</translation>
+    </message>
+    <message>
+        <source>No fit yet.</source>
+        <translation>まだフィットしていません。</translation>
+    </message>
+    <message>
+        <source>The k and B shown are for a = %1 mm, A = %2 mm, R = %3 mm.</source>
+        <translation>表示中の k と B は a = %1 mm、A = %2 mm、R = %3 mm のものです。</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>キャンセル</translation>
+    </message>
 </context>
 <context>
     <name>ballcloth::widgets::ReplayTimeline</name>
@@ -721,6 +927,58 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
         <source>Counter-clockwise spin about the vertical, seen from above</source>
         <translation>上から見て鉛直軸まわりの反時計回りの回転</translation>
     </message>
+    <message>
+        <source>Peak finger speed</source>
+        <translation>指の最大速度</translation>
+    </message>
+    <message>
+        <source>%1 mm/s</source>
+        <translation>%1 mm/s</translation>
+    </message>
+    <message>
+        <source>Exact inverse: %1</source>
+        <translation>厳密逆解：%1</translation>
+    </message>
+    <message>
+        <source>The exact input reaches %1 mm, beyond the travel of ±%2 mm.</source>
+        <translation>厳密逆解の入力は %1 mm に達し、ストローク ±%2 mm を超えています。</translation>
+    </message>
+    <message>
+        <source>Exact inverse</source>
+        <translation>厳密逆解</translation>
+    </message>
+    <message>
+        <source>planning…</source>
+        <translation>計画中…</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>失敗</translation>
+    </message>
+    <message>
+        <source>Exact input peaks z1, z2</source>
+        <translation>厳密入力の最大値 z1, z2</translation>
+    </message>
+    <message>
+        <source>Exact input peak speed</source>
+        <translation>厳密入力の最大速度</translation>
+    </message>
+    <message>
+        <source>Linear input would miss the circle by</source>
+        <translation>線形入力での円からのずれ</translation>
+    </message>
+    <message>
+        <source>Interpolation error (%1 points)</source>
+        <translation>補間誤差（%1 点）</translation>
+    </message>
+    <message>
+        <source>%1 µm</source>
+        <translation>%1 µm</translation>
+    </message>
+    <message>
+        <source>Plan the fingertip input through the exact equilibrium model instead of the linear map (better beyond C ≈ 10 mm)</source>
+        <translation>線形写像の代わりに厳密な平衡モデルで指先入力を計画します（C ≈ 10 mm を超える場合に有効）</translation>
+    </message>
 </context>
 <context>
     <name>ballcloth::widgets::TimePlot</name>
@@ -744,10 +1002,6 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
         <translation>Xc</translation>
     </message>
     <message>
-        <source>Xc (mm)</source>
-        <translation>Xc (mm)</translation>
-    </message>
-    <message>
         <source>reference</source>
         <translation>目標</translation>
     </message>
@@ -760,16 +1014,8 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
         <translation>Yc</translation>
     </message>
     <message>
-        <source>Yc (mm)</source>
-        <translation>Yc (mm)</translation>
-    </message>
-    <message>
         <source>Spin rate</source>
         <translation>回転速度</translation>
-    </message>
-    <message>
-        <source>rate (deg/s)</source>
-        <translation>速度 (deg/s)</translation>
     </message>
     <message>
         <source>target</source>
@@ -778,10 +1024,6 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
     <message>
         <source>Ball orientation</source>
         <translation>ボールの姿勢</translation>
-    </message>
-    <message>
-        <source>angle (deg)</source>
-        <translation>角度 (deg)</translation>
     </message>
     <message>
         <source>roll</source>
@@ -798,6 +1040,29 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
     <message>
         <source>plots disagree on the visible samples (%1 vs %2 rows)</source>
         <translation>表示中のサンプル数がプロット間で一致しません（%1 行と %2 行）</translation>
+    </message>
+    <message>
+        <source>mm</source>
+        <translation>mm</translation>
+    </message>
+    <message>
+        <source>deg/s</source>
+        <translation>deg/s</translation>
+    </message>
+    <message>
+        <source>deg</source>
+        <translation>deg</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::widgets::VtkThreadHost</name>
+    <message>
+        <source>The 3-D view cannot read back its image (no OpenGL?).</source>
+        <translation>3D ビューの画像を読み出せません（OpenGL が使えない可能性があります）。</translation>
+    </message>
+    <message>
+        <source>The 3-D view did not render within 10 s.</source>
+        <translation>3D ビューが 10 秒以内に描画されませんでした。</translation>
     </message>
 </context>
 </TS>
