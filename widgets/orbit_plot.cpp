@@ -2,6 +2,7 @@
 
 #include <QMouseEvent>
 #include <QPainter>
+#include <QPolygonF>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
@@ -154,25 +155,45 @@ void OrbitPlot::paintEvent(QPaintEvent*) {
   const double end = viewEnd();
   const auto first = firstVisible();
   // Each segment's alpha falls linearly with its age over the tail, so the newest motion stands
-  // out.
+  // out. Segments are drawn as polylines of kFadeSteps alpha levels (one stroke per level, flat
+  // caps and bevel joins), and points closer than half a pixel to the last one drawn are merged:
+  // a stroke per 200 Hz segment with round caps cost most of the UI thread's time.
+  constexpr int kFadeSteps = 12;
   auto drawTail = [&](const QColor& base, Eigen::Vector2d PlotSample::*field, double width) {
-    const Eigen::Vector2d* prev = nullptr;
+    QPolygonF run;
+    int runLevel = -1;
+    auto flushRun = [&] {
+      if (run.size() >= 2) {
+        QColor c = base;
+        c.setAlphaF(std::clamp((runLevel + 1.0) / kFadeSteps, 0.05, 1.0));
+        p.setPen(QPen(c, width, Qt::SolidLine, Qt::FlatCap, Qt::BevelJoin));
+        p.drawPolyline(run);
+      }
+      run.clear();
+    };
     const PlotSample* last = nullptr;
     for (auto it = first; it != samples_.end() && it->tS <= end; ++it) {
       const Eigen::Vector2d& v = (*it).*field;
-      if (!v.allFinite()) {
-        prev = nullptr;
+      if (!v.allFinite()) {  // a gap: lift the pen
+        flushRun();
+        runLevel = -1;
         continue;
       }
-      if (prev != nullptr) {
-        QColor c = base;
-        c.setAlphaF(std::clamp(1.0 - (end - it->tS) / tailS_, 0.05, 1.0));
-        p.setPen(QPen(c, width, Qt::SolidLine, Qt::RoundCap));
-        p.drawLine(toPx(*prev), toPx(v));
+      const QPointF px = toPx(v);
+      const double age = std::clamp(1.0 - (end - it->tS) / tailS_, 0.0, 1.0);
+      const int level = std::min(kFadeSteps - 1, static_cast<int>(age * kFadeSteps));
+      if (level != runLevel && !run.isEmpty()) {
+        const QPointF joint = run.back();  // the new level starts where the old one ended
+        flushRun();
+        run << joint;
       }
-      prev = &v;
+      runLevel = level;
+      if (run.isEmpty() || std::abs(px.x() - run.back().x()) + std::abs(px.y() - run.back().y()) >= 0.5) {
+        run << px;
+      }
       last = &*it;
     }
+    flushRun();
     if (last != nullptr) {  // the current point
       p.setPen(Qt::NoPen);
       p.setBrush(base);

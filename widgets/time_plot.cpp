@@ -197,7 +197,8 @@ void TimePlot::paintEvent(QPaintEvent*) {
   const double yScale = area.height() / yr.span();
   for (std::size_t c = 0; c < channels_.size(); ++c) {
     // Decimate to one min/max pair per pixel column: what the eye can see of 200 Hz data, at a cost
-    // bounded by the widget width rather than by the number of samples.
+    // bounded by the widget width rather than by the number of samples. A column whose values span
+    // less than a pixel needs one vertex; stroking cost grows with the vertices.
     QPainterPath path;
     bool penDown = false;
     int column = std::numeric_limits<int>::min();
@@ -206,25 +207,32 @@ void TimePlot::paintEvent(QPaintEvent*) {
       if (column == std::numeric_limits<int>::min()) return;
       const double x = area.left() + column;
       auto y = [&](double v) { return area.bottom() - (v - yr.lo) * yScale; };
+      const bool flat = (colMax - colMin) * yScale < 1.0;
+      const double yStart = flat ? y(colLast) : y(colFirst);
       if (!penDown) {
-        path.moveTo(x, y(colFirst));
+        path.moveTo(x, yStart);
         penDown = true;
       } else {
-        path.lineTo(x, y(colFirst));
+        path.lineTo(x, yStart);
       }
-      if (colMax > colMin) {
-        path.lineTo(x, y(colMin));
-        path.lineTo(x, y(colMax));
-      }
+      if (flat) return;
+      path.lineTo(x, y(colMin));
+      path.lineTo(x, y(colMax));
       path.lineTo(x, y(colLast));
     };
+    const double wrap = channels_[c].wrapPeriod;
+    double prev = std::numeric_limits<double>::quiet_NaN();
     for (std::size_t i = first; i < t_.size() && t_[i] <= tw.hi; ++i) {
       const double v = v_[c][i];
-      if (!std::isfinite(v)) {  // a gap: lift the pen
+      // A gap lifts the pen; so does an angle wrapping round (179 deg to -179 deg), which would
+      // otherwise draw a line across the whole plot.
+      const bool wrapped = wrap > 0.0 && std::isfinite(prev) && std::abs(v - prev) > 0.5 * wrap;
+      prev = v;
+      if (!std::isfinite(v) || wrapped) {
         flush();
         column = std::numeric_limits<int>::min();
         penDown = false;
-        continue;
+        if (!std::isfinite(v)) continue;
       }
       const int col = static_cast<int>((t_[i] - tw.lo) * xScale);
       if (col != column) {

@@ -26,7 +26,9 @@ TimePlots::TimePlots(QWidget* parent)
                          {{tr("target"), kReference, Qt::DashLine}, {tr("measured"), kMeasured}},
                          this)),
       euler_(new TimePlot(tr("Ball orientation"), tr("deg"),
-                          {{tr("roll"), kMeasured}, {tr("pitch"), kReference}, {tr("yaw"), kThird}},
+                          {{tr("roll"), kMeasured, Qt::SolidLine, 360.0},
+                           {tr("pitch"), kReference, Qt::SolidLine, 360.0},
+                           {tr("yaw"), kThird, Qt::SolidLine, 360.0}},
                           this)) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);

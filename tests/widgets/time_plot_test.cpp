@@ -67,6 +67,37 @@ TEST_F(TimePlotTest, BothCurvesArePainted) {
   EXPECT_GT(blue, 400);
 }
 
+// A yaw angle rising through +180 deg reappears at -180 deg: with the channel's wrap period the
+// plot breaks the line there; without it a line crosses the whole plot at every wrap.
+TEST(TimePlotWrap, AWrappingAngleBreaksTheLineInsteadOfCrossingThePlot) {
+  auto tallestColumn = [](double wrapPeriod) {
+    TimePlot plot("yaw", "deg", {{"yaw", kBlue, Qt::SolidLine, wrapPeriod}});
+    plot.resize(600, 300);
+    std::vector<double> t, v;
+    for (int i = 0; i < 2000; ++i) {  // 10 s at 200 Hz, 100 deg/s: five wraps
+      t.push_back(i * 0.005);
+      v.push_back(std::remainder(100.0 * i * 0.005, 360.0));
+    }
+    plot.appendSamples(t, v);
+    const QImage img = plot.grab().toImage().convertToFormat(QImage::Format_RGB32);
+    const QRect area = plot.plotLayout().plot.toAlignedRect();
+    int tallest = 0;
+    for (int x = area.left() + 2; x < area.right() - 2; ++x) {
+      int n = 0;
+      for (int y = area.top(); y <= area.bottom(); ++y) {
+        const QRgb c = img.pixel(x, y);
+        n += (qBlue(c) > 150 && qRed(c) < 120 && qGreen(c) < 120) ? 1 : 0;
+      }
+      tallest = std::max(tallest, n);
+    }
+    return std::pair{tallest, area.height()};
+  };
+  const auto [wrapped, h1] = tallestColumn(360.0);
+  const auto [crossing, h2] = tallestColumn(0.0);
+  EXPECT_GT(crossing, 0.8 * h2) << "without a wrap period the wrap is drawn as a vertical line";
+  EXPECT_LT(wrapped, 0.2 * h1);
+}
+
 // The legend sits in the header strip, beside the title when there is room and on a row of its
 // own when not, but never over the data; each channel's exact colour is in it and nowhere else in
 // the header (the data is all inside the plot area).
