@@ -74,6 +74,8 @@ void VtkThreadHost::renderLoop() {
     std::deque<Task> tasks;
     tasks.swap(tasks_);
     const std::uint64_t seq = postedSeq_;
+    const bool render = visible_ || forceFrame_;
+    forceFrame_ = false;
     lock.unlock();
 
     lastStart = Clock::now();
@@ -83,6 +85,10 @@ void VtkThreadHost::renderLoop() {
       appliedSeq_ = seq;
     }
     rendered_.notify_all();
+    if (!render) {
+      lock.lock();
+      continue;
+    }
     renderFrame();
     lastFrameMs_ = std::chrono::duration<double, std::milli>(Clock::now() - lastStart).count();
     ++framesRendered_;
@@ -212,6 +218,10 @@ double VtkThreadHost::maxFps() const {
 }
 
 QImage VtkThreadHost::grabFramebuffer() {
+  {
+    std::lock_guard lock(mutex_);
+    forceFrame_ = true;
+  }
   requestFrame();
   QImage image;
   {
@@ -260,6 +270,19 @@ void VtkThreadHost::paintEvent(QPaintEvent*) {
 }
 
 void VtkThreadHost::resizeEvent(QResizeEvent*) { postSize(); }
+
+void VtkThreadHost::showEvent(QShowEvent*) {
+  {
+    std::lock_guard lock(mutex_);
+    visible_ = true;
+  }
+  requestFrame();
+}
+
+void VtkThreadHost::hideEvent(QHideEvent*) {
+  std::lock_guard lock(mutex_);
+  visible_ = false;
+}
 
 void VtkThreadHost::postPointer(const PointerInput& input) {
   post([this, input] { mouse_->apply(input); });

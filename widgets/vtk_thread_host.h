@@ -9,6 +9,9 @@
 // Mesa's rasteriser threads it starts) runs at a lower scheduling priority, so plots and input come
 // first when the CPU is short.
 //
+// While the widget is hidden (another tab, a minimised window) changes are applied but nothing is
+// rendered; showing it renders the newest state.
+//
 // Threading contract: the VTK objects a subclass hands over (renderers, actors, data) belong to the
 // render thread from then on. Change them only inside functions given to post() or runSync(), which
 // run on the render thread, in the order posted, before the next frame.
@@ -86,6 +89,8 @@ class VtkThreadHost : public QWidget {
 
   void paintEvent(QPaintEvent* event) override;
   void resizeEvent(QResizeEvent* event) override;
+  void showEvent(QShowEvent* event) override;
+  void hideEvent(QHideEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
@@ -116,6 +121,8 @@ class VtkThreadHost : public QWidget {
   std::uint64_t appliedSeq_ = 0;   // changes applied on the render thread
   std::uint64_t renderedSeq_ = 0;  // changes shown by the newest image
   bool stopping_ = false;
+  bool visible_ = false;     // a hidden view applies changes but renders nothing
+  bool forceFrame_ = false;  // grabFramebuffer() renders even a hidden view
   bool stopped_ = false;
   double minFrameIntervalS_ = 1.0 / kDefaultMaxFps;
   QImage image_;  // newest frame, render pixels, RGB32

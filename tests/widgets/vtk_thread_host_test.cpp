@@ -118,6 +118,23 @@ TEST_F(VtkThreadHostTest, FrameShownIsSignalledWhenANewFrameIsPainted) {
   EXPECT_GT(shown, 0);
 }
 
+TEST_F(VtkThreadHostTest, AHiddenViewAppliesChangesButRendersOnlyWhenGrabbedOrShown) {
+  host_.grabFramebuffer();
+  host_.hide();
+  const std::uint64_t before = host_.framesRendered();
+  bool applied = false;
+  host_.setBackground(1, 0, 1);
+  host_.runSync([&] { applied = true; });
+  EXPECT_TRUE(applied);
+  EXPECT_EQ(host_.framesRendered(), before);
+  EXPECT_EQ(centre(host_.grabFramebuffer()), qRgb(255, 0, 255));
+  EXPECT_EQ(host_.framesRendered(), before + 1);
+  host_.show();
+  host_.runSync([] {});
+  for (int i = 0; i < 500 && host_.framesRendered() == before + 1; ++i) QTest::qWait(10);
+  EXPECT_GT(host_.framesRendered(), before + 1) << "showing the view renders it";
+}
+
 TEST_F(VtkThreadHostTest, AfterStoppingPostsAreDroppedAndGrabReturnsAtOnce) {
   host_.grabFramebuffer();
   host_.stopRendering();
