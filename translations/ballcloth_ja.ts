@@ -270,6 +270,18 @@ serial number: %2</source>
         <source>&amp;About ballcloth</source>
         <translation>ballcloth について(&amp;A)</translation>
     </message>
+    <message>
+        <source>3-D view from the &amp;front</source>
+        <translation>3D ビュー：正面から(&amp;F)</translation>
+    </message>
+    <message>
+        <source>3-D view from &amp;above</source>
+        <translation>3D ビュー：真上から(&amp;A)</translation>
+    </message>
+    <message>
+        <source>3-D view from the s&amp;ide</source>
+        <translation>3D ビュー：側面から(&amp;I)</translation>
+    </message>
 </context>
 <context>
     <name>ballcloth::gui::MainWindow</name>

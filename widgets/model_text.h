@@ -17,7 +17,7 @@
 namespace ballcloth::widgets {
 
 class ModelText {
-  Q_DECLARE_TR_FUNCTIONS(ModelText)
+  Q_DECLARE_TR_FUNCTIONS(ballcloth::widgets::ModelText)
 
  public:
   // Why there is no equilibrium, e.g. "strand 1 would be slack (tension -0.01 N)…".

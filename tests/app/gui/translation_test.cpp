@@ -9,6 +9,8 @@
 #include <QTranslator>
 
 #include "app/gui/about_dialog.h"
+#include "model/linear_map.h"
+#include "widgets/model_text.h"
 #include "widgets/run_control.h"
 
 namespace ballcloth::gui {
@@ -31,6 +33,25 @@ TEST(Translation, JapaneseLoadsAndReachesTheWidgets) {
   removeTranslations();
   widgets::RunControl english;
   EXPECT_EQ(english.startButton()->text(), QStringLiteral("Start"));
+}
+
+// Texts from classes outside QObject (Q_DECLARE_TR_FUNCTIONS) are looked up under the context the
+// macro names, which must be the one lupdate files them under.
+TEST(Translation, TheModelsTextsAreTranslatedToo) {
+  model::LinearFit fit;
+  fit.status = model::FitStatus::kTooFewSolved;
+  fit.solved = 3;
+  fit.inputs = 121;
+  const QString english = widgets::ModelText::fitStatus(fit);
+  ASSERT_TRUE(english.startsWith(QStringLiteral("only 3 of 121"))) << english.toStdString();
+  QString error;
+  ASSERT_EQ(installTranslation(*qApp, QStringLiteral("ja"), &error), QStringLiteral("ja"));
+  const QString japanese = widgets::ModelText::fitStatus(fit);
+  removeTranslations();
+  EXPECT_NE(japanese, english);
+  EXPECT_TRUE(japanese.contains(QRegularExpression(QStringLiteral("[\\x{3040}-\\x{30ff}\\x{4e00}-\\x{9fff}]"))))
+      << japanese.toStdString();
+  EXPECT_TRUE(japanese.contains(QStringLiteral("121"))) << "the numbers stay";
 }
 
 TEST(Translation, EnglishNeedsNoFileAndAnUnknownLanguageSaysSo) {
