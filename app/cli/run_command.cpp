@@ -24,6 +24,7 @@ struct RunCommandOptions {
   double seconds = 0.0;
   std::string recordDir = "ballcloth-sessions";
   bool json = false;
+  bool exact = false;  // plan the input through the exact inverse
   double timeScale = 1.0;
   double imuRateHz = 50.0;
   double rollingEfficiency = 1.0;
@@ -58,6 +59,7 @@ int runRun(const RunCommandOptions& o, Io& io) {
     plan.orbit.amplitudeMm = o.amplitudeMm;
     plan.orbit.fHz = o.fHz;
   }
+  if (o.exact) plan.inverse = device::InverseKind::kExact;
   if (auto error = device::validate(plan)) return fail(*error, kExitUsage);
 
   device::HandOptions handOptions;
@@ -142,6 +144,9 @@ void addRunCommand(CLI::App& app, Action& action) {
                   "folder for the session folders (each run makes a new one)")
       ->capture_default_str();
   sub->add_flag("--json", opts->json, "print the summary as JSON");
+  sub->add_flag("--exact", opts->exact,
+                "plan the fingertip input through the exact inverse of the equilibrium map instead "
+                "of the linear map (better beyond C = 10 mm)");
   sub->add_option("--time-scale", opts->timeScale,
                   "simulated hand: X times real time, 0 = as fast as it computes")
       ->capture_default_str()

@@ -47,6 +47,22 @@ TEST(RunCommand, SimulatedSpinPrintsTheSummaryAndReplayReproducesIt) {
   fs::remove_all(dir);
 }
 
+// --exact plans through the exact inverse: the recording says so, and the run tracks its circle.
+TEST(RunCommand, ExactSpinIsRecordedAsExact) {
+  const fs::path dir = freshDir("exact");
+  const CliResult run =
+      runCliCapture({"run", "--simulated", "--spin-deg-s", "16", "--f", "1", "--seconds", "2",
+                     "--time-scale", "0", "--record-dir", dir.string(), "--json", "--exact"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto live = nlohmann::json::parse(run.out);
+  EXPECT_EQ(live["samples"], 101);
+  EXPECT_LT(live["tracking_error_mm"].get<double>(), 1.5);
+  std::ifstream in(fs::path(live["session"].get<std::string>()) / "session.json");
+  const auto session = nlohmann::json::parse(in);
+  EXPECT_EQ(session["plan"]["inverse"], "exact") << session.dump();
+  fs::remove_all(dir);
+}
+
 TEST(RunCommand, ADamagedCalibrationFileIsRefusedBeforeAnyPortIsOpened) {
   const fs::path dir = freshDir("calibration");
   fs::create_directories(dir);
