@@ -22,7 +22,8 @@ class MarkingTranslator : public QTranslator {
  public:
   QString translate(const char* context, const char* source, const char* = nullptr,
                     int = -1) const override {
-    if (QByteArrayView(context) != "ModelText" && QByteArrayView(context).indexOf("Panel") < 0) {
+    if (QByteArrayView(context) != "ballcloth::widgets::ModelText" &&
+        QByteArrayView(context).indexOf("Panel") < 0) {
       return {};
     }
     return QStringLiteral("訳") + QString::fromUtf8(source).toUpper();
