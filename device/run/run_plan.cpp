@@ -11,9 +11,6 @@ namespace {
 constexpr int kMinExactPoints = 8;
 constexpr int kMaxExactPoints = 4096;
 
-ResolvedPlan resolve(const RunPlan& plan, const model::LinearMap& map,
-                     const std::optional<model::Params>& params, double R, double zLimitMm);
-
 }  // namespace
 
 std::string_view toString(InverseKind k) { return k == InverseKind::kExact ? "exact" : "linear"; }
@@ -98,20 +95,8 @@ RunPlan runPlanFromJson(const nlohmann::json& j) {
   }
 }
 
-ResolvedPlan resolvePlan(const RunPlan& plan, const model::LinearMap& map, double R,
-                         double zLimitMm) {
-  return resolve(plan, map, std::nullopt, R, zLimitMm);
-}
-
 ResolvedPlan resolvePlan(const RunPlan& plan, const model::LinearMap& map,
                          const model::Params& params, double zLimitMm) {
-  return resolve(plan, map, params, params.R, zLimitMm);
-}
-
-namespace {
-
-ResolvedPlan resolve(const RunPlan& plan, const model::LinearMap& map,
-                     const std::optional<model::Params>& params, double R, double zLimitMm) {
   ResolvedPlan r;
   r.plan = plan;
   if (auto e = validate(plan)) {
@@ -120,7 +105,7 @@ ResolvedPlan resolve(const RunPlan& plan, const model::LinearMap& map,
   }
   if (plan.kind == PlanKind::kSpin) {
     model::SpinRequest request;
-    request.R = R;
+    request.R = params.R;
     request.k = map.k;
     request.B = map.B;
     request.omegaDegPerS = plan.spinDegPerS;
@@ -145,13 +130,9 @@ ResolvedPlan resolve(const RunPlan& plan, const model::LinearMap& map,
     r.reference.fHz = plan.fHz;
   }
   if (plan.inverse == InverseKind::kExact) {
-    if (!params) {
-      r.error = "plan: the exact inverse needs the whole geometry (a, A, R), not only R";
-      return r;
-    }
     model::ExactPlanOptions options;
     options.points = plan.exactPoints;
-    model::ExactPlan exact = model::planExactInput(r.reference, map, *params, zLimitMm, options);
+    model::ExactPlan exact = model::planExactInput(r.reference, map, params, zLimitMm, options);
     if (!exact.ok) {
       r.error = "exact inverse: " + exact.error;
       return r;
@@ -174,7 +155,5 @@ ResolvedPlan resolve(const RunPlan& plan, const model::LinearMap& map,
   r.ok = true;
   return r;
 }
-
-}  // namespace
 
 }  // namespace ballcloth::device

@@ -55,10 +55,8 @@ struct ResolvedPlan {
   Eigen::Vector2d inputAt(double tS) const { return input->inputAt(tS); }
 };
 
-// The exact inverse needs the whole geometry; the first form (ball radius only) resolves
-// InverseKind::kExact to an error.
-ResolvedPlan resolvePlan(const RunPlan& plan, const model::LinearMap& map, double R,
-                         double zLimitMm);
+// The geometry gives the ball radius of the spin plan and, for InverseKind::kExact, the
+// equilibrium model the exact inverse solves.
 ResolvedPlan resolvePlan(const RunPlan& plan, const model::LinearMap& map,
                          const model::Params& params, double zLimitMm);
 

@@ -68,12 +68,9 @@ TEST(RunPlan, ExactSpinInputDrawsTheReferenceCircle) {
   }
 }
 
-TEST(RunPlan, ExactNeedsTheGeometryAndChecksTravelOnItsInput) {
+TEST(RunPlan, ExactChecksTravelOnItsInput) {
   const model::Params params;
   const model::LinearMap map = model::fitLinearMap(params).map;
-  const ResolvedPlan radiusOnly = resolvePlan(spin(InverseKind::kExact), map, params.R, 25.0);
-  EXPECT_FALSE(radiusOnly.ok);
-  EXPECT_NE(radiusOnly.error.find("whole geometry"), std::string::npos) << radiusOnly.error;
   const ResolvedPlan tight = resolvePlan(spin(InverseKind::kExact), map, params, 10.0);
   EXPECT_FALSE(tight.ok);
   EXPECT_NE(tight.error.find("beyond the travel limit of 10 mm"), std::string::npos) << tight.error;
