@@ -79,12 +79,7 @@ void VtkThreadHost::renderLoop() {
     lock.unlock();
 
     lastStart = Clock::now();
-    for (Task& t : tasks) t.fn();
-    {
-      std::lock_guard applied(mutex_);
-      appliedSeq_ = seq;
-    }
-    rendered_.notify_all();
+    for (Task& t : tasks) t.fn();  // runSync's tasks wake their caller themselves
     if (!render) {
       lock.lock();
       continue;

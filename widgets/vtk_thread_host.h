@@ -118,7 +118,6 @@ class VtkThreadHost : public QWidget {
   std::condition_variable rendered_;  // grabFramebuffer/runSync wait for progress
   std::deque<Task> tasks_;
   std::uint64_t postedSeq_ = 0;    // changes posted so far
-  std::uint64_t appliedSeq_ = 0;   // changes applied on the render thread
   std::uint64_t renderedSeq_ = 0;  // changes shown by the newest image
   bool stopping_ = false;
   bool visible_ = false;     // a hidden view applies changes but renders nothing
