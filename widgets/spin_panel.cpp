@@ -22,6 +22,11 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 // Rounds f up to the spin box's resolution so that the suggested value really fits.
 double roundUpHz(double fHz) { return std::ceil(fHz * 100.0 - 1e-9) / 100.0; }
 
+// One name/value row of the plan's table.
+QString row(const QString& name, const QString& value) {
+  return QStringLiteral("<tr><td>%1</td><td align=right>&nbsp;%2</td></tr>").arg(name, value);
+}
+
 }  // namespace
 
 SpinPanel::SpinPanel(QWidget* parent) : QWidget(parent) {
@@ -179,9 +184,6 @@ void SpinPanel::showPlan() {
     warning_->clear();
     return;
   }
-  const auto row = [](const QString& name, const QString& value) {
-    return QStringLiteral("<tr><td>%1</td><td align=right>&nbsp;%2</td></tr>").arg(name, value);
-  };
   QString html = QStringLiteral("<table>");
   html += row(tr("Circle radius C"), tr("%1 mm").arg(plan_.CMm, 0, 'f', 2));
   html += row(tr("Finger amplitude P1, P2"), tr("%1, %2 mm")
@@ -230,9 +232,6 @@ void SpinPanel::showPlan() {
 }
 
 QString SpinPanel::exactRows() const {
-  const auto row = [](const QString& name, const QString& value) {
-    return QStringLiteral("<tr><td>%1</td><td align=right>&nbsp;%2</td></tr>").arg(name, value);
-  };
   if (!exact_) return row(tr("Exact inverse"), tr("planning…"));
   if (!exact_->ok) return row(tr("Exact inverse"), tr("failed"));
   const model::ExactPlanReport& r = exact_->report;
