@@ -29,7 +29,7 @@ configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/ballcloth_version.h @ONL
 add_subdirectory(model)
 add_subdirectory(device)
 if(BALLCLOTH_BUILD_GUI)
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Charts LinguistTools Test)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets LinguistTools Test)
   # Debian's VTK config refers to MPI::MPI_C; it must exist before VTK is looked up.
   find_package(MPI COMPONENTS C)
   find_package(VTK 9 REQUIRED COMPONENTS

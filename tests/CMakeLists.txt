@@ -24,17 +24,35 @@ function(ballcloth_add_test_suite name dir label timeout)
     PROPERTIES LABELS ${label} TIMEOUT ${timeout})
 endfunction()
 
+# Test support shared by the suites and the benchmarks: the in-memory transport and its kin. It is
+# not part of any shipped library.
+file(GLOB BALLCLOTH_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+list(FILTER BALLCLOTH_TEST_SUPPORT_SOURCES EXCLUDE REGEX "(_test|display_wait)\\.cpp$")
+ballcloth_add_layer(test_support
+  SOURCES ${BALLCLOTH_TEST_SUPPORT_SOURCES}
+  PUBLIC_DEPS ballcloth::device)
+if(BALLCLOTH_BUILD_GUI)
+  # The GUI suites' mains wait for the X display before their QApplication (display_wait.h).
+  pkg_check_modules(XCB REQUIRED IMPORTED_TARGET xcb)
+  ballcloth_add_layer(gui_test_support
+    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/support/display_wait.cpp
+    PRIVATE_DEPS PkgConfig::XCB)
+endif()
+
 if(BALLCLOTH_BUILD_TESTS)
   find_package(GTest REQUIRED)
-  ballcloth_add_test_suite(model model unit 60 ballcloth::model)
-  ballcloth_add_test_suite(device device unit 60 ballcloth::device)
+  ballcloth_add_test_suite(model model unit 60 ballcloth::model Ceres::ceres)
+  ballcloth_add_test_suite(support support unit 60 ballcloth::test_support)
+  ballcloth_add_test_suite(device device unit 60
+    ballcloth::run ballcloth::emulators ballcloth::device ballcloth::test_support)
   ballcloth_add_test_suite(cli app/cli integration 120 ballcloth::cli)
   if(TARGET ballcloth_cli_tests)
     target_compile_definitions(ballcloth_cli_tests PRIVATE
       BALLCLOTH_CLI_PATH="$<TARGET_FILE:ballcloth-cli>")
     add_dependencies(ballcloth_cli_tests ballcloth-cli)
   endif()
-  ballcloth_add_test_suite(integration integration integration 180 ballcloth::device ballcloth::cli)
+  ballcloth_add_test_suite(integration integration integration 180
+    ballcloth::emulators ballcloth::device ballcloth::cli ballcloth::test_support)
   if(TARGET ballcloth_integration_tests)
     target_compile_definitions(ballcloth_integration_tests PRIVATE
       BALLCLOTH_SIM_PATH="$<TARGET_FILE:ballcloth-sim>"

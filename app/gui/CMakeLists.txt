@@ -10,7 +10,7 @@ file(GLOB BALLCLOTH_GUI_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 
 ballcloth_add_layer(gui
   SOURCES ${BALLCLOTH_GUI_SOURCES} ${BALLCLOTH_GUI_HEADERS}
-  PUBLIC_DEPS ballcloth::widgets ballcloth::device ballcloth::model
+  PUBLIC_DEPS ballcloth::widgets ballcloth::run ballcloth::device ballcloth::model
               Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
 set_target_properties(ballcloth_gui PROPERTIES AUTOMOC ON)
 

@@ -10,8 +10,8 @@
 
 #include "model/orbit.h"
 #include "model/params.h"
-#include "widgets/cloth_view.h"
-#include "widgets/connection_panel.h"
+#include "widgets/view3d/cloth_view.h"
+#include "widgets/panels/connection_panel.h"
 
 class QSettings;
 

@@ -11,12 +11,12 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
-#include "widgets/connection_panel.h"
-#include "widgets/manual_panel.h"
-#include "widgets/orbit_panel.h"
-#include "widgets/parameters_panel.h"
-#include "widgets/run_control.h"
-#include "widgets/spin_panel.h"
+#include "widgets/panels/connection_panel.h"
+#include "widgets/panels/manual_panel.h"
+#include "widgets/panels/orbit_panel.h"
+#include "widgets/panels/parameters_panel.h"
+#include "widgets/panels/run_control.h"
+#include "widgets/panels/spin_panel.h"
 
 namespace ballcloth::gui {
 namespace {

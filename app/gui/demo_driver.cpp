@@ -5,7 +5,7 @@
 #include <utility>
 
 #include "app/gui/main_window.h"
-#include "widgets/cloth_view.h"
+#include "widgets/view3d/cloth_view.h"
 
 namespace ballcloth::gui {
 

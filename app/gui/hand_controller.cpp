@@ -1,6 +1,6 @@
 #include "app/gui/hand_controller.h"
 
-#include "widgets/background_tasks.h"
+#include "widgets/common/background_tasks.h"
 
 namespace ballcloth::gui {
 namespace {

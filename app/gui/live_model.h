@@ -22,7 +22,7 @@
 #include "model/equilibrium.h"
 #include "model/equilibrium_solver.h"
 #include "model/params.h"
-#include "widgets/plot_sample.h"
+#include "widgets/plots/plot_sample.h"
 
 namespace ballcloth::gui {
 

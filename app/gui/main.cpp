@@ -12,7 +12,7 @@
 #include "app/gui/main_window.h"
 #include "app/gui/translation.h"
 #include "ballcloth_version.h"
-#include "widgets/vtk_host.h"
+#include "widgets/view3d/vtk_host.h"
 
 int main(int argc, char** argv) {
   using namespace ballcloth;

@@ -12,7 +12,7 @@
 #include "app/gui/hand_controller.h"
 #include "app/gui/live_model.h"
 #include "model/linear_map.h"
-#include "widgets/connection_panel.h"
+#include "widgets/panels/connection_panel.h"
 
 class QAction;
 class QDockWidget;

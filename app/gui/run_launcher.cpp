@@ -6,9 +6,9 @@
 #include "app/gui/app_settings.h"
 #include "app/gui/hand_controller.h"
 #include "device/dynamixel/fingertip_calibration.h"
-#include "widgets/orbit_panel.h"
-#include "widgets/parameters_panel.h"
-#include "widgets/spin_panel.h"
+#include "widgets/panels/orbit_panel.h"
+#include "widgets/panels/parameters_panel.h"
+#include "widgets/panels/spin_panel.h"
 
 namespace ballcloth::gui {
 namespace {

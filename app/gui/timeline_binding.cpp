@@ -3,7 +3,7 @@
 #include <utility>
 
 #include "app/gui/hand_controller.h"
-#include "widgets/replay_timeline.h"
+#include "widgets/panels/replay_timeline.h"
 
 namespace ballcloth::gui {
 

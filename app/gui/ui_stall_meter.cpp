@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "widgets/vtk_thread_host.h"
+#include "widgets/view3d/vtk_thread_host.h"
 
 namespace ballcloth::gui {
 namespace {

@@ -6,7 +6,7 @@
 #include <iostream>
 
 #include "ballcloth_version.h"
-#include "device/sim/bench_server.h"
+#include "device/emulators/bench_server.h"
 
 namespace {
 

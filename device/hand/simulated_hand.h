@@ -23,8 +23,8 @@
 #include "device/hand/hand.h"
 #include "device/hand/hand_targets.h"
 #include "device/hand/safety_limits.h"
-#include "device/sim/ball_simulator.h"
-#include "device/sim/servo_motion.h"
+#include "device/simulation/ball_simulator.h"
+#include "device/simulation/servo_motion.h"
 #include "model/params.h"
 
 namespace ballcloth::device {

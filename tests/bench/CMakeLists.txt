@@ -6,7 +6,7 @@ if(NOT BALLCLOTH_BENCH_SOURCES)
   return()
 endif()
 add_executable(ballcloth-bench ${BALLCLOTH_BENCH_SOURCES})
-target_link_libraries(ballcloth-bench PRIVATE ballcloth::model ballcloth::device benchmark::benchmark_main)
+target_link_libraries(ballcloth-bench PRIVATE ballcloth::model ballcloth::run ballcloth::emulators ballcloth::device ballcloth::test_support benchmark::benchmark_main)
 ballcloth_target_defaults(ballcloth-bench)
 add_custom_target(bench
   COMMAND ballcloth-bench --benchmark_counters_tabular=true

@@ -13,8 +13,8 @@
 #include "device/recording/session_reader.h"
 #include "device/recording/session_writer.h"
 #include "device/run/run_controller.h"
-#include "device/sim/ball_simulator.h"
-#include "device/sim/servo_motion.h"
+#include "device/simulation/ball_simulator.h"
+#include "device/simulation/servo_motion.h"
 #include "model/linear_map.h"
 
 namespace ballcloth::device {

@@ -21,9 +21,9 @@
 #include <vector>
 
 #include "device/hand/serial_hand.h"
-#include "device/sim/bench_server.h"
-#include "device/sim/dynamixel_bus_sim.h"
-#include "device/sim/pseudo_terminal.h"
+#include "device/emulators/bench_server.h"
+#include "device/emulators/dynamixel_bus_sim.h"
+#include "device/emulators/pseudo_terminal.h"
 #include "device/witmotion/frame.h"
 #include "device/witmotion/frame_encoder.h"
 

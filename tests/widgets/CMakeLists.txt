@@ -2,15 +2,15 @@
 #   xvfb-run -a -s "-screen 0 1920x1080x24" ctest --test-dir <build> -L gui
 # The test main creates the QApplication (after setting the OpenGL surface format VTK needs), so the
 # suite links gmock without gtest_main.
-file(GLOB BALLCLOTH_WIDGETS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+file(GLOB_RECURSE BALLCLOTH_WIDGETS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 if(NOT BALLCLOTH_WIDGETS_TEST_SOURCES)
   return()
 endif()
-file(GLOB BALLCLOTH_WIDGETS_TEST_SUPPORT CONFIGURE_DEPENDS
+file(GLOB_RECURSE BALLCLOTH_WIDGETS_TEST_SUPPORT CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*_support.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*_support.h)
 add_executable(ballcloth_widgets_tests
   ${BALLCLOTH_WIDGETS_TEST_SOURCES} ${BALLCLOTH_WIDGETS_TEST_SUPPORT})
-target_link_libraries(ballcloth_widgets_tests PRIVATE ballcloth::widgets Qt6::Test GTest::gmock)
+target_link_libraries(ballcloth_widgets_tests PRIVATE ballcloth::widgets ballcloth::gui_test_support Qt6::Test GTest::gmock)
 target_include_directories(ballcloth_widgets_tests PRIVATE ${PROJECT_SOURCE_DIR})
 set_target_properties(ballcloth_widgets_tests PROPERTIES AUTOMOC ON)
 ballcloth_target_defaults(ballcloth_widgets_tests)

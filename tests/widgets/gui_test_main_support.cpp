@@ -3,10 +3,19 @@
 #include <gmock/gmock.h>
 
 #include <QApplication>
+#include <chrono>
+#include <cstdio>
+#include <string>
 
-#include "widgets/vtk_host.h"
+#include "tests/support/display_wait.h"
+#include "widgets/view3d/vtk_host.h"
 
 int main(int argc, char** argv) {
+  std::string why;
+  if (!ballcloth::test_support::waitForDisplay(std::chrono::seconds(20), &why)) {
+    std::fprintf(stderr, "%s\n", why.c_str());
+    return 1;
+  }
   ballcloth::widgets::VtkHost::setDefaultSurfaceFormat();
   QApplication app(argc, argv);
   ::testing::InitGoogleMock(&argc, argv);

@@ -24,12 +24,12 @@
 #include <vector>
 
 #include "model/equilibrium_solver.h"
-#include "widgets/cloth_scene.h"
-#include "widgets/cloth_view.h"
-#include "widgets/orbit_plot.h"
-#include "widgets/plot_sample.h"
-#include "widgets/time_plots.h"
-#include "widgets/vtk_host.h"
+#include "widgets/view3d/cloth_scene.h"
+#include "widgets/view3d/cloth_view.h"
+#include "widgets/plots/orbit_plot.h"
+#include "widgets/plots/plot_sample.h"
+#include "widgets/plots/time_plots.h"
+#include "widgets/view3d/vtk_host.h"
 
 using namespace ballcloth;
 

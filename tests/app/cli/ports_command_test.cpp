@@ -9,7 +9,7 @@
 
 #include "app/cli/command.h"
 #include "app/cli/ports_listing.h"
-#include "device/sim/pseudo_terminal.h"
+#include "device/emulators/pseudo_terminal.h"
 #include "device/transport/port_list.h"
 #include "tests/app/cli/run_cli_support.h"
 

@@ -19,12 +19,12 @@
 #include "app/gui/control_dock.h"
 #include "app/gui/main_window.h"
 #include "app/gui/translation.h"
-#include "widgets/cloth_view.h"
-#include "widgets/orbit_plot.h"
-#include "widgets/replay_timeline.h"
-#include "widgets/run_control.h"
-#include "widgets/time_plot.h"
-#include "widgets/time_plots.h"
+#include "widgets/view3d/cloth_view.h"
+#include "widgets/plots/orbit_plot.h"
+#include "widgets/panels/replay_timeline.h"
+#include "widgets/panels/run_control.h"
+#include "widgets/plots/time_plot.h"
+#include "widgets/plots/time_plots.h"
 
 namespace ballcloth::gui {
 namespace {

@@ -17,12 +17,12 @@
 #include "device/hand/simulated_hand.h"
 #include "device/recording/session_reader.h"
 #include "device/run/run_controller.h"
-#include "widgets/cloth_scene.h"
-#include "widgets/cloth_view.h"
-#include "widgets/manual_panel.h"
-#include "widgets/orbit_plot.h"
-#include "widgets/parameters_panel.h"
-#include "widgets/replay_timeline.h"
+#include "widgets/view3d/cloth_scene.h"
+#include "widgets/view3d/cloth_view.h"
+#include "widgets/panels/manual_panel.h"
+#include "widgets/plots/orbit_plot.h"
+#include "widgets/panels/parameters_panel.h"
+#include "widgets/panels/replay_timeline.h"
 
 namespace ballcloth::gui {
 namespace {

@@ -14,9 +14,9 @@
 #include "app/gui/hand_controller.h"
 #include "device/run/run_controller.h"
 #include "model/spin_plan.h"
-#include "widgets/orbit_panel.h"
-#include "widgets/parameters_panel.h"
-#include "widgets/spin_panel.h"
+#include "widgets/panels/orbit_panel.h"
+#include "widgets/panels/parameters_panel.h"
+#include "widgets/panels/spin_panel.h"
 
 namespace ballcloth::gui {
 namespace {

@@ -10,8 +10,8 @@
 
 #include "app/gui/about_dialog.h"
 #include "model/linear_map.h"
-#include "widgets/model_text.h"
-#include "widgets/run_control.h"
+#include "widgets/common/model_text.h"
+#include "widgets/panels/run_control.h"
 
 namespace ballcloth::gui {
 namespace {

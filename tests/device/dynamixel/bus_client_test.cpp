@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "device/dynamixel/control_table.h"
-#include "device/transport/fake_transport.h"
+#include "tests/support/fake_transport.h"
 #include "tests/device/dynamixel/fake_servo_bus_support.h"
 #include "tests/device/transport/hex_support.h"
 

@@ -8,7 +8,7 @@
 #include <map>
 
 #include "device/dynamixel/packet_parser.h"
-#include "device/transport/fake_transport.h"
+#include "tests/support/fake_transport.h"
 
 namespace ballcloth::device::test {
 

@@ -8,7 +8,7 @@
 #include "device/dynamixel/control_table.h"
 #include "device/dynamixel/packet_parser.h"
 #include "device/dynamixel/status_error.h"
-#include "device/transport/fake_transport.h"
+#include "tests/support/fake_transport.h"
 #include "tests/device/dynamixel/fake_servo_bus_support.h"
 
 namespace ballcloth::device::dxl {

@@ -6,7 +6,7 @@
 #include <random>
 #include <thread>
 
-#include "device/transport/fake_transport.h"
+#include "tests/support/fake_transport.h"
 #include "device/witmotion/frame_encoder.h"
 
 namespace ballcloth::device::wit {

@@ -1,0 +1,134 @@
+#include "device/emulators/bench_server.h"
+
+#include <poll.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <exception>
+
+#include "device/witmotion/frame.h"
+
+namespace ballcloth::device {
+namespace {
+
+// A servo drops a packet whose bytes stop arriving for longer than this (the e-Manual's packet
+// timeout is of the same order), so a torn packet cannot swallow the next request.
+constexpr double kPacketTimeoutS = 0.1;
+// Longest wait in one loop turn: how quickly stop and a returning client are noticed.
+constexpr double kMaxWaitS = 0.01;
+constexpr std::size_t kFrameSetBytes = 3 * wit::kFrameSize;
+
+double monotonicS() {
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+std::unique_ptr<BenchServer> BenchServer::create(const BenchOptions& options, std::string* error) {
+  std::string ignored;
+  if (error == nullptr) error = &ignored;
+  if (options.servoLink == options.imuLink) {
+    *error = "the servo and IMU links must be different paths";
+    return nullptr;
+  }
+  std::optional<WitmotionImuSim> imuSim;
+  try {
+    imuSim.emplace(options.params, options.imu, options.imuRateHz, options.calibration);
+  } catch (const std::exception& e) {
+    *error = e.what();
+    return nullptr;
+  }
+  auto servoPty = PseudoTerminal::create(options.servoLink, error);
+  if (!servoPty) return nullptr;
+  auto imuPty = PseudoTerminal::create(options.imuLink, error);
+  if (!imuPty) return nullptr;
+  std::array<std::uint8_t, 2> ids{options.calibration.fingers[0].servoId,
+                                  options.calibration.fingers[1].servoId};
+  DynamixelBusSim bus(ids);
+  auto server = std::unique_ptr<BenchServer>(
+      new BenchServer(std::move(servoPty), std::move(imuPty), std::move(bus), std::move(*imuSim)));
+  server->fingerIds_ = ids;
+  return server;
+}
+
+BenchServer::BenchServer(std::unique_ptr<PseudoTerminal> servo, std::unique_ptr<PseudoTerminal> imu,
+                         DynamixelBusSim bus, WitmotionImuSim imuSim)
+    : servoPty_(std::move(servo)),
+      imuPty_(std::move(imu)),
+      bus_(std::move(bus)),
+      imuSim_(std::move(imuSim)) {}
+
+std::array<std::int32_t, 2> BenchServer::presentTicks() const {
+  std::array<std::int32_t, 2> ticks{};
+  for (std::size_t i = 0; i < 2; ++i) {
+    const DynamixelServoSim* s = bus_.servo(fingerIds_[i]);
+    // A servo whose ID a client changed is no longer a finger of this bench: hold its height.
+    ticks[i] = s != nullptr ? s->presentPositionTicks() : 2048;
+  }
+  return ticks;
+}
+
+void BenchServer::advanceTo(double nowS) {
+  const double dt = nowS - clockS_;
+  clockS_ = nowS;
+  if (dt <= 0.0) return;
+  bus_.advance(dt);
+  frames_.clear();
+  imuSim_.advance(dt, presentTicks(), frames_);
+  if (!frames_.empty() && !imuPty_->write(frames_)) {
+    droppedImuFrameSets_ += frames_.size() / kFrameSetBytes;
+  }
+}
+
+void BenchServer::serveServoInput() {
+  std::array<std::uint8_t, 1024> buf{};
+  const std::size_t n = servoPty_->read(buf, 0);
+  if (n == 0) return;
+  if (clockS_ - lastServoByteS_ > kPacketTimeoutS) bus_.resetReceiver();
+  lastServoByteS_ = clockS_;
+  const dxl::Bytes reply = bus_.feed(std::span<const std::uint8_t>(buf.data(), n));
+  if (!reply.empty()) servoPty_->write(reply);
+}
+
+void BenchServer::serveImuInput() {
+  std::array<std::uint8_t, 256> buf{};
+  const std::size_t n = imuPty_->read(buf, 0);
+  if (n > 0) imuSim_.feed(std::span<const std::uint8_t>(buf.data(), n));
+}
+
+void BenchServer::run(const std::atomic<bool>& stop) {
+  const double startS = monotonicS();
+  clockS_ = 0.0;
+  while (!stop.load()) {
+    // Only ports with a client are polled: a master without one reports POLLHUP at once.
+    std::array<pollfd, 2> fds{};
+    nfds_t count = 0;
+    int servoIndex = -1;
+    int imuIndex = -1;
+    if (servoPty_->clientConnected()) {
+      servoIndex = static_cast<int>(count);
+      fds[count++] = pollfd{servoPty_->masterFd(), POLLIN, 0};
+    }
+    if (imuPty_->clientConnected()) {
+      imuIndex = static_cast<int>(count);
+      fds[count++] = pollfd{imuPty_->masterFd(), POLLIN, 0};
+    }
+    const double waitS = std::clamp(imuSim_.timeToNextFrameS(), 0.0, kMaxWaitS);
+    timespec ts{0, static_cast<long>(waitS * 1e9)};
+    const int ready = ppoll(fds.data(), count, &ts, nullptr);
+    advanceTo(monotonicS() - startS);
+    if (ready <= 0) continue;
+    if (servoIndex >= 0 && (fds[servoIndex].revents & POLLIN) != 0) serveServoInput();
+    if (imuIndex >= 0 && (fds[imuIndex].revents & POLLIN) != 0) serveImuInput();
+  }
+}
+
+BenchCounters BenchServer::counters() const {
+  return BenchCounters{bus_.stats(), bus_.parserStats(), imuSim_.stats(), droppedImuFrameSets_.load()};
+}
+
+}  // namespace ballcloth::device

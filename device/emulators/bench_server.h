@@ -1,0 +1,72 @@
+// The bench of ballcloth-sim on two pseudo-terminals: the servo bus (DynamixelBusSim, servos 1 and
+// 2) on one, the IMU (WitmotionImuSim) on the other, both advanced on the wall clock by one
+// single-threaded loop, so the IMU's ball always sees the servos' present positions of the same
+// instant. The loop waits with ppoll() for whichever comes first, host bytes or the next IMU frame
+// set, so frames leave within a fraction of a millisecond of their due time.
+//
+// Clients may come and go: while nobody has a port open its output is dropped (PseudoTerminal), the
+// servos keep their state, and the next client finds the bench where the last one left it.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <string>
+
+#include "device/dynamixel/fingertip_calibration.h"
+#include "device/simulation/ball_simulator.h"
+#include "device/emulators/dynamixel_bus_sim.h"
+#include "device/emulators/pseudo_terminal.h"
+#include "device/emulators/witmotion_imu_sim.h"
+#include "model/params.h"
+
+namespace ballcloth::device {
+
+struct BenchOptions {
+  std::string servoLink;
+  std::string imuLink;
+  double imuRateHz = 50.0;
+  model::Params params;
+  ImuModel imu;
+  dxl::FingertipCalibration calibration;  // maps servo ticks to fingertip heights for the ball
+};
+
+struct BenchCounters {
+  BusSimStats bus;
+  dxl::ParserStats busParser;
+  ImuSimStats imu;
+  std::uint64_t droppedImuFrameSets = 0;  // due while no client had the IMU port open
+};
+
+class BenchServer {
+ public:
+  // Creates both pseudo-terminals and their links. nullptr and *error on failure (bad options, a
+  // link path that cannot be used).
+  static std::unique_ptr<BenchServer> create(const BenchOptions& options, std::string* error);
+
+  // Serves both ports until stop is true (checked at least every 10 ms).
+  void run(const std::atomic<bool>& stop);
+
+  const PseudoTerminal& servoPort() const { return *servoPty_; }
+  const PseudoTerminal& imuPort() const { return *imuPty_; }
+  BenchCounters counters() const;
+
+ private:
+  BenchServer(std::unique_ptr<PseudoTerminal> servo, std::unique_ptr<PseudoTerminal> imu,
+              DynamixelBusSim bus, WitmotionImuSim imuSim);
+  void advanceTo(double nowS);
+  void serveServoInput();
+  void serveImuInput();
+  std::array<std::int32_t, 2> presentTicks() const;
+
+  std::unique_ptr<PseudoTerminal> servoPty_;
+  std::unique_ptr<PseudoTerminal> imuPty_;
+  DynamixelBusSim bus_;
+  WitmotionImuSim imuSim_;
+  std::array<std::uint8_t, 2> fingerIds_{1, 2};
+  double clockS_ = 0.0;
+  double lastServoByteS_ = 0.0;
+  std::atomic<std::uint64_t> droppedImuFrameSets_{0};
+  std::vector<std::uint8_t> frames_;
+};
+
+}  // namespace ballcloth::device

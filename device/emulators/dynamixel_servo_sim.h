@@ -1,0 +1,73 @@
+// One emulated Dynamixel XM430-W210 (model 1030) in position mode: its control table
+// (device/sim/dynamixel_control_table.h) and how it answers PING, READ, WRITE and REBOOT, per
+// ROBOTIS' Protocol 2.0 and X-series e-Manual:
+//   - the EEPROM area (addresses below 64) is writable only with torque off, else Access error;
+//   - read-only and undefined addresses refuse writes with Access error; a write that covers part
+//     of a field is a Data Length error; a value outside a field's range is a Data Range error;
+//   - a Goal Position outside [Min Position Limit, Max Position Limit] is a Data Limit error;
+//   - turning torque on makes the servo hold where it is (Goal Position := Present Position);
+//   - with torque on, Present Position follows Goal Position with the trapezoidal position profile
+//     of Profile Velocity / Profile Acceleration (ServoMotion); Profile Velocity 0 means "as fast as
+//     the Velocity Limit allows";
+//   - a hardware error (injected by tests) turns torque off, sets bit 7 of every status error byte
+//     and refuses torque on until a REBOOT, which also resets the RAM area to its defaults.
+// Instruction framing, broadcast and SYNC handling live in DynamixelBusSim; this class sees one
+// decoded instruction at a time. Not thread-safe: the bus serialises access.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "device/dynamixel/status_error.h"
+#include "device/emulators/dynamixel_control_table.h"
+#include "device/simulation/servo_motion.h"
+
+namespace ballcloth::device {
+
+// What a servo answers to one instruction: the status packet's error byte and parameters.
+struct ServoStatus {
+  std::uint8_t error = 0;  // StatusErrorCode in bits 0..6, dxl::kHardwareAlertBit
+  std::vector<std::uint8_t> params;
+};
+
+class DynamixelServoSim {
+ public:
+  // A factory-fresh servo with the given ID, its output shaft at initialPositionTicks.
+  explicit DynamixelServoSim(std::uint8_t id, std::int32_t initialPositionTicks = 2048);
+
+  std::uint8_t id() const;
+  // Status Return Level: 0 answers PING only, 1 PING and READ, 2 everything.
+  std::uint8_t statusReturnLevel() const;
+
+  ServoStatus ping() const;  // params: model number (2 bytes), firmware version
+  ServoStatus read(std::uint16_t address, std::uint16_t length) const;
+  ServoStatus write(std::uint16_t address, std::span<const std::uint8_t> data);
+  ServoStatus reboot();
+  // The status for an instruction the servo does not implement, or a malformed one.
+  ServoStatus refuse(dxl::StatusErrorCode error) const;
+
+  // Advances the motion by dtS seconds and refreshes the Present / Moving fields.
+  void advance(double dtS);
+
+  bool torqueOn() const;
+  std::int32_t presentPositionTicks() const;
+  std::int32_t goalPositionTicks() const;
+  // Sets Hardware Error Status bits (e.g. 0x04 overheating, 0x20 overload): torque goes off.
+  void injectHardwareError(std::uint8_t bits);
+
+ private:
+  std::int64_t get(std::uint16_t address) const;  // a whole field, sign-extended
+  void set(std::uint16_t address, std::int64_t value);
+  std::uint8_t alert() const;
+  dxl::StatusErrorCode checkWrite(std::uint16_t address, std::span<const std::uint8_t> data) const;
+  void applyProfile();
+  void resetRam();
+
+  std::array<std::uint8_t, xm430::kTableSize> table_{};
+  ServoMotion motion_;
+  double tickClockS_ = 0.0;
+};
+
+}  // namespace ballcloth::device

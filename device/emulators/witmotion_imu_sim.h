@@ -1,0 +1,67 @@
+// The IMU side of ballcloth-sim: a WitMotion 6-axis sensor (WT61 / JY61 standard protocol,
+// docs/hardware.md) inside the simulated ball. Every output period it moves the ball model
+// (BallSimulator: quasi-static equilibrium plus rolling, with the rolling efficiency, noise and bias
+// of ImuModel) to the fingertip heights that the emulated servos' present positions give through
+// the fingertip calibration, and emits one frame set 0x51 (acceleration), 0x52 (angular velocity),
+// 0x53 (angles), in that order, as the sensor does.
+//
+// It also listens as the sensor does: FF AA 03 <rate> 00 changes the output rate (10, 50, 100 or
+// 200 Hz codes of wit::OutputRate) while unlocked (FF AA 69 88 B5, valid 10 s); other commands are
+// accepted and ignored, and garbage is skipped. Pure: time only advances through advance().
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "device/dynamixel/fingertip_calibration.h"
+#include "device/simulation/ball_simulator.h"
+#include "model/params.h"
+
+namespace ballcloth::device {
+
+struct ImuSimStats {
+  std::uint64_t frameSets = 0;
+  std::uint64_t modelFailures = 0;  // periods where the model had no equilibrium (ball held)
+  std::uint64_t commands = 0;       // configuration commands recognised
+};
+
+class WitmotionImuSim {
+ public:
+  // Throws std::invalid_argument for bad params or IMU model, a rate outside (0, 1000] Hz, or an
+  // invalid calibration.
+  WitmotionImuSim(const model::Params& params, const ImuModel& imu, double rateHz,
+                  const dxl::FingertipCalibration& calibration = {});
+
+  // Advances by dtS with the servos at presentTicks (finger 1, finger 2) and appends the frame sets
+  // that fall due to out. The ball model is stepped once per output period.
+  void advance(double dtS, const std::array<std::int32_t, 2>& presentTicks,
+               std::vector<std::uint8_t>& out);
+  // Time until the next frame set is due, s.
+  double timeToNextFrameS() const { return nextFrameS_ - tS_; }
+
+  // Bytes received from the host (configuration commands).
+  void feed(std::span<const std::uint8_t> bytes);
+
+  double rateHz() const { return rateHz_; }
+  const BallSimulator& ball() const { return ball_; }
+  const ImuSimStats& stats() const { return stats_; }
+
+ private:
+  void emitFrameSet(const std::array<std::int32_t, 2>& presentTicks, std::vector<std::uint8_t>& out);
+  void applyCommand(std::uint8_t reg, std::uint8_t lo, std::uint8_t hi);
+
+  BallSimulator ball_;
+  dxl::FingertipCalibration calibration_;
+  double rateHz_;
+  double tS_ = 0.0;
+  double nextFrameS_ = 0.0;
+  double lastStepS_ = 0.0;
+  double unlockedUntilS_ = -1.0;
+  std::vector<std::uint8_t> input_;
+  ImuSimStats stats_;
+};
+
+}  // namespace ballcloth::device

@@ -1,0 +1,173 @@
+#include "device/simulation/ball_simulator.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "model/evaluation.h"
+#include "model/linear_map.h"
+#include "model/orientation.h"
+#include "model/spin_plan.h"
+
+namespace ballcloth::device {
+namespace {
+
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+
+TEST(BallSimulator, AtRestTheImuReadsGravityAndNoRate) {
+  BallSimulator ball(model::Params{});
+  for (int i = 0; i < 20; ++i) ASSERT_TRUE(ball.step(0.001, Eigen::Vector2d::Zero()));
+  const ImuReading r = ball.readImu();
+  EXPECT_LT(r.gyroDps.norm(), 1e-9);
+  EXPECT_NEAR((r.accG - Eigen::Vector3d::UnitZ()).norm(), 0.0, 1e-12);
+  EXPECT_LT(r.anglesDeg.norm(), 1e-9);
+  EXPECT_LT(ball.contactMm().norm(), 1e-6);  // symmetry at u = 0
+}
+
+// Drives the fingertips along a smooth path and checks the IMU against the simulator's own pose:
+// integrating the reported gyro (an independent integrator, model::stepWithBodyOmega) reproduces
+// the orientation, and the accelerometer is "up" in the body frame.
+TEST(BallSimulator, GyroIntegratesBackToTheOrientation) {
+  BallSimulator ball(model::Params{});
+  Eigen::Quaterniond Q = Eigen::Quaterniond::Identity();
+  const double dt = 0.001;
+  for (int i = 1; i <= 2000; ++i) {
+    const double t = i * dt;
+    ASSERT_TRUE(ball.step(dt, Eigen::Vector2d(8.0 * std::sin(2.0 * t), 6.0 * std::sin(3.0 * t))));
+    if (i % 20 == 0) {
+      const ImuReading r = ball.readImu();
+      Q = model::stepWithBodyOmega(Q, r.gyroDps * kRadPerDeg, 0.02);
+      const Eigen::Vector3d up = ball.orientation().conjugate() * Eigen::Vector3d::UnitZ();
+      EXPECT_NEAR((r.accG - up).norm(), 0.0, 1e-12);
+    }
+  }
+  EXPECT_LT(Q.angularDistance(ball.orientation()), 1e-9);
+  EXPECT_GT(ball.orientation().angularDistance(Eigen::Quaterniond::Identity()), 0.1);
+  // With efficiency 1 the simulated ball is the model ball.
+  EXPECT_LT(ball.orientation().angularDistance(ball.modelOrientation()), 1e-9);
+}
+
+// Rolls the contact point round the planned spin circle for whole cycles and returns the
+// accumulated spin, deg.
+double spinOverCycles(double efficiency, int cycles) {
+  const model::Params p;
+  const model::LinearFit fit = model::fitLinearMap(p);
+  EXPECT_TRUE(fit.ok);
+  model::SpinRequest request;
+  request.R = p.R;
+  request.k = fit.map.k;
+  request.B = fit.map.B;
+  request.omegaDegPerS = 20.0;
+  request.fHz = 1.0;
+  const model::SpinPlan plan = model::planSpin(request);
+  EXPECT_TRUE(plan.ok && plan.fits)
+      << plan.error << " P " << plan.PMm << " mm, fMin " << plan.fMinHz << " Hz, k " << fit.map.k;
+  ImuModel imu;
+  imu.rollingEfficiency = efficiency;
+  BallSimulator ball(p, imu, plan.inputAt(0.0));
+  model::OrientationSeries series;
+  series.tS.push_back(0.0);
+  series.Q.push_back(ball.orientation());
+  const double dt = 0.001;
+  const int steps = static_cast<int>(std::lround(cycles / request.fHz / dt));
+  for (int i = 1; i <= steps; ++i) {
+    EXPECT_TRUE(ball.step(dt, plan.inputAt(i * dt)));
+    series.tS.push_back(i * dt);
+    series.Q.push_back(ball.orientation());
+  }
+  return model::evaluateSpin(series, request.fHz, cycles).accumulatedAngleRad / kRadPerDeg;
+}
+
+TEST(BallSimulator, RollingEfficiencyScalesTheSpin) {
+  const double full = spinOverCycles(1.0, 3);
+  const double half = spinOverCycles(0.5, 3);
+  // 20 deg/s for 3 s through the linear map: about 60 deg (the map is approximate).
+  EXPECT_NEAR(full, 60.0, 10.0);
+  EXPECT_NEAR(half / full, 0.5, 0.02);
+}
+
+TEST(BallSimulator, EfficiencyKeepsTheRollingAboutTheHorizontal) {
+  ImuModel imu;
+  imu.rollingEfficiency = 0.5;
+  BallSimulator ball(model::Params{}, imu);
+  for (int i = 1; i <= 1000; ++i) {
+    const double t = i * 0.001;
+    ASSERT_TRUE(ball.step(
+        0.001, Eigen::Vector2d(10.0 * std::sin(6.0 * t), 10.0 * std::cos(6.0 * t) - 10.0)));
+    // dXc/dt = R (omega_y, -omega_x): the horizontal rate is the model's rolling, whatever eta.
+    const Eigen::Vector3d w = ball.omegaBase();
+    ASSERT_TRUE(w.allFinite());
+  }
+  const Eigen::Vector3d tiltReal = ball.orientation() * Eigen::Vector3d::UnitZ();
+  EXPECT_GT(std::abs(tiltReal.z()), 0.5);
+}
+
+TEST(BallSimulator, NoiseAndBiasAreDeterministicPerSeed) {
+  ImuModel imu;
+  imu.gyroNoiseDps = 0.5;
+  imu.gyroBiasDps = Eigen::Vector3d(0.2, -0.1, 0.3);
+  imu.seed = 42;
+  BallSimulator a(model::Params{}, imu), b(model::Params{}, imu);
+  imu.seed = 43;
+  BallSimulator c(model::Params{}, imu);
+  double sum = 0.0, sumSq = 0.0;
+  const int n = 4000;
+  bool differs = false;
+  for (int i = 0; i < n; ++i) {
+    for (BallSimulator* s : {&a, &b, &c}) s->step(0.005, Eigen::Vector2d::Zero());
+    const ImuReading ra = a.readImu(), rb = b.readImu(), rc = c.readImu();
+    ASSERT_EQ(ra.gyroDps, rb.gyroDps);
+    differs = differs || ra.gyroDps != rc.gyroDps;
+    const double x = ra.gyroDps.x() - 0.2;
+    sum += x;
+    sumSq += x * x;
+  }
+  EXPECT_TRUE(differs);
+  EXPECT_NEAR(sum / n, 0.0, 0.05);               // mean: bias only (5 sigma of the mean: 0.04)
+  EXPECT_NEAR(std::sqrt(sumSq / n), 0.5, 0.03);  // standard deviation as configured
+}
+
+TEST(BallSimulator, LatencyDelaysTheReadings) {
+  ImuModel late;
+  late.latencyS = 0.03;
+  BallSimulator now(model::Params{}), delayed(model::Params{}, late);
+  std::vector<ImuReading> early;
+  for (int i = 1; i <= 400; ++i) {
+    const Eigen::Vector2d z(10.0 * std::sin(i * 0.01), 0.0);
+    now.step(0.005, z);
+    delayed.step(0.005, z);
+    if (i % 2 == 0) early.push_back(now.readImu());
+    if (i % 2 == 0 && i > 20) {
+      const ImuReading r = delayed.readImu();
+      // 30 ms = 6 steps = 3 readings of 10 ms back.
+      const ImuReading& want = early[early.size() - 1 - 3];
+      EXPECT_NEAR(r.tS, want.tS, 1e-9);
+      EXPECT_NEAR((r.anglesDeg - want.anglesDeg).norm(), 0.0, 1e-9);
+    }
+  }
+}
+
+TEST(BallSimulator, NoEquilibriumIsReportedAndTheBallStays) {
+  BallSimulator ball(model::Params{});
+  ball.step(0.001, Eigen::Vector2d(5.0, 0.0));
+  const Eigen::Vector2d before = ball.contactMm();
+  EXPECT_FALSE(ball.step(0.001, Eigen::Vector2d(500.0, -500.0)));
+  EXPECT_NE(ball.lastError().find("no equilibrium"), std::string::npos);
+  EXPECT_EQ(ball.contactMm(), before);
+  EXPECT_TRUE(ball.step(0.001, Eigen::Vector2d(5.0, 0.0)));
+}
+
+TEST(BallSimulator, BadModelsAreRefused) {
+  ImuModel imu;
+  imu.rollingEfficiency = 1.5;
+  EXPECT_NE(validate(imu)->find("rolling efficiency"), std::string::npos);
+  EXPECT_THROW(BallSimulator(model::Params{}, imu), std::invalid_argument);
+  imu = {};
+  imu.gyroNoiseDps = -1.0;
+  EXPECT_TRUE(validate(imu).has_value());
+}
+
+}  // namespace
+}  // namespace ballcloth::device

@@ -1,0 +1,175 @@
+#include "widgets/common/model_text.h"
+
+#include <gtest/gtest.h>
+
+#include <QCoreApplication>
+#include <QLabel>
+#include <QTranslator>
+#include <initializer_list>
+#include <iterator>
+
+#include "model/equilibrium_solver.h"
+#include "widgets/panels/manual_panel.h"
+#include "widgets/panels/spin_panel.h"
+
+namespace ballcloth::widgets {
+namespace {
+
+// Stands in for the Japanese translation (refreshed from the sources at release): every string
+// that goes through tr() comes back marked and upper-cased, so a text that reaches the screen
+// without tr() is seen at once, whatever the .ts file holds today.
+class MarkingTranslator : public QTranslator {
+ public:
+  QString translate(const char* context, const char* source, const char* = nullptr,
+                    int = -1) const override {
+    if (QByteArrayView(context) != "ballcloth::widgets::ModelText" &&
+        QByteArrayView(context).indexOf("Panel") < 0) {
+      return {};
+    }
+    return QStringLiteral("訳") + QString::fromUtf8(source).toUpper();
+  }
+  bool isEmpty() const override { return false; }
+};
+
+class Translated {
+ public:
+  Translated() { QCoreApplication::installTranslator(&translator_); }
+  ~Translated() { QCoreApplication::removeTranslator(&translator_); }
+
+ private:
+  MarkingTranslator translator_;
+};
+
+model::NoEquilibriumReason reason(model::NoEquilibriumCode code, model::NoEquilibriumContext c) {
+  model::NoEquilibriumReason r;
+  r.code = code;
+  r.context = c;
+  r.anchor = 2;
+  r.otherAnchor = 3;
+  r.value = 0.25;
+  r.valueMm = 301.0;
+  r.limitMm = 300.0;
+  r.XcMm = {1.5, -2.0};
+  r.geometry = model::ReducedFailure::kLengthsUnmet;
+  return r;
+}
+
+// Each code of the model has its own text here, and each goes through tr(): under the marking
+// translator every text carries the mark (the formatters' switches have no default, so -Wswitch
+// fails the build when a code is added without its text).
+TEST(ModelText, EveryNoEquilibriumCodeAndContextIsTranslated) {
+  for (model::NoEquilibriumCode code : model::kAllNoEquilibriumCodes) {
+    for (model::NoEquilibriumContext c : model::kAllNoEquilibriumContexts) {
+      const model::NoEquilibriumReason r = reason(code, c);
+      const QString english = ModelText::noEquilibrium(r);
+      if (code == model::NoEquilibriumCode::kNone && c == model::NoEquilibriumContext::kDirect) {
+        EXPECT_TRUE(english.isEmpty());
+        continue;
+      }
+      EXPECT_FALSE(english.isEmpty());
+      Translated ja;
+      const QString translated = ModelText::noEquilibrium(r);
+      EXPECT_TRUE(translated.startsWith(QStringLiteral("訳"))) << translated.toStdString();
+      if (code != model::NoEquilibriumCode::kNone) {
+        EXPECT_GE(translated.count(QStringLiteral("訳")), c == model::NoEquilibriumContext::kDirect ? 1 : 2)
+            << "context and cause are both translated: " << translated.toStdString();
+      }
+    }
+  }
+  for (model::ReducedFailure f : model::kAllReducedFailures) {
+    EXPECT_FALSE(ModelText::reducedFailure(f).isEmpty());
+    Translated ja;
+    EXPECT_TRUE(ModelText::reducedFailure(f).startsWith(QStringLiteral("訳")));
+  }
+}
+
+// Without a translation the GUI's English is the CLI's, number for number.
+TEST(ModelText, UntranslatedTextIsTheModelsEnglish) {
+  for (model::NoEquilibriumCode code : model::kAllNoEquilibriumCodes) {
+    if (code == model::NoEquilibriumCode::kInvalidParams) continue;  // the GUI says less
+    for (model::NoEquilibriumContext c : model::kAllNoEquilibriumContexts) {
+      const model::NoEquilibriumReason r = reason(code, c);
+      EXPECT_EQ(ModelText::noEquilibrium(r).toStdString(), model::describe(r));
+    }
+  }
+  const model::Equilibrium slack = model::EquilibriumSolver(model::Params{}).solve({60, 0});
+  EXPECT_EQ(ModelText::noEquilibrium(slack).toStdString(), slack.reason);
+}
+
+// text(code) is not empty and comes through the translator, for every code.
+template <class Code, class Text>
+void expectEachTranslated(std::initializer_list<Code> codes, Text text) {
+  for (Code code : codes) {
+    EXPECT_FALSE(text(code).isEmpty()) << static_cast<int>(code);
+    Translated ja;
+    EXPECT_TRUE(text(code).startsWith(QStringLiteral("訳"))) << static_cast<int>(code);
+  }
+}
+
+TEST(ModelText, EverySpinWarningFitStatusAndExactPlanFailureIsTranslated) {
+  using model::ExactInverseStatus;
+  using model::ExactPlanStatus;
+  using model::FitStatus;
+  using model::SpinWarningCode;
+  expectEachTranslated({SpinWarningCode::kExceedsTravel, SpinWarningCode::kBeyondLinearMap,
+                        SpinWarningCode::kAmbiguousCycle, SpinWarningCode::kExceedsSpeed},
+                       [](SpinWarningCode code) {
+                         model::SpinWarning w;
+                         w.code = code;
+                         return ModelText::spinWarning(w);
+                       });
+  EXPECT_EQ(std::size(model::kAllSpinWarningCodes), 4u) << "add the new code above";
+  const auto fitText = [](FitStatus s) {
+    model::LinearFit fit;
+    fit.status = s;
+    return ModelText::fitStatus(fit);
+  };
+  expectEachTranslated({FitStatus::kInvalidParams, FitStatus::kInvalidGrid,
+                        FitStatus::kTooFewSolved, FitStatus::kSolverFailed, FitStatus::kCancelled},
+                       fitText);
+  EXPECT_TRUE(fitText(FitStatus::kOk).isEmpty());
+  expectEachTranslated({ExactPlanStatus::kInvalidInput, ExactPlanStatus::kNotPeriodic,
+                        ExactPlanStatus::kInverseFailed, ExactPlanStatus::kInterpolationOff},
+                       [](ExactPlanStatus s) {
+                         model::ExactPlan plan;
+                         plan.status = s;
+                         return ModelText::exactPlan(plan);
+                       });
+  expectEachTranslated({ExactInverseStatus::kNotFinite, ExactInverseStatus::kBadStart,
+                        ExactInverseStatus::kNoEquilibrium, ExactInverseStatus::kSingular,
+                        ExactInverseStatus::kOutOfReach, ExactInverseStatus::kNoConvergence},
+                       [](ExactInverseStatus s) {
+                         model::ExactInverse inverse;
+                         inverse.status = s;
+                         return ModelText::exactInverse(inverse);
+                       });
+}
+
+// The panels word the model's data through ModelText, not its English strings.
+TEST(ModelText, PanelsShowTheTranslatedReasonNotTheModelsEnglish) {
+  Translated ja;
+  ManualPanel manual;
+  manual.setTravelMm(80.0);
+  manual.setInput({60.0, 0.0});  // strand 1 would be slack
+  ASSERT_FALSE(manual.equilibrium().ok());
+  const auto* status = manual.findChild<QLabel*>(QStringLiteral("equilibriumStatus"));
+  ASSERT_NE(status, nullptr);
+  EXPECT_TRUE(status->text().contains(QStringLiteral("訳STRAND %1 WOULD BE SLACK").arg(1)))
+      << status->text().toStdString();
+  EXPECT_FALSE(status->text().contains(QString::fromStdString(manual.equilibrium().reason)));
+
+  SpinPanel spin;
+  spin.setLinearMap(model::LinearMap{0.72, model::idealB()}, 30.0);
+  spin.setTarget(30.0, 1.1);  // C = 11.9 mm: beyond the linear map's range, and too fast
+  ASSERT_FALSE(spin.plan().warnings.empty());
+  const auto* warning = spin.findChild<QLabel*>(QStringLiteral("spinWarning"));
+  ASSERT_NE(warning, nullptr);
+  for (const model::SpinWarning& w : spin.plan().warnings) {
+    EXPECT_FALSE(warning->text().contains(QString::fromStdString(model::describe(w))));
+    EXPECT_TRUE(warning->text().contains(ModelText::spinWarning(w))) << warning->text().toStdString();
+  }
+  EXPECT_TRUE(warning->text().startsWith(QStringLiteral("訳")));
+}
+
+}  // namespace
+}  // namespace ballcloth::widgets

@@ -1,0 +1,137 @@
+#include "widgets/plots/orbit_plot.h"
+
+#include <gtest/gtest.h>
+
+#include <QImage>
+#include <QTemporaryDir>
+#include <cmath>
+
+#include "csv_read_support.h"
+#include "legend_pixels_support.h"
+
+namespace ballcloth::widgets {
+namespace {
+
+// Reference: the clockwise 10 mm circle of docs/model.md section 6; measured: 0.8 of it, lagging.
+std::vector<PlotSample> circle(double t0, double durationS) {
+  std::vector<PlotSample> out;
+  for (int i = 0; i < std::lround(durationS * 200); ++i) {
+    PlotSample s;
+    s.tS = t0 + i * 0.005;
+    const double w = 2 * M_PI * 0.5 * s.tS;
+    s.XcrMm = {10 * std::cos(w), -10 * std::sin(w)};
+    s.XceMm = {8 * std::cos(w - 0.3), -8 * std::sin(w - 0.3)};
+    out.push_back(s);
+  }
+  return out;
+}
+
+// Wide: legend beside the title; tall and narrow: on rows under it; short and wide: a column
+// beside the square. In every case off the data, with each orbit's exact colour in its entry.
+TEST(OrbitPlot, LegendIsBesideTheDataNeverOverIt) {
+  OrbitPlot plot;
+  plot.appendSamples(circle(0.0, 4.0));
+  const std::vector<LegendEntry> entries = plot.legendEntries();
+  ASSERT_EQ(entries.size(), 2u);
+  for (const QSize size : {QSize(460, 360), QSize(230, 320), QSize(330, 150)}) {
+    SCOPED_TRACE(size.width());
+    plot.resize(size);
+    const PlotLayout layout = plot.plotLayout();
+    EXPECT_FALSE(layout.legend.intersects(layout.plot));
+    EXPECT_TRUE(QRectF(plot.rect()).contains(layout.legend));
+    EXPECT_NEAR(layout.plot.width(), layout.plot.height(), 1e-9);
+    EXPECT_GT(layout.plot.width(), 60.0);
+    const QImage img = plot.grab().toImage().convertToFormat(QImage::Format_RGB32);
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      EXPECT_GE(testing::pixelsOfColour(img, layout.legendEntries[i], entries[i].color), 20);
+      EXPECT_EQ(testing::pixelsOfColour(img, layout.legendEntries[i], entries[1 - i].color), 0);
+    }
+  }
+  plot.resize(330, 150);
+  const PlotLayout beside = plot.plotLayout();
+  EXPECT_GE(beside.legend.left(), beside.plot.right());
+}
+
+TEST(OrbitPlot, KeepsTheTailOfBothOrbits) {
+  OrbitPlot plot;
+  plot.setTailSeconds(3.0);
+  plot.appendSamples(circle(0.0, 10.0));  // t = 0 .. 9.995
+  // 6.995 .. 9.995: 601 samples, or 600 when rounding puts the one on the tail's start outside.
+  const auto n = static_cast<double>(plot.visibleCount());
+  EXPECT_NEAR(n, 601, 1);
+  EXPECT_EQ(plot.visibleReferenceCount(), plot.visibleCount());
+  EXPECT_EQ(plot.visibleMeasuredCount(), plot.visibleCount());
+  const AxisRange r = plot.range();
+  EXPECT_GT(r.hi, 10.0);
+  EXPECT_LT(r.hi, 13.0);
+  EXPECT_EQ(r.lo, -r.hi);
+}
+
+TEST(OrbitPlot, MissingMeasurementsAreCountedAsSuch) {
+  OrbitPlot plot;
+  auto s = circle(0.0, 1.0);
+  for (std::size_t i = 0; i < s.size(); i += 2) s[i].XceMm.setConstant(PlotSample::kNaN);
+  plot.appendSamples(s);
+  EXPECT_EQ(plot.visibleReferenceCount(), 200u);
+  EXPECT_EQ(plot.visibleMeasuredCount(), 100u);
+}
+
+TEST(OrbitPlot, BothCurvesArePaintedAndTheTailFades) {
+  OrbitPlot plot;
+  plot.resize(400, 400);
+  plot.appendSamples(circle(0.0, 10.0));
+  const QImage img = plot.grab().toImage().convertToFormat(QImage::Format_RGB32);
+  int green = 0, magenta = 0, faint = 0;
+  for (int y = 0; y < img.height(); ++y) {
+    for (int x = 0; x < img.width(); ++x) {
+      const QRgb c = img.pixel(x, y);
+      const bool g = qGreen(c) > qRed(c) + 40 && qGreen(c) > qBlue(c) + 40;
+      const bool m = qRed(c) > qGreen(c) + 40 && qBlue(c) > qGreen(c) + 40;
+      green += g ? 1 : 0;
+      magenta += m ? 1 : 0;
+      // Old segments are drawn with low alpha over the near-white background: pale tints.
+      const bool paleGreen = qRed(c) > 200 && qGreen(c) > qRed(c) + 6 && qGreen(c) > qBlue(c) + 6;
+      const bool paleMagenta =
+          qGreen(c) > 200 && qRed(c) > qGreen(c) + 6 && qBlue(c) > qGreen(c) + 6;
+      faint += paleGreen || paleMagenta ? 1 : 0;
+    }
+  }
+  EXPECT_GT(green, 300);
+  EXPECT_GT(magenta, 250);
+  EXPECT_GT(faint, 20);
+}
+
+TEST(OrbitPlot, PauseFreezesAndZoomShrinksTheRange) {
+  OrbitPlot plot;
+  plot.appendSamples(circle(0.0, 4.0));
+  plot.setPaused(true);
+  plot.appendSamples(circle(4.0, 2.0));
+  EXPECT_NEAR(static_cast<double>(plot.visibleCount()), 601, 1);  // the frozen tail 0.995 .. 3.995
+  const double half = plot.range().hi;
+  plot.setZoom(2.0);
+  EXPECT_NEAR(plot.range().hi, half / 2, 1e-12);
+  plot.setPaused(false);
+  EXPECT_NEAR(static_cast<double>(plot.visibleCount()), 601, 1);  // 2.995 .. 5.995
+}
+
+TEST(OrbitPlot, ExportWritesTheVisibleTail) {
+  OrbitPlot plot;
+  plot.setTailSeconds(1.0);
+  plot.appendSamples(circle(0.0, 5.0));
+  QTemporaryDir dir;
+  const QString path = dir.filePath("orbit.csv");
+  ASSERT_EQ(plot.exportCsv(path), "");
+  const auto t = testing::readCsv(path);
+  EXPECT_EQ(t.header, (QStringList{"t_s", "Xcr_mm", "Ycr_mm", "Xce_mm", "Yce_mm"}));
+  ASSERT_NEAR(static_cast<double>(t.rows.size()), 201, 1);
+  for (const auto& r : t.rows) {
+    const double w = 2 * M_PI * 0.5 * r[0];
+    EXPECT_NEAR(r[1], 10 * std::cos(w), 1e-7);
+    EXPECT_NEAR(r[2], -10 * std::sin(w), 1e-7);
+    EXPECT_NEAR(std::hypot(r[3], r[4]), 8.0, 1e-7);
+  }
+  EXPECT_FALSE(plot.exportCsv(dir.filePath("missing/orbit.csv")).isEmpty());
+}
+
+}  // namespace
+}  // namespace ballcloth::widgets

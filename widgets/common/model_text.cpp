@@ -1,0 +1,189 @@
+#include "widgets/common/model_text.h"
+
+namespace ballcloth::widgets {
+namespace {
+
+QString point(const Eigen::Vector2d& v) {
+  return ModelText::tr("(%1, %2) mm").arg(ModelText::number(v.x()), ModelText::number(v.y()));
+}
+
+QString leaf(const model::NoEquilibriumReason& r) {
+  using model::NoEquilibriumCode;
+  switch (r.code) {
+    case NoEquilibriumCode::kNone:
+      return {};
+    case NoEquilibriumCode::kInvalidParams:
+      // The panels validate the geometry before they solve; the detail stays with the CLI.
+      return ModelText::tr("the geometry (a, A, R) is not usable");
+    case NoEquilibriumCode::kInputNotFinite:
+      return ModelText::tr("the input u = %1 is not finite").arg(point(r.uMm));
+    case NoEquilibriumCode::kAnchorsOutOfReach:
+      return ModelText::tr(
+                 "anchors %1 and %2 are %3 mm apart, more than the 2A = %4 mm of cloth between "
+                 "them: the cloth cannot reach")
+          .arg(r.anchor)
+          .arg(r.otherAnchor)
+          .arg(ModelText::number(r.valueMm), ModelText::number(r.limitMm));
+    case NoEquilibriumCode::kInfeasibleStart:
+      return ModelText::tr("%1 (at the start, Xc = %2)")
+          .arg(ModelText::reducedFailure(r.geometry), point(r.XcMm));
+    case NoEquilibriumCode::kNoLowerPoint:
+      return r.geometry == model::ReducedFailure::kNone
+                 ? ModelText::tr("no lower feasible point near Xc = %1").arg(point(r.XcMm))
+                 : ModelText::tr("no lower feasible point near Xc = %1: %2")
+                       .arg(point(r.XcMm), ModelText::reducedFailure(r.geometry));
+    case NoEquilibriumCode::kNoConvergence:
+      return ModelText::tr("no convergence in %1 Newton iterations (|dzG/dXc| = %2)")
+          .arg(r.count)
+          .arg(ModelText::number(r.value));
+    case NoEquilibriumCode::kSlackStrand:
+      return ModelText::tr("strand %1 would be slack (tension %2 N): no taut equilibrium")
+          .arg(r.anchor)
+          .arg(ModelText::number(r.value));
+    case NoEquilibriumCode::kStrandLeavesBall:
+      return ModelText::tr(
+                 "strand %1 leaves the ball before its lowest point (gamma = %2 rad): anchor %1 "
+                 "is too low for the ball to rest on the cloth")
+          .arg(r.anchor)
+          .arg(ModelText::number(r.value));
+    case NoEquilibriumCode::kNotStrictMinimum:
+      return ModelText::tr(
+                 "the stationary point at Xc = %1 is not a strict minimum (curvatures %2, %3 1/mm)")
+          .arg(point(r.XcMm), ModelText::number(r.value), ModelText::number(r.value2));
+    case NoEquilibriumCode::kConstraintsUnmet:
+      return ModelText::tr("the constraints hold only to %1 mm").arg(ModelText::number(r.valueMm));
+  }
+  return ModelText::tr("unknown reason");
+}
+
+}  // namespace
+
+QString ModelText::number(double v) { return QString::number(v, 'g', 6); }
+
+QString ModelText::noEquilibrium(const model::NoEquilibriumReason& why) {
+  switch (why.context) {
+    case model::NoEquilibriumContext::kDirect:
+      return leaf(why);
+    case model::NoEquilibriumContext::kLevelAnchors:
+      return tr("no equilibrium even with level anchors: %1").arg(leaf(why));
+    case model::NoEquilibriumContext::kContinuation:
+      return tr("followed from u = %1, the equilibrium ends near u = %2: %3")
+          .arg(point(why.uFromMm), point(why.uEndMm), leaf(why));
+  }
+  return leaf(why);
+}
+
+QString ModelText::reducedFailure(model::ReducedFailure f) {
+  using model::ReducedFailure;
+  switch (f) {
+    case ReducedFailure::kNone:
+      return tr("no failure");
+    case ReducedFailure::kAnchorInsideBall:
+      return tr("an anchor would lie inside the ball (d_i <= R)");
+    case ReducedFailure::kAnchorAboveCentre:
+      return tr(
+          "an anchor lies straight above the ball's centre (h_i = 0), where the strand's plane is "
+          "undefined");
+    case ReducedFailure::kLengthsUnmet:
+      return tr(
+          "the cloth lengths cannot be met: no ball position makes all three strands as long as "
+          "the cloth from the contact point to its corners");
+    case ReducedFailure::kSingular:
+      return tr("the three strand tangents are coplanar, so the cloth cannot carry the ball's "
+                "weight");
+    case ReducedFailure::kNonFinite:
+      return tr("a non-finite value appeared in the solve");
+  }
+  return tr("unknown failure");
+}
+
+QString ModelText::spinWarning(const model::SpinWarning& w) {
+  const auto n = [](double v) { return QString::number(v, 'g', 4); };
+  switch (w.code) {
+    case model::SpinWarningCode::kExceedsTravel:
+      return tr(
+                 "P = %1 mm exceeds the travel limit of %2 mm at f = %3 Hz; for %4 °/s use f ≥ %5 "
+                 "Hz (higher f shrinks the circle but makes slip on the cloth more likely)")
+          .arg(n(w.PMm), n(w.zLimitMm), n(w.fHz), n(w.omegaDegPerS), n(w.fMinHz));
+    case model::SpinWarningCode::kBeyondLinearMap:
+      return tr(
+                 "C = %1 mm is beyond the ~%2 mm where the linear map holds; the real circle will "
+                 "differ from the plan (try Exact inverse)")
+          .arg(n(w.CMm), n(w.limitMm));
+    case model::SpinWarningCode::kAmbiguousCycle:
+      return tr(
+                 "the ball turns %1° per cycle, 180° or more: the net rotation of one cycle cannot "
+                 "tell the spin's size or sign; raise f")
+          .arg(n(w.dthetaDeg));
+    case model::SpinWarningCode::kExceedsSpeed:
+      return tr(
+                 "the fingers must move at up to %1 mm/s at f = %2 Hz, faster than the hand's limit "
+                 "of %3 mm/s: the hand slows them, the circle shrinks and the spin falls short")
+          .arg(n(w.speedMmPerS), n(w.fHz), n(w.maxSpeedMmPerS));
+  }
+  return tr("unknown warning");
+}
+
+QString ModelText::fitStatus(const model::LinearFit& fit) {
+  switch (fit.status) {
+    case model::FitStatus::kOk:
+      return {};
+    case model::FitStatus::kInvalidParams:
+      return tr("the geometry (a, A, R) is not usable");
+    case model::FitStatus::kInvalidGrid:
+      return tr("the grid of inputs is not usable");
+    case model::FitStatus::kTooFewSolved:
+      return tr("only %1 of %2 grid inputs have an equilibrium: too few to fit k and B")
+          .arg(fit.solved)
+          .arg(fit.inputs);
+    case model::FitStatus::kSolverFailed:
+      return tr("Levenberg-Marquardt found no usable k and B");
+    case model::FitStatus::kCancelled:
+      return tr("Fit cancelled; the previous k and B stay in use.");
+  }
+  return tr("unknown fit status");
+}
+
+QString ModelText::exactInverse(const model::ExactInverse& inverse) {
+  using model::ExactInverseStatus;
+  switch (inverse.status) {
+    case ExactInverseStatus::kOk:
+      return {};
+    case ExactInverseStatus::kNotFinite:
+      return tr("the target is not finite");
+    case ExactInverseStatus::kBadStart:
+      return tr("no usable start (linear map or equilibrium)");
+    case ExactInverseStatus::kNoEquilibrium:
+      return tr("no equilibrium near the linear inverse: %1")
+          .arg(noEquilibrium(inverse.equilibrium.why));
+    case ExactInverseStatus::kSingular:
+      return tr("the equilibrium map is singular at u = %1").arg(point(inverse.u));
+    case ExactInverseStatus::kOutOfReach:
+      return tr("out of reach: the closest equilibrium found is %1 mm off").arg(number(inverse.missMm));
+    case ExactInverseStatus::kNoConvergence:
+      return tr("Newton's method did not converge (%1 mm off)").arg(number(inverse.missMm));
+  }
+  return tr("unknown failure");
+}
+
+QString ModelText::exactPlan(const model::ExactPlan& plan) {
+  using model::ExactPlanStatus;
+  switch (plan.status) {
+    case ExactPlanStatus::kOk:
+      return {};
+    case ExactPlanStatus::kInvalidInput:
+      return tr("the plan's inputs are not usable");
+    case ExactPlanStatus::kNotPeriodic:
+      return tr("the orbit never repeats, so no period can be sampled");
+    case ExactPlanStatus::kInverseFailed:
+      return tr("no exact inverse at t = %1 s, Xcr = %2: %3")
+          .arg(number(plan.failedTS), point(plan.failedXcMm), exactInverse(plan.inverse));
+    case ExactPlanStatus::kInterpolationOff:
+      return tr("between its %1 points the input misses the orbit by up to %2 mm: use more points")
+          .arg(plan.report.points)
+          .arg(number(plan.report.maxContactErrorMm));
+  }
+  return tr("unknown failure");
+}
+
+}  // namespace ballcloth::widgets

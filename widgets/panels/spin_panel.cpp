@@ -1,0 +1,264 @@
+#include "widgets/panels/spin_panel.h"
+
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QEvent>
+#include <QFormLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QStringList>
+#include <cmath>
+#include <numbers>
+
+#include "widgets/common/background_tasks.h"
+#include "widgets/common/model_text.h"
+
+namespace ballcloth::widgets {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+
+// Rounds f up to the spin box's resolution so that the suggested value really fits.
+double roundUpHz(double fHz) { return std::ceil(fHz * 100.0 - 1e-9) / 100.0; }
+
+// One name/value row of the plan's table.
+QString row(const QString& name, const QString& value) {
+  return QStringLiteral("<tr><td>%1</td><td align=right>&nbsp;%2</td></tr>").arg(name, value);
+}
+
+}  // namespace
+
+SpinPanel::SpinPanel(QWidget* parent) : QWidget(parent) {
+  omega_ = new QDoubleSpinBox(this);
+  omega_->setObjectName(QStringLiteral("spinRate"));
+  omega_->setRange(0.0, 720.0);
+  omega_->setDecimals(1);
+  omega_->setSingleStep(5.0);
+  omega_->setSuffix(QStringLiteral(" °/s"));
+  omega_->setValue(30.0);
+  f_ = new QDoubleSpinBox(this);
+  f_->setObjectName(QStringLiteral("spinFrequency"));
+  f_->setRange(0.05, 3.0);
+  f_->setDecimals(2);
+  f_->setSingleStep(0.05);
+  f_->setSuffix(QStringLiteral(" Hz"));
+  f_->setValue(0.5);
+  omegaLabel_ = new QLabel(this);
+  fLabel_ = new QLabel(this);
+  result_ = new QLabel(this);
+  result_->setTextFormat(Qt::RichText);
+  result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  warning_ = new QLabel(this);
+  warning_->setWordWrap(true);
+  warning_->setStyleSheet(QStringLiteral("color: #b26a00;"));
+  warning_->setObjectName(QStringLiteral("spinWarning"));
+  useFMin_ = new QPushButton(this);
+  useFMin_->setObjectName(QStringLiteral("useSuggestedF"));
+  exactBox_ = new QCheckBox(this);
+  exactBox_->setObjectName(QStringLiteral("exactInverse"));
+  tasks_ = new BackgroundTasks(this);
+
+  auto* form = new QFormLayout(this);
+  form->addRow(omegaLabel_, omega_);
+  form->addRow(fLabel_, f_);
+  form->addRow(exactBox_);
+  form->addRow(result_);
+  form->addRow(warning_);
+  form->addRow(useFMin_);
+
+  connect(omega_, &QDoubleSpinBox::valueChanged, this, &SpinPanel::replan);
+  connect(f_, &QDoubleSpinBox::valueChanged, this, &SpinPanel::replan);
+  connect(useFMin_, &QPushButton::clicked, this, &SpinPanel::useLowestFittingF);
+  connect(exactBox_, &QCheckBox::toggled, this, &SpinPanel::replan);
+
+  retranslate();
+  replan();
+}
+
+void SpinPanel::setLinearMap(const model::LinearMap& map, double RMm) {
+  request_.k = map.k;
+  request_.B = map.B;
+  request_.R = RMm;
+  replan();
+}
+
+void SpinPanel::setTravelMm(double zLimitMm) {
+  request_.zLimitMm = zLimitMm;
+  replan();
+}
+
+void SpinPanel::setParams(const model::Params& p) {
+  params_ = p;
+  request_.R = p.R;
+  replan();
+}
+
+void SpinPanel::setSpeedLimitMmPerS(double v) {
+  request_.maxSpeedMmPerS = v;
+  replan();
+}
+
+bool SpinPanel::exactInverse() const { return exactBox_->isChecked(); }
+
+void SpinPanel::setExactInverse(bool on) { exactBox_->setChecked(on); }
+
+device::RunPlan SpinPanel::runPlan() const {
+  device::RunPlan p;
+  p.kind = device::PlanKind::kSpin;
+  p.spinDegPerS = request_.omegaDegPerS;
+  p.fHz = request_.fHz;
+  p.inverse = exactInverse() ? device::InverseKind::kExact : device::InverseKind::kLinear;
+  return p;
+}
+
+void SpinPanel::setTarget(double omegaDegPerS, double fHz) {
+  {
+    const QSignalBlocker blockOmega(omega_);
+    const QSignalBlocker blockF(f_);
+    omega_->setValue(omegaDegPerS);
+    f_->setValue(fHz);
+  }
+  replan();
+}
+
+bool SpinPanel::useLowestFittingF() {
+  const double f = roundUpHz(plan_.fMinHz);
+  if (plan_.fMinHz <= 0.0 || f > f_->maximum()) return false;
+  f_->setValue(f);
+  return plan_.fits;
+}
+
+void SpinPanel::replan() {
+  request_.omegaDegPerS = omega_->value();
+  request_.fHz = f_->value();
+  if (request_.k > 0.0) {
+    plan_ = model::planSpin(request_);
+  } else {
+    plan_ = model::SpinPlan{};
+    plan_.request = request_;
+  }
+  exact_.reset();
+  if (exactInverse() && plan_.ok) planExact();
+  showPlan();
+  emit planChanged(plan_);
+}
+
+void SpinPanel::planExact() {
+  if (exactRunning_) {
+    exactPending_ = true;  // the running plan is for an older request
+    return;
+  }
+  exactRunning_ = true;
+  exactPending_ = false;
+  model::Params params = params_;
+  params.R = request_.R;
+  tasks_->run(
+      [orbit = plan_.orbit(), map = model::LinearMap{request_.k, request_.B}, params,
+       zLimit = request_.zLimitMm] {
+        return model::planExactInput(orbit, map, params, zLimit);
+      },
+      [this](model::ExactPlan result) {
+        exactRunning_ = false;
+        if (exactPending_ || !exactInverse() || !plan_.ok) {
+          exactPending_ = false;
+          if (exactInverse() && plan_.ok) planExact();
+          showPlan();
+          return;
+        }
+        exact_ = std::move(result);
+        showPlan();
+        emit planChanged(plan_);
+      });
+}
+
+void SpinPanel::showPlan() {
+  useFMin_->setVisible(false);
+  if (request_.k <= 0.0) {
+    result_->setText(tr("Waiting for the fitted map (k, B) of this geometry…"));
+    warning_->clear();
+    return;
+  }
+  if (!plan_.ok) {
+    result_->setText(tr("No plan: %1").arg(QString::fromStdString(plan_.error).toHtmlEscaped()));
+    warning_->clear();
+    return;
+  }
+  QString html = QStringLiteral("<table>");
+  html += row(tr("Circle radius C"), tr("%1 mm").arg(plan_.CMm, 0, 'f', 2));
+  html += row(tr("Finger amplitude P1, P2"), tr("%1, %2 mm")
+                                                 .arg(plan_.amplitudeMm[0], 0, 'f', 2)
+                                                 .arg(plan_.amplitudeMm[1], 0, 'f', 2));
+  html += row(tr("Phases"), tr("%1°, %2°")
+                                .arg(plan_.phaseRad[0] * kDegPerRad, 0, 'f', 1)
+                                .arg(plan_.phaseRad[1] * kDegPerRad, 0, 'f', 1));
+  html += row(tr("Predicted angle per cycle"),
+              tr("%1°").arg(plan_.dthetaRadPerCycle * kDegPerRad, 0, 'f', 2));
+  html += row(tr("Axis tilt from vertical"), tr("%1°").arg(plan_.axisTiltRad * kDegPerRad, 0, 'f', 2));
+  html += row(tr("Peak finger speed"), tr("%1 mm/s").arg(plan_.peakSpeedMmPerS, 0, 'f', 0));
+  if (exactInverse()) html += exactRows();
+  html += QStringLiteral("</table>");
+  result_->setText(html);
+
+  QStringList warnings;
+  for (const model::SpinWarning& w : plan_.warnings) {
+    // The exact inverse is the answer to the linear map's limited range.
+    if (exactInverse() && w.code == model::SpinWarningCode::kBeyondLinearMap) continue;
+    warnings << ModelText::spinWarning(w);
+  }
+  if (exactInverse() && exact_) {
+    if (!exact_->ok) {
+      warnings << tr("Exact inverse: %1").arg(ModelText::exactPlan(*exact_));
+    } else if (!exact_->plan->fits()) {
+      warnings << tr("The exact input reaches %1 mm, beyond the travel of ±%2 mm.")
+                      .arg(exact_->plan->peakMm().maxCoeff(), 0, 'f', 2)
+                      .arg(request_.zLimitMm, 0, 'f', 1);
+    }
+  }
+  if (!plan_.fits) {
+    // planSpin's warnings already say by how much P exceeds the travel; add it only if not.
+    if (warnings.isEmpty()) {
+      warnings << tr("P = %1 mm exceeds the travel of ±%2 mm.")
+                      .arg(plan_.PMm, 0, 'f', 2)
+                      .arg(request_.zLimitMm, 0, 'f', 1);
+    }
+    const double suggested = roundUpHz(plan_.fMinHz);
+    if (plan_.fMinHz > 0.0 && suggested <= f_->maximum()) {
+      useFMin_->setText(tr("Use f = %1 Hz (lowest that fits)").arg(suggested, 0, 'f', 2));
+      useFMin_->setVisible(true);
+    }
+  }
+  warning_->setText(warnings.join(QLatin1Char('\n')));
+}
+
+QString SpinPanel::exactRows() const {
+  if (!exact_) return row(tr("Exact inverse"), tr("planning…"));
+  if (!exact_->ok) return row(tr("Exact inverse"), tr("failed"));
+  const model::ExactPlanReport& r = exact_->report;
+  return row(tr("Exact input peaks z1, z2"), tr("%1, %2 mm")
+                                                 .arg(exact_->plan->peakMm()[0], 0, 'f', 2)
+                                                 .arg(exact_->plan->peakMm()[1], 0, 'f', 2)) +
+         row(tr("Exact input peak speed"), tr("%1 mm/s").arg(r.peakSpeedMmPerS, 0, 'f', 0)) +
+         row(tr("Linear input would miss the circle by"),
+             tr("%1 mm").arg(r.linearContactErrorMm, 0, 'f', 2)) +
+         row(tr("Interpolation error (%1 points)").arg(r.points),
+             tr("%1 µm").arg(r.maxContactErrorMm * 1e3, 0, 'g', 2));
+}
+
+void SpinPanel::retranslate() {
+  exactBox_->setText(tr("Exact inverse"));
+  exactBox_->setToolTip(
+      tr("Plan the fingertip input through the exact equilibrium model instead of the linear map "
+         "(better beyond C ≈ 10 mm)"));
+  omegaLabel_->setText(tr("Target spin rate"));
+  fLabel_->setText(tr("Contact frequency f"));
+  omega_->setToolTip(tr("Counter-clockwise spin about the vertical, seen from above"));
+  showPlan();
+}
+
+void SpinPanel::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) retranslate();
+  QWidget::changeEvent(event);
+}
+
+}  // namespace ballcloth::widgets

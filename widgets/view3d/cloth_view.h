@@ -1,0 +1,74 @@
+// The 3-D view of the bench: a ClothScene (cloth, ball, fingertips, lowest point, orbits) rendered
+// by a VtkThreadHost on its own thread. It shows whatever it is given: the live hand, the slider
+// model or a replay; it computes no model itself. The setters only hand copies to the render thread
+// (the newest of each kind wins), so they cost the UI thread microseconds at any sample rate.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <QString>
+#include <memory>
+#include <vector>
+
+#include "model/equilibrium.h"
+#include "widgets/view3d/vtk_thread_host.h"
+
+namespace ballcloth::widgets {
+
+class ClothScene;
+
+class ClothView : public VtkThreadHost {
+  Q_OBJECT
+
+ public:
+  explicit ClothView(QWidget* parent = nullptr);
+  ~ClothView() override;
+
+  // Ball radius in mm (model::Params::R); the equilibrium does not carry it.
+  void setBallRadius(double radiusMm);
+  // Redraws the cloth, ball and fingertips. A failed equilibrium keeps the last good shape, dimmed,
+  // and shows "No equilibrium: <reason>".
+  void setEquilibrium(const model::Equilibrium& eq);
+  // Orientation of the ball's body frame in the base frame.
+  void setBallOrientation(const Eigen::Quaterniond& q);
+  // Reference Xcr and measured Xce contact points in cloth coordinates, mm, oldest first.
+  void setReferenceOrbit(const std::vector<Eigen::Vector2d>& clothPointsMm);
+  void setMeasuredOrbit(const std::vector<Eigen::Vector2d>& clothPointsMm);
+
+  // The solved equilibrium whose shape is on screen (a failed one keeps the last good shape), and
+  // whether there is one yet.
+  const model::Equilibrium& equilibrium() const { return eq_; }
+  bool hasEquilibrium() const { return hasShape_; }
+
+  // The camera of the newest frame, base frame, mm; waits for the render thread.
+  struct CameraPose {
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
+    Eigen::Vector3d focalPoint = Eigen::Vector3d::Zero();
+    Eigen::Vector3d viewUp = Eigen::Vector3d::UnitZ();
+  };
+  CameraPose cameraPose();
+  // Puts the camera there (a saved view), also over the framing of the first shape. A pose that
+  // is not finite or has position == focal point is ignored.
+  void setCameraPose(const CameraPose& pose);
+
+  // Pixel position in the widget (origin top-left, logical pixels) of a base-frame point, with the
+  // camera of the newest frame; waits for the render thread (for tests and overlays, not per frame).
+  QPointF project(const Eigen::Vector3d& xMm);
+
+ public slots:
+  void resetView();
+  // The camera presets of ClothScene::ViewPreset, each framing the whole hand.
+  void viewFromFront();
+  void viewFromTop();
+  void viewFromSide();
+  // Renders the view and saves it as PNG. Returns false (and leaves no file) when it cannot write.
+  bool saveScreenshot(const QString& path);
+
+ private:
+  std::unique_ptr<ClothScene> scene_;  // touched only on the render thread after construction
+  model::Equilibrium eq_;
+  bool hasShape_ = false;
+  bool cameraChosen_ = false;  // a saved pose was set: the first shape keeps it
+};
+
+}  // namespace ballcloth::widgets
