@@ -7,6 +7,8 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/build.sh"
 cd "$root"
 if [[ -z "${DISPLAY:-}" ]]; then
-  exec xvfb-run -a -s "-screen 0 1920x1080x24" ctest --preset default "$@"
+  # -noreset: by default Xvfb resets when its last client leaves and refuses the next one for a
+  # moment; the GUI test processes connect one after another.
+  exec xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" ctest --preset default "$@"
 fi
 exec ctest --preset default "$@"
