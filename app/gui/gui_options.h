@@ -1,4 +1,4 @@
-// The operator GUI's command line (issue 4):
+// The operator GUI's command line (README, "Operating the bench with `ballcloth`"):
 //   ballcloth [--simulated | --servo-port P --imu-port P] [--demo spin|orbit] [--spin-deg-s W]
 //             [--record-dir DIR] [--replay SESSION_DIR] [--quit-after S] [--screenshot FILE]
 //             [--lang ja] [--bench]

@@ -1,6 +1,7 @@
 // Figures for the --bench mode: how late a 5 ms UI-thread timer fires (any work that blocks the UI
 // thread shows up as lateness: a stall), and the 3-D view's frame rate and frame times (the render
-// thread's time per frame: changes, Render and read-back). Reported at exit; the limits are 50 ms stalls and 30 fps.
+// thread's time per frame: changes, Render and read-back). Reported at exit; the limits are 50 ms
+// stalls and 30 fps (docs/architecture.md section 4).
 #pragma once
 
 #include <QElapsedTimer>

@@ -1,7 +1,7 @@
 // Makes the Hand that a set of options asks for, so the CLI and the GUI never name a concrete hand:
 //   simulated  -> SimulatedHand (the default)
-//   serial     -> SerialHand over servoPort + imuPort (device/hand/serial_hand.h; the serial-hand
-//                 engineer adds its construction in hand_factory.cpp, the one place that knows it)
+//   serial     -> SerialHand over servoPort + imuPort (device/hand/serial_hand.h; hand_factory.cpp
+//                 is the one place that constructs it)
 //   replay     -> ReplayHand of the session folder replayDir
 #pragma once
 

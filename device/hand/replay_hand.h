@@ -1,6 +1,6 @@
-// A Hand that plays a recorded session back (issue 3): the samples come out in recorded order,
-// paced by the recording's own time stamps at a playback speed of 0.1x..10x, paused, stepped one
-// sample at a time, or moved with seek(). It has no actuators: targets and torque are ignored
+// A Hand that plays a recorded session back (docs/hardware.md 8): the samples come out in recorded
+// order, paced by the recording's own time stamps at a playback speed of 0.1x..10x, paused, stepped
+// one sample at a time, or moved with seek(). It has no actuators: targets and torque are ignored
 // (torque reads off), the emergency stop pauses playback and latches like on a real hand, and a
 // torque request during it is refused with the words every hand uses (kTorqueRefusedMessage).
 //

@@ -1,6 +1,6 @@
-// The safety layer every Hand applies between its callers and its actuators (issue 3): travel and
-// speed limits on the fingertip commands, an emergency-stop latch, and a watchdog that turns the
-// torque off when the command stream or the IMU link falls silent.
+// The safety layer every Hand applies between its callers and its actuators (docs/hardware.md 7):
+// travel and speed limits on the fingertip commands, an emergency-stop latch, and a watchdog that
+// turns the torque off when the command stream or the IMU link falls silent.
 //
 // Pure and clock-free: the hand passes its own time (hand time, s) into every call, so tests drive
 // it with an injected clock. A hand uses it like this, once per control tick:

@@ -47,7 +47,7 @@ struct SerialHandOptions {
   SafetyConfig safety;
   dxl::FingertipCalibration calibration;
   double servoRateHz = 100.0;
-  // Silence that counts as a lost link; both stay under the 200 ms. The IMU gets more
+  // Silence that counts as a lost link; both stay under the watchdog's 200 ms. The IMU gets more
   // slack: a Bluetooth SPP link delivers in bursts, a servo answers within a millisecond.
   double imuTimeoutS = 0.15;
   double servoTimeoutS = 0.1;

@@ -1,4 +1,4 @@
-// Records a session without touching the disk on the caller's thread (issue 4: the GUI's UI thread
+// Records a session without touching the disk on the caller's thread (the GUI's UI thread
 // polls the run every 20 ms and must never stall over 50 ms; an fsync can take tens of ms).
 //
 // The caller's append() only copies the row into a queue under a mutex; a writer thread owned by

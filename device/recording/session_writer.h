@@ -1,4 +1,4 @@
-// Records a session folder as a run goes (issue 3, "Recording and replay"):
+// Records a session folder as a run goes (docs/hardware.md section 8):
 //
 //   DIR/session.json   parameters, plan, ports, calibration, program version, start time; rewritten
 //                      at close() with the end time and the run's summary

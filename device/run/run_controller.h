@@ -1,4 +1,4 @@
-// Runs a plan (run_plan.h) on any Hand and records it (issue 3, "Headless runs"):
+// Runs a plan (run_plan.h) on any Hand and records it (docs/architecture.md section 4):
 //
 //   1. positioning: torque on, fixed target u(0); waits until both fingertips are within
 //      positionToleranceMm of it (or positionTimeoutS passes), so the run starts from rest;

@@ -1,5 +1,5 @@
 # Google Benchmark programs. `cmake --build <dir> --target bench` builds and runs them and prints
-# the figures quoted in the issue notes.
+# the figures (docs/model.md section 3.7, docs/architecture.md section 4).
 find_package(benchmark REQUIRED)
 file(GLOB BALLCLOTH_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 if(NOT BALLCLOTH_BENCH_SOURCES)

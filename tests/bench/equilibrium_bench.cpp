@@ -1,5 +1,5 @@
-// Speed of the static model core (issue 2 targets, this machine): warm-started equilibrium solve
-// <= 20 us median, cold solve <= 200 us, the 121-input linear fit <= 10 ms.
+// Speed of the static model core against its targets on the development machine (docs/model.md
+// 3.7): warm-started solve <= 20 us median, cold solve <= 200 us, 121-input linear fit <= 10 ms.
 #include <benchmark/benchmark.h>
 
 #include <cmath>

@@ -1,6 +1,6 @@
 // Figures for the exact-inverse spin plan (model/exact_input_plan.h) and the fit's progress
 // callback: what planning costs at N = 256, what a progress callback costs the linear fit, and
-// what the exact inverse buys on the simulated hand at the large circle (30 deg/s at
+// what the exact inverse buys on the simulated hand at the large circle (30 deg/s at
 // f = 1.1 Hz, C = 11.9 mm with R = 30 mm): spin rate reached and tracking error, linear against
 // exact. The run figures are counters of one 10 s headless run each (iterations fixed at 1).
 #include <benchmark/benchmark.h>
@@ -54,7 +54,7 @@ void BM_FitLinearMap121WithProgress(benchmark::State& state) {
 }
 BENCHMARK(BM_FitLinearMap121WithProgress)->Unit(benchmark::kMillisecond);
 
-// Planning the spin through the exact inverse: N exact inverses, N midpoint checks and N
+// Planning that spin through the exact inverse: N exact inverses, N midpoint checks and N
 // linear comparisons.
 void BM_PlanExactSpin(benchmark::State& state) {
   const model::Orbit circle = resolvePlan(spinPlan(InverseKind::kLinear), benchMap(),
@@ -151,7 +151,7 @@ RunFigures runOnSimulatedHand(const ResolvedPlan& plan, double seconds, double m
 }
 
 // Args: exact (0 linear, 1 exact), the hand's command speed limit in mm/s (SafetyConfig's default
-// is 100; the spin needs a peak of 2 pi f P = 132 mm/s; 0: ideal fingers, no limit and
+// is 100; this spin needs a peak of 2 pi f P = 132 mm/s; 0: ideal fingers, no limit and
 // servos without lag).
 void BM_SpinOnSimulatedHand(benchmark::State& state) {
   const InverseKind inverse = state.range(0) ? InverseKind::kExact : InverseKind::kLinear;

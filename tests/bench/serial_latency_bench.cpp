@@ -4,8 +4,8 @@
 //     of the figure is the consumer's own.
 //   BM_SerialHandCpu: CPU time (getrusage) of the serial hand and its consumer while it runs against
 //     ballcloth-sim's bench (forked, IMU at 200 Hz), as a percentage of one core; the simulator's
-//     own share is reported too. Runs BALLCLOTH_BENCH_CPU_SECONDS (default 10; the figure
-//     uses 60).
+//     own share is reported too. Runs BALLCLOTH_BENCH_CPU_SECONDS (default 10; 60 for a steadier
+//     figure).
 #include <benchmark/benchmark.h>
 #include <signal.h>
 #include <sys/resource.h>

@@ -130,7 +130,7 @@ TEST_F(SerialHandSimTest, SpinAndOrbitAreRecordedAndReplayIdentically) {
   std::filesystem::remove_all(record);
 }
 
-// The promise: a run through ballcloth-sim tracks as well as the in-process simulated hand.
+// What ballcloth-sim is for: a run through it tracks as well as the in-process simulated hand.
 // The serial path adds the 100 Hz servo loop and the servos' own profile, so the tracking errors
 // may differ by the lag that adds: at most 0.5 mm, or 20 % of the simulated hand's error.
 TEST_F(SerialHandSimTest, TracksAsWellAsTheSimulatedHand) {

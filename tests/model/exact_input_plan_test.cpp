@@ -17,7 +17,7 @@ class ExactInputPlanTest : public ::testing::Test {
     fit_ = fitLinearMap(params_);
     ASSERT_TRUE(fit_.ok) << fit_.error;
   }
-  // The circle of the run: C = 11.9 mm, beyond the linear map's ~10 mm.
+  // The circle of 30 deg/s at 1.1 Hz on the bench: C = 11.9 mm, beyond the linear map's ~10 mm.
   Orbit circle(double CMm = 11.9, double fHz = 1.1) const {
     return Orbit{OrbitType::kCircle, 0.0, CMm, fHz};
   }

@@ -205,7 +205,7 @@ TEST(SpinPlan, EveryWarningCodeHasItsEnglishText) {
 }
 
 // The peak finger speed against a central difference of the planned input, and the warning when
-// it exceeds the hand's limit (30 deg/s at 1.1 Hz: the run, slowed by the 100 mm/s limit).
+// it exceeds the hand's limit (30 deg/s at 1.1 Hz, docs/model.md section 6.5: 132 > 100 mm/s).
 TEST(SpinPlan, ChecksThePeakFingerSpeed) {
   SpinRequest r = bench(30.0, 1.1);
   r.k = 0.72;  // the bench's fitted gain

@@ -149,8 +149,8 @@ TEST(PlanRotationCommand, BadArgumentsExitWithUsage) {
   expectUsage({"--k", "one", "--omega-deg", "30"}, "--k");
 }
 
-// The circle, C = 11.9 mm at 30 deg/s and 1.1 Hz, with the bench's fitted map: the
-// linear input misses the circle by millimetres, the exact one by the interpolation error only.
+// The large circle of docs/model.md 6.4 (C = 11.9 mm at 30 deg/s, 1.1 Hz) with the bench's fitted
+// map: the linear input misses the circle by millimetres, the exact one by the interpolation error.
 TEST(PlanRotationCommand, ExactInverseReportsItsInputAndError) {
   const CliResult r = run({"--k", "0.7204", "--B", "0.8678", "-0.8678", "0.4969", "0.4969",
                            "--omega-deg", "30", "--f", "1.1", "--exact", "--json"});
