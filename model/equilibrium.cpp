@@ -8,7 +8,7 @@ namespace ballcloth::model {
 namespace {
 
 // Unit directions from the centroid to the three vertices of an equilateral triangle whose side is
-// parallel to x, vertex 3 on +y (section 1): x_i = circumradius * direction.
+// parallel to x, vertex 3 on +y (docs/model.md section 1): x_i = circumradius * direction.
 constexpr double kSqrt3 = 1.7320508075688772;
 const Eigen::Vector2d kVertexDirection[3] = {
     {-kSqrt3 / 2.0, -0.5}, {kSqrt3 / 2.0, -0.5}, {0.0, 1.0}};

@@ -42,7 +42,7 @@ struct Equilibrium {
 };
 
 // Anchor positions x_i in the base frame and X_i in the flat cloth (section 1). The index i is
-// 0-based: i = 0, 1, 2 is anchor 1, 2, 3 of model.md (the same order as l, gamma and curves). The
+// 0-based: i = 0, 1, 2 is anchor 1, 2, 3 of docs/model.md (same order as l, gamma and curves). The
 // heights are z1 = u[0], z2 = u[1] and z3 = p.z3.
 Eigen::Vector3d anchorBase(const Params& p, int i, const Eigen::Vector2d& u);
 Eigen::Vector2d anchorCloth(const Params& p, int i);

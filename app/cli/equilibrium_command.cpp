@@ -66,7 +66,7 @@ int runEquilibrium(const EquilibriumOptions& o, Io& io) {
 void addEquilibriumCommand(CLI::App& app, Action& action) {
   auto opts = std::make_shared<EquilibriumOptions>();
   CLI::App* sub = app.add_subcommand(
-      kName, "Static equilibrium of the ball for fingertip heights z1, z2 (model.md section 3)");
+      kName, "Static equilibrium of the ball for fingertip heights z1, z2 (docs/model.md 3)");
   addParamsOptions(*sub, opts->params, true);
   sub->add_option("--z1", opts->u[0], "height of fingertip 1 (front left), mm")->required();
   sub->add_option("--z2", opts->u[1], "height of fingertip 2 (front right), mm")->required();

@@ -61,7 +61,7 @@ int runFit(const FitOptions& o, Io& io) {
 void addFitCommand(CLI::App& app, Action& action) {
   auto opts = std::make_shared<FitOptions>();
   CLI::App* sub = app.add_subcommand(
-      kName, "Fit the linear map Xc0 = k B u over a grid of inputs (model.md section 4)");
+      kName, "Fit the linear map Xc0 = k B u over a grid of inputs (docs/model.md section 4)");
   addParamsOptions(*sub, opts->params, false);
   sub->add_option("--range", opts->grid.range, "grid half-width: z1, z2 in [-range, range], mm")
       ->capture_default_str();

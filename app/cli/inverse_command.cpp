@@ -83,7 +83,7 @@ int runInverse(const InverseOptions& o, Io& io) {
 void addInverseCommand(CLI::App& app, Action& action) {
   auto opts = std::make_shared<InverseOptions>();
   CLI::App* sub = app.add_subcommand(
-      kName, "Fingertip heights u that put the contact point at Xc (model.md section 4)");
+      kName, "Fingertip heights u that put the contact point at Xc (docs/model.md section 4)");
   addParamsOptions(*sub, opts->params, false);
   sub->add_option("--X", opts->Xc[0], "target contact point Xc, mm")->required();
   sub->add_option("--Y", opts->Xc[1], "target contact point Yc, mm")->required();

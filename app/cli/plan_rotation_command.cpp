@@ -169,7 +169,7 @@ void addPlanRotationCommand(CLI::App& app, Action& action) {
   auto opts = std::make_shared<PlanRotationOptions>();
   CLI::App* sub = app.add_subcommand(
       kName,
-      "Plan a spin about the vertical by rolling the contact point round a circle (model.md 6)");
+      "Plan a spin about the vertical: roll the contact point round a circle (docs/model.md 6)");
   sub->add_option("--R", opts->request.R, "ball radius, mm")->capture_default_str();
   sub->add_option("--k", opts->request.k, "gain k of the fitted linear map (see `fit`)")
       ->required();

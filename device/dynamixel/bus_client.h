@@ -2,7 +2,7 @@
 // writes one instruction packet and waits for the status packet(s) with a per-attempt timeout,
 // retrying on timeout, CRC or stuffing errors and transport hiccups; a servo's own error answer
 // (ERR bits 0..6) is final and not retried. Broadcast READ/WRITE, SYNC WRITE and a broadcast REBOOT
-// get no reply (docs/hardware.md), so nothing is awaited for them. Not thread-safe: one bus, one
+// get no reply (docs/hardware.md 3), so nothing is awaited for them. Not thread-safe: one bus, one
 // caller at a time (the serial hand's servo thread).
 #pragma once
 

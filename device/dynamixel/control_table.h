@@ -1,4 +1,4 @@
-// Control table of the Dynamixel X series (docs/hardware.md; ROBOTIS e-Manual, XM430-W210): the
+// Control table of the Dynamixel X series (docs/hardware.md 4; ROBOTIS e-Manual, XM430-W210): the
 // registers ballcloth uses, as address + size. Addresses below 64 are EEPROM, writable only with
 // torque off.
 #pragma once

@@ -1,4 +1,4 @@
-// CRC-16 of Dynamixel Protocol 2.0 (docs/hardware.md): polynomial 0x8005, initial value 0, not
+// CRC-16 of Dynamixel Protocol 2.0 (docs/hardware.md 3.2): polynomial 0x8005, initial value 0, not
 // reflected, no final xor (CRC-16/BUYPASS), over header..last param after stuffing, sent low byte
 // first.
 #pragma once

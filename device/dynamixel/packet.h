@@ -1,4 +1,4 @@
-// Dynamixel Protocol 2.0 packets (docs/hardware.md): constants, byte stuffing and builders for
+// Dynamixel Protocol 2.0 packets (docs/hardware.md 3): constants, byte stuffing and builders for
 // instruction packets (what a bus master sends) and status packets (what a servo answers; used by
 // ballcloth-sim and the tests).
 //

@@ -1,5 +1,5 @@
 // PacketParser: a pure, streaming receiver for Dynamixel Protocol 2.0 packets, fed byte chunks of
-// any size (one byte at a time works). It is the "robust receiver" of docs/hardware.md: it searches
+// any size (one byte at a time works). It is the receiver of docs/hardware.md 3.6: it searches
 // for FF FF FD 00, rejects impossible headers (reserved byte != 0, ID > 252 (broadcast 0xFE is only
 // possible for instructions), LEN < minimum or > 1024, an instruction byte that this direction
 // cannot carry) by dropping one byte and searching again, waits for the full length, checks the CRC

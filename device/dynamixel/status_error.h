@@ -1,5 +1,5 @@
 // Decoding of the status packet's ERR byte and of the Hardware Error Status register (70) into
-// messages for a person (docs/hardware.md; ROBOTIS e-Manual, Protocol 2.0 "Error" and X-series
+// messages for a person (docs/hardware.md 3.5; ROBOTIS e-Manual, Protocol 2.0 "Error" and X-series
 // "Hardware Error Status").
 #pragma once
 

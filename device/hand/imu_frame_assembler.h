@@ -1,6 +1,6 @@
 // Groups the WitMotion frames of one output period into one reading. The sensor sends, every
 // period, acceleration (0x51), angular velocity (0x52) and angles (0x53) in that order
-// (docs/hardware.md), so a set closes on the angle frame. When a frame is lost, or the device is
+// (docs/hardware.md 6), so a set closes on the angle frame. When a frame is lost, or the device is
 // configured without some output, a type repeating before the set closed closes it early; a set
 // that lacks a type is still delivered when it has the gyro (the one reading the hand cannot do
 // without) and is counted as incomplete. Pure; no time.

@@ -1,4 +1,4 @@
-// The servo side of a Dynamixel Protocol 2.0 bus (docs/hardware.md): instruction bytes in, status
+// The servo side of a Dynamixel Protocol 2.0 bus (docs/hardware.md 3): instruction bytes in, status
 // bytes out, for a set of emulated servos (DynamixelServoSim) sharing one half-duplex line. It
 // frames with dxl::PacketParser (instruction direction), so garbage, false headers and split
 // packets are survived, and answers as the servos on a real bus would:

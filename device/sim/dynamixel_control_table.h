@@ -1,7 +1,7 @@
 // The control table of a Dynamixel XM430-W210 (model 1030, firmware 38) as the simulator holds it:
 // where each field sits, how wide it is, whether it is EEPROM (writable only with torque off), RAM
 // or read-only, its factory default and its valid range. Addresses and defaults follow ROBOTIS'
-// X-series e-Manual (XM430-W210 page); hardware.md lists the ones ballcloth uses.
+// X-series e-Manual (XM430-W210 page); docs/hardware.md section 4 lists the ones ballcloth uses.
 #pragma once
 
 #include <cstdint>

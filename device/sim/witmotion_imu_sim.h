@@ -1,5 +1,5 @@
 // The IMU side of ballcloth-sim: a WitMotion 6-axis sensor (WT61 / JY61 standard protocol,
-// docs/hardware.md) inside the simulated ball. Every output period it moves the ball model
+// docs/hardware.md 6, 9) inside the simulated ball. Every output period it moves the ball model
 // (BallSimulator: quasi-static equilibrium plus rolling, with the rolling efficiency, noise and bias
 // of ImuModel) to the fingertip heights that the emulated servos' present positions give through
 // the fingertip calibration, and emits one frame set 0x51 (acceleration), 0x52 (angular velocity),

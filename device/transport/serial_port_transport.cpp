@@ -51,7 +51,7 @@ TransportStatus SerialPortTransport::open(int baud) {
   close();
   if (baud <= 0) return {TransportError::kBadSettings, "unsupported baud rate for " + path_};
   if (TransportStatus pre = checkPortPath(path_); !pre.ok()) return pre;
-  if (isPseudoTerminal(path_)) {  // lookup or the modem-control ioctls would fail (hardware.md)
+  if (isPseudoTerminal(path_)) {  // lookup or modem-control ioctls would fail (docs/hardware.md)
     return {TransportError::kNotSerialDevice,
             path_ +
                 " is a pseudo-terminal, which libserialport cannot open: open it with "

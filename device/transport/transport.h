@@ -2,7 +2,7 @@
 // parsing live in separate pure classes (device/dynamixel, device/witmotion), so protocol code
 // never knows whether it talks to a real port (SerialPortTransport, libserialport), a
 // pseudo-terminal (PtyTransport, POSIX termios; libserialport cannot open ptys, see
-// docs/hardware.md) or the in-memory FakeTransport of the unit tests.
+// docs/hardware.md section 2) or the in-memory FakeTransport of the unit tests.
 //
 // Threading: one thread may read while another writes (the OS allows it on a file descriptor and
 // the fake locks); open(), setBaud() and close() must not race with read() or write().

@@ -1,4 +1,4 @@
-// WitMotion configuration commands (docs/hardware.md): FF AA <reg> <lo> <hi>. A change is applied
+// WitMotion configuration commands (docs/hardware.md 6): FF AA <reg> <lo> <hi>. A change is applied
 // after unlock (valid about 10 s) and kept over power cycles only after save.
 #pragma once
 

@@ -1,4 +1,4 @@
-// WitMotion 6-axis standard protocol frames (WT61 / JY61 / JY901; docs/hardware.md):
+// WitMotion 6-axis standard protocol frames (WT61 / JY61 / JY901; docs/hardware.md 6.1):
 //
 //   55 | TYPE | D1L D1H D2L D2H D3L D3H D4L D4H | SUM      SUM = low byte of bytes 0..9
 //

@@ -1,5 +1,5 @@
 // FrameParser: a pure streaming parser for WitMotion frames (frame.h), fed byte chunks of any size.
-// The robust rule of docs/hardware.md: whenever byte 0 of the candidate frame is not 0x55 or the
+// The robust rule of docs/hardware.md 6: whenever byte 0 of the candidate frame is not 0x55 or the
 // sum fails, drop one byte and slide. No I/O, no time.
 #pragma once
 

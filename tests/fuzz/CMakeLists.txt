@@ -1,4 +1,5 @@
-# libFuzzer targets, one per wire parser (style.md; QGroundControl's MAVLink fuzzer is the model).
+# libFuzzer targets, one per wire parser (docs/style.md section 6; QGroundControl's MAVLink fuzzer
+# is the model).
 # Built only with BALLCLOTH_FUZZ=ON and clang: `cmake --preset fuzz`, then scripts/fuzz.sh.
 #
 # The parsers are compiled again here into a small instrumented library, so coverage guidance sees

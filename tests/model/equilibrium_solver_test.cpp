@@ -47,7 +47,7 @@ TEST(EquilibriumSolver, SymmetricInputIsRelativeToTheFixedAnchor) {
   EXPECT_NEAR(e.xG.z(), level.xG.z() + 7.0, 1e-9);
 }
 
-// model.md section 3: raising z1 pushes the ball towards (+0.87, +0.50), raising z2 towards
+// docs/model.md section 3.7: raising z1 pushes the ball towards (+0.87, +0.50), raising z2 towards
 // (-0.87, +0.50). Lowering reverses the direction.
 TEST(EquilibriumSolver, EachInputPushesTheBallItsWay) {
   const EquilibriumSolver solver(bench());

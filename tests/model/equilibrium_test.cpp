@@ -22,7 +22,7 @@ TEST(Anchors, FormTheTwoEquilateralTrianglesAroundTheOrigin) {
     sum += anchorBase(p, i, {0, 0});
   }
   EXPECT_LT(sum.norm(), 1e-12);
-  // model.md section 1, written out.
+  // docs/model.md section 1, written out.
   EXPECT_LT((anchorBase(p, 0, u) - Eigen::Vector3d(-37.5, -75 * std::sqrt(3.0) / 6, 3)).norm(),
             1e-12);
   EXPECT_LT((anchorBase(p, 1, u) - Eigen::Vector3d(37.5, -75 * std::sqrt(3.0) / 6, -4)).norm(),

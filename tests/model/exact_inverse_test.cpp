@@ -34,7 +34,7 @@ TEST_F(ExactInverseTest, RoundTripsThroughTheForwardModel) {
   }
 }
 
-// Inside |Xc| <= 10 mm the linear map is a good start (model.md section 4): the exact input differs
+// Inside |Xc| <= 10 mm the linear map is a good start (docs/model.md 4.1): the exact input differs
 // from it by a small fraction of the travel, and the exact one is far closer to the target.
 TEST_F(ExactInverseTest, ImprovesOnTheLinearInverse) {
   const Eigen::Vector2d target(6, 6);

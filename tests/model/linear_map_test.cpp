@@ -112,7 +112,7 @@ TEST(FitLinearMap, MatchesABruteForceFitOfColdSolves) {
   EXPECT_NEAR(fit.rmseMm, std::sqrt(sse / data.size()), 1e-6);
 }
 
-// model.md section 4: B is the same for every a and R; k grows with a and falls with R. (Where the
+// docs/model.md 4.1: B is the same for every a and R; k grows with a and falls with R. (Where the
 // anchors stand inside the ball's silhouette, a/sqrt(3) < R, k is not monotone: a = 35..55 with
 // R = 30 are left out of the trend on purpose.)
 TEST(FitLinearMap, BIsUniversalKGrowsWithAAndFallsWithR) {

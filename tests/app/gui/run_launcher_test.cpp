@@ -21,7 +21,7 @@
 namespace ballcloth::gui {
 namespace {
 
-// The paper's fitted map for the default geometry, near enough for planning (docs/model.md 5).
+// The paper's fitted map for the default geometry, near enough for planning (docs/model.md 4.1).
 const model::LinearMap kMap{0.72, model::idealB()};
 
 class RunLauncherTest : public ::testing::Test {

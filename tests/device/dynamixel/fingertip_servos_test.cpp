@@ -14,7 +14,7 @@
 namespace ballcloth::device::dxl {
 namespace {
 
-// Closed form of the slider mapping of docs/hardware.md with the default pinion (r = 10 mm):
+// Closed form of the slider mapping of docs/hardware.md 5 with the default pinion (r = 10 mm):
 // one turn (4096 ticks) moves the fingertip 2*pi*r.
 double ticksForMm(double zMm, int sign = 1, int zero = 2048) {
   return zero + sign * zMm * 4096.0 / (2.0 * std::numbers::pi * 10.0);

@@ -59,7 +59,7 @@ TEST(SimulatedHand, FollowsTargetsWithinTheSafetyLimits) {
   EXPECT_NEAR(samples.back().zCmdMm.x(), 20.0, 1e-9);
   EXPECT_NEAR(samples.back().zMm.x(), 20.0, 1e-6);
   EXPECT_NEAR(samples.back().zMm.y(), -8.0, 1e-6);
-  // The ball moved away from finger 1 (model.md section 3: towards +x, +y for z1 up).
+  // The ball moved away from finger 1 (docs/model.md section 3.7: towards +x, +y for z1 up).
   EXPECT_GT(samples.back().XcModelMm.y(), 0.5);
 }
 

@@ -1,4 +1,4 @@
-// The emulated servo bus against the known-answer vectors of docs/hardware.md (from ROBOTIS'
+// The emulated servo bus against the known-answer vectors of docs/hardware.md 3.8 (from ROBOTIS'
 // Protocol 2.0 documentation) and the control-table rules of the X-series e-Manual. Motion is
 // checked against the closed form of a trapezoidal profile.
 #include "device/sim/dynamixel_bus_sim.h"

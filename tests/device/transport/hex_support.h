@@ -1,5 +1,5 @@
 // Test helpers shared by the transport, Dynamixel and WitMotion suites: byte vectors written as
-// the hex strings of docs/hardware.md ("FF FF FD 00 ...").
+// the hex strings of docs/hardware.md sections 3.8 and 6.2 ("FF FF FD 00 ...").
 #pragma once
 
 #include <cstdint>

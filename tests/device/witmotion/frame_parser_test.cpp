@@ -13,7 +13,7 @@ namespace {
 using test::concat;
 using test::hex;
 
-// The captured frames of docs/hardware.md; the expected values are given there to 3 decimals.
+// The captured frames of docs/hardware.md 6.2; the expected values are given there to 3 decimals.
 const test::Bytes kAcc = hex("55 51 AE FF 0C 00 12 08 78 08 F9");
 const test::Bytes kGyro = hex("55 52 00 00 00 00 00 00 78 08 27");
 const test::Bytes kAngle = hex("55 53 43 00 87 01 6D 01 6A 42 8D");
