@@ -24,13 +24,14 @@ function(ballcloth_add_test_suite name dir label timeout)
     PROPERTIES LABELS ${label} TIMEOUT ${timeout})
 endfunction()
 
-# Test support shared by the suites and the benchmarks: the in-memory transport and its kin. It is
-# not part of any shipped library.
+# Test support shared by the suites and the benchmarks: the in-memory transport and its kin, and
+# the device emulators on in-memory links behind a fault injector. It is not part of any shipped
+# library.
 file(GLOB BALLCLOTH_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 list(FILTER BALLCLOTH_TEST_SUPPORT_SOURCES EXCLUDE REGEX "(_test|display_wait)\\.cpp$")
 ballcloth_add_layer(test_support
   SOURCES ${BALLCLOTH_TEST_SUPPORT_SOURCES}
-  PUBLIC_DEPS ballcloth::device)
+  PUBLIC_DEPS ballcloth::emulators ballcloth::device)
 if(BALLCLOTH_BUILD_GUI)
   # The GUI suites' mains wait for the X display before their QApplication (display_wait.h).
   pkg_check_modules(XCB REQUIRED IMPORTED_TARGET xcb)

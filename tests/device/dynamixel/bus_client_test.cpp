@@ -3,8 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "device/dynamixel/control_table.h"
+#include "tests/support/emulated_servo_bus.h"
 #include "tests/support/fake_transport.h"
-#include "tests/device/dynamixel/fake_servo_bus_support.h"
+#include "tests/support/fault_injecting_transport.h"
 #include "tests/support/hex_support.h"
 
 namespace ballcloth::device::dxl {
@@ -12,23 +13,27 @@ namespace {
 
 using test::hex;
 using test::toHex;
+using Fault = FaultInjectingTransport::PacketFault;
 
-// A bus client on a fake transport with two fake X-series servos (ids 1 and 2). Timeouts are short
-// because the fake answers at once; the retry count is the default.
+// A bus client talking to the emulated bus of ballcloth-sim (two XM430 servos, ids 1 and 2) through
+// a fault injector. The emulator's clock stands still, so nothing moves unless a test places it.
+// Timeouts are short because the emulator answers at once; the retry count is the default.
 class BusClientTest : public ::testing::Test {
  protected:
   BusClientTest() {
-    auto t = std::make_unique<FakeTransport>("/dev/ttyFAKE");
-    fake_ = t.get();
+    auto fake = std::make_unique<FakeTransport>("/dev/ttyFAKE");
+    fake_ = fake.get();
     fake_->open(57600);
-    servos_ = std::make_unique<test::FakeServoBus>(*fake_);
-    servos_->addServo(1);
-    servos_->addServo(2);
-    bus_ = std::make_unique<BusClient>(std::move(t), BusOptions{std::chrono::milliseconds(15), 2});
+    servos_.attach(*fake_);
+    auto faults = std::make_unique<FaultInjectingTransport>(std::move(fake));
+    faults_ = faults.get();
+    bus_ = std::make_unique<BusClient>(std::move(faults),
+                                       BusOptions{std::chrono::milliseconds(15), 2});
   }
 
-  FakeTransport* fake_ = nullptr;
-  std::unique_ptr<test::FakeServoBus> servos_;
+  EmulatedServoBus servos_;
+  FakeTransport* fake_ = nullptr;  // the wire: what reached the servos
+  FaultInjectingTransport* faults_ = nullptr;
   std::unique_ptr<BusClient> bus_;
 };
 
@@ -41,7 +46,7 @@ TEST_F(BusClientTest, PingSendsHardwareMdPacketAndDecodesModelAndFirmware) {
 }
 
 TEST_F(BusClientTest, ReadPresentPositionOfHardwareMd) {
-  servos_->setValue(1, reg::kPresentPosition.address, 4, 166);
+  servos_.placeServo(1, 166);
   const auto r = bus_->read(1, reg::kPresentPosition);
   ASSERT_TRUE(r.ok()) << r.status.message;
   EXPECT_EQ(toHex(fake_->written()), "FF FF FD 00 01 07 00 02 84 00 04 00 1D 15");
@@ -52,12 +57,12 @@ TEST_F(BusClientTest, WriteGoalPositionOfHardwareMd) {
   const auto s = bus_->write(1, reg::kGoalPosition, 512);
   ASSERT_TRUE(s.ok()) << s.message;
   EXPECT_EQ(toHex(fake_->written()), "FF FF FD 00 01 09 00 03 74 00 00 02 00 00 CA 89");
-  EXPECT_EQ(servos_->value(1, reg::kGoalPosition.address, 4), 512u);
+  EXPECT_EQ(servos_.with([](DynamixelBusSim& b) { return b.servo(1)->goalPositionTicks(); }), 512);
 }
 
 TEST_F(BusClientTest, SyncReadOfHardwareMdCollectsBothServos) {
-  servos_->setValue(1, reg::kPresentPosition.address, 4, 1000);
-  servos_->setValue(2, reg::kPresentPosition.address, 4, 3000);
+  servos_.placeServo(1, 1000);
+  servos_.placeServo(2, 3000);
   const std::uint8_t ids[] = {1, 2};
   const auto r = bus_->syncRead(reg::kPresentPosition.address, 4, ids);
   ASSERT_TRUE(r.ok()) << r.status.message;
@@ -79,16 +84,24 @@ TEST_F(BusClientTest, SyncWriteOfHardwareMdAwaitsNoReply) {
   EXPECT_EQ(toHex(fake_->written()),
             "FF FF FD 00 FE 11 00 83 74 00 04 00 01 96 00 00 00 02 AA 00 00 00 82 87");
   EXPECT_EQ(fake_->readCount(), readsBefore);
-  EXPECT_EQ(servos_->value(1, reg::kGoalPosition.address, 4), 150u);
-  EXPECT_EQ(servos_->value(2, reg::kGoalPosition.address, 4), 170u);
+  servos_.with([](DynamixelBusSim& b) {
+    EXPECT_EQ(b.servo(1)->goalPositionTicks(), 150);
+    EXPECT_EQ(b.servo(2)->goalPositionTicks(), 170);
+  });
 }
 
 TEST_F(BusClientTest, BroadcastWriteAndRebootAwaitNoReply) {
   const int readsBefore = fake_->readCount();
   EXPECT_TRUE(bus_->write(kBroadcastId, reg::kProfileVelocity, 50).ok());
+  auto profileVelocity = [this] {
+    return servos_.with([](DynamixelBusSim& b) {
+      return readLe(b.servo(2)->read(reg::kProfileVelocity.address, 4).params);
+    });
+  };
+  EXPECT_EQ(profileVelocity(), 50u);
   EXPECT_TRUE(bus_->reboot(kBroadcastId).ok());
   EXPECT_EQ(fake_->readCount(), readsBefore);
-  EXPECT_EQ(servos_->value(2, reg::kProfileVelocity.address, 4), 50u);
+  EXPECT_EQ(profileVelocity(), 0u) << "a reboot restores the RAM defaults";
 }
 
 TEST_F(BusClientTest, BroadcastReadAndBadIdsAreRefusedWithoutSending) {
@@ -111,8 +124,20 @@ TEST_F(BusClientTest, FlushesStaleInputBeforeEachRequest) {
   EXPECT_EQ(fake_->flushCount(), flushesBefore + 1);
 }
 
+TEST_F(BusClientTest, ReplyLaterThanTheTimeoutCountsAsLost) {
+  // The first reply comes 60 ms late, long after the 15 ms wait: the retry's reply is the answer,
+  // and the late one, still on its way during the retry, does not hold it up.
+  faults_->setDelay(std::chrono::milliseconds(60));
+  faults_->delayReplies(1);
+  const auto r = bus_->ping(1);
+  ASSERT_TRUE(r.ok()) << r.status.message;
+  EXPECT_EQ(bus_->stats().timeouts, 1u);
+  EXPECT_EQ(bus_->stats().retries, 1u);
+  EXPECT_EQ(fake_->writes().size(), 2u);
+}
+
 TEST_F(BusClientTest, SilentServoTimesOutAfterAllRetries) {
-  servos_->silence(100);
+  faults_->setSilent(true);
   const auto r = bus_->ping(1);
   EXPECT_EQ(r.status.error, BusError::kTimeout);
   EXPECT_NE(r.status.message.find("no reply from servo 1"), std::string::npos) << r.status.message;
@@ -120,60 +145,86 @@ TEST_F(BusClientTest, SilentServoTimesOutAfterAllRetries) {
   EXPECT_NE(r.status.message.find("baud rate"), std::string::npos);
   EXPECT_EQ(fake_->writes().size(), 3u);
   EXPECT_EQ(bus_->stats().timeouts, 3u);
+  EXPECT_EQ(faults_->droppedReplies(), 3);
 }
 
 TEST_F(BusClientTest, OneLostReplyIsRecoveredByARetry) {
-  servos_->silence(1);
+  faults_->dropReplies(1);
   const auto r = bus_->ping(2);
   ASSERT_TRUE(r.ok()) << r.status.message;
   EXPECT_EQ(fake_->writes().size(), 2u);
   EXPECT_EQ(bus_->stats().retries, 1u);
 }
 
+TEST_F(BusClientTest, OneLostInstructionIsRecoveredByARetry) {
+  faults_->dropWrites(1);
+  const auto r = bus_->ping(2);
+  ASSERT_TRUE(r.ok()) << r.status.message;
+  EXPECT_EQ(fake_->writes().size(), 1u) << "only the retry reached the servos";
+  EXPECT_EQ(bus_->stats().retries, 1u);
+}
+
 TEST_F(BusClientTest, CorruptRepliesAreRetriedThenReported) {
-  servos_->corrupt(1);
+  faults_->corruptReplies(1);
   EXPECT_TRUE(bus_->read(1, reg::kPresentPosition).ok());
-  servos_->corrupt(10);
+  faults_->corruptReplies(10);
   const auto r = bus_->read(1, reg::kPresentPosition);
   EXPECT_EQ(r.status.error, BusError::kCorrupt);
   EXPECT_NE(r.status.message.find("corrupted"), std::string::npos);
   EXPECT_GE(bus_->stats().corruptReplies, 4u);
 }
 
+TEST_F(BusClientTest, CorruptedInstructionIsAnsweredWithTheServosCrcError) {
+  // The servo itself sees the bad CRC and says so in its status: a servo error, final.
+  faults_->corruptWrites(1);
+  const auto r = bus_->read(1, reg::kPresentPosition);
+  EXPECT_EQ(r.status.error, BusError::kServoError);
+  EXPECT_NE(r.status.message.find("CRC error"), std::string::npos) << r.status.message;
+  EXPECT_EQ(servos_.with([](DynamixelBusSim& b) { return b.stats().crcErrors; }), 1u);
+}
+
 TEST_F(BusClientTest, TruncatedReplyTimesOutAsIncomplete) {
-  servos_->truncate(10);
+  faults_->truncateReplies(10);
   const auto r = bus_->read(1, reg::kPresentPosition);
   EXPECT_EQ(r.status.error, BusError::kTimeout);
   EXPECT_NE(r.status.message.find("no complete reply"), std::string::npos) << r.status.message;
 }
 
+TEST_F(BusClientTest, LostBytesMidReplyAreRecoveredByARetry) {
+  faults_->dropReplyBytes(2);  // the header of the first reply: that packet is never seen
+  const auto r = bus_->read(2, reg::kPresentPosition);
+  ASSERT_TRUE(r.ok()) << r.status.message;
+  EXPECT_EQ(r.value, 2048u);
+  EXPECT_EQ(bus_->stats().retries, 1u);
+}
+
 TEST_F(BusClientTest, GarbageAndByteAtATimeDeliveryStillParse) {
-  servos_->setGarbage(hex("00 FF FF 12 FF FF FD 07 55"));
-  servos_->setBytewise(true);
-  servos_->setValue(2, reg::kPresentPosition.address, 4, 4095);
+  faults_->injectBeforeNextReply(hex("00 FF FF 12 FF FF FD 07 55"));
+  faults_->setMaxBytesPerRead(1);
+  servos_.placeServo(2, 4095);
   const auto r = bus_->read(2, reg::kPresentPosition);
   ASSERT_TRUE(r.ok()) << r.status.message;
   EXPECT_EQ(r.value, 4095u);
 }
 
 TEST_F(BusClientTest, StatusFromAnotherIdIsIgnored) {
-  servos_->setStrayId(7);
+  faults_->injectBeforeNextReply(buildStatus(7, 0, hex("E6 03 26")));
   const auto r = bus_->ping(1);
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(bus_->stats().strayPackets, 1u);
 }
 
 TEST_F(BusClientTest, ServoErrorIsFinalAndDecoded) {
-  servos_->setErrorByte(1, 0x04);
-  const auto r = bus_->read(1, reg::kPresentPosition);
-  EXPECT_EQ(r.status.error, BusError::kServoError);
-  EXPECT_NE(r.status.message.find("servo 1: data range error"), std::string::npos);
+  // Profile Velocity tops out at 32767: the servo refuses 40000 with a data range error.
+  const auto s = bus_->write(1, reg::kProfileVelocity, 40000);
+  EXPECT_EQ(s.error, BusError::kServoError);
+  EXPECT_NE(s.message.find("servo 1: data range error"), std::string::npos) << s.message;
   EXPECT_EQ(fake_->writes().size(), 1u);  // not retried
 }
 
 TEST_F(BusClientTest, HardwareAlertKeepsTheDataAndFlagsIt) {
-  servos_->setErrorByte(1, 0x80);
-  servos_->setValue(1, reg::kPresentPosition.address, 4, 1234);
+  servos_.placeServo(1, 1234);
+  servos_.with([](DynamixelBusSim& b) { b.servo(1)->injectHardwareError(0x20); });  // overload
   const auto r = bus_->read(1, reg::kPresentPosition);
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(r.value, 1234u);
@@ -191,12 +242,13 @@ TEST_F(BusClientTest, EepromWriteWithTorqueOnIsAnAccessError) {
 }
 
 TEST_F(BusClientTest, SyncReadRetriesWhileOneServoIsMissing) {
-  servos_->silenceServo(2, 1);  // servo 2 misses the first request only
+  faults_->scheduleReplies({Fault::kPass, Fault::kDrop});  // servo 2 misses the first request only
   const std::uint8_t ids[] = {1, 2};
   const auto r = bus_->syncRead(reg::kPresentPosition.address, 4, ids);
   ASSERT_TRUE(r.ok()) << r.status.message;
   EXPECT_EQ(fake_->writes().size(), 2u);
-  servos_->silenceServo(2, 100);
+  // Servo 2 off the bus (unpowered): servo 1 still answers every attempt.
+  servos_.with([](DynamixelBusSim& b) { std::erase_if(b.servos(), [](auto& s) { return s.id() == 2; }); });
   const auto missing = bus_->syncRead(reg::kPresentPosition.address, 4, ids);
   EXPECT_EQ(missing.status.error, BusError::kTimeout);
   EXPECT_EQ(missing.status.id, 2);
@@ -207,7 +259,7 @@ TEST_F(BusClientTest, SyncReadRetriesWhileOneServoIsMissing) {
 TEST_F(BusClientTest, RebootAnswersAndClearsTorque) {
   ASSERT_TRUE(bus_->write(2, reg::kTorqueEnable, 1).ok());
   ASSERT_TRUE(bus_->reboot(2).ok());
-  EXPECT_EQ(servos_->value(2, reg::kTorqueEnable.address, 1), 0u);
+  EXPECT_FALSE(servos_.with([](DynamixelBusSim& b) { return b.servo(2)->torqueOn(); }));
 }
 
 TEST_F(BusClientTest, UnpluggedTransportIsReportedNotRetried) {
@@ -220,7 +272,6 @@ TEST_F(BusClientTest, UnpluggedTransportIsReportedNotRetried) {
 
 TEST_F(BusClientTest, ReadErrorMidRequestIsATransportFailure) {
   fake_->failNextRead(TransportError::kIo);
-  servos_->silence(1);
   const auto r = bus_->ping(1);
   EXPECT_EQ(r.status.error, BusError::kTransport);
 }
