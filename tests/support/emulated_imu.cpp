@@ -1,0 +1,129 @@
+#include "tests/support/emulated_imu.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace ballcloth::device {
+namespace {
+
+// The sensor skips what it missed after a longer stall (WitmotionImuSim does the same).
+constexpr double kMaxCatchUpS = 1.0;
+
+}  // namespace
+
+EmulatedImu::EmulatedImu(std::string path, WitmotionImuSim sensor, int deviceBaud,
+                         PresentTicks presentTicks)
+    : path_(std::move(path)),
+      deviceBaud_(deviceBaud),
+      presentTicks_(std::move(presentTicks)),
+      sensor_(std::move(sensor)),
+      last_(Clock::now()) {}
+
+TransportStatus EmulatedImu::open(int baud) {
+  std::lock_guard lock(mutex_);
+  if (baud <= 0) return {TransportError::kBadSettings, path_ + ": baud must be positive"};
+  open_ = true;
+  baud_ = baud;
+  pending_.clear();
+  frontOffset_ = 0;
+  last_ = Clock::now();  // what the sensor sent while the port was closed is lost
+  return {};
+}
+
+TransportStatus EmulatedImu::setBaud(int baud) {
+  std::lock_guard lock(mutex_);
+  if (!open_) return {TransportError::kNotOpen, path_ + " is not open"};
+  if (baud <= 0) return {TransportError::kBadSettings, path_ + ": baud must be positive"};
+  baud_ = baud;
+  return {};
+}
+
+int EmulatedImu::baud() const {
+  std::lock_guard lock(mutex_);
+  return baud_;
+}
+
+void EmulatedImu::close() {
+  std::lock_guard lock(mutex_);
+  open_ = false;
+  closed_.notify_all();
+}
+
+bool EmulatedImu::isOpen() const {
+  std::lock_guard lock(mutex_);
+  return open_;
+}
+
+IoResult EmulatedImu::write(std::span<const std::uint8_t> bytes) {
+  std::lock_guard lock(mutex_);
+  if (!open_) return {0, TransportError::kNotOpen};
+  catchUpLocked();  // a command acts from now on, not on sets already due
+  if (baud_ == deviceBaud_) sensor_.feed(bytes);
+  return {bytes.size(), TransportError::kNone};
+}
+
+void EmulatedImu::catchUpLocked() {
+  const auto now = Clock::now();
+  double dtS = std::chrono::duration<double>(now - last_).count();
+  last_ = now;
+  if (dtS > kMaxCatchUpS) dtS = kMaxCatchUpS;
+  const std::array<std::int32_t, 2> ticks = presentTicks_ ? presentTicks_()
+                                                          : std::array<std::int32_t, 2>{2048, 2048};
+  // One set per chunk, so a FaultInjectingTransport in front hits whole sets.
+  while (dtS > 0.0) {
+    const double step = std::min(dtS, std::max(sensor_.timeToNextFrameS(), 1e-9));
+    sent_.clear();
+    sensor_.advance(step, ticks, sent_);
+    dtS -= step;
+    if (sent_.empty()) continue;
+    if (baud_ != deviceBaud_) {
+      for (auto& b : sent_) b = static_cast<std::uint8_t>(noise_());
+    }
+    pending_.push_back(sent_);
+  }
+}
+
+IoResult EmulatedImu::read(std::span<std::uint8_t> buffer, std::chrono::milliseconds timeout) {
+  const auto deadline = Clock::now() + timeout;
+  std::unique_lock lock(mutex_);
+  while (true) {
+    if (!open_) return {0, TransportError::kNotOpen};
+    catchUpLocked();
+    if (!pending_.empty()) break;
+    const auto now = Clock::now();
+    if (now >= deadline) return {0, TransportError::kNone};
+    const auto due = now + std::chrono::duration_cast<Clock::duration>(
+                               std::chrono::duration<double>(sensor_.timeToNextFrameS()));
+    closed_.wait_until(lock, std::min(deadline, due));
+  }
+  const auto& chunk = pending_.front();
+  const std::size_t n = std::min(buffer.size(), chunk.size() - frontOffset_);
+  std::memcpy(buffer.data(), chunk.data() + frontOffset_, n);
+  frontOffset_ += n;
+  if (frontOffset_ == chunk.size()) {
+    pending_.erase(pending_.begin());
+    frontOffset_ = 0;
+  }
+  return {n, TransportError::kNone};
+}
+
+void EmulatedImu::flushInput() {
+  std::lock_guard lock(mutex_);
+  catchUpLocked();  // the sets sent up to now are what a flush discards
+  pending_.clear();
+  frontOffset_ = 0;
+}
+
+TransportStatus EmulatedImu::lastError() const { return {}; }
+
+std::uint64_t EmulatedImu::frameSetsSent() const {
+  std::lock_guard lock(mutex_);
+  return sensor_.stats().frameSets;
+}
+
+double EmulatedImu::rateHz() const {
+  std::lock_guard lock(mutex_);
+  return sensor_.rateHz();
+}
+
+}  // namespace ballcloth::device
