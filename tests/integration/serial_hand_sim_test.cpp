@@ -5,7 +5,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <functional>
 #include <thread>
 
 #include "device/hand/serial_hand.h"
@@ -13,6 +12,7 @@
 #include "device/recording/session_reader.h"
 #include "device/run/run_controller.h"
 #include "sim_process_support.h"
+#include "tests/support/wait_for.h"
 
 namespace ballcloth::device {
 namespace {
@@ -20,15 +20,8 @@ namespace {
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 using ballcloth::testing::SimProcess;
+using ballcloth::testing::waitFor;
 
-bool waitFor(const std::function<bool()>& condition, std::chrono::milliseconds timeout) {
-  const auto deadline = Clock::now() + timeout;
-  while (Clock::now() < deadline) {
-    if (condition()) return true;
-    std::this_thread::sleep_for(2ms);
-  }
-  return condition();
-}
 
 SerialHandOptions serialOptions(const SimProcess& sim, int imuBaud = 115200) {
   SerialHandOptions o;
