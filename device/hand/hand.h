@@ -1,6 +1,13 @@
 // The Hand seam: the one interface through which the app and the CLI drive a hand, whatever kind it
 // is (serial bench hand, simulated hand, replay of a recorded session). Safety limits are enforced
 // behind this interface, so no caller can bypass them.
+//
+// Blocking: a GUI calls these from its UI thread, so each call says how long it may take.
+// connect() and disconnect() may block (opening ports, pinging servos, joining threads: up to a
+// few seconds on the serial hand). setTorque() and emergencyStop() wait for the serial hand's
+// servos to confirm, up to 200 ms; on the simulated and replay hands they return at once. Every
+// other call (targets, status(), takeSamples(), kind(), describe(), clearEmergencyStop()) takes only
+// a short internal lock and never waits for a device, the disk or another thread's I/O.
 #pragma once
 
 #include <Eigen/Core>
@@ -25,6 +32,10 @@ struct HandStatus {
   double lastSampleAgeS = 0.0;
   long droppedFrames = 0;      // IMU frames lost to bad checksums, gaps or overruns
   std::string message;         // the latest warning or error for a person, empty when all is well
+  // Why the torque is off, empty while it is on: "turned off on request", "emergency stop", or the
+  // watchdog or fault that cut it and how long the silence was (e.g. "safety watchdog: no IMU
+  // sample for 215 ms (limit 200 ms)"). Stays until the torque is on again, unlike message.
+  std::string torqueOffCause;
 };
 
 // Fingertip targets as a function of hand time: the hand evaluates it at its own control rate, so
@@ -38,21 +49,31 @@ class Hand {
   virtual HandKind kind() const = 0;
   virtual std::string describe() const = 0;
 
-  // Opens links / starts threads. Returns an error message, empty on success.
+  // Opens links / starts threads. Returns an error message, empty on success. Blocks: the serial
+  // hand opens both ports, detects the IMU's baud rate and talks to the servos (seconds at most).
   virtual std::string connect() = 0;
+  // Stops the threads and closes the links; blocks until they have (the serial hand also turns the
+  // servos' torque off, one bus exchange).
   virtual void disconnect() = 0;
 
-  // Fixed fingertip targets (z1, z2) in mm, clamped to the travel and speed limits.
+  // Fixed fingertip targets (z1, z2) in mm, clamped to the travel and speed limits. Never blocks.
   virtual void setTargets(const Eigen::Vector2d& zMm) = 0;
-  // A trajectory of targets; replaces any fixed target until setTargets() is called.
+  // A trajectory of targets; replaces any fixed target until setTargets() is called. Never blocks;
+  // f runs on the hand's own thread.
   virtual void setTargetFunction(TargetFunction f) = 0;
+  // The serial hand waits for the servos to confirm, up to 200 ms, so that status() right after
+  // tells the truth; the other hands return at once.
   virtual void setTorque(bool on) = 0;
-  // Torque off at once; the hand stays stopped until clearEmergencyStop().
+  // Torque off at once; the hand stays stopped until clearEmergencyStop(). Blocks like setTorque().
   virtual void emergencyStop() = 0;
+  // Never blocks; the torque stays off until setTorque(true).
   virtual void clearEmergencyStop() = 0;
 
+  // Never blocks.
   virtual HandStatus status() const = 0;
-  // Moves every sample received since the last call to the end of out; returns how many. Thread-safe.
+  // Moves every sample received since the last call to the end of out; returns how many. Thread-safe;
+  // never blocks. The queue behind it holds a bounded number of samples; beyond that the oldest go,
+  // counted in HandStatus::droppedFrames.
   virtual std::size_t takeSamples(std::vector<Sample>& out) = 0;
 };
 

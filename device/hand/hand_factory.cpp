@@ -4,6 +4,7 @@
 
 #include "device/hand/replay_hand.h"
 #include "device/hand/serial_hand.h"
+#include "device/hand/simulated_hand.h"
 #include "device/recording/session_reader.h"
 
 namespace ballcloth::device {

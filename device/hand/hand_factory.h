@@ -12,7 +12,7 @@
 #include "device/dynamixel/fingertip_calibration.h"
 #include "device/hand/hand.h"
 #include "device/hand/safety_limits.h"
-#include "device/hand/simulated_hand.h"
+#include "device/hand/simulated_hand_options.h"
 
 namespace ballcloth::device {
 

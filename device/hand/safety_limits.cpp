@@ -52,8 +52,10 @@ bool SafetyLimits::update(double nowS) {
   SafetyTrip trip = SafetyTrip::kNone;
   if (nowS - lastFedS_ > config_.watchdogS) {
     trip = SafetyTrip::kCommandSilence;
+    tripSilenceS_ = nowS - lastFedS_;
   } else if (config_.requireImu && nowS - lastImuS_ > config_.watchdogS) {
     trip = SafetyTrip::kImuSilence;
+    tripSilenceS_ = nowS - lastImuS_;
   }
   if (trip != SafetyTrip::kNone) {
     trip_ = trip;
@@ -72,10 +74,12 @@ bool SafetyLimits::setTorque(bool on, double nowS) {
     return false;
   }
   trip_ = SafetyTrip::kNone;
+  faultCause_.clear();
   lastFedS_ = nowS;
   lastImuS_ = nowS;
   lastCommandS_ = nowS;
   torqueOn_ = true;
+  everOn_ = true;
   return true;
 }
 
@@ -83,6 +87,14 @@ void SafetyLimits::emergencyStop() {
   emergencyStopped_ = true;
   torqueOn_ = false;
   trip_ = SafetyTrip::kEmergencyStop;
+}
+
+void SafetyLimits::fault(const std::string& cause) {
+  torqueOn_ = false;
+  // An emergency stop stays what the operator sees until it is cleared.
+  if (trip_ == SafetyTrip::kEmergencyStop && emergencyStopped_) return;
+  trip_ = SafetyTrip::kHandFault;
+  faultCause_ = cause;
 }
 
 void SafetyLimits::clearEmergencyStop() {
@@ -107,6 +119,29 @@ std::string SafetyLimits::message() const {
       return "watchdog: IMU link silent for more than " +
              std::to_string(static_cast<int>(std::lround(config_.watchdogS * 1000))) +
              " ms, torque turned off";
+    case SafetyTrip::kHandFault:
+      return faultCause_ + "; torque turned off";
+  }
+  return {};
+}
+
+std::string SafetyLimits::torqueOffCause() const {
+  if (torqueOn_) return {};
+  const std::string limit =
+      " (limit " + std::to_string(static_cast<int>(std::lround(config_.watchdogS * 1000))) + " ms)";
+  const std::string silence =
+      std::to_string(static_cast<int>(std::lround(tripSilenceS_ * 1000))) + " ms";
+  switch (trip_) {
+    case SafetyTrip::kNone:
+      return everOn_ ? "turned off on request" : "not turned on yet";
+    case SafetyTrip::kEmergencyStop:
+      return "emergency stop";
+    case SafetyTrip::kCommandSilence:
+      return "safety watchdog: no fingertip command for " + silence + limit;
+    case SafetyTrip::kImuSilence:
+      return "safety watchdog: no IMU sample for " + silence + limit;
+    case SafetyTrip::kHandFault:
+      return faultCause_;
   }
   return {};
 }

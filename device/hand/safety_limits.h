@@ -14,7 +14,9 @@
 // value holds the last command and does not feed the watchdog. Silence longer than watchdogS
 // (default 0.2 s, so loss is detected within 200 ms) trips it. Every trip and the emergency stop
 // latch the torque off; only setTorque(true) (after clearEmergencyStop() for an emergency stop)
-// re-arms.
+// re-arms. A hand that finds a fault of its own (a lost link) latches the torque off the same way
+// through fault(), so torqueOffCause() names whichever watchdog or fault it was, and how long the
+// silence lasted.
 #pragma once
 
 #include <Eigen/Core>
@@ -39,7 +41,7 @@ inline constexpr std::string_view kTorqueRefusedMessage =
 // A message naming the bad value, or nothing.
 std::optional<std::string> validate(const SafetyConfig& c);
 
-enum class SafetyTrip { kNone, kEmergencyStop, kCommandSilence, kImuSilence };
+enum class SafetyTrip { kNone, kEmergencyStop, kCommandSilence, kImuSilence, kHandFault };
 
 class SafetyLimits {
  public:
@@ -66,6 +68,9 @@ class SafetyLimits {
   bool setTorque(bool on, double nowS);
   void emergencyStop();
   void clearEmergencyStop();
+  // Torque off for a fault the hand found itself (a lost link): latched like a watchdog trip, with
+  // cause (for a person: which fault, how long the silence was) as its torqueOffCause().
+  void fault(const std::string& cause);
 
   bool torqueOn() const { return torqueOn_; }
   bool emergencyStopped() const { return emergencyStopped_; }
@@ -73,6 +78,10 @@ class SafetyLimits {
   // Why the torque is off, for a person; empty while all is well. kTorqueRefusedMessage after a
   // refused setTorque(true), until clearEmergencyStop().
   std::string message() const;
+  // Why the torque is off, empty while it is on: "turned off on request", "emergency stop", a
+  // watchdog with the silence it measured ("safety watchdog: no IMU sample for 215 ms (limit
+  // 200 ms)") or the fault() cause. Unlike message() it stays the same until torque comes back on.
+  std::string torqueOffCause() const;
   const Eigen::Vector2d& lastCommandMm() const { return lastCommandMm_; }
 
  private:
@@ -84,7 +93,10 @@ class SafetyLimits {
   bool torqueOn_ = false;
   bool emergencyStopped_ = false;
   bool torqueRefused_ = false;  // setTorque(true) during the latched stop
+  bool everOn_ = false;
   SafetyTrip trip_ = SafetyTrip::kNone;
+  double tripSilenceS_ = 0.0;  // the silence a watchdog trip measured
+  std::string faultCause_;     // kHandFault
 };
 
 }  // namespace ballcloth::device

@@ -1,18 +1,11 @@
 #include "device/hand/simulated_hand.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
 namespace ballcloth::device {
-
-namespace {
-using WallClock = std::chrono::steady_clock;
-
-std::chrono::duration<double> seconds(double s) { return std::chrono::duration<double>(s); }
-}  // namespace
 
 std::optional<std::string> validate(const SimulatedHandOptions& o) {
   if (auto e = model::validate(o.params)) return e;
@@ -37,9 +30,20 @@ std::optional<std::string> validate(const SimulatedHandOptions& o) {
   return std::nullopt;
 }
 
-SimulatedHand::SimulatedHand(const SimulatedHandOptions& options)
-    : options_(options), servo1_(options.servo), servo2_(options.servo), safety_(options.safety) {
-  if (auto e = validate(options)) throw std::invalid_argument(*e);
+namespace {
+const SimulatedHandOptions& checked(const SimulatedHandOptions& o) {
+  if (auto e = validate(o)) throw std::invalid_argument(*e);
+  return o;
+}
+}  // namespace
+
+SimulatedHand::SimulatedHand(const SimulatedHandOptions& options, std::shared_ptr<HandClock> clock)
+    : options_(checked(options)),
+      clock_(clock ? std::move(clock) : steadyHandClock()),
+      servo1_(options.servo),
+      servo2_(options.servo),
+      safety_(options.safety),
+      queue_(options.maxQueuedSamples) {
   ticksPerSample_ = static_cast<int>(std::ceil(options.controlRateHz / options.imuRateHz - 1e-9));
   dtS_ = 1.0 / (options.imuRateHz * ticksPerSample_);
   timeScale_ = options.timeScale;
@@ -74,6 +78,8 @@ std::string SimulatedHand::connect() {
   }
   stopRequested_ = false;
   running_ = true;
+  anchorClockS_ = clock_->nowS();  // before the thread starts: its pacing counts from connect()
+  anchorSimS_ = simS_;
   thread_ = std::thread([this] { run(); });
   return {};
 }
@@ -124,7 +130,15 @@ void SimulatedHand::setImuSilent(bool silent) {
 }
 
 void SimulatedHand::setTimeScale(double timeScale) {
-  if (std::isfinite(timeScale) && timeScale >= 0.0) timeScale_ = timeScale;
+  if (!(std::isfinite(timeScale) && timeScale >= 0.0)) return;
+  {
+    // Re-anchored here rather than when the thread notices, so the new scale counts from this
+    // call whenever the thread wakes.
+    std::lock_guard lock(mutex_);
+    timeScale_ = timeScale;
+    anchorClockS_ = clock_->nowS();
+    anchorSimS_ = simS_;
+  }
   drained_.notify_all();
 }
 
@@ -140,9 +154,10 @@ HandStatus SimulatedHand::status() const {
   s.imuLink = !running_ ? LinkState::kDisconnected : imuSilent_ ? LinkState::kLost : LinkState::kUp;
   s.torqueOn = safety_.torqueOn();
   s.emergencyStopped = safety_.emergencyStopped();
-  s.sampleRateHz = static_cast<double>(recentSampleS_.size());
-  s.lastSampleAgeS = lastSampleS_ < 0.0 ? simS_ : simS_ - lastSampleS_;
-  s.droppedFrames = dropped_;
+  s.sampleRateHz = sampleRate_.rateHz(simS_);
+  s.lastSampleAgeS = sampleRate_.ageS(simS_);
+  s.droppedFrames = queue_.dropped();
+  s.torqueOffCause = safety_.torqueOffCause();
   s.message = safety_.message();
   if (s.message.empty()) s.message = message_;
   return s;
@@ -151,10 +166,9 @@ HandStatus SimulatedHand::status() const {
 std::size_t SimulatedHand::takeSamples(std::vector<Sample>& out) {
   std::size_t n = 0;
   {
+    // Under mutex_ so that the fast mode's wait for a drain (run()) cannot miss this one.
     std::lock_guard lock(mutex_);
-    n = queue_.size();
-    out.insert(out.end(), queue_.begin(), queue_.end());
-    queue_.clear();
+    n = queue_.takeAll(out);
   }
   drained_.notify_all();
   return n;
@@ -195,28 +209,14 @@ void SimulatedHand::tick() {
   s.hasImu = true;
   s.hasModelXc = true;
   s.XcModelMm = ball_->contactMm();
-  queue_.push_back(s);
-  if (queue_.size() > options_.maxQueuedSamples) {
-    queue_.pop_front();
-    ++dropped_;
-  }
-  lastSampleS_ = simS_;
-  recentSampleS_.push_back(simS_);
-  while (!recentSampleS_.empty() && recentSampleS_.front() <= simS_ - 1.0)
-    recentSampleS_.pop_front();
+  queue_.push(s);
+  sampleRate_.note(simS_);
 }
 
 void SimulatedHand::run() {
   std::unique_lock lock(mutex_);
-  double scale = timeScale_;
-  auto wallStart = WallClock::now();
-  double simStart = simS_;
   while (!stopRequested_) {
-    if (timeScale_ != scale) {  // re-anchor the pacing when the scale changes
-      scale = timeScale_;
-      wallStart = WallClock::now();
-      simStart = simS_;
-    }
+    const double scale = timeScale_;
     if (scale == 0.0) {
       // As fast as it computes, but never more than fastModeLeadSamples ahead of the consumer.
       const std::size_t lead = std::min(options_.maxQueuedSamples, options_.fastModeLeadSamples);
@@ -230,16 +230,15 @@ void SimulatedHand::run() {
       continue;
     }
     // Real or scaled time: catch up to the wall clock, then sleep until the next sample is due.
-    const double simNow =
-        simStart + std::chrono::duration<double>(WallClock::now() - wallStart).count() * scale;
+    const double simNow = anchorSimS_ + (clock_->nowS() - anchorClockS_) * scale;
     int guard = 0;
     while (simS_ + 0.5 * dtS_ < simNow && guard++ < 100000) tick();
     const double nextSampleS =
         static_cast<double>((tick_ / ticksPerSample_ + 1) * ticksPerSample_) * dtS_;
-    const auto wake = wallStart + std::chrono::duration_cast<WallClock::duration>(
-                                      seconds((nextSampleS - simStart) / scale));
-    drained_.wait_until(lock, wake,
-                        [this, scale] { return stopRequested_ || timeScale_ != scale; });
+    // One wait; the loop re-reads the clock, so an early or spurious wakeup only costs a turn.
+    if (!stopRequested_ && timeScale_ == scale) {
+      clock_->waitUntil(lock, drained_, anchorClockS_ + (nextSampleS - anchorSimS_) / scale);
+    }
   }
 }
 

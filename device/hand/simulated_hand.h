@@ -10,46 +10,35 @@
 // of the consumer (commands such as setTargets() take effect within that lead) and nothing is
 // dropped. In paced modes a consumer that stops draining loses the oldest samples beyond
 // maxQueuedSamples (counted in droppedFrames). Samples always carry simulated time.
+//
+// The paced modes follow a HandClock (hand_clock.h), the steady clock unless the constructor is
+// given another: tests pass a clock they advance by hand, so pacing and watchdog timing are checked
+// in exact simulated time whatever the machine's speed.
 #pragma once
 
 #include <atomic>
 #include <condition_variable>
-#include <deque>
 #include <memory>
 #include <mutex>
-#include <optional>
 #include <thread>
 
 #include "device/hand/hand.h"
+#include "device/hand/hand_clock.h"
 #include "device/hand/hand_targets.h"
+#include "device/hand/rate_meter.h"
 #include "device/hand/safety_limits.h"
+#include "device/hand/sample_queue.h"
+#include "device/hand/simulated_hand_options.h"
 #include "device/simulation/ball_simulator.h"
 #include "device/simulation/servo_motion.h"
-#include "model/params.h"
 
 namespace ballcloth::device {
-
-struct SimulatedHandOptions {
-  model::Params params;
-  ImuModel imu;
-  // Fingertip servos in mm: XM430-like, fast enough to follow anything the default safety allows.
-  ServoProfile servo{200.0, 5000.0};
-  SafetyConfig safety;
-  double imuRateHz = 50.0;  // one Sample per IMU period; 1..1000
-  double controlRateHz =
-      1000.0;              // servo and ball steps; rounded up to a whole multiple of imuRateHz
-  double timeScale = 1.0;  // 0 = as fast as it computes
-  std::size_t maxQueuedSamples = 100000;
-  std::size_t fastModeLeadSamples = 16;
-  bool torqueOnConnect = true;
-};
-
-std::optional<std::string> validate(const SimulatedHandOptions& o);
 
 class SimulatedHand : public Hand {
  public:
   // Throws std::invalid_argument when the options do not validate.
-  explicit SimulatedHand(const SimulatedHandOptions& options = {});
+  explicit SimulatedHand(const SimulatedHandOptions& options = {},
+                         std::shared_ptr<HandClock> clock = nullptr);
   ~SimulatedHand() override;
 
   SimulatedHand(const SimulatedHand&) = delete;
@@ -84,6 +73,7 @@ class SimulatedHand : public Hand {
   void tick();  // one control step; mutex_ held
 
   SimulatedHandOptions options_;
+  std::shared_ptr<HandClock> clock_;
   int ticksPerSample_ = 1;
   double dtS_ = 0.0;
 
@@ -101,12 +91,13 @@ class SimulatedHand : public Hand {
   long tick_ = 0;
   double simS_ = 0.0;
   bool imuSilent_ = false;
-  std::deque<Sample> queue_;
-  std::deque<double> recentSampleS_;  // sample times within the last simulated second
-  double lastSampleS_ = -1.0;
-  long dropped_ = 0;
+  SampleQueue queue_;
+  RateMeter sampleRate_;  // in simulated time
   std::string message_;
-  std::atomic<double> timeScale_{1.0};
+  std::atomic<double> timeScale_{1.0};  // written under mutex_, with the anchors
+  // Pacing in the timed modes: simulated time anchorSimS_ at clock time anchorClockS_.
+  double anchorClockS_ = 0.0;
+  double anchorSimS_ = 0.0;
 };
 
 }  // namespace ballcloth::device

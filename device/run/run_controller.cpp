@@ -148,8 +148,10 @@ std::vector<SessionRow> RunController::poll() {
   if (state_ == RunState::kPositioning || state_ == RunState::kRunning) {
     const HandStatus status = hand_.status();
     if (!status.torqueOn) {
+      // The hand names the watchdog or fault that cut the torque; session.json keeps it apart.
+      torqueOffCause_ = status.torqueOffCause.empty() ? status.message : status.torqueOffCause;
       fail("torque went off during the run" +
-           (status.message.empty() ? std::string() : ": " + status.message));
+           (torqueOffCause_.empty() ? std::string() : ": " + torqueOffCause_));
     }
   }
   return rows;
@@ -198,6 +200,7 @@ void RunController::fail(const std::string& message) {
   if (recorder_.isOpen()) {
     nlohmann::json summary = toJson(this->summary());
     summary["error"] = message;
+    if (!torqueOffCause_.empty()) summary["torque_off_cause"] = torqueOffCause_;
     recorder_.close(summary);
   }
 }

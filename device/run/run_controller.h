@@ -88,6 +88,7 @@ class RunController {
   RunOptions options_;
   RunState state_ = RunState::kIdle;
   std::string error_;
+  std::string torqueOffCause_;  // HandStatus::torqueOffCause when the torque went off mid-run
   model::LinearMap map_;
   ResolvedPlan resolved_;
   std::unique_ptr<RunEvaluator> evaluator_;

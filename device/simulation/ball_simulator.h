@@ -30,23 +30,13 @@
 #include <random>
 #include <string>
 
+#include "device/simulation/imu_model.h"
 #include "model/equilibrium.h"
 #include "model/equilibrium_solver.h"
 #include "model/params.h"
 #include "model/rolling.h"
 
 namespace ballcloth::device {
-
-struct ImuModel {
-  double rollingEfficiency = 1.0;  // eta in (0, 1]
-  double gyroNoiseDps = 0.0;       // standard deviation per axis, deg/s
-  Eigen::Vector3d gyroBiasDps{0, 0, 0};
-  double accNoiseG = 0.0;  // standard deviation per axis, g
-  double latencyS = 0.0;   // >= 0
-  std::uint64_t seed = 1;
-};
-
-std::optional<std::string> validate(const ImuModel& m);
 
 struct ImuReading {
   double tS = 0.0;                     // time the reading describes (before latency)

@@ -2,8 +2,44 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <string>
+
+#include "device/hand/simulated_hand.h"
+
 namespace ballcloth::device {
 namespace {
+
+// The project headers a header pulls in, itself and transitively (includes are written from the
+// repo root, so the path is the file).
+std::set<std::string> includeClosure(const std::string& header) {
+  std::set<std::string> seen;
+  std::vector<std::string> todo{header};
+  const std::regex include(R"re(^\s*#\s*include\s+"([^"]+)")re");
+  while (!todo.empty()) {
+    const std::string h = todo.back();
+    todo.pop_back();
+    if (!seen.insert(h).second) continue;
+    std::ifstream in(std::filesystem::path(BALLCLOTH_SOURCE_DIR) / h);
+    if (!in) continue;  // generated or not ours
+    std::string line;
+    std::smatch m;
+    while (std::getline(in, line)) {
+      if (std::regex_search(line, m, include)) todo.push_back(m[1]);
+    }
+  }
+  return seen;
+}
+
+TEST(HandFactory, HeaderDoesNotPullInTheSimulator) {
+  const std::set<std::string> closure = includeClosure("device/hand/hand_factory.h");
+  ASSERT_TRUE(closure.count("device/hand/hand.h")) << "the scan found the includes";
+  EXPECT_FALSE(closure.count("device/hand/simulated_hand.h"));
+  EXPECT_FALSE(closure.count("device/simulation/ball_simulator.h"));
+}
 
 TEST(HandFactory, MakesTheSimulatedHandWithTheBenchParameters) {
   HandOptions o;

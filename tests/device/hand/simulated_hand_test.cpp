@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <memory>
 #include <thread>
+
+#include "tests/support/manual_hand_clock.h"
 
 namespace ballcloth::device {
 namespace {
@@ -89,26 +92,58 @@ TEST(SimulatedHand, EmergencyStopHoldsTheFingersUntilClearedAndReenabled) {
   EXPECT_NEAR(samples.back().zMm.x(), 15.0, 1e-6);
 }
 
+// Paced by a clock the test moves, so the hand sees exactly the time the test gives it.
+class ManualClockHand {
+ public:
+  explicit ManualClockHand(SimulatedHandOptions o)
+      : clock_(std::make_shared<ManualHandClock>()), hand_(o, clock_) {}
+  SimulatedHand& hand() { return hand_; }
+  // Moves the clock on by wallS, then waits (on the hand, not on the clock) until the hand has
+  // simulated up to simS, where that should take it (within half a 1 ms control step).
+  void advance(double wallS, double simS) {
+    clock_->advance(wallS);
+    waitUntil([&] { return hand_.timeS() >= simS - 0.5e-3 - 1e-9; });
+  }
+  template <typename Pred>
+  static void waitUntil(Pred pred) {
+    // Only a bound for a broken hand: the checks below never depend on how long this takes.
+    const auto giveUp = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (!pred() && std::chrono::steady_clock::now() < giveUp) std::this_thread::yield();
+  }
+
+ private:
+  std::shared_ptr<ManualHandClock> clock_;
+  SimulatedHand hand_;
+};
+
+SimulatedHandOptions paced(double imuRateHz, double timeScale) {
+  SimulatedHandOptions o;
+  o.imuRateHz = imuRateHz;
+  o.timeScale = timeScale;
+  return o;
+}
+
 TEST(SimulatedHand, LostImuTurnsTorqueOffWithin200ms) {
-  SimulatedHand hand(fast(100.0));
+  ManualClockHand m(paced(100.0, 1.0));
+  SimulatedHand& hand = m.hand();
   ASSERT_EQ(hand.connect(), "");
-  collectUntil(hand, 0.5);
+  m.advance(0.5, 0.5);
+  ASSERT_TRUE(hand.status().torqueOn);
   hand.setImuSilent(true);
   const double silentFrom = hand.timeS();
-  // Real time from here, so the test's polling adds wall-clock slack only.
-  hand.setTimeScale(1.0);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-  while (hand.status().torqueOn && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
+  m.advance(0.19, 0.69);
+  EXPECT_TRUE(hand.status().torqueOn) << "190 ms of silence is within the watchdog's 200 ms";
+  m.advance(0.02, 0.71);
   const HandStatus s = hand.status();
-  EXPECT_FALSE(s.torqueOn);
+  EXPECT_NEAR(hand.timeS() - silentFrom, 0.21, 1e-9);
+  EXPECT_FALSE(s.torqueOn) << "past 200 ms of silence the torque is off";
   EXPECT_EQ(s.imuLink, LinkState::kLost);
   EXPECT_NE(s.message.find("IMU"), std::string::npos) << s.message;
-  // The trip happened within 200 ms of simulated time (plus polling slack on a loaded machine).
-  const double detectedAfterS = hand.timeS() - silentFrom;
-  EXPECT_GE(detectedAfterS, 0.2);
-  EXPECT_LE(detectedAfterS, 0.3);
+  // The cause names the watchdog and the silence it measured: the last sample came at silentFrom,
+  // the trip at the first control tick (1 ms) past 200 ms after it.
+  EXPECT_TRUE(s.torqueOffCause == "safety watchdog: no IMU sample for 200 ms (limit 200 ms)" ||
+              s.torqueOffCause == "safety watchdog: no IMU sample for 201 ms (limit 200 ms)")
+      << s.torqueOffCause;
 }
 
 TEST(SimulatedHand, ThrowingTargetFunctionTripsTheCommandWatchdog) {
@@ -125,19 +160,39 @@ TEST(SimulatedHand, ThrowingTargetFunctionTripsTheCommandWatchdog) {
 }
 
 TEST(SimulatedHand, RealTimeScaleKeepsPace) {
-  SimulatedHandOptions o;
-  o.timeScale = 4.0;
-  SimulatedHand hand(o);
+  ManualClockHand m(paced(50.0, 4.0));
+  SimulatedHand& hand = m.hand();
   ASSERT_EQ(hand.connect(), "");
-  std::this_thread::sleep_for(std::chrono::milliseconds(250));
-  const double t = hand.timeS();
-  hand.disconnect();
-  // 0.25 s of wall time at 4x is 1 s of simulated time; generous bounds for a loaded machine.
-  EXPECT_GT(t, 0.7);
-  EXPECT_LT(t, 1.3);
+  m.advance(0.25, 1.0);
+  // 0.25 s of clock time at 4x is 1 s of simulated time: 50 samples, and not one more, since the
+  // clock stands still.
+  EXPECT_NEAR(hand.timeS(), 1.0, 1e-9);
   std::vector<Sample> samples;
   hand.takeSamples(samples);
-  EXPECT_NEAR(static_cast<double>(samples.size()), t * 50.0, 1.5);
+  ASSERT_EQ(samples.size(), 50u);
+  EXPECT_NEAR(samples.back().tS, 1.0, 1e-9);
+  hand.setTimeScale(1.0);
+  m.advance(0.5, 1.5);
+  EXPECT_NEAR(hand.timeS(), 1.5, 1e-9) << "a new scale runs from where the old one stopped";
+  hand.takeSamples(samples);
+  EXPECT_EQ(samples.size(), 75u);
+  EXPECT_DOUBLE_EQ(hand.status().sampleRateHz, 50.0);
+  hand.disconnect();
+}
+
+TEST(SimulatedHand, ConsumerThatStopsDrainingLosesTheOldestSamplesCounted) {
+  SimulatedHandOptions o = paced(100.0, 1.0);
+  o.maxQueuedSamples = 30;
+  ManualClockHand m(o);
+  SimulatedHand& hand = m.hand();
+  ASSERT_EQ(hand.connect(), "");
+  m.advance(0.5, 0.5);  // 50 samples into a queue of 30
+  std::vector<Sample> samples;
+  hand.takeSamples(samples);
+  ASSERT_EQ(samples.size(), 30u);
+  EXPECT_NEAR(samples.front().tS, 0.21, 1e-9) << "the newest 30 survive";
+  EXPECT_NEAR(samples.back().tS, 0.5, 1e-9);
+  EXPECT_EQ(hand.status().droppedFrames, 20);
 }
 
 TEST(SimulatedHand, BadOptionsAreRefused) {

@@ -1,0 +1,24 @@
+#include "device/hand/hand_clock.h"
+
+#include <chrono>
+
+namespace ballcloth::device {
+
+double SteadyHandClock::nowS() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+void SteadyHandClock::waitUntil(std::unique_lock<std::mutex>& lock, std::condition_variable& cv,
+                                double deadlineS) {
+  const auto deadline = std::chrono::steady_clock::time_point(
+      std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+          std::chrono::duration<double>(deadlineS)));
+  cv.wait_until(lock, deadline);
+}
+
+std::shared_ptr<HandClock> steadyHandClock() {
+  static const auto clock = std::make_shared<SteadyHandClock>();
+  return clock;
+}
+
+}  // namespace ballcloth::device

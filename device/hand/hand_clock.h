@@ -1,0 +1,36 @@
+// HandClock: the steady time a hand paces itself by and waits on. It is injectable so that tests
+// drive a hand's timing logic (pacing, watchdog timeouts) with a clock they advance themselves,
+// instead of racing the speed of the machine they run on. SteadyHandClock, the default, is
+// std::chrono::steady_clock.
+#pragma once
+
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+
+namespace ballcloth::device {
+
+class HandClock {
+ public:
+  virtual ~HandClock() = default;
+
+  // Monotonic seconds from an arbitrary origin.
+  virtual double nowS() const = 0;
+  // Called and returns with lock held, lock being the mutex the caller's condition is guarded by.
+  // Blocks until nowS() >= deadlineS, a notification on cv, or a spurious wakeup, like
+  // condition_variable::wait_until: callers re-check their own condition in a loop.
+  virtual void waitUntil(std::unique_lock<std::mutex>& lock, std::condition_variable& cv,
+                         double deadlineS) = 0;
+};
+
+class SteadyHandClock final : public HandClock {
+ public:
+  double nowS() const override;
+  void waitUntil(std::unique_lock<std::mutex>& lock, std::condition_variable& cv,
+                 double deadlineS) override;
+};
+
+// A shared SteadyHandClock, for hands given no clock.
+std::shared_ptr<HandClock> steadyHandClock();
+
+}  // namespace ballcloth::device
