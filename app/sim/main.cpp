@@ -7,6 +7,7 @@
 
 #include "ballcloth_version.h"
 #include "device/emulators/bench_server.h"
+#include "device/hand/thread_priority.h"
 
 namespace {
 
@@ -66,6 +67,13 @@ int main(int argc, char** argv) {
             << " -> " << server->servoPort().slavePath() << "; IMU at " << options.imuRateHz
             << " Hz on " << server->imuPort().linkPath() << " -> " << server->imuPort().slavePath()
             << std::endl;
+  // The bench loop answers the servos and paces the IMU: ahead of ordinary work when allowed, so a
+  // busy PC does not make the emulated bench late (device/hand/thread_priority.h).
+  if (!ballcloth::device::raiseToRealtimePriority(10)) {
+    std::cout << "ballcloth-sim: running at normal priority (no permission for real-time); a busy "
+                 "machine can delay the bench"
+              << std::endl;
+  }
   server->run(gStop);
   const auto c = server->counters();
   std::cout << "ballcloth-sim: stopped; " << c.bus.instructions << " instructions, "

@@ -43,6 +43,7 @@ dxl::Bytes DynamixelBusSim::feed(std::span<const std::uint8_t> bytes) {
   for (const dxl::ParseResult& r : parsed_) {
     if (r.ok()) {
       ++stats_.instructions;
+      for (auto& s : servos_) s.noteInstruction();
       handle(r.packet, out);
       continue;
     }

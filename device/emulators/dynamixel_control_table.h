@@ -28,6 +28,7 @@ struct Field {
 // Addresses the simulator needs beyond the driver's registers (device/dynamixel/control_table.h).
 inline constexpr std::uint16_t kAddrMovingThreshold = 24;
 inline constexpr std::uint16_t kAddrVelocityLimit = 44;
+inline constexpr std::uint16_t kAddrBusWatchdog = 98;  // 20 ms units; 0 off; reads -1 once fired
 inline constexpr std::uint16_t kAddrRealtimeTick = 120;
 inline constexpr std::uint16_t kAddrMovingStatus = 123;
 inline constexpr std::uint16_t kAddrPresentVelocity = 128;

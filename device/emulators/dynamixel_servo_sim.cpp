@@ -105,6 +105,9 @@ StatusErrorCode DynamixelServoSim::checkWrite(std::uint16_t address,
       value = static_cast<std::int64_t>(raw ^ sign) - static_cast<std::int64_t>(sign);
     }
     if (value < f->minValue || value > f->maxValue) return StatusErrorCode::kDataRange;
+    if (f->address == dxl::reg::kGoalPosition.address && busWatchdogFired()) {
+      return StatusErrorCode::kDataRange;  // goals are read-only after a bus watchdog error
+    }
     if (f->address == dxl::reg::kGoalPosition.address &&
         (value < get(dxl::reg::kMinPositionLimit.address) || value > get(dxl::reg::kMaxPositionLimit.address))) {
       return StatusErrorCode::kDataLimit;
@@ -175,8 +178,19 @@ void DynamixelServoSim::injectHardwareError(std::uint8_t bits) {
   }
 }
 
+bool DynamixelServoSim::busWatchdogFired() const {
+  return table_[xm430::kAddrBusWatchdog] == 0xFF;
+}
+
 void DynamixelServoSim::advance(double dtS) {
   if (!(dtS > 0.0)) return;
+  const std::uint8_t watchdog = table_[xm430::kAddrBusWatchdog];
+  silentS_ = torqueOn() ? silentS_ + dtS : 0.0;
+  if (torqueOn() && watchdog >= 1 && watchdog <= 127 && silentS_ > 0.02 * watchdog) {
+    table_[xm430::kAddrBusWatchdog] = 0xFF;  // -1: Bus Watchdog Error
+    motion_.hold();
+    set(dxl::reg::kGoalPosition.address, static_cast<std::int32_t>(std::lround(motion_.position())));
+  }
   if (torqueOn()) motion_.step(dtS);
   tickClockS_ = std::fmod(tickClockS_ + dtS, 32.768);
   set(xm430::kAddrRealtimeTick, static_cast<std::int64_t>(tickClockS_ * 1000.0) % 32768);

@@ -10,7 +10,12 @@
 //     of Profile Velocity / Profile Acceleration (ServoMotion); Profile Velocity 0 means "as fast as
 //     the Velocity Limit allows";
 //   - a hardware error (injected by tests) turns torque off, sets bit 7 of every status error byte
-//     and refuses torque on until a REBOOT, which also resets the RAM area to its defaults.
+//     and refuses torque on until a REBOOT, which also resets the RAM area to its defaults;
+//   - Bus Watchdog (98, 20 ms units, 1..127): with torque on, a servo that receives no instruction
+//     packet for longer than that stops where it is and the register reads -1 (0xFF); from then on
+//     a Goal Position write is a Data Range error, until the host writes 0 to the register. The
+//     bus (DynamixelBusSim) reports every well-formed packet on the line through
+//     noteInstruction(): a servo hears the whole bus.
 // Instruction framing, broadcast and SYNC handling live in DynamixelBusSim; this class sees one
 // decoded instruction at a time. Not thread-safe: the bus serialises access.
 #pragma once
@@ -48,8 +53,13 @@ class DynamixelServoSim {
   // The status for an instruction the servo does not implement, or a malformed one.
   ServoStatus refuse(dxl::StatusErrorCode error) const;
 
-  // Advances the motion by dtS seconds and refreshes the Present / Moving fields.
+  // Advances the motion by dtS seconds and refreshes the Present / Moving fields; runs the bus
+  // watchdog.
   void advance(double dtS);
+  // An instruction packet arrived: the bus watchdog starts over.
+  void noteInstruction() { silentS_ = 0.0; }
+  // The bus watchdog fired (Bus Watchdog reads -1) and has not been cleared.
+  bool busWatchdogFired() const;
 
   bool torqueOn() const;
   std::int32_t presentPositionTicks() const;
@@ -68,6 +78,7 @@ class DynamixelServoSim {
   std::array<std::uint8_t, xm430::kTableSize> table_{};
   ServoMotion motion_;
   double tickClockS_ = 0.0;
+  double silentS_ = 0.0;  // with torque on, since the last instruction packet
 };
 
 }  // namespace ballcloth::device

@@ -1,7 +1,9 @@
 #include "device/hand/serial_hand.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "device/hand/serial_imu_link.h"
 #include "device/hand/serial_servo_link.h"
@@ -11,6 +13,13 @@ namespace ballcloth::device {
 namespace {
 
 constexpr auto kTorqueConfirmTimeout = std::chrono::milliseconds(200);
+constexpr std::size_t kMaxQueuedSamples = 200000;  // about 15 min at 200 Hz undrained
+
+// This hand watches the IMU link itself (imuTimeoutS, serial_hand.h), so its safety layer does not.
+SafetyConfig withoutImuWatchdog(SafetyConfig c) {
+  c.requireImu = false;
+  return c;
+}
 
 SerialHandOptions checked(SerialHandOptions o) {
   if (!o.transportFactory) o.transportFactory = makeTransport;
@@ -39,6 +48,18 @@ std::optional<std::string> validate(const SerialHandOptions& o) {
   if (!(o.imuTimeoutS > 0.0 && o.imuTimeoutS < 10.0)) return "IMU timeout must be in (0, 10) s";
   if (!(o.servoTimeoutS > 0.0 && o.servoTimeoutS < 10.0))
     return "servo timeout must be in (0, 10) s";
+  if (!(o.busWatchdogS == 0.0 || (o.busWatchdogS >= 0.02 && o.busWatchdogS <= 2.54))) {
+    return "the servos' bus watchdog must be 0 (off) or 0.02..2.54 s, got " +
+           std::to_string(o.busWatchdogS) + " s";
+  }
+  if (o.busWatchdogS > 0.0 && o.servoTimeoutS <= o.busWatchdogS) {
+    return "the servo timeout (" + std::to_string(o.servoTimeoutS) +
+           " s) must be longer than the servos' bus watchdog (" + std::to_string(o.busWatchdogS) +
+           " s), so that a link is called lost only once the servos have stopped by themselves";
+  }
+  if (o.realtimePriority < 0 || o.realtimePriority > 99) {
+    return "real-time priority must be 0 (off) or 1..99, got " + std::to_string(o.realtimePriority);
+  }
   if (!(o.reconnectIntervalS > 0.0 && o.reconnectIntervalS < 60.0)) {
     return "reconnect interval must be in (0, 60) s";
   }
@@ -49,7 +70,9 @@ SerialHand::SerialHand(SerialHandOptions options)
     : options_(checked(std::move(options))),
       servo_(std::make_unique<SerialServoLink>(options_)),
       imu_(std::make_unique<SerialImuLink>(options_)),
-      safety_(options_.safety) {}
+      safety_(withoutImuWatchdog(options_.safety)),
+      queue_(kMaxQueuedSamples),
+      roundTripsMs_(kRoundTripWindow, 0.0) {}
 
 SerialHand::~SerialHand() { disconnect(); }
 
@@ -83,7 +106,7 @@ std::string SerialHand::connect() {
   {
     std::lock_guard lock(mutex_);
     const double now = timeS();
-    safety_ = SafetyLimits(options_.safety);
+    safety_ = SafetyLimits(withoutImuWatchdog(options_.safety));
     safety_.reset(now, present.value);
     // Hold where the fingertips are until told otherwise, clamped into the travel.
     targets_.setFixed(
@@ -98,8 +121,9 @@ std::string SerialHand::connect() {
     status_.servoLink = LinkState::kUp;
     status_.imuLink = LinkState::kConnecting;
     queue_.clear();
-    recentSampleS_.clear();
-    lastSampleS_ = -1.0;
+    sampleRate_.reset();
+    roundTripNext_ = 0;
+    roundTripCount_ = 0;
     connected_ = true;
   }
   stop_ = false;
@@ -174,31 +198,59 @@ HandStatus SerialHand::status() const {
   std::lock_guard lock(mutex_);
   HandStatus s = status_;
   const double now = timeS();
-  s.torqueOn = servoTorqueOn_ && status_.servoLink == LinkState::kUp;
+  // A link in doubt (kConnecting: a late or missing reply) still has the torque on: the servos hold
+  // it until they are told otherwise or their own bus watchdog stops them.
+  const bool linkAlive =
+      status_.servoLink == LinkState::kUp || status_.servoLink == LinkState::kConnecting;
+  s.torqueOn = servoTorqueOn_ && linkAlive;
   s.emergencyStopped = safety_.emergencyStopped();
-  s.sampleRateHz = 0.0;
-  for (double t : recentSampleS_) {
-    if (t > now - 1.0) s.sampleRateHz += 1.0;
+  s.sampleRateHz = sampleRate_.rateHz(now);
+  s.lastSampleAgeS = sampleRate_.ageS(now);
+  s.droppedFrames += queue_.dropped();
+  if (!s.torqueOn) {
+    s.torqueOffCause = safety_.torqueOffCause();
+    // The safety layer allows it, the servos have not confirmed it (yet).
+    if (s.torqueOffCause.empty()) s.torqueOffCause = "waiting for the servos to confirm the torque";
   }
-  s.lastSampleAgeS = lastSampleS_ < 0 ? now : now - lastSampleS_;
   if (s.message.empty()) s.message = safety_.message();
   return s;
 }
 
-std::size_t SerialHand::takeSamples(std::vector<Sample>& out) {
-  std::lock_guard lock(mutex_);
-  const std::size_t n = queue_.size();
-  out.insert(out.end(), std::make_move_iterator(queue_.begin()),
-             std::make_move_iterator(queue_.end()));
-  queue_.clear();
-  return n;
+std::size_t SerialHand::takeSamples(std::vector<Sample>& out) { return queue_.takeAll(out); }
+
+SerialHand::RoundTrips SerialHand::servoRoundTrips() const {
+  std::vector<double> ms;
+  RoundTrips r;
+  {
+    std::lock_guard lock(mutex_);
+    r.count = roundTripCount_;
+    const auto n = static_cast<std::size_t>(std::min<long>(roundTripCount_, kRoundTripWindow));
+    ms.assign(roundTripsMs_.begin(), roundTripsMs_.begin() + static_cast<std::ptrdiff_t>(n));
+  }
+  if (ms.empty()) return r;
+  std::sort(ms.begin(), ms.end());
+  const auto at = [&](double q) {
+    return ms[static_cast<std::size_t>(std::lround(q * static_cast<double>(ms.size() - 1)))];
+  };
+  r.p50Ms = at(0.5);
+  r.p99Ms = at(0.99);
+  r.maxMs = ms.back();
+  return r;
 }
 
-// mutex_ held.
-void SerialHand::noteLoss(LinkState& state, const std::string& message, double nowS) {
+// mutex_ held. The ring was allocated at construction: the servo thread allocates nothing here.
+void SerialHand::noteRoundTrip(double ms) {
+  roundTripsMs_[roundTripNext_] = ms;
+  roundTripNext_ = (roundTripNext_ + 1) % roundTripsMs_.size();
+  ++roundTripCount_;
+}
+
+// mutex_ held. message names the link and the silence; it becomes the torque-off cause too. An IMU
+// loss leaves the torque alone when the safety config does not require the IMU.
+void SerialHand::noteLoss(LinkState& state, const std::string& message) {
   state = LinkState::kLost;
   status_.message = message;
-  safety_.setTorque(false, nowS);
+  if (&state == &status_.servoLink || options_.safety.requireImu) safety_.fault(message);
   wake_.notify_all();  // a torque request waiting for the servos gives up
 }
 

@@ -15,6 +15,17 @@
 // HandStatus with a message, closes it and retries opening every reconnectIntervalS; a link that
 // comes back is kUp again. Losing either link latches the torque off (the servo link: because the
 // hand no longer knows what the servos do); the operator turns it back on with setTorque(true).
+// HandStatus::torqueOffCause names the watchdog or fault and the silence it measured.
+//
+// Late replies are not lost links. Pseudo-terminals and USB serial adapters pass bytes through the
+// kernel's tty work queue, which disk writeback can hold up for tens of milliseconds; a servo
+// exchange that fails puts the link in doubt (kConnecting) with the torque still on. What makes
+// that safe is the servos' own Bus Watchdog (busWatchdogS, armed at every connect): a servo that
+// hears nothing from the host for that long stops by itself. So a reply that comes back after a
+// silence tells the two cases apart: the servos' watchdog did not fire (the host's instructions
+// kept arriving, only late: carry on) or it fired (the servos stopped: the torque is cut and the
+// cause says so). The servo thread checks the register after every doubtful spell and once a
+// second. Nothing on either thread touches the disk or logs.
 //
 // Files: this class's lifecycle, commands and status in serial_hand.cpp, its two threads in
 // serial_hand_servo_loop.cpp and serial_hand_imu_loop.cpp, the links they drive in
@@ -24,7 +35,6 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
-#include <deque>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -34,7 +44,9 @@
 #include "device/hand/hand.h"
 #include "device/hand/hand_factory.h"
 #include "device/hand/hand_targets.h"
+#include "device/hand/rate_meter.h"
 #include "device/hand/safety_limits.h"
+#include "device/hand/sample_queue.h"
 #include "device/transport/transport.h"
 
 namespace ballcloth::device {
@@ -47,11 +59,28 @@ struct SerialHandOptions {
   SafetyConfig safety;
   dxl::FingertipCalibration calibration;
   double servoRateHz = 100.0;
-  // Silence that counts as a lost link; both stay under the 200 ms. The IMU gets more
-  // slack: a Bluetooth SPP link delivers in bursts, a servo answers within a millisecond.
-  double imuTimeoutS = 0.15;
-  double servoTimeoutS = 0.1;
+  // Silence that counts as a lost link.
+  //
+  // Both are long enough to ride out a busy disk: with two fsync'ing dd writers and a tar -czf
+  // beside a run, pseudo-terminal replies and IMU frames were measured arriving up to 0.9 s late
+  // (p99 60 ms) though nothing was lost. A late link is not a dead one, and a hand that cuts the
+  // torque whenever the PC copies files cannot run an experiment.
+  //
+  // IMU: no valid frame for this long is a lost link, and (with SafetyConfig::requireImu) the torque
+  // goes off. This hand watches the IMU here rather than in the safety layer's 200 ms watchdog,
+  // which would trip on every late burst; the samples are dated on arrival either way.
+  double imuTimeoutS = 1.0;
+  // The servos' Bus Watchdog (XM430 address 98, a multiple of 20 ms up to 2.54 s; 0 leaves it off):
+  // they stop by themselves when no instruction reaches them for this long. It is what keeps the
+  // bench safe while the host waits out a late reply.
+  double busWatchdogS = 1.0;
+  // No valid servo reply for this long is a lost link. Longer than busWatchdogS: by then the servos
+  // have stopped on their own, so the host can afford to wait out a late reply.
+  double servoTimeoutS = 1.5;
   double reconnectIntervalS = 0.1;
+  // SCHED_FIFO priority the servo and IMU threads ask for (thread_priority.h), best effort; 0 leaves
+  // them ordinary threads.
+  int realtimePriority = 10;
   bool torqueOnConnect = true;
   // Makes the transport for a port path; makeTransport() (pty or libserialport) by default. Tests
   // substitute fakes.
@@ -90,16 +119,34 @@ class SerialHand : public Hand {
   double timeS() const;
   // The IMU baud in use (auto-detected when SerialHandPorts::imuBaud is 0).
   int imuBaud() const { return imuBaud_.load(); }
+  // Round trips of the servo loop's SYNC READ (request sent -> both statuses in), over the last
+  // kRoundTripWindow exchanges; failed exchanges count with the time they took.
+  struct RoundTrips {
+    long count = 0;
+    double p50Ms = 0.0;
+    double p99Ms = 0.0;
+    double maxMs = 0.0;
+  };
+  static constexpr std::size_t kRoundTripWindow = 16384;
+  RoundTrips servoRoundTrips() const;
 
  private:
   // "servo bus on /dev/ttyUSB0: <detail>".
   static std::string portMessage(const char* what, const std::string& path,
                                  const std::string& detail);
+  // "servo bus on P" / "IMU on P".
+  std::string servoPortName() const { return "servo bus on " + options_.ports.servoPort; }
+  std::string imuPortName() const { return "IMU on " + options_.ports.imuPort; }
+  // What status().message says while a link is in doubt: silent, not yet lost, torque on.
+  static std::string doubtMessage(const std::string& portName) {
+    return portName + ": replies late; the torque stays on unless the silence lasts";
+  }
   void servoLoop();
   void imuLoop();
   void servoTick(double nowS);
-  void noteLoss(LinkState& state, const std::string& message, double nowS);
-  double sampleIntervalS() const;
+  void checkBusWatchdog(double spellS);
+  void noteLoss(LinkState& state, const std::string& message);
+  void noteRoundTrip(double ms);
 
   SerialHandOptions options_;
   std::chrono::steady_clock::time_point epoch_;
@@ -120,10 +167,12 @@ class SerialHand : public Hand {
   bool servoTorqueOn_ = false;  // what the servos were last told (and acknowledged)
   bool torqueRequestPending_ = false;
   HandStatus status_;
-  std::deque<Sample> queue_;
-  std::deque<double> recentSampleS_;
-  double lastSampleS_ = -1.0;
+  SampleQueue queue_;
+  RateMeter sampleRate_;
   bool connected_ = false;
+  std::vector<double> roundTripsMs_;  // a ring of kRoundTripWindow, preallocated at construction
+  std::size_t roundTripNext_ = 0;
+  long roundTripCount_ = 0;
 };
 
 }  // namespace ballcloth::device

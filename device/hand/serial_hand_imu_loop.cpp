@@ -9,25 +9,21 @@
 #include <vector>
 
 #include "device/hand/serial_hand.h"
+#include "device/hand/thread_priority.h"
 #include "device/hand/serial_imu_link.h"
 
 namespace ballcloth::device {
 namespace {
 
-constexpr std::size_t kMaxQueuedSamples = 200000;  // about 15 min at 200 Hz undrained
 constexpr auto kImuReadTimeout = std::chrono::milliseconds(5);
 constexpr double kMinSampleSpacingS = 1e-4;
+// Silence after which the link shows as in doubt (kConnecting), well before it counts as lost.
+constexpr double kImuDoubtS = 0.15;
 
 }  // namespace
 
-// The IMU's output interval, measured over the last second's sets (not their count, so that it is
-// right from the second set on); 0 while unknown. mutex_ held.
-double SerialHand::sampleIntervalS() const {
-  const std::size_t n = recentSampleS_.size();
-  return n >= 2 ? (recentSampleS_.back() - recentSampleS_.front()) / double(n - 1) : 0.0;
-}
-
 void SerialHand::imuLoop() {
+  raiseToRealtimePriority(options_.realtimePriority);  // best effort: see thread_priority.h
   std::array<std::uint8_t, 512> buf{};
   std::vector<wit::Frame> frames;
   std::vector<ImuFrameSet> sets;
@@ -56,7 +52,7 @@ void SerialHand::imuLoop() {
       const std::string why = imu_->transport().lastError().message;
       imu_->close();
       std::lock_guard lock(mutex_);
-      noteLoss(status_.imuLink, portMessage("IMU", options_.ports.imuPort, why), t);
+      noteLoss(status_.imuLink, portMessage("IMU", options_.ports.imuPort, why));
       continue;
     }
     frames.clear();
@@ -67,12 +63,13 @@ void SerialHand::imuLoop() {
     }
     if (!frames.empty()) lastFrameS = t;
     std::lock_guard lock(mutex_);
-    const double interval = sampleIntervalS();
+    // The IMU's output interval over the last second's sets; 0 while unknown.
+    const double interval = sampleRate_.intervalS();
     for (std::size_t k = 0; k < sets.size(); ++k) {
       // Sets that arrive together (the reader was late) were sent an interval apart: date them so,
       // and never at or before the previous sample, so time stays strictly increasing.
-      const double tS =
-          std::max(t - double(sets.size() - 1 - k) * interval, lastSampleS_ + kMinSampleSpacingS);
+      const double tS = std::max(t - double(sets.size() - 1 - k) * interval,
+                                 sampleRate_.lastS() + kMinSampleSpacingS);
       Sample s;
       s.tS = tS;
       s.zCmdMm = lastCmdMm_;
@@ -81,22 +78,27 @@ void SerialHand::imuLoop() {
       s.accG = sets[k].accG;
       s.anglesDeg = sets[k].anglesDeg;
       s.hasImu = true;
-      if (queue_.size() < kMaxQueuedSamples) queue_.push_back(s);
+      queue_.push(s);
       safety_.noteImuSample(t);
-      lastSampleS_ = tS;
-      recentSampleS_.push_back(tS);
-      while (!recentSampleS_.empty() && recentSampleS_.front() < tS - 1.0)
-        recentSampleS_.pop_front();
-      if (status_.imuLink != LinkState::kUp) status_.imuLink = LinkState::kUp;
+      sampleRate_.note(tS);
+      if (status_.imuLink != LinkState::kUp) {
+        status_.imuLink = LinkState::kUp;
+        if (status_.message == doubtMessage(imuPortName())) status_.message.clear();
+      }
     }
     status_.droppedFrames = imu_->dropped();
     // A sensor that sends frames in bursts at a low rate gets 2.5 periods before it counts as lost.
     const double timeout = std::max(options_.imuTimeoutS, 2.5 * interval);
+    if (t - lastFrameS > kImuDoubtS && status_.imuLink == LinkState::kUp) {
+      // In doubt, torque on: frames held up in the kernel arrive late but whole.
+      status_.imuLink = LinkState::kConnecting;
+      status_.message = doubtMessage(imuPortName());
+    }
     if (t - lastFrameS > timeout && status_.imuLink != LinkState::kLost) {
       noteLoss(status_.imuLink,
                portMessage("IMU", options_.ports.imuPort,
-                           "no frames for " + std::to_string(int((t - lastFrameS) * 1000)) + " ms"),
-               t);
+                           "no frames for " + std::to_string(int((t - lastFrameS) * 1000)) +
+                               " ms (limit " + std::to_string(int(timeout * 1000)) + " ms)"));
       imu_->close();
     }
   }

@@ -1,16 +1,28 @@
 // SerialHand's servo thread (serial_hand.h): the control loop at servoRateHz and the link watch.
+#include <algorithm>
 #include <chrono>
+#include <string>
 
 #include "device/hand/serial_hand.h"
+#include "device/hand/thread_priority.h"
 #include "device/hand/serial_servo_link.h"
 
 namespace ballcloth::device {
 
+namespace {
+constexpr double kBusWatchdogCheckIntervalS = 1.0;
+
+std::string milliseconds(double s) { return std::to_string(static_cast<long>(s * 1000.0)) + " ms"; }
+}  // namespace
+
 void SerialHand::servoLoop() {
+  raiseToRealtimePriority(options_.realtimePriority);  // best effort: see thread_priority.h
   const auto period = std::chrono::duration<double>(1.0 / options_.servoRateHz);
   auto next = std::chrono::steady_clock::now();
   double nextAttemptS = 0.0;
   double lastGoodS = timeS();
+  double nextWatchdogCheckS = lastGoodS + kBusWatchdogCheckIntervalS;
+  double doubtSinceS = -1.0;  // start of the current spell without a good reply, or < 0
   while (!stop_) {
     const double now = timeS();
     if (!servo_->isOpen()) {
@@ -25,23 +37,44 @@ void SerialHand::servoLoop() {
           servoTorqueOn_ = false;
           safety_.reset(now, lastPresentMm_);
           lastGoodS = now;
+          doubtSinceS = -1.0;
         }
       }
     } else {
       servoTick(now);
       const double after = timeS();  // a failing tick takes the bus timeouts
-      std::lock_guard lock(mutex_);
-      if (status_.servoLink == LinkState::kUp) {
-        lastGoodS = after;
-      } else if (status_.servoLink == LinkState::kConnecting &&
-                 after - lastGoodS > options_.servoTimeoutS) {
-        noteLoss(
-            status_.servoLink,
-            portMessage("servo bus", options_.ports.servoPort,
-                        "no reply for " + std::to_string(int((after - lastGoodS) * 1000)) + " ms"),
-            after);
-        servoTorqueOn_ = false;
-        servo_->close();
+      double spellS = -1.0;          // a doubtful spell that just ended, s
+      {
+        std::lock_guard lock(mutex_);
+        if (status_.servoLink == LinkState::kUp) {
+          if (doubtSinceS >= 0.0) {
+            spellS = after - lastGoodS;
+            if (status_.message == doubtMessage(servoPortName())) status_.message.clear();
+          }
+          doubtSinceS = -1.0;
+          lastGoodS = after;
+        } else if (status_.servoLink == LinkState::kConnecting) {
+          if (doubtSinceS < 0.0) {
+            doubtSinceS = now;
+            // Said at once, so a person sees the silence long before it could count as a loss.
+            status_.message = doubtMessage(servoPortName());
+          }
+          if (after - lastGoodS > options_.servoTimeoutS) {
+            noteLoss(status_.servoLink,
+                     portMessage("servo bus", options_.ports.servoPort,
+                                 "no reply for " + milliseconds(after - lastGoodS) + " (limit " +
+                                     milliseconds(options_.servoTimeoutS) + ")"));
+            servoTorqueOn_ = false;
+            servo_->close();
+          }
+        }
+      }
+      // After a spell of late or missing replies, and once a second anyway: did the servos' own
+      // watchdog stop them meanwhile?
+      if (servo_->isOpen() && options_.busWatchdogS > 0.0 &&
+          (spellS >= 0.0 || after >= nextWatchdogCheckS)) {
+        checkBusWatchdog(std::max(spellS, 0.0));
+        nextWatchdogCheckS = after + kBusWatchdogCheckIntervalS;
       }
     }
     next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
@@ -51,6 +84,31 @@ void SerialHand::servoLoop() {
     if (std::chrono::steady_clock::now() > next + std::chrono::seconds(1))
       next = std::chrono::steady_clock::now();
   }
+}
+
+// A fired Bus Watchdog means the servos stopped by themselves: a real fault (no instruction
+// reached them for busWatchdogS), so the torque goes off, latched, naming it; the watchdog is
+// cleared and armed again so that the operator's setTorque(true) can drive them. A failed check
+// counts as a doubtful exchange like any other.
+void SerialHand::checkBusWatchdog(double spellS) {
+  const auto fired = servo_->busWatchdogFired();
+  if (!fired.ok()) {
+    std::lock_guard lock(mutex_);
+    if (status_.servoLink == LinkState::kUp) status_.servoLink = LinkState::kConnecting;
+    return;
+  }
+  if (!fired.value) return;
+  servo_->servos().setTorque(false);
+  const dxl::BusStatus rearmed = servo_->armBusWatchdog();
+  std::string cause = "servo bus watchdog: no instruction reached the servos for more than " +
+                      milliseconds(servo_->busWatchdogUnits() * 0.02) + " and they stopped";
+  if (spellS > 0.0) cause += " (the host saw no reply for " + milliseconds(spellS) + ")";
+  if (!rearmed.ok()) cause += "; re-arming it failed: " + rearmed.message;
+  std::lock_guard lock(mutex_);
+  servoTorqueOn_ = false;
+  safety_.fault(cause);
+  status_.message = cause;
+  wake_.notify_all();
 }
 
 // One control step. A failed exchange moves the link from kUp to kConnecting ("in doubt");
@@ -78,8 +136,7 @@ void SerialHand::servoTick(double nowS) {
   auto fail = [&](const dxl::BusStatus& s) {
     std::lock_guard lock(mutex_);
     if (s.error == dxl::BusError::kTransport) {
-      noteLoss(status_.servoLink, portMessage("servo bus", options_.ports.servoPort, s.message),
-               nowS);
+      noteLoss(status_.servoLink, portMessage("servo bus", options_.ports.servoPort, s.message));
       servoTorqueOn_ = false;
       servo_->close();
     } else if (status_.servoLink == LinkState::kUp) {
@@ -100,7 +157,13 @@ void SerialHand::servoTick(double nowS) {
   if (torqueNow) {
     if (const dxl::BusStatus s = servos.setGoalsMm(cmd); !s.ok()) return fail(s);
   }
+  const double readStartS = timeS();
   const auto present = servos.presentMm();
+  const double roundTripMs = (timeS() - readStartS) * 1000.0;
+  {
+    std::lock_guard lock(mutex_);
+    noteRoundTrip(roundTripMs);
+  }
   if (!present.ok()) return fail(present.status);
   std::lock_guard lock(mutex_);
   lastPresentMm_ = present.value;
@@ -108,7 +171,5 @@ void SerialHand::servoTick(double nowS) {
     status_.servoLink = LinkState::kUp;
   }
 }
-
-// The IMU's output interval, measured over the last second's sets (not their count, so that it is
 
 }  // namespace ballcloth::device

@@ -22,13 +22,22 @@ class SerialServoLink {
   SerialServoLink(const SerialServoLink&) = delete;
   SerialServoLink& operator=(const SerialServoLink&) = delete;
 
-  // Opens the port, pings both servos and writes their position limits to the travel limits
-  // (torque is off after). Returns the error, empty on success; on failure nothing stays open.
+  // Opens the port, pings both servos, writes their position limits to the travel limits and arms
+  // their Bus Watchdog to SerialHandOptions::busWatchdogS (torque is off after). Returns the error,
+  // empty on success; on failure nothing stays open.
   std::string open();
   void close();
   bool isOpen() const { return servos_ != nullptr; }
   // Only while open.
   dxl::FingertipServos& servos() { return *servos_; }
+  // Only while open. Whether either servo's Bus Watchdog has fired (the register reads -1): that
+  // servo heard no instruction for longer than busWatchdogS and stopped by itself.
+  dxl::BusResult<bool> busWatchdogFired();
+  // Only while open. Clears a fired Bus Watchdog and arms it again (0 first, as the e-Manual
+  // requires), then reads it back.
+  dxl::BusStatus armBusWatchdog();
+  // The Bus Watchdog in its 20 ms units, 0 when off.
+  int busWatchdogUnits() const;
 
  private:
   const SerialHandOptions& options_;

@@ -212,6 +212,7 @@ RunSummary RunController::runFor() {
   while (!done()) {
     const bool progressed = !poll().empty() || !buffer_.empty();
     const auto now = Clock::now();
+    if (done()) break;  // poll() ended it; a stall check now would overwrite why
     if (progressed) {
       lastRows = now;
     } else if (std::chrono::duration<double>(now - lastRows).count() > options_.stallTimeoutS) {

@@ -2,10 +2,18 @@
 // the two programs as a user runs them.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/statvfs.h>
+#include <unistd.h>
+
 #include <array>
+#include <atomic>
 #include <cstdio>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "sim_process_support.h"
 
@@ -59,6 +67,79 @@ TEST(CliOnBallclothSim, SaysWhenTheBenchIsNotThere) {
   EXPECT_EQ(run.status, 1) << run.out;
   EXPECT_NE(run.out.find((dir / "servo").string()), std::string::npos) << run.out;
   std::filesystem::remove_all(dir);
+}
+
+// Writes like `dd bs=1M count=200 conv=fsync` in a loop, from two threads, into dir: the disk
+// traffic of a bench PC copying files. Bounded: at most kRounds files of 200 MB per thread, each
+// removed once written, so at most 400 MB are on the disk at a time.
+class DiskWriters {
+ public:
+  static constexpr int kRounds = 4;
+  static constexpr std::size_t kFileMb = 200;
+
+  explicit DiskWriters(std::filesystem::path dir) : dir_(std::move(dir)) {
+    for (int k = 0; k < 2; ++k) threads_.emplace_back([this, k] { write(k); });
+  }
+  ~DiskWriters() {
+    stop_ = true;
+    for (auto& t : threads_) t.join();
+  }
+  long megabytesWritten() const { return written_; }
+
+ private:
+  void write(int k) {
+    const std::vector<char> chunk(1 << 20, 'x');
+    const std::filesystem::path file = dir_ / ("dd" + std::to_string(k));
+    for (int round = 0; round < kRounds && !stop_; ++round) {
+      const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+      if (fd < 0) return;
+      for (std::size_t mb = 0; mb < kFileMb && !stop_; ++mb) {
+        if (::write(fd, chunk.data(), chunk.size()) != static_cast<ssize_t>(chunk.size())) break;
+        ++written_;
+      }
+      ::fsync(fd);
+      ::close(fd);
+      std::filesystem::remove(file);
+    }
+  }
+
+  std::filesystem::path dir_;
+  std::atomic<bool> stop_{false};
+  std::atomic<long> written_{0};
+  std::vector<std::thread> threads_;
+};
+
+// A busy disk beside a run must not stop it: pseudo-terminal bytes wait in the kernel's tty work
+// queue behind the writeback, so replies come late, but they come. Before the serial hand told a
+// late reply from a dead link, this run failed within seconds ("torque went off during the run").
+TEST(CliOnBallclothSim, ASpinSurvivesABusyDisk) {
+  const auto scratch = ballcloth::testing::makeTempDir("busy_disk");
+  struct statvfs fs {};
+  ASSERT_EQ(statvfs(scratch.c_str(), &fs), 0);
+  if (static_cast<double>(fs.f_bavail) * static_cast<double>(fs.f_frsize) < 2e9) {
+    std::filesystem::remove_all(scratch);
+    GTEST_SKIP() << "less than 2 GB free beside " << scratch << ": not filling the disk";
+  }
+  ballcloth::testing::SimProcess sim({"--imu-rate-hz", "200"});
+  ASSERT_TRUE(sim.start()) << sim.error();
+  Output run;
+  long writtenMb = 0;
+  {
+    DiskWriters writers(scratch);
+    run = runCli("run --servo-port " + sim.servoLink() + " --imu-port " + sim.imuLink() +
+                 " --spin-deg-s 10 --f 0.5 --seconds 20 --record-dir " + scratch.string() +
+                 " --json");
+    writtenMb = writers.megabytesWritten();
+  }
+  RecordProperty("disk_written_mb", std::to_string(writtenMb));
+  EXPECT_GT(writtenMb, 200) << "the disk was busy during the run";
+  ASSERT_EQ(run.status, 0) << run.out;
+  const auto live = nlohmann::json::parse(run.out);
+  EXPECT_NEAR(live.at("samples").get<double>(), 4000, 100) << "20 s at 200 Hz";
+  const auto info =
+      nlohmann::json::parse(std::ifstream(live.at("session").get<std::string>() + "/session.json"));
+  EXPECT_FALSE(info.at("summary").contains("error")) << info.dump();
+  std::filesystem::remove_all(scratch);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // the protocol-true emulation, as it would meet the bench.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -211,10 +212,14 @@ TEST_F(SerialHandSimTest, PullingThePlugTurnsTorqueOffAndReportsTheLoss) {
   std::filesystem::remove_all(record);
 }
 
-// A simulator that hangs (SIGSTOP) keeps its ports open: the loss shows only as silence and must
-// still be reported within 200 ms; when it resumes, both links come back by themselves.
+// A simulator that hangs (SIGSTOP) keeps its ports open: the loss shows only as silence. Within
+// 200 ms both links show as in doubt, the torque still on (a busy disk delays replies that long
+// and longer, and they still come); once the silence outlasts the link timeouts (the servos' own
+// bus watchdog has stopped them by then) both are lost, the torque is off and the cause says how
+// long the silence was. When it resumes, both links come back by themselves.
 TEST_F(SerialHandSimTest, ASilentLinkIsDetectedByItsSilence) {
-  SerialHand hand(serialOptions(sim_));
+  const SerialHandOptions options = serialOptions(sim_);
+  SerialHand hand(options);
   ASSERT_EQ(hand.connect(), "");
   ASSERT_TRUE(waitFor([&] { return hand.status().imuLink == LinkState::kUp; }, 1000ms));
   const auto frozen = Clock::now();
@@ -222,21 +227,37 @@ TEST_F(SerialHandSimTest, ASilentLinkIsDetectedByItsSilence) {
   ASSERT_TRUE(waitFor(
       [&] {
         const HandStatus s = hand.status();
-        return s.imuLink == LinkState::kLost && s.servoLink == LinkState::kLost;
+        return s.imuLink != LinkState::kUp && s.servoLink != LinkState::kUp;
       },
       1000ms))
-      << "imu " << int(hand.status().imuLink) << ", servo " << int(hand.status().servoLink) << ": "
+      << "imu " << int(hand.status().imuLink) << ", servo " << int(hand.status().servoLink);
+  const double doubtS = std::chrono::duration<double>(Clock::now() - frozen).count();
+  RecordProperty("silence_noticed_ms", std::to_string(doubtS * 1000));
+  EXPECT_LT(doubtS, 0.2);
+  HandStatus s = hand.status();
+  EXPECT_TRUE(s.torqueOn) << "in doubt is not lost";
+  EXPECT_NE(s.message.find("replies late"), std::string::npos) << s.message;
+  const double lossS = std::max(options.imuTimeoutS, options.servoTimeoutS);
+  ASSERT_TRUE(waitFor(
+      [&] {
+        const HandStatus now = hand.status();
+        return now.imuLink == LinkState::kLost && now.servoLink == LinkState::kLost;
+      },
+      std::chrono::milliseconds(static_cast<int>(lossS * 1000) + 1000)))
       << hand.status().message;
   const double detectedS = std::chrono::duration<double>(Clock::now() - frozen).count();
   RecordProperty("silence_detected_ms", std::to_string(detectedS * 1000));
-  EXPECT_LT(detectedS, 0.2);
-  EXPECT_FALSE(hand.status().torqueOn);
-  EXPECT_NE(hand.status().message.find("no "), std::string::npos) << hand.status().message;
+  EXPECT_GT(detectedS, std::min(options.imuTimeoutS, options.servoTimeoutS));
+  s = hand.status();
+  EXPECT_FALSE(s.torqueOn);
+  EXPECT_NE(s.message.find("no "), std::string::npos) << s.message;
+  // Whichever link went first cut the torque, and the cause says for how long it was silent.
+  EXPECT_NE(s.torqueOffCause.find(" ms (limit "), std::string::npos) << s.torqueOffCause;
   sim_.thaw();
   EXPECT_TRUE(waitFor(
       [&] {
-        const HandStatus s = hand.status();
-        return s.imuLink == LinkState::kUp && s.servoLink == LinkState::kUp;
+        const HandStatus now = hand.status();
+        return now.imuLink == LinkState::kUp && now.servoLink == LinkState::kUp;
       },
       2000ms))
       << hand.status().message;

@@ -267,5 +267,50 @@ TEST(DynamixelBusSim, FollowsThePositionProfile) {
   EXPECT_EQ(bus.servo(2)->presentPositionTicks(), 2048);  // torque off, untouched
 }
 
+// Bus Watchdog (address 98, 20 ms units; e-Manual): with torque on, a servo that hears no
+// instruction for longer stops, reads -1 and refuses goals until the host writes 0.
+TEST(DynamixelBusSim, BusWatchdogStopsAServoThatHearsNothing) {
+  DynamixelBusSim bus(kIds);
+  ASSERT_EQ(writeError(bus, 1, xm430::kAddrBusWatchdog, 10, 1), 0);  // 200 ms
+  ASSERT_EQ(writeError(bus, 1, reg::kProfileVelocity.address, 20, 4), 0);  // ~310 ticks/s
+  ASSERT_EQ(writeError(bus, 1, reg::kTorqueEnable.address, 1, 1), 0);
+  ASSERT_EQ(writeError(bus, 1, reg::kGoalPosition.address, 4000, 4), 0);
+  for (int i = 0; i < 19; ++i) bus.advance(0.01);
+  EXPECT_EQ(readValue(bus, 1, xm430::kAddrBusWatchdog, 1), 10u) << "190 ms: not yet";
+  for (int i = 0; i < 19; ++i) bus.advance(0.01);
+  EXPECT_EQ(readValue(bus, 1, xm430::kAddrBusWatchdog, 1), 10u) << "the READ started it over";
+  for (int i = 0; i < 21; ++i) bus.advance(0.01);
+  EXPECT_EQ(readValue(bus, 1, xm430::kAddrBusWatchdog, 1), 0xFFu) << "210 ms of silence: fired";
+  EXPECT_TRUE(bus.servo(1)->busWatchdogFired());
+  EXPECT_TRUE(bus.servo(1)->torqueOn()) << "it stops; torque stays on";
+  const std::int32_t stoppedAt = bus.servo(1)->presentPositionTicks();
+  EXPECT_LT(stoppedAt, 4000);
+  bus.advance(0.5);
+  EXPECT_EQ(bus.servo(1)->presentPositionTicks(), stoppedAt);
+  EXPECT_EQ(writeError(bus, 1, reg::kGoalPosition.address, 4000, 4),
+            code(dxl::StatusErrorCode::kDataRange));
+  ASSERT_EQ(writeError(bus, 1, xm430::kAddrBusWatchdog, 0, 1), 0);
+  EXPECT_FALSE(bus.servo(1)->busWatchdogFired());
+  EXPECT_EQ(writeError(bus, 1, reg::kGoalPosition.address, 4000, 4), 0);
+  bus.advance(0.05);
+  EXPECT_GT(bus.servo(1)->presentPositionTicks(), stoppedAt) << "cleared: it moves again";
+}
+
+TEST(DynamixelBusSim, BusWatchdogWatchesOnlyWithTorqueOnAndWhenArmed) {
+  DynamixelBusSim bus(kIds);
+  ASSERT_EQ(writeError(bus, 1, xm430::kAddrBusWatchdog, 1, 1), 0);  // 20 ms, torque off
+  ASSERT_EQ(writeError(bus, 2, reg::kTorqueEnable.address, 1, 1), 0);  // torque on, not armed
+  bus.advance(1.0);
+  EXPECT_EQ(readValue(bus, 1, xm430::kAddrBusWatchdog, 1), 1u);
+  EXPECT_EQ(readValue(bus, 2, xm430::kAddrBusWatchdog, 1), 0u);
+  // Any well-formed packet on the line counts, also one for the other servo.
+  ASSERT_EQ(writeError(bus, 1, reg::kTorqueEnable.address, 1, 1), 0);
+  for (int i = 0; i < 10; ++i) {
+    bus.advance(0.015);
+    bus.feed(dxl::pingPacket(2));
+  }
+  EXPECT_FALSE(bus.servo(1)->busWatchdogFired());
+}
+
 }  // namespace
 }  // namespace ballcloth::device
