@@ -206,7 +206,9 @@ int main(int argc, char** argv) {
               percentile(cpuMs, 0.9), percentile(cpuMs, 0.99));
   double load[1] = {0};
   if (getloadavg(load, 1) == 1) std::printf("machine load average (1 min): %.1f\n", load[0]);
-  std::printf("VTK frame ms (gl: render+blit on the UI thread; threaded: changes+render+read-back): p50 %.1f  p90 %.1f  p99 %.1f\n", percentile(renderMs, 0.5),
-              percentile(renderMs, 0.9), percentile(renderMs, 0.99));
+  std::printf("VTK frame ms (gl: render+blit on the UI thread; threaded: changes+render+read-back): "
+              "p50 %.1f  p90 %.1f  p95 %.1f  p99 %.1f\n",
+              percentile(renderMs, 0.5), percentile(renderMs, 0.9), percentile(renderMs, 0.95),
+              percentile(renderMs, 0.99));
   return 0;
 }
