@@ -5,7 +5,7 @@
 #include <array>
 #include <thread>
 
-#include "tests/device/transport/hex_support.h"
+#include "tests/support/hex_support.h"
 
 namespace ballcloth::device {
 namespace {

@@ -5,7 +5,7 @@
 #include "device/dynamixel/control_table.h"
 #include "tests/support/fake_transport.h"
 #include "tests/device/dynamixel/fake_servo_bus_support.h"
-#include "tests/device/transport/hex_support.h"
+#include "tests/support/hex_support.h"
 
 namespace ballcloth::device::dxl {
 namespace {

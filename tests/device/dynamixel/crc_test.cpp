@@ -5,7 +5,7 @@
 #include <random>
 #include <string_view>
 
-#include "tests/device/transport/hex_support.h"
+#include "tests/support/hex_support.h"
 
 namespace ballcloth::device::dxl {
 namespace {

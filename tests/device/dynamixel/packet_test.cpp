@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "device/dynamixel/control_table.h"
-#include "tests/device/transport/hex_support.h"
+#include "tests/support/hex_support.h"
 
 namespace ballcloth::device::dxl {
 namespace {

@@ -12,7 +12,7 @@
 
 #include "device/transport/open_transport.h"
 #include "device/transport/serial_port_transport.h"
-#include "tests/device/transport/hex_support.h"
+#include "tests/support/hex_support.h"
 
 namespace ballcloth::device {
 namespace {

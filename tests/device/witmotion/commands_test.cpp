@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/device/transport/hex_support.h"
+#include "tests/support/hex_support.h"
 
 namespace ballcloth::device::wit {
 namespace {

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "device/witmotion/frame_parser.h"
-#include "tests/device/transport/hex_support.h"
+#include "tests/support/hex_support.h"
 
 namespace ballcloth::device::wit {
 namespace {

@@ -5,7 +5,7 @@
 #include <random>
 
 #include "device/witmotion/frame_encoder.h"
-#include "tests/device/transport/hex_support.h"
+#include "tests/support/hex_support.h"
 
 namespace ballcloth::device::wit {
 namespace {

@@ -1,4 +1,4 @@
-#include "tests/device/transport/hex_support.h"
+#include "tests/support/hex_support.h"
 
 #include <cctype>
 #include <stdexcept>
