@@ -5,7 +5,7 @@ set(CMAKE_AUTOMOC ON)
 file(GLOB_RECURSE BALLCLOTH_WIDGETS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 ballcloth_add_layer(widgets
   SOURCES ${BALLCLOTH_WIDGETS_SOURCES}
-  PUBLIC_DEPS ballcloth::run ballcloth::device ballcloth::model Qt6::Widgets Qt6::OpenGLWidgets
+  PUBLIC_DEPS ballcloth::run ballcloth::device ballcloth::model Qt6::Widgets
               ${VTK_LIBRARIES})
 set_target_properties(ballcloth_widgets PROPERTIES AUTOMOC ON)
 # VTK's object factories (OpenGL2 render window, FreeType text) register through autoinit.

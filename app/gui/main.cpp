@@ -12,7 +12,6 @@
 #include "app/gui/main_window.h"
 #include "app/gui/translation.h"
 #include "ballcloth_version.h"
-#include "widgets/view3d/vtk_host.h"
 
 int main(int argc, char** argv) {
   using namespace ballcloth;
@@ -42,8 +41,6 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  // VTK's OpenGL2 back end needs a 3.2 core context with a depth buffer: set before QApplication.
-  widgets::VtkHost::setDefaultSurfaceFormat();
   QApplication app(argc, argv);
   QApplication::setApplicationName(QStringLiteral("ballcloth"));
   QApplication::setOrganizationName(QStringLiteral("ballcloth"));

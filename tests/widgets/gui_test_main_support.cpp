@@ -1,5 +1,5 @@
-// main() of the widget tests: the OpenGL surface format VTK needs must be the default before the
-// QApplication exists, and every test needs that one application.
+// main() of the widget tests: every test needs the one QApplication. No default OpenGL surface
+// format is set: the 3-D view renders in VTK's own offscreen window, not in a Qt OpenGL context.
 #include <gmock/gmock.h>
 
 #include <QApplication>
@@ -8,7 +8,6 @@
 #include <string>
 
 #include "tests/support/display_wait.h"
-#include "widgets/view3d/vtk_host.h"
 
 int main(int argc, char** argv) {
   std::string why;
@@ -16,7 +15,6 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", why.c_str());
     return 1;
   }
-  ballcloth::widgets::VtkHost::setDefaultSurfaceFormat();
   QApplication app(argc, argv);
   ::testing::InitGoogleMock(&argc, argv);
   return RUN_ALL_TESTS();

@@ -4,12 +4,11 @@
 // input, rotates, the orbits grow, and the window repaints. Prints rates, time percentiles and the
 // longest poll.
 // Not a unit test: run under Xvfb, e.g.
-//   xvfb-run -a -s "-screen 0 1920x1080x24" ballcloth-view-bench [seconds [all|view|plots|gl|gl-view [scale [window.png]]]]
+//   xvfb-run -a -s "-screen 0 1920x1080x24" ballcloth-view-bench [seconds [all|view|plots [scale [window.png]]]]
 // "view" and "plots" hide the other half of the window, to see what each costs. ClothView renders
 // on its own thread (VtkThreadHost), so "UI polls" count the UI thread's loop and "3-D frames" the
-// render thread's. "gl" and "gl-view" host the same ClothScene in a VtkHost instead (QOpenGLWidget:
-// VTK renders inside paintGL on the UI thread and the window is composited through OpenGL), for
-// comparison. scale is the 3-D view's render scale (default 1); window.png saves the last frame.
+// render thread's. scale is the 3-D view's render scale (default 1); window.png saves the last
+// frame.
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QHBoxLayout>
@@ -24,12 +23,10 @@
 #include <vector>
 
 #include "model/equilibrium_solver.h"
-#include "widgets/view3d/cloth_scene.h"
 #include "widgets/view3d/cloth_view.h"
 #include "widgets/plots/orbit_plot.h"
 #include "widgets/plots/plot_sample.h"
 #include "widgets/plots/time_plots.h"
-#include "widgets/view3d/vtk_host.h"
 
 using namespace ballcloth;
 
@@ -52,18 +49,16 @@ double processCpuMs() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  widgets::VtkHost::setDefaultSurfaceFormat();
   QApplication app(argc, argv);
   const double seconds = argc > 1 ? std::atof(argv[1]) : 10.0;
   const std::string mode = argc > 2 ? argv[2] : "all";
   const double scale = argc > 3 ? std::atof(argv[3]) : 1.0;
-  const bool gl = mode == "gl" || mode == "gl-view";
   const bool showView = mode != "plots";
-  const bool showPlots = mode == "all" || mode == "plots" || mode == "gl";
-  if (!(seconds > 0) || (mode != "all" && mode != "view" && mode != "plots" && !gl) ||
+  const bool showPlots = mode == "all" || mode == "plots";
+  if (!(seconds > 0) || (mode != "all" && mode != "view" && mode != "plots") ||
       !(scale >= 0.25 && scale <= 1.0)) {
     std::fprintf(stderr,
-                 "usage: ballcloth-view-bench [seconds > 0 [all|view|plots|gl|gl-view "
+                 "usage: ballcloth-view-bench [seconds > 0 [all|view|plots "
                  "[scale 0.25..1 [window.png]]]]\n");
     return 2;
   }
@@ -90,23 +85,10 @@ int main(int argc, char** argv) {
 
   QWidget window;
   auto* layout = new QHBoxLayout(&window);
-  // Only one host exists: a QOpenGLWidget anywhere in the window, even hidden, would switch the
-  // window to OpenGL compositing and spoil the figures of the threaded view.
-  widgets::ClothView* view = gl ? nullptr : new widgets::ClothView;
-  widgets::VtkHost* glHost = gl ? new widgets::VtkHost : nullptr;
-  widgets::ClothScene glScene;
-  if (gl) {
-    glHost->addRenderer(glScene.renderer());
-    glHost->addRenderer(glScene.overlayRenderer());
-    glScene.setBallRadius(params.R);
-    glScene.setEquilibrium(eqs[0]);
-    glScene.resetCamera();
-    glHost->setRenderScale(scale);
-  } else {
-    view->setBallRadius(params.R);
-    view->setRenderScale(scale);
-  }
-  QWidget* shown = gl ? static_cast<QWidget*>(glHost) : view;
+  auto* view = new widgets::ClothView;
+  view->setBallRadius(params.R);
+  view->setRenderScale(scale);
+  QWidget* shown = view;
   auto* orbit = new widgets::OrbitPlot;
   auto* plots = new widgets::TimePlots;
   auto* right = new QSplitter(Qt::Vertical);
@@ -156,25 +138,17 @@ int main(int argc, char** argv) {
     if (measTrail.size() > keep) measTrail.erase(measTrail.begin(), measTrail.end() - keep);
     const int step = static_cast<int>(std::fmod(now * fHz, 1.0) * kSteps) % kSteps;
     q = Eigen::Quaterniond(Eigen::AngleAxisd(0.02, Eigen::Vector3d(0.2, 0.1, 1).normalized())) * q;
-    if (gl) {
-      glScene.setEquilibrium(eqs[step]);
-      glScene.setBallOrientation(q);
-      glScene.setReferenceOrbit(refTrail);
-      glScene.setMeasuredOrbit(measTrail);
-      glHost->update();
-    } else {
-      view->setEquilibrium(eqs[step]);
-      view->setBallOrientation(q);
-      view->setReferenceOrbit(refTrail);
-      view->setMeasuredOrbit(measTrail);
-    }
+    view->setEquilibrium(eqs[step]);
+    view->setBallOrientation(q);
+    view->setReferenceOrbit(refTrail);
+    view->setMeasuredOrbit(measTrail);
     updateMs.push_back(frame.nsecsElapsed() * 1e-6);
     window.repaint();  // synchronous: the frame is on screen when this returns
     app.processEvents();
     frameMs.push_back(frame.nsecsElapsed() * 1e-6);
     paintMs.push_back(frameMs.back() - updateMs.back());
     cpuMs.push_back(processCpuMs() - cpu0);
-    renderMs.push_back(gl ? glHost->lastFrameMs() : view->lastFrameMs());
+    renderMs.push_back(view->lastFrameMs());
     // The GUI polls the hand every 20 ms; keep handling events until the next poll is due.
     while (frame.nsecsElapsed() < kPollNs) {
       app.processEvents();
@@ -192,11 +166,9 @@ int main(int argc, char** argv) {
               right->isVisible() ? right->height() : 0);
   std::printf("UI polls %zu in %.2f s: %.1f per s; %ld samples fed (%.0f Hz)\n", frameMs.size(),
               total, frameMs.size() / total, samples, samples / total);
-  if (view != nullptr) {
-    std::printf("3-D frames on the render thread: %llu, %.1f fps (capped at %.0f)\n",
-                static_cast<unsigned long long>(view->framesRendered()),
-                view->framesRendered() / total, view->maxFps());
-  }
+  std::printf("3-D frames on the render thread: %llu, %.1f fps (capped at %.0f)\n",
+              static_cast<unsigned long long>(view->framesRendered()),
+              view->framesRendered() / total, view->maxFps());
   std::printf("UI work per poll (update + synchronous repaint) ms: p50 %.1f  p90 %.1f  p99 %.1f  max %.1f\n", percentile(frameMs, 0.5),
               percentile(frameMs, 0.9), percentile(frameMs, 0.99), percentile(frameMs, 1.0));
   std::printf("  of which data+scene update ms: p50 %.1f  p90 %.1f; repaint ms: p50 %.1f  p90 %.1f\n",
@@ -206,8 +178,8 @@ int main(int argc, char** argv) {
               percentile(cpuMs, 0.9), percentile(cpuMs, 0.99));
   double load[1] = {0};
   if (getloadavg(load, 1) == 1) std::printf("machine load average (1 min): %.1f\n", load[0]);
-  std::printf("VTK frame ms (gl: render+blit on the UI thread; threaded: changes+render+read-back): "
-              "p50 %.1f  p90 %.1f  p95 %.1f  p99 %.1f\n",
+  std::printf("VTK frame ms (changes+render+read-back, sampled each poll): p50 %.1f  p90 %.1f  "
+              "p95 %.1f  p99 %.1f\n",
               percentile(renderMs, 0.5), percentile(renderMs, 0.9), percentile(renderMs, 0.95),
               percentile(renderMs, 0.99));
   return 0;

@@ -2,7 +2,7 @@
 // shift+left: pan, right or wheel: zoom). The interactor never renders itself: when the style wants
 // a new frame it calls requestFrame, and the host schedules one.
 // Qt events are first copied into PointerInput (pointerInput()), a plain value that can cross to the
-// thread that owns the VTK objects (VtkThreadHost) or be applied at once (VtkHost).
+// thread that owns the VTK objects (VtkThreadHost).
 #pragma once
 
 #include <QPointF>

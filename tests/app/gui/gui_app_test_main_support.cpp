@@ -1,5 +1,5 @@
-// main() of the GUI program's tests: the surface format VTK needs before the one QApplication, and
-// an isolated settings and data location so no test reads or writes the user's.
+// main() of the GUI program's tests: the one QApplication, and an isolated settings and data
+// location so no test reads or writes the user's.
 #include <gmock/gmock.h>
 
 #include <QApplication>
@@ -9,7 +9,6 @@
 #include <QStandardPaths>
 
 #include "tests/support/display_wait.h"
-#include "widgets/view3d/vtk_host.h"
 
 int main(int argc, char** argv) {
   std::string why;
@@ -18,7 +17,6 @@ int main(int argc, char** argv) {
     return 1;
   }
   QStandardPaths::setTestModeEnabled(true);
-  ballcloth::widgets::VtkHost::setDefaultSurfaceFormat();
   QApplication app(argc, argv);
   ::testing::InitGoogleMock(&argc, argv);
   return RUN_ALL_TESTS();
