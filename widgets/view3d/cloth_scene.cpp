@@ -1,5 +1,7 @@
 #include "widgets/view3d/cloth_scene.h"
 
+#include "widgets/view3d/cloth_surface.h"
+
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
@@ -21,32 +23,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace ballcloth::widgets {
 
 namespace {
 
-constexpr double kFingertipRadiusMm = 4.0;
 constexpr double kFingerLengthMm = 45.0;
-// The cloth is drawn this far outside the ball so the two surfaces do not z-fight.
-constexpr double kClothClearance = 1.012;
-
-// Points at equal arc-length spacing along a polyline (n >= 2).
-std::vector<Eigen::Vector3d> resample(const std::vector<Eigen::Vector3d>& c, int n) {
-  std::vector<double> s(c.size(), 0.0);
-  for (std::size_t i = 1; i < c.size(); ++i) s[i] = s[i - 1] + (c[i] - c[i - 1]).norm();
-  std::vector<Eigen::Vector3d> out;
-  out.reserve(n);
-  std::size_t seg = 1;
-  for (int k = 0; k < n; ++k) {
-    const double target = s.back() * k / (n - 1);
-    while (seg + 1 < c.size() && s[seg] < target) ++seg;
-    const double len = s[seg] - s[seg - 1];
-    const double f = len > 0 ? std::clamp((target - s[seg - 1]) / len, 0.0, 1.0) : 0.0;
-    out.push_back(c[seg - 1] + f * (c[seg] - c[seg - 1]));
-  }
-  return out;
-}
+// The camera of each preset before there is a shape to frame.
+constexpr double kNoShapeDistanceMm = 400.0;
 
 vtkSmartPointer<vtkActor> makeActor(vtkPolyData* poly, const double rgb[3]) {
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
@@ -124,49 +109,6 @@ vtkSmartPointer<vtkPolyData> markedBall(double radiusMm) {
 
 }  // namespace
 
-vtkSmartPointer<vtkPolyData> buildClothSurface(const model::Equilibrium& eq, double radiusMm,
-                                               int samplesAlong, int samplesAcross) {
-  auto poly = vtkSmartPointer<vtkPolyData>::New();
-  if (!eq.ok() || samplesAlong < 2 || samplesAcross < 2) return poly;
-  for (const auto& c : eq.curves) {
-    if (c.size() < 2) return poly;
-  }
-  std::array<std::vector<Eigen::Vector3d>, 3> curves;
-  for (int i = 0; i < 3; ++i) curves[i] = resample(eq.curves[i], samplesAlong);
-
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  auto tris = vtkSmartPointer<vtkCellArray>::New();
-  const double rMin = radiusMm * kClothClearance;
-  for (int i = 0; i < 3; ++i) {
-    const auto& ci = curves[i];
-    const auto& cj = curves[(i + 1) % 3];
-    const vtkIdType base = points->GetNumberOfPoints();
-    for (int a = 0; a < samplesAlong; ++a) {
-      for (int b = 0; b < samplesAcross; ++b) {
-        const double t = static_cast<double>(b) / (samplesAcross - 1);
-        Eigen::Vector3d p = (1 - t) * ci[a] + t * cj[a];
-        const Eigen::Vector3d d = p - eq.xG;
-        if (d.norm() < rMin && d.norm() > 1e-9) p = eq.xG + d.normalized() * rMin;
-        points->InsertNextPoint(p.x(), p.y(), p.z());
-      }
-    }
-    auto id = [&](int a, int b) { return base + a * samplesAcross + b; };
-    for (int a = 0; a + 1 < samplesAlong; ++a) {
-      for (int b = 0; b + 1 < samplesAcross; ++b) {
-        if (a > 0) {  // row 0 is the single lowest point: one triangle per quad there
-          const vtkIdType t0[3] = {id(a, b), id(a + 1, b), id(a, b + 1)};
-          tris->InsertNextCell(3, t0);
-        }
-        const vtkIdType t1[3] = {id(a, b + 1), id(a + 1, b), id(a + 1, b + 1)};
-        tris->InsertNextCell(3, t1);
-      }
-    }
-  }
-  poly->SetPoints(points);
-  poly->SetPolys(tris);
-  return poly;
-}
-
 ClothScene::ClothScene()
     : renderer_(vtkSmartPointer<vtkRenderer>::New()),
       overlay_(vtkSmartPointer<vtkRenderer>::New()),
@@ -200,14 +142,13 @@ ClothScene::ClothScene()
   ball_->GetProperty()->SetSpecularPower(30);
   renderer_->AddActor(ball_);
 
-  const double tipColors[3][3] = {{0.20, 0.80, 0.80}, {0.30, 0.55, 1.00}, {0.75, 0.75, 0.78}};
   const double fingerColor[3] = {0.45, 0.45, 0.50};
   for (int i = 0; i < 3; ++i) {
     auto tip = vtkSmartPointer<vtkSphereSource>::New();
     tip->SetRadius(kFingertipRadiusMm);
     tip->SetThetaResolution(20);
     tip->SetPhiResolution(12);
-    fingertips_[i] = makeActor(tip, tipColors[i]);
+    fingertips_[i] = makeActor(tip, SceneColors::kFingertips[i]);
     renderer_->AddActor(fingertips_[i]);
     auto finger = vtkSmartPointer<vtkLineSource>::New();
     finger->SetPoint1(0, 0, 0);
@@ -253,6 +194,8 @@ ClothScene::~ClothScene() = default;
 vtkRenderer* ClothScene::renderer() const { return renderer_; }
 vtkRenderer* ClothScene::overlayRenderer() const { return overlay_; }
 
+std::vector<vtkRenderer*> ClothScene::renderers() const { return {renderer_, overlay_}; }
+
 void ClothScene::setBallRadius(double radiusMm) {
   if (!(radiusMm > 0) || radiusMm == radiusMm_) return;
   radiusMm_ = radiusMm;
@@ -296,6 +239,7 @@ void ClothScene::setEquilibrium(const model::Equilibrium& eq) {
   }
   updateBallTransform();
   updateOrbits();
+  keepPresetFramed();
 }
 
 void ClothScene::setBallOrientation(const Eigen::Quaterniond& q) {
@@ -348,39 +292,116 @@ void ClothScene::setMessage(const std::string& text) {
 }
 
 void ClothScene::resetCamera(ViewPreset preset) {
-  vtkCamera* cam = renderer_->GetActiveCamera();
-  const Eigen::Vector3d focus = hasShape_ ? Eigen::Vector3d(0, 0, eq_.xG.z() * 0.5)
-                                          : Eigen::Vector3d(0, 0, -20);
-  Eigen::Vector3d dir = Eigen::Vector3d::UnitZ();
+  preset_ = preset;
+  seen_ = {};  // shapes seen under another preset do not widen this one
+  framePreset();
+}
+
+void ClothScene::keepPresetFramed() {
+  if (!preset_) return;
+  const CameraPose now = cameraPose();
+  const double tol = 1e-9 * std::max(1.0, (now.position - now.focalPoint).norm());
+  if ((now.position - framedPose_.position).norm() > tol ||
+      (now.focalPoint - framedPose_.focalPoint).norm() > tol ||
+      (now.viewUp - framedPose_.viewUp).norm() > 1e-9) {
+    preset_.reset();  // moved by the mouse or to a saved pose: the user's camera now
+    return;
+  }
+  if (!hasShape_) return;
+  seeCurrentShape();
+  if (!framedShape_ || viewAspect() != framedAspect_ ||
+      viewFill(framedPose_, seenSpheres(), kViewAngleDeg, framedAspect_) > 1 - kFrameMargin / 2) {
+    framePreset();
+  }
+}
+
+void ClothScene::framePreset() {
+  Eigen::Vector3d towards = Eigen::Vector3d::UnitZ();
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
-  switch (preset) {
+  switch (*preset_) {
     case ViewPreset::kFront: {
       // Steeply above: the ball hangs in the cloth below the fingertips, so a flatter view would
       // show the front panel of the cloth, not the ball.
       const double elev = 62.0 * M_PI / 180.0;
-      dir = Eigen::Vector3d(0.0, -std::cos(elev), std::sin(elev));
+      towards = Eigen::Vector3d(0.0, -std::cos(elev), std::sin(elev));
       break;
     }
     case ViewPreset::kTop:
-      dir = Eigen::Vector3d::UnitZ();
       up = Eigen::Vector3d::UnitY();
       break;
     case ViewPreset::kSide: {
       const double elev = 20.0 * M_PI / 180.0;
-      dir = Eigen::Vector3d(std::cos(elev), 0.0, std::sin(elev));
+      towards = Eigen::Vector3d(std::cos(elev), 0.0, std::sin(elev));
       break;
     }
   }
-  const Eigen::Vector3d pos = focus + 400.0 * dir;
-  cam->SetFocalPoint(focus.x(), focus.y(), focus.z());
-  cam->SetPosition(pos.x(), pos.y(), pos.z());
-  cam->SetViewUp(up.x(), up.y(), up.z());
-  cam->SetViewAngle(30);
+  const double aspect = viewAspect();
+  CameraPose pose;
   if (hasShape_) {
-    renderer_->ResetCamera();
-    cam->Dolly(1.35);
+    seeCurrentShape();
+    FramingView view;
+    view.towardsCamera = towards;
+    view.viewUp = up;
+    view.viewAngleDeg = kViewAngleDeg;
+    view.aspect = aspect;
+    view.margin = kFrameMargin;
+    try {
+      pose = frameSpheres(seenSpheres(), view);
+    } catch (const std::invalid_argument&) {
+      return;  // a shape that is not finite: keep the camera rather than end the render thread
+    }
+  } else {
+    pose.focalPoint = Eigen::Vector3d(0, 0, -20);
+    pose.position = pose.focalPoint + kNoShapeDistanceMm * towards;
+    pose.viewUp = up;
   }
+  vtkCamera* cam = renderer_->GetActiveCamera();
+  cam->SetViewAngle(kViewAngleDeg);
+  cam->SetFocalPoint(pose.focalPoint.data());
+  cam->SetPosition(pose.position.data());
+  cam->SetViewUp(pose.viewUp.data());
+  cam->OrthogonalizeViewUp();
   renderer_->ResetCameraClippingRange();
+  framedPose_ = cameraPose();  // as VTK holds it, so keepPresetFramed() compares like with like
+  framedAspect_ = aspect;
+  framedShape_ = hasShape_;
+}
+
+void ClothScene::seeCurrentShape() {
+  seen_[0].extend(eq_.xG);
+  for (int i = 0; i < 3; ++i) seen_[i + 1].extend(eq_.curves[i].back());
+}
+
+std::vector<ViewSphere> ClothScene::seenSpheres() const {
+  // The corners of each box of centres: the frustum is convex, so framing them frames every
+  // sphere in between. The cloth lies in the convex hull of the ball and the fingertips (it wraps
+  // the ball kClothClearance out and runs straight to the anchors).
+  std::vector<ViewSphere> spheres;
+  for (std::size_t k = 0; k < seen_.size(); ++k) {
+    if (seen_[k].isEmpty()) continue;
+    const double r = k == 0 ? radiusMm_ * kClothClearance : kFingertipRadiusMm;
+    for (int c = 0; c < 8; ++c) {
+      spheres.push_back({seen_[k].corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)), r});
+    }
+  }
+  return spheres;
+}
+
+double ClothScene::viewAspect() const {
+  // The renderer's size in its window; 1 before it has a window (a scene rendered nowhere yet).
+  const int* size = renderer_->GetVTKWindow() != nullptr ? renderer_->GetSize() : nullptr;
+  return size != nullptr && size[0] > 0 && size[1] > 0
+             ? static_cast<double>(size[0]) / size[1]
+             : 1.0;
+}
+
+CameraPose ClothScene::cameraPose() const {
+  vtkCamera* cam = renderer_->GetActiveCamera();
+  CameraPose pose;
+  pose.position = Eigen::Vector3d(cam->GetPosition());
+  pose.focalPoint = Eigen::Vector3d(cam->GetFocalPoint());
+  pose.viewUp = Eigen::Vector3d(cam->GetViewUp());
+  return pose;
 }
 
 Eigen::Vector2d ClothScene::worldToDisplay(const Eigen::Vector3d& xMm) const {

@@ -1,19 +1,23 @@
 // The VTK scene of the bench (docs/model.md sections 1, 2 and 5): the cloth surface through the three
 // model curves, the ball with rotation markings, the fingertips, the lowest point and the reference
 // and measured orbits. Pure VTK: no Qt here, so the scene can be rendered by any render window
-// (the Qt-hosted ClothView, an offscreen window in a bench program).
+// (the threaded ClothView, an offscreen window in a test).
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 #include <vtkSmartPointer.h>
 
 #include "model/equilibrium.h"
+#include "widgets/view3d/camera_framing.h"
+#include "widgets/view3d/camera_pose.h"
+#include "widgets/view3d/render_scene.h"
 
 class vtkActor;
-class vtkCamera;
 class vtkPolyData;
 class vtkRenderer;
 class vtkTextActor;
@@ -30,26 +34,26 @@ struct SceneColors {
   static constexpr double kLowestPoint[3] = {1.0, 1.0, 1.0};
   static constexpr double kBackgroundTop[3] = {0.16, 0.18, 0.22};
   static constexpr double kBackgroundBottom[3] = {0.05, 0.06, 0.08};
+  // Fingertips 1, 2 (the moving ones) and 3.
+  static constexpr double kFingertips[3][3] = {
+      {0.20, 0.80, 0.80}, {0.30, 0.55, 1.00}, {0.75, 0.75, 0.78}};
 };
 
-// Builds the triangulated cloth of an equilibrium. Each model curve i (lowest point -> arc -> anchor
-// i) is resampled by arc length to the same number of points; between neighbouring curves i and j
-// the surface is the ruled fan P(s, t) = (1 - t) C_i(s) + t C_j(s), which reaches the lowest point at
-// s = 0 and the cloth edge between anchors i and j at s = 1. Interpolated points that fall inside
-// the ball are pushed out to its surface, so the cloth wraps the ball instead of cutting through it.
-// Returns an empty polydata when eq is not ok.
-vtkSmartPointer<vtkPolyData> buildClothSurface(const model::Equilibrium& eq, double radiusMm,
-                                               int samplesAlong = 48, int samplesAcross = 16);
-
-class ClothScene {
+class ClothScene : public RenderScene {
  public:
+  static constexpr double kFingertipRadiusMm = 4.0;
+  static constexpr double kViewAngleDeg = 30.0;  // vertical field of view
+  // Free image at each side of a preset framing, as a fraction of the half-width and half-height.
+  static constexpr double kFrameMargin = 0.12;
+
   ClothScene();
-  ~ClothScene();
+  ~ClothScene() override;
   ClothScene(const ClothScene&) = delete;
   ClothScene& operator=(const ClothScene&) = delete;
 
   vtkRenderer* renderer() const;         // the main layer: cloth, ball, fingertips
   vtkRenderer* overlayRenderer() const;  // layer 1, drawn over the ball: orbits, lowest point
+  std::vector<vtkRenderer*> renderers() const override;
 
   void setBallRadius(double radiusMm);
   double ballRadius() const { return radiusMm_; }
@@ -69,11 +73,20 @@ class ClothScene {
   // A line of text over the view (status, "no equilibrium: ..."); empty hides it.
   void setMessage(const std::string& text);
 
-  // Camera presets, each framing the whole hand: kFront looks from the front (the two moving
-  // fingers face -y) and steeply above, kTop straight down (x right, y up, as the XY plot),
-  // kSide from +x and a little above.
+  // Camera presets, each framing the whole hand (the three fingertips, the ball and the cloth,
+  // which lies in their convex hull) with kFrameMargin free at every side, for the view's aspect.
+  // kFront looks from the front (the two moving fingers face -y) and steeply above, kTop straight
+  // down (x right, y up, as the XY plot), kSide from +x and a little above.
   enum class ViewPreset { kFront, kTop, kSide };
   void resetCamera(ViewPreset preset = ViewPreset::kFront);
+  // Keeps a preset framed while nobody has moved the camera since: after the render window's
+  // aspect changed it frames again, and when a shape reaches into the margin it frames every shape
+  // seen since the preset was chosen, so the frame settles after one cycle of a motion instead of
+  // following it. New shapes call it themselves; the host calls it after a resize. Once the camera
+  // has been moved (mouse, a saved pose), it leaves the camera alone until the next preset.
+  void keepPresetFramed();
+  // The camera now, base frame, mm.
+  CameraPose cameraPose() const;
   // Display coordinates (pixels, origin bottom-left) of a base-frame point; needs the renderer in a
   // window of known size.
   Eigen::Vector2d worldToDisplay(const Eigen::Vector3d& xMm) const;
@@ -82,6 +95,10 @@ class ClothScene {
   void updateOrbit(vtkPolyData* poly, const std::vector<Eigen::Vector2d>& pts);
   void updateOrbits();
   void updateBallTransform();
+  void framePreset();
+  void seeCurrentShape();
+  std::vector<ViewSphere> seenSpheres() const;
+  double viewAspect() const;
 
   vtkSmartPointer<vtkRenderer> renderer_;
   vtkSmartPointer<vtkRenderer> overlay_;
@@ -104,6 +121,14 @@ class ClothScene {
   Eigen::Quaterniond orientation_ = Eigen::Quaterniond::Identity();
   std::vector<Eigen::Vector2d> referencePts_;
   std::vector<Eigen::Vector2d> measuredPts_;
+
+  // Preset framing: which preset holds the camera (none once it was moved), the pose it set, for
+  // what aspect and shape, and the ball and fingertip centres seen since it was chosen.
+  std::optional<ViewPreset> preset_;
+  CameraPose framedPose_;
+  double framedAspect_ = 0.0;
+  bool framedShape_ = false;
+  std::array<Eigen::AlignedBox3d, 4> seen_;  // ball, fingertips 1..3
 };
 
 }  // namespace ballcloth::widgets

@@ -1,31 +1,30 @@
 #include "widgets/view3d/cloth_view.h"
 
 #include <QImage>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <optional>
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
-#include "widgets/view3d/cloth_scene.h"
 #include "widgets/common/model_text.h"
+#include "widgets/view3d/cloth_scene.h"
 
 namespace ballcloth::widgets {
 
-ClothView::ClothView(QWidget* parent) : VtkThreadHost(parent), scene_(std::make_unique<ClothScene>()) {
-  addRenderer(scene_->renderer());
-  addRenderer(scene_->overlayRenderer());
+ClothView::ClothView(QWidget* parent)
+    : VtkThreadHost(parent), scene_(adoptScene(std::make_unique<ClothScene>())) {
   setToolTip(tr("Left drag: orbit. Middle or Shift+left drag: pan. Wheel or right drag: zoom."));
 }
 
-ClothView::~ClothView() {
-  // The scene's VTK objects belong to the render thread until it has stopped.
-  stopRendering();
-}
+ClothView::~ClothView() = default;
 
 void ClothView::setBallRadius(double radiusMm) {
-  post([this, radiusMm] { scene_->setBallRadius(radiusMm); }, "radius");
+  post([scene = scene_, radiusMm] { scene->setBallRadius(radiusMm); }, "radius");
 }
 
 void ClothView::setEquilibrium(const model::Equilibrium& eq) {
-  const bool first = !hasShape_ && eq.ok() && !cameraChosen_;
   if (eq.ok()) {
     eq_ = eq;
     hasShape_ = true;
@@ -33,45 +32,44 @@ void ClothView::setEquilibrium(const model::Equilibrium& eq) {
   const std::string message =
       eq.ok() ? std::string()
               : tr("No equilibrium: %1").arg(ModelText::noEquilibrium(eq)).toStdString();
-  // The first solved shape also frames the camera, so it must not be merged away.
+  // The newest change replaces one still waiting. A failed one may replace the good shape it is to
+  // keep, so it carries that shape along (failures are rare; good shapes cost one rebuild).
+  std::optional<model::Equilibrium> lastGood;
+  if (!eq.ok() && hasShape_) lastGood = eq_;
   post(
-      [this, eq, message, first] {
-        scene_->setEquilibrium(eq);
-        scene_->setMessage(message);
-        if (first) scene_->resetCamera();
+      [scene = scene_, eq, lastGood, message] {
+        if (lastGood) scene->setEquilibrium(*lastGood);
+        scene->setEquilibrium(eq);
+        scene->setMessage(message);
       },
-      first ? std::string() : std::string("equilibrium"));
+      "equilibrium");
 }
 
 void ClothView::setBallOrientation(const Eigen::Quaterniond& q) {
-  post([this, q] { scene_->setBallOrientation(q); }, "orientation");
+  post([scene = scene_, q] { scene->setBallOrientation(q); }, "orientation");
 }
 
 void ClothView::setReferenceOrbit(const std::vector<Eigen::Vector2d>& clothPointsMm) {
-  post([this, clothPointsMm] { scene_->setReferenceOrbit(clothPointsMm); }, "reference");
+  post([scene = scene_, clothPointsMm] { scene->setReferenceOrbit(clothPointsMm); }, "reference");
 }
 
 void ClothView::setMeasuredOrbit(const std::vector<Eigen::Vector2d>& clothPointsMm) {
-  post([this, clothPointsMm] { scene_->setMeasuredOrbit(clothPointsMm); }, "measured");
+  post([scene = scene_, clothPointsMm] { scene->setMeasuredOrbit(clothPointsMm); }, "measured");
 }
 
 QPointF ClothView::project(const Eigen::Vector3d& xMm) {
-  Eigen::Vector2d d = Eigen::Vector2d::Zero();
   const double heightPx = renderSize().height();
-  runSync([&] { d = scene_->worldToDisplay(xMm); });
+  const auto d = runSync([scene = scene_, xMm] { return scene->worldToDisplay(xMm); });
+  if (!d) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    return {nan, nan};
+  }
   const qreal px = devicePixelRatioF() * renderScale();
-  return {d.x() / px, (heightPx - d.y()) / px};
+  return {d->x() / px, (heightPx - d->y()) / px};
 }
 
 ClothView::CameraPose ClothView::cameraPose() {
-  CameraPose pose;
-  runSync([&] {
-    vtkCamera* cam = scene_->renderer()->GetActiveCamera();
-    pose.position = Eigen::Vector3d(cam->GetPosition());
-    pose.focalPoint = Eigen::Vector3d(cam->GetFocalPoint());
-    pose.viewUp = Eigen::Vector3d(cam->GetViewUp());
-  });
-  return pose;
+  return runSync([scene = scene_] { return scene->cameraPose(); }).value_or(CameraPose{});
 }
 
 void ClothView::setCameraPose(const CameraPose& pose) {
@@ -79,15 +77,15 @@ void ClothView::setCameraPose(const CameraPose& pose) {
       !pose.focalPoint.allFinite() || !(pose.viewUp.norm() > 0)) {
     return;
   }
-  cameraChosen_ = true;
+  // Moving the camera off the preset's pose also tells the scene to stop framing the preset.
   post(
-      [this, pose] {
-        vtkCamera* cam = scene_->renderer()->GetActiveCamera();
+      [scene = scene_, pose] {
+        vtkCamera* cam = scene->renderer()->GetActiveCamera();
         cam->SetPosition(pose.position.data());
         cam->SetFocalPoint(pose.focalPoint.data());
         cam->SetViewUp(pose.viewUp.data());
         cam->OrthogonalizeViewUp();
-        scene_->renderer()->ResetCameraClippingRange();
+        scene->renderer()->ResetCameraClippingRange();
       },
       "camera");
 }
@@ -95,20 +93,25 @@ void ClothView::setCameraPose(const CameraPose& pose) {
 void ClothView::resetView() { viewFromFront(); }
 
 void ClothView::viewFromFront() {
-  post([this] { scene_->resetCamera(ClothScene::ViewPreset::kFront); }, "camera");
+  post([scene = scene_] { scene->resetCamera(ClothScene::ViewPreset::kFront); }, "camera");
 }
 
 void ClothView::viewFromTop() {
-  post([this] { scene_->resetCamera(ClothScene::ViewPreset::kTop); }, "camera");
+  post([scene = scene_] { scene->resetCamera(ClothScene::ViewPreset::kTop); }, "camera");
 }
 
 void ClothView::viewFromSide() {
-  post([this] { scene_->resetCamera(ClothScene::ViewPreset::kSide); }, "camera");
+  post([scene = scene_] { scene->resetCamera(ClothScene::ViewPreset::kSide); }, "camera");
 }
 
 bool ClothView::saveScreenshot(const QString& path) {
   const QImage image = grabFramebuffer();
   return !image.isNull() && image.save(path, "PNG");
+}
+
+void ClothView::resizeEvent(QResizeEvent* event) {
+  VtkThreadHost::resizeEvent(event);  // posts the new size first
+  post([scene = scene_] { scene->keepPresetFramed(); }, "reframe");
 }
 
 }  // namespace ballcloth::widgets

@@ -2,15 +2,17 @@
 // by a VtkThreadHost on its own thread. It shows whatever it is given: the live hand, the slider
 // model or a replay; it computes no model itself. The setters only hand copies to the render thread
 // (the newest of each kind wins), so they cost the UI thread microseconds at any sample rate.
+// The scene is owned by the host and only named here, so includers get neither VTK nor threads.
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <QPointF>
 #include <QString>
-#include <memory>
 #include <vector>
 
 #include "model/equilibrium.h"
+#include "widgets/view3d/camera_pose.h"
 #include "widgets/view3d/vtk_thread_host.h"
 
 namespace ballcloth::widgets {
@@ -21,6 +23,8 @@ class ClothView : public VtkThreadHost {
   Q_OBJECT
 
  public:
+  using CameraPose = widgets::CameraPose;
+
   explicit ClothView(QWidget* parent = nullptr);
   ~ClothView() override;
 
@@ -40,12 +44,9 @@ class ClothView : public VtkThreadHost {
   const model::Equilibrium& equilibrium() const { return eq_; }
   bool hasEquilibrium() const { return hasShape_; }
 
-  // The camera of the newest frame, base frame, mm; waits for the render thread.
-  struct CameraPose {
-    Eigen::Vector3d position = Eigen::Vector3d::Zero();
-    Eigen::Vector3d focalPoint = Eigen::Vector3d::Zero();
-    Eigen::Vector3d viewUp = Eigen::Vector3d::UnitZ();
-  };
+  // The camera of the newest frame, base frame, mm; waits for the render thread. If that does not
+  // answer (stopped, or stuck past the answer timeout) the result is the default pose, whose
+  // position equals its focal point, which setCameraPose ignores.
   CameraPose cameraPose();
   // Puts the camera there (a saved view), also over the framing of the first shape. A pose that
   // is not finite or has position == focal point is ignored.
@@ -53,6 +54,7 @@ class ClothView : public VtkThreadHost {
 
   // Pixel position in the widget (origin top-left, logical pixels) of a base-frame point, with the
   // camera of the newest frame; waits for the render thread (for tests and overlays, not per frame).
+  // NaN if the render thread does not answer.
   QPointF project(const Eigen::Vector3d& xMm);
 
  public slots:
@@ -64,11 +66,15 @@ class ClothView : public VtkThreadHost {
   // Renders the view and saves it as PNG. Returns false (and leaves no file) when it cannot write.
   bool saveScreenshot(const QString& path);
 
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+
  private:
-  std::unique_ptr<ClothScene> scene_;  // touched only on the render thread after construction
+  // Owned by the host; touched only inside posted functions, which capture this pointer, never
+  // `this`: the host may still run them after the ClothView part is destroyed.
+  ClothScene* const scene_;
   model::Equilibrium eq_;
   bool hasShape_ = false;
-  bool cameraChosen_ = false;  // a saved pose was set: the first shape keeps it
 };
 
 }  // namespace ballcloth::widgets

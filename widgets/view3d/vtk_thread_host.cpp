@@ -4,14 +4,21 @@
 #include <QPainter>
 #include <QWheelEvent>
 #include <algorithm>
-#include <chrono>
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <stdexcept>
 #include <sys/resource.h>
 #include <sys/syscall.h>
+#include <thread>
 #include <unistd.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
 
+#include "widgets/view3d/render_scene.h"
 #include "widgets/view3d/vtk_mouse_bridge.h"
 
 namespace ballcloth::widgets {
@@ -20,8 +27,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// How long grabFramebuffer() and runSync() wait for the render thread before giving up.
-constexpr auto kAnswerTimeout = std::chrono::seconds(10);
 // Scheduling niceness of the render thread, inherited by the rasteriser threads software OpenGL
 // starts from it: the UI thread (nice 0) gets about three times their share of a busy CPU.
 constexpr int kRenderNice = 5;
@@ -31,92 +36,147 @@ void lowerThisThreadsPriority() {
   setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), kRenderNice);
 }
 
+struct Task {
+  std::string key;
+  std::function<void()> fn;
+};
+
 }  // namespace
 
-VtkThreadHost::VtkThreadHost(QWidget* parent) : QWidget(parent) {
+struct VtkThreadHost::Shared {
+  // Render-thread state.
+  vtkSmartPointer<vtkRenderWindow> window;
+  std::unique_ptr<VtkMouseBridge> mouse;
+
+  // Guarded by mutex.
+  mutable std::mutex mutex;
+  std::condition_variable wake;      // the render thread waits for work
+  std::condition_variable rendered;  // grabFramebuffer/runSync wait for progress
+  std::deque<Task> tasks;
+  std::uint64_t postedSeq = 0;    // changes posted so far
+  std::uint64_t renderedSeq = 0;  // changes shown by the newest image
+  bool stopping = false;
+  bool visible = false;     // a hidden view applies changes but renders nothing
+  bool forceFrame = false;  // grabFramebuffer() renders even a hidden view
+  bool stopped = false;
+  double minFrameIntervalS = 1.0 / kDefaultMaxFps;
+  std::chrono::milliseconds answerTimeout = kDefaultAnswerTimeout;
+  QImage image;  // newest frame, render pixels, RGB32
+  QString error;
+
+  std::atomic<double> lastFrameMs{0.0};
+  std::atomic<std::uint64_t> framesRendered{0};
+  std::thread thread;
+};
+
+VtkThreadHost::VtkThreadHost(QWidget* parent) : QWidget(parent), d_(std::make_unique<Shared>()) {
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(160, 120);
   setAttribute(Qt::WA_OpaquePaintEvent);
-  thread_ = std::thread([this] { renderLoop(); });
+  d_->thread = std::thread([this] { renderLoop(); });
 }
 
-VtkThreadHost::~VtkThreadHost() { stopRendering(); }
+VtkThreadHost::~VtkThreadHost() {
+  // The thread first: once it has stopped nothing can run on the scene, which goes next.
+  stopRendering();
+  scene_.reset();
+}
 
 void VtkThreadHost::stopRendering() {
   {
-    std::lock_guard lock(mutex_);
-    stopping_ = true;
+    std::lock_guard lock(d_->mutex);
+    d_->stopping = true;
   }
-  wake_.notify_all();
-  if (thread_.joinable()) thread_.join();
+  d_->wake.notify_all();
+  if (d_->thread.joinable()) d_->thread.join();
+}
+
+void VtkThreadHost::adopt(std::unique_ptr<RenderScene> scene) {
+  if (!scene) throw std::invalid_argument("VtkThreadHost: no scene to adopt");
+  if (scene_) throw std::logic_error("VtkThreadHost: a host renders one scene only");
+  for (vtkRenderer* r : scene->renderers()) {
+    vtkSmartPointer<vtkRenderer> keep(r);
+    post([d = d_.get(), keep] {
+      if (keep->GetLayer() >= d->window->GetNumberOfLayers()) {
+        d->window->SetNumberOfLayers(keep->GetLayer() + 1);
+      }
+      d->window->AddRenderer(keep);
+    });
+  }
+  scene_ = std::move(scene);
 }
 
 void VtkThreadHost::renderLoop() {
+  Shared& d = *d_;
   lowerThisThreadsPriority();
-  window_ = vtkSmartPointer<vtkRenderWindow>::New();
-  window_->SetOffScreenRendering(1);
-  window_->SetMultiSamples(0);
-  window_->SetSize(300, 300);  // until the widget posts its size
+  d.window = vtkSmartPointer<vtkRenderWindow>::New();
+  d.window->SetOffScreenRendering(1);
+  d.window->SetMultiSamples(0);
+  d.window->SetSize(300, 300);  // until the widget posts its size
   // Every posted change ends in a frame, so the interactor's own render requests need no action.
-  mouse_ = std::make_unique<VtkMouseBridge>(window_, [] {});
+  d.mouse = std::make_unique<VtkMouseBridge>(d.window, [] {});
 
   Clock::time_point lastStart = Clock::now() - std::chrono::hours(1);
-  std::unique_lock lock(mutex_);
+  std::unique_lock lock(d.mutex);
   while (true) {
-    wake_.wait(lock, [&] { return stopping_ || !tasks_.empty(); });
-    if (stopping_) break;
+    d.wake.wait(lock, [&] { return d.stopping || !d.tasks.empty(); });
+    if (d.stopping) break;
     // Pace the frames; changes that arrive meanwhile join this frame.
     const auto next =
         lastStart + std::chrono::duration_cast<Clock::duration>(
-                        std::chrono::duration<double>(minFrameIntervalS_));
-    if (wake_.wait_until(lock, next, [&] { return stopping_; })) break;
+                        std::chrono::duration<double>(d.minFrameIntervalS));
+    if (d.wake.wait_until(lock, next, [&] { return d.stopping; })) break;
 
     std::deque<Task> tasks;
-    tasks.swap(tasks_);
-    const std::uint64_t seq = postedSeq_;
-    const bool render = visible_ || forceFrame_;
-    forceFrame_ = false;
+    tasks.swap(d.tasks);
+    const std::uint64_t seq = d.postedSeq;
+    const bool render = d.visible || d.forceFrame;
+    d.forceFrame = false;
     lock.unlock();
 
     lastStart = Clock::now();
     for (Task& t : tasks) t.fn();  // runSync's tasks wake their caller themselves
+    tasks.clear();  // a timed-out runSync's state goes with its task, here, off the lock
     if (!render) {
       lock.lock();
       continue;
     }
     renderFrame();
-    lastFrameMs_ = std::chrono::duration<double, std::milli>(Clock::now() - lastStart).count();
-    ++framesRendered_;
+    d.lastFrameMs = std::chrono::duration<double, std::milli>(Clock::now() - lastStart).count();
+    ++d.framesRendered;
 
     lock.lock();
-    renderedSeq_ = seq;
-    rendered_.notify_all();
+    d.renderedSeq = seq;
+    d.rendered.notify_all();
     // Ask the UI thread to paint the new image; queued, so this never waits for it.
     QMetaObject::invokeMethod(this, [this] { update(); }, Qt::QueuedConnection);
   }
+  // Tasks not run yet are dropped with whatever they hold.
+  std::deque<Task> dropped;
+  dropped.swap(d.tasks);
   lock.unlock();
+  dropped.clear();
 
   // Release every OpenGL resource on the thread whose context holds them.
-  mouse_.reset();
-  window_->Finalize();
-  window_ = nullptr;
+  d.mouse.reset();
+  d.window->Finalize();
+  d.window = nullptr;
   {
-    std::lock_guard done(mutex_);
-    stopped_ = true;
-    tasks_.clear();
+    std::lock_guard done(d.mutex);
+    d.stopped = true;
   }
-  rendered_.notify_all();
+  d.rendered.notify_all();
 }
-
 void VtkThreadHost::renderFrame() {
-  window_->Render();
-  const int* size = window_->GetSize();
+  d_->window->Render();
+  const int* size = d_->window->GetSize();
   const int w = size[0];
   const int h = size[1];
   auto pixels = vtkSmartPointer<vtkUnsignedCharArray>::New();
   QImage image;
   QString error;
-  if (w > 0 && h > 0 && window_->GetRGBACharPixelData(0, 0, w - 1, h - 1, 0, pixels) == VTK_OK &&
+  if (w > 0 && h > 0 &&
+      d_->window->GetRGBACharPixelData(0, 0, w - 1, h - 1, 0, pixels) == VTK_OK &&
       pixels->GetNumberOfValues() == static_cast<vtkIdType>(4) * w * h) {
     // VTK's rows run bottom-up; RGBX ignores the alpha VTK leaves in the background. mirrored()
     // copies out of VTK's buffer; RGB32 is what the raster paint engine draws without converting.
@@ -126,61 +186,53 @@ void VtkThreadHost::renderFrame() {
   } else {
     error = tr("The 3-D view cannot read back its image (no OpenGL?).");
   }
-  std::lock_guard lock(mutex_);
-  if (!image.isNull()) image_ = std::move(image);
-  error_ = error;
+  std::lock_guard lock(d_->mutex);
+  if (!image.isNull()) d_->image = std::move(image);
+  d_->error = error;
 }
 
 void VtkThreadHost::post(std::function<void()> fn, const std::string& key) {
   {
-    std::lock_guard lock(mutex_);
-    if (stopping_) return;
-    ++postedSeq_;
-    auto same = key.empty() ? tasks_.end()
-                            : std::find_if(tasks_.begin(), tasks_.end(),
+    std::lock_guard lock(d_->mutex);
+    if (d_->stopping) return;
+    ++d_->postedSeq;
+    auto same = key.empty() ? d_->tasks.end()
+                            : std::find_if(d_->tasks.begin(), d_->tasks.end(),
                                            [&](const Task& t) { return t.key == key; });
-    if (same != tasks_.end()) {
+    if (same != d_->tasks.end()) {
       same->fn = std::move(fn);
     } else {
-      tasks_.push_back({key, std::move(fn)});
+      d_->tasks.push_back({key, std::move(fn)});
     }
   }
-  wake_.notify_all();
+  d_->wake.notify_all();
 }
 
-void VtkThreadHost::runSync(const std::function<void()>& fn) {
-  // Shared with the task, which may outlive a timed-out wait.
-  struct State {
-    std::function<void()> fn;
-    bool done = false;
-  };
-  auto state = std::make_shared<State>();
-  state->fn = fn;
-  post([this, state] {
-    state->fn();
+bool VtkThreadHost::runAndWait(std::function<void()> task) {
+  // Shared with the posted task, which may run after a timed-out wait has returned.
+  auto done = std::make_shared<bool>(false);  // guarded by the mutex
+  post([d = d_.get(), done, task = std::move(task)] {
+    task();
     {
-      std::lock_guard lock(mutex_);
-      state->done = true;
+      std::lock_guard lock(d->mutex);
+      *done = true;
     }
-    rendered_.notify_all();
+    d->rendered.notify_all();
   });
-  std::unique_lock lock(mutex_);
-  rendered_.wait_for(lock, kAnswerTimeout, [&] { return state->done || stopped_; });
+  std::unique_lock lock(d_->mutex);
+  d_->rendered.wait_for(lock, d_->answerTimeout, [&] { return *done || d_->stopped; });
+  return *done;
 }
 
 void VtkThreadHost::requestFrame() {
   post([] {}, "frame");
 }
 
-void VtkThreadHost::addRenderer(vtkRenderer* renderer) {
-  vtkSmartPointer<vtkRenderer> keep(renderer);
-  post([this, keep] {
-    if (keep->GetLayer() >= window_->GetNumberOfLayers()) {
-      window_->SetNumberOfLayers(keep->GetLayer() + 1);
-    }
-    window_->AddRenderer(keep);
-  });
-}
+double VtkThreadHost::lastFrameMs() const { return d_->lastFrameMs.load(); }
+
+std::uint64_t VtkThreadHost::framesRendered() const { return d_->framesRendered.load(); }
+
+double VtkThreadHost::renderScale() const { return renderScale_; }
 
 QSize VtkThreadHost::renderSize() const {
   const qreal px = pixelsPerPoint();
@@ -190,9 +242,9 @@ QSize VtkThreadHost::renderSize() const {
 void VtkThreadHost::postSize() {
   const QSize s = renderSize();
   post(
-      [this, s] {
-        window_->SetSize(s.width(), s.height());
-        mouse_->setSize(s.width(), s.height());
+      [d = d_.get(), s] {
+        d->window->SetSize(s.width(), s.height());
+        d->mouse->setSize(s.width(), s.height());
       },
       "size");
 }
@@ -203,33 +255,43 @@ void VtkThreadHost::setRenderScale(double scale) {
 }
 
 void VtkThreadHost::setMaxFps(double fps) {
-  std::lock_guard lock(mutex_);
-  minFrameIntervalS_ = 1.0 / std::clamp(fps, 1.0, 240.0);
+  std::lock_guard lock(d_->mutex);
+  d_->minFrameIntervalS = 1.0 / std::clamp(fps, 1.0, 240.0);
 }
 
 double VtkThreadHost::maxFps() const {
-  std::lock_guard lock(mutex_);
-  return 1.0 / minFrameIntervalS_;
+  std::lock_guard lock(d_->mutex);
+  return 1.0 / d_->minFrameIntervalS;
+}
+
+void VtkThreadHost::setAnswerTimeout(std::chrono::milliseconds timeout) {
+  std::lock_guard lock(d_->mutex);
+  d_->answerTimeout = std::max(timeout, std::chrono::milliseconds(1));
 }
 
 QImage VtkThreadHost::grabFramebuffer() {
   {
-    std::lock_guard lock(mutex_);
-    forceFrame_ = true;
+    std::lock_guard lock(d_->mutex);
+    d_->forceFrame = true;
   }
   requestFrame();
   QImage image;
   {
-    std::unique_lock lock(mutex_);
-    if (stopping_) return {};
-    const std::uint64_t want = postedSeq_;
-    if (!rendered_.wait_for(lock, kAnswerTimeout,
-                            [&] { return renderedSeq_ >= want || stopped_; }) ||
-        renderedSeq_ < want) {
-      if (error_.isEmpty()) error_ = tr("The 3-D view did not render within 10 s.");
+    std::unique_lock lock(d_->mutex);
+    if (d_->stopping) return {};
+    const std::uint64_t want = d_->postedSeq;
+    if (!d_->rendered.wait_for(lock, d_->answerTimeout,
+                               [&] { return d_->renderedSeq >= want || d_->stopped; }) ||
+        d_->renderedSeq < want) {
+      if (d_->error.isEmpty()) {
+        d_->error = d_->answerTimeout == kDefaultAnswerTimeout
+                        ? tr("The 3-D view did not render within 10 s.")
+                        : tr("The 3-D view did not render within %1 ms.")
+                              .arg(static_cast<long long>(d_->answerTimeout.count()));
+      }
       return {};
     }
-    image = image_;
+    image = d_->image;
   }
   const qreal dpr = devicePixelRatioF();
   const QSize full(static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
@@ -240,15 +302,15 @@ QImage VtkThreadHost::grabFramebuffer() {
 }
 
 QString VtkThreadHost::renderError() const {
-  std::lock_guard lock(mutex_);
-  return error_;
+  std::lock_guard lock(d_->mutex);
+  return d_->error;
 }
 
 void VtkThreadHost::paintEvent(QPaintEvent*) {
   QImage image;
   {
-    std::lock_guard lock(mutex_);
-    image = image_;  // shares the pixels; the render thread only ever replaces image_
+    std::lock_guard lock(d_->mutex);
+    image = d_->image;  // shares the pixels; the render thread only ever replaces the image
   }
   QPainter p(this);
   if (image.isNull()) {
@@ -257,7 +319,7 @@ void VtkThreadHost::paintEvent(QPaintEvent*) {
   }
   p.setRenderHint(QPainter::SmoothPixmapTransform, image.size() != size() * devicePixelRatioF());
   p.drawImage(rect(), image);
-  const std::uint64_t frame = framesRendered_.load();
+  const std::uint64_t frame = d_->framesRendered.load();
   if (frame != shownFrame_) {
     shownFrame_ = frame;
     emit frameShown();
@@ -268,19 +330,19 @@ void VtkThreadHost::resizeEvent(QResizeEvent*) { postSize(); }
 
 void VtkThreadHost::showEvent(QShowEvent*) {
   {
-    std::lock_guard lock(mutex_);
-    visible_ = true;
+    std::lock_guard lock(d_->mutex);
+    d_->visible = true;
   }
   requestFrame();
 }
 
 void VtkThreadHost::hideEvent(QHideEvent*) {
-  std::lock_guard lock(mutex_);
-  visible_ = false;
+  std::lock_guard lock(d_->mutex);
+  d_->visible = false;
 }
 
 void VtkThreadHost::postPointer(const PointerInput& input) {
-  post([this, input] { mouse_->apply(input); });
+  post([d = d_.get(), input] { d->mouse->apply(input); });
 }
 
 void VtkThreadHost::mousePressEvent(QMouseEvent* event) {

@@ -5,8 +5,8 @@
 #include <vtkCellArray.h>
 #include <vtkPolyData.h>
 
-#include "scene_support.h"
-#include "widgets/view3d/cloth_scene.h"
+#include "tests/widgets/scene_support.h"
+#include "widgets/view3d/cloth_surface.h"
 
 namespace ballcloth::widgets {
 namespace {

@@ -12,7 +12,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "scene_support.h"
+#include "tests/widgets/scene_support.h"
 
 namespace ballcloth::widgets {
 namespace {
