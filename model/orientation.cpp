@@ -1,6 +1,7 @@
 #include "model/orientation.h"
 
 #include <cmath>
+#include <numbers>
 
 namespace ballcloth::model {
 
@@ -34,6 +35,38 @@ AxisAngle axisAngleFromQuaternion(const Eigen::Quaterniond& q) {
     r.axis = v / r.angleRad;
   }
   return r;
+}
+
+namespace {
+
+// atan2 gives -pi for a negative zero; the IMU's range is (-pi, pi].
+double halfOpenAngle(double a) { return a <= -std::numbers::pi ? std::numbers::pi : a; }
+
+}  // namespace
+
+Eigen::Vector3d rollPitchYawFromQuaternion(const Eigen::Quaterniond& Q) {
+  const Eigen::Matrix3d m = Q.normalized().toRotationMatrix();
+  // m(2, 0) = -sin(pitch); the other entries of that column and row carry cos(pitch) times the
+  // sines and cosines of roll and yaw. atan2 of the pair keeps pitch accurate near +-pi/2, where
+  // asin loses half the digits.
+  const double cosPitch = std::hypot(m(0, 0), m(1, 0));
+  const double pitch = std::atan2(-m(2, 0), cosPitch);
+  // Below this cos(pitch) the roll and yaw columns are rounding noise: gimbal lock.
+  constexpr double kLockedCos = 1e-12;
+  if (cosPitch < kLockedCos) {
+    // With roll 0: m(0, 1) = -sin(yaw), m(1, 1) = cos(yaw) whatever the sign of the pitch.
+    return {0.0, pitch, halfOpenAngle(std::atan2(-m(0, 1), m(1, 1)))};
+  }
+  return {halfOpenAngle(std::atan2(m(2, 1), m(2, 2))), pitch,
+          halfOpenAngle(std::atan2(m(1, 0), m(0, 0)))};
+}
+
+Eigen::Quaterniond quaternionFromRollPitchYaw(const Eigen::Vector3d& rollPitchYawRad) {
+  const Eigen::Vector3d& a = rollPitchYawRad;
+  return Eigen::Quaterniond(Eigen::AngleAxisd(a.z(), Eigen::Vector3d::UnitZ()) *
+                            Eigen::AngleAxisd(a.y(), Eigen::Vector3d::UnitY()) *
+                            Eigen::AngleAxisd(a.x(), Eigen::Vector3d::UnitX()))
+      .normalized();
 }
 
 Eigen::Quaterniond stepWithBaseOmega(const Eigen::Quaterniond& Q, const Eigen::Vector3d& omegaBase,

@@ -30,6 +30,16 @@ Eigen::Vector3d rotationVectorFromQuaternion(const Eigen::Quaterniond& q);
 // The same as log, split: angle in [0, pi]; for angle 0 the axis is +z.
 AxisAngle axisAngleFromQuaternion(const Eigen::Quaterniond& q);
 
+// Roll, pitch, yaw (rad) of Q the way the IMU reports them: Z-Y-X Tait-Bryan angles,
+// Q = Rz(yaw) Ry(pitch) Rx(roll), with pitch in [-pi/2, pi/2] and roll and yaw in (-pi, pi]. A
+// small rotation of either sign about one axis reads as that small angle (Eigen's eulerAngles(2, 1,
+// 0) puts the first angle in [0, pi] and so reads a small negative yaw as the equivalent (roll +
+// pi, pi - pitch, yaw + pi)). At pitch = +-pi/2 only yaw - roll (pitch up) or yaw + roll (pitch
+// down) is defined; roll is 0 there.
+Eigen::Vector3d rollPitchYawFromQuaternion(const Eigen::Quaterniond& Q);
+// The inverse: Rz(yaw) Ry(pitch) Rx(roll) for any angles (rad).
+Eigen::Quaterniond quaternionFromRollPitchYaw(const Eigen::Vector3d& rollPitchYawRad);
+
 // One exact step with the base-frame angular velocity held constant (rad/s): exp(omega dt) Q.
 Eigen::Quaterniond stepWithBaseOmega(const Eigen::Quaterniond& Q, const Eigen::Vector3d& omegaBase,
                                      double dtS);

@@ -103,5 +103,79 @@ TEST(Orientation, ConstantRateIsExactAndStaysUnit) {
   EXPECT_LT(rotationDistanceRad(Q, ref), 1e-10);
 }
 
+// Roll, pitch, yaw the way the IMU reports them. A small rotation of either sign about one base
+// axis reads as that angle alone: x is roll, y pitch, z yaw. (Eigen's eulerAngles(2, 1, 0) reads a
+// small negative yaw as yaw + 180 with roll and pitch near 180: the flip the plots showed.)
+TEST(RollPitchYaw, SmallRotationsOfEitherSignAboutEachAxis) {
+  for (int axis = 0; axis < 3; ++axis) {
+    for (double angle : {1e-9, 0.01, 0.45, 2.5, -1e-9, -0.01, -0.45, -2.5}) {
+      if (axis == 1 && std::abs(angle) > kPi / 2) continue;  // pitch stops at 90 deg
+      SCOPED_TRACE(testing::Message() << "axis " << axis << " angle " << angle);
+      const Eigen::Quaterniond q(Eigen::AngleAxisd(angle, Eigen::Vector3d::Unit(axis)));
+      Eigen::Vector3d expected = Eigen::Vector3d::Zero();
+      expected[axis] = angle;
+      EXPECT_LT((rollPitchYawFromQuaternion(q) - expected).norm(), 1e-15);
+      EXPECT_LT((rollPitchYawFromQuaternion(Eigen::Quaterniond(-q.coeffs())) - expected).norm(),
+                1e-15)
+          << "q and -q are the same rotation";
+    }
+  }
+  const Eigen::Quaterniond smallNegativeYaw(Eigen::AngleAxisd(-0.05, Eigen::Vector3d::UnitZ()));
+  const Eigen::Vector3d eigenYpr = smallNegativeYaw.toRotationMatrix().eulerAngles(2, 1, 0);
+  EXPECT_NEAR(std::abs(eigenYpr[0]), kPi - 0.05, 1e-12) << "Eigen's range, which we do not use";
+}
+
+// Rz(yaw) Ry(pitch) Rx(roll) composed from separate rotations gives back its three angles, and
+// any rotation survives the round trip to the angles and back; the angles stay in the IMU's range.
+TEST(RollPitchYaw, RoundTripOfCompositions) {
+  auto compose = [](double roll, double pitch, double yaw) {
+    return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                              Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                              Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()));
+  };
+  for (const Eigen::Vector3d& rpy :
+       {Eigen::Vector3d(-0.3, 0.2, -0.1), Eigen::Vector3d(0.3, -0.2, 0.1),
+        Eigen::Vector3d(3.0, -1.4, -3.1), Eigen::Vector3d(-2.0, 1.5, 2.9)}) {
+    const Eigen::Quaterniond q = compose(rpy.x(), rpy.y(), rpy.z());
+    EXPECT_LT((rollPitchYawFromQuaternion(q) - rpy).norm(), 1e-13) << rpy.transpose();
+    EXPECT_LT(quaternionFromRollPitchYaw(rpy).angularDistance(q), 1e-15);
+  }
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 2000; ++i) {
+    // Random rotations, and products of small ones about different axes in either order.
+    const Eigen::Quaterniond q =
+        i % 2 == 0
+            ? Eigen::Quaterniond(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng))).normalized()
+            : Eigen::Quaterniond(Eigen::AngleAxisd(0.1 * u(rng), Eigen::Vector3d::UnitX()) *
+                                 Eigen::AngleAxisd(0.1 * u(rng), Eigen::Vector3d::UnitZ()) *
+                                 Eigen::AngleAxisd(0.1 * u(rng), Eigen::Vector3d::UnitY()));
+    const Eigen::Vector3d rpy = rollPitchYawFromQuaternion(q);
+    ASSERT_GT(rpy.x(), -kPi);
+    ASSERT_LE(rpy.x(), kPi);
+    ASSERT_GE(rpy.y(), -kPi / 2);
+    ASSERT_LE(rpy.y(), kPi / 2);
+    ASSERT_GT(rpy.z(), -kPi);
+    ASSERT_LE(rpy.z(), kPi);
+    EXPECT_LT(quaternionFromRollPitchYaw(rpy).angularDistance(q), 1e-12) << i;
+    if (i % 2 == 1) {
+      EXPECT_LT(rpy.cwiseAbs().maxCoeff(), 0.2) << "small stays small";
+    }
+  }
+}
+
+// Pitched straight up or down only one combination of roll and yaw is defined: roll reads 0 and
+// yaw carries it, and the angles still give the same rotation back.
+TEST(RollPitchYaw, GimbalLock) {
+  for (double pitch : {kPi / 2, -kPi / 2}) {
+    const Eigen::Quaterniond q = quaternionFromRollPitchYaw({0.3, pitch, 1.0});
+    const Eigen::Vector3d rpy = rollPitchYawFromQuaternion(q);
+    EXPECT_EQ(rpy.x(), 0.0);
+    EXPECT_NEAR(rpy.y(), pitch, 1e-12);
+    EXPECT_NEAR(rpy.z(), pitch > 0 ? 1.0 - 0.3 : 1.0 + 0.3, 1e-12);
+    EXPECT_LT(quaternionFromRollPitchYaw(rpy).angularDistance(q), 1e-12);
+  }
+}
+
 }  // namespace
 }  // namespace ballcloth::model
