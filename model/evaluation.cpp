@@ -18,10 +18,6 @@ void requireCycles(double fHz, int cycles) {
   }
 }
 
-// Tolerance for the end of a series: t0 + N/f computed in floating point may land a hair past the
-// last sample time even when the run covered it.
-constexpr double kTimeSlackS = 1e-9;
-
 }  // namespace
 
 double trackingErrorMm(const std::vector<Eigen::Vector2d>& XcrMm,
@@ -56,7 +52,7 @@ Eigen::Quaterniond OrientationSeries::at(double t) const {
         "orientation series is empty or its times and orientations differ "
         "in length");
   }
-  if (!(t >= tS.front() - kTimeSlackS && t <= tS.back() + kTimeSlackS)) {
+  if (!(t >= tS.front() - kSampleTimeSlackS && t <= tS.back() + kSampleTimeSlackS)) {
     throw std::out_of_range("time " + std::to_string(t) + " s is outside the orientation series [" +
                             std::to_string(tS.front()) + ", " + std::to_string(tS.back()) + "] s");
   }
@@ -81,8 +77,8 @@ SpinEvaluation evaluateSpin(const OrientationSeries& series, double fHz, int cyc
     throw std::invalid_argument("spin evaluation start time is not finite");
   }
   const double t1S = t0S + cycles / fHz;
-  if (series.tS.empty() || t0S < series.tS.front() - kTimeSlackS ||
-      t1S > series.tS.back() + kTimeSlackS) {
+  if (series.tS.empty() || t0S < series.tS.front() - kSampleTimeSlackS ||
+      t1S > series.tS.back() + kSampleTimeSlackS) {
     throw std::invalid_argument("the orientation series does not cover the " +
                                 std::to_string(cycles) + " cycles from t = " + std::to_string(t0S) +
                                 " s to " + std::to_string(t1S) + " s");
@@ -96,21 +92,30 @@ SpinEvaluation evaluateSpin(const OrientationSeries& series, double fHz, int cyc
   Eigen::Quaterniond start = series.at(t0S);
   for (int i = 0; i < cycles; ++i) {
     const Eigen::Quaterniond end = series.at(t0S + (i + 1) / fHz);
-    AxisAngle cycle = netRotation(start, end);
-    if (cycle.axis.z() < 0.0) {
-      cycle.axis = -cycle.axis;
-      cycle.angleRad = -cycle.angleRad;
-    }
-    e.accumulatedAngleRad += cycle.angleRad;
-    e.maxCycleAngleRad = std::max(e.maxCycleAngleRad, std::abs(cycle.angleRad));
-    axisSum += cycle.axis;
+    addSpinCycle(e, axisSum, start, end);
     start = end;
   }
+  finishSpin(e, axisSum, fHz, cycles);
+  return e;
+}
+
+void addSpinCycle(SpinEvaluation& e, Eigen::Vector3d& axisSum, const Eigen::Quaterniond& start,
+                  const Eigen::Quaterniond& end) {
+  AxisAngle cycle = netRotation(start, end);
+  if (cycle.axis.z() < 0.0) {
+    cycle.axis = -cycle.axis;
+    cycle.angleRad = -cycle.angleRad;
+  }
+  e.accumulatedAngleRad += cycle.angleRad;
+  e.maxCycleAngleRad = std::max(e.maxCycleAngleRad, std::abs(cycle.angleRad));
+  axisSum += cycle.axis;
+}
+
+void finishSpin(SpinEvaluation& e, const Eigen::Vector3d& axisSum, double fHz, int cycles) {
   if (axisSum.norm() > 0.0) {
     e.accumulatedAxis = axisSum.normalized();
   }
   e.meanSpinRateRadPerS = meanSpinRateRadPerS(e.accumulatedAngleRad, fHz, cycles);
-  return e;
 }
 
 }  // namespace ballcloth::model

@@ -10,6 +10,10 @@
 
 namespace ballcloth::model {
 
+// Sample times are rounded to the nanosecond, so t0 + N/f computed in floating point may land a
+// hair past the last sample time of a run that covered it: that much past an end still counts.
+inline constexpr double kSampleTimeSlackS = 1e-9;
+
 // Mean over samples of |Xcr_i - Xce_i|, mm. Throws std::invalid_argument when the two series differ
 // in length or are empty.
 double trackingErrorMm(const std::vector<Eigen::Vector2d>& XcrMm,
@@ -53,5 +57,13 @@ struct SpinEvaluation {
 // not cover [t0, t0 + cycles / f].
 SpinEvaluation evaluateSpin(const OrientationSeries& series, double fHz, int cycles,
                             double t0S = 0.0);
+
+// The two steps of evaluateSpin that its streaming form (model/spin_accumulator.h) shares, so that
+// both sum the same numbers in the same order. addSpinCycle adds the cycle from orientation start
+// to end to e's accumulated angle and largest cycle angle and its axis (flipped to z >= 0) to
+// axisSum; finishSpin sets e's accumulated axis and mean spin rate from those sums.
+void addSpinCycle(SpinEvaluation& e, Eigen::Vector3d& axisSum, const Eigen::Quaterniond& start,
+                  const Eigen::Quaterniond& end);
+void finishSpin(SpinEvaluation& e, const Eigen::Vector3d& axisSum, double fHz, int cycles);
 
 }  // namespace ballcloth::model
