@@ -3,7 +3,7 @@
 //     omegaBase = Q(t) gyroBody,    Xce(t + dt) = Xce(t) + R dt (omega_y, -omega_x)
 //
 // with Q from an OrientationEstimator (gain 0: pure gyro integration), Xce(0) = 0 by default.
-// The run controller and the replay summary feed it one IMU sample at a time.
+// device::BallEstimator feeds it one IMU sample at a time, for the runs and for the views.
 #pragma once
 
 #include <Eigen/Core>

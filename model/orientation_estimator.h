@@ -1,5 +1,5 @@
 // Orientation of the ball from its IMU: gyro integration with accelerometer tilt correction, a
-// Mahony-style complementary filter on unit quaternions (issue 3; docs/model.md section 5).
+// Mahony-style complementary filter on unit quaternions (docs/model.md section 5).
 //
 // Q maps body to base (model/orientation.h). The accelerometer of a ball at rest, or rolling
 // quasi-statically, reads the specific force, i.e. "up" (0, 0, 1) g seen in the body frame. With

@@ -162,11 +162,6 @@ RunSummary RunController::summary() const {
   return s;
 }
 
-Eigen::Quaterniond RunController::orientation() const {
-  return evaluator_ && evaluator_->samples() > 0 ? evaluator_->orientation()
-                                                 : Eigen::Quaterniond::Identity();
-}
-
 void RunController::stop() {
   if (state_ == RunState::kPositioning || state_ == RunState::kRunning) finish();
 }

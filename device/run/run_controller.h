@@ -1,4 +1,4 @@
-// Runs a plan (run_plan.h) on any Hand and records it (issue 3, "Headless runs"):
+// Runs a plan (run_plan.h) on any Hand and records it:
 //
 //   1. positioning: torque on, fixed target u(0); waits until both fingertips are within
 //      positionToleranceMm of it (or positionTimeoutS passes), so the run starts from rest;
@@ -75,8 +75,6 @@ class RunController {
   RunSummary summary() const;
   const ResolvedPlan& plan() const { return resolved_; }
   const model::LinearMap& map() const { return map_; }
-  // The ball orientation estimated from the gyro so far (body -> base).
-  Eigen::Quaterniond orientation() const;
   std::filesystem::path sessionDir() const { return recorder_.dir(); }
 
  private:

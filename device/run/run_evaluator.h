@@ -1,24 +1,26 @@
 // The run's figures (docs/model.md section 7), computed one sample at a time from what a recording
 // holds, so that a live run and the replay of its recording give the same summary:
 //
-//   orientation      Q from the gyro (model::DeadReckoner, exact per-sample integration), seeded at
-//                    the first sample from the IMU's own roll/pitch/yaw (the ball has usually
-//                    rolled while the fingertips moved to the start of the plan)
+//   orientation, Xce the one estimate of the ball (BallEstimator: Q seeded at the first sample from
+//                    the IMU's own roll/pitch/yaw, Xce from the caller's Xce0, then exact gyro
+//                    integration)
 //   tracking error   mean over samples of |Xcr - Xce|, mm
 //   net rotation     the accumulated signed rotation over the N = floor(duration f) whole cycles
-//                    from the first sample (model::evaluateSpin), deg; mean spin = that * f / N.
-//                    With less than one whole cycle: the rotation between first and last sample.
+//                    from the first sample (model::SpinAccumulator, the streaming form of
+//                    model::evaluateSpin), deg; mean spin = that * f / N. With less than one whole
+//                    cycle: the rotation between first and last sample.
+//
+// Memory stays the same however long the run: running sums and the orientations at the first and
+// latest sample and the last cycle boundary, never the history.
 #pragma once
 
 #include <Eigen/Core>
-#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <string>
 
 #include "device/recording/session_row.h"
-#include "model/dead_reckoning.h"
-#include "model/evaluation.h"
+#include "device/run/ball_estimator.h"
+#include "model/spin_accumulator.h"
 
 namespace ballcloth::device {
 
@@ -38,29 +40,24 @@ struct RunSummary {
 // dropped_frames, session (plus cycles and net_axis).
 nlohmann::json toJson(const RunSummary& s);
 
-// Body -> base from the IMU's roll, pitch, yaw (Z-Y-X Euler, deg): Rz(yaw) Ry(pitch) Rx(roll).
-Eigen::Quaterniond orientationFromDeviceAngles(const Eigen::Vector3d& rollPitchYawDeg);
-
 class RunEvaluator {
  public:
   // R: ball radius (mm); periodS: the reference's period (> 0).
   RunEvaluator(double R, double periodS);
 
-  // Integrates the orientation from the sample's gyro over the time since the previous sample,
-  // dead-reckons Xce (the first sample sets it to Xce0Mm) and accumulates the figures. Live runs
-  // and replays call this with the same numbers, so they agree exactly. Returns the complete row.
+  // Takes the IMU sample into the estimate (the first sample sets Xce to Xce0Mm) and accumulates
+  // the figures. Live runs and replays call this with the same numbers, so they agree exactly.
+  // Returns the complete row.
   SessionRow add(const Sample& s, const Eigen::Vector2d& XcrMm, const Eigen::Vector2d& Xce0Mm);
 
-  const Eigen::Quaterniond& orientation() const { return reckoner_->orientation(); }
-  long samples() const { return static_cast<long>(series_.tS.size()); }
+  const BallEstimator& estimate() const { return estimate_; }
+  long samples() const { return samples_; }
   RunSummary summary() const;
 
  private:
-  double R_;
-  double periodS_;
-  std::optional<model::DeadReckoner> reckoner_;
-  double lastTS_ = 0.0;
-  model::OrientationSeries series_;
+  BallEstimator estimate_;
+  model::SpinAccumulator spin_;
+  long samples_ = 0;
   double errorSumMm_ = 0.0;
 };
 
