@@ -3,13 +3,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "model/orientation.h"
+
 namespace ballcloth::gui {
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
-// Longest gap between samples that is integrated as one step; a longer one (a pause in the stream)
-// is a restart of the integration, not 10 s of the last rate.
-constexpr double kMaxStepS = 0.5;
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 void trim(std::deque<std::pair<double, Eigen::Vector2d>>& times, double fromS,
           std::vector<Eigen::Vector2d>& out) {
@@ -21,17 +20,19 @@ void trim(std::deque<std::pair<double, Eigen::Vector2d>>& times, double fromS,
 
 }  // namespace
 
-LiveModel::LiveModel(const model::Params& p) : params_(p), solver_(p) { reset(); }
+LiveModel::LiveModel(const model::Params& p) : params_(p), solver_(p), estimate_(p.R) { reset(); }
 
 void LiveModel::setParams(const model::Params& p) {
   params_ = p;
   solver_ = model::EquilibriumSolver(p);
+  estimate_ = device::BallEstimator(p.R);
   lastOk_.reset();
   reset();
 }
 
 void LiveModel::reset() {
-  reckoner_.emplace(params_.R);
+  estimate_.reset();
+  estimateHasReference_ = false;
   twistDeg_ = 0.0;
   twistTimes_.clear();
   hasSample_ = false;
@@ -42,52 +43,72 @@ void LiveModel::reset() {
   measuredTail_.clear();
 }
 
-Eigen::Quaterniond LiveModel::orientation() const { return reckoner_->orientation(); }
-
 std::vector<widgets::PlotSample> LiveModel::add(std::span<const device::SessionRow> rows,
                                                 bool hasReference) {
   std::vector<widgets::PlotSample> out;
   out.reserve(rows.size());
   for (const device::SessionRow& row : rows) {
     const device::Sample& s = row.sample;
-    if (hasSample_ && s.tS < lastTS_) reset();  // time went back: a new stream
+    if (hasSample_ && s.tS < last_.tS) reset();  // time went back: a new stream
+    // A run's rows carry the run's estimate: ours starts again on its first row so that it is the
+    // run's own, whatever came before.
+    if (hasReference && !estimateHasReference_ && estimate_.started()) {
+      estimate_.reset();
+      twistDeg_ = 0.0;
+      twistTimes_.clear();
+    }
+    if (s.hasImu && !estimate_.started()) {
+      estimate_.add(s, startContact(row, hasReference));
+      estimateHasReference_ = hasReference;
+    } else {
+      estimate_.add(s, Eigen::Vector2d::Zero());  // the start point is used on the first only
+    }
     widgets::PlotSample p;
     p.tS = s.tS;
     if (s.hasImu) {
-      const double dt = hasSample_ ? s.tS - lastTS_ : 0.0;
-      if (dt > 0.0 && dt <= kMaxStepS) reckoner_->update(s.gyroDps * kRadPerDeg, s.accG, dt);
-      const Eigen::Quaterniond& q = reckoner_->orientation();
-      const double twist = 2.0 * std::atan2(q.z(), q.w()) / kRadPerDeg;
-      const double previous = twistTimes_.empty() ? 0.0 : std::remainder(twistDeg_, 360.0);
-      twistDeg_ += std::remainder(twist - previous, 360.0);
-      twistTimes_.emplace_back(s.tS, twistDeg_);
-      while (twistTimes_.size() > 2 && twistTimes_[1].first <= s.tS - spinWindowS_) twistTimes_.pop_front();
-      const double span = s.tS - twistTimes_.front().first;
-      if (span >= 0.5 * spinWindowS_) p.spinDegPerS = (twistDeg_ - twistTimes_.front().second) / span;
-      // Roll, pitch, yaw of the ball (ZYX convention), wrapped to +-180 deg.
-      const Eigen::Vector3d ypr = reckoner_->orientation().toRotationMatrix().eulerAngles(2, 1, 0);
-      p.eulerDeg = Eigen::Vector3d(ypr[2], ypr[1], ypr[0]) / kRadPerDeg;
-      for (int i = 0; i < 3; ++i) p.eulerDeg[i] = std::remainder(p.eulerDeg[i], 360.0);
+      addSpin(p);
+      p.eulerDeg = model::rollPitchYawFromQuaternion(estimate_.orientation()) * kDegPerRad;
     }
     if (hasReference) {
       p.XcrMm = row.XcrMm;
       p.XceMm = row.XceMm;
     } else if (s.hasImu) {
-      p.XceMm = reckoner_->contactEstimate();
+      p.XceMm = estimate_.contactEstimate();
     }
     if (spinTargetDegPerS_) p.spinTargetDegPerS = *spinTargetDegPerS_;
     pushTail(s.tS, p.XcrMm, p.XceMm, hasReference);
     out.push_back(p);
     last_ = s;
-    lastTS_ = s.tS;
     hasSample_ = true;
     equilibriumStale_ = true;
   }
   if (hasSample_) {
-    trim(refTimes_, lastTS_ - tailS_, referenceTail_);
-    trim(measTimes_, lastTS_ - tailS_, measuredTail_);
+    trim(refTimes_, last_.tS - tailS_, referenceTail_);
+    trim(measTimes_, last_.tS - tailS_, measuredTail_);
   }
   return out;
+}
+
+void LiveModel::addSpin(widgets::PlotSample& p) {
+  const Eigen::Quaterniond& q = estimate_.orientation();
+  const double twist = 2.0 * std::atan2(q.z(), q.w()) * kDegPerRad;
+  const double previous = twistTimes_.empty() ? 0.0 : std::remainder(twistDeg_, 360.0);
+  twistDeg_ += std::remainder(twist - previous, 360.0);
+  twistTimes_.emplace_back(p.tS, twistDeg_);
+  while (twistTimes_.size() > 2 && twistTimes_[1].first <= p.tS - spinWindowS_) {
+    twistTimes_.pop_front();
+  }
+  const double span = p.tS - twistTimes_.front().first;
+  if (span >= 0.5 * spinWindowS_) p.spinDegPerS = (twistDeg_ - twistTimes_.front().second) / span;
+}
+
+Eigen::Vector2d LiveModel::startContact(const device::SessionRow& row, bool hasReference) {
+  if (hasReference) return row.XceMm;
+  const model::Equilibrium eq =
+      lastOk_ ? solver_.solve(row.sample.zMm, *lastOk_) : solver_.solve(row.sample.zMm);
+  if (!eq.ok()) return Eigen::Vector2d::Zero();  // no taut cloth there: the cloth's centre
+  lastOk_ = eq;
+  return eq.Xc;
 }
 
 void LiveModel::pushTail(double tS, const Eigen::Vector2d& Xcr, const Eigen::Vector2d& Xce,

@@ -1,9 +1,17 @@
 #include "app/gui/live_model.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
+
+#include "device/hand/simulated_hand.h"
+#include "device/recording/session_reader.h"
+#include "device/run/run_controller.h"
+#include "model/linear_map.h"
+#include "model/orientation.h"
 
 namespace ballcloth::gui {
 namespace {
@@ -34,8 +42,8 @@ TEST(LiveModel, DeadReckonsTheContactPointOfAConstantRoll) {
   EXPECT_NEAR(out.back().spinDegPerS, 0.0, 1e-9);
 }
 
-// Spin is the rate of the ball's twist about the vertical over the window: with the ball upright and
-// a constant gyro z it is that gyro rate, past a full turn as well (the twist is unwrapped).
+// Spin is the rate of the ball's twist about the vertical over the window: with the ball upright
+// and a constant gyro z it is that gyro rate, past a full turn as well (the twist is unwrapped).
 TEST(LiveModel, SpinAboutTheVerticalIsTheGyroZWhileUpright) {
   LiveModel live;
   live.setSpinTarget(30.0);
@@ -82,6 +90,96 @@ TEST(LiveModel, EquilibriumFollowsTheMeasuredHeights) {
   ASSERT_TRUE(cold.ok());
   ASSERT_TRUE(live.equilibrium().ok());
   EXPECT_NEAR((live.equilibrium().Xc - cold.Xc).norm(), 0.0, 1e-6);
+}
+
+// Manual mode (no run): the estimate starts where the IMU says the ball is, and the plot shows the
+// angles as the IMU reports them, a small negative yaw included (it used to read as roll 180,
+// pitch 180, yaw 177).
+TEST(LiveModel, StartsFromTheImuAnglesAndPlotsThemAsTheImuDoes) {
+  LiveModel live;
+  device::SessionRow first = imuRow(0.0, {0, 0, 0});
+  first.sample.anglesDeg = {2.0, -1.0, -3.0};
+  std::vector<device::SessionRow> rows{first};
+  for (int i = 1; i <= 100; ++i) rows.push_back(imuRow(i * 0.005, {0, 0, -10.0}));
+  const auto out = live.add(rows, false);
+  EXPECT_LT((out.front().eulerDeg - Eigen::Vector3d(2.0, -1.0, -3.0)).norm(), 1e-12);
+  // Half a second at -10 deg/s about the body's z, which is tilted by only a few degrees.
+  EXPECT_NEAR(out.back().eulerDeg[2], -8.0, 0.1);
+  EXPECT_NEAR(out.back().eulerDeg[0], 2.0, 0.5);
+  EXPECT_NEAR(out.back().eulerDeg[1], -1.0, 0.5);
+}
+
+// Rows of a run start the estimate again on their first row, with the run's Xce there, even when
+// live rows came before without a reset: the views follow the run's estimate.
+TEST(LiveModel, ARunsRowsStartTheirOwnEstimate) {
+  LiveModel live;
+  std::vector<device::SessionRow> manual;
+  for (int i = 0; i < 50; ++i) manual.push_back(imuRow(i * 0.01, {0, 40.0, 0}));
+  live.add(manual, false);
+  std::vector<device::SessionRow> run;
+  for (int i = 0; i < 50; ++i) {
+    device::SessionRow r = imuRow(0.6 + i * 0.01, {0, 0, 0});
+    r.sample.anglesDeg = {0, 0, 45.0};
+    r.XceMm = {3.0, 4.0};
+    run.push_back(r);
+  }
+  live.add(run, true);
+  EXPECT_EQ(live.estimate().contactEstimate(), Eigen::Vector2d(3.0, 4.0));
+  EXPECT_LT(live.orientation().angularDistance(model::quaternionFromRollPitchYaw(
+                Eigen::Vector3d(0, 0, 45.0 * std::numbers::pi / 180.0))),
+            1e-12);
+}
+
+// One estimator: record a one-cycle spin with the simulated hand through the RunController, read
+// the session back and feed its rows to the view side as a replay does. The 3-D ball ends turned
+// from where it started by exactly the summary's net rotation, and the view side's Xce is the
+// recorded one at every row.
+TEST(LiveModel, AReplayedSessionEndsTurnedByTheSummarysNetRotation) {
+  namespace fs = std::filesystem;
+  const fs::path parent =
+      fs::temp_directory_path() / ("ballcloth-live-replay-" + std::to_string(::getpid()));
+  fs::remove_all(parent);
+  device::SimulatedHandOptions o;
+  o.timeScale = 0.0;
+  o.imuRateHz = 200.0;
+  o.imu.rollingEfficiency = 0.8;
+  o.imu.gyroNoiseDps = 0.5;
+  device::SimulatedHand hand(o);
+  ASSERT_EQ(hand.connect(), "");
+  device::RunOptions r;
+  r.plan.kind = device::PlanKind::kSpin;
+  r.plan.spinDegPerS = 20.0;
+  r.plan.fHz = 1.0;
+  r.durationS = 1.0;  // one period
+  r.map = model::fitLinearMap(r.params).map;
+  r.recordParent = parent;
+  fs::path dir;
+  {
+    device::RunController controller(hand, r);
+    ASSERT_EQ(controller.start(), "");
+    while (!controller.done()) controller.poll();
+    ASSERT_EQ(controller.state(), device::RunState::kFinished) << controller.error();
+    dir = controller.sessionDir();
+  }
+  const device::RecordedSession session = device::readSession(dir);
+  ASSERT_TRUE(session.ok) << session.error;
+  const device::RunSummary summary = device::summarizeSession(session);
+  ASSERT_EQ(summary.cycles, 1);
+  ASSERT_GT(std::abs(summary.netRotationDeg), 5.0);
+
+  LiveModel live(r.params);
+  const auto& rows = session.samples.rows;
+  live.add(std::span(rows).first(1), true);
+  const Eigen::Quaterniond start = live.orientation();
+  for (std::size_t i = 1; i < rows.size(); i += 4) {
+    const std::size_t end = std::min(i + 4, rows.size());
+    live.add(std::span(rows).subspan(i, end - i), true);
+    ASSERT_EQ(live.estimate().contactEstimate(), rows[end - 1].XceMm) << "row " << end - 1;
+  }
+  const Eigen::Quaterniond net(
+      Eigen::AngleAxisd(summary.netRotationDeg * std::numbers::pi / 180.0, summary.netAxis));
+  EXPECT_LT(live.orientation().angularDistance(net * start), 1e-9);
+  fs::remove_all(parent);
 }
 
 }  // namespace
