@@ -224,10 +224,9 @@ void TimePlot::paintEvent(QPaintEvent*) {
     double prev = std::numeric_limits<double>::quiet_NaN();
     for (std::size_t i = first; i < t_.size() && t_[i] <= tw.hi; ++i) {
       const double v = v_[c][i];
-      // A gap lifts the pen; so does an angle wrapping round (179 deg to -179 deg) or an Euler
-      // branch switch (yaw steps by 180 deg), which would otherwise draw a line across the plot.
-      // A quarter turn between two samples is no motion the bench can make.
-      const bool wrapped = wrap > 0.0 && std::isfinite(prev) && std::abs(v - prev) > 0.25 * wrap;
+      // A gap lifts the pen; so does an angle wrapping round (179 deg to -179 deg), which would
+      // otherwise draw a line across the whole plot: the short way round is through the wrap.
+      const bool wrapped = wrap > 0.0 && std::isfinite(prev) && std::abs(v - prev) > 0.5 * wrap;
       prev = v;
       if (!std::isfinite(v) || wrapped) {
         flush();

@@ -24,8 +24,9 @@ struct PlotChannel {
   QString name;  // legend and CSV column, e.g. tr("Xc reference")
   QColor color;
   Qt::PenStyle style = Qt::SolidLine;
-  // > 0 for an angle that wraps round (360 for degrees in -180..180): a step of more than a
-  // quarter of it between two samples (a wrap, an Euler branch switch) is drawn as a break.
+  // > 0 for an angle that wraps round (360 for degrees in -180..180): a step of more than half of
+  // it between two samples is the angle wrapping round and is drawn as a break, not as a line
+  // across the plot.
   double wrapPeriod = 0.0;
 };
 

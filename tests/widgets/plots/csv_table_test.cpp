@@ -7,7 +7,7 @@
 #include <cmath>
 #include <limits>
 
-#include "csv_read_support.h"
+#include "tests/widgets/csv_read_support.h"
 
 namespace ballcloth::widgets {
 namespace {

@@ -6,8 +6,8 @@
 #include <QTemporaryDir>
 #include <cmath>
 
-#include "csv_read_support.h"
-#include "legend_pixels_support.h"
+#include "tests/widgets/csv_read_support.h"
+#include "tests/widgets/legend_pixels_support.h"
 
 namespace ballcloth::widgets {
 namespace {

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <limits>
 
-#include "csv_read_support.h"
-#include "legend_pixels_support.h"
+#include "tests/widgets/csv_read_support.h"
+#include "tests/widgets/legend_pixels_support.h"
 
 namespace ballcloth::widgets {
 namespace {
@@ -67,35 +67,48 @@ TEST_F(TimePlotTest, BothCurvesArePainted) {
   EXPECT_GT(blue, 400);
 }
 
+// The tallest run of blue pixels in one column of a plot of v (200 Hz) on one yaw channel, and the
+// height of the data area: a line that jumps draws a tall column, a break draws none.
+std::pair<int, int> tallestColumn(const std::vector<double>& v, double wrapPeriod) {
+  TimePlot plot("yaw", "deg", {{"yaw", kBlue, Qt::SolidLine, wrapPeriod}});
+  plot.resize(600, 300);
+  std::vector<double> t;
+  for (std::size_t i = 0; i < v.size(); ++i) t.push_back(static_cast<double>(i) * 0.005);
+  plot.appendSamples(t, v);
+  const QImage img = plot.grab().toImage().convertToFormat(QImage::Format_RGB32);
+  const QRect area = plot.plotLayout().plot.toAlignedRect();
+  int tallest = 0;
+  for (int x = area.left() + 2; x < area.right() - 2; ++x) {
+    int n = 0;
+    for (int y = area.top(); y <= area.bottom(); ++y) {
+      const QRgb c = img.pixel(x, y);
+      n += (qBlue(c) > 150 && qRed(c) < 120 && qGreen(c) < 120) ? 1 : 0;
+    }
+    tallest = std::max(tallest, n);
+  }
+  return {tallest, area.height()};
+}
+
 // A yaw angle rising through +180 deg reappears at -180 deg: with the channel's wrap period the
 // plot breaks the line there; without it a line crosses the whole plot at every wrap.
 TEST(TimePlotWrap, AWrappingAngleBreaksTheLineInsteadOfCrossingThePlot) {
-  auto tallestColumn = [](double wrapPeriod) {
-    TimePlot plot("yaw", "deg", {{"yaw", kBlue, Qt::SolidLine, wrapPeriod}});
-    plot.resize(600, 300);
-    std::vector<double> t, v;
-    for (int i = 0; i < 2000; ++i) {  // 10 s at 200 Hz, 100 deg/s: five wraps
-      t.push_back(i * 0.005);
-      v.push_back(std::remainder(100.0 * i * 0.005, 360.0));
-    }
-    plot.appendSamples(t, v);
-    const QImage img = plot.grab().toImage().convertToFormat(QImage::Format_RGB32);
-    const QRect area = plot.plotLayout().plot.toAlignedRect();
-    int tallest = 0;
-    for (int x = area.left() + 2; x < area.right() - 2; ++x) {
-      int n = 0;
-      for (int y = area.top(); y <= area.bottom(); ++y) {
-        const QRgb c = img.pixel(x, y);
-        n += (qBlue(c) > 150 && qRed(c) < 120 && qGreen(c) < 120) ? 1 : 0;
-      }
-      tallest = std::max(tallest, n);
-    }
-    return std::pair{tallest, area.height()};
-  };
-  const auto [wrapped, h1] = tallestColumn(360.0);
-  const auto [crossing, h2] = tallestColumn(0.0);
+  std::vector<double> v;
+  for (int i = 0; i < 2000; ++i) {  // 10 s at 200 Hz, 100 deg/s: five wraps
+    v.push_back(std::remainder(100.0 * i * 0.005, 360.0));
+  }
+  const auto [wrapped, h1] = tallestColumn(v, 360.0);
+  const auto [crossing, h2] = tallestColumn(v, 0.0);
   EXPECT_GT(crossing, 0.8 * h2) << "without a wrap period the wrap is drawn as a vertical line";
   EXPECT_LT(wrapped, 0.2 * h1);
+}
+
+// A step of less than half a turn is no wrap: the line follows it, however steep (the plot once
+// broke at a quarter turn to hide the 180 deg flips of badly chosen Euler angles).
+TEST(TimePlotWrap, AStepShorterThanHalfATurnIsDrawn) {
+  std::vector<double> v(2000, -60.0);
+  for (std::size_t i = 1000; i < v.size(); ++i) v[i] = 100.0;  // 160 deg between two samples
+  const auto [tallest, height] = tallestColumn(v, 360.0);
+  EXPECT_GT(tallest, 0.8 * height) << "the step is drawn as the data says";
 }
 
 // The legend sits in the header strip, beside the title when there is room and on a row of its

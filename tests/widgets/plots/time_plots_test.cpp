@@ -5,7 +5,7 @@
 #include <QTemporaryDir>
 #include <cmath>
 
-#include "csv_read_support.h"
+#include "tests/widgets/csv_read_support.h"
 #include "widgets/plots/time_plot.h"
 
 namespace ballcloth::widgets {
