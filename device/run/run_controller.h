@@ -75,8 +75,6 @@ class RunController {
   RunSummary summary() const;
   const ResolvedPlan& plan() const { return resolved_; }
   const model::LinearMap& map() const { return map_; }
-  // The ball orientation estimated from the gyro so far (body -> base).
-  Eigen::Quaterniond orientation() const;
   std::filesystem::path sessionDir() const { return recorder_.dir(); }
 
  private:
