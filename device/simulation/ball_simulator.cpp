@@ -1,9 +1,9 @@
 #include "device/simulation/ball_simulator.h"
 
-#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 
 #include "model/orientation.h"
 
@@ -21,14 +21,6 @@ double wrapPi(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
 // Continues an unwrapped angle to the wrapped value measured now (steps are far below pi).
 double unwrapTo(double previous, double wrapped) { return previous + wrapPi(wrapped - previous); }
-
-Eigen::Vector3d rollPitchYawDeg(const Eigen::Quaterniond& q) {
-  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
-  const double roll = std::atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y));
-  const double pitch = std::asin(std::clamp(2.0 * (w * y - z * x), -1.0, 1.0));
-  const double yaw = std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
-  return Eigen::Vector3d(roll, pitch, yaw) * kDegPerRad;
-}
 
 }  // namespace
 
@@ -119,7 +111,7 @@ ImuReading BallSimulator::readImu() {
   }
   lastRead_ = *pose;
   r.accG = pose->Q.conjugate() * Eigen::Vector3d::UnitZ();
-  r.anglesDeg = rollPitchYawDeg(pose->Q);
+  r.anglesDeg = model::rollPitchYawFromQuaternion(pose->Q) * kDegPerRad;
 
   r.gyroDps += imu_.gyroBiasDps;
   if (imu_.gyroNoiseDps > 0.0) {
