@@ -13,8 +13,9 @@
 // Each link is watched: a transport error, or silence (IMU: no valid frame for imuTimeoutS, or 2.5
 // output periods at low rates; servos: no valid reply for servoTimeoutS), marks it kLost in
 // HandStatus with a message, closes it and retries opening every reconnectIntervalS; a link that
-// comes back is kUp again. Losing either link latches the torque off (the servo link: because the
-// hand no longer knows what the servos do); the operator turns it back on with setTorque(true).
+// comes back is kUp again. Losing the servo link latches the torque off (the hand no longer knows
+// what the servos do), and so does losing the IMU when SafetyConfig::requireImu; the operator turns
+// it back on with setTorque(true).
 // HandStatus::torqueOffCause names the watchdog or fault and the silence it measured.
 //
 // Late replies are not lost links. Pseudo-terminals and USB serial adapters pass bytes through the

@@ -145,5 +145,44 @@ TEST(SafetyLimits, BadConfigIsRefusedByName) {
   EXPECT_THROW(SafetyLimits{c}, std::invalid_argument);
 }
 
+TEST(SafetyLimits, TorqueOffCauseNamesTheWatchdogAndTheSilence) {
+  SafetyLimits s = armed();
+  EXPECT_EQ(s.torqueOffCause(), "") << "torque on: no cause";
+  s.limitCommand(0.1, Eigen::Vector2d::Zero());
+  s.noteImuSample(0.1);
+  EXPECT_TRUE(s.update(0.3));  // 200 ms of IMU silence is still within the limit
+  s.limitCommand(0.35, Eigen::Vector2d::Zero());  // commands keep coming; only the IMU is silent
+  EXPECT_FALSE(s.update(0.35));
+  EXPECT_EQ(s.torqueOffCause(), "safety watchdog: no IMU sample for 250 ms (limit 200 ms)");
+  EXPECT_EQ(s.torqueOffCause(), s.torqueOffCause()) << "it stays until the torque is back";
+
+  SafetyLimits c = armed();
+  c.noteImuSample(0.5);
+  EXPECT_FALSE(c.update(0.5));  // commands stopped at 0 (the arming)
+  EXPECT_EQ(c.torqueOffCause(), "safety watchdog: no fingertip command for 500 ms (limit 200 ms)");
+  c.setTorque(true, 1.0);
+  EXPECT_EQ(c.torqueOffCause(), "");
+  c.setTorque(false, 1.1);
+  EXPECT_EQ(c.torqueOffCause(), "turned off on request");
+  EXPECT_EQ(SafetyLimits().torqueOffCause(), "not turned on yet");
+}
+
+TEST(SafetyLimits, AHandFaultLatchesTheTorqueOffWithItsCause) {
+  SafetyLimits s = armed();
+  s.fault("servo bus on /dev/ttyUSB0: no reply for 1520 ms (limit 1500 ms)");
+  EXPECT_FALSE(s.torqueOn());
+  EXPECT_FALSE(s.update(0.01)) << "latched";
+  EXPECT_EQ(s.trip(), SafetyTrip::kHandFault);
+  EXPECT_EQ(s.torqueOffCause(), "servo bus on /dev/ttyUSB0: no reply for 1520 ms (limit 1500 ms)");
+  EXPECT_NE(s.message().find("no reply for 1520 ms"), std::string::npos) << s.message();
+  EXPECT_TRUE(s.setTorque(true, 1.0));
+  EXPECT_EQ(s.trip(), SafetyTrip::kNone);
+
+  // An emergency stop stays what the operator sees.
+  s.emergencyStop();
+  s.fault("IMU on /dev/rfcomm0: no frames for 1010 ms (limit 1000 ms)");
+  EXPECT_EQ(s.torqueOffCause(), "emergency stop");
+}
+
 }  // namespace
 }  // namespace ballcloth::device
