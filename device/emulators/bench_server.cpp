@@ -120,12 +120,14 @@ void BenchServer::run(const std::atomic<bool>& stop) {
     const double waitS = std::clamp(imuSim_.timeToNextFrameS(), 0.0, kMaxWaitS);
     timespec ts{0, static_cast<long>(waitS * 1e9)};
     const int ready = ppoll(fds.data(), count, &ts, nullptr);
-    // Host bytes that waited while this process was not scheduled are served before the clock
-    // moves on: a real servo would have heard them on time, so its bus watchdog must not fire for
-    // the emulator's own stall.
-    if (ready > 0 && servoIndex >= 0 && (fds[servoIndex].revents & POLLIN) != 0) serveServoInput();
+    const bool servoInput =
+        ready > 0 && servoIndex >= 0 && (fds[servoIndex].revents & POLLIN) != 0;
+    // Host bytes that waited while this process was not scheduled reached a real servo on time:
+    // they count for its bus watchdog before the clock moves over the emulator's own stall.
+    if (servoInput) bus_.noteTraffic();
     advanceTo(monotonicS() - startS);
     if (ready <= 0) continue;
+    if (servoInput) serveServoInput();
     if (imuIndex >= 0 && (fds[imuIndex].revents & POLLIN) != 0) serveImuInput();
   }
 }

@@ -36,6 +36,10 @@ void DynamixelBusSim::advance(double dtS) {
   for (auto& s : servos_) s.advance(dtS);
 }
 
+void DynamixelBusSim::noteTraffic() {
+  for (auto& s : servos_) s.noteInstruction();
+}
+
 dxl::Bytes DynamixelBusSim::feed(std::span<const std::uint8_t> bytes) {
   dxl::Bytes out;
   parsed_.clear();
@@ -43,7 +47,7 @@ dxl::Bytes DynamixelBusSim::feed(std::span<const std::uint8_t> bytes) {
   for (const dxl::ParseResult& r : parsed_) {
     if (r.ok()) {
       ++stats_.instructions;
-      for (auto& s : servos_) s.noteInstruction();
+      noteTraffic();
       handle(r.packet, out);
       continue;
     }

@@ -42,6 +42,8 @@ class DynamixelBusSim {
 
   // Advances every servo's motion.
   void advance(double dtS);
+  // Bytes are on the line: every servo's bus watchdog starts over (as a well-formed packet does).
+  void noteTraffic();
 
   // The servo that currently has id (IDs are writable), or nullptr.
   DynamixelServoSim* servo(std::uint8_t id);
