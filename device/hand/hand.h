@@ -12,6 +12,8 @@
 
 namespace ballcloth::device {
 
+class Playback;
+
 enum class HandKind { kSerial, kSimulated, kReplay };
 
 enum class LinkState { kDisconnected, kConnecting, kUp, kLost };
@@ -35,8 +37,14 @@ class Hand {
  public:
   virtual ~Hand() = default;
 
+  // For logs and tests. Code above the seam never branches on it: what it needs from a kind of
+  // hand is a capability on this interface (playback() below).
   virtual HandKind kind() const = 0;
   virtual std::string describe() const = 0;
+
+  // The timeline of a hand that plays a recording (device/hand/playback.h); nullptr on a live hand,
+  // which has no position to seek. Owned by the hand and valid as long as it is.
+  virtual Playback* playback() { return nullptr; }
 
   // Opens links / starts threads. Returns an error message, empty on success.
   virtual std::string connect() = 0;

@@ -97,23 +97,36 @@ double ReplayHand::durationEndS() const {
   return session_.samples.rows.empty() ? 0.0 : session_.samples.rows.back().sample.tS;
 }
 
-std::size_t ReplayHand::takeSamples(std::vector<Sample>& out) {
-  std::lock_guard lock(mutex_);
+std::pair<std::size_t, std::size_t> ReplayHand::takeLocked() {
   advanceLocked();
   const auto& rows = session_.samples.rows;
-  std::size_t n = 0;
+  const std::size_t first = next_;
   while (next_ < rows.size() &&
          (rows[next_].sample.tS <= positionS_ + 1e-12 || pendingSteps_ > 0)) {
     if (pendingSteps_ > 0) {
       --pendingSteps_;
       positionS_ = std::max(positionS_, rows[next_].sample.tS);
     }
-    out.push_back(rows[next_].sample);
     ++next_;
-    ++n;
   }
   pendingSteps_ = 0;
-  return n;
+  return {first, next_};
+}
+
+std::size_t ReplayHand::takeSamples(std::vector<Sample>& out) {
+  std::lock_guard lock(mutex_);
+  const auto [first, last] = takeLocked();
+  for (std::size_t i = first; i < last; ++i) out.push_back(session_.samples.rows[i].sample);
+  return last - first;
+}
+
+std::size_t ReplayHand::takeRows(std::vector<SessionRow>& out) {
+  std::lock_guard lock(mutex_);
+  const auto [first, last] = takeLocked();
+  const auto& rows = session_.samples.rows;
+  out.insert(out.end(), rows.begin() + static_cast<std::ptrdiff_t>(first),
+             rows.begin() + static_cast<std::ptrdiff_t>(last));
+  return last - first;
 }
 
 void ReplayHand::play() {
@@ -139,6 +152,10 @@ void ReplayHand::step() {
 void ReplayHand::seek(double tS) {
   std::lock_guard lock(mutex_);
   advanceLocked();
+  seekLocked(tS);
+}
+
+void ReplayHand::seekLocked(double tS) {
   const auto& rows = session_.samples.rows;
   if (rows.empty() || !std::isfinite(tS)) return;
   const double t = std::clamp(tS, rows.front().sample.tS, rows.back().sample.tS);
@@ -149,6 +166,17 @@ void ReplayHand::seek(double tS) {
   positionS_ = t;
   pendingSteps_ = 0;
   ++generation_;
+}
+
+void ReplayHand::stepBack(double shownTimeS) {
+  std::lock_guard lock(mutex_);
+  advanceLocked();
+  const auto& rows = session_.samples.rows;
+  if (rows.empty() || !std::isfinite(shownTimeS)) return;
+  const std::size_t i = rowIndexAt(shownTimeS);
+  seekLocked(rows[i > 0 ? i - 1 : 0].sample.tS);
+  playing_ = false;
+  ++pendingSteps_;
 }
 
 void ReplayHand::setSpeed(double speed) {

@@ -1,4 +1,4 @@
-// A Hand that plays a recorded session back (issue 3): the samples come out in recorded order,
+// A Hand that plays a recorded session back: the samples come out in recorded order,
 // paced by the recording's own time stamps at a playback speed of 0.1x..10x, paused, stepped one
 // sample at a time, or moved with seek(). It has no actuators: targets and torque are ignored
 // (torque reads off), the emergency stop pauses playback and latches like on a real hand, and a
@@ -7,37 +7,19 @@
 // No thread: takeSamples() advances the playback position by the wall time elapsed since the last
 // call times the speed, and hands out every sample up to there. The clock is injectable for tests.
 // A seek (or reaching the end and seeking back) starts a new run of samples: generation() counts
-// them so a consumer knows to clear its plots.
+// them so a consumer knows to clear its plots. The timeline is its Playback, which playback()
+// hands out, so callers never need to know that they hold a ReplayHand.
 #pragma once
 
 #include <functional>
 #include <mutex>
+#include <utility>
 
 #include "device/hand/hand.h"
+#include "device/hand/playback.h"
 #include "device/recording/session_reader.h"
 
 namespace ballcloth::device {
-
-// The part of a replay the GUI's timeline drives.
-class Playback {
- public:
-  virtual ~Playback() = default;
-  virtual void play() = 0;
-  virtual void pause() = 0;
-  // Pauses and emits the next sample at the next takeSamples().
-  virtual void step() = 0;
-  // Moves to the first sample at or after tS (clamped to the recording) without emitting those
-  // before.
-  virtual void seek(double tS) = 0;
-  // 0.1 .. 10; values outside are clamped.
-  virtual void setSpeed(double speed) = 0;
-  virtual double speed() const = 0;
-  virtual bool playing() const = 0;
-  virtual double positionS() const = 0;
-  // Time stamp of the last sample (recordings start near 0).
-  virtual double durationS() const = 0;
-  virtual long generation() const = 0;
-};
 
 class ReplayHand : public Hand, public Playback {
  public:
@@ -52,6 +34,7 @@ class ReplayHand : public Hand, public Playback {
 
   HandKind kind() const override { return HandKind::kReplay; }
   std::string describe() const override;
+  Playback* playback() override { return this; }
   std::string connect() override;
   void disconnect() override;
   void setTargets(const Eigen::Vector2d& zMm) override;
@@ -65,6 +48,7 @@ class ReplayHand : public Hand, public Playback {
   void play() override;
   void pause() override;
   void step() override;
+  void stepBack(double shownTimeS) override;
   void seek(double tS) override;
   void setSpeed(double speed) override;
   double speed() const override;
@@ -72,6 +56,7 @@ class ReplayHand : public Hand, public Playback {
   double positionS() const override;
   double durationS() const override;
   long generation() const override;
+  std::size_t takeRows(std::vector<SessionRow>& out) override;
 
   const RecordedSession& session() const { return session_; }
   // Index of the last row at or before tS (0 when before the first), for views that show a row.
@@ -79,6 +64,9 @@ class ReplayHand : public Hand, public Playback {
 
  private:
   void advanceLocked();
+  void seekLocked(double tS);
+  // Advances the head and returns the rows [first, last) due since the last take.
+  std::pair<std::size_t, std::size_t> takeLocked();
   double durationEndS() const;  // time stamp of the last row
 
   RecordedSession session_;

@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 
+#include "device/hand/hand_factory.h"
 #include "device/hand/safety_limits.h"
 
 namespace ballcloth::device {
@@ -20,6 +21,8 @@ RecordedSession recording(int n) {
     row.sample.tS = 0.02 * i;
     row.sample.zMm = {0.1 * i, 0.0};
     row.sample.hasImu = true;
+    row.XcrMm = {1.0 * i, -2.0};
+    row.XceMm = {0.5 * i, 3.0};
     s.samples.rows.push_back(row);
   }
   return s;
@@ -150,6 +153,71 @@ TEST(ReplayHand, SpeedIsClampedAndEmergencyStopPauses) {
   EXPECT_NE(hand.status().message, kTorqueRefusedMessage);
   hand.play();
   EXPECT_TRUE(hand.playing());
+}
+
+// The GUI reaches the timeline through Hand::playback(), never by a cast; live hands have none.
+TEST(ReplayHand, IsThePlaybackOfItsHandAndLiveHandsHaveNone) {
+  FakeClock clock;
+  ReplayHand replay(recording(5), clock.clock());
+  Hand& hand = replay;
+  EXPECT_EQ(hand.playback(), static_cast<Playback*>(&replay));
+  HandOptions simulated;
+  simulated.kind = HandKind::kSimulated;
+  HandCreation live = createHand(simulated);
+  ASSERT_NE(live.hand, nullptr) << live.error;
+  EXPECT_EQ(live.hand->playback(), nullptr);
+}
+
+// takeRows() hands out the recorded rows (reference and estimate included) on the same head as
+// takeSamples(): each row once, in order, whichever of the two takes it.
+TEST(ReplayHand, TakeRowsGivesTheRecordedRowsOnTheSameHead) {
+  FakeClock clock;
+  ReplayHand hand(recording(50), clock.clock());
+  hand.connect();
+  Playback& playback = *hand.playback();
+  std::vector<SessionRow> rows;
+  EXPECT_EQ(playback.takeRows(rows), 1u);  // the first sample, due at once
+  playback.play();
+  clock.now += 0.1;
+  EXPECT_EQ(playback.takeRows(rows), 5u);
+  ASSERT_EQ(rows.size(), 6u);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_DOUBLE_EQ(rows[i].sample.tS, 0.02 * static_cast<double>(i));
+    EXPECT_EQ(rows[i].XcrMm, Eigen::Vector2d(1.0 * static_cast<double>(i), -2.0));
+    EXPECT_EQ(rows[i].XceMm, Eigen::Vector2d(0.5 * static_cast<double>(i), 3.0));
+  }
+  clock.now += 0.04;
+  const std::vector<Sample> samples = take(hand);
+  ASSERT_EQ(samples.size(), 2u);
+  EXPECT_DOUBLE_EQ(samples[0].tS, 0.12);
+  EXPECT_TRUE(take(hand).empty());
+}
+
+// One sample back from the one shown: pauses, starts a new run and emits the sample before it; at
+// the first sample it stays there.
+TEST(ReplayHand, StepBackShowsTheSampleBeforeTheShownOne) {
+  FakeClock clock;
+  ReplayHand hand(recording(50), clock.clock());
+  hand.connect();
+  hand.play();
+  clock.now += 0.2;
+  take(hand);  // up to t = 0.2
+  const long g0 = hand.generation();
+  hand.stepBack(0.2);
+  EXPECT_FALSE(hand.playing());
+  EXPECT_EQ(hand.generation(), g0 + 1);
+  clock.now += 5.0;
+  auto s = take(hand);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_DOUBLE_EQ(s[0].tS, 0.18);
+  hand.stepBack(0.185);  // between samples: the one shown is at 0.18, the one before at 0.16
+  s = take(hand);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_DOUBLE_EQ(s[0].tS, 0.16);
+  hand.stepBack(0.0);
+  s = take(hand);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_DOUBLE_EQ(s[0].tS, 0.0);
 }
 
 TEST(ReplayHand, RefusesASessionThatDidNotLoad) {
