@@ -11,7 +11,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "widgets/common/background_tasks.h"
 #include "widgets/common/model_text.h"
 
 namespace ballcloth::widgets {
@@ -57,7 +56,15 @@ SpinPanel::SpinPanel(QWidget* parent) : QWidget(parent) {
   useFMin_->setObjectName(QStringLiteral("useSuggestedF"));
   exactBox_ = new QCheckBox(this);
   exactBox_->setObjectName(QStringLiteral("exactInverse"));
-  tasks_ = new BackgroundTasks(this);
+  exactJob_ = std::make_unique<LatestJob<ExactRequest, model::ExactPlan>>(
+      [](const ExactRequest& r, TaskProgress&) {
+        return model::planExactInput(r.orbit, r.map, r.params, r.zLimitMm);
+      },
+      [this](const ExactRequest&, model::ExactPlan result) {
+        exact_ = std::move(result);
+        showPlan();
+        emit planChanged(plan_);
+      });
 
   auto* form = new QFormLayout(this);
   form->addRow(omegaLabel_, omega_);
@@ -139,37 +146,20 @@ void SpinPanel::replan() {
     plan_.request = request_;
   }
   exact_.reset();
-  if (exactInverse() && plan_.ok) planExact();
+  if (exactInverse() && plan_.ok) {
+    planExact();
+  } else {
+    exactJob_->discard();  // a plan for a request no longer asked for
+  }
   showPlan();
   emit planChanged(plan_);
 }
 
 void SpinPanel::planExact() {
-  if (exactRunning_) {
-    exactPending_ = true;  // the running plan is for an older request
-    return;
-  }
-  exactRunning_ = true;
-  exactPending_ = false;
   model::Params params = params_;
   params.R = request_.R;
-  tasks_->run(
-      [orbit = plan_.orbit(), map = model::LinearMap{request_.k, request_.B}, params,
-       zLimit = request_.zLimitMm] {
-        return model::planExactInput(orbit, map, params, zLimit);
-      },
-      [this](model::ExactPlan result) {
-        exactRunning_ = false;
-        if (exactPending_ || !exactInverse() || !plan_.ok) {
-          exactPending_ = false;
-          if (exactInverse() && plan_.ok) planExact();
-          showPlan();
-          return;
-        }
-        exact_ = std::move(result);
-        showPlan();
-        emit planChanged(plan_);
-      });
+  exactJob_->request(ExactRequest{plan_.orbit(), model::LinearMap{request_.k, request_.B}, params,
+                                  request_.zLimitMm});
 }
 
 void SpinPanel::showPlan() {

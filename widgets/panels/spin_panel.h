@@ -3,12 +3,13 @@
 // phases, the predicted angle per cycle, the axis tilt), warns when P exceeds the travel and offers
 // the lowest f that fits. Planning is closed-form, so it runs on every edit. With "Exact inverse"
 // checked the input is also planned through the exact inverse of the equilibrium map
-// (model/exact_input_plan.h, ~10-25 ms at N = 256) on a background thread: the panel shows the
-// exact input's peaks and how far the linear input would miss the circle, and runPlan() asks for
-// the exact inverse.
+// (model/exact_input_plan.h, ~10-25 ms at N = 256) on a background thread, latest request wins
+// (LatestJob): the panel shows the exact input's peaks and how far the linear input would miss the
+// circle, and runPlan() asks for the exact inverse.
 #pragma once
 
 #include <QWidget>
+#include <memory>
 #include <optional>
 
 #include "device/run/run_plan.h"
@@ -16,6 +17,7 @@
 #include "model/linear_map.h"
 #include "model/params.h"
 #include "model/spin_plan.h"
+#include "widgets/common/latest_job.h"
 
 class QCheckBox;
 class QDoubleSpinBox;
@@ -23,8 +25,6 @@ class QLabel;
 class QPushButton;
 
 namespace ballcloth::widgets {
-
-class BackgroundTasks;
 
 class SpinPanel : public QWidget {
   Q_OBJECT
@@ -45,7 +45,7 @@ class SpinPanel : public QWidget {
   void setExactInverse(bool on);
   // The exact plan for the current request, once computed (empty while planning, when unchecked).
   const std::optional<model::ExactPlan>& exactPlan() const { return exact_; }
-  bool exactPlanning() const { return exactRunning_; }
+  bool exactPlanning() const { return exactJob_->busy(); }
   // What a run of this panel's spin is: rate, f and the inverse chosen.
   device::RunPlan runPlan() const;
 
@@ -64,6 +64,14 @@ class SpinPanel : public QWidget {
   void changeEvent(QEvent* event) override;
 
  private:
+  // What the exact inverse is computed from: a copy, for the worker thread.
+  struct ExactRequest {
+    model::Orbit orbit;
+    model::LinearMap map;
+    model::Params params;
+    double zLimitMm = 0.0;
+  };
+
   void replan();
   void planExact();
   void showPlan();
@@ -78,14 +86,13 @@ class SpinPanel : public QWidget {
   QLabel* warning_ = nullptr;
   QPushButton* useFMin_ = nullptr;
   QCheckBox* exactBox_ = nullptr;
-  BackgroundTasks* tasks_ = nullptr;
 
   model::SpinRequest request_;
   model::SpinPlan plan_;
   model::Params params_;
   std::optional<model::ExactPlan> exact_;
-  bool exactRunning_ = false;
-  bool exactPending_ = false;  // the request changed while the exact plan ran
+  // After the state its result updates, so it dies (and drops a late result) first.
+  std::unique_ptr<LatestJob<ExactRequest, model::ExactPlan>> exactJob_;
 };
 
 }  // namespace ballcloth::widgets
