@@ -1,19 +1,24 @@
 #include "app/gui/hand_controller.h"
 
-#include "widgets/common/background_tasks.h"
-
 namespace ballcloth::gui {
-namespace {
 
-struct Connection {
-  std::unique_ptr<device::Hand> hand;
-  std::string error;
-};
-
-}  // namespace
-
-HandController::HandController(QObject* parent) : QObject(parent) {
-  tasks_ = new widgets::BackgroundTasks(this);
+HandController::HandController(QObject* parent)
+    : QObject(parent),
+      connectJob_(
+          [](const device::HandOptions& options, widgets::TaskProgress&) {
+            Connection c;
+            device::HandCreation created = device::createHand(options);
+            if (!created.hand) {
+              c.error = created.error;
+              return c;
+            }
+            c.error = created.hand->connect();
+            if (c.error.empty()) c.hand = std::move(created.hand);
+            return c;
+          },
+          [this](const device::HandOptions& options, Connection c) {
+            onConnected(options, std::move(c));
+          }) {
   timer_.setTimerType(Qt::PreciseTimer);
   timer_.setInterval(kDefaultPollMs);
   connect(&timer_, &QTimer::timeout, this, &HandController::poll);
@@ -27,40 +32,26 @@ HandController::~HandController() {
 void HandController::connectHand(const device::HandOptions& options) {
   disconnectHand();
   connecting_ = true;
-  const long generation = ++connectGeneration_;
-  tasks_->run(
-      [options] {
-        Connection c;
-        device::HandCreation created = device::createHand(options);
-        if (!created.hand) {
-          c.error = created.error;
-          return c;
-        }
-        c.error = created.hand->connect();
-        if (c.error.empty()) c.hand = std::move(created.hand);
-        return c;
-      },
-      [this, generation](Connection c) {
-        if (generation != connectGeneration_) {
-          if (c.hand) c.hand->disconnect();  // superseded while connecting
-          return;
-        }
-        connecting_ = false;
-        if (!c.hand) {
-          emit connectFailed(QString::fromStdString(c.error));
-          return;
-        }
-        hand_ = std::move(c.hand);
-        replayGeneration_ = -1;
-        status_ = hand_->status();
-        timer_.start();
-        emit connected(QString::fromStdString(hand_->describe()));
-        emit statusChanged(status_);
-      });
+  connectJob_.request(options);
+}
+
+void HandController::onConnected(const device::HandOptions& options, Connection c) {
+  connecting_ = false;
+  if (!c.hand) {
+    emit connectFailed(QString::fromStdString(c.error));
+    return;
+  }
+  hand_ = std::move(c.hand);
+  handOptions_ = options;
+  replayGeneration_ = -1;
+  status_ = hand_->status();
+  timer_.start();
+  emit connected(QString::fromStdString(hand_->describe()));
+  emit statusChanged(status_);
 }
 
 void HandController::disconnectHand() {
-  ++connectGeneration_;
+  connectJob_.discard();  // a connect under way is for a hand nobody wants any more
   connecting_ = false;
   if (!hand_) return;
   if (run_) finishRun();
@@ -73,19 +64,14 @@ void HandController::disconnectHand() {
   emit statusChanged(status_);
 }
 
-device::ReplayHand* HandController::replay() const {
-  if (!hand_ || hand_->kind() != device::HandKind::kReplay) return nullptr;
-  return static_cast<device::ReplayHand*>(hand_.get());
-}
-
 void HandController::setManualTargets(const Eigen::Vector2d& zMm) {
-  if (!hand_ || isRunning() || replay()) return;
+  if (!hand_ || isRunning() || playback()) return;
   hand_->setTargets(zMm);
 }
 
 QString HandController::startRun(const device::RunOptions& options) {
   if (!hand_) return tr("Connect a hand first.");
-  if (replay()) return tr("A replay cannot run a plan; connect a hand.");
+  if (playback()) return tr("A replay cannot run a plan; connect a hand.");
   if (isRunning()) return tr("A run is already going.");
   run_.reset();
   run_ = std::make_unique<device::RunController>(*hand_, options);
@@ -131,8 +117,8 @@ void HandController::setTorque(bool on) {
 
 void HandController::poll() {
   if (!hand_) return;
-  if (replay()) {
-    pollReplay();
+  if (device::Playback* p = playback()) {
+    pollPlayback(*p);
   } else if (run_ && !run_->done()) {
     std::vector<device::SessionRow> rows = run_->poll();
     if (!rows.empty()) emit rowsArrived(rows, true);
@@ -155,25 +141,15 @@ void HandController::poll() {
   emit statusChanged(status_);
 }
 
-void HandController::pollReplay() {
-  device::ReplayHand* r = replay();
-  const long generation = r->generation();
-  samples_.clear();
-  r->takeSamples(samples_);
-  if (generation != replayGeneration_ || r->generation() != generation) {
-    replayGeneration_ = r->generation();
+void HandController::pollPlayback(device::Playback& playback) {
+  const long generation = playback.generation();
+  rows_.clear();
+  playback.takeRows(rows_);  // the recorded rows, with the Xcr and Xce of the recording
+  if (generation != replayGeneration_ || playback.generation() != generation) {
+    replayGeneration_ = playback.generation();
     emit replayRestarted();
   }
-  if (samples_.empty()) return;
-  // The replay hands out samples; their rows (with the recorded Xcr and Xce) are in the session.
-  const auto& recorded = r->session().samples.rows;
-  rows_.clear();
-  rows_.reserve(samples_.size());
-  for (const device::Sample& s : samples_) {
-    const std::size_t i = r->rowIndexAt(s.tS);
-    rows_.push_back(i < recorded.size() ? recorded[i] : device::SessionRow{s, {0, 0}, {0, 0}});
-  }
-  emit rowsArrived(rows_, true);
+  if (!rows_.empty()) emit rowsArrived(rows_, true);
 }
 
 }  // namespace ballcloth::gui

@@ -2,7 +2,9 @@
 // replay; it does not care which) and the device::RunController of the current run, and polls them
 // from a QTimer on the UI thread. Polling only drains queues the hand's own threads fill, so it
 // never blocks; creating and connecting a hand (opening ports, IMU baud detection, reading a
-// recorded session) runs on a background thread.
+// recorded session) runs on a background thread, the newest request winning (LatestJob): a connect
+// asked for while another is under way waits for it, and the older hand is dropped (and so
+// disconnected) unseen.
 //
 // What comes out: rowsArrived() with every sample as a session row (reference Xcr and dead-reckoned
 // Xce filled in during a run or a replay, NaN-free zeros otherwise: see hasReference) and
@@ -18,12 +20,9 @@
 
 #include "device/hand/hand.h"
 #include "device/hand/hand_factory.h"
-#include "device/hand/replay_hand.h"
+#include "device/hand/playback.h"
 #include "device/run/run_controller.h"
-
-namespace ballcloth::widgets {
-class BackgroundTasks;
-}
+#include "widgets/common/latest_job.h"
 
 namespace ballcloth::gui {
 
@@ -43,8 +42,10 @@ class HandController : public QObject {
   bool isConnected() const { return hand_ != nullptr; }
   bool isConnecting() const { return connecting_; }
   device::Hand* hand() const { return hand_.get(); }
-  // The replay's timeline; null unless the hand plays a recorded session.
-  device::ReplayHand* replay() const;
+  // The options the connected hand was made from (valid while isConnected()).
+  const device::HandOptions& handOptions() const { return handOptions_; }
+  // The hand's timeline; null unless it plays a recorded session.
+  device::Playback* playback() const { return hand_ ? hand_->playback() : nullptr; }
 
   // Manual mode: fixed fingertip targets (ignored during a run and by a replay).
   void setManualTargets(const Eigen::Vector2d& zMm);
@@ -80,20 +81,28 @@ class HandController : public QObject {
   void replayRestarted();
 
  private:
-  void pollReplay();
+  // What a connect job returns; a dropped one disconnects its hand as it is destroyed.
+  struct Connection {
+    std::unique_ptr<device::Hand> hand;
+    std::string error;
+  };
+
+  void onConnected(const device::HandOptions& options, Connection c);
+  void pollPlayback(device::Playback& playback);
   void finishRun();
 
   std::unique_ptr<device::Hand> hand_;
+  device::HandOptions handOptions_;
   std::unique_ptr<device::RunController> run_;
-  widgets::BackgroundTasks* tasks_ = nullptr;
   QTimer timer_;
   bool connecting_ = false;
-  long connectGeneration_ = 0;  // a newer connect or a disconnect drops an older result
   long replayGeneration_ = -1;
   bool recordingReported_ = false;
   device::HandStatus status_;
   std::vector<device::Sample> samples_;
   std::vector<device::SessionRow> rows_;
+  // Last: dies first, so a connect finishing during destruction reaches nothing.
+  widgets::LatestJob<device::HandOptions, Connection> connectJob_;
 };
 
 }  // namespace ballcloth::gui

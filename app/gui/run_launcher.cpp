@@ -40,7 +40,7 @@ void RunLauncher::setLinearMap(const std::optional<model::LinearMap>& map) {
 }
 
 void RunLauncher::tryStart() {
-  if (!pending_ || !controller_.isConnected() || !map_ || (controller_.replay() != nullptr)) {
+  if (!pending_ || !controller_.isConnected() || !map_ || (controller_.playback() != nullptr)) {
     return;
   }
   const Request request = *pending_;

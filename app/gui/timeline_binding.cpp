@@ -15,19 +15,18 @@ TimelineBinding::TimelineBinding(widgets::ReplayTimeline& timeline, HandControll
       shownTimeS_(std::move(shownTimeS)) {
   using widgets::ReplayTimeline;
   connect(&timeline_, &ReplayTimeline::playRequested, this, [this](bool play) {
-    if (auto* r = controller_.replay()) {
+    if (auto* r = controller_.playback()) {
       play ? r->play() : r->pause();
     }
   });
   connect(&timeline_, &ReplayTimeline::stepRequested, this, [this](int direction) {
-    if (direction < 0) {
-      stepBack();
-    } else if (auto* r = controller_.replay()) {
-      r->step();
-    }
+    auto* r = controller_.playback();
+    if (r == nullptr) return;
+    // One sample back is relative to the one the views show, not to the playback head.
+    direction < 0 ? r->stepBack(shownTimeS_()) : r->step();
   });
   connect(&timeline_, &ReplayTimeline::seekRequested, this, [this](double tS) {
-    if (auto* r = controller_.replay()) {
+    if (auto* r = controller_.playback()) {
       const bool wasPlaying = r->playing();
       r->seek(tS);
       if (!wasPlaying) {
@@ -36,31 +35,16 @@ TimelineBinding::TimelineBinding(widgets::ReplayTimeline& timeline, HandControll
     }
   });
   connect(&timeline_, &ReplayTimeline::speedChanged, this, [this](double speed) {
-    if (auto* r = controller_.replay()) {
+    if (auto* r = controller_.playback()) {
       r->setSpeed(speed);
     }
   });
   connect(&controller_, &HandController::statusChanged, this, [this] {
-    if (auto* r = controller_.replay()) {
+    if (auto* r = controller_.playback()) {
       timeline_.setTimeS(r->positionS());
       timeline_.setPlaying(r->playing());
     }
   });
-}
-
-void TimelineBinding::stepBack() {
-  auto* r = controller_.replay();
-  if (r == nullptr) {
-    return;
-  }
-  // One sample back: seek to the row before the one shown and emit it.
-  const auto& rows = r->session().samples.rows;
-  if (rows.empty()) {
-    return;
-  }
-  const std::size_t i = r->rowIndexAt(shownTimeS_());
-  r->seek(rows[i > 0 ? i - 1 : 0].sample.tS);
-  r->step();
 }
 
 }  // namespace ballcloth::gui

@@ -1,6 +1,6 @@
-// Drives the replay hand from the replay timeline and the timeline from the replay hand: play and
+// Drives the hand's Playback from the replay timeline and the timeline from the Playback: play and
 // pause, step one sample either way, seek and speed; the timeline shows the hand's position.
-// It does nothing while the controller has no replay hand.
+// It does nothing while the controller's hand has no playback (a live hand).
 #pragma once
 
 #include <QObject>
@@ -24,8 +24,6 @@ class TimelineBinding : public QObject {
                   std::function<double()> shownTimeS, QObject* parent = nullptr);
 
  private:
-  void stepBack();
-
   widgets::ReplayTimeline& timeline_;
   HandController& controller_;
   std::function<double()> shownTimeS_;
