@@ -16,7 +16,6 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
-#include "widgets/common/background_tasks.h"
 #include "widgets/common/model_text.h"
 
 namespace ballcloth::widgets {
@@ -24,8 +23,6 @@ namespace {
 
 // Wait this long after the last edit before fitting, so that typing "105" fits once, not thrice.
 constexpr int kFitDebounceMs = 400;
-// The progress bar reads the fit's counters at this period (the fit never posts to the UI).
-constexpr int kProgressPollMs = 50;
 
 bool sameGeometry(const model::Params& x, const model::Params& y) {
   return x.a == y.a && x.A == y.A && x.R == y.R;
@@ -45,14 +42,10 @@ QDoubleSpinBox* lengthBox(QWidget* parent, double lo, double hi, const char* nam
 }  // namespace
 
 ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
-  tasks_ = new BackgroundTasks(this);
   debounce_ = new QTimer(this);
   debounce_->setSingleShot(true);
   debounce_->setInterval(kFitDebounceMs);
   connect(debounce_, &QTimer::timeout, this, &ParametersPanel::fitNow);
-  progressTimer_ = new QTimer(this);
-  progressTimer_->setInterval(kProgressPollMs);
-  connect(progressTimer_, &QTimer::timeout, this, &ParametersPanel::showProgress);
 
   // Geometry.
   geometryBox_ = new QGroupBox(this);
@@ -216,44 +209,33 @@ std::optional<std::string> ParametersPanel::setGrid(const model::Grid& g) {
 
 void ParametersPanel::fitNow() {
   debounce_->stop();
-  if (fitting_) {
-    // The running fit is for older params: stop it and fit again when it returns.
-    refitPending_ = true;
-    fitProgress_->cancel();
-    return;
-  }
-  fitting_ = true;
-  refitPending_ = false;
-  const model::Params p = params_;
-  const model::Grid g = grid_;
-  fitProgress_ = std::make_shared<TaskProgress>();
-  emit fitStarted(p);
-  progressTimer_->start();
+  emit fitRequested(params_, grid_);
   showFit();
-  tasks_->run(
-      [p, g, progress = fitProgress_] {
-        return model::fitLinearMap(p, g, [&progress](const model::FitProgress& at) {
-          progress->set(at.solved, at.total);
-          return !progress->cancelled();
-        });
-      },
-      [this, p](model::LinearFit fit) { onFitDone(fit, p); }, fitProgress_);
 }
 
 void ParametersPanel::cancelFit() {
-  if (!fitting_) return;
-  refitPending_ = false;
-  fitProgress_->cancel();
+  if (!fitting_ || cancelRequested_) return;
+  cancelRequested_ = true;
+  emit fitCancelRequested();
   showFit();
 }
 
-void ParametersPanel::onFitDone(const model::LinearFit& fit, const model::Params& p) {
+void ParametersPanel::showFitStarted(const model::Params&) {
+  fitting_ = true;
+  cancelRequested_ = false;
+  progress_->setRange(0, 0);  // busy until the fit reports its grid size
+  showFit();
+}
+
+void ParametersPanel::showFitProgress(int solved, int total) {
+  if (!fitting_ || total <= 0) return;
+  progress_->setRange(0, total);
+  progress_->setValue(solved);
+}
+
+void ParametersPanel::showFitFinished(const model::LinearFit& fit, const model::Params& p) {
   fitting_ = false;
-  progressTimer_->stop();
-  if (refitPending_) {
-    fitNow();  // superseded: its result, even a good one, is for older params
-    return;
-  }
+  cancelRequested_ = false;
   if (fit.ok) {
     fit_ = fit;
     fitParams_ = p;
@@ -261,29 +243,15 @@ void ParametersPanel::onFitDone(const model::LinearFit& fit, const model::Params
   } else {
     lastFailure_ = fit;
   }
-  // A cancel is the operator's own doing; failures are news to the rest of the program.
-  if (fit.status != model::FitStatus::kCancelled) emit fitFinished(fit, p);
   showFit();
-}
-
-void ParametersPanel::showProgress() {
-  if (!fitting_ || !fitProgress_) return;
-  const int total = fitProgress_->total();
-  if (total <= 0) return;
-  progress_->setRange(0, total);
-  progress_->setValue(fitProgress_->done());
 }
 
 void ParametersPanel::showFit() {
   const bool busy = fitting_ || debounce_->isActive();
   progress_->setVisible(busy);
   cancel_->setVisible(fitting_);
-  cancel_->setEnabled(fitting_ && !fitProgress_->cancelled());
-  if (fitting_) {
-    progress_->setRange(0, 0);
-    showProgress();
-    progress_->setFormat(tr("%v of %m inputs"));
-  }
+  cancel_->setEnabled(fitting_ && !cancelRequested_);
+  if (fitting_) progress_->setFormat(tr("%v of %m inputs"));
   if (fit_) {
     const Eigen::Matrix2d& B = fit_->map.B;
     fitLabel_->setText(tr("k = %1\nB = [[%2, %3], [%4, %5]]\nRMSE %6 mm over %7 of %8 inputs (%9 s)")
@@ -322,21 +290,12 @@ void ParametersPanel::showFit() {
 void ParametersPanel::loadCalibrationFile() {
   const QString path = QFileDialog::getOpenFileName(this, tr("Load calibration"), QString(),
                                                     tr("Calibration (*.json)"));
-  if (path.isEmpty()) return;
-  tasks_->run([file = path.toStdString()] { return device::dxl::loadCalibration(file); },
-              [this, path](device::dxl::CalibrationLoad load) {
-                if (!load.calibration) {
-                  calibrationStatus_->setText(
-                      tr("Could not load %1: %2").arg(path, QString::fromStdString(load.error)));
-                  return;
-                }
-                setCalibration(*load.calibration);
-                calibrationStatus_->setText(tr("Loaded %1").arg(path));
-              });
+  if (!path.isEmpty()) emit calibrationLoadRequested(path);
 }
 
 void ParametersPanel::saveCalibrationFile() {
   const device::dxl::FingertipCalibration c = calibration();
+  // Checked before the file dialog, so the operator fixes the values before choosing a file.
   if (const auto error = device::dxl::validate(c)) {
     calibrationStatus_->setText(tr("Not saved: %1").arg(QString::fromStdString(*error)));
     return;
@@ -344,13 +303,25 @@ void ParametersPanel::saveCalibrationFile() {
   const QString path = QFileDialog::getSaveFileName(this, tr("Save calibration"),
                                                     QStringLiteral("calibration.json"),
                                                     tr("Calibration (*.json)"));
-  if (path.isEmpty()) return;
-  tasks_->run([file = path.toStdString(), c] { return device::dxl::saveCalibration(file, c); },
-              [this, path](std::string error) {
-                calibrationStatus_->setText(
-                    error.empty() ? tr("Saved %1").arg(path)
-                                  : tr("Could not save %1: %2").arg(path, QString::fromStdString(error)));
-              });
+  if (!path.isEmpty()) emit calibrationSaveRequested(path, c);
+}
+
+void ParametersPanel::showCalibrationLoaded(const QString& path,
+                                            const device::dxl::FingertipCalibration& c) {
+  setCalibration(c);
+  calibrationStatus_->setText(tr("Loaded %1").arg(path));
+}
+
+void ParametersPanel::showCalibrationLoadFailed(const QString& path, const QString& error) {
+  calibrationStatus_->setText(tr("Could not load %1: %2").arg(path, error));
+}
+
+void ParametersPanel::showCalibrationSaved(const QString& path) {
+  calibrationStatus_->setText(tr("Saved %1").arg(path));
+}
+
+void ParametersPanel::showCalibrationSaveFailed(const QString& path, const QString& error) {
+  calibrationStatus_->setText(tr("Could not save %1: %2").arg(path, error));
 }
 
 void ParametersPanel::retranslate() {

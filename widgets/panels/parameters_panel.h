@@ -1,13 +1,15 @@
 // Parameters: the bench geometry a, A, R (docs/model.md sections 1 and 8), the per-finger servo
 // calibration (docs/hardware.md, "Slider mapping") and the fitted linear map k, B of section 4 for
-// the current geometry. The fit runs on a background thread (BackgroundTasks) after the operator
-// stops editing, with a determinate progress bar (grid inputs solved) and a Cancel button; a newer
-// edit cancels a running fit and starts another. A cancelled or failed fit keeps the previous k, B.
+// the current geometry. The panel only shows and edits: it asks for a fit (fitRequested) once the
+// operator stops editing, and for calibration files to be read or written; whoever does that work
+// (the app's FitService and CalibrationStore) reports back through the show...() slots. While a fit
+// runs it shows a determinate progress bar (grid inputs solved) and a Cancel button; a cancelled or
+// failed fit keeps the previous k, B.
 #pragma once
 
+#include <QString>
 #include <QWidget>
 #include <array>
-#include <memory>
 #include <optional>
 #include <string>
 
@@ -26,9 +28,6 @@ class QTimer;
 
 namespace ballcloth::widgets {
 
-class BackgroundTasks;
-class TaskProgress;
-
 class ParametersPanel : public QWidget {
   Q_OBJECT
 
@@ -36,7 +35,7 @@ class ParametersPanel : public QWidget {
   explicit ParametersPanel(QWidget* parent = nullptr);
 
   model::Params params() const { return params_; }
-  void setParams(const model::Params& p);  // starts a new fit
+  void setParams(const model::Params& p);  // asks for a new fit after the edit pause
   device::dxl::FingertipCalibration calibration() const;
   void setCalibration(const device::dxl::FingertipCalibration& c);
 
@@ -46,21 +45,37 @@ class ParametersPanel : public QWidget {
   const model::Params& fitParams() const { return fitParams_; }
   // True when fit() belongs to params() (no edit since, no newer fit pending).
   bool fitIsCurrent() const;
+  // Between showFitStarted() and showFitFinished().
   bool fitting() const { return fitting_; }
-  // Starts fitting now instead of after the edit pause (tests, start-up).
+  // Asks for a fit now instead of after the edit pause (tests, start-up).
   void fitNow();
-  // Stops the running fit; the previous k, B stay. No refit until the next edit or fitNow().
+  // Asks to stop the running fit (the Cancel button); the previous k, B stay.
   void cancelFit();
   // The inputs fitted over (default: the bench grid, 11 x 11 over +-20 mm); a finer grid fits more
-  // slowly. Starts a new fit when it changes. Invalid grids are refused (returns the message).
+  // slowly. Asks for a new fit when it changes. Invalid grids are refused (returns the message).
   std::optional<std::string> setGrid(const model::Grid& g);
   const model::Grid& grid() const { return grid_; }
+
+ public slots:
+  // What the fitter reports.
+  void showFitStarted(const ballcloth::model::Params& p);
+  void showFitProgress(int solved, int total);
+  void showFitFinished(const ballcloth::model::LinearFit& fit, const ballcloth::model::Params& p);
+  // What the calibration store reports.
+  void showCalibrationLoaded(const QString& path,
+                             const ballcloth::device::dxl::FingertipCalibration& c);
+  void showCalibrationLoadFailed(const QString& path, const QString& error);
+  void showCalibrationSaved(const QString& path);
+  void showCalibrationSaveFailed(const QString& path, const QString& error);
 
  signals:
   void paramsChanged(const ballcloth::model::Params& p);
   void calibrationChanged(const ballcloth::device::dxl::FingertipCalibration& c);
-  void fitStarted(const ballcloth::model::Params& p);
-  void fitFinished(const ballcloth::model::LinearFit& fit, const ballcloth::model::Params& p);
+  void fitRequested(const ballcloth::model::Params& p, const ballcloth::model::Grid& g);
+  void fitCancelRequested();
+  void calibrationLoadRequested(const QString& path);
+  void calibrationSaveRequested(const QString& path,
+                                const ballcloth::device::dxl::FingertipCalibration& c);
 
  protected:
   void changeEvent(QEvent* event) override;
@@ -73,8 +88,6 @@ class ParametersPanel : public QWidget {
   };
 
   void onGeometryEdited();
-  void onFitDone(const model::LinearFit& fit, const model::Params& p);
-  void showProgress();
   void loadCalibrationFile();
   void saveCalibrationFile();
   void showFit();
@@ -88,7 +101,6 @@ class ParametersPanel : public QWidget {
   QProgressBar* progress_ = nullptr;
   QPushButton* cancel_ = nullptr;
   QLabel* fitStatus_ = nullptr;  // running, cancelled or failed; the previous fit stays above
-  QTimer* progressTimer_ = nullptr;
   QGroupBox* geometryBox_ = nullptr;
   QGroupBox* fitBox_ = nullptr;
   QGroupBox* calibrationBox_ = nullptr;
@@ -100,16 +112,14 @@ class ParametersPanel : public QWidget {
   QPushButton* saveCalibration_ = nullptr;
   QLabel* calibrationStatus_ = nullptr;
   QTimer* debounce_ = nullptr;
-  BackgroundTasks* tasks_ = nullptr;
 
   model::Params params_;
   model::Grid grid_;
   std::optional<model::LinearFit> fit_;
   model::Params fitParams_;
   std::optional<model::LinearFit> lastFailure_;  // the last fit that failed or was cancelled
-  std::shared_ptr<TaskProgress> fitProgress_;     // of the running fit
   bool fitting_ = false;
-  bool refitPending_ = false;  // params changed while a fit was running
+  bool cancelRequested_ = false;  // for the running fit
   bool updating_ = false;
   std::array<std::uint8_t, 2> servoIds_{1, 2};
 };
