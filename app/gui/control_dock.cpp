@@ -67,13 +67,13 @@ ControlDock::ControlDock(QWidget* parent) : QDockWidget(parent) {
   tabs_->addTab(scrolled(orbit_), QString());
   tabs_->addTab(scrolled(setup), QString());
 
-  auto* controls = new QWidget;
-  auto* layout = new QVBoxLayout(controls);
+  controls_ = std::make_unique<QWidget>();
+  auto* layout = new QVBoxLayout(controls_.get());
   layout->setContentsMargins(kMargin, kMargin, kMargin, kMargin);
   layout->setSpacing(kMargin);
   layout->addWidget(runControl_);  // above the tabs: the emergency stop never scrolls away
   layout->addWidget(tabs_, 1);
-  setWidget(controls);
+  setWidget(controls_.get());
 
   connect(tabs_, &QTabWidget::currentChanged, this, [this](int index) {
     if (index < 0 || index == static_cast<int>(Page::kSetup)) {
@@ -87,11 +87,6 @@ ControlDock::ControlDock(QWidget* parent) : QDockWidget(parent) {
     emit modeChanged(m);
   });
   retranslate();
-}
-
-ControlDock::~ControlDock() {
-  // The dying QTabWidget still emits currentChanged, after this object is no ControlDock any more.
-  QObject::disconnect(tabs_, nullptr, this, nullptr);
 }
 
 void ControlDock::setMode(RunMode m) { tabs_->setCurrentIndex(static_cast<int>(m)); }

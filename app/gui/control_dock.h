@@ -7,6 +7,7 @@
 #pragma once
 
 #include <QDockWidget>
+#include <memory>
 
 class QGroupBox;
 class QTabWidget;
@@ -32,7 +33,6 @@ class ControlDock : public QDockWidget {
   enum class Page { kManual, kSpin, kOrbit, kSetup };
 
   explicit ControlDock(QWidget* parent = nullptr);
-  ~ControlDock() override;
 
   RunMode mode() const { return mode_; }
   // Selects the mode's tab.
@@ -66,6 +66,10 @@ class ControlDock : public QDockWidget {
   QGroupBox* connectionBox_ = nullptr;
   QTabWidget* tabs_ = nullptr;
   RunMode mode_ = RunMode::kManual;
+  // The dock's content (run control and tabs). Owned here rather than left to QWidget's deletion
+  // of children, and declared last, so it dies first, while this is still a whole ControlDock: a
+  // dying QTabWidget still emits currentChanged, and the handler above must find mode_ alive.
+  std::unique_ptr<QWidget> controls_;
 };
 
 }  // namespace ballcloth::gui

@@ -16,10 +16,10 @@
 #include "app/gui/app_settings.h"
 #include "app/gui/link_status.h"
 #include "app/gui/main_menus.h"
-#include "app/gui/planned_reference.h"
 #include "app/gui/run_launcher.h"
 #include "app/gui/screen_fit.h"
 #include "app/gui/timeline_binding.h"
+#include "app/gui/view_router.h"
 #include "widgets/view3d/cloth_view.h"
 #include "widgets/panels/connection_panel.h"
 #include "widgets/panels/manual_panel.h"
@@ -37,23 +37,29 @@ namespace {
 // IMU rate of the simulated hand: the bench IMU's 50 Hz, or 200 Hz for the --bench figures.
 constexpr double kSimImuHz = 50.0;
 constexpr double kBenchImuHz = 200.0;
-constexpr int kPlannedReferencePoints = 240;
 
 }  // namespace
 
 MainWindow::MainWindow(const GuiOptions& options, AppSettings& settings, QWidget* parent)
-    : QMainWindow(parent), options_(options), settings_(settings), live_(settings.params()) {
+    : QMainWindow(parent), options_(options), settings_(settings) {
   setObjectName(QStringLiteral("MainWindow"));
   buildPanels();
-  launcher_ =
-      new RunLauncher(controller_, settings_,
-                      {controlsDock_->spin(), controlsDock_->orbit(), controlsDock_->parameters()},
-                      QString::fromStdString(options_.recordDir), this);
-  connect(launcher_, &RunLauncher::startFailed, this,
+  launcher_ = std::make_unique<RunLauncher>(
+      controller_, settings_,
+      RunLauncher::Panels{controlsDock_->spin(), controlsDock_->orbit(),
+                          controlsDock_->parameters()},
+      QString::fromStdString(options_.recordDir));
+  // Before wireHand(): the views are reset on connect before a waiting run starts.
+  router_ = std::make_unique<ViewRouter>(controller_, *controlsDock_, *launcher_,
+                                         ViewRouter::Views{view_, orbitPlot_, timePlots_},
+                                         settings_.params());
+  timelineBinding_ = std::make_unique<TimelineBinding>(
+      *timeline_, controller_, [router = router_.get()] { return router->shownTimeS(); });
+  connect(launcher_.get(), &RunLauncher::startFailed, this,
           [this](const QString& error) { message_->setText(tr("Cannot start: %1").arg(error)); });
+  wirePanels();
   buildMenus();
   wireHand();
-  wireReplay();
   retranslate();
 
   // Restore what the operator had; the command line wins over the settings.
@@ -92,14 +98,7 @@ MainWindow::MainWindow(const GuiOptions& options, AppSettings& settings, QWidget
   controlsDock_->connection()->refreshPorts();
 }
 
-MainWindow::~MainWindow() {
-  // The members (controller_, live_) die before QMainWindow deletes the child widgets, and a dying
-  // QTabWidget still emits currentChanged: cut every connection into this window first so no
-  // handler runs against a destroyed member.
-  for (QObject* child : findChildren<QObject*>())
-    QObject::disconnect(child, nullptr, this, nullptr);
-  QObject::disconnect(&controller_, nullptr, this, nullptr);
-}
+MainWindow::~MainWindow() = default;
 
 void MainWindow::buildPanels() {
   view_ = new widgets::ClothView;
@@ -132,40 +131,22 @@ void MainWindow::buildPanels() {
   message_ = new QLabel;
   statusBar()->addWidget(message_, 1);
   statusBar()->addPermanentWidget(linkStatus_);
+}
 
-  connect(controlsDock_, &ControlDock::modeChanged, this, [this] {
-    updateRunControl();
-    showPlannedReference();
-    if (viewFollowsSlider()) view_->setEquilibrium(controlsDock_->manual()->equilibrium());
-  });
-  connect(controlsDock_->manual(), &widgets::ManualPanel::inputChanged, this,
-          [this](const Eigen::Vector2d& u) { controller_.setManualTargets(u); });
-  connect(controlsDock_->manual(), &widgets::ManualPanel::equilibriumChanged, this,
-          [this](const model::Equilibrium& eq) {
-            if (viewFollowsSlider()) view_->setEquilibrium(eq);
-          });
-  connect(controlsDock_->parameters(), &widgets::ParametersPanel::paramsChanged, this,
-          &MainWindow::onParamsChanged);
-  connect(
-      controlsDock_->parameters(), &widgets::ParametersPanel::fitFinished, this,
-      [this](const model::LinearFit& fit, const model::Params& p) {
-        if (!fit.ok) {
-          message_->setText(tr("The linear fit failed: %1").arg(QString::fromStdString(fit.error)));
-          return;
-        }
-        controlsDock_->spin()->setLinearMap(fit.map, p.R);
-        showPlannedReference();
-        launcher_->setLinearMap(fit.map);  // after the spin panel has planned with it
-      });
-  connect(controlsDock_->spin(), &widgets::SpinPanel::planChanged, this,
-          [this] { showPlannedReference(); });
-  connect(controlsDock_->orbit(), &widgets::OrbitPanel::orbitChanged, this,
-          [this] { showPlannedReference(); });
-  connect(controlsDock_->connection(), &widgets::ConnectionPanel::connectRequested, this,
-          &MainWindow::connectChoice);
+void MainWindow::wirePanels() {
+  widgets::ParametersPanel* parameters = controlsDock_->parameters();
+  connectFitService(fitService_, *parameters);
+  connectCalibrationStore(calibrationStore_, *parameters);
+  connect(&fitService_, &FitService::fitted, this, &MainWindow::onFitted);
+  connect(parameters, &widgets::ParametersPanel::paramsChanged, &wiring_,
+          [this](const model::Params& p) { onParamsChanged(p); });
+  connect(controlsDock_->manual(), &widgets::ManualPanel::inputChanged, &controller_,
+          &HandController::setManualTargets);
+  connect(controlsDock_->connection(), &widgets::ConnectionPanel::connectRequested, &wiring_,
+          [this](const widgets::ConnectionChoice& c) { connectChoice(c); });
   connect(controlsDock_->connection(), &widgets::ConnectionPanel::disconnectRequested, &controller_,
           &HandController::disconnectHand);
-  connect(view_, &widgets::ClothView::frameShown, this,
+  connect(view_, &widgets::ClothView::frameShown, linkStatus_,
           [this] { linkStatus_->setFrameMs(view_->lastFrameMs()); });
 }
 
@@ -192,9 +173,9 @@ void MainWindow::buildMenus() {
       message_->setText(tr("Could not write %1").arg(path));
   });
   connect(a.quit, &QAction::triggered, this, &MainWindow::close);
-  connect(a.connectSim, &QAction::triggered, this, &MainWindow::connectSimulated);
+  connect(a.connectSim, &QAction::triggered, &wiring_, [this] { connectSimulated(); });
   connect(a.disconnect, &QAction::triggered, &controller_, &HandController::disconnectHand);
-  connect(a.start, &QAction::triggered, this, &MainWindow::requestStart);
+  connect(a.start, &QAction::triggered, &wiring_, [this] { requestStart(); });
   connect(a.stop, &QAction::triggered, &controller_, &HandController::stopRun);
   connect(a.estop, &QAction::triggered, &controller_, &HandController::emergencyStop);
   connect(a.resetView, &QAction::triggered, view_, &widgets::ClothView::resetView);
@@ -206,35 +187,30 @@ void MainWindow::buildMenus() {
     timePlots_->setPaused(paused);
     orbitPlot_->setPaused(paused);
   });
-  connect(a.playPause, &QAction::triggered, this, [this] {
-    if (auto* r = controller_.replay()) r->playing() ? r->pause() : r->play();
+  connect(a.playPause, &QAction::triggered, &controller_, [this] {
+    if (auto* r = controller_.playback()) r->playing() ? r->pause() : r->play();
   });
   connect(a.about, &QAction::triggered, this, [this] { showAboutDialog(this); });
 }
 
 void MainWindow::wireHand() {
-  connect(controlsDock_->runControl(), &widgets::RunControl::startRequested, this,
-          &MainWindow::requestStart);
-  connect(controlsDock_->runControl(), &widgets::RunControl::stopRequested, &controller_,
-          &HandController::stopRun);
-  connect(controlsDock_->runControl(), &widgets::RunControl::emergencyStopRequested, &controller_,
+  widgets::RunControl* run = controlsDock_->runControl();
+  connect(run, &widgets::RunControl::startRequested, &wiring_, [this] { requestStart(); });
+  connect(run, &widgets::RunControl::stopRequested, &controller_, &HandController::stopRun);
+  connect(run, &widgets::RunControl::emergencyStopRequested, &controller_,
           &HandController::emergencyStop);
-  connect(controlsDock_->runControl(), &widgets::RunControl::clearEmergencyStopRequested,
-          &controller_, &HandController::clearEmergencyStop);
-  connect(controlsDock_->runControl(), &widgets::RunControl::torqueRequested, &controller_,
-          &HandController::setTorque);
+  connect(run, &widgets::RunControl::clearEmergencyStopRequested, &controller_,
+          &HandController::clearEmergencyStop);
+  connect(run, &widgets::RunControl::torqueRequested, &controller_, &HandController::setTorque);
 
   connect(&controller_, &HandController::connected, this, [this](const QString& description) {
     controlsDock_->connection()->setConnected(true, description);
-    live_.reset();
-    orbitPlot_->clear();
-    timePlots_->clear();
     message_->setText(tr("Connected: %1").arg(description));
-    const bool replay = controller_.replay() != nullptr;
-    timelineDock_->setVisible(replay);
-    controlsDock_->manual()->setEnabled(!replay);
-    if (replay) {
-      timeline_->setDurationS(controller_.replay()->durationS());
+    device::Playback* playback = controller_.playback();
+    timelineDock_->setVisible(playback != nullptr);
+    controlsDock_->manual()->setEnabled(playback == nullptr);
+    if (playback != nullptr) {
+      timeline_->setDurationS(playback->durationS());
       timeline_->setTimeS(0.0);
     } else {
       controller_.setManualTargets(controlsDock_->manual()->input());
@@ -250,7 +226,6 @@ void MainWindow::wireHand() {
     timelineDock_->hide();
     controlsDock_->manual()->setEnabled(true);
   });
-  connect(&controller_, &HandController::rowsArrived, this, &MainWindow::onRows);
   connect(&controller_, &HandController::statusChanged, this, [this](const device::HandStatus& s) {
     linkStatus_->setStatus(s, controller_.isConnected());
     updateRunControl();
@@ -260,15 +235,6 @@ void MainWindow::wireHand() {
   });
   connect(&controller_, &HandController::runStarted, this, [this](const QString& dir) {
     linkStatus_->setRecording(!dir.isEmpty(), dir);
-    live_.reset();
-    live_.setSpinTarget(
-        launcher_->runningSpin()
-            ? std::optional<double>(controlsDock_->spin()->plan().request.omegaDegPerS)
-            : std::nullopt);
-    if (launcher_->runningSpin())
-      live_.setSpinWindowSeconds(1.0 / controlsDock_->spin()->plan().request.fHz);
-    orbitPlot_->clear();
-    timePlots_->clear();
     message_->setText(dir.isEmpty() ? tr("Running") : tr("Running, recording to %1").arg(dir));
     updateRunControl();
   });
@@ -279,22 +245,10 @@ void MainWindow::wireHand() {
   connect(&controller_, &HandController::runEnded, this,
           [this](bool failed, const QString& error, const QString& dir) {
             linkStatus_->setRecording(false, dir);
-            live_.setSpinTarget(std::nullopt);
             message_->setText(failed ? tr("Run failed: %1").arg(error)
                                      : tr("Run finished; recorded in %1").arg(dir));
             updateRunControl();
           });
-}
-
-void MainWindow::wireReplay() {
-  new TimelineBinding(
-      *timeline_, controller_, [this] { return live_.hasSample() ? live_.lastSample().tS : 0.0; },
-      this);
-  connect(&controller_, &HandController::replayRestarted, this, [this] {
-    live_.reset();
-    orbitPlot_->clear();
-    timePlots_->clear();
-  });
 }
 
 void MainWindow::connectChoice(const widgets::ConnectionChoice& choice) {
@@ -347,44 +301,16 @@ void MainWindow::requestStart() {
     message_->setText(tr("Starting as soon as the hand and the fit are ready…"));
 }
 
-void MainWindow::onRows(const std::vector<device::SessionRow>& rows, bool hasReference) {
-  const std::vector<widgets::PlotSample> samples = live_.add(rows, hasReference);
-  orbitPlot_->appendSamples(samples);
-  timePlots_->appendSamples(samples);
-  if (viewFollowsSlider()) return;
-  view_->setEquilibrium(live_.equilibrium());
-  view_->setBallOrientation(live_.orientation());
-  if (hasReference) view_->setReferenceOrbit(live_.referenceTail());
-  view_->setMeasuredOrbit(live_.measuredTail());
-}
-
-bool MainWindow::viewFollowsSlider() const {
-  return mode() == Mode::kManual && !controller_.isRunning() && !controller_.replay();
-}
-
-void MainWindow::showPlannedReference() {
-  if (controller_.isRunning() || controller_.replay()) return;  // the live tail is shown then
-  if (mode() == Mode::kSpin && controlsDock_->spin()->plan().ok) {
-    view_->setReferenceOrbit(
-        plannedReference(controlsDock_->spin()->plan().orbit(), kPlannedReferencePoints));
-  } else if (mode() == Mode::kOrbit) {
-    view_->setReferenceOrbit(
-        plannedReference(controlsDock_->orbit()->orbit(), kPlannedReferencePoints));
-  } else {
-    view_->setReferenceOrbit({});
-  }
-}
-
 void MainWindow::updateRunControl() {
   const device::HandStatus& s = controller_.status();
-  const bool live = controller_.isConnected() && !controller_.replay();
+  const bool live = controller_.isConnected() && !controller_.playback();
   // In manual mode Start explains that it needs Spin or Orbit; the torque state shows in every
   // mode.
   controlsDock_->runControl()->setState(live, controller_.isRunning(), s.torqueOn,
                                         s.emergencyStopped);
   menus_->actions().start->setEnabled(live && !controller_.isRunning());
   menus_->actions().stop->setEnabled(controller_.isRunning());
-  menus_->actions().playPause->setEnabled(controller_.replay() != nullptr);
+  menus_->actions().playPause->setEnabled(controller_.playback() != nullptr);
 }
 
 void MainWindow::onParamsChanged(const model::Params& p) {
@@ -394,13 +320,23 @@ void MainWindow::onParamsChanged(const model::Params& p) {
                                       p.R);  // waits for the new fit
   controlsDock_->manual()->setParams(p);
   controlsDock_->spin()->setParams(p);  // the exact inverse needs the whole geometry
-  live_.setParams(p);
-  view_->setBallRadius(p.R);
-  // The simulated ball must sit on the same geometry; a replay keeps what was recorded.
-  if (controller_.isConnected() && controller_.hand()->kind() == device::HandKind::kSimulated &&
+  router_->setParams(p);
+  // The simulated ball must sit on the same geometry: a hand made from the simulated options is
+  // made again; a serial hand and a replay keep theirs.
+  if (controller_.isConnected() && controller_.handOptions().kind == device::HandKind::kSimulated &&
       !controller_.isRunning()) {
     connectChoice(controlsDock_->connection()->choice());
   }
+}
+
+void MainWindow::onFitted(const model::LinearFit& fit, const model::Params& p) {
+  if (!fit.ok) {
+    message_->setText(tr("The linear fit failed: %1").arg(QString::fromStdString(fit.error)));
+    return;
+  }
+  // The spin panel replans (and the router shows the plan) before a waiting run takes the map.
+  controlsDock_->spin()->setLinearMap(fit.map, p.R);
+  launcher_->setLinearMap(fit.map);
 }
 
 void MainWindow::fitToScreen() {

@@ -1,16 +1,23 @@
 // The operator's main window: the 3-D view and the live plots in the middle, the control panels in
-// a dock, the replay timeline in a bottom dock, link health in the status bar. It wires the panels,
-// the HandController and the LiveModel together and decides which source the views follow (the
-// slider model in manual mode, else the hand or the replay); it computes nothing itself.
+// a dock, the replay timeline in a bottom dock, link health in the status bar. It creates the
+// HandController, the FitService, the CalibrationStore, the RunLauncher and the ViewRouter (which
+// decides what the views show) and connects them to the panels; it computes nothing itself.
+//
+// Lifetimes: the widgets are children of the window, deleted by QWidget after every member. The
+// members that route signals die before them (the last declared first), and every handler on a
+// widget's signal that touches a member has that member (or wiring_, declared last) as its context,
+// so a widget that signals while it dies (a QTabWidget does) reaches no destroyed member.
 #pragma once
 
 #include <QMainWindow>
+#include <memory>
 #include <optional>
 
+#include "app/gui/calibration_store.h"
 #include "app/gui/control_dock.h"
+#include "app/gui/fit_service.h"
 #include "app/gui/gui_options.h"
 #include "app/gui/hand_controller.h"
-#include "app/gui/live_model.h"
 #include "model/linear_map.h"
 #include "widgets/panels/connection_panel.h"
 
@@ -37,6 +44,8 @@ class AppSettings;
 class MainMenus;
 class RunLauncher;
 class LinkStatus;
+class TimelineBinding;
+class ViewRouter;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -46,7 +55,7 @@ class MainWindow : public QMainWindow {
 
   // settings must outlive the window. Connects the hand the options (or the settings) name.
   MainWindow(const GuiOptions& options, AppSettings& settings, QWidget* parent = nullptr);
-  ~MainWindow() override;
+  ~MainWindow() override;  // out of line: the routing objects are incomplete here
 
   Mode mode() const;
   void setMode(Mode m);
@@ -54,6 +63,7 @@ class MainWindow : public QMainWindow {
   void requestStart();
 
   HandController& controller() { return controller_; }
+  FitService& fitService() { return fitService_; }
   widgets::ClothView* clothView() const { return view_; }
   widgets::OrbitPlot* orbitPlot() const { return orbitPlot_; }
   widgets::TimePlots* timePlots() const { return timePlots_; }
@@ -78,24 +88,24 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildPanels();
+  void wirePanels();
   void buildMenus();
   void wireHand();
-  void wireReplay();
   void connectChoice(const widgets::ConnectionChoice& choice);
   device::HandOptions handOptions(const widgets::ConnectionChoice& choice) const;
-  void onRows(const std::vector<device::SessionRow>& rows, bool hasReference);
-  bool viewFollowsSlider() const;
-  void showPlannedReference();
   void updateRunControl();
   void onParamsChanged(const model::Params& p);
+  void onFitted(const model::LinearFit& fit, const model::Params& p);
   void fitToScreen();
   void saveLayout();
   void retranslate();
 
   GuiOptions options_;
   AppSettings& settings_;
+  // Outlive the objects below, which talk to them.
   HandController controller_;
-  LiveModel live_;
+  FitService fitService_;
+  CalibrationStore calibrationStore_;
 
   widgets::ClothView* view_ = nullptr;
   widgets::OrbitPlot* orbitPlot_ = nullptr;
@@ -108,9 +118,15 @@ class MainWindow : public QMainWindow {
 
   MainMenus* menus_ = nullptr;
 
-  RunLauncher* launcher_ = nullptr;
   bool fittedOnShow_ = false;
   QString lastHandMessage_;
+
+  std::unique_ptr<RunLauncher> launcher_;
+  std::unique_ptr<ViewRouter> router_;
+  std::unique_ptr<TimelineBinding> timelineBinding_;
+  // Context of the window's own handlers on widget signals: declared last, it dies first of the
+  // members and so cuts those connections before anything they touch is gone.
+  QObject wiring_;
 };
 
 }  // namespace ballcloth::gui

@@ -9,6 +9,7 @@
 #include <QSlider>
 #include <QTemporaryDir>
 #include <QTest>
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 
@@ -177,14 +178,21 @@ TEST(MainWindow, ReplaySeeksToATimeAndTheViewFollows) {
   options.replayDir = dir.string();
   Fixture f(options);
   MainWindow& w = *f.window;
-  device::ReplayHand* replay = w.controller().replay();
+  device::Playback* replay = w.controller().playback();
   ASSERT_NE(replay, nullptr);
   EXPECT_NEAR(w.timeline()->durationS(), replay->durationS(), 1e-3);
   ASSERT_GT(replay->durationS(), 3.0);
 
   w.timeline()->seekSlider()->setValue(2000);  // 2.000 s
-  const auto& rows = replay->session().samples.rows;
-  const device::SessionRow& expected = rows[replay->rowIndexAt(2.0)];
+  // The row the view should show: the first at or after 2 s, read from the files themselves.
+  const device::RecordedSession recorded = device::readSession(dir);
+  ASSERT_TRUE(recorded.ok) << recorded.error;
+  const auto& rows = recorded.samples.rows;
+  const auto at = std::find_if(rows.begin(), rows.end(), [](const device::SessionRow& r) {
+    return r.sample.tS >= 2.0 - 1e-12;  // where seek() puts the head
+  });
+  ASSERT_NE(at, rows.end());
+  const device::SessionRow& expected = *at;
   ASSERT_TRUE(QTest::qWaitFor(
       [&] {
         const model::Equilibrium& shown = w.clothView()->equilibrium();
