@@ -9,6 +9,7 @@
 #include <QSlider>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QToolButton>
 #include <algorithm>
 #include <filesystem>
 #include <memory>
@@ -203,6 +204,42 @@ TEST(MainWindow, ReplaySeeksToATimeAndTheViewFollows) {
       << ", the recording at 2 s has " << expected.sample.zMm.transpose();
   EXPECT_NEAR(w.timeline()->timeS(), 2.0, 0.05);
   EXPECT_FALSE(replay->playing());  // a seek while paused shows one sample and stays paused
+}
+
+// The timeline's Play plays the recording at its pace, the plots fill, and a seek while playing
+// clears them and plays on from the new time.
+TEST(MainWindow, ReplayPlaysFromTheTimelineAndASeekPlaysOnFromThere) {
+  QTemporaryDir sessions;
+  const std::filesystem::path dir = recordOrbitSession(sessions.path().toStdString());
+  ASSERT_FALSE(dir.empty());
+  GuiOptions options;
+  options.replayDir = dir.string();
+  Fixture f(options);
+  MainWindow& w = *f.window;
+  device::Playback* replay = w.controller().playback();
+  ASSERT_NE(replay, nullptr);
+  auto* play = w.timeline()->findChild<QToolButton*>(QStringLiteral("replayPlay"));
+  ASSERT_NE(play, nullptr);
+  ASSERT_FALSE(w.timeline()->playing());
+  play->click();
+  EXPECT_TRUE(replay->playing());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.timeline()->timeS() > 0.5; }, 10000))
+      << "the timeline stayed at " << w.timeline()->timeS() << " s";
+  EXPECT_TRUE(w.timeline()->playing());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.orbitPlot()->visibleMeasuredCount() > 10; }, 5000));
+
+  std::optional<std::size_t> shownAtRestart;
+  QObject::connect(&w.controller(), &HandController::replayRestarted,
+                   [&] { shownAtRestart = w.orbitPlot()->visibleMeasuredCount(); });
+  w.timeline()->seekSlider()->setValue(3000);  // 3.000 s
+  EXPECT_TRUE(replay->playing()) << "a seek while playing plays on";
+  EXPECT_GE(replay->positionS(), 3.0);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return shownAtRestart.has_value(); }, 5000));
+  EXPECT_EQ(*shownAtRestart, 0u) << "the plots kept what was shown before the seek";
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.timeline()->timeS() >= 3.0; }, 5000));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.orbitPlot()->visibleMeasuredCount() > 0; }, 5000));
+  play->click();
+  EXPECT_FALSE(replay->playing());
 }
 
 // Ctrl+2 looks straight down; the camera is saved on close and the next window starts with it.
