@@ -171,14 +171,21 @@ std::filesystem::path recordOrbitSession(const std::filesystem::path& parent) {
   return dir;
 }
 
-TEST(MainWindow, ReplaySeeksToATimeAndTheViewFollows) {
+// A main window replaying a short orbit run recorded for the test.
+struct ReplayFixture {
   QTemporaryDir sessions;
-  const std::filesystem::path dir = recordOrbitSession(sessions.path().toStdString());
-  ASSERT_FALSE(dir.empty());
-  GuiOptions options;
-  options.replayDir = dir.string();
-  Fixture f(options);
-  MainWindow& w = *f.window;
+  std::filesystem::path dir = recordOrbitSession(sessions.path().toStdString());
+  std::unique_ptr<Fixture> window = std::make_unique<Fixture>([this] {
+    GuiOptions options;
+    options.replayDir = dir.string();
+    return options;
+  }());
+};
+
+TEST(MainWindow, ReplaySeeksToATimeAndTheViewFollows) {
+  ReplayFixture r;
+  ASSERT_FALSE(r.dir.empty());
+  MainWindow& w = *r.window->window;
   device::Playback* replay = w.controller().playback();
   ASSERT_NE(replay, nullptr);
   EXPECT_NEAR(w.timeline()->durationS(), replay->durationS(), 1e-3);
@@ -186,7 +193,7 @@ TEST(MainWindow, ReplaySeeksToATimeAndTheViewFollows) {
 
   w.timeline()->seekSlider()->setValue(2000);  // 2.000 s
   // The row the view should show: the first at or after 2 s, read from the files themselves.
-  const device::RecordedSession recorded = device::readSession(dir);
+  const device::RecordedSession recorded = device::readSession(r.dir);
   ASSERT_TRUE(recorded.ok) << recorded.error;
   const auto& rows = recorded.samples.rows;
   const auto at = std::find_if(rows.begin(), rows.end(), [](const device::SessionRow& r) {
@@ -209,13 +216,9 @@ TEST(MainWindow, ReplaySeeksToATimeAndTheViewFollows) {
 // The timeline's Play plays the recording at its pace, the plots fill, and a seek while playing
 // clears them and plays on from the new time.
 TEST(MainWindow, ReplayPlaysFromTheTimelineAndASeekPlaysOnFromThere) {
-  QTemporaryDir sessions;
-  const std::filesystem::path dir = recordOrbitSession(sessions.path().toStdString());
-  ASSERT_FALSE(dir.empty());
-  GuiOptions options;
-  options.replayDir = dir.string();
-  Fixture f(options);
-  MainWindow& w = *f.window;
+  ReplayFixture r;
+  ASSERT_FALSE(r.dir.empty());
+  MainWindow& w = *r.window->window;
   device::Playback* replay = w.controller().playback();
   ASSERT_NE(replay, nullptr);
   auto* play = w.timeline()->findChild<QToolButton*>(QStringLiteral("replayPlay"));
