@@ -64,6 +64,16 @@ void HandController::disconnectHand() {
   emit statusChanged(status_);
 }
 
+bool HandController::remakeForGeometry(const model::Params& p) {
+  // The factory's options, not the hand, say what was made: this is the factory's caller.
+  if (!hand_ || isRunning() || handOptions_.kind != device::HandKind::kSimulated) return false;
+  device::HandOptions options = handOptions_;
+  options.params = p;
+  options.simulated.params = p;
+  connectHand(options);
+  return true;
+}
+
 void HandController::setManualTargets(const Eigen::Vector2d& zMm) {
   if (!hand_ || isRunning() || playback()) return;
   hand_->setTargets(zMm);

@@ -44,6 +44,10 @@ class HandController : public QObject {
   device::Hand* hand() const { return hand_.get(); }
   // The options the connected hand was made from (valid while isConnected()).
   const device::HandOptions& handOptions() const { return handOptions_; }
+  // A new bench geometry. A simulated hand models it, so unless it runs it is made again from its
+  // own options with p (returns true: connected() follows); a serial hand and a replay keep
+  // theirs.
+  bool remakeForGeometry(const model::Params& p);
   // The hand's timeline; null unless it plays a recorded session.
   device::Playback* playback() const { return hand_ ? hand_->playback() : nullptr; }
 

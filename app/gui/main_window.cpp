@@ -321,12 +321,8 @@ void MainWindow::onParamsChanged(const model::Params& p) {
   controlsDock_->manual()->setParams(p);
   controlsDock_->spin()->setParams(p);  // the exact inverse needs the whole geometry
   router_->setParams(p);
-  // The simulated ball must sit on the same geometry: a hand made from the simulated options is
-  // made again; a serial hand and a replay keep theirs.
-  if (controller_.isConnected() && controller_.handOptions().kind == device::HandKind::kSimulated &&
-      !controller_.isRunning()) {
-    connectChoice(controlsDock_->connection()->choice());
-  }
+  // The simulated ball must sit on the same geometry; a replay keeps what was recorded.
+  if (controller_.remakeForGeometry(p)) message_->setText(tr("Connecting…"));
 }
 
 void MainWindow::onFitted(const model::LinearFit& fit, const model::Params& p) {
