@@ -6,13 +6,18 @@
 #include <optional>
 #include <sstream>
 
+#include "model/number_text.h"
+
 namespace ballcloth::model {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
-// docs/model.md section 4: the linear map is good for |Xc0| <= 10 mm.
+// docs/model.md section 4: the linear map is good for |Xc0| <= 10 mm. That bound is a round
+// figure ("~10 mm" in the warning), so a circle within half a millimetre of it is inside: section
+// 6's worked example, 10 deg/s at 0.5 Hz on R = 30 mm, has C = 10.14 mm and needs no warning.
 constexpr double kLinearMapRangeMm = 10.0;
+constexpr double kLinearMapSlackMm = 0.5;
 
 std::optional<std::string> validateRequest(const SpinRequest& r) {
   std::ostringstream m;
@@ -128,7 +133,7 @@ SpinPlan planSpin(const SpinRequest& request) {
   w.maxSpeedMmPerS = request.maxSpeedMmPerS;
   for (const auto& [applies, code] :
        {std::pair{!plan.fits, SpinWarningCode::kExceedsTravel},
-        std::pair{C > kLinearMapRangeMm, SpinWarningCode::kBeyondLinearMap},
+        std::pair{C > kLinearMapRangeMm + kLinearMapSlackMm, SpinWarningCode::kBeyondLinearMap},
         std::pair{plan.dthetaRadPerCycle >= kPi, SpinWarningCode::kAmbiguousCycle},
         std::pair{request.maxSpeedMmPerS > 0.0 && plan.peakSpeedMmPerS > request.maxSpeedMmPerS,
                   SpinWarningCode::kExceedsSpeed}}) {
@@ -140,30 +145,26 @@ SpinPlan planSpin(const SpinRequest& request) {
 }
 
 std::string describe(const SpinWarning& w) {
-  std::ostringstream m;
-  m.precision(4);
   switch (w.code) {
     case SpinWarningCode::kExceedsTravel:
-      m << "P = " << w.PMm << " mm exceeds the travel limit of " << w.zLimitMm
-        << " mm at f = " << w.fHz << " Hz; for " << w.omegaDegPerS << " deg/s use f >= " << w.fMinHz
-        << " Hz (higher f shrinks the circle but makes slip on the cloth more likely)";
-      break;
+      return "P = " + mmText(w.PMm) + " mm exceeds the travel limit of " + mmText(w.zLimitMm) +
+             " mm at f = " + numberText(w.fHz) + " Hz; for " + numberText(w.omegaDegPerS) +
+             " deg/s use f >= " + numberText(w.fMinHz) +
+             " Hz (higher f shrinks the circle but makes slip on the cloth more likely)";
     case SpinWarningCode::kBeyondLinearMap:
-      m << "C = " << w.CMm << " mm is beyond the ~" << w.limitMm
-        << " mm where the linear map holds; the real circle will differ from the plan";
-      break;
+      return "C = " + mmText(w.CMm) + " mm is beyond the ~" + numberText(w.limitMm) +
+             " mm where the linear map holds; the real circle will differ from the plan";
     case SpinWarningCode::kAmbiguousCycle:
-      m << "the ball turns " << w.dthetaDeg
-        << " deg per cycle, 180 deg or more: the net rotation of one cycle cannot tell the spin's "
-           "size or sign; raise f";
-      break;
+      return "the ball turns " + numberText(w.dthetaDeg) +
+             " deg per cycle, 180 deg or more: the net rotation of one cycle cannot tell the "
+             "spin's size or sign; raise f";
     case SpinWarningCode::kExceedsSpeed:
-      m << "the fingers must move at up to " << w.speedMmPerS << " mm/s at f = " << w.fHz
-        << " Hz, faster than the hand's limit of " << w.maxSpeedMmPerS
-        << " mm/s: the hand slows them, the circle shrinks and the spin falls short";
-      break;
+      return "the fingers must move at up to " + numberText(w.speedMmPerS) + " mm/s at f = " +
+             numberText(w.fHz) + " Hz, faster than the hand's limit of " +
+             numberText(w.maxSpeedMmPerS) +
+             " mm/s: the hand slows them, the circle shrinks and the spin falls short";
   }
-  return m.str();
+  return "unknown warning";
 }
 
 Orbit SpinPlan::orbit() const {

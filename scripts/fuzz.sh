@@ -13,7 +13,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="$root/build/fuzz"
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
-  targets=(dxl_packet_parser witmotion_frame_parser calibration_json session_samples_csv)
+  targets=(dxl_packet_parser witmotion_frame_parser calibration_json session_samples_csv session_manifest)
 fi
 if ! [[ "$seconds" =~ ^[0-9]+$ ]] || [ "$seconds" -eq 0 ]; then
   echo "fuzz.sh: SECONDS must be a positive integer, got '$seconds'" >&2

@@ -13,6 +13,7 @@
 
 #include "app/cli/command.h"
 #include "app/cli/json_output.h"
+#include "device/run/run_plan.h"
 #include "model/evaluation.h"
 #include "model/exact_input_plan.h"
 #include "model/rolling.h"
@@ -27,10 +28,19 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 // 0.5 (C/R)^2 (2 pi / 10000)^2 rad per cycle: about 1e-5 deg for C = R.
 constexpr int kStepsPerCycle = 10000;
 
+// The defaults are the worked example of docs/model.md section 6 (device/run/run_plan.h):
+// 10 deg/s at 0.5 Hz, 80 deg in four cycles.
+model::SpinRequest defaultRequest() {
+  model::SpinRequest r;
+  r.omegaDegPerS = device::kDefaultSpinDegPerS;
+  r.fHz = device::kDefaultSpinFHz;
+  return r;
+}
+
 struct PlanRotationOptions {
-  model::SpinRequest request;
+  model::SpinRequest request = defaultRequest();
   std::vector<double> B;  // --B, row-major; empty: the ideal B
-  int cycles = 1;
+  int cycles = device::kDefaultSpinCycles;
   bool json = false;
   bool exact = false;
   int exactPoints = 256;
@@ -175,7 +185,7 @@ void addPlanRotationCommand(CLI::App& app, Action& action) {
       ->required();
   sub->add_option("--omega-deg", opts->request.omegaDegPerS,
                   "target spin rate, deg/s, counter-clockwise about the vertical")
-      ->required();
+      ->capture_default_str();
   sub->add_option("--f", opts->request.fHz, "revolutions of the contact circle per second, Hz")
       ->capture_default_str();
   sub->add_option("--z-limit", opts->request.zLimitMm, "fingertip travel limit |z|, mm")

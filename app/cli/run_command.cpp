@@ -1,5 +1,6 @@
 // ballcloth-cli run: runs a spin or an orbit plan on a hand (simulated, or the serial bench hand),
 // records the session and prints the run's summary (device/run/run_controller.h).
+#include <cmath>
 #include <memory>
 #include <string>
 
@@ -8,6 +9,7 @@
 #include "app/cli/run_summary_output.h"
 #include "device/hand/hand_factory.h"
 #include "device/run/run_controller.h"
+#include "model/number_text.h"
 
 namespace ballcloth::cli {
 namespace {
@@ -16,11 +18,11 @@ struct RunCommandOptions {
   bool simulated = false;
   std::string servoPort;
   std::string imuPort;
-  double spinDegPerS = -1.0;  // < 0: not given
+  double spinDegPerS = std::nan("");  // NaN: not given; the default spin unless --orbit
   std::string orbitType;
   double orbitParam = 0.0;
   double amplitudeMm = 10.0;
-  double fHz = 0.5;
+  double fHz = device::kDefaultSpinFHz;
   double seconds = 0.0;
   std::string recordDir = "ballcloth-sessions";
   bool json = false;
@@ -42,7 +44,8 @@ int runRun(const RunCommandOptions& o, Io& io) {
   if (o.simulated == serial) {
     return fail("choose the hand: --simulated, or --servo-port P and --imu-port P", kExitUsage);
   }
-  if ((o.spinDegPerS >= 0.0) == !o.orbitType.empty()) {
+  const bool spinGiven = !std::isnan(o.spinDegPerS);
+  if (spinGiven && !o.orbitType.empty()) {
     return fail("choose the plan: --spin-deg-s W, or --orbit TYPE --param V", kExitUsage);
   }
   if (auto error = model::validate(o.params)) return fail(*error, kExitUsage);
@@ -51,7 +54,7 @@ int runRun(const RunCommandOptions& o, Io& io) {
   plan.fHz = o.fHz;
   if (o.orbitType.empty()) {
     plan.kind = device::PlanKind::kSpin;
-    plan.spinDegPerS = o.spinDegPerS;
+    plan.spinDegPerS = spinGiven ? o.spinDegPerS : device::kDefaultSpinDegPerS;
   } else {
     plan.kind = device::PlanKind::kOrbit;
     plan.orbit.type = *model::orbitTypeFromString(o.orbitType);  // checked by CLI11
@@ -90,18 +93,7 @@ int runRun(const RunCommandOptions& o, Io& io) {
   runOptions.plan = plan;
   runOptions.durationS = o.seconds;
   runOptions.recordParent = o.recordDir;
-  runOptions.ports = {{"hand", hand.describe()}};
-  if (o.simulated) {
-    runOptions.ports["time_scale"] = o.timeScale;
-    runOptions.ports["imu_rate_hz"] = o.imuRateHz;
-    runOptions.ports["rolling_efficiency"] = o.rollingEfficiency;
-    runOptions.ports["gyro_noise_dps"] = o.noiseDps;
-    runOptions.ports["seed"] = o.seed;
-  } else {
-    runOptions.ports["servo_port"] = o.servoPort;
-    runOptions.ports["imu_port"] = o.imuPort;
-    runOptions.calibration = nlohmann::json::parse(device::dxl::toJson(handOptions.calibration));
-  }
+  runOptions.hand = device::handRecord(handOptions, hand.describe());
   device::RunController controller(hand, runOptions);
   const device::RunSummary summary = controller.runFor();
   hand.disconnect();
@@ -126,7 +118,9 @@ void addRunCommand(CLI::App& app, Action& action) {
   sub->add_option("--imu-port", opts->imuPort, "IMU port of the bench hand");
   sub->add_option("--calibration", opts->calibrationFile,
                   "serial hand: fingertip calibration JSON (zero ticks, sign, mm per tick)");
-  sub->add_option("--spin-deg-s", opts->spinDegPerS, "spin the ball about the vertical, deg/s")
+  sub->add_option("--spin-deg-s", opts->spinDegPerS,
+                  "spin the ball about the vertical, deg/s (the plan without --orbit; default " +
+                      model::numberText(device::kDefaultSpinDegPerS) + ")")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--orbit", opts->orbitType, "track an orbit: line, ellipse, lissajous or circle")
       ->check(CLI::IsMember({"line", "ellipse", "lissajous", "circle"}));

@@ -76,9 +76,7 @@ HandStatus ReplayHand::status() const {
           : session_.samples.rows.back().sample.tS - session_.samples.rows.front().sample.tS;
   const double n = static_cast<double>(session_.samples.rows.size());
   s.sampleRateHz = durationS > 0.0 && playing_ ? (n - 1.0) / durationS * speed_ : 0.0;
-  if (session_.info.contains("summary") && session_.info["summary"].contains("dropped_frames")) {
-    s.droppedFrames = session_.info["summary"]["dropped_frames"].get<long>();
-  }
+  if (session_.manifest.summary) s.droppedFrames = session_.manifest.summary->droppedFrames;
   s.message = torqueRefused_ ? std::string(kTorqueRefusedMessage) : session_.samples.note;
   return s;
 }

@@ -161,12 +161,12 @@ RecordedSession readSession(const std::filesystem::path& dir) {
     s.error = "cannot read " + (dir / "session.json").string();
     return s;
   }
-  try {
-    s.info = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    s.error = (dir / "session.json").string() + " is damaged: " + e.what();
+  ManifestRead manifest = parseManifest(text);
+  if (!manifest.manifest) {
+    s.error = (dir / "session.json").string() + ": " + manifest.error;
     return s;
   }
+  s.manifest = std::move(*manifest.manifest);
   if (!readAll(dir / "samples.csv", text)) {
     s.error = "cannot read " + (dir / "samples.csv").string();
     return s;

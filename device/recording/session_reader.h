@@ -3,15 +3,17 @@
 //
 // A damaged file is refused with the 1-based line number and what is wrong there (bad number, wrong
 // field count, unknown header, t_s not finite or not increasing). A last line without its newline is the torn tail of a write cut
-// short by a crash: it is skipped and the result says so (tornLastLine, note).
+// short by a crash: it is skipped and the result says so (tornLastLine, note). session.json is read
+// as a SessionManifest (session_manifest.h): the sessions of every schema so far load, a damaged or
+// newer one is refused with the field that is wrong.
 #pragma once
 
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "device/recording/session_manifest.h"
 #include "device/recording/session_row.h"
 
 namespace ballcloth::device {
@@ -32,7 +34,7 @@ struct RecordedSession {
   bool ok = false;
   std::string error;
   std::filesystem::path dir;
-  nlohmann::json info;  // session.json as written
+  SessionManifest manifest;  // session.json, in any schema this program reads
   SamplesCsv samples;
 };
 

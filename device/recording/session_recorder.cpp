@@ -50,7 +50,7 @@ long SessionRecorder::rowsDurable() const {
   return durable_;
 }
 
-std::string SessionRecorder::close(const nlohmann::json& summary) {
+std::string SessionRecorder::close(const std::optional<SessionSummary>& summary) {
   if (!thread_.joinable()) return {};
   {
     std::lock_guard lock(mutex_);

@@ -1,5 +1,4 @@
-// Records a session without touching the disk on the caller's thread (issue 4: the GUI's UI thread
-// polls the run every 20 ms and must never stall over 50 ms; an fsync can take tens of ms).
+// Records a session without touching the disk on the caller's thread (the GUI's UI thread polls the run every 20 ms and must never stall over 50 ms; an fsync can take tens of ms).
 //
 // The caller's append() only copies the row into a queue under a mutex; a writer thread owned by
 // the recorder wakes every flushIntervalS (default 0.5 s), takes the whole queue by swapping it
@@ -19,7 +18,7 @@
 #include <condition_variable>
 #include <filesystem>
 #include <mutex>
-#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -46,9 +45,9 @@ class SessionRecorder {
   // The write error that stopped the recording, empty while all is well.
   std::string error() const;
   // Writes every queued row, closes the CSV, rewrites session.json with end_time and the summary
-  // (may be null), joins the thread. Returns the error that stopped the recording (or that closing
+  // (when given), joins the thread. Returns the error that stopped the recording (or that closing
   // met), empty when everything reached the disk.
-  std::string close(const nlohmann::json& summary = nullptr);
+  std::string close(const std::optional<SessionSummary>& summary = std::nullopt);
 
   const std::filesystem::path& dir() const { return writer_.dir(); }
   long rowsAppended() const { return appended_; }

@@ -60,17 +60,18 @@ std::string SessionWriter::open(const std::filesystem::path& dir, const SessionI
   rows_ = 0;
   durableRows_ = 0;
 
-  nlohmann::json columns = nlohmann::json::array();
-  for (auto c : kSessionColumns) columns.push_back(c);
+  manifest_ = SessionManifest{};
+  manifest_.programVersion = kVersion;
+  manifest_.startTime = utcTimestamp("%Y-%m-%dT%H:%M:%SZ");
+  manifest_.parameters = info.parameters;
+  manifest_.plan = info.plan;
+  manifest_.ports = info.ports;
+  manifest_.calibration = info.calibration;
+  for (auto c : kSessionColumns) manifest_.columns.emplace_back(c);
   if (hasModelXc_) {
-    for (auto c : kSessionModelColumns) columns.push_back(c);
+    for (auto c : kSessionModelColumns) manifest_.columns.emplace_back(c);
   }
-  json_ = {{"format", "ballcloth-session"}, {"format_version", 1},
-           {"program_version", kVersion},   {"start_time", utcTimestamp("%Y-%m-%dT%H:%M:%SZ")},
-           {"parameters", info.parameters}, {"plan", info.plan},
-           {"ports", info.ports},           {"calibration", info.calibration},
-           {"samples_file", "samples.csv"}, {"columns", columns}};
-  writeJson(json_);
+  writeManifest();
   if (!error_.empty()) return error_;
 
   file_ = std::fopen((dir / "samples.csv").c_str(), "w");
@@ -78,9 +79,9 @@ std::string SessionWriter::open(const std::filesystem::path& dir, const SessionI
     return "cannot create " + (dir / "samples.csv").string() + ": " + std::strerror(errno);
   }
   std::string header;
-  for (const auto& c : columns) {
+  for (const std::string& c : manifest_.columns) {
     if (!header.empty()) header += ',';
-    header += c.get<std::string>();
+    header += c;
   }
   header += '\n';
   // Handed to the kernel only: an fsync here would stall the caller (the GUI opens sessions on its
@@ -144,25 +145,25 @@ bool SessionWriter::flush() {
   return true;
 }
 
-void SessionWriter::close(const nlohmann::json& summary) {
+void SessionWriter::close(const std::optional<SessionSummary>& summary) {
   if (file_ == nullptr) return;
   flush();
   std::fclose(file_);
   file_ = nullptr;
-  json_["end_time"] = utcTimestamp("%Y-%m-%dT%H:%M:%SZ");
+  manifest_.endTime = utcTimestamp("%Y-%m-%dT%H:%M:%SZ");
   // Only what reached the disk: after a write error the rows still buffered are not in the file.
-  json_["rows"] = error_.empty() ? rows_ : durableRows_;
-  if (!summary.is_null()) json_["summary"] = summary;
-  writeJson(json_);
+  manifest_.rows = error_.empty() ? rows_ : durableRows_;
+  if (summary) manifest_.summary = summary;
+  writeManifest();
 }
 
-void SessionWriter::writeJson(const nlohmann::json& j) {
+void SessionWriter::writeManifest() {
   // Written beside and renamed over, so a crash leaves the old or the new file, never half of one.
   const std::filesystem::path target = dir_ / "session.json";
   const std::filesystem::path temp = dir_ / "session.json.tmp";
   {
     std::ofstream out(temp, std::ios::trunc);
-    out << j.dump(2) << '\n';
+    out << toJson(manifest_).dump(2) << '\n';
     out.flush();
     if (!out) {
       error_ = "cannot write " + temp.string();

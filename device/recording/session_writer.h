@@ -1,7 +1,8 @@
-// Records a session folder as a run goes (issue 3, "Recording and replay"):
+// Records a session folder as a run goes (docs/architecture.md, "Recording and replay"):
 //
-//   DIR/session.json   parameters, plan, ports, calibration, program version, start time; rewritten
-//                      at close() with the end time and the run's summary
+//   DIR/session.json   the manifest (session_manifest.h): parameters, plan, ports, calibration,
+//                      program version, start time; rewritten at close() with the end time, the
+//                      rows and the run's summary
 //   DIR/samples.csv    one header line, then one SessionRow per line (session_row.h); plain comma
 //                      CSV with numbers only, so pandas.read_csv and PlotJuggler load it as it is
 //
@@ -15,20 +16,22 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
+#include "device/recording/session_manifest.h"
 #include "device/recording/session_row.h"
 
 namespace ballcloth::device {
 
-// What session.json holds besides the rows. Any field may be empty/null.
+// What the caller knows of a session when it opens it (session_manifest.h); any field may be
+// absent. The writer adds the program version, the times, the columns, the rows and the summary.
 struct SessionInfo {
-  nlohmann::json parameters;   // model::Params and anything else the run used
-  nlohmann::json plan;         // the plan (kind, rates, orbit, period)
-  nlohmann::json ports;        // hand kind and its ports or simulation options
-  nlohmann::json calibration;  // per-finger calibration, when the hand has one
-  bool hasModelXc = false;     // write the Xc_model columns
+  std::optional<SessionParameters> parameters;  // geometry, fitted map, duration, travel limit
+  std::optional<SessionPlan> plan;              // the plan and its resolved period
+  std::optional<SessionPorts> ports;            // which hand, on which ports or options
+  std::optional<dxl::FingertipCalibration> calibration;  // the serial hand's, when it has one
+  bool hasModelXc = false;                                // write the Xc_model columns
 };
 
 // A folder name for a session started now: "YYYYMMDD-HHMMSS" (UTC) plus "-N" when it exists.
@@ -51,20 +54,21 @@ class SessionWriter {
   void flushIfDue();
   // fflush + fsync now; returns false on a write error (error() says which).
   bool flush();
-  // Flushes, closes the CSV and rewrites session.json with end_time and the summary (may be null).
-  void close(const nlohmann::json& summary = nullptr);
+  // Flushes, closes the CSV and rewrites session.json with end_time, the rows and the summary.
+  void close(const std::optional<SessionSummary>& summary = std::nullopt);
 
   const std::filesystem::path& dir() const { return dir_; }
   long rowsWritten() const { return rows_; }  // appended (handed to the C library)
   long rowsDurable() const { return durableRows_; }  // on the disk at the last good flush
   const std::string& error() const { return error_; }
+  const SessionManifest& manifest() const { return manifest_; }
   void setFlushIntervalS(double s) { flushIntervalS_ = s; }
 
  private:
-  void writeJson(const nlohmann::json& j);
+  void writeManifest();
 
   std::filesystem::path dir_;
-  nlohmann::json json_;
+  SessionManifest manifest_;
   bool hasModelXc_ = false;
   std::FILE* file_ = nullptr;
   long rows_ = 0;

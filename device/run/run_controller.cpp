@@ -9,18 +9,14 @@ namespace ballcloth::device {
 
 namespace {
 
-nlohmann::json parametersJson(const model::Params& p, const model::LinearMap& map,
-                              const RunOptions& o) {
-  return {{"a_mm", p.a},
-          {"A_mm", p.A},
-          {"R_mm", p.R},
-          {"mass_kg", p.massKg},
-          {"g_m_s2", p.gMPerS2},
-          {"z3_mm", p.z3},
-          {"k", map.k},
-          {"B", {{map.B(0, 0), map.B(0, 1)}, {map.B(1, 0), map.B(1, 1)}}},
-          {"duration_s", o.durationS},
-          {"z_limit_mm", o.zLimitMm}};
+SessionParameters sessionParameters(const model::Params& p, const model::LinearMap& map,
+                                    const RunOptions& o) {
+  SessionParameters r;
+  r.params = p;
+  r.map = map;
+  r.durationS = o.durationS;
+  r.zLimitMm = o.zLimitMm;
+  return r;
 }
 
 }  // namespace
@@ -85,12 +81,10 @@ void RunController::beginRunning(bool hasModelXc) {
   state_ = RunState::kRunning;
   if (options_.recordParent.empty()) return;
   SessionInfo info;
-  info.parameters = parametersJson(options_.params, map_, options_);
-  info.plan = toJson(options_.plan);
-  info.plan["period_s"] = resolved_.periodS;
-  info.plan["reference_amplitude_mm"] = resolved_.reference.amplitudeMm;
-  info.ports = options_.ports;
-  info.calibration = options_.calibration;
+  info.parameters = sessionParameters(options_.params, map_, options_);
+  info.plan = SessionPlan{options_.plan, resolved_.periodS, resolved_.reference.amplitudeMm};
+  info.ports = options_.hand.ports;
+  info.calibration = options_.hand.calibration;
   info.hasModelXc = hasModelXc;
   const std::string error = recorder_.open(newSessionDir(options_.recordParent), info);
   if (!error.empty()) fail("recording: " + error);
@@ -179,9 +173,8 @@ void RunController::finish() {
   // A write error the recorder met since the last poll means the run did not record: say so in
   // session.json too.
   std::string error = recorder_.error();
-  nlohmann::json summary = toJson(this->summary());
-  if (!error.empty()) summary["error"] = "recording: " + error;
-  const std::string closeError = recorder_.close(summary);
+  const std::string closeError =
+      recorder_.close(toSessionSummary(this->summary(), error.empty() ? "" : "recording: " + error));
   if (error.empty()) error = closeError;
   if (!error.empty()) {
     error_ = "recording: " + error;
@@ -196,9 +189,7 @@ void RunController::fail(const std::string& message) {
   state_ = RunState::kFailed;
   if (wasActive) hand_.setTargets(lastCommandMm_);
   if (recorder_.isOpen()) {
-    nlohmann::json summary = toJson(this->summary());
-    summary["error"] = message;
-    recorder_.close(summary);
+    recorder_.close(toSessionSummary(this->summary(), message));
   }
 }
 
@@ -222,22 +213,17 @@ RunSummary RunController::runFor() {
 }
 
 RunSummary summarizeSession(const RecordedSession& session) {
-  const nlohmann::json& info = session.info;
-  double R = 0.0;
-  double periodS = 0.0;
-  try {
-    R = info.at("parameters").at("R_mm").get<double>();
-    periodS = info.at("plan").at("period_s").get<double>();
-  } catch (const nlohmann::json::exception&) {
-    throw std::invalid_argument("session.json lacks parameters.R_mm or plan.period_s");
+  const SessionManifest& m = session.manifest;
+  if (!m.parameters || !m.plan) {
+    throw std::invalid_argument("session.json lacks the parameters or the plan of the run");
   }
-  RunEvaluator evaluator(R, periodS);
+  RunEvaluator evaluator(m.parameters->params.R, m.plan->periodS);
   const auto& rows = session.samples.rows;
   for (const SessionRow& row : rows) evaluator.add(row.sample, row.XcrMm, rows.front().XceMm);
   RunSummary s = evaluator.summary();
   s.session = session.dir.string();
-  if (info.contains("summary") && info["summary"].contains("dropped_frames")) {
-    s.droppedFrames = info["summary"]["dropped_frames"].get<long>();
+  if (m.summary) {
+    s.droppedFrames = m.summary->droppedFrames;
   } else if (rows.size() >= 3) {
     // A session cut short has no summary: count the gaps in the sample times instead.
     const double nominal = rows[1].sample.tS - rows[0].sample.tS;

@@ -1,4 +1,4 @@
-// Runs a plan (run_plan.h) on any Hand and records it (issue 3, "Headless runs"):
+// Runs a plan (run_plan.h) on any Hand and records it (docs/architecture.md, "Headless runs"):
 //
 //   1. positioning: torque on, fixed target u(0); waits until both fingertips are within
 //      positionToleranceMm of it (or positionTimeoutS passes), so the run starts from rest;
@@ -21,7 +21,6 @@
 #include <atomic>
 #include <filesystem>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,7 +28,9 @@
 #include "device/hand/hand.h"
 #include "device/recording/session_reader.h"
 #include "device/recording/session_recorder.h"
+#include "device/run/hand_record.h"
 #include "device/run/run_evaluator.h"
+#include "device/run/run_summary_record.h"
 #include "device/run/run_plan.h"
 #include "model/linear_map.h"
 #include "model/params.h"
@@ -43,8 +44,7 @@ struct RunOptions {
   double zLimitMm = 20.0;               // the planner's travel check (the hand clamps anyway)
   std::optional<model::LinearMap> map;  // a fit the caller already has; else fitted at start()
   std::filesystem::path recordParent;   // sessions go to recordParent/<timestamp>; empty: none
-  nlohmann::json ports;                 // hand description for session.json
-  nlohmann::json calibration;
+  HandRecord hand;                      // the hand's ports and calibration, for session.json
   double positionToleranceMm = 0.2;
   double positionTimeoutS = 5.0;  // hand time allowed for positioning
   double stallTimeoutS = 2.0;     // runFor(): wall time without samples before it fails
@@ -102,7 +102,7 @@ class RunController {
 };
 
 // The summary of a recorded session, computed from its rows as the live run computed it.
-// Throws std::invalid_argument when session.json lacks the plan's period or the ball radius.
+// Throws std::invalid_argument when session.json lacks the plan or the parameters.
 RunSummary summarizeSession(const RecordedSession& session);
 
 }  // namespace ballcloth::device

@@ -4,6 +4,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "device/run/run_summary_record.h"
+
 namespace ballcloth::device {
 
 namespace {
@@ -20,17 +22,7 @@ Eigen::Quaterniond orientationFromDeviceAngles(const Eigen::Vector3d& rollPitchY
       .normalized();
 }
 
-nlohmann::json toJson(const RunSummary& s) {
-  return {{"samples", s.samples},
-          {"duration_s", s.durationS},
-          {"tracking_error_mm", s.trackingErrorMm},
-          {"mean_spin_deg_s", s.meanSpinDegPerS},
-          {"net_rotation_deg", s.netRotationDeg},
-          {"net_axis", {s.netAxis.x(), s.netAxis.y(), s.netAxis.z()}},
-          {"cycles", s.cycles},
-          {"dropped_frames", s.droppedFrames},
-          {"session", s.session}};
-}
+nlohmann::json toJson(const RunSummary& s) { return toJson(toSessionSummary(s)); }
 
 RunEvaluator::RunEvaluator(double R, double periodS) : R_(R), periodS_(periodS) {
   if (!std::isfinite(R) || R <= 0.0) throw std::invalid_argument("run evaluator: R must be > 0");

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "model/number_text.h"
 #include "model/spin_plan.h"
 
 namespace ballcloth::device {
@@ -13,17 +14,9 @@ constexpr int kMaxExactPoints = 4096;
 
 }  // namespace
 
-std::string_view toString(InverseKind k) { return k == InverseKind::kExact ? "exact" : "linear"; }
-
-std::optional<InverseKind> inverseKindFromString(std::string_view s) {
-  if (s == "linear") return InverseKind::kLinear;
-  if (s == "exact") return InverseKind::kExact;
-  return std::nullopt;
-}
-
 std::optional<std::string> validate(const RunPlan& p) {
   if (!std::isfinite(p.fHz) || p.fHz <= 0.0 || p.fHz > 10.0) {
-    return "plan: f must be in (0, 10] Hz, got " + std::to_string(p.fHz);
+    return "plan: f must be in (0, 10] Hz, got " + model::numberText(p.fHz);
   }
   if (p.inverse == InverseKind::kExact &&
       (p.exactPoints < kMinExactPoints || p.exactPoints > kMaxExactPoints)) {
@@ -34,7 +27,7 @@ std::optional<std::string> validate(const RunPlan& p) {
   if (p.kind == PlanKind::kSpin) {
     if (!std::isfinite(p.spinDegPerS) || p.spinDegPerS < 0.0) {
       return "plan: the spin rate must be finite and >= 0 deg/s, got " +
-             std::to_string(p.spinDegPerS);
+             model::numberText(p.spinDegPerS);
     }
     return std::nullopt;
   }
@@ -43,56 +36,16 @@ std::optional<std::string> validate(const RunPlan& p) {
   return model::validate(o);
 }
 
-nlohmann::json toJson(const RunPlan& p) {
-  nlohmann::json j;
-  j["f_hz"] = p.fHz;
-  if (p.kind == PlanKind::kSpin) {
-    j["kind"] = "spin";
-    j["spin_deg_s"] = p.spinDegPerS;
-  } else {
-    j["kind"] = "orbit";
-    j["orbit"] = std::string(model::toString(p.orbit.type));
-    j["param"] = p.orbit.param;
-    j["amplitude_mm"] = p.orbit.amplitudeMm;
-  }
-  j["inverse"] = std::string(toString(p.inverse));
-  if (p.inverse == InverseKind::kExact) j["exact_points"] = p.exactPoints;
-  return j;
-}
-
-RunPlan runPlanFromJson(const nlohmann::json& j) {
-  try {
-    RunPlan p;
-    p.fHz = j.at("f_hz").get<double>();
-    const std::string kind = j.at("kind").get<std::string>();
-    if (kind == "spin") {
-      p.kind = PlanKind::kSpin;
-      p.spinDegPerS = j.at("spin_deg_s").get<double>();
-    } else if (kind == "orbit") {
-      p.kind = PlanKind::kOrbit;
-      const auto type = model::orbitTypeFromString(j.at("orbit").get<std::string>());
-      if (!type) throw std::invalid_argument("unknown orbit type " + j.at("orbit").dump());
-      p.orbit.type = *type;
-      p.orbit.param = j.at("param").get<double>();
-      p.orbit.amplitudeMm = j.at("amplitude_mm").get<double>();
-      p.orbit.fHz = p.fHz;
-    } else {
-      throw std::invalid_argument("unknown plan kind \"" + kind + "\"");
-    }
-    if (j.contains("inverse")) {
-      const std::string inverse = j.at("inverse").get<std::string>();
-      const auto k = inverseKindFromString(inverse);
-      if (!k) {
-        throw std::invalid_argument("plan: unknown inverse \"" + inverse +
-                                    "\" (linear or exact)");
-      }
-      p.inverse = *k;
-    }
-    if (j.contains("exact_points")) p.exactPoints = j.at("exact_points").get<int>();
-    return p;
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(std::string("plan: ") + e.what());
-  }
+model::SpinRequest spinRequest(const RunPlan& plan, const model::LinearMap& map,
+                               const model::Params& params, double zLimitMm) {
+  model::SpinRequest request;
+  request.R = params.R;
+  request.k = map.k;
+  request.B = map.B;
+  request.omegaDegPerS = plan.spinDegPerS;
+  request.fHz = plan.fHz;
+  request.zLimitMm = zLimitMm;
+  return request;
 }
 
 ResolvedPlan resolvePlan(const RunPlan& plan, const model::LinearMap& map,
@@ -104,24 +57,22 @@ ResolvedPlan resolvePlan(const RunPlan& plan, const model::LinearMap& map,
     return r;
   }
   if (plan.kind == PlanKind::kSpin) {
-    model::SpinRequest request;
-    request.R = params.R;
-    request.k = map.k;
-    request.B = map.B;
-    request.omegaDegPerS = plan.spinDegPerS;
-    request.fHz = plan.fHz;
-    request.zLimitMm = zLimitMm;
-    const model::SpinPlan spin = model::planSpin(request);
+    const model::SpinPlan spin = model::planSpin(spinRequest(plan, map, params, zLimitMm));
     if (!spin.ok) {
       r.error = spin.error;
       return r;
     }
     // The exact inverse checks the travel on its own input below.
     if (!spin.fits && plan.inverse == InverseKind::kLinear) {
-      r.error = "the spin of " + std::to_string(plan.spinDegPerS) +
-                " deg/s at f = " + std::to_string(plan.fHz) + " Hz needs a finger amplitude of " +
-                std::to_string(spin.PMm) + " mm, beyond the travel of " + std::to_string(zLimitMm) +
-                " mm; f >= " + std::to_string(spin.fMinHz) + " Hz fits";
+      using model::mmText;
+      using model::numberText;
+      r.error = "the spin of " + numberText(plan.spinDegPerS) + " deg/s at f = " +
+                numberText(plan.fHz) + " Hz needs a finger amplitude of " + mmText(spin.PMm) +
+                " mm, beyond the travel of " + mmText(zLimitMm) + " mm; f >= " +
+                numberText(spin.fMinHz) + " Hz fits";
+      for (const model::SpinWarning& w : spin.warnings) {
+        if (w.code == model::SpinWarningCode::kExceedsTravel) r.travel = w;
+      }
       return r;
     }
     r.reference = spin.orbit();

@@ -18,14 +18,18 @@ add_library(ballcloth_fuzz_protocols STATIC
   ${device_dir}/witmotion/frame.cpp
   ${device_dir}/witmotion/frame_encoder.cpp
   ${device_dir}/witmotion/frame_parser.cpp
-  ${device_dir}/recording/session_reader.cpp)
+  ${device_dir}/recording/session_reader.cpp
+  ${device_dir}/recording/session_manifest.cpp
+  ${device_dir}/recording/session_plan.cpp
+  ${PROJECT_SOURCE_DIR}/model/orbit.cpp)
 target_include_directories(ballcloth_fuzz_protocols PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ballcloth_fuzz_protocols PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_options(ballcloth_fuzz_protocols PRIVATE ${BALLCLOTH_FUZZ_FLAGS})
 ballcloth_target_defaults(ballcloth_fuzz_protocols)
 
 set(BALLCLOTH_FUZZ_TARGETS "")
-foreach(name dxl_packet_parser witmotion_frame_parser calibration_json session_samples_csv)
+foreach(name dxl_packet_parser witmotion_frame_parser calibration_json session_samples_csv
+        session_manifest)
   set(target fuzz_${name})
   add_executable(${target} ${name}_fuzz.cpp)
   target_link_libraries(${target} PRIVATE ballcloth_fuzz_protocols)

@@ -59,8 +59,8 @@ TEST(ValidateParams, RefusesACothThatCannotWrapTheBall) {
   p.a = 75;
   p.A = 70;
   expectRefused(p, "A (cloth triangle side) = 70 mm cannot hold the ball with a = 75 mm");
-  expectRefused(p, "A/sqrt(3) = 40.4145 mm");
-  expectRefused(p, "a/sqrt(3) = 43.3013 mm");
+  expectRefused(p, "A/sqrt(3) = 40.4 mm");
+  expectRefused(p, "a/sqrt(3) = 43.3 mm");
   p.A = 75;  // equal: the cloth lies flat
   expectRefused(p, "necessary condition A > a");
   p.A = 75.5;

@@ -169,6 +169,23 @@ TEST(SpinPlan, WarnsBeyondTheLinearRangeAndAtHalfATurnPerCycle) {
   EXPECT_TRUE(planSpin(bench(5.0, 0.5)).warnings.empty());
 }
 
+// The default everywhere (device/recording/session_plan.h) is section 6's worked example: 10 deg/s
+// at 0.5 Hz, C = R sqrt(w^2 + 2w) with w = 1/18, i.e. 10.14 mm on R = 30 mm. It fits the travel
+// and the fingers' speed and is within the linear map's ~10 mm, so it warns of nothing.
+TEST(SpinPlan, ThePapersWorkedExampleNeedsNoWarning) {
+  SpinRequest r = bench(10.0, 0.5);
+  r.k = 0.72;  // the bench's fitted gain (a = 75, A = 150, R = 30 mm)
+  const SpinPlan p = planSpin(r);
+  ASSERT_TRUE(p.ok);
+  EXPECT_NEAR(p.CMm, 30.0 * std::sqrt(1.0 / 324.0 + 1.0 / 9.0), 1e-12);
+  EXPECT_TRUE(p.fits);
+  EXPECT_LE(p.peakSpeedMmPerS, p.request.maxSpeedMmPerS);
+  EXPECT_TRUE(p.warnings.empty()) << describe(p.warnings.front());
+  // Just past the slack the warning is back.
+  r.omegaDegPerS = 11.5;  // C = 10.9 mm
+  EXPECT_FALSE(planSpin(r).warnings.empty());
+}
+
 // The English text of each code, with its numbers (the CLI prints these unchanged).
 TEST(SpinPlan, EveryWarningCodeHasItsEnglishText) {
   SpinWarning w;
@@ -188,7 +205,7 @@ TEST(SpinPlan, EveryWarningCodeHasItsEnglishText) {
   }
   w.code = SpinWarningCode::kExceedsTravel;
   EXPECT_EQ(describe(w),
-            "P = 23.5 mm exceeds the travel limit of 20 mm at f = 0.3 Hz; for 60 deg/s use f >= "
+            "P = 23.5 mm exceeds the travel limit of 20.0 mm at f = 0.3 Hz; for 60 deg/s use f >= "
             "0.41 Hz (higher f shrinks the circle but makes slip on the cloth more likely)");
   w.code = SpinWarningCode::kBeyondLinearMap;
   EXPECT_EQ(describe(w),
@@ -200,7 +217,7 @@ TEST(SpinPlan, EveryWarningCodeHasItsEnglishText) {
             "cannot tell the spin's size or sign; raise f");
   w.code = SpinWarningCode::kExceedsSpeed;
   EXPECT_EQ(describe(w),
-            "the fingers must move at up to 132.2 mm/s at f = 0.3 Hz, faster than the hand's limit "
+            "the fingers must move at up to 132 mm/s at f = 0.3 Hz, faster than the hand's limit "
             "of 100 mm/s: the hand slows them, the circle shrinks and the spin falls short");
 }
 

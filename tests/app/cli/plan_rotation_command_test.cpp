@@ -24,7 +24,8 @@ CliResult run(std::vector<std::string> args) {
 // The numbers of docs/model.md section 6 worked out here by hand for R = 30, k = 1.6,
 // 30 deg/s at 0.5 Hz: w = 1/6, C = 30 sqrt(1/36 + 1/3) = 5 sqrt(13), P = 2 C / (sqrt3 k).
 TEST(PlanRotationCommand, JsonCarriesThePlan) {
-  const CliResult r = run({"--R", "30", "--k", "1.6", "--omega-deg", "30", "--f", "0.5", "--json"});
+  const CliResult r =
+      run({"--R", "30", "--k", "1.6", "--omega-deg", "30", "--f", "0.5", "--cycles", "1", "--json"});
   ASSERT_EQ(r.status, kExitOk) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j.at("ok").get<bool>());
@@ -47,6 +48,31 @@ TEST(PlanRotationCommand, JsonCarriesThePlan) {
   EXPECT_NEAR(axis[0], C / std::hypot(C, 30.0), 1e-6);
   EXPECT_NEAR(axis[1], 0.0, 1e-6);
   EXPECT_NEAR(axis[2], 30.0 / std::hypot(C, 30.0), 1e-6);
+}
+
+// With only k, the plan is the default of the GUI and `run`: docs/model.md's worked example,
+// 10 deg/s at 0.5 Hz over four cycles, which turns the ball 80 deg about (0.32, 0, 0.95) and fits
+// the travel and the fingers' speed without a warning.
+TEST(PlanRotationCommand, TheDefaultIsThePapersWorkedExample) {
+  const CliResult r = run({"--k", "0.72", "--json"});
+  ASSERT_EQ(r.status, kExitOk) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("omega_deg_s").get<double>(), 10.0);
+  EXPECT_EQ(j.at("f_hz").get<double>(), 0.5);
+  EXPECT_TRUE(j.at("travel").at("fits").get<bool>());
+  EXPECT_LE(j.at("travel").at("peak_speed_mm_s").get<double>(),
+            j.at("travel").at("speed_limit_mm_s").get<double>());
+  EXPECT_TRUE(j.at("warnings").empty()) << j.at("warnings").dump();
+  const auto& sim = j.at("simulated");
+  EXPECT_EQ(sim.at("cycles").get<int>(), 4);
+  EXPECT_NEAR(sim.at("angle_deg").get<double>(), 80.0, 1e-3);
+  const auto axis = sim.at("axis").get<std::vector<double>>();
+  ASSERT_EQ(axis.size(), 3u);
+  EXPECT_NEAR(axis[0], 0.32, 0.005);
+  EXPECT_NEAR(axis[1], 0.0, 1e-6);
+  EXPECT_NEAR(axis[2], 0.95, 0.005);
+  const CliResult text = run({"--k", "0.72"});
+  EXPECT_EQ(text.out.find("warning"), std::string::npos) << text.out;
 }
 
 TEST(PlanRotationCommand, SimulatesSeveralCycles) {
@@ -144,7 +170,6 @@ TEST(PlanRotationCommand, BadArgumentsExitWithUsage) {
   expectUsage({"--k", "1", "--omega-deg", "inf"}, "finite");
   expectUsage({"--k", "1", "--omega-deg", "-3"}, ">= 0");
   expectUsage({"--k", "1", "--omega-deg", "30", "--cycles", "0"}, "--cycles");
-  expectUsage({"--k", "1"}, "--omega-deg");
   expectUsage({"--omega-deg", "30"}, "--k");
   expectUsage({"--k", "one", "--omega-deg", "30"}, "--k");
 }

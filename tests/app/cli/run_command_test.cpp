@@ -60,6 +60,9 @@ TEST(RunCommand, ExactSpinIsRecordedAsExact) {
   std::ifstream in(fs::path(live["session"].get<std::string>()) / "session.json");
   const auto session = nlohmann::json::parse(in);
   EXPECT_EQ(session["plan"]["inverse"], "exact") << session.dump();
+  // The simulated hand's options, as the GUI records them (device/run/hand_record.h).
+  EXPECT_EQ(session["ports"]["kind"], "simulated") << session.dump();
+  EXPECT_EQ(session["ports"]["time_scale"], 0.0) << session.dump();
   fs::remove_all(dir);
 }
 
@@ -100,10 +103,29 @@ TEST(RunCommand, SimulatedOrbitRuns) {
   fs::remove_all(dir);
 }
 
+// Without a plan the run is the default spin, docs/model.md's worked example: 10 deg/s at 0.5 Hz,
+// 80 deg in the four cycles of 8 s, inside the travel and the fingers' speed, so the simulated
+// ball (rolling as the model says) reaches the target.
+TEST(RunCommand, TheDefaultSpinReachesItsTarget) {
+  const fs::path dir = freshDir("default");
+  const CliResult run = runCliCapture({"run", "--simulated", "--seconds", "8", "--time-scale",
+                                       "0", "--record-dir", dir.string(), "--json"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.err, "") << "the default plan warns of nothing";
+  const auto live = nlohmann::json::parse(run.out);
+  EXPECT_EQ(live["cycles"], 4);
+  EXPECT_NEAR(live["mean_spin_deg_s"].get<double>(), 10.0, 0.5);
+  EXPECT_NEAR(live["net_rotation_deg"].get<double>(), 80.0, 4.0);
+  std::ifstream in(fs::path(live["session"].get<std::string>()) / "session.json");
+  const auto session = nlohmann::json::parse(in);
+  EXPECT_EQ(session["plan"]["spin_deg_s"], 10.0);
+  EXPECT_EQ(session["plan"]["f_hz"], 0.5);
+  fs::remove_all(dir);
+}
+
 TEST(RunCommand, BadChoicesAreUsageErrors) {
-  // Hand and plan must each be chosen exactly once.
+  // The hand must be chosen exactly once, the plan at most once.
   EXPECT_EQ(runCliCapture({"run", "--spin-deg-s", "10", "--seconds", "1"}).status, 2);
-  EXPECT_EQ(runCliCapture({"run", "--simulated", "--seconds", "1"}).status, 2);
   const CliResult both = runCliCapture(
       {"run", "--simulated", "--spin-deg-s", "10", "--orbit", "line", "--seconds", "1", "--json"});
   EXPECT_EQ(both.status, 2);

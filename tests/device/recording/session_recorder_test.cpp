@@ -27,10 +27,17 @@ bool eventually(const std::function<bool()>& done, std::chrono::milliseconds tim
   return true;
 }
 
+SessionSummary summaryOf(long samples, const std::string& error = {}) {
+  SessionSummary s;
+  s.samples = samples;
+  s.error = error;
+  return s;
+}
+
 SessionInfo modelInfo() {
   SessionInfo info;
   info.hasModelXc = true;
-  info.plan = {{"kind", "spin"}};
+  info.plan = SessionPlan{};
   return info;
 }
 
@@ -48,7 +55,7 @@ TEST(SessionRecorder, RowsArriveInOrderAndComplete) {
     if (i % 4 == 3) std::this_thread::sleep_for(50us);  // a poll's worth, then the UI's other work
   }
   EXPECT_EQ(r.rowsAppended(), kRows);
-  EXPECT_EQ(r.close({{"samples", kRows}}), "");
+  EXPECT_EQ(r.close(summaryOf(kRows)), "");
   EXPECT_FALSE(r.isOpen());
   EXPECT_EQ(r.rowsDurable(), kRows);
 
@@ -59,9 +66,10 @@ TEST(SessionRecorder, RowsArriveInOrderAndComplete) {
     SCOPED_TRACE(i);
     expectSameRow(s.samples.rows[i], makeTestRow(i));
   }
-  EXPECT_EQ(s.info["rows"], kRows);
-  EXPECT_EQ(s.info["summary"]["samples"], kRows);
-  EXPECT_EQ(s.info["plan"]["kind"], "spin");
+  ASSERT_TRUE(s.manifest.rows && s.manifest.summary && s.manifest.plan);
+  EXPECT_EQ(*s.manifest.rows, kRows);
+  EXPECT_EQ(s.manifest.summary->samples, kRows);
+  EXPECT_EQ(s.manifest.plan->plan.kind, PlanKind::kSpin);
   fs::remove_all(dir);
 }
 
@@ -76,15 +84,16 @@ TEST(SessionRecorder, CloseWritesTheRowsStillQueued) {
   const SamplesCsv before = parseSamplesCsv(slurp(dir / "samples.csv"));
   ASSERT_TRUE(before.ok) << before.error;
   EXPECT_EQ(before.rows.size(), 0u) << "the rows were still queued (the premise of this test)";
-  EXPECT_EQ(r.close({{"samples", 700}}), "");
+  EXPECT_EQ(r.close(summaryOf(700)), "");
 
   const RecordedSession s = readSession(dir);
   ASSERT_TRUE(s.ok) << s.error;
   ASSERT_EQ(s.samples.rows.size(), 700u);
   expectSameRow(s.samples.rows.back(), makeTestRow(699));
-  EXPECT_EQ(s.info["rows"], 700);
-  EXPECT_EQ(s.info["summary"]["samples"], 700);
-  EXPECT_TRUE(s.info.contains("end_time"));
+  ASSERT_TRUE(s.manifest.rows && s.manifest.summary);
+  EXPECT_EQ(*s.manifest.rows, 700);
+  EXPECT_EQ(s.manifest.summary->samples, 700);
+  EXPECT_TRUE(s.manifest.endTime.has_value());
   fs::remove_all(dir);
 }
 
@@ -125,14 +134,15 @@ TEST(SessionRecorder, AWriteErrorReachesTheCallerAndKeepsWhatWasWritten) {
   const long appended = r.rowsAppended();
   r.append(makeTestRow(100));
   EXPECT_EQ(r.rowsAppended(), appended) << "rows after the error are dropped";
-  EXPECT_EQ(r.close({{"error", "disk full"}}), error);
+  EXPECT_EQ(r.close(summaryOf(40, "disk full")), error);
 
   const RecordedSession s = readSession(dir);
   ASSERT_TRUE(s.ok) << s.error;
   ASSERT_EQ(s.samples.rows.size(), 40u);
   for (int i = 0; i < 40; ++i) expectSameRow(s.samples.rows[i], makeTestRow(i));
-  EXPECT_EQ(s.info["rows"], 40);
-  EXPECT_EQ(s.info["summary"]["error"], "disk full");
+  ASSERT_TRUE(s.manifest.rows && s.manifest.summary);
+  EXPECT_EQ(*s.manifest.rows, 40);
+  EXPECT_EQ(s.manifest.summary->error, "disk full");
   fs::remove_all(dir);
 }
 

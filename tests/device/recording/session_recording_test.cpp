@@ -20,13 +20,17 @@ fs::path freshDir(const std::string& name) { return freshTestDir(name); }
 TEST(SessionRecording, WriteReadRoundTripIsExact) {
   const fs::path dir = freshDir("roundtrip");
   SessionInfo info;
-  info.parameters = {{"R_mm", 30.0}};
-  info.plan = {{"kind", "spin"}};
+  info.parameters = SessionParameters{};
+  info.parameters->params.R = 25.0;
+  info.plan = SessionPlan{};
+  info.plan->plan.kind = PlanKind::kOrbit;
   info.hasModelXc = true;
   SessionWriter w;
   ASSERT_EQ(w.open(dir, info), "");
   for (int i = 0; i < 500; ++i) ASSERT_TRUE(w.append(makeRow(i)));
-  w.close({{"samples", 500}});
+  SessionSummary summary;
+  summary.samples = 500;
+  w.close(summary);
 
   const RecordedSession s = readSession(dir);
   ASSERT_TRUE(s.ok) << s.error;
@@ -37,12 +41,17 @@ TEST(SessionRecording, WriteReadRoundTripIsExact) {
     SCOPED_TRACE(i);
     expectSameRow(s.samples.rows[i], makeRow(i));
   }
-  EXPECT_EQ(s.info["plan"]["kind"], "spin");
-  EXPECT_EQ(s.info["summary"]["samples"], 500);
-  EXPECT_EQ(s.info["rows"], 500);
-  EXPECT_TRUE(s.info.contains("program_version"));
-  EXPECT_TRUE(s.info.contains("start_time"));
-  EXPECT_TRUE(s.info.contains("end_time"));
+  const SessionManifest& m = s.manifest;
+  EXPECT_EQ(m.schemaVersion, kSessionSchemaVersion);
+  ASSERT_TRUE(m.plan && m.parameters && m.summary && m.rows);
+  EXPECT_EQ(m.plan->plan.kind, PlanKind::kOrbit);
+  EXPECT_EQ(m.parameters->params.R, 25.0);
+  EXPECT_EQ(m.summary->samples, 500);
+  EXPECT_EQ(*m.rows, 500);
+  EXPECT_FALSE(m.programVersion.empty());
+  EXPECT_FALSE(m.startTime.empty());
+  EXPECT_TRUE(m.endTime.has_value());
+  EXPECT_EQ(m.columns.size(), kSessionColumns.size() + kSessionModelColumns.size());
   fs::remove_all(dir);
 }
 

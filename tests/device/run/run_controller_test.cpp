@@ -143,7 +143,8 @@ TEST(RunController, ReplaySummaryEqualsTheLiveSummary) {
   EXPECT_EQ(replay.droppedFrames, live.summary.droppedFrames);
   EXPECT_EQ(replay.session, live.summary.session);
   EXPECT_EQ(toJson(replay), toJson(live.summary));
-  EXPECT_EQ(recorded.info["summary"], toJson(live.summary));
+  ASSERT_TRUE(recorded.manifest.summary);
+  EXPECT_EQ(toJson(*recorded.manifest.summary), toJson(live.summary));
   fs::remove_all(parent);
 }
 
@@ -227,8 +228,9 @@ TEST(RunController, AFullDiskFailsTheRunCleanly) {
   const RecordedSession recorded = readSession(session);
   ASSERT_TRUE(recorded.ok) << recorded.error;
   EXPECT_LE(recorded.samples.rows.size(), rows);
-  EXPECT_EQ(recorded.info["rows"], recorded.samples.rows.size());
-  EXPECT_EQ(recorded.info["summary"]["error"], error);
+  ASSERT_TRUE(recorded.manifest.rows && recorded.manifest.summary);
+  EXPECT_EQ(*recorded.manifest.rows, static_cast<long>(recorded.samples.rows.size()));
+  EXPECT_EQ(recorded.manifest.summary->error, error);
   fs::remove_all(parent);
 }
 
@@ -252,7 +254,8 @@ TEST(RunController, AWriteErrorBeforeStopFailsTheRun) {
       << controller.error();
   const RecordedSession recorded = readSession(controller.sessionDir());
   ASSERT_TRUE(recorded.ok) << recorded.error;
-  EXPECT_EQ(recorded.info["summary"]["error"], controller.error());
+  ASSERT_TRUE(recorded.manifest.summary);
+  EXPECT_EQ(recorded.manifest.summary->error, controller.error());
   fs::remove_all(parent);
 }
 

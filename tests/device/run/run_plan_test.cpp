@@ -5,6 +5,8 @@
 #include <stdexcept>
 
 #include "model/equilibrium_solver.h"
+#include "model/number_text.h"
+#include "model/spin_plan.h"
 
 namespace ballcloth::device {
 namespace {
@@ -77,6 +79,40 @@ TEST(RunPlan, ExactChecksTravelOnItsInput) {
   const ResolvedPlan off = resolvePlan(spin(InverseKind::kExact, 400.0, 0.3), map, params, 100.0);
   EXPECT_FALSE(off.ok);
   EXPECT_NE(off.error.find("exact inverse: no exact inverse"), std::string::npos) << off.error;
+}
+
+// A RunPlan as it comes is the worked example of docs/model.md section 6: on the bench geometry it
+// fits the travel and the fingers' speed with no caveat, so a new user's first Start runs.
+TEST(RunPlan, TheDefaultPlanFitsWithoutAWarning) {
+  const RunPlan plan;
+  EXPECT_EQ(plan.kind, PlanKind::kSpin);
+  EXPECT_EQ(plan.spinDegPerS, 10.0);
+  EXPECT_EQ(plan.fHz, 0.5);
+  const model::Params params;
+  const model::LinearMap map = model::fitLinearMap(params).map;
+  const ResolvedPlan r = resolvePlan(plan, map, params, 20.0);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_FALSE(r.travel);
+  EXPECT_TRUE(r.input->fits());
+  const model::SpinRequest request = spinRequest(plan, map, params, 20.0);
+  const model::SpinPlan spin = model::planSpin(request);
+  EXPECT_TRUE(spin.fits);
+  EXPECT_LE(spin.peakSpeedMmPerS, request.maxSpeedMmPerS);
+  EXPECT_TRUE(spin.warnings.empty()) << model::describe(spin.warnings.front());
+}
+
+// The travel message writes numbers as a person does, and carries the case as data for the GUI.
+TEST(RunPlan, ASpinBeyondTheTravelSaysSoInPlainNumbers) {
+  const model::Params params;
+  const model::LinearMap map = model::fitLinearMap(params).map;
+  const ResolvedPlan r = resolvePlan(spin(InverseKind::kLinear, 30.0, 0.5), map, params, 20.0);
+  ASSERT_FALSE(r.ok);
+  ASSERT_TRUE(r.travel);
+  EXPECT_EQ(r.travel->code, model::SpinWarningCode::kExceedsTravel);
+  EXPECT_EQ(r.error, "the spin of 30 deg/s at f = 0.5 Hz needs a finger amplitude of " +
+                         model::mmText(r.travel->PMm) + " mm, beyond the travel of 20.0 mm; f >= " +
+                         model::numberText(r.travel->fMinHz) + " Hz fits");
+  EXPECT_NEAR(r.travel->PMm, 29.0, 0.5);
 }
 
 }  // namespace

@@ -1,0 +1,398 @@
+#include "device/recording/session_manifest.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace ballcloth::device {
+namespace {
+
+// A bad field, named by its dotted path from the top of session.json.
+struct FieldError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::string describeValue(const nlohmann::json& v) {
+  std::string text = v.dump();
+  if (text.size() > 40) text = text.substr(0, 37) + "...";
+  return text;
+}
+
+// Reads the fields of one JSON object; every error names the field's path.
+class Fields {
+ public:
+  Fields(const nlohmann::json& j, std::string path) : j_(j), path_(std::move(path)) {
+    if (!j_.is_object()) fail(path_, "expected an object, found " + describeValue(j_));
+  }
+
+  bool has(const char* key) const { return j_.contains(key) && !j_.at(key).is_null(); }
+  std::string path(const char* key) const { return path_.empty() ? key : path_ + "." + key; }
+  const nlohmann::json& raw(const char* key) const {
+    if (!has(key)) fail(path(key), "missing");
+    return j_.at(key);
+  }
+  Fields object(const char* key) const { return Fields(raw(key), path(key)); }
+  std::string dump() const { return j_.dump(); }
+
+  double number(const char* key) const {
+    const nlohmann::json& v = raw(key);
+    // JSON has no NaN or infinity; a number too large for a double reads as one, and would be
+    // written back as null.
+    if (!v.is_number() || !std::isfinite(v.get<double>())) {
+      fail(path(key), "expected a finite number, found " + describeValue(v));
+    }
+    return v.get<double>();
+  }
+  double number(const char* key, double fallback) const { return has(key) ? number(key) : fallback; }
+  long integer(const char* key) const {
+    const nlohmann::json& v = raw(key);
+    const bool fits = v.is_number_unsigned()
+                          ? v.get<std::uint64_t>() <= std::numeric_limits<std::uint64_t>::max() / 2
+                          : v.is_number_integer();
+    if (!fits) fail(path(key), "expected a whole number, found " + describeValue(v));
+    return v.get<long>();
+  }
+  long integer(const char* key, long fallback) const { return has(key) ? integer(key) : fallback; }
+  std::string text(const char* key) const {
+    const nlohmann::json& v = raw(key);
+    if (!v.is_string()) fail(path(key), "expected a string, found " + describeValue(v));
+    return v.get<std::string>();
+  }
+  std::string text(const char* key, const std::string& fallback) const {
+    return has(key) ? text(key) : fallback;
+  }
+  std::vector<double> numbers(const char* key, std::size_t count) const {
+    const nlohmann::json& v = raw(key);
+    if (!v.is_array() || v.size() != count) {
+      fail(path(key), "expected " + std::to_string(count) + " numbers, found " + describeValue(v));
+    }
+    std::vector<double> out;
+    for (const auto& e : v) {
+      if (!e.is_number() || !std::isfinite(e.get<double>())) {
+        fail(path(key), "expected finite numbers, found " + describeValue(v));
+      }
+      out.push_back(e.get<double>());
+    }
+    return out;
+  }
+
+  [[noreturn]] static void fail(const std::string& path, const std::string& what) {
+    throw FieldError((path.empty() ? std::string("session.json") : path) + ": " + what);
+  }
+
+ private:
+  const nlohmann::json& j_;
+  std::string path_;
+};
+
+std::optional<HandKind> handKindFromString(std::string_view s) {
+  if (s == "serial") return HandKind::kSerial;
+  if (s == "simulated") return HandKind::kSimulated;
+  if (s == "replay") return HandKind::kReplay;
+  return std::nullopt;
+}
+
+nlohmann::json toJson(const SessionParameters& p) {
+  const Eigen::Matrix2d& B = p.map.B;
+  return {{"a_mm", p.params.a},
+          {"A_mm", p.params.A},
+          {"R_mm", p.params.R},
+          {"mass_kg", p.params.massKg},
+          {"g_m_s2", p.params.gMPerS2},
+          {"z3_mm", p.params.z3},
+          {"k", p.map.k},
+          {"B", {{B(0, 0), B(0, 1)}, {B(1, 0), B(1, 1)}}},
+          {"duration_s", p.durationS},
+          {"z_limit_mm", p.zLimitMm}};
+}
+
+SessionParameters parametersFrom(const Fields& f) {
+  SessionParameters p;
+  p.params.a = f.number("a_mm");
+  p.params.A = f.number("A_mm");
+  p.params.R = f.number("R_mm");
+  p.params.massKg = f.number("mass_kg", p.params.massKg);
+  p.params.gMPerS2 = f.number("g_m_s2", p.params.gMPerS2);
+  p.params.z3 = f.number("z3_mm", p.params.z3);
+  p.map.k = f.number("k");
+  const nlohmann::json& B = f.raw("B");
+  const auto isRow = [](const nlohmann::json& row) {
+    return row.is_array() && row.size() == 2 && row[0].is_number() && row[1].is_number() &&
+           std::isfinite(row[0].get<double>()) && std::isfinite(row[1].get<double>());
+  };
+  if (!B.is_array() || B.size() != 2 || !isRow(B[0]) || !isRow(B[1])) {
+    Fields::fail(f.path("B"), "expected 2 rows of 2 finite numbers, found " + describeValue(B));
+  }
+  for (int r = 0; r < 2; ++r) {
+    p.map.B(r, 0) = B[r][0].get<double>();
+    p.map.B(r, 1) = B[r][1].get<double>();
+  }
+  p.durationS = f.number("duration_s");
+  p.zLimitMm = f.number("z_limit_mm");
+  return p;
+}
+
+nlohmann::json toJson(const SessionPlan& p) {
+  nlohmann::json j = toJson(p.plan);
+  j["period_s"] = p.periodS;
+  j["reference_amplitude_mm"] = p.referenceAmplitudeMm;
+  return j;
+}
+
+SessionPlan planFrom(const Fields& f, const nlohmann::json& j) {
+  SessionPlan p;
+  try {
+    p.plan = runPlanFromJson(j);
+  } catch (const std::invalid_argument& e) {
+    throw FieldError(e.what());  // runPlanFromJson names the field as plan.<key>
+  }
+  p.periodS = f.number("period_s");
+  p.referenceAmplitudeMm = f.number("reference_amplitude_mm");
+  return p;
+}
+
+nlohmann::json toJson(const SessionPorts& p) {
+  nlohmann::json j = {{"kind", std::string(toString(p.kind))}, {"description", p.description}};
+  if (p.kind == HandKind::kSerial) {
+    j["servo_port"] = p.servoPort;
+    j["imu_port"] = p.imuPort;
+    j["servo_baud"] = p.servoBaud;
+    j["imu_baud"] = p.imuBaud;
+  }
+  if (p.simulated) {
+    j["time_scale"] = p.simulated->timeScale;
+    j["imu_rate_hz"] = p.simulated->imuRateHz;
+    j["rolling_efficiency"] = p.simulated->rollingEfficiency;
+    j["gyro_noise_dps"] = p.simulated->gyroNoiseDps;
+    j["seed"] = p.simulated->seed;
+  }
+  if (p.kind == HandKind::kReplay) j["replay_dir"] = p.replayDir;
+  return j;
+}
+
+// Schema 1 had no kind: the CLI wrote the serial ports or the simulation's options, the GUI only
+// the hand's description, which starts with what the hand is.
+HandKind kindOfSchema1(const Fields& f, const std::string& description) {
+  if (f.has("servo_port") || description.rfind("serial hand", 0) == 0) return HandKind::kSerial;
+  if (description.rfind("replay of", 0) == 0) return HandKind::kReplay;
+  return HandKind::kSimulated;
+}
+
+SessionPorts portsFrom(const Fields& f, int schema) {
+  SessionPorts p;
+  if (schema == 1) {
+    p.description = f.text("hand", "");
+    p.kind = kindOfSchema1(f, p.description);
+  } else {
+    const std::string kind = f.text("kind");
+    const auto k = handKindFromString(kind);
+    if (!k) Fields::fail(f.path("kind"), "unknown hand kind \"" + kind + "\"");
+    p.kind = *k;
+    p.description = f.text("description", "");
+  }
+  p.servoPort = f.text("servo_port", "");
+  p.imuPort = f.text("imu_port", "");
+  p.servoBaud = static_cast<int>(f.integer("servo_baud", 0));
+  p.imuBaud = static_cast<int>(f.integer("imu_baud", 0));
+  p.replayDir = f.text("replay_dir", "");
+  if (f.has("time_scale")) {
+    SimulatedHandRecord s;
+    s.timeScale = f.number("time_scale");
+    s.imuRateHz = f.number("imu_rate_hz", s.imuRateHz);
+    s.rollingEfficiency = f.number("rolling_efficiency", s.rollingEfficiency);
+    s.gyroNoiseDps = f.number("gyro_noise_dps", s.gyroNoiseDps);
+    const long seed = f.integer("seed", static_cast<long>(s.seed));
+    if (seed < 0) Fields::fail(f.path("seed"), "must not be negative");
+    s.seed = static_cast<std::uint64_t>(seed);
+    p.simulated = s;
+  }
+  return p;
+}
+
+SessionSummary summaryFrom(const Fields& f) {
+  SessionSummary s;
+  s.samples = f.integer("samples", 0);
+  s.durationS = f.number("duration_s", 0.0);
+  s.trackingErrorMm = f.number("tracking_error_mm", 0.0);
+  s.meanSpinDegPerS = f.number("mean_spin_deg_s", 0.0);
+  s.netRotationDeg = f.number("net_rotation_deg", 0.0);
+  if (f.has("net_axis")) {
+    const std::vector<double> a = f.numbers("net_axis", 3);
+    s.netAxis = {a[0], a[1], a[2]};
+  }
+  s.cycles = static_cast<int>(f.integer("cycles", 0));
+  s.droppedFrames = f.integer("dropped_frames", 0);
+  s.session = f.text("session", "");
+  s.error = f.text("error", "");
+  return s;
+}
+
+SessionManifest manifestFrom(const nlohmann::json& j) {
+  const Fields f(j, "");
+  SessionManifest m;
+  if (f.has("format") && f.text("format") != kSessionFormat) {
+    Fields::fail("format", "expected \"" + std::string(kSessionFormat) + "\", found " +
+                               describeValue(j.at("format")));
+  }
+  m.schemaVersion = static_cast<int>(f.integer("schema_version", 1));
+  if (m.schemaVersion < 1) {
+    Fields::fail("schema_version", "must be 1 or more, found " + std::to_string(m.schemaVersion));
+  }
+  if (m.schemaVersion > kSessionSchemaVersion) {
+    Fields::fail("schema_version", std::to_string(m.schemaVersion) +
+                                       " is newer than this program reads (up to " +
+                                       std::to_string(kSessionSchemaVersion) +
+                                       "); use a newer ballcloth");
+  }
+  m.programVersion = f.text("program_version", "");
+  m.startTime = f.text("start_time", "");
+  if (f.has("end_time")) m.endTime = f.text("end_time");
+  if (f.has("parameters")) m.parameters = parametersFrom(f.object("parameters"));
+  if (f.has("plan")) m.plan = planFrom(f.object("plan"), j.at("plan"));
+  if (f.has("ports")) m.ports = portsFrom(f.object("ports"), m.schemaVersion);
+  if (f.has("calibration")) {
+    const dxl::CalibrationLoad c = dxl::parseCalibrationJson(f.object("calibration").dump());
+    if (!c.calibration) Fields::fail("calibration", c.error);
+    m.calibration = c.calibration;
+  }
+  m.samplesFile = f.text("samples_file", m.samplesFile);
+  if (f.has("columns")) {
+    const nlohmann::json& columns = f.raw("columns");
+    if (!columns.is_array()) Fields::fail("columns", "expected a list of column names");
+    for (const auto& c : columns) {
+      if (!c.is_string()) Fields::fail("columns", "expected names, found " + describeValue(c));
+      m.columns.push_back(c.get<std::string>());
+    }
+  }
+  if (f.has("rows")) {
+    m.rows = f.integer("rows");
+    if (*m.rows < 0) Fields::fail("rows", "must not be negative");
+  }
+  if (f.has("summary")) m.summary = summaryFrom(f.object("summary"));
+  return m;
+}
+
+}  // namespace
+
+std::string_view toString(HandKind k) {
+  switch (k) {
+    case HandKind::kSerial:
+      return "serial";
+    case HandKind::kReplay:
+      return "replay";
+    case HandKind::kSimulated:
+      break;
+  }
+  return "simulated";
+}
+
+bool operator==(const SessionParameters& a, const SessionParameters& b) {
+  const model::Params& p = a.params;
+  const model::Params& q = b.params;
+  return p.a == q.a && p.A == q.A && p.R == q.R && p.massKg == q.massKg &&
+         p.gMPerS2 == q.gMPerS2 && p.z3 == q.z3 && a.map.k == b.map.k && a.map.B == b.map.B &&
+         a.durationS == b.durationS && a.zLimitMm == b.zLimitMm;
+}
+
+bool operator==(const SessionPlan& a, const SessionPlan& b) {
+  return a.plan == b.plan && a.periodS == b.periodS &&
+         a.referenceAmplitudeMm == b.referenceAmplitudeMm;
+}
+
+bool operator==(const SimulatedHandRecord& a, const SimulatedHandRecord& b) {
+  return a.timeScale == b.timeScale && a.imuRateHz == b.imuRateHz &&
+         a.rollingEfficiency == b.rollingEfficiency && a.gyroNoiseDps == b.gyroNoiseDps &&
+         a.seed == b.seed;
+}
+
+bool operator==(const SessionPorts& a, const SessionPorts& b) {
+  return a.kind == b.kind && a.description == b.description && a.servoPort == b.servoPort &&
+         a.imuPort == b.imuPort && a.servoBaud == b.servoBaud && a.imuBaud == b.imuBaud &&
+         a.simulated == b.simulated && a.replayDir == b.replayDir;
+}
+
+bool operator==(const SessionSummary& a, const SessionSummary& b) {
+  return a.samples == b.samples && a.durationS == b.durationS &&
+         a.trackingErrorMm == b.trackingErrorMm && a.meanSpinDegPerS == b.meanSpinDegPerS &&
+         a.netRotationDeg == b.netRotationDeg && a.netAxis == b.netAxis && a.cycles == b.cycles &&
+         a.droppedFrames == b.droppedFrames && a.session == b.session && a.error == b.error;
+}
+
+namespace {
+
+bool sameCalibration(const std::optional<dxl::FingertipCalibration>& a,
+                     const std::optional<dxl::FingertipCalibration>& b) {
+  if (a.has_value() != b.has_value()) return false;
+  if (!a) return true;
+  for (std::size_t i = 0; i < a->fingers.size(); ++i) {
+    const dxl::FingerCalibration& x = a->fingers[i];
+    const dxl::FingerCalibration& y = b->fingers[i];
+    if (x.servoId != y.servoId || x.zeroTicks != y.zeroTicks || x.sign != y.sign ||
+        x.mmPerTick != y.mmPerTick) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+bool operator==(const SessionManifest& a, const SessionManifest& b) {
+  return a.schemaVersion == b.schemaVersion && a.programVersion == b.programVersion &&
+         a.startTime == b.startTime && a.endTime == b.endTime && a.parameters == b.parameters &&
+         a.plan == b.plan && a.ports == b.ports && sameCalibration(a.calibration, b.calibration) &&
+         a.samplesFile == b.samplesFile && a.columns == b.columns && a.rows == b.rows &&
+         a.summary == b.summary;
+}
+
+nlohmann::json toJson(const SessionSummary& s) {
+  nlohmann::json j = {{"samples", s.samples},
+                      {"duration_s", s.durationS},
+                      {"tracking_error_mm", s.trackingErrorMm},
+                      {"mean_spin_deg_s", s.meanSpinDegPerS},
+                      {"net_rotation_deg", s.netRotationDeg},
+                      {"net_axis", {s.netAxis.x(), s.netAxis.y(), s.netAxis.z()}},
+                      {"cycles", s.cycles},
+                      {"dropped_frames", s.droppedFrames},
+                      {"session", s.session}};
+  if (!s.error.empty()) j["error"] = s.error;
+  return j;
+}
+
+nlohmann::json toJson(const SessionManifest& m) {
+  const auto orNull = [](const auto& v) { return v ? toJson(*v) : nlohmann::json(); };
+  nlohmann::json j = {{"format", std::string(kSessionFormat)},
+                      {"schema_version", kSessionSchemaVersion},
+                      {"program_version", m.programVersion},
+                      {"start_time", m.startTime},
+                      {"parameters", orNull(m.parameters)},
+                      {"plan", orNull(m.plan)},
+                      {"ports", orNull(m.ports)},
+                      {"calibration", m.calibration
+                                          ? nlohmann::json::parse(dxl::toJson(*m.calibration))
+                                          : nlohmann::json()},
+                      {"samples_file", m.samplesFile},
+                      {"columns", m.columns}};
+  if (m.endTime) j["end_time"] = *m.endTime;
+  if (m.rows) j["rows"] = *m.rows;
+  if (m.summary) j["summary"] = toJson(*m.summary);
+  return j;
+}
+
+ManifestRead manifestFromJson(const nlohmann::json& j) {
+  try {
+    return ManifestRead{manifestFrom(j), {}};
+  } catch (const FieldError& e) {
+    return ManifestRead{std::nullopt, e.what()};
+  }
+}
+
+ManifestRead parseManifest(std::string_view text) {
+  try {
+    return manifestFromJson(nlohmann::json::parse(text.begin(), text.end()));
+  } catch (const nlohmann::json::parse_error& e) {
+    return ManifestRead{std::nullopt, std::string("not valid JSON: ") + e.what()};
+  }
+}
+
+}  // namespace ballcloth::device

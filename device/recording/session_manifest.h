@@ -1,0 +1,118 @@
+// session.json of a recorded session folder (session_writer.h) as one typed struct with its JSON
+// form and a schema version, so that the writer, the reader, the replay and the summary read the
+// same fields instead of string keys spread over the code.
+//
+// Schema versions:
+//   1  the sessions recorded before the manifest: no schema_version (format_version 1); ports as
+//      {"hand": description, time_scale.. | servo_port, imu_port} as each program wrote them
+//   2  schema_version 2; ports with "kind" and "description" beside the same keys
+// A reader accepts 1 and 2; a newer version, a wrong type or a missing required field is refused
+// with a message that names the field.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "device/dynamixel/fingertip_calibration.h"
+#include "device/hand/hand.h"
+#include "device/recording/session_plan.h"
+#include "model/linear_map.h"
+#include "model/params.h"
+
+namespace ballcloth::device {
+
+inline constexpr int kSessionSchemaVersion = 2;
+inline constexpr std::string_view kSessionFormat = "ballcloth-session";
+
+// The geometry, the fitted map the plan was made with and the run's limits.
+struct SessionParameters {
+  model::Params params;
+  model::LinearMap map;
+  double durationS = 0.0;
+  double zLimitMm = 0.0;
+};
+
+// The plan and what resolving it gave: the reference's period and amplitude.
+struct SessionPlan {
+  RunPlan plan;
+  double periodS = 0.0;
+  double referenceAmplitudeMm = 0.0;
+};
+
+// The simulated hand's options that change what it measures.
+struct SimulatedHandRecord {
+  double timeScale = 1.0;
+  double imuRateHz = 50.0;
+  double rollingEfficiency = 1.0;
+  double gyroNoiseDps = 0.0;
+  std::uint64_t seed = 1;
+};
+
+// Which hand ran and where it was connected.
+struct SessionPorts {
+  HandKind kind = HandKind::kSimulated;
+  std::string description;  // the hand's own English description at the time, for a person
+  std::string servoPort;    // serial
+  std::string imuPort;      // serial
+  int servoBaud = 0;        // serial; 0: not recorded (schema 1)
+  int imuBaud = 0;          // serial; 0: auto-detected or not recorded
+  std::optional<SimulatedHandRecord> simulated;  // simulated (schema 1: only from the CLI)
+  std::string replayDir;                         // replay
+};
+
+// The run's figures at close (device/run/run_evaluator.h), and why it failed if it did.
+struct SessionSummary {
+  long samples = 0;
+  double durationS = 0.0;
+  double trackingErrorMm = 0.0;
+  double meanSpinDegPerS = 0.0;
+  double netRotationDeg = 0.0;
+  Eigen::Vector3d netAxis{0, 0, 1};
+  int cycles = 0;
+  long droppedFrames = 0;
+  std::string session;  // the session folder as the run knew it
+  std::string error;    // empty: the run finished
+};
+
+struct SessionManifest {
+  int schemaVersion = kSessionSchemaVersion;  // as read; always written as kSessionSchemaVersion
+  std::string programVersion;
+  std::string startTime;                // ISO 8601, UTC
+  std::optional<std::string> endTime;   // set at close
+  std::optional<SessionParameters> parameters;
+  std::optional<SessionPlan> plan;
+  std::optional<SessionPorts> ports;
+  std::optional<dxl::FingertipCalibration> calibration;
+  std::string samplesFile = "samples.csv";
+  std::vector<std::string> columns;
+  std::optional<long> rows;  // rows on the disk at close
+  std::optional<SessionSummary> summary;
+};
+
+bool operator==(const SessionParameters& a, const SessionParameters& b);
+bool operator==(const SessionPlan& a, const SessionPlan& b);
+bool operator==(const SimulatedHandRecord& a, const SimulatedHandRecord& b);
+bool operator==(const SessionPorts& a, const SessionPorts& b);
+bool operator==(const SessionSummary& a, const SessionSummary& b);
+bool operator==(const SessionManifest& a, const SessionManifest& b);
+
+std::string_view toString(HandKind k);  // "serial", "simulated", "replay"
+
+nlohmann::json toJson(const SessionSummary& s);
+nlohmann::json toJson(const SessionManifest& m);
+
+struct ManifestRead {
+  std::optional<SessionManifest> manifest;
+  std::string error;  // set when manifest is empty; names the field, e.g. "plan.f_hz: ..."
+};
+
+ManifestRead manifestFromJson(const nlohmann::json& j);
+// JSON text in; a syntax error is refused with nlohmann's position.
+ManifestRead parseManifest(std::string_view text);
+
+}  // namespace ballcloth::device
