@@ -11,7 +11,8 @@ file(GLOB BALLCLOTH_GUI_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 ballcloth_add_layer(gui
   SOURCES ${BALLCLOTH_GUI_SOURCES} ${BALLCLOTH_GUI_HEADERS}
   PUBLIC_DEPS ballcloth::widgets ballcloth::run ballcloth::device ballcloth::model
-              Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
+              Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
+  PRIVATE_DEPS CLI11::CLI11)
 set_target_properties(ballcloth_gui PROPERTIES AUTOMOC ON)
 
 # Translations, embedded as resources under /i18n. In a static library Qt puts them in an object

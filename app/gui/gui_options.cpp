@@ -1,137 +1,139 @@
 #include "app/gui/gui_options.h"
 
-#include <cerrno>
+#include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <set>
 
+#include "device/recording/session_plan.h"
+#include "model/number_text.h"
+
 namespace ballcloth::gui {
 namespace {
 
-// Qt's command-line options that take a value (QGuiApplication / QApplication).
+// Qt's command-line options (QGuiApplication / QApplication): QApplication reads them from argv,
+// so they are taken out before CLI11 sees the rest.
 const std::set<std::string> kQtOptionsWithValue = {
     "-platform", "-platformpluginpath", "-platformtheme", "-plugin", "-qmljsdebugger", "-style",
     "-stylesheet", "-session", "-display", "-name", "-title", "-qwindowgeometry", "-qwindowicon",
-    "-qwindowtitle", "-geometry", "-widgetcount"};
+    "-qwindowtitle", "-geometry"};
 const std::set<std::string> kQtFlags = {"-reverse", "-nograb", "-dograb", "-sync", "-widgetcount"};
 
-std::optional<double> parseNumber(const std::string& text) {
-  if (text.empty()) return std::nullopt;
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(text.c_str(), &end);
-  if (errno != 0 || end != text.c_str() + text.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
+// argv without the program and without Qt's options.
+std::vector<std::string> ourArguments(const std::vector<std::string>& args) {
+  std::vector<std::string> ours;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    if (kQtOptionsWithValue.count(args[i]) != 0) {
+      ++i;  // and its value
+    } else if (kQtFlags.count(args[i]) == 0) {
+      ours.push_back(args[i]);
+    }
+  }
+  return ours;
+}
+
+const CLI::Validator kNotEmpty(
+    [](const std::string& v) { return v.empty() ? std::string("needs a value") : std::string(); },
+    "TEXT");
+
+CLI::Validator atLeast(double low, bool strict) {
+  return CLI::Validator(
+      [low, strict](const std::string& text) {
+        double v = 0.0;
+        if (!CLI::detail::lexical_cast(text, v) || !std::isfinite(v)) {
+          return "needs a number, not '" + text + "'";
+        }
+        if (strict ? v > low : v >= low) return std::string();
+        return std::string(strict ? "must be positive" : "must be zero or more") + ", not " + text;
+      },
+      strict ? "POSITIVE" : "NONNEGATIVE");
+}
+
+// The one description of the command line, for parsing and for --help.
+struct Parser {
+  CLI::App app{"ballcloth: the operator GUI of the ball-on-cloth bench", "ballcloth"};
+  GuiOptions o;
+  std::string demo;
+  double spinDegPerS = 0.0;
+  double quitAfterS = 0.0;
+
+  Parser() {
+    app.set_help_flag("-h,--help", "print this help and exit");
+    app.add_flag("--version", o.version, "print the program's version and exit");
+    app.add_flag("--simulated", o.simulated,
+                 "drive the simulated hand (the default when no port is given)");
+    app.add_option("--servo-port", o.servoPort, "Dynamixel bus of the bench hand, e.g. /dev/ttyUSB0")
+        ->check(kNotEmpty);
+    app.add_option("--imu-port", o.imuPort, "the ball's IMU link, e.g. /dev/rfcomm0")
+        ->check(kNotEmpty);
+    app.add_option("--demo", demo, "start a spin or an orbit run as soon as the hand is ready")
+        ->check(CLI::IsMember({"spin", "orbit"}));
+    app.add_option("--spin-deg-s", spinDegPerS,
+                   "target spin rate for spin runs, deg/s (default " +
+                       model::numberText(device::kDefaultSpinDegPerS) + " at " +
+                       model::numberText(device::kDefaultSpinFHz) + " Hz)")
+        ->check(atLeast(0.0, false));
+    app.add_option("--record-dir", o.recordDir, "where runs are recorded (one folder per run)")
+        ->check(kNotEmpty);
+    app.add_option("--replay", o.replayDir, "open a recorded session folder for replay")
+        ->check(kNotEmpty);
+    app.add_option("--quit-after", quitAfterS, "quit after S seconds (demos, tests)")
+        ->check(atLeast(0.0, true));
+    app.add_option("--screenshot", o.screenshotPath,
+                   "save the whole window as PNG just before --quit-after quits")
+        ->check(kNotEmpty);
+    app.add_option("--lang", o.language,
+                   "user-interface language (ja, en); default: the system locale")
+        ->check(kNotEmpty);
+    app.add_flag("--bench", o.bench, "print frame times and UI-thread stalls when quitting");
+    app.footer(
+        "Qt's own options (-platform NAME, -style NAME, -reverse, ...) are passed on to Qt.");
+  }
+};
+
+GuiOptionsParse refuse(const std::string& message) {
+  GuiOptionsParse r;
+  r.error = message;
+  r.exitStatus = kGuiExitUsage;
+  return r;
 }
 
 }  // namespace
 
-std::string guiUsage() {
-  return "Usage: ballcloth [--simulated | --servo-port PORT --imu-port PORT] [--demo spin|orbit]\n"
-         "                 [--spin-deg-s W] [--record-dir DIR] [--replay SESSION_DIR]\n"
-         "                 [--quit-after S] [--screenshot FILE] [--lang ja] [--bench]\n"
-         "\n"
-         "  --simulated          drive the simulated hand (the default when no port is given)\n"
-         "  --servo-port PORT    Dynamixel bus of the bench hand, e.g. /dev/ttyUSB0\n"
-         "  --imu-port PORT      the ball's IMU link, e.g. /dev/rfcomm0\n"
-         "  --demo spin|orbit    start a spin or an orbit run as soon as the hand is ready\n"
-         "  --spin-deg-s W       target spin rate for spin runs, deg/s (default 30)\n"
-         "  --record-dir DIR     where runs are recorded (one folder per run)\n"
-         "  --replay DIR         open a recorded session for replay\n"
-         "  --quit-after S       quit after S seconds (demos, tests)\n"
-         "  --screenshot FILE    save the whole window as PNG just before --quit-after quits\n"
-         "  --lang LANG          user-interface language (ja, en); default: the system locale\n"
-         "  --bench              print frame times and UI-thread stalls when quitting\n"
-         "  --help, --version\n";
-}
+std::string guiUsage() { return Parser().app.help(); }
 
 GuiOptionsParse parseGuiOptions(const std::vector<std::string>& args) {
-  GuiOptions o;
-  auto fail = [](const std::string& message) { return GuiOptionsParse{std::nullopt, message}; };
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    std::string name = arg;
-    std::optional<std::string> inlineValue;
-    if (arg.rfind("--", 0) == 0) {
-      if (const auto eq = arg.find('='); eq != std::string::npos) {
-        name = arg.substr(0, eq);
-        inlineValue = arg.substr(eq + 1);
-      }
-    }
-    auto value = [&](std::string& out) -> bool {
-      if (inlineValue) {
-        out = *inlineValue;
-        return true;
-      }
-      if (i + 1 >= args.size()) return false;
-      out = args[++i];
-      return true;
-    };
-    auto number = [&](std::optional<double>& out, bool positive) -> std::string {
-      std::string text;
-      if (!value(text)) return name + " needs a number";
-      const auto v = parseNumber(text);
-      if (!v) return name + " needs a number, not '" + text + "'";
-      if (positive ? *v <= 0.0 : *v < 0.0) {
-        return name + " must be " + (positive ? "positive" : "zero or more") + ", not " + text;
-      }
-      out = v;
-      return {};
-    };
-
-    if (name == "--help" || name == "-h") {
-      o.help = true;
-    } else if (name == "--version") {
-      o.version = true;
-    } else if (name == "--simulated") {
-      o.simulated = true;
-    } else if (name == "--bench") {
-      o.bench = true;
-    } else if (name == "--servo-port" || name == "--imu-port" || name == "--record-dir" ||
-               name == "--replay" || name == "--screenshot" || name == "--lang") {
-      std::string v;
-      if (!value(v) || v.empty()) return fail(name + " needs a value");
-      if (name == "--servo-port") o.servoPort = v;
-      if (name == "--imu-port") o.imuPort = v;
-      if (name == "--record-dir") o.recordDir = v;
-      if (name == "--replay") o.replayDir = v;
-      if (name == "--screenshot") o.screenshotPath = v;
-      if (name == "--lang") o.language = v;
-    } else if (name == "--demo") {
-      std::string v;
-      if (!value(v)) return fail("--demo needs spin or orbit");
-      if (v == "spin") {
-        o.demo = Demo::kSpin;
-      } else if (v == "orbit") {
-        o.demo = Demo::kOrbit;
-      } else {
-        return fail("--demo must be spin or orbit, not '" + v + "'");
-      }
-    } else if (name == "--spin-deg-s") {
-      if (auto e = number(o.spinDegPerS, false); !e.empty()) return fail(e);
-    } else if (name == "--quit-after") {
-      if (auto e = number(o.quitAfterS, true); !e.empty()) return fail(e);
-    } else if (kQtOptionsWithValue.count(arg) != 0) {
-      ++i;  // Qt's, with its value: QApplication reads it
-    } else if (kQtFlags.count(arg) != 0) {
-      // Qt's flag
-    } else {
-      return fail("unknown option '" + arg + "'");
-    }
+  Parser p;
+  std::vector<std::string> ours = ourArguments(args);
+  std::reverse(ours.begin(), ours.end());  // CLI11 takes them last first
+  try {
+    p.app.parse(ours);
+  } catch (const CLI::CallForHelp&) {
+    p.o.help = true;
+  } catch (const CLI::ParseError& e) {
+    return refuse(e.what());
   }
+  GuiOptions o = p.o;
+  if (p.app.count("--spin-deg-s") > 0) o.spinDegPerS = p.spinDegPerS;
+  if (p.app.count("--quit-after") > 0) o.quitAfterS = p.quitAfterS;
+  if (p.demo == "spin") o.demo = Demo::kSpin;
+  if (p.demo == "orbit") o.demo = Demo::kOrbit;
+  if (o.help || o.version) return GuiOptionsParse{o, {}, 0};
   if (o.simulated && (!o.servoPort.empty() || !o.imuPort.empty())) {
-    return fail("--simulated and --servo-port/--imu-port exclude each other: choose one hand");
+    return refuse("--simulated and --servo-port/--imu-port exclude each other: choose one hand");
   }
   if (o.servoPort.empty() != o.imuPort.empty()) {
-    return fail("the bench hand needs both --servo-port and --imu-port");
+    return refuse("the bench hand needs both --servo-port and --imu-port");
   }
   if (!o.replayDir.empty() && (o.simulated || !o.servoPort.empty() || o.demo != Demo::kNone)) {
-    return fail("--replay plays a recorded session: it cannot be combined with a hand or --demo");
+    return refuse("--replay plays a recorded session: it cannot be combined with a hand or --demo");
   }
   if (!o.screenshotPath.empty() && !o.quitAfterS) {
-    return fail("--screenshot is taken just before --quit-after ends the program: give --quit-after");
+    return refuse(
+        "--screenshot is taken just before --quit-after ends the program: give --quit-after");
   }
-  return GuiOptionsParse{o, {}};
+  return GuiOptionsParse{o, {}, 0};
 }
 
 bool hasDisplay(const std::vector<std::string>& args) {

@@ -1,9 +1,11 @@
-// The operator GUI's command line (issue 4):
+// The operator GUI's command line:
 //   ballcloth [--simulated | --servo-port P --imu-port P] [--demo spin|orbit] [--spin-deg-s W]
 //             [--record-dir DIR] [--replay SESSION_DIR] [--quit-after S] [--screenshot FILE]
 //             [--lang ja] [--bench]
-// Parsed before the QApplication exists (the display check needs it), so this is plain C++ with no
-// Qt: the result is a struct or an error message for a person.
+// Parsed with CLI11 as ballcloth-cli and ballcloth-sim parse theirs (one style of --help and of
+// error messages across the three), before the QApplication exists (the display check needs it),
+// so this is plain C++ with no Qt: the result is a struct or an error message for a person that
+// names the option. Qt's own options (-platform, -style, ...) are left in argv for QApplication.
 #pragma once
 
 #include <optional>
@@ -30,13 +32,17 @@ struct GuiOptions {
   bool version = false;
 };
 
+// The exit status of a bad command line, as for ballcloth-cli and ballcloth-sim.
+inline constexpr int kGuiExitUsage = 2;
+
 struct GuiOptionsParse {
   std::optional<GuiOptions> options;
-  std::string error;  // set when options is empty
+  std::string error;   // set when options is empty
+  int exitStatus = 0;  // kGuiExitUsage when options is empty
 };
 
 // Parses argv (argv[0] is the program). Qt's own options (-platform, -style, ...) are left for
-// QApplication and skipped here.
+// QApplication and skipped here. --help sets help (guiUsage() is the text), --version version.
 GuiOptionsParse parseGuiOptions(const std::vector<std::string>& args);
 
 std::string guiUsage();

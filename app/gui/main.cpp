@@ -19,8 +19,9 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv, argv + argc);
   const gui::GuiOptionsParse parsed = gui::parseGuiOptions(args);
   if (!parsed.options) {
-    std::fprintf(stderr, "ballcloth: %s\n%s", parsed.error.c_str(), gui::guiUsage().c_str());
-    return 2;
+    // As ballcloth-cli says it: the message names the option.
+    std::fprintf(stderr, "ballcloth: %s\nRun with --help for usage.\n", parsed.error.c_str());
+    return parsed.exitStatus;
   }
   const gui::GuiOptions& options = *parsed.options;
   if (options.help) {
@@ -38,7 +39,7 @@ int main(int argc, char** argv) {
                  "  On a desktop, start it there; over ssh use 'ssh -X'; without a screen use\n"
                  "    xvfb-run -a ballcloth --simulated --quit-after 5 --screenshot shot.png\n"
                  "  or the headless program:\n"
-                 "    ballcloth-cli run --simulated --spin-deg-s 30 --f 1.1 --seconds 10\n");
+                 "    ballcloth-cli run --simulated --spin-deg-s 10 --f 0.5 --seconds 8\n");
     return 1;
   }
 

@@ -16,6 +16,8 @@ TEST(GuiOptions, NothingGivenMeansTheSimulatedHandWithNoDemo) {
   EXPECT_TRUE(r.options->servoPort.empty());
   EXPECT_EQ(r.options->demo, Demo::kNone);
   EXPECT_FALSE(r.options->quitAfterS);
+  EXPECT_FALSE(r.options->spinDegPerS);
+  EXPECT_FALSE(r.options->help);
 }
 
 TEST(GuiOptions, ReadsEveryOptionOfTheIssue) {
@@ -41,13 +43,58 @@ TEST(GuiOptions, RefusesContradictionsWithAMessageThatNamesThem) {
   EXPECT_NE(parse({"--screenshot", "s.png"}).error.find("--quit-after"), std::string::npos);
 }
 
-TEST(GuiOptions, RefusesBadValues) {
-  EXPECT_NE(parse({"--demo", "dance"}).error.find("spin or orbit"), std::string::npos);
-  EXPECT_NE(parse({"--quit-after", "0"}).error.find("positive"), std::string::npos);
-  EXPECT_NE(parse({"--quit-after", "soon"}).error.find("number"), std::string::npos);
-  EXPECT_NE(parse({"--spin-deg-s", "-3"}).error.find("zero or more"), std::string::npos);
-  EXPECT_NE(parse({"--frobnicate"}).error.find("--frobnicate"), std::string::npos);
-  EXPECT_NE(parse({"--servo-port"}).error.find("needs a value"), std::string::npos);
+// Each bad value is refused with exit status 2 and a message that names the option and says what
+// is wrong.
+TEST(GuiOptions, RefusesBadValuesNamingTheOption) {
+  const auto expectRefused = [](std::vector<std::string> args, const std::string& option,
+                                const std::string& what) {
+    const GuiOptionsParse r = parse(args);
+    EXPECT_FALSE(r.options) << args.front();
+    EXPECT_EQ(r.exitStatus, 2) << r.error;
+    EXPECT_NE(r.error.find(option), std::string::npos) << "want " << option << " in: " << r.error;
+    EXPECT_NE(r.error.find(what), std::string::npos) << "want " << what << " in: " << r.error;
+  };
+  expectRefused({"--demo", "dance"}, "--demo", "dance");
+  expectRefused({"--quit-after", "0"}, "--quit-after", "positive");
+  expectRefused({"--quit-after", "soon"}, "--quit-after", "soon");
+  expectRefused({"--spin-deg-s", "-3"}, "--spin-deg-s", "zero or more");
+  expectRefused({"--spin-deg-s", "fast"}, "--spin-deg-s", "fast");
+  expectRefused({"--frobnicate"}, "--frobnicate", "not expected");
+  expectRefused({"--servo-port"}, "--servo-port", "");
+  expectRefused({"--record-dir="}, "--record-dir", "needs a value");
+  expectRefused({"--lang"}, "--lang", "");
+}
+
+TEST(GuiOptions, LeavesQtsOptionsToQt) {
+  const auto r = parse({"-style", "Fusion", "--simulated", "-reverse", "-widgetcount", "--bench",
+                        "-platform", "offscreen"});
+  ASSERT_TRUE(r.options) << r.error;
+  EXPECT_TRUE(r.options->simulated) << "a Qt flag does not swallow the option after it";
+  EXPECT_TRUE(r.options->bench);
+}
+
+TEST(GuiOptions, HelpAndVersionAreNotErrors) {
+  const auto help = parse({"--help"});
+  ASSERT_TRUE(help.options) << help.error;
+  EXPECT_TRUE(help.options->help);
+  EXPECT_EQ(help.exitStatus, 0);
+  EXPECT_TRUE(parse({"-h"}).options->help);
+  const auto version = parse({"--version"});
+  ASSERT_TRUE(version.options) << version.error;
+  EXPECT_TRUE(version.options->version);
+}
+
+// CLI11's help, as ballcloth-cli and ballcloth-sim print theirs, with every option and the default
+// spin.
+TEST(GuiOptions, TheHelpListsEveryOption) {
+  const std::string usage = guiUsage();
+  for (const char* option : {"--simulated", "--servo-port", "--imu-port", "--demo", "--spin-deg-s",
+                             "--record-dir", "--replay", "--quit-after", "--screenshot", "--lang",
+                             "--bench", "--help", "--version", "-platform"}) {
+    EXPECT_NE(usage.find(option), std::string::npos) << option << " missing from:\n" << usage;
+  }
+  EXPECT_NE(usage.find("default 10 at 0.5 Hz"), std::string::npos) << usage;
+  EXPECT_NE(usage.find("OPTIONS"), std::string::npos) << "CLI11's layout: " << usage;
 }
 
 TEST(GuiOptions, OffscreenPlatformNeedsNoDisplay) {
