@@ -24,7 +24,8 @@ echo
 "$cli" fit --a 75 --A 150 --R 30
 echo
 k="$("$cli" fit --a 75 --A 150 --R 30 --json | grep -oE '"k": *[-+0-9.eE]+' | grep -oE '[-+0-9.eE]+$')"
-"$cli" plan-rotation --R 30 --k "$k" --omega-deg 30 --f 1.1 --cycles 4
+# docs/model.md's worked example, the default everywhere: 10 deg/s at 0.5 Hz, 80 deg in four cycles.
+"$cli" plan-rotation --R 30 --k "$k" --omega-deg 10 --f 0.5 --cycles 4
 echo
-echo "run.sh: 10 s of that spin on the simulated hand, recorded under ./ballcloth-sessions:"
-"$cli" run --simulated --spin-deg-s 30 --f 1.1 --seconds 10 --time-scale 0
+echo "run.sh: the four cycles (8 s) of that spin on the simulated hand, recorded under ./ballcloth-sessions:"
+"$cli" run --simulated --spin-deg-s 10 --f 0.5 --seconds 8 --time-scale 0

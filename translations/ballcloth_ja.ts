@@ -135,6 +135,47 @@ serial number: %2</source>
     </message>
 </context>
 <context>
+    <name>ballcloth::widgets::DeviceText</name>
+    <message>
+        <source>simulated hand (a %1 mm, A %2 mm, R %3 mm; IMU %4 Hz, rolling efficiency %5)</source>
+        <translation>シミュレーションのハンド（a %1 mm、A %2 mm、R %3 mm；IMU %4 Hz、転がり効率 %5）</translation>
+    </message>
+    <message>
+        <source>serial hand: servos on %1, IMU on %2</source>
+        <translation>シリアル接続のハンド：サーボ %1、IMU %2</translation>
+    </message>
+    <message>
+        <source>replay of %1</source>
+        <translation>%1 の再生</translation>
+    </message>
+    <message numerus="yes">
+        <source>replay of %1 (%n samples)</source>
+        <translation>
+            <numerusform>%1 の再生（%n サンプル）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>torque refused: clear the emergency stop first</source>
+        <translation>トルクを拒否しました：先に非常停止を解除してください</translation>
+    </message>
+    <message>
+        <source>emergency stop: torque off until the stop is cleared</source>
+        <translation>非常停止：解除するまでトルクはオフです</translation>
+    </message>
+    <message>
+        <source>emergency stop cleared: turn the torque on to continue</source>
+        <translation>非常停止を解除しました：続けるにはトルクをオンにしてください</translation>
+    </message>
+    <message>
+        <source>watchdog: no fingertip command for more than %1 ms, torque turned off</source>
+        <translation>ウォッチドッグ：指先への指令が %1 ms 以上ないため、トルクをオフにしました</translation>
+    </message>
+    <message>
+        <source>watchdog: IMU link silent for more than %1 ms, torque turned off</source>
+        <translation>ウォッチドッグ：IMU からの受信が %1 ms 以上ないため、トルクをオフにしました</translation>
+    </message>
+</context>
+<context>
     <name>ballcloth::gui::HandController</name>
     <message>
         <source>Connect a hand first.</source>

@@ -6,6 +6,8 @@
 #include <QVariantList>
 #include <cmath>
 
+#include "device/recording/session_plan.h"
+
 namespace ballcloth::gui {
 
 AppSettings::AppSettings(const QString& filePath)
@@ -52,8 +54,12 @@ void AppSettings::setConnection(const widgets::ConnectionChoice& c) {
   s_->setValue(QStringLiteral("connection/imuBaud"), c.serial.imuBaud);
 }
 
-double AppSettings::spinDegPerS() const { return s_->value(QStringLiteral("spin/degPerS"), 30.0).toDouble(); }
-double AppSettings::spinFHz() const { return s_->value(QStringLiteral("spin/fHz"), 0.5).toDouble(); }
+double AppSettings::spinDegPerS() const {
+  return s_->value(QStringLiteral("spin/degPerS"), device::kDefaultSpinDegPerS).toDouble();
+}
+double AppSettings::spinFHz() const {
+  return s_->value(QStringLiteral("spin/fHz"), device::kDefaultSpinFHz).toDouble();
+}
 
 void AppSettings::setSpin(double degPerS, double fHz) {
   s_->setValue(QStringLiteral("spin/degPerS"), degPerS);

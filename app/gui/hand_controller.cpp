@@ -1,6 +1,8 @@
 #include "app/gui/hand_controller.h"
 
 #include "widgets/common/background_tasks.h"
+#include "widgets/common/device_text.h"
+#include "widgets/common/model_text.h"
 
 namespace ballcloth::gui {
 namespace {
@@ -40,7 +42,7 @@ void HandController::connectHand(const device::HandOptions& options) {
         if (c.error.empty()) c.hand = std::move(created.hand);
         return c;
       },
-      [this, generation](Connection c) {
+      [this, generation, options](Connection c) {
         if (generation != connectGeneration_) {
           if (c.hand) c.hand->disconnect();  // superseded while connecting
           return;
@@ -51,10 +53,15 @@ void HandController::connectHand(const device::HandOptions& options) {
           return;
         }
         hand_ = std::move(c.hand);
+        handOptions_ = options;
         replayGeneration_ = -1;
         status_ = hand_->status();
         timer_.start();
-        emit connected(QString::fromStdString(hand_->describe()));
+        // The GUI's own words for the hand (translated), not the hand's English describe().
+        const device::ReplayHand* r = replay();
+        emit connected(widgets::DeviceText::handDescription(
+            handOptions_, r ? std::optional<long>(static_cast<long>(r->session().samples.rows.size()))
+                            : std::nullopt));
         emit statusChanged(status_);
       });
 }
@@ -91,8 +98,10 @@ QString HandController::startRun(const device::RunOptions& options) {
   run_ = std::make_unique<device::RunController>(*hand_, options);
   const std::string error = run_->start();
   if (!error.empty()) {
+    // A spin beyond the travel comes as data too: word it in the UI's language.
+    const std::optional<model::SpinWarning> travel = run_->plan().travel;
     run_.reset();
-    return QString::fromStdString(error);
+    return travel ? widgets::ModelText::spinWarning(*travel) : QString::fromStdString(error);
   }
   recordingReported_ = false;
   emit runStarted(QString::fromStdString(run_->sessionDir().string()));

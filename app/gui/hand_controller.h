@@ -43,6 +43,8 @@ class HandController : public QObject {
   bool isConnected() const { return hand_ != nullptr; }
   bool isConnecting() const { return connecting_; }
   device::Hand* hand() const { return hand_.get(); }
+  // The options the connected hand was created with (what a session records about it).
+  const device::HandOptions& handOptions() const { return handOptions_; }
   // The replay's timeline; null unless the hand plays a recorded session.
   device::ReplayHand* replay() const;
 
@@ -84,6 +86,7 @@ class HandController : public QObject {
   void finishRun();
 
   std::unique_ptr<device::Hand> hand_;
+  device::HandOptions handOptions_;
   std::unique_ptr<device::RunController> run_;
   widgets::BackgroundTasks* tasks_ = nullptr;
   QTimer timer_;

@@ -4,6 +4,8 @@
 #include <QHBoxLayout>
 #include <QLabel>
 
+#include "widgets/common/device_text.h"
+
 namespace ballcloth::gui {
 namespace {
 
@@ -83,7 +85,7 @@ void LinkStatus::retranslate() {
                          .arg(status_.sampleRateHz, 0, 'f', 0)
                          .arg(status_.lastSampleAgeS * 1000.0, 0, 'f', 0)
                          .arg(status_.droppedFrames));
-    health_->setToolTip(QString::fromStdString(status_.message));
+    health_->setToolTip(widgets::DeviceText::handMessage(status_.message));
   }
   if (recording_) {
     recordingLabel_->setText(tr("● REC"));

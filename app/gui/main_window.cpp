@@ -20,6 +20,7 @@
 #include "app/gui/run_launcher.h"
 #include "app/gui/screen_fit.h"
 #include "app/gui/timeline_binding.h"
+#include "widgets/common/device_text.h"
 #include "widgets/view3d/cloth_view.h"
 #include "widgets/panels/connection_panel.h"
 #include "widgets/panels/manual_panel.h"
@@ -254,7 +255,7 @@ void MainWindow::wireHand() {
   connect(&controller_, &HandController::statusChanged, this, [this](const device::HandStatus& s) {
     linkStatus_->setStatus(s, controller_.isConnected());
     updateRunControl();
-    const QString message = QString::fromStdString(s.message);
+    const QString message = widgets::DeviceText::handMessage(s.message);
     if (!message.isEmpty() && message != lastHandMessage_) message_->setText(message);
     lastHandMessage_ = message;
   });

@@ -1,11 +1,9 @@
 #include "app/gui/run_launcher.h"
 
-#include <nlohmann/json.hpp>
 #include <utility>
 
 #include "app/gui/app_settings.h"
 #include "app/gui/hand_controller.h"
-#include "device/dynamixel/fingertip_calibration.h"
 #include "widgets/panels/orbit_panel.h"
 #include "widgets/panels/parameters_panel.h"
 #include "widgets/panels/spin_panel.h"
@@ -50,8 +48,7 @@ void RunLauncher::tryStart() {
   run.map = map_;
   run.durationS = kInteractiveRunS;
   run.recordParent = (recordDir_.isEmpty() ? settings_.recordDir() : recordDir_).toStdString();
-  run.ports = {{"hand", controller_.hand()->describe()}};
-  run.calibration = nlohmann::json::parse(device::dxl::toJson(panels_.parameters->calibration()));
+  run.hand = device::handRecord(controller_.handOptions(), controller_.hand()->describe());
   runningSpin_ = request.mode == RunMode::kSpin;
   if (runningSpin_) {
     widgets::SpinPanel& spin = *panels_.spin;

@@ -1,5 +1,12 @@
 #include "widgets/common/model_text.h"
 
+#include <QLocale>
+#include <charconv>
+#include <cmath>
+#include <string>
+
+#include "model/number_text.h"
+
 namespace ballcloth::widgets {
 namespace {
 
@@ -58,7 +65,29 @@ QString leaf(const model::NoEquilibriumReason& r) {
 
 }  // namespace
 
-QString ModelText::number(double v) { return QString::number(v, 'g', 6); }
+namespace {
+
+// The model's ASCII number in the default QLocale, with the same digits: the model decides how many
+// (one rule for the CLI and the GUI), QLocale how they are written.
+QString localized(const std::string& text) {
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || !std::isfinite(v)) return QString::fromStdString(text);
+  QLocale locale;
+  locale.setNumberOptions(locale.numberOptions() | QLocale::OmitGroupSeparator);
+  const std::size_t e = text.find('e');
+  const std::size_t dot = text.find('.');
+  const std::size_t mantissaEnd = e == std::string::npos ? text.size() : e;
+  const int decimals =
+      dot == std::string::npos ? 0 : static_cast<int>(mantissaEnd - dot - 1);
+  return locale.toString(v, e == std::string::npos ? 'f' : 'e', decimals);
+}
+
+}  // namespace
+
+QString ModelText::number(double v) { return localized(model::numberText(v)); }
+
+QString ModelText::mm(double v) { return localized(model::mmText(v)); }
 
 QString ModelText::noEquilibrium(const model::NoEquilibriumReason& why) {
   switch (why.context) {
@@ -98,18 +127,18 @@ QString ModelText::reducedFailure(model::ReducedFailure f) {
 }
 
 QString ModelText::spinWarning(const model::SpinWarning& w) {
-  const auto n = [](double v) { return QString::number(v, 'g', 4); };
+  const auto n = [](double v) { return number(v); };
   switch (w.code) {
     case model::SpinWarningCode::kExceedsTravel:
       return tr(
                  "P = %1 mm exceeds the travel limit of %2 mm at f = %3 Hz; for %4 °/s use f ≥ %5 "
                  "Hz (higher f shrinks the circle but makes slip on the cloth more likely)")
-          .arg(n(w.PMm), n(w.zLimitMm), n(w.fHz), n(w.omegaDegPerS), n(w.fMinHz));
+          .arg(mm(w.PMm), mm(w.zLimitMm), n(w.fHz), n(w.omegaDegPerS), n(w.fMinHz));
     case model::SpinWarningCode::kBeyondLinearMap:
       return tr(
                  "C = %1 mm is beyond the ~%2 mm where the linear map holds; the real circle will "
                  "differ from the plan (try Exact inverse)")
-          .arg(n(w.CMm), n(w.limitMm));
+          .arg(mm(w.CMm), n(w.limitMm));
     case model::SpinWarningCode::kAmbiguousCycle:
       return tr(
                  "the ball turns %1° per cycle, 180° or more: the net rotation of one cycle cannot "

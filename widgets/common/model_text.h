@@ -31,8 +31,11 @@ class ModelText {
   // Why an exact-inverse plan failed; "" for a good one.
   static QString exactPlan(const model::ExactPlan& plan);
   static QString exactInverse(const model::ExactInverse& inverse);
-  // A number as the model's English texts write it: 6 significant digits.
+  // A number as model::numberText writes it (the shortest form with the meaningful digits: 0.5,
+  // 10, 1.02), in the default QLocale's digits and decimal sign.
   static QString number(double v);
+  // A length in mm with one decimal (model::mmText), in the default QLocale: "29.0".
+  static QString mm(double v);
 };
 
 }  // namespace ballcloth::widgets

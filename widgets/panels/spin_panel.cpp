@@ -36,14 +36,14 @@ SpinPanel::SpinPanel(QWidget* parent) : QWidget(parent) {
   omega_->setDecimals(1);
   omega_->setSingleStep(5.0);
   omega_->setSuffix(QStringLiteral(" °/s"));
-  omega_->setValue(30.0);
+  omega_->setValue(device::kDefaultSpinDegPerS);
   f_ = new QDoubleSpinBox(this);
   f_->setObjectName(QStringLiteral("spinFrequency"));
   f_->setRange(0.05, 3.0);
   f_->setDecimals(2);
   f_->setSingleStep(0.05);
   f_->setSuffix(QStringLiteral(" Hz"));
-  f_->setValue(0.5);
+  f_->setValue(device::kDefaultSpinFHz);
   omegaLabel_ = new QLabel(this);
   fLabel_ = new QLabel(this);
   result_ = new QLabel(this);
@@ -211,20 +211,19 @@ void SpinPanel::showPlan() {
       warnings << tr("Exact inverse: %1").arg(ModelText::exactPlan(*exact_));
     } else if (!exact_->plan->fits()) {
       warnings << tr("The exact input reaches %1 mm, beyond the travel of ±%2 mm.")
-                      .arg(exact_->plan->peakMm().maxCoeff(), 0, 'f', 2)
-                      .arg(request_.zLimitMm, 0, 'f', 1);
+                      .arg(ModelText::mm(exact_->plan->peakMm().maxCoeff()),
+                           ModelText::mm(request_.zLimitMm));
     }
   }
   if (!plan_.fits) {
     // planSpin's warnings already say by how much P exceeds the travel; add it only if not.
     if (warnings.isEmpty()) {
       warnings << tr("P = %1 mm exceeds the travel of ±%2 mm.")
-                      .arg(plan_.PMm, 0, 'f', 2)
-                      .arg(request_.zLimitMm, 0, 'f', 1);
+                      .arg(ModelText::mm(plan_.PMm), ModelText::mm(request_.zLimitMm));
     }
     const double suggested = roundUpHz(plan_.fMinHz);
     if (plan_.fMinHz > 0.0 && suggested <= f_->maximum()) {
-      useFMin_->setText(tr("Use f = %1 Hz (lowest that fits)").arg(suggested, 0, 'f', 2));
+      useFMin_->setText(tr("Use f = %1 Hz (lowest that fits)").arg(ModelText::number(suggested)));
       useFMin_->setVisible(true);
     }
   }

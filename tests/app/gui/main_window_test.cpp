@@ -14,9 +14,9 @@
 
 #include "app/gui/app_settings.h"
 #include "app/gui/link_status.h"
-#include "device/hand/simulated_hand.h"
 #include "device/recording/session_reader.h"
 #include "device/run/run_controller.h"
+#include "tests/app/gui/recorded_session_support.h"
 #include "widgets/view3d/cloth_scene.h"
 #include "widgets/view3d/cloth_view.h"
 #include "widgets/panels/manual_panel.h"
@@ -129,6 +129,10 @@ TEST(MainWindow, SpinDemoRecordsSamplesAndTheXyPlotHoldsBothCurves) {
   const device::RecordedSession recorded = device::readSession(session);
   ASSERT_TRUE(recorded.ok) << recorded.error;
   EXPECT_GT(recorded.samples.rows.size(), 50u);
+  // The GUI records the hand as the CLI does (device/run/hand_record.h).
+  ASSERT_TRUE(recorded.manifest.ports);
+  EXPECT_EQ(recorded.manifest.ports->kind, device::HandKind::kSimulated);
+  EXPECT_TRUE(recorded.manifest.ports->simulated);
 }
 
 TEST(MainWindow, EscapeIsTheEmergencyStopAndTurnsTheTorqueOff) {
@@ -147,26 +151,6 @@ TEST(MainWindow, EscapeIsTheEmergencyStopAndTurnsTheTorqueOff) {
   // Torque stays off until the stop is reset.
   w.controller().setTorque(true);
   EXPECT_FALSE(w.controller().hand()->status().torqueOn);
-}
-
-// A short orbit run on the simulated hand, as fast as it computes, recorded to parent.
-std::filesystem::path recordOrbitSession(const std::filesystem::path& parent) {
-  device::SimulatedHandOptions sim;
-  sim.timeScale = 0.0;
-  device::SimulatedHand hand(sim);
-  EXPECT_EQ(hand.connect(), "");
-  device::RunOptions run;
-  run.plan.kind = device::PlanKind::kOrbit;
-  run.plan.orbit.type = model::OrbitType::kCircle;
-  run.plan.orbit.amplitudeMm = 4.0;
-  run.plan.fHz = 0.5;
-  run.durationS = 4.0;
-  run.recordParent = parent;
-  device::RunController controller(hand, run);
-  controller.runFor();
-  EXPECT_EQ(controller.error(), "");
-  const std::filesystem::path dir = controller.sessionDir();
-  return dir;
 }
 
 TEST(MainWindow, ReplaySeeksToATimeAndTheViewFollows) {

@@ -123,7 +123,23 @@ TEST_F(RunLauncherTest, ADemoSpinBeyondTheTravelRunsAtTheLowestFittingF) {
   launcher_.request(RunMode::kSpin);
   EXPECT_FALSE(controller_.isRunning());
   ASSERT_EQ(failed.count(), 1);
-  EXPECT_FALSE(failed.at(0).at(0).toString().isEmpty());
+  const QString why = failed.at(0).at(0).toString();
+  // Worded by the GUI from the plan's data (translatable), not the run control's English.
+  EXPECT_TRUE(why.startsWith(QStringLiteral("P = "))) << why.toStdString();
+  EXPECT_FALSE(why.contains(QStringLiteral("the spin of"))) << why.toStdString();
+}
+
+// A new user's --demo spin: the panel's default plan (10 deg/s at 0.5 Hz) fits, so it runs as it
+// is, at its own f.
+TEST_F(RunLauncherTest, ADemoSpinWithTheDefaultsRunsThemUnchanged) {
+  ASSERT_TRUE(spin_.plan().fits);
+  connectSimulated();
+  launcher_.setLinearMap(kMap);
+  launcher_.request(RunMode::kSpin, /*demo=*/true);
+  ASSERT_TRUE(controller_.isRunning());
+  EXPECT_DOUBLE_EQ(runningPlan().spinDegPerS, 10.0);
+  EXPECT_DOUBLE_EQ(runningPlan().fHz, 0.5);
+  EXPECT_DOUBLE_EQ(settings_.spinFHz(), 0.5);
 }
 
 }  // namespace

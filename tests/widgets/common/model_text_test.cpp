@@ -4,11 +4,13 @@
 
 #include <QCoreApplication>
 #include <QLabel>
+#include <QLocale>
 #include <QTranslator>
 #include <initializer_list>
 #include <iterator>
 
 #include "model/equilibrium_solver.h"
+#include "tests/widgets/common/scoped_translator_support.h"
 #include "widgets/panels/manual_panel.h"
 #include "widgets/panels/spin_panel.h"
 
@@ -31,14 +33,7 @@ class MarkingTranslator : public QTranslator {
   bool isEmpty() const override { return false; }
 };
 
-class Translated {
- public:
-  Translated() { QCoreApplication::installTranslator(&translator_); }
-  ~Translated() { QCoreApplication::removeTranslator(&translator_); }
-
- private:
-  MarkingTranslator translator_;
-};
+using Translated = ScopedTranslator<MarkingTranslator>;
 
 model::NoEquilibriumReason reason(model::NoEquilibriumCode code, model::NoEquilibriumContext c) {
   model::NoEquilibriumReason r;
@@ -143,6 +138,40 @@ TEST(ModelText, EverySpinWarningFitStatusAndExactPlanFailureIsTranslated) {
                          inverse.status = s;
                          return ModelText::exactInverse(inverse);
                        });
+}
+
+// Numbers as a person writes them, with the model's digits (model::numberText, mmText) and the
+// default QLocale's decimal sign.
+TEST(ModelText, NumbersAreShortAndInTheLocalesDigits) {
+  EXPECT_EQ(ModelText::number(0.5), QStringLiteral("0.5"));
+  EXPECT_EQ(ModelText::number(10.0), QStringLiteral("10"));
+  EXPECT_EQ(ModelText::number(1.0234), QStringLiteral("1.02"));
+  EXPECT_EQ(ModelText::number(1234.4), QStringLiteral("1234")) << "no group separator";
+  EXPECT_EQ(ModelText::mm(29.014764), QStringLiteral("29.0"));
+  EXPECT_EQ(ModelText::number(1.5e-7), QStringLiteral("1.5e-07"));
+  const QLocale before;
+  QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany));
+  const QString half = ModelText::number(0.5);
+  const QString travel = ModelText::mm(29.014764);
+  const QString f = ModelText::number(1.0234);
+  QLocale::setDefault(before);
+  EXPECT_EQ(half, QStringLiteral("0,5"));
+  EXPECT_EQ(travel, QStringLiteral("29,0"));
+  EXPECT_EQ(f, QStringLiteral("1,02"));
+}
+
+// The spin panel's first plan is the default one: it fits and warns of nothing.
+TEST(ModelText, TheSpinPanelsDefaultPlanNeedsNoWarning) {
+  SpinPanel spin;
+  spin.setLinearMap(model::LinearMap{0.72, model::idealB()}, 30.0);
+  EXPECT_EQ(spin.plan().request.omegaDegPerS, 10.0);
+  EXPECT_EQ(spin.plan().request.fHz, 0.5);
+  EXPECT_TRUE(spin.plan().fits);
+  EXPECT_TRUE(spin.plan().warnings.empty());
+  const auto* warning = spin.findChild<QLabel*>(QStringLiteral("spinWarning"));
+  ASSERT_NE(warning, nullptr);
+  EXPECT_TRUE(warning->text().isEmpty()) << warning->text().toStdString();
+  EXPECT_EQ(spin.runPlan().spinDegPerS, 10.0);
 }
 
 // The panels word the model's data through ModelText, not its English strings.

@@ -1,0 +1,214 @@
+// Under the Japanese translation, no English may be left in the main window: every text a person
+// can see (labels, buttons, tabs, group boxes, docks, the status bar, the window title, the menus
+// and their actions, tooltips) is walked, on the simulated hand and on a replay, and each ASCII
+// word of three letters or more must be on the explicit allow-list below (units, symbols of the
+// model, names) or inside a path. Device and model strings shown in the GUI are the usual leak:
+// the GUI must word them itself (widgets/common/device_text.h, model_text.h).
+#include <gtest/gtest.h>
+
+#include <QAbstractButton>
+#include <QAbstractSpinBox>
+#include <QAction>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QGroupBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenu>
+#include <QMenuBar>
+#include <QRegularExpression>
+#include <QSet>
+#include <QStatusBar>
+#include <QTabBar>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTextDocumentFragment>
+#include <QTranslator>
+#include <memory>
+
+#include "app/gui/app_settings.h"
+#include "app/gui/main_window.h"
+#include "app/gui/translation.h"
+#include "tests/app/gui/recorded_session_support.h"
+
+namespace ballcloth::gui {
+namespace {
+
+// ASCII words that Japanese text keeps as they are: units, the model's symbols, names.
+const QSet<QString> kAllowed = {
+    // units
+    QStringLiteral("mm"), QStringLiteral("Hz"), QStringLiteral("deg"), QStringLiteral("dps"),
+    QStringLiteral("rad"), QStringLiteral("ms"), QStringLiteral("fps"), QStringLiteral("baud"),
+    // hardware and formats
+    QStringLiteral("IMU"), QStringLiteral("USB"), QStringLiteral("CSV"), QStringLiteral("PNG"),
+    QStringLiteral("JSON"), QStringLiteral("REC"), QStringLiteral("Esc"), QStringLiteral("Ctrl"),
+    QStringLiteral("Shift"), QStringLiteral("Space"), QStringLiteral("Dynamixel"),
+    QStringLiteral("WitMotion"), QStringLiteral("XM430"), QStringLiteral("VTK"),
+    QStringLiteral("Lissajous"), QStringLiteral("RMSE"),
+    // the model's symbols (docs/model.md)
+    QStringLiteral("Xc"), QStringLiteral("Xce"), QStringLiteral("Xcr"), QStringLiteral("Yce"),
+    QStringLiteral("Ycr"), QStringLiteral("zG"), QStringLiteral("eta"), QStringLiteral("kappa"),
+    QStringLiteral("phi"), QStringLiteral("gamma"),
+    // names
+    QStringLiteral("ballcloth")};
+
+// Paths, file names and numbers say nothing in any language: taken out before the words are read.
+const QRegularExpression kPathOrFile(QStringLiteral(R"((\S*/\S*)|(\S+\.(json|csv|png|ini)\b))"));
+const QRegularExpression kWord(QStringLiteral("[A-Za-z]{3,}"));
+
+QString plain(const QString& text) {
+  return Qt::mightBeRichText(text) ? QTextDocumentFragment::fromHtml(text).toPlainText() : text;
+}
+
+struct Finding {
+  QString where;
+  QString text;
+};
+
+class Walker {
+ public:
+  void add(const QString& where, const QString& text) {
+    QString t = plain(text);
+    t.remove(QLatin1Char('&'));  // mnemonics
+    t.replace(kPathOrFile, QStringLiteral(" "));
+    for (auto it = kWord.globalMatch(t); it.hasNext();) {
+      const QString word = it.next().captured();
+      if (!kAllowed.contains(word)) {
+        findings_.push_back({where + QStringLiteral(": \"") + word + QStringLiteral("\""), text});
+      }
+    }
+    ++texts_;
+  }
+
+  void addActions(const QString& where, const QList<QAction*>& actions) {
+    for (QAction* a : actions) {
+      if (a->isSeparator()) continue;
+      add(where + QStringLiteral(" action"), a->text());
+      if (a->toolTip() != a->text()) add(where + QStringLiteral(" action tooltip"), a->toolTip());
+      if (QMenu* m = a->menu()) addActions(where + QStringLiteral(" > ") + a->text(), m->actions());
+    }
+  }
+
+  void walk(QWidget* window) {
+    add(QStringLiteral("window title"), window->windowTitle());
+    if (auto* main = qobject_cast<QMainWindow*>(window)) {
+      addActions(QStringLiteral("menu"), main->menuBar()->actions());
+      add(QStringLiteral("status bar"), main->statusBar()->currentMessage());
+    }
+    for (QWidget* w : window->findChildren<QWidget*>()) {
+      if (!w->isVisibleTo(window)) continue;
+      const QString name =
+          QString::fromLatin1(w->metaObject()->className()) + QLatin1Char(' ') + w->objectName();
+      if (!w->toolTip().isEmpty()) add(name + QStringLiteral(" tooltip"), w->toolTip());
+      if (auto* l = qobject_cast<QLabel*>(w)) add(name, l->text());
+      if (auto* b = qobject_cast<QAbstractButton*>(w)) add(name, b->text());
+      if (auto* g = qobject_cast<QGroupBox*>(w)) add(name, g->title());
+      if (auto* d = qobject_cast<QDockWidget*>(w)) add(name, d->windowTitle());
+      if (auto* s = qobject_cast<QAbstractSpinBox*>(w)) add(name, s->text());
+      if (auto* c = qobject_cast<QComboBox*>(w)) {
+        for (int i = 0; i < c->count(); ++i) add(name + QStringLiteral(" item"), c->itemText(i));
+      }
+      if (auto* e = qobject_cast<QLineEdit*>(w)) add(name, e->placeholderText());
+      if (auto* t = qobject_cast<QTabBar*>(w)) {
+        for (int i = 0; i < t->count(); ++i) {
+          add(name + QStringLiteral(" tab"), t->tabText(i));
+          add(name + QStringLiteral(" tab tooltip"), t->tabToolTip(i));
+        }
+      }
+      if (!qobject_cast<QMenu*>(w)) addActions(name, w->actions());
+    }
+  }
+
+  int texts() const { return texts_; }
+  std::string report() const {
+    std::string out;
+    for (const Finding& f : findings_) {
+      out += "  " + f.where.toStdString() + " in \"" + f.text.toStdString() + "\"\n";
+    }
+    return out;
+  }
+  bool clean() const { return findings_.empty(); }
+
+ private:
+  std::vector<Finding> findings_;
+  int texts_ = 0;
+};
+
+class JapaneseText : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    QString error;
+    ASSERT_EQ(installTranslation(*qApp, QStringLiteral("ja"), &error), QStringLiteral("ja"))
+        << error.toStdString();
+    settings_ = std::make_unique<AppSettings>(dir_.filePath(QStringLiteral("settings.ini")));
+  }
+  void TearDown() override {
+    window_.reset();
+    for (QTranslator* t : qApp->findChildren<QTranslator*>()) {
+      QCoreApplication::removeTranslator(t);
+      delete t;
+    }
+  }
+
+  MainWindow& open(GuiOptions options) {
+    options.recordDir = dir_.filePath(QStringLiteral("sessions")).toStdString();
+    window_ = std::make_unique<MainWindow>(options, *settings_);
+    window_->resize(1280, 800);
+    window_->show();
+    EXPECT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
+    EXPECT_TRUE(QTest::qWaitFor([&] { return window_->controller().isConnected(); }, 20000));
+    // The fit of the linear map and the first samples fill the panels and the status bar.
+    EXPECT_TRUE(QTest::qWaitFor([&] { return window_->linearMap().has_value(); }, 20000));
+    QTest::qWait(300);
+    return *window_;
+  }
+
+  void expectNoEnglish(MainWindow& w) {
+    Walker walker;
+    walker.walk(&w);
+    EXPECT_GT(walker.texts(), 50) << "the walk saw too little to mean anything";
+    EXPECT_TRUE(walker.clean()) << "English left under --lang ja:\n" << walker.report();
+  }
+
+  QTemporaryDir dir_;
+  std::unique_ptr<AppSettings> settings_;
+  std::unique_ptr<MainWindow> window_;
+};
+
+TEST_F(JapaneseText, TheMainWindowOnTheSimulatedHandHasNoEnglish) {
+  GuiOptions options;
+  options.simulated = true;
+  MainWindow& w = open(options);
+  for (MainWindow::Mode mode :
+       {MainWindow::Mode::kManual, MainWindow::Mode::kSpin, MainWindow::Mode::kOrbit}) {
+    w.setMode(mode);
+    QTest::qWait(200);
+    SCOPED_TRACE(static_cast<int>(mode));
+    expectNoEnglish(w);
+  }
+}
+
+TEST_F(JapaneseText, TheMainWindowOnAReplayHasNoEnglish) {
+  QTemporaryDir sessions;
+  const std::filesystem::path session = recordOrbitSession(sessions.path().toStdString());
+  ASSERT_FALSE(session.empty());
+  GuiOptions options;
+  options.replayDir = session.string();
+  MainWindow& w = open(options);
+  expectNoEnglish(w);
+}
+
+// The walk itself must catch English: an untranslated label is found, with its place.
+TEST(JapaneseTextWalker, FlagsEnglishWordsAndNotUnitsOrPaths) {
+  Walker walker;
+  walker.add(QStringLiteral("label"), QStringLiteral("接続中：replay of /tmp/x/session (12 mm, 0.5 Hz)"));
+  EXPECT_FALSE(walker.clean());
+  EXPECT_NE(walker.report().find("\"replay\""), std::string::npos) << walker.report();
+  EXPECT_EQ(walker.report().find("\"tmp\""), std::string::npos) << walker.report();
+  Walker units;
+  units.add(QStringLiteral("label"), QStringLiteral("<b>P = 29.0 mm</b>、IMU 50 Hz、Xc、samples.csv"));
+  EXPECT_TRUE(units.clean()) << units.report();
+}
+
+}  // namespace
+}  // namespace ballcloth::gui

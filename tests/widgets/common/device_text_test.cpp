@@ -1,0 +1,128 @@
+#include "widgets/common/device_text.h"
+
+#include <gtest/gtest.h>
+
+#include <QCoreApplication>
+#include <QTranslator>
+
+#include "device/hand/replay_hand.h"
+#include "device/hand/safety_limits.h"
+#include "device/hand/simulated_hand.h"
+#include "tests/widgets/common/scoped_translator_support.h"
+
+namespace ballcloth::widgets {
+namespace {
+
+// Every DeviceText string comes back marked, so one that skips tr() shows.
+class MarkingTranslator : public QTranslator {
+ public:
+  QString translate(const char* context, const char* source, const char* = nullptr,
+                    int n = -1) const override {
+    if (QByteArrayView(context) != "ballcloth::widgets::DeviceText") return {};
+    QString s = QStringLiteral("訳") + QString::fromUtf8(source);
+    if (n >= 0) s.replace(QStringLiteral("%n"), QString::number(n));
+    return s;
+  }
+  bool isEmpty() const override { return false; }
+};
+
+using Translated = ScopedTranslator<MarkingTranslator>;
+
+device::RecordedSession session(int rows) {
+  device::RecordedSession s;
+  s.ok = true;
+  s.dir = "/data/sessions/20261215-050000";
+  for (int i = 0; i < rows; ++i) {
+    device::SessionRow r;
+    r.sample.tS = 0.02 * i;
+    s.samples.rows.push_back(r);
+  }
+  return s;
+}
+
+// Untranslated, the GUI's words for a hand are the hand's own (Hand::describe()), number for
+// number: the same facts, from the options the GUI created it with.
+TEST(DeviceText, UntranslatedTheHandDescriptionIsTheHandsOwn) {
+  device::HandOptions o;
+  o.kind = device::HandKind::kSimulated;
+  o.params.a = 70.0;
+  o.simulated.params = o.params;
+  o.simulated.imuRateHz = 100.0;
+  o.simulated.imu.rollingEfficiency = 0.85;
+  EXPECT_EQ(DeviceText::handDescription(o).toStdString(),
+            device::SimulatedHand(o.simulated).describe());
+  device::HandOptions replay;
+  replay.kind = device::HandKind::kReplay;
+  replay.replayDir = "/data/sessions/20261215-050000";
+  EXPECT_EQ(DeviceText::handDescription(replay, 7).toStdString(),
+            device::ReplayHand(session(7)).describe());
+  device::HandOptions serial;
+  serial.kind = device::HandKind::kSerial;
+  serial.serial.servoPort = "/dev/ttyUSB0";
+  serial.serial.imuPort = "/dev/rfcomm0";
+  EXPECT_EQ(DeviceText::handDescription(serial),
+            QStringLiteral("serial hand: servos on /dev/ttyUSB0, IMU on /dev/rfcomm0"));
+}
+
+TEST(DeviceText, EveryHandDescriptionGoesThroughTr) {
+  Translated ja;
+  for (device::HandKind kind :
+       {device::HandKind::kSimulated, device::HandKind::kSerial, device::HandKind::kReplay}) {
+    device::HandOptions o;
+    o.kind = kind;
+    o.replayDir = "/data/s";
+    EXPECT_TRUE(DeviceText::handDescription(o).startsWith(QStringLiteral("訳")))
+        << static_cast<int>(kind);
+  }
+  device::HandOptions replay;
+  replay.kind = device::HandKind::kReplay;
+  replay.replayDir = "/data/s";
+  EXPECT_EQ(DeviceText::handDescription(replay, 12), QStringLiteral("訳replay of /data/s (12 samples)"));
+}
+
+// The safety layer's messages, made by the real SafetyLimits on a clock of our own, each come
+// through the translator with their numbers; anything else passes as it is.
+TEST(DeviceText, TheSafetyMessagesAreTranslated) {
+  std::vector<std::string> messages;
+  {
+    device::SafetyLimits s;
+    s.reset(0.0, {0, 0});
+    s.emergencyStop();
+    messages.push_back(s.message());
+    s.setTorque(true, 0.1);
+    messages.push_back(s.message());
+    EXPECT_EQ(messages.back(), device::kTorqueRefusedMessage);
+    s.clearEmergencyStop();
+    messages.push_back(s.message());
+  }
+  {
+    device::SafetyLimits s;  // commands stop, the IMU goes on
+    s.reset(0.0, {0, 0});
+    s.setTorque(true, 0.0);
+    s.noteImuSample(0.5);
+    EXPECT_FALSE(s.update(0.5));
+    EXPECT_EQ(s.trip(), device::SafetyTrip::kCommandSilence);
+    messages.push_back(s.message());
+  }
+  {
+    device::SafetyLimits s;  // the IMU stops, commands go on
+    s.reset(0.0, {0, 0});
+    s.setTorque(true, 0.0);
+    s.limitCommand(0.5, {0, 0});
+    EXPECT_FALSE(s.update(0.5));
+    EXPECT_EQ(s.trip(), device::SafetyTrip::kImuSilence);
+    messages.push_back(s.message());
+  }
+  Translated ja;
+  for (const std::string& m : messages) {
+    const QString text = DeviceText::handMessage(m);
+    EXPECT_TRUE(text.startsWith(QStringLiteral("訳"))) << m;
+    EXPECT_EQ(text.mid(1).toStdString(), m) << "the numbers stay";
+  }
+  EXPECT_EQ(DeviceText::handMessage("IMU on /dev/rfcomm0: 12 bad frames"),
+            QStringLiteral("IMU on /dev/rfcomm0: 12 bad frames"));
+  EXPECT_EQ(DeviceText::handMessage(""), QString());
+}
+
+}  // namespace
+}  // namespace ballcloth::widgets

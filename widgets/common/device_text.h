@@ -1,0 +1,30 @@
+// The device layer's texts that the GUI shows, in the operator's language. A Hand describes itself
+// in English for the CLI and session.json (Hand::describe()); the GUI words the same facts, taken
+// from the options it created the hand with, through tr(), so a translated UI (--lang ja) shows no
+// English in the status bar or the connection panel. Messages the device layer reports as fixed
+// texts (device/hand/safety_limits.h) are matched and translated here too; any other English
+// message passes through unchanged.
+#pragma once
+
+#include <QCoreApplication>
+#include <QString>
+#include <optional>
+#include <string>
+
+#include "device/hand/hand_factory.h"
+
+namespace ballcloth::widgets {
+
+class DeviceText {
+  Q_DECLARE_TR_FUNCTIONS(ballcloth::widgets::DeviceText)
+
+ public:
+  // "simulated hand (a 75 mm, ...)", "serial hand: servos on P, IMU on P", "replay of DIR (N
+  // samples)"; replaySamples: the session's sample count, when the hand is a replay.
+  static QString handDescription(const device::HandOptions& options,
+                                 std::optional<long> replaySamples = std::nullopt);
+  // A hand's status message for the status bar: the fixed ones translated, others as they are.
+  static QString handMessage(const std::string& message);
+};
+
+}  // namespace ballcloth::widgets
