@@ -1,7 +1,6 @@
 # Widget tests (label gui). They need a display: run them under Xvfb, e.g.
 #   xvfb-run -a -s "-screen 0 1920x1080x24" ctest --test-dir <build> -L gui
-# The test main creates the QApplication (after setting the OpenGL surface format VTK needs), so the
-# suite links gmock without gtest_main.
+# The test main creates the QApplication, so the suite links gmock without gtest_main.
 file(GLOB_RECURSE BALLCLOTH_WIDGETS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 if(NOT BALLCLOTH_WIDGETS_TEST_SOURCES)
   return()
@@ -11,7 +10,8 @@ file(GLOB_RECURSE BALLCLOTH_WIDGETS_TEST_SUPPORT CONFIGURE_DEPENDS
 add_executable(ballcloth_widgets_tests
   ${BALLCLOTH_WIDGETS_TEST_SOURCES} ${BALLCLOTH_WIDGETS_TEST_SUPPORT})
 target_link_libraries(ballcloth_widgets_tests PRIVATE ballcloth::widgets ballcloth::gui_test_support Qt6::Test GTest::gmock)
-target_include_directories(ballcloth_widgets_tests PRIVATE ${PROJECT_SOURCE_DIR})
+# The plot tests include their support headers by bare name, from the folder above theirs.
+target_include_directories(ballcloth_widgets_tests PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(ballcloth_widgets_tests PROPERTIES AUTOMOC ON)
 ballcloth_target_defaults(ballcloth_widgets_tests)
 gtest_discover_tests(ballcloth_widgets_tests
