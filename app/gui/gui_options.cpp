@@ -15,9 +15,9 @@ namespace {
 // Qt's command-line options (QGuiApplication / QApplication): QApplication reads them from argv,
 // so they are taken out before CLI11 sees the rest.
 const std::set<std::string> kQtOptionsWithValue = {
-    "-platform", "-platformpluginpath", "-platformtheme", "-plugin", "-qmljsdebugger", "-style",
-    "-stylesheet", "-session", "-display", "-name", "-title", "-qwindowgeometry", "-qwindowicon",
-    "-qwindowtitle", "-geometry"};
+    "-platform", "-platformpluginpath", "-platformtheme", "-plugin",       "-qmljsdebugger",
+    "-style",    "-stylesheet",         "-session",       "-display",      "-name",
+    "-title",    "-qwindowgeometry",    "-qwindowicon",   "-qwindowtitle", "-geometry"};
 const std::set<std::string> kQtFlags = {"-reverse", "-nograb", "-dograb", "-sync", "-widgetcount"};
 
 // argv without the program and without Qt's options.
@@ -35,7 +35,7 @@ std::vector<std::string> ourArguments(const std::vector<std::string>& args) {
 
 const CLI::Validator kNotEmpty(
     [](const std::string& v) { return v.empty() ? std::string("needs a value") : std::string(); },
-    "TEXT");
+    "");
 
 CLI::Validator atLeast(double low, bool strict) {
   return CLI::Validator(
@@ -63,7 +63,8 @@ struct Parser {
     app.add_flag("--version", o.version, "print the program's version and exit");
     app.add_flag("--simulated", o.simulated,
                  "drive the simulated hand (the default when no port is given)");
-    app.add_option("--servo-port", o.servoPort, "Dynamixel bus of the bench hand, e.g. /dev/ttyUSB0")
+    app.add_option("--servo-port", o.servoPort,
+                   "Dynamixel bus of the bench hand, e.g. /dev/ttyUSB0")
         ->check(kNotEmpty);
     app.add_option("--imu-port", o.imuPort, "the ball's IMU link, e.g. /dev/rfcomm0")
         ->check(kNotEmpty);

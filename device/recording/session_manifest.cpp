@@ -43,7 +43,9 @@ class Fields {
     }
     return v.get<double>();
   }
-  double number(const char* key, double fallback) const { return has(key) ? number(key) : fallback; }
+  double number(const char* key, double fallback) const {
+    return has(key) ? number(key) : fallback;
+  }
   long integer(const char* key) const {
     const nlohmann::json& v = raw(key);
     const bool fits = v.is_number_unsigned()
@@ -239,10 +241,9 @@ SessionManifest manifestFrom(const nlohmann::json& j) {
     Fields::fail("schema_version", "must be 1 or more, found " + std::to_string(m.schemaVersion));
   }
   if (m.schemaVersion > kSessionSchemaVersion) {
-    Fields::fail("schema_version", std::to_string(m.schemaVersion) +
-                                       " is newer than this program reads (up to " +
-                                       std::to_string(kSessionSchemaVersion) +
-                                       "); use a newer ballcloth");
+    Fields::fail("schema_version",
+                 std::to_string(m.schemaVersion) + " is newer than this program reads (up to " +
+                     std::to_string(kSessionSchemaVersion) + "); use a newer ballcloth");
   }
   m.programVersion = f.text("program_version", "");
   m.startTime = f.text("start_time", "");
@@ -289,9 +290,9 @@ std::string_view toString(HandKind k) {
 bool operator==(const SessionParameters& a, const SessionParameters& b) {
   const model::Params& p = a.params;
   const model::Params& q = b.params;
-  return p.a == q.a && p.A == q.A && p.R == q.R && p.massKg == q.massKg &&
-         p.gMPerS2 == q.gMPerS2 && p.z3 == q.z3 && a.map.k == b.map.k && a.map.B == b.map.B &&
-         a.durationS == b.durationS && a.zLimitMm == b.zLimitMm;
+  return p.a == q.a && p.A == q.A && p.R == q.R && p.massKg == q.massKg && p.gMPerS2 == q.gMPerS2 &&
+         p.z3 == q.z3 && a.map.k == b.map.k && a.map.B == b.map.B && a.durationS == b.durationS &&
+         a.zLimitMm == b.zLimitMm;
 }
 
 bool operator==(const SessionPlan& a, const SessionPlan& b) {
@@ -361,18 +362,18 @@ nlohmann::json toJson(const SessionSummary& s) {
 
 nlohmann::json toJson(const SessionManifest& m) {
   const auto orNull = [](const auto& v) { return v ? toJson(*v) : nlohmann::json(); };
-  nlohmann::json j = {{"format", std::string(kSessionFormat)},
-                      {"schema_version", kSessionSchemaVersion},
-                      {"program_version", m.programVersion},
-                      {"start_time", m.startTime},
-                      {"parameters", orNull(m.parameters)},
-                      {"plan", orNull(m.plan)},
-                      {"ports", orNull(m.ports)},
-                      {"calibration", m.calibration
-                                          ? nlohmann::json::parse(dxl::toJson(*m.calibration))
-                                          : nlohmann::json()},
-                      {"samples_file", m.samplesFile},
-                      {"columns", m.columns}};
+  nlohmann::json j = {
+      {"format", std::string(kSessionFormat)},
+      {"schema_version", kSessionSchemaVersion},
+      {"program_version", m.programVersion},
+      {"start_time", m.startTime},
+      {"parameters", orNull(m.parameters)},
+      {"plan", orNull(m.plan)},
+      {"ports", orNull(m.ports)},
+      {"calibration",
+       m.calibration ? nlohmann::json::parse(dxl::toJson(*m.calibration)) : nlohmann::json()},
+      {"samples_file", m.samplesFile},
+      {"columns", m.columns}};
   if (m.endTime) j["end_time"] = *m.endTime;
   if (m.rows) j["rows"] = *m.rows;
   if (m.summary) j["summary"] = toJson(*m.summary);

@@ -82,8 +82,8 @@ struct SessionSummary {
 struct SessionManifest {
   int schemaVersion = kSessionSchemaVersion;  // as read; always written as kSessionSchemaVersion
   std::string programVersion;
-  std::string startTime;                // ISO 8601, UTC
-  std::optional<std::string> endTime;   // set at close
+  std::string startTime;               // ISO 8601, UTC
+  std::optional<std::string> endTime;  // set at close
   std::optional<SessionParameters> parameters;
   std::optional<SessionPlan> plan;
   std::optional<SessionPorts> ports;

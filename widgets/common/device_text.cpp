@@ -39,8 +39,8 @@ QString DeviceText::handMessage(const std::string& message) {
   if (message == "emergency stop cleared: turn the torque on to continue") {
     return tr("emergency stop cleared: turn the torque on to continue");
   }
-  static const QRegularExpression command(
-      QStringLiteral("^watchdog: no fingertip command for more than (\\d+) ms, torque turned off$"));
+  static const QRegularExpression command(QStringLiteral(
+      "^watchdog: no fingertip command for more than (\\d+) ms, torque turned off$"));
   static const QRegularExpression imu(
       QStringLiteral("^watchdog: IMU link silent for more than (\\d+) ms, torque turned off$"));
   const QString text = QString::fromStdString(message);
@@ -49,7 +49,8 @@ QString DeviceText::handMessage(const std::string& message) {
         .arg(m.captured(1));
   }
   if (const auto m = imu.match(text); m.hasMatch()) {
-    return tr("watchdog: IMU link silent for more than %1 ms, torque turned off").arg(m.captured(1));
+    return tr("watchdog: IMU link silent for more than %1 ms, torque turned off")
+        .arg(m.captured(1));
   }
   return text;
 }

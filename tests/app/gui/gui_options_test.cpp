@@ -61,7 +61,8 @@ TEST(GuiOptions, RefusesBadValuesNamingTheOption) {
   expectRefused({"--spin-deg-s", "fast"}, "--spin-deg-s", "fast");
   expectRefused({"--frobnicate"}, "--frobnicate", "not expected");
   expectRefused({"--servo-port"}, "--servo-port", "");
-  expectRefused({"--record-dir="}, "--record-dir", "needs a value");
+  expectRefused({"--record-dir="}, "--record-dir", "missing");
+  expectRefused({"--record-dir", ""}, "--record-dir", "needs a value");
   expectRefused({"--lang"}, "--lang", "");
 }
 

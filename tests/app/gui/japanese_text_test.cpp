@@ -42,9 +42,9 @@ const QSet<QString> kAllowed = {
     // hardware and formats
     QStringLiteral("IMU"), QStringLiteral("USB"), QStringLiteral("CSV"), QStringLiteral("PNG"),
     QStringLiteral("JSON"), QStringLiteral("REC"), QStringLiteral("Esc"), QStringLiteral("Ctrl"),
-    QStringLiteral("Shift"), QStringLiteral("Space"), QStringLiteral("Dynamixel"),
-    QStringLiteral("WitMotion"), QStringLiteral("XM430"), QStringLiteral("VTK"),
-    QStringLiteral("Lissajous"), QStringLiteral("RMSE"),
+    QStringLiteral("Shift"), QStringLiteral("Space"), QStringLiteral("Page"),
+    QStringLiteral("Dynamixel"), QStringLiteral("WitMotion"), QStringLiteral("XM430"),
+    QStringLiteral("VTK"), QStringLiteral("Lissajous"), QStringLiteral("RMSE"),
     // the model's symbols (docs/model.md)
     QStringLiteral("Xc"), QStringLiteral("Xce"), QStringLiteral("Xcr"), QStringLiteral("Yce"),
     QStringLiteral("Ycr"), QStringLiteral("zG"), QStringLiteral("eta"), QStringLiteral("kappa"),
@@ -201,12 +201,14 @@ TEST_F(JapaneseText, TheMainWindowOnAReplayHasNoEnglish) {
 // The walk itself must catch English: an untranslated label is found, with its place.
 TEST(JapaneseTextWalker, FlagsEnglishWordsAndNotUnitsOrPaths) {
   Walker walker;
-  walker.add(QStringLiteral("label"), QStringLiteral("接続中：replay of /tmp/x/session (12 mm, 0.5 Hz)"));
+  walker.add(QStringLiteral("label"),
+             QStringLiteral("接続中：replay of /tmp/x/session (12 mm, 0.5 Hz)"));
   EXPECT_FALSE(walker.clean());
   EXPECT_NE(walker.report().find("\"replay\""), std::string::npos) << walker.report();
   EXPECT_EQ(walker.report().find("\"tmp\""), std::string::npos) << walker.report();
   Walker units;
-  units.add(QStringLiteral("label"), QStringLiteral("<b>P = 29.0 mm</b>、IMU 50 Hz、Xc、samples.csv"));
+  units.add(QStringLiteral("label"),
+            QStringLiteral("<b>P = 29.0 mm</b>、IMU 50 Hz、Xc、samples.csv"));
   EXPECT_TRUE(units.clean()) << units.report();
 }
 

@@ -77,7 +77,8 @@ TEST(DeviceText, EveryHandDescriptionGoesThroughTr) {
   device::HandOptions replay;
   replay.kind = device::HandKind::kReplay;
   replay.replayDir = "/data/s";
-  EXPECT_EQ(DeviceText::handDescription(replay, 12), QStringLiteral("訳replay of /data/s (12 samples)"));
+  EXPECT_EQ(DeviceText::handDescription(replay, 12),
+            QStringLiteral("訳replay of /data/s (12 samples)"));
 }
 
 // The safety layer's messages, made by the real SafetyLimits on a clock of our own, each come
