@@ -1,5 +1,8 @@
 #include "app/gui/hand_controller.h"
 
+#include "widgets/common/device_text.h"
+#include "widgets/common/model_text.h"
+
 namespace ballcloth::gui {
 
 HandController::HandController(QObject* parent)
@@ -46,7 +49,10 @@ void HandController::onConnected(const device::HandOptions& options, Connection 
   replayGeneration_ = -1;
   status_ = hand_->status();
   timer_.start();
-  emit connected(QString::fromStdString(hand_->describe()));
+  // The GUI's own words for the hand (translated), not the hand's English describe().
+  const device::Playback* playback = hand_->playback();
+  emit connected(widgets::DeviceText::handDescription(
+      handOptions_, playback ? std::optional<long>(playback->sampleCount()) : std::nullopt));
   emit statusChanged(status_);
 }
 
@@ -87,8 +93,10 @@ QString HandController::startRun(const device::RunOptions& options) {
   run_ = std::make_unique<device::RunController>(*hand_, options);
   const std::string error = run_->start();
   if (!error.empty()) {
+    // A spin beyond the travel comes as data too: word it in the UI's language.
+    const std::optional<model::SpinWarning> travel = run_->plan().travel;
     run_.reset();
-    return QString::fromStdString(error);
+    return travel ? widgets::ModelText::spinWarning(*travel) : QString::fromStdString(error);
   }
   recordingReported_ = false;
   emit runStarted(QString::fromStdString(run_->sessionDir().string()));

@@ -31,6 +31,8 @@ class Playback {
   virtual double positionS() const = 0;
   // Time stamp of the last sample (recordings start near 0).
   virtual double durationS() const = 0;
+  // How many samples the recording holds.
+  virtual long sampleCount() const = 0;
   // Counts the runs of samples: a seek starts a new one, so a consumer knows to clear its plots.
   virtual long generation() const = 0;
 

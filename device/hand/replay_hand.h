@@ -55,6 +55,7 @@ class ReplayHand : public Hand, public Playback {
   bool playing() const override;
   double positionS() const override;
   double durationS() const override;
+  long sampleCount() const override { return static_cast<long>(session_.samples.rows.size()); }
   long generation() const override;
   std::size_t takeRows(std::vector<SessionRow>& out) override;
 

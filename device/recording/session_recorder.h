@@ -19,7 +19,7 @@
 #include <condition_variable>
 #include <filesystem>
 #include <mutex>
-#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -46,9 +46,9 @@ class SessionRecorder {
   // The write error that stopped the recording, empty while all is well.
   std::string error() const;
   // Writes every queued row, closes the CSV, rewrites session.json with end_time and the summary
-  // (may be null), joins the thread. Returns the error that stopped the recording (or that closing
+  // (when given), joins the thread. Returns the error that stopped the recording (or that closing
   // met), empty when everything reached the disk.
-  std::string close(const nlohmann::json& summary = nullptr);
+  std::string close(const std::optional<SessionSummary>& summary = std::nullopt);
 
   const std::filesystem::path& dir() const { return writer_.dir(); }
   long rowsAppended() const { return appended_; }

@@ -3,23 +3,16 @@
 #include <cmath>
 #include <numbers>
 
+#include "device/run/run_summary_record.h"
+
 namespace ballcloth::device {
 
 namespace {
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 }  // namespace
 
-nlohmann::json toJson(const RunSummary& s) {
-  return {{"samples", s.samples},
-          {"duration_s", s.durationS},
-          {"tracking_error_mm", s.trackingErrorMm},
-          {"mean_spin_deg_s", s.meanSpinDegPerS},
-          {"net_rotation_deg", s.netRotationDeg},
-          {"net_axis", {s.netAxis.x(), s.netAxis.y(), s.netAxis.z()}},
-          {"cycles", s.cycles},
-          {"dropped_frames", s.droppedFrames},
-          {"session", s.session}};
-}
+
+nlohmann::json toJson(const RunSummary& s) { return toJson(toSessionSummary(s)); }
 
 RunEvaluator::RunEvaluator(double R, double periodS) : estimate_(R), spin_(periodS) {}
 
