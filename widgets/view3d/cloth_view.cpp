@@ -58,14 +58,25 @@ void ClothView::setMeasuredOrbit(const std::vector<Eigen::Vector2d>& clothPoints
 }
 
 QPointF ClothView::project(const Eigen::Vector3d& xMm) {
+  return project(std::vector<Eigen::Vector3d>{xMm}).front();
+}
+
+std::vector<QPointF> ClothView::project(const std::vector<Eigen::Vector3d>& xMm) {
   const double heightPx = renderSize().height();
-  const auto d = runSync([scene = scene_, xMm] { return scene->worldToDisplay(xMm); });
-  if (!d) {
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    return {nan, nan};
-  }
+  const auto d = runSync([scene = scene_, xMm] {
+    std::vector<Eigen::Vector2d> display;
+    display.reserve(xMm.size());
+    for (const Eigen::Vector3d& x : xMm) display.push_back(scene->worldToDisplay(x));
+    return display;
+  });
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<QPointF> widget(xMm.size(), QPointF(nan, nan));
+  if (!d) return widget;
   const qreal px = devicePixelRatioF() * renderScale();
-  return {d->x() / px, (heightPx - d->y()) / px};
+  for (std::size_t i = 0; i < d->size(); ++i) {
+    widget[i] = QPointF((*d)[i].x() / px, (heightPx - (*d)[i].y()) / px);
+  }
+  return widget;
 }
 
 ClothView::CameraPose ClothView::cameraPose() {

@@ -56,6 +56,8 @@ class ClothView : public VtkThreadHost {
   // camera of the newest frame; waits for the render thread (for tests and overlays, not per frame).
   // NaN if the render thread does not answer.
   QPointF project(const Eigen::Vector3d& xMm);
+  // The same for many points in one wait (each wait costs the render thread a frame).
+  std::vector<QPointF> project(const std::vector<Eigen::Vector3d>& xMm);
 
  public slots:
   void resetView();

@@ -69,8 +69,11 @@ void expectInsideWithMargin(ClothView& view, const std::vector<Eigen::Vector3d>&
                             const std::string& what) {
   const double mx = kTestMargin * view.width();
   const double my = kTestMargin * view.height();
-  for (const Eigen::Vector3d& x : pts) {
-    const QPointF p = view.project(x);
+  const std::vector<QPointF> projected = view.project(pts);
+  ASSERT_EQ(projected.size(), pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Eigen::Vector3d& x = pts[i];
+    const QPointF& p = projected[i];
     EXPECT_TRUE(p.x() >= mx && p.x() <= view.width() - mx && p.y() >= my &&
                 p.y() <= view.height() - my)
         << what << ": " << x.transpose() << " is at (" << p.x() << ", " << p.y() << ") in a "
@@ -99,7 +102,7 @@ class ClothViewFramingTest : public ::testing::TestWithParam<QSize> {
  protected:
   void SetUp() override {
     view_.resize(GetParam());
-    // Each project() waits for the next frame; unpaced frames keep these many round trips short.
+    // Each project() waits for the next frame; unpaced frames keep the round trips short.
     view_.setMaxFps(240);
     view_.setBallRadius(testing::benchParams().R);
     view_.show();
@@ -141,8 +144,10 @@ TEST_P(ClothViewFramingTest, EveryPresetShowsTheWholeHandWithAMargin) {
       const Eigen::Vector3d right = (pose.focalPoint - pose.position).cross(pose.viewUp).normalized();
       for (int i = 0; i < 2; ++i) {
         const Eigen::Vector3d tip = eq.curves[i].back();
-        const QPointF c = view_.project(tip);
-        const QPointF edge = view_.project(tip + ClothScene::kFingertipRadiusMm * right);
+        const std::vector<QPointF> p = view_.project(
+            std::vector<Eigen::Vector3d>{tip, tip + ClothScene::kFingertipRadiusMm * right});
+        const QPointF c = p[0];
+        const QPointF edge = p[1];
         const int reach = static_cast<int>(2 * std::hypot(edge.x() - c.x(), edge.y() - c.y())) + 2;
         int near = 0;
         for (int dy = -reach; dy <= reach; ++dy) {
