@@ -92,8 +92,8 @@ CameraPose frameSpheres(const std::vector<ViewSphere>& spheres, const FramingVie
   return pose;
 }
 
-double viewFill(const CameraPose& pose, const std::vector<ViewSphere>& spheres,
-                double viewAngleDeg, double aspect) {
+double viewFill(const CameraPose& pose, const std::vector<ViewSphere>& spheres, double viewAngleDeg,
+                double aspect) {
   const ImageAxes axes = imageAxes(pose.focalPoint - pose.position, pose.viewUp);
   const double tanV = std::tan(viewAngleDeg * kDegToRad / 2);
   const double tanH = tanV * aspect;

@@ -41,7 +41,7 @@ CameraPose frameSpheres(const std::vector<ViewSphere>& spheres, const FramingVie
 // image axes, of the tangent of the angle from the view axis to the sphere's far edge divided by
 // the tangent of the half field of view. 1 touches an edge of the image, > 1 is cut off; infinity
 // when a sphere is behind the camera or contains it.
-double viewFill(const CameraPose& pose, const std::vector<ViewSphere>& spheres,
-                double viewAngleDeg, double aspect);
+double viewFill(const CameraPose& pose, const std::vector<ViewSphere>& spheres, double viewAngleDeg,
+                double aspect);
 
 }  // namespace ballcloth::widgets

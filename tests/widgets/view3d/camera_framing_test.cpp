@@ -72,7 +72,8 @@ TEST(CameraFraming, EverySphereIsInsideTheMarginAndTheBindingSideTouchesIt) {
       const FramingView view = viewFrom(towards, up, aspect);
       const CameraPose pose = frameSpheres(hand(), view);
       const Eigen::Vector2d reach = sampledReach(pose, hand(), view.viewAngleDeg, aspect);
-      SCOPED_TRACE(::testing::Message() << "towards " << towards.transpose() << " aspect " << aspect);
+      SCOPED_TRACE(::testing::Message()
+                   << "towards " << towards.transpose() << " aspect " << aspect);
       // Inside the margin on both axes; the sampling of the silhouette misses at most 0.2%.
       EXPECT_LE(reach.maxCoeff(), 1 - view.margin + 1e-9);
       EXPECT_GE(reach.maxCoeff(), (1 - view.margin) * 0.998);

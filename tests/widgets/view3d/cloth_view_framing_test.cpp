@@ -1,8 +1,8 @@
 // The camera presets frame the whole hand at every size the main window lets the 3-D view take:
-// the fingertips and the ball's silhouette project inside the view with a margin (ClothView::project
-// is VTK's own projection of the frame on screen), and the rendered image shows the fingertip
-// markers' colours away from its edges. A resize, and shapes that reach into the margin, frame the
-// preset again; a camera the user moved is left alone.
+// the fingertips and the ball's silhouette project inside the view with a margin
+// (ClothView::project is VTK's own projection of the frame on screen), and the rendered image shows
+// the fingertip markers' colours away from its edges. A resize, and shapes that reach into the
+// margin, frame the preset again; a camera the user moved is left alone.
 #include <gtest/gtest.h>
 
 #include <QDir>
@@ -141,7 +141,8 @@ TEST_P(ClothViewFramingTest, EveryPresetShowsTheWholeHandWithAMargin) {
       // Where the projection puts each of those fingertips, the image shows its colour nearby.
       // (Within twice the tip's radius on screen: seen from above, its finger covers the middle.)
       const CameraPose pose = view_.cameraPose();
-      const Eigen::Vector3d right = (pose.focalPoint - pose.position).cross(pose.viewUp).normalized();
+      const Eigen::Vector3d right =
+          (pose.focalPoint - pose.position).cross(pose.viewUp).normalized();
       for (int i = 0; i < 2; ++i) {
         const Eigen::Vector3d tip = eq.curves[i].back();
         const std::vector<QPointF> p = view_.project(
@@ -173,8 +174,8 @@ TEST_P(ClothViewFramingTest, APresetStaysFramedThroughAResizeAndASpin) {
   // A spin input of 20 mm: shapes reaching into the margin widen the frame.
   for (int k = 0; k < 12; ++k) {
     const double ph = 2 * M_PI * k / 12;
-    const model::Equilibrium eq = solvedEquilibrium(
-        {20 * std::cos(ph + 5 * M_PI / 6), 20 * std::cos(ph + 7 * M_PI / 6)});
+    const model::Equilibrium eq =
+        solvedEquilibrium({20 * std::cos(ph + 5 * M_PI / 6), 20 * std::cos(ph + 7 * M_PI / 6)});
     ASSERT_TRUE(eq.ok());
     view_.setEquilibrium(eq);
     render();

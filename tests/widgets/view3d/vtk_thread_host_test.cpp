@@ -30,7 +30,9 @@ namespace {
 // One renderer whose background the tests set.
 class TestScene : public RenderScene {
  public:
-  TestScene() : renderer_(vtkSmartPointer<vtkRenderer>::New()) { renderer_->SetBackground(0, 0, 0); }
+  TestScene() : renderer_(vtkSmartPointer<vtkRenderer>::New()) {
+    renderer_->SetBackground(0, 0, 0);
+  }
   std::vector<vtkRenderer*> renderers() const override { return {renderer_}; }
   vtkSmartPointer<vtkRenderer> renderer_;
 };
@@ -80,7 +82,8 @@ TEST_F(VtkThreadHostTest, ChangesRunOnTheRenderThreadInOrder) {
   // Written only on the render thread, read once runSync has answered.
   auto order = std::make_shared<std::vector<int>>();
   for (int i = 0; i < 50; ++i) host_.post([order, i] { order->push_back(i); });
-  const std::optional<std::thread::id> ran = host_.runSync([] { return std::this_thread::get_id(); });
+  const std::optional<std::thread::id> ran =
+      host_.runSync([] { return std::this_thread::get_id(); });
   ASSERT_TRUE(ran.has_value());
   EXPECT_NE(*ran, ui);
   ASSERT_EQ(order->size(), 50u);
