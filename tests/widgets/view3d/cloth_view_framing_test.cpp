@@ -1,8 +1,8 @@
 // The camera presets frame the whole hand at every size the main window lets the 3-D view take:
-// the fingertips and the ball's silhouette project inside the view with a margin (ClothView::project
-// is VTK's own projection of the frame on screen), and the rendered image shows the fingertip
-// markers' colours away from its edges. A resize, and shapes that reach into the margin, frame the
-// preset again; a camera the user moved is left alone.
+// the fingertips and the ball's silhouette project inside the view with a margin
+// (ClothView::project is VTK's own projection of the frame on screen), and the rendered image shows
+// the fingertip markers' colours away from its edges. A resize, and shapes that reach into the
+// margin, frame the preset again; a camera the user moved is left alone.
 #include <gtest/gtest.h>
 
 #include <QDir>
@@ -69,8 +69,11 @@ void expectInsideWithMargin(ClothView& view, const std::vector<Eigen::Vector3d>&
                             const std::string& what) {
   const double mx = kTestMargin * view.width();
   const double my = kTestMargin * view.height();
-  for (const Eigen::Vector3d& x : pts) {
-    const QPointF p = view.project(x);
+  const std::vector<QPointF> projected = view.project(pts);
+  ASSERT_EQ(projected.size(), pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Eigen::Vector3d& x = pts[i];
+    const QPointF& p = projected[i];
     EXPECT_TRUE(p.x() >= mx && p.x() <= view.width() - mx && p.y() >= my &&
                 p.y() <= view.height() - my)
         << what << ": " << x.transpose() << " is at (" << p.x() << ", " << p.y() << ") in a "
@@ -99,7 +102,7 @@ class ClothViewFramingTest : public ::testing::TestWithParam<QSize> {
  protected:
   void SetUp() override {
     view_.resize(GetParam());
-    // Each project() waits for the next frame; unpaced frames keep these many round trips short.
+    // Each project() waits for the next frame; unpaced frames keep the round trips short.
     view_.setMaxFps(240);
     view_.setBallRadius(testing::benchParams().R);
     view_.show();
@@ -138,11 +141,14 @@ TEST_P(ClothViewFramingTest, EveryPresetShowsTheWholeHandWithAMargin) {
       // Where the projection puts each of those fingertips, the image shows its colour nearby.
       // (Within twice the tip's radius on screen: seen from above, its finger covers the middle.)
       const CameraPose pose = view_.cameraPose();
-      const Eigen::Vector3d right = (pose.focalPoint - pose.position).cross(pose.viewUp).normalized();
+      const Eigen::Vector3d right =
+          (pose.focalPoint - pose.position).cross(pose.viewUp).normalized();
       for (int i = 0; i < 2; ++i) {
         const Eigen::Vector3d tip = eq.curves[i].back();
-        const QPointF c = view_.project(tip);
-        const QPointF edge = view_.project(tip + ClothScene::kFingertipRadiusMm * right);
+        const std::vector<QPointF> p = view_.project(
+            std::vector<Eigen::Vector3d>{tip, tip + ClothScene::kFingertipRadiusMm * right});
+        const QPointF c = p[0];
+        const QPointF edge = p[1];
         const int reach = static_cast<int>(2 * std::hypot(edge.x() - c.x(), edge.y() - c.y())) + 2;
         int near = 0;
         for (int dy = -reach; dy <= reach; ++dy) {
@@ -168,8 +174,8 @@ TEST_P(ClothViewFramingTest, APresetStaysFramedThroughAResizeAndASpin) {
   // A spin input of 20 mm: shapes reaching into the margin widen the frame.
   for (int k = 0; k < 12; ++k) {
     const double ph = 2 * M_PI * k / 12;
-    const model::Equilibrium eq = solvedEquilibrium(
-        {20 * std::cos(ph + 5 * M_PI / 6), 20 * std::cos(ph + 7 * M_PI / 6)});
+    const model::Equilibrium eq =
+        solvedEquilibrium({20 * std::cos(ph + 5 * M_PI / 6), 20 * std::cos(ph + 7 * M_PI / 6)});
     ASSERT_TRUE(eq.ok());
     view_.setEquilibrium(eq);
     render();
