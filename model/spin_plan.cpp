@@ -13,11 +13,10 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
-// docs/model.md section 4: the linear map is good for |Xc0| <= 10 mm. That bound is a round
-// figure ("~10 mm" in the warning), so a circle within half a millimetre of it is inside: section
-// 6's worked example, 10 deg/s at 0.5 Hz on R = 30 mm, has C = 10.14 mm and needs no warning.
+// docs/model.md section 4: the linear map is good for |Xc0| <= 10 mm. Section 6's worked example
+// (10 deg/s at 0.5 Hz on R = 30 mm, C = 10.14 mm) is just past it, and says so: the bound is the
+// model's, not something to move so that a default looks clean.
 constexpr double kLinearMapRangeMm = 10.0;
-constexpr double kLinearMapSlackMm = 0.5;
 
 std::optional<std::string> validateRequest(const SpinRequest& r) {
   std::ostringstream m;
@@ -133,7 +132,7 @@ SpinPlan planSpin(const SpinRequest& request) {
   w.maxSpeedMmPerS = request.maxSpeedMmPerS;
   for (const auto& [applies, code] :
        {std::pair{!plan.fits, SpinWarningCode::kExceedsTravel},
-        std::pair{C > kLinearMapRangeMm + kLinearMapSlackMm, SpinWarningCode::kBeyondLinearMap},
+        std::pair{C > kLinearMapRangeMm, SpinWarningCode::kBeyondLinearMap},
         std::pair{plan.dthetaRadPerCycle >= kPi, SpinWarningCode::kAmbiguousCycle},
         std::pair{request.maxSpeedMmPerS > 0.0 && plan.peakSpeedMmPerS > request.maxSpeedMmPerS,
                   SpinWarningCode::kExceedsSpeed}}) {

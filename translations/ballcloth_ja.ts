@@ -1117,5 +1117,9 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
         <source>The 3-D view did not render within 10 s.</source>
         <translation>3D ビューが 10 秒以内に描画されませんでした。</translation>
     </message>
+    <message>
+        <source>The 3-D view did not render within %1 ms.</source>
+        <translation>3D ビューが %1 ミリ秒以内に描画されませんでした。</translation>
+    </message>
 </context>
 </TS>

@@ -171,8 +171,8 @@ TEST(SpinPlan, WarnsBeyondTheLinearRangeAndAtHalfATurnPerCycle) {
 
 // The default everywhere (device/recording/session_plan.h) is section 6's worked example: 10 deg/s
 // at 0.5 Hz, C = R sqrt(w^2 + 2w) with w = 1/18, i.e. 10.14 mm on R = 30 mm. It fits the travel
-// and the fingers' speed and is within the linear map's ~10 mm, so it warns of nothing.
-TEST(SpinPlan, ThePapersWorkedExampleNeedsNoWarning) {
+// and the fingers' speed; its one note is that C is just past the linear map's 10 mm.
+TEST(SpinPlan, ThePapersWorkedExampleFitsTheTravelAndTheSpeed) {
   SpinRequest r = bench(10.0, 0.5);
   r.k = 0.72;  // the bench's fitted gain (a = 75, A = 150, R = 30 mm)
   const SpinPlan p = planSpin(r);
@@ -180,10 +180,11 @@ TEST(SpinPlan, ThePapersWorkedExampleNeedsNoWarning) {
   EXPECT_NEAR(p.CMm, 30.0 * std::sqrt(1.0 / 324.0 + 1.0 / 9.0), 1e-12);
   EXPECT_TRUE(p.fits);
   EXPECT_LE(p.peakSpeedMmPerS, p.request.maxSpeedMmPerS);
-  EXPECT_TRUE(p.warnings.empty()) << describe(p.warnings.front());
-  // Just past the slack the warning is back.
-  r.omegaDegPerS = 11.5;  // C = 10.9 mm
-  EXPECT_FALSE(planSpin(r).warnings.empty());
+  ASSERT_EQ(p.warnings.size(), 1u);
+  EXPECT_EQ(p.warnings.front().code, SpinWarningCode::kBeyondLinearMap);
+  // Within the 10 mm the note goes.
+  r.omegaDegPerS = 9.5;  // C = 9.9 mm
+  EXPECT_TRUE(planSpin(r).warnings.empty()) << describe(planSpin(r).warnings.front());
 }
 
 // The English text of each code, with its numbers (the CLI prints these unchanged).

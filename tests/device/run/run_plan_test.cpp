@@ -98,7 +98,9 @@ TEST(RunPlan, TheDefaultPlanFitsWithoutAWarning) {
   const model::SpinPlan spin = model::planSpin(request);
   EXPECT_TRUE(spin.fits);
   EXPECT_LE(spin.peakSpeedMmPerS, request.maxSpeedMmPerS);
-  EXPECT_TRUE(spin.warnings.empty()) << model::describe(spin.warnings.front());
+  // Its one note: C = 10.14 mm is just past the linear map's 10 mm (nothing about travel or speed).
+  ASSERT_EQ(spin.warnings.size(), 1u);
+  EXPECT_EQ(spin.warnings.front().code, model::SpinWarningCode::kBeyondLinearMap);
 }
 
 // The travel message writes numbers as a person does, and carries the case as data for the GUI.

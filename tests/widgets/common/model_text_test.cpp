@@ -160,17 +160,18 @@ TEST(ModelText, NumbersAreShortAndInTheLocalesDigits) {
   EXPECT_EQ(f, QStringLiteral("1,02"));
 }
 
-// The spin panel's first plan is the default one: it fits and warns of nothing.
-TEST(ModelText, TheSpinPanelsDefaultPlanNeedsNoWarning) {
+// The spin panel's first plan is the default one: it fits; its one note is the linear range.
+TEST(ModelText, TheSpinPanelsDefaultPlanFitsAndNotesOnlyTheLinearRange) {
   SpinPanel spin;
   spin.setLinearMap(model::LinearMap{0.72, model::idealB()}, 30.0);
   EXPECT_EQ(spin.plan().request.omegaDegPerS, 10.0);
   EXPECT_EQ(spin.plan().request.fHz, 0.5);
   EXPECT_TRUE(spin.plan().fits);
-  EXPECT_TRUE(spin.plan().warnings.empty());
+  ASSERT_EQ(spin.plan().warnings.size(), 1u);
+  EXPECT_EQ(spin.plan().warnings.front().code, model::SpinWarningCode::kBeyondLinearMap);
   const auto* warning = spin.findChild<QLabel*>(QStringLiteral("spinWarning"));
   ASSERT_NE(warning, nullptr);
-  EXPECT_TRUE(warning->text().isEmpty()) << warning->text().toStdString();
+  EXPECT_TRUE(warning->text().contains(QStringLiteral("10.1"))) << warning->text().toStdString();
   EXPECT_EQ(spin.runPlan().spinDegPerS, 10.0);
 }
 
