@@ -22,6 +22,12 @@ using Clock = std::chrono::steady_clock;
 using ballcloth::testing::SimProcess;
 using ballcloth::testing::waitFor;
 
+// The asan preset (GCC's -fsanitize=address) runs the models several times slower.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
 
 SerialHandOptions serialOptions(const SimProcess& sim, int imuBaud = 115200) {
   SerialHandOptions o;
@@ -126,18 +132,29 @@ TEST_F(SerialHandSimTest, SpinAndOrbitAreRecordedAndReplayIdentically) {
 // The promise: a run through ballcloth-sim tracks as well as the in-process simulated hand.
 // The serial path adds the 100 Hz servo loop and the servos' own profile, so the tracking errors
 // may differ by the lag that adds: at most 0.5 mm, or 20 % of the simulated hand's error.
+//
+// Only the serial run has to keep the wall clock's pace (its hand stamps samples on arrival). The
+// in-process hand runs as fast as it computes: its samples carry simulated time and the run
+// controller works in hand time, so its result is the same at any pace. Paced to the wall clock it
+// raced it: under AddressSanitizer one 1 ms step of its ball costs about 4 ms of CPU, so it fell
+// behind real time and the run took as long as it lagged (past the 180 s timeout on a loaded
+// machine). A sanitized build also compares over one orbit period instead of two and steps the
+// in-process hand at 250 Hz, still finer than the serial hand's 100 Hz loop, for an eighth of the
+// CPU.
 TEST_F(SerialHandSimTest, TracksAsWellAsTheSimulatedHand) {
+  const double seconds = kSanitized ? 2.0 : 4.0;  // whole periods of the 0.5 Hz orbit
   SerialHand serial(serialOptions(sim_));
   ASSERT_EQ(serial.connect(), "");
-  RunController serialRun(serial, runOptions(ellipseOrbit(), 4.0, {}));
+  RunController serialRun(serial, runOptions(ellipseOrbit(), seconds, {}));
   const RunSummary viaSim = serialRun.runFor();
   ASSERT_EQ(serialRun.state(), RunState::kFinished) << serialRun.error();
 
   SimulatedHandOptions simOptions;
-  simOptions.timeScale = 1.0;  // the same wall-clock pacing as the serial run
+  simOptions.timeScale = 0.0;
+  if (kSanitized) simOptions.controlRateHz = 250.0;
   SimulatedHand inProcess(simOptions);
   ASSERT_EQ(inProcess.connect(), "");
-  RunController simRun(inProcess, runOptions(ellipseOrbit(), 4.0, {}));
+  RunController simRun(inProcess, runOptions(ellipseOrbit(), seconds, {}));
   const RunSummary direct = simRun.runFor();
   ASSERT_EQ(simRun.state(), RunState::kFinished) << simRun.error();
 
