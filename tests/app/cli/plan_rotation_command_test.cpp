@@ -52,7 +52,7 @@ TEST(PlanRotationCommand, JsonCarriesThePlan) {
 
 // With only k, the plan is the default of the GUI and `run`: docs/model.md's worked example,
 // 10 deg/s at 0.5 Hz over four cycles, which turns the ball 80 deg about (0.32, 0, 0.95) and fits
-// the travel and the fingers' speed without a warning.
+// the travel and the fingers' speed.
 TEST(PlanRotationCommand, TheDefaultIsThePapersWorkedExample) {
   const CliResult r = run({"--k", "0.72", "--json"});
   ASSERT_EQ(r.status, kExitOk) << r.err;
@@ -62,7 +62,9 @@ TEST(PlanRotationCommand, TheDefaultIsThePapersWorkedExample) {
   EXPECT_TRUE(j.at("travel").at("fits").get<bool>());
   EXPECT_LE(j.at("travel").at("peak_speed_mm_s").get<double>(),
             j.at("travel").at("speed_limit_mm_s").get<double>());
-  EXPECT_TRUE(j.at("warnings").empty()) << j.at("warnings").dump();
+  // Its one note: C = 10.14 mm is just past the linear map's 10 mm; nothing on travel or speed.
+  ASSERT_EQ(j.at("warnings").size(), 1u) << j.at("warnings").dump();
+  EXPECT_NE(j.at("warnings").dump().find("linear map"), std::string::npos) << j.at("warnings").dump();
   const auto& sim = j.at("simulated");
   EXPECT_EQ(sim.at("cycles").get<int>(), 4);
   EXPECT_NEAR(sim.at("angle_deg").get<double>(), 80.0, 1e-3);
@@ -72,7 +74,10 @@ TEST(PlanRotationCommand, TheDefaultIsThePapersWorkedExample) {
   EXPECT_NEAR(axis[1], 0.0, 1e-6);
   EXPECT_NEAR(axis[2], 0.95, 0.005);
   const CliResult text = run({"--k", "0.72"});
-  EXPECT_EQ(text.out.find("warning"), std::string::npos) << text.out;
+  const std::size_t warning = text.out.find("warning:");
+  ASSERT_NE(warning, std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("linear map", warning), std::string::npos) << text.out;
+  EXPECT_EQ(text.out.find("warning:", warning + 1), std::string::npos) << text.out;
 }
 
 TEST(PlanRotationCommand, SimulatesSeveralCycles) {

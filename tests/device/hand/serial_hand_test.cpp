@@ -213,8 +213,11 @@ TEST_F(SerialHandTest, SilentServoBusIsLostAndRecovers) {
   ASSERT_EQ(connect(), "");
   ASSERT_TRUE(connectedAndHolding()) << hand_->status().message;
   servoLine_.setSilent(true);
-  // Nominal: servoTimeoutS (0.1 s) plus two 20 ms reply timeouts.
-  EXPECT_TRUE(waitFor([&] { return hand_->status().servoLink == LinkState::kLost; }, 1500ms));
+  // A late reply is not a dead link: at first the link is only in doubt, with the torque on.
+  EXPECT_TRUE(waitFor([&] { return hand_->status().servoLink == LinkState::kConnecting; }, 2000ms));
+  EXPECT_TRUE(hand_->status().torqueOn) << hand_->status().message;
+  // Lost after servoTimeoutS (1.5 s) of silence; the bound is ten times that.
+  EXPECT_TRUE(waitFor([&] { return hand_->status().servoLink == LinkState::kLost; }, 15000ms));
   EXPECT_NE(hand_->status().message.find("no reply"), std::string::npos) << hand_->status().message;
   servoLine_.setSilent(false);
   EXPECT_TRUE(waitFor([&] { return hand_->status().servoLink == LinkState::kUp; }, 2000ms));
