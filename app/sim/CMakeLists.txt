@@ -1,5 +1,5 @@
 # ballcloth-sim: the bench on pseudo-terminals (two emulated Dynamixel servos and a WitMotion IMU).
-# All logic lives in device/sim/; this program only parses options and wires the parts together.
+# All logic lives in device/emulators/; this program only parses options and wires the parts together.
 file(GLOB BALLCLOTH_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(NOT BALLCLOTH_SIM_SOURCES)
   return()

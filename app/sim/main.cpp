@@ -1,4 +1,4 @@
-// ballcloth-sim: the bench on pseudo-terminals. Parses options, builds a BenchServer (device/sim/)
+// ballcloth-sim: the bench on pseudo-terminals. Parses options, builds a BenchServer (device/emulators/)
 // and serves until SIGINT or SIGTERM; the links are removed on the way out.
 #include <CLI/CLI.hpp>
 #include <atomic>

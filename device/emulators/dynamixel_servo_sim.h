@@ -1,5 +1,5 @@
 // One emulated Dynamixel XM430-W210 (model 1030) in position mode: its control table
-// (device/sim/dynamixel_control_table.h) and how it answers PING, READ, WRITE and REBOOT, per
+// (device/emulators/dynamixel_control_table.h) and how it answers PING, READ, WRITE and REBOOT, per
 // ROBOTIS' Protocol 2.0 and X-series e-Manual:
 //   - the EEPROM area (addresses below 64) is writable only with torque off, else Access error;
 //   - read-only and undefined addresses refuse writes with Access error; a write that covers part
