@@ -28,6 +28,10 @@ using Clock = std::chrono::steady_clock;
 
 constexpr char kServoPort[] = "/dev/ttyUSB0";
 constexpr char kImuPort[] = "/dev/rfcomm0";
+// The link names as the hand's messages write them. Whole literals rather than a std::string
+// concatenated in the test: GCC 12 at -O2 warns (-Warray-bounds, a false positive) on the latter.
+constexpr char kServoBusOn[] = "servo bus on /dev/ttyUSB0";
+constexpr char kImuOn[] = "IMU on /dev/rfcomm0";
 constexpr int kImuBaud = 115200;
 
 double steadyS() { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }
@@ -125,7 +129,7 @@ TEST_F(SerialHandTest, ConnectProgramsTheTravelAndTurnsTorqueOn) {
 TEST_F(SerialHandTest, ConnectFailsAndSaysSoWhenTheServosDoNotAnswer) {
   servoLine_.setSilent(true);
   const std::string error = connect();
-  EXPECT_NE(error.find(std::string("servo bus on ") + kServoPort), std::string::npos) << error;
+  EXPECT_NE(error.find(kServoBusOn), std::string::npos) << error;
   EXPECT_NE(error.find("do not answer"), std::string::npos) << error;
   EXPECT_EQ(hand_->status().servoLink, LinkState::kDisconnected);
 }
@@ -178,7 +182,7 @@ TEST_F(SerialHandTest, SilentImuTurnsTorqueOffAndComesBackLimp) {
   EXPECT_TRUE(waitFor([&] { return servosTorqueOff(); }, 2000ms));
   const HandStatus lost = hand_->status();
   EXPECT_FALSE(lost.torqueOn);
-  EXPECT_NE(lost.message.find(std::string("IMU on ") + kImuPort), std::string::npos) << lost.message;
+  EXPECT_NE(lost.message.find(kImuOn), std::string::npos) << lost.message;
   EXPECT_EQ(lost.servoLink, LinkState::kUp) << "the servo link is not to blame";
 
   imuLine_.setSilent(false);
@@ -196,7 +200,7 @@ TEST_F(SerialHandTest, UnpluggedServoBusIsLostThenReconnectsLimp) {
   EXPECT_TRUE(waitFor([&] { return hand_->status().servoLink == LinkState::kLost; }, 1000ms));
   const HandStatus lost = hand_->status();
   EXPECT_FALSE(lost.torqueOn);
-  EXPECT_NE(lost.message.find(std::string("servo bus on ") + kServoPort), std::string::npos)
+  EXPECT_NE(lost.message.find(kServoBusOn), std::string::npos)
       << lost.message;
 
   servoLine_.replug();
