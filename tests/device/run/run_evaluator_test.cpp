@@ -114,9 +114,19 @@ TEST(RunEvaluator, SummaryEqualsTheFullHistoryComputationOnARecordedRun) {
   fs::remove_all(parent);
 }
 
-// Heap in use by this process as glibc counts it (small blocks and mmapped ones), bytes.
+// Heap in use by this process as glibc counts it (small blocks and mmapped ones), bytes; -1 where
+// glibc's allocator is not the one in use (AddressSanitizer replaces it, and mallinfo2 then reads
+// an idle heap).
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define BALLCLOTH_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define BALLCLOTH_ASAN 1
+#endif
 long heapInUseBytes() {
-#if defined(__GLIBC__)
+#if defined(__GLIBC__) && !defined(BALLCLOTH_ASAN)
   const struct mallinfo2 m = mallinfo2();
   return static_cast<long>(m.uordblks + m.hblkhd);
 #else
@@ -128,7 +138,7 @@ long heapInUseBytes() {
 // leave the heap exactly where the first minute left it. The same probe sees the growth of what the
 // evaluator used to keep (a time and an orientation per sample), so it would see a history.
 TEST(RunEvaluator, MemoryStaysFlatOverTenMinutesAt200Hz) {
-  if (heapInUseBytes() < 0) GTEST_SKIP() << "needs glibc's mallinfo2";
+  if (heapInUseBytes() < 0) GTEST_SKIP() << "needs glibc's allocator and mallinfo2 (not under ASan)";
   constexpr double kRateHz = 200.0;
   constexpr int kMinute = 60 * 200;
   RunEvaluator evaluator(30.0, 2.0);
