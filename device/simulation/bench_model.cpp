@@ -1,0 +1,174 @@
+#include "device/simulation/bench_model.h"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace ballcloth::device {
+namespace {
+
+bool inUnit(double v) { return std::isfinite(v) && v > 0.0 && v <= 1.0; }
+
+std::string text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+double number(const nlohmann::json& j, const char* key) {
+  const auto& v = j.at(key);
+  if (!v.is_number()) {
+    throw std::invalid_argument(std::string("bench model: \"") + key + "\" must be a number");
+  }
+  return v.get<double>();
+}
+
+}  // namespace
+
+std::vector<std::string> benchPresetNames() { return {"ideal", "paper"}; }
+
+std::optional<BenchModel> benchPreset(std::string_view name) {
+  if (name == "ideal") return BenchModel{};
+  if (name == "paper") {
+    // A calibrated model, not data: chosen so that the open-loop method on this simulation lands
+    // near the paper's measurements (docs/model.md, "The simulated bench").
+    BenchModel b;
+    b.preset = "paper";
+    b.rollEfficiency = 0.9;
+    b.spinEfficiency = 0.55;
+    b.servoLagS = 0.02;
+    b.backlashMm = 0.05;
+    b.gyroNoiseDps = 0.3;
+    return b;
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> validate(const BenchModel& b) {
+  if (!inUnit(b.rollEfficiency)) {
+    return "bench model: roll efficiency must be in (0, 1], got " + text(b.rollEfficiency);
+  }
+  if (!inUnit(b.spinEfficiency)) {
+    return "bench model: spin efficiency must be in (0, 1], got " + text(b.spinEfficiency);
+  }
+  for (const auto& [name, v] : {std::pair{"a", b.a}, std::pair{"A", b.A}, std::pair{"R", b.R}}) {
+    if (v && (!std::isfinite(*v) || *v <= 0.0)) {
+      return std::string("bench model: ") + name + " must be a positive length in mm, got " +
+             text(*v);
+    }
+  }
+  if (!std::isfinite(b.servoLagS) || b.servoLagS < 0.0 || b.servoLagS > 1.0) {
+    return "bench model: servo lag must be in [0, 1] s, got " + text(b.servoLagS);
+  }
+  if (!std::isfinite(b.backlashMm) || b.backlashMm < 0.0 || b.backlashMm > 5.0) {
+    return "bench model: backlash must be in [0, 5] mm, got " + text(b.backlashMm);
+  }
+  if (!std::isfinite(b.gyroNoiseDps) || b.gyroNoiseDps < 0.0) {
+    return "bench model: gyro noise must be >= 0 deg/s, got " + text(b.gyroNoiseDps);
+  }
+  if (!b.gyroBiasDps.allFinite() || b.gyroBiasDps.cwiseAbs().maxCoeff() > 100.0) {
+    return "bench model: gyro bias must be within +-100 deg/s per axis";
+  }
+  if (!std::isfinite(b.imuRateHz) || b.imuRateHz <= 0.0 || b.imuRateHz > 1000.0) {
+    return "bench model: IMU rate must be in (0, 1000] Hz, got " + text(b.imuRateHz);
+  }
+  if (auto e = model::validate(benchParams(model::Params{}, b))) return "bench model: " + *e;
+  return std::nullopt;
+}
+
+model::Params benchParams(const model::Params& planner, const BenchModel& b) {
+  model::Params p = planner;
+  if (b.a) p.a = *b.a;
+  if (b.A) p.A = *b.A;
+  if (b.R) p.R = *b.R;
+  return p;
+}
+
+nlohmann::json toJson(const BenchModel& b) {
+  nlohmann::json j = {{"preset", b.preset},
+                      {"roll_efficiency", b.rollEfficiency},
+                      {"spin_efficiency", b.spinEfficiency},
+                      {"servo_lag_s", b.servoLagS},
+                      {"backlash_mm", b.backlashMm},
+                      {"noise_dps", b.gyroNoiseDps},
+                      {"gyro_bias_dps", {b.gyroBiasDps.x(), b.gyroBiasDps.y(), b.gyroBiasDps.z()}},
+                      {"imu_rate_hz", b.imuRateHz}};
+  if (b.a) j["a"] = *b.a;
+  if (b.A) j["A"] = *b.A;
+  if (b.R) j["R"] = *b.R;
+  return j;
+}
+
+BenchModel benchModelFromJson(const nlohmann::json& j, const BenchModel& base) {
+  if (!j.is_object()) throw std::invalid_argument("bench model: expected a JSON object");
+  static const std::set<std::string> known = {
+      "preset",     "roll_efficiency", "spin_efficiency", "a",           "A",    "R",
+      "servo_lag_s", "backlash_mm",    "noise_dps",       "gyro_bias_dps", "imu_rate_hz"};
+  for (const auto& [key, value] : j.items()) {
+    if (!known.count(key)) throw std::invalid_argument("bench model: unknown key \"" + key + "\"");
+  }
+  BenchModel b = base;
+  if (j.contains("preset")) {
+    if (!j["preset"].is_string()) {
+      throw std::invalid_argument("bench model: \"preset\" must be a string");
+    }
+    const auto name = j["preset"].get<std::string>();
+    auto p = benchPreset(name);
+    if (!p) throw std::invalid_argument("bench model: unknown preset \"" + name + "\"");
+    b = *p;
+  }
+  bool overridden = false;
+  const auto take = [&](const char* key, double& field) {
+    if (j.contains(key)) {
+      field = number(j, key);
+      overridden = true;
+    }
+  };
+  const auto takeLength = [&](const char* key, std::optional<double>& field) {
+    if (j.contains(key)) {
+      field = number(j, key);
+      overridden = true;
+    }
+  };
+  take("roll_efficiency", b.rollEfficiency);
+  take("spin_efficiency", b.spinEfficiency);
+  take("servo_lag_s", b.servoLagS);
+  take("backlash_mm", b.backlashMm);
+  take("noise_dps", b.gyroNoiseDps);
+  take("imu_rate_hz", b.imuRateHz);
+  takeLength("a", b.a);
+  takeLength("A", b.A);
+  takeLength("R", b.R);
+  if (j.contains("gyro_bias_dps")) {
+    const auto& v = j["gyro_bias_dps"];
+    if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() ||
+        !v[2].is_number()) {
+      throw std::invalid_argument("bench model: \"gyro_bias_dps\" must be [x, y, z] in deg/s");
+    }
+    b.gyroBiasDps = {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
+    overridden = true;
+  }
+  if (overridden && b.preset.find("+overrides") == std::string::npos) b.preset += "+overrides";
+  if (auto e = validate(b)) throw std::invalid_argument(*e);
+  return b;
+}
+
+BenchModel loadBenchModel(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read bench model file " + path);
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(path + ": not valid JSON (" + e.what() + ")");
+  }
+  try {
+    return benchModelFromJson(j);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+}
+
+}  // namespace ballcloth::device
