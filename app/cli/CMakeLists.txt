@@ -4,7 +4,7 @@ file(GLOB BALLCLOTH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 list(REMOVE_ITEM BALLCLOTH_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 ballcloth_add_layer(cli
   SOURCES ${BALLCLOTH_CLI_SOURCES}
-  PUBLIC_DEPS ballcloth::model ballcloth::run ballcloth::device CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC_DEPS ballcloth::model ballcloth::run ballcloth::device ballcloth::app_common CLI11::CLI11 nlohmann_json::nlohmann_json
   PRECOMPILE <Eigen/Dense> <CLI/CLI.hpp> <nlohmann/json.hpp>)
 
 add_executable(ballcloth-cli main.cpp)

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/cli/command.h"
+#include "app/common/bench_model_options.h"
 #include "app/cli/json_output.h"
 #include "app/cli/run_summary_output.h"
 #include "device/hand/hand_factory.h"
@@ -28,9 +29,7 @@ struct RunCommandOptions {
   bool json = false;
   bool exact = false;  // plan the input through the exact inverse
   double timeScale = 1.0;
-  double imuRateHz = 50.0;
-  double rollingEfficiency = 1.0;
-  double noiseDps = 0.0;
+  app::BenchModelCliOptions bench;
   std::uint64_t seed = 1;
   std::string calibrationFile;
   model::Params params;
@@ -49,6 +48,17 @@ int runRun(const RunCommandOptions& o, Io& io) {
     return fail("choose the plan: --spin-deg-s W, or --orbit TYPE --param V", kExitUsage);
   }
   if (auto error = model::validate(o.params)) return fail(*error, kExitUsage);
+  device::BenchModel bench;
+  try {
+    bench = app::resolveBenchModel(o.bench);
+  } catch (const std::invalid_argument& e) {
+    return fail(e.what(), kExitUsage);
+  }
+  if (serial && !(bench == device::BenchModel{})) {
+    return fail("the bench model options (--bench-preset, --spin-efficiency, ...) are for the "
+                "simulated hand",
+                kExitUsage);
+  }
 
   device::RunPlan plan;
   plan.fHz = o.fHz;
@@ -69,9 +79,7 @@ int runRun(const RunCommandOptions& o, Io& io) {
   handOptions.params = o.params;
   handOptions.kind = o.simulated ? device::HandKind::kSimulated : device::HandKind::kSerial;
   handOptions.simulated.timeScale = o.timeScale;
-  handOptions.simulated.imuRateHz = o.imuRateHz;
-  handOptions.simulated.imu.rollingEfficiency = o.rollingEfficiency;
-  handOptions.simulated.imu.gyroNoiseDps = o.noiseDps;
+  device::applyBenchModel(bench, handOptions.simulated);
   handOptions.simulated.imu.seed = o.seed;
   handOptions.serial.servoPort = o.servoPort;
   handOptions.serial.imuPort = o.imuPort;
@@ -145,13 +153,7 @@ void addRunCommand(CLI::App& app, Action& action) {
                   "simulated hand: X times real time, 0 = as fast as it computes")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  sub->add_option("--imu-rate-hz", opts->imuRateHz, "simulated hand: IMU sample rate, Hz")
-      ->capture_default_str();
-  sub->add_option("--rolling-efficiency", opts->rollingEfficiency,
-                  "simulated hand: fraction of the model's spin the ball really makes, (0, 1]")
-      ->capture_default_str();
-  sub->add_option("--noise-dps", opts->noiseDps, "simulated hand: gyro noise, deg/s (1 sigma)")
-      ->capture_default_str();
+  app::addBenchModelOptions(*sub, opts->bench);
   sub->add_option("--seed", opts->seed, "simulated hand: noise seed")->capture_default_str();
   addParamsOptions(*sub, opts->params);
   sub->callback([opts, &action] { action = [opts](Io& io) { return runRun(*opts, io); }; });

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <ctime>
 #include <exception>
+#include <stdexcept>
 
 #include "device/witmotion/frame.h"
 
@@ -37,7 +38,9 @@ std::unique_ptr<BenchServer> BenchServer::create(const BenchOptions& options, st
   }
   std::optional<WitmotionImuSim> imuSim;
   try {
-    imuSim.emplace(options.params, options.imu, options.imuRateHz, options.calibration);
+    if (auto problem = validate(options.bench)) throw std::invalid_argument(*problem);
+    imuSim.emplace(benchParams(options.params, options.bench), options.imu, options.imuRateHz,
+                   options.calibration);
   } catch (const std::exception& e) {
     *error = e.what();
     return nullptr;
@@ -49,6 +52,11 @@ std::unique_ptr<BenchServer> BenchServer::create(const BenchOptions& options, st
   std::array<std::uint8_t, 2> ids{options.calibration.fingers[0].servoId,
                                   options.calibration.fingers[1].servoId};
   DynamixelBusSim bus(ids);
+  for (std::size_t i = 0; i < 2; ++i) {
+    bus.servo(ids[i])->setDrive(
+        ServoDrive{options.bench.servoLagS,
+                   options.bench.backlashMm / options.calibration.fingers[i].mmPerTick});
+  }
   auto server = std::unique_ptr<BenchServer>(
       new BenchServer(std::move(servoPty), std::move(imuPty), std::move(bus), std::move(*imuSim)));
   server->fingerIds_ = ids;
@@ -62,12 +70,12 @@ BenchServer::BenchServer(std::unique_ptr<PseudoTerminal> servo, std::unique_ptr<
       bus_(std::move(bus)),
       imuSim_(std::move(imuSim)) {}
 
-std::array<std::int32_t, 2> BenchServer::presentTicks() const {
+std::array<std::int32_t, 2> BenchServer::fingertipTicks() const {
   std::array<std::int32_t, 2> ticks{};
   for (std::size_t i = 0; i < 2; ++i) {
     const DynamixelServoSim* s = bus_.servo(fingerIds_[i]);
     // A servo whose ID a client changed is no longer a finger of this bench: hold its height.
-    ticks[i] = s != nullptr ? s->presentPositionTicks() : 2048;
+    ticks[i] = s != nullptr ? static_cast<std::int32_t>(std::lround(s->fingertipTicks())) : 2048;
   }
   return ticks;
 }
@@ -78,7 +86,7 @@ void BenchServer::advanceTo(double nowS) {
   if (dt <= 0.0) return;
   bus_.advance(dt);
   frames_.clear();
-  imuSim_.advance(dt, presentTicks(), frames_);
+  imuSim_.advance(dt, fingertipTicks(), frames_);
   if (!frames_.empty() && !imuPty_->write(frames_)) {
     droppedImuFrameSets_ += frames_.size() / kFrameSetBytes;
   }

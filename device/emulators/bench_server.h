@@ -14,6 +14,7 @@
 
 #include "device/dynamixel/fingertip_calibration.h"
 #include "device/simulation/ball_simulator.h"
+#include "device/simulation/bench_model.h"
 #include "device/emulators/dynamixel_bus_sim.h"
 #include "device/emulators/pseudo_terminal.h"
 #include "device/emulators/witmotion_imu_sim.h"
@@ -27,6 +28,9 @@ struct BenchOptions {
   double imuRateHz = 50.0;
   model::Params params;
   ImuModel imu;
+  // The bench's own a, A, R (for the ball) and the servos' lag and backlash; the rest of the bench
+  // model is in imu and imuRateHz (applyToImu(), device/simulation/bench_model.h).
+  BenchModel bench;
   dxl::FingertipCalibration calibration;  // maps servo ticks to fingertip heights for the ball
 };
 
@@ -56,7 +60,8 @@ class BenchServer {
   void advanceTo(double nowS);
   void serveServoInput();
   void serveImuInput();
-  std::array<std::int32_t, 2> presentTicks() const;
+  // Where the fingertips are, in ticks, for the ball (behind Present Position by the backlash).
+  std::array<std::int32_t, 2> fingertipTicks() const;
 
   std::unique_ptr<PseudoTerminal> servoPty_;
   std::unique_ptr<PseudoTerminal> imuPty_;

@@ -63,6 +63,11 @@ class DynamixelServoSim {
 
   bool torqueOn() const;
   std::int32_t presentPositionTicks() const;
+  // The bench behind the servo (docs/model.md, "The simulated bench"): lag between the profile and
+  // the horn, backlash (in ticks) between the horn and the fingertip. None by default.
+  void setDrive(const ServoDrive& drive) { motion_.setDrive(drive); }
+  // Where the fingertip's drive is, in ticks: Present Position behind the backlash.
+  double fingertipTicks() const { return motion_.output(); }
   std::int32_t goalPositionTicks() const;
   // Sets Hardware Error Status bits (e.g. 0x04 overheating, 0x20 overload): torque goes off.
   void injectHardwareError(std::uint8_t bits);

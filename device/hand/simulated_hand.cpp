@@ -27,6 +27,8 @@ std::optional<std::string> validate(const SimulatedHandOptions& o) {
   if (o.maxQueuedSamples < 1 || o.fastModeLeadSamples < 1) {
     return "simulated hand: maxQueuedSamples and fastModeLeadSamples must be at least 1";
   }
+  if (auto e = validate(benchModelOf(o))) return e;
+  if (auto e = model::validate(benchParams(o.params, o.bench))) return "bench model: " + *e;
   return std::nullopt;
 }
 
@@ -35,13 +37,15 @@ const SimulatedHandOptions& checked(const SimulatedHandOptions& o) {
   if (auto e = validate(o)) throw std::invalid_argument(*e);
   return o;
 }
+
+ServoDrive servoDrive(const BenchModel& b) { return ServoDrive{b.servoLagS, b.backlashMm}; }
 }  // namespace
 
 SimulatedHand::SimulatedHand(const SimulatedHandOptions& options, std::shared_ptr<HandClock> clock)
     : options_(checked(options)),
       clock_(clock ? std::move(clock) : steadyHandClock()),
-      servo1_(options.servo),
-      servo2_(options.servo),
+      servo1_(options.servo, 0.0, servoDrive(options.bench)),
+      servo2_(options.servo, 0.0, servoDrive(options.bench)),
       safety_(options.safety),
       queue_(options.maxQueuedSamples) {
   ticksPerSample_ = static_cast<int>(std::ceil(options.controlRateHz / options.imuRateHz - 1e-9));
@@ -55,7 +59,10 @@ std::string SimulatedHand::describe() const {
   std::ostringstream s;
   s << "simulated hand (a " << options_.params.a << " mm, A " << options_.params.A << " mm, R "
     << options_.params.R << " mm; IMU " << options_.imuRateHz << " Hz, rolling efficiency "
-    << options_.imu.rollingEfficiency << ")";
+    << options_.imu.rollingEfficiency;
+  if (options_.bench.preset != "ideal") s << "; bench model " << options_.bench.preset;
+  if (options_.bench.preset.rfind("paper", 0) == 0) s << ", a calibrated model, not data";
+  s << ")";
   return s.str();
 }
 
@@ -64,7 +71,8 @@ std::string SimulatedHand::connect() {
   if (running_) return {};
   if (!ball_) {
     try {
-      ball_ = std::make_unique<BallSimulator>(options_.params, options_.imu);
+      ball_ = std::make_unique<BallSimulator>(benchParams(options_.params, options_.bench),
+                                              options_.imu);
     } catch (const std::exception& e) {
       return e.what();
     }
@@ -191,8 +199,10 @@ void SimulatedHand::tick() {
   ++tick_;
   simS_ = static_cast<double>(tick_) * dtS_;  // no drift from summing dt
 
+  // The servos report their horns; the ball lies on the fingertips, behind them by the backlash.
   const Eigen::Vector2d z(servo1_.position(), servo2_.position());
-  if (!ball_->step(dtS_, z)) message_ = ball_->lastError();
+  const Eigen::Vector2d fingertips(servo1_.output(), servo2_.output());
+  if (!ball_->step(dtS_, fingertips)) message_ = ball_->lastError();
 
   if (tick_ % ticksPerSample_ != 0) return;
   const ImuReading imu =

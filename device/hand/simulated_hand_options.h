@@ -7,15 +7,21 @@
 #include <string>
 
 #include "device/hand/safety_limits.h"
+#include "device/simulation/bench_model.h"
 #include "device/simulation/imu_model.h"
 #include "device/simulation/servo_motion.h"
 #include "model/params.h"
 
 namespace ballcloth::device {
 
+// The bench model (device/simulation/bench_model.h) is spread over these options by
+// applyBenchModel(): its spin and roll efficiency, gyro noise and bias go to imu, its IMU rate to
+// imuRateHz, and what only the hand uses (the bench's own a, A, R, the servo lag and backlash, and
+// the preset's name) stays in bench. benchModelOf() gathers them back, as the session records them.
 struct SimulatedHandOptions {
-  model::Params params;
+  model::Params params;  // the planner's geometry; the ball uses benchParams(params, bench)
   ImuModel imu;
+  BenchModel bench;  // read for a, A, R, servoLagS, backlashMm and preset only
   // Fingertip servos in mm: XM430-like, fast enough to follow anything the default safety allows.
   ServoProfile servo{200.0, 5000.0};
   SafetyConfig safety;
@@ -29,5 +35,11 @@ struct SimulatedHandOptions {
 };
 
 std::optional<std::string> validate(const SimulatedHandOptions& o);
+
+// Sets every part of o that the bench model describes (does not validate).
+void applyBenchModel(const BenchModel& b, SimulatedHandOptions& o);
+// The bench model o simulates. Its preset gets "+overrides" when imu or imuRateHz were changed
+// since applyBenchModel().
+BenchModel benchModelOf(const SimulatedHandOptions& o);
 
 }  // namespace ballcloth::device

@@ -163,10 +163,8 @@ nlohmann::json toJson(const SessionPorts& p) {
   }
   if (p.simulated) {
     j["time_scale"] = p.simulated->timeScale;
-    j["imu_rate_hz"] = p.simulated->imuRateHz;
-    j["rolling_efficiency"] = p.simulated->rollingEfficiency;
-    j["gyro_noise_dps"] = p.simulated->gyroNoiseDps;
     j["seed"] = p.simulated->seed;
+    j["bench_model"] = toJson(p.simulated->bench);
   }
   if (p.kind == HandKind::kReplay) j["replay_dir"] = p.replayDir;
   return j;
@@ -200,9 +198,22 @@ SessionPorts portsFrom(const Fields& f, int schema) {
   if (f.has("time_scale")) {
     SimulatedHandRecord s;
     s.timeScale = f.number("time_scale");
-    s.imuRateHz = f.number("imu_rate_hz", s.imuRateHz);
-    s.rollingEfficiency = f.number("rolling_efficiency", s.rollingEfficiency);
-    s.gyroNoiseDps = f.number("gyro_noise_dps", s.gyroNoiseDps);
+    if (schema >= 3) {
+      try {
+        s.bench = benchModelFromJson(f.raw("bench_model"), BenchModel{});
+      } catch (const std::invalid_argument& e) {
+        Fields::fail(f.path("bench_model"), e.what());
+      }
+    } else {
+      // Before the bench model: the ideal bench, with the spin efficiency once called rolling
+      // efficiency.
+      BenchModel& b = s.bench;
+      b.imuRateHz = f.number("imu_rate_hz", b.imuRateHz);
+      b.spinEfficiency = f.number("rolling_efficiency", b.spinEfficiency);
+      b.gyroNoiseDps = f.number("gyro_noise_dps", b.gyroNoiseDps);
+      if (!(b == BenchModel{})) b.preset += "+overrides";
+      if (auto e = validate(b)) Fields::fail(f.path("rolling_efficiency"), *e);
+    }
     const long seed = f.integer("seed", static_cast<long>(s.seed));
     if (seed < 0) Fields::fail(f.path("seed"), "must not be negative");
     s.seed = static_cast<std::uint64_t>(seed);
@@ -302,9 +313,7 @@ bool operator==(const SessionPlan& a, const SessionPlan& b) {
 }
 
 bool operator==(const SimulatedHandRecord& a, const SimulatedHandRecord& b) {
-  return a.timeScale == b.timeScale && a.imuRateHz == b.imuRateHz &&
-         a.rollingEfficiency == b.rollingEfficiency && a.gyroNoiseDps == b.gyroNoiseDps &&
-         a.seed == b.seed;
+  return a.timeScale == b.timeScale && a.seed == b.seed && a.bench == b.bench;
 }
 
 bool operator==(const SessionPorts& a, const SessionPorts& b) {

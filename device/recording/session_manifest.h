@@ -6,7 +6,11 @@
 //   1  the sessions recorded before the manifest: no schema_version (format_version 1); ports as
 //      {"hand": description, time_scale.. | servo_port, imu_port} as each program wrote them
 //   2  schema_version 2; ports with "kind" and "description" beside the same keys
-// A reader accepts 1 and 2; a newer version, a wrong type or a missing required field is refused
+//   3  a simulated hand's ports hold time_scale, seed and "bench_model" (BenchModel's JSON,
+//      device/simulation/bench_model.h) in place of imu_rate_hz, rolling_efficiency and
+//      gyro_noise_dps; read from 1 and 2, those become the ideal bench with that IMU rate, spin
+//      efficiency and gyro noise
+// A reader accepts 1 to 3; a newer version, a wrong type or a missing required field is refused
 // with a message that names the field.
 #pragma once
 
@@ -21,12 +25,13 @@
 #include "device/dynamixel/fingertip_calibration.h"
 #include "device/hand/hand.h"
 #include "device/recording/session_plan.h"
+#include "device/simulation/bench_model.h"
 #include "model/linear_map.h"
 #include "model/params.h"
 
 namespace ballcloth::device {
 
-inline constexpr int kSessionSchemaVersion = 2;
+inline constexpr int kSessionSchemaVersion = 3;
 inline constexpr std::string_view kSessionFormat = "ballcloth-session";
 
 // The geometry, the fitted map the plan was made with and the run's limits.
@@ -47,10 +52,8 @@ struct SessionPlan {
 // The simulated hand's options that change what it measures.
 struct SimulatedHandRecord {
   double timeScale = 1.0;
-  double imuRateHz = 50.0;
-  double rollingEfficiency = 1.0;
-  double gyroNoiseDps = 0.0;
   std::uint64_t seed = 1;
+  BenchModel bench;  // how the simulated bench departs from the planner's model
 };
 
 // Which hand ran and where it was connected.

@@ -17,9 +17,7 @@ HandRecord handRecord(const HandOptions& options, const std::string& description
     case HandKind::kSimulated: {
       SimulatedHandRecord s;
       s.timeScale = options.simulated.timeScale;
-      s.imuRateHz = options.simulated.imuRateHz;
-      s.rollingEfficiency = options.simulated.imu.rollingEfficiency;
-      s.gyroNoiseDps = options.simulated.imu.gyroNoiseDps;
+      s.bench = benchModelOf(options.simulated);
       s.seed = options.simulated.imu.seed;
       r.ports.simulated = s;
       break;

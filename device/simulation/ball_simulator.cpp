@@ -27,8 +27,11 @@ double unwrapTo(double previous, double wrapped) { return previous + wrapPi(wrap
 std::optional<std::string> validate(const ImuModel& m) {
   if (!std::isfinite(m.rollingEfficiency) || m.rollingEfficiency <= 0.0 ||
       m.rollingEfficiency > 1.0) {
-    return "IMU model: rolling efficiency must be in (0, 1], got " +
+    return "IMU model: spin efficiency (rolling efficiency) must be in (0, 1], got " +
            std::to_string(m.rollingEfficiency);
+  }
+  if (!std::isfinite(m.rollEfficiency) || m.rollEfficiency <= 0.0 || m.rollEfficiency > 1.0) {
+    return "IMU model: roll efficiency must be in (0, 1], got " + std::to_string(m.rollEfficiency);
   }
   if (!std::isfinite(m.gyroNoiseDps) || m.gyroNoiseDps < 0.0) {
     return "IMU model: gyro noise must be >= 0 deg/s, got " + std::to_string(m.gyroNoiseDps);
@@ -77,16 +80,28 @@ bool BallSimulator::step(double dtS, const Eigen::Vector2d& zMm) {
   }
   modelTwistRad_ = unwrapTo(modelTwistRad_, twistAboutVertical(modelBall_.orientation()));
 
-  // The real ball rolls as the model does about the horizontal, then gives back (1 - eta) of the
-  // spin that rolling built up about the vertical.
+  // Micro-slip: the real ball turns about the horizontal by only rho of the model's rolling. The
+  // spin its reduced rolling implies is that of a ball rolled by the same reduced vector without
+  // losing spin (on the ideal bench, rho = 1, the model ball itself).
+  const double rho = imu_.rollEfficiency;
+  const Eigen::Vector3d realRolling = rho == 1.0 ? rollingBase : Eigen::Vector3d(rho * rollingBase);
+  double impliedTwist = modelTwistRad_;
+  if (rho != 1.0) {
+    slipFreeQ_ = (model::quaternionFromRotationVector(realRolling) * slipFreeQ_).normalized();
+    slipFreeTwistRad_ = unwrapTo(slipFreeTwistRad_, twistAboutVertical(slipFreeQ_));
+    impliedTwist = slipFreeTwistRad_;
+  }
+
+  // The real ball rolls by that, then gives back (1 - eta) of the spin it built up about the
+  // vertical.
   const Eigen::Quaterniond rolled =
-      (model::quaternionFromRotationVector(rollingBase) * Q_).normalized();
+      (model::quaternionFromRotationVector(realRolling) * Q_).normalized();
   const double rolledTwist = unwrapTo(twistRad_, twistAboutVertical(rolled));
-  const double slip = imu_.rollingEfficiency * modelTwistRad_ - rolledTwist;
+  const double slip = imu_.rollingEfficiency * impliedTwist - rolledTwist;
   Q_ =
       (Eigen::Quaterniond(Eigen::AngleAxisd(slip, Eigen::Vector3d::UnitZ())) * rolled).normalized();
   twistRad_ = rolledTwist + slip;
-  omegaBase_ = (rollingBase + slip * Eigen::Vector3d::UnitZ()) / dtS;
+  omegaBase_ = (realRolling + slip * Eigen::Vector3d::UnitZ()) / dtS;
 
   history_.push_back({tS_, Q_});
   // Keep one pose older than the latency window: the IMU reads the pose at tS - latency.

@@ -5,13 +5,17 @@
 // (EquilibriumSolver, warm-started from the previous step). The ball rolls between steps by the
 // rolling constraint along the straight segment dXc (model::RollingBall): the "model ball".
 //
-// A real cloth lets the ball turn less than the constraint says. With rolling efficiency eta < 1
-// the simulated ("real") ball keeps the model's rolling about the horizontal (so the contact point
-// still follows Xc0) but loses a fraction (1 - eta) of the spin that the rolling builds up about
-// the vertical: each step it turns by the model's rolling vector, then about e_z by whatever keeps
-// its twist about the vertical (swing-twist decomposition, unwrapped) at eta times the model
-// ball's. Its horizontal angular velocity is exactly the model's, its spin about the vertical eta
-// times the model's (to first order in the axis tilt); eta = 1 is the model.
+// A real cloth lets the ball turn less than the constraint says (docs/model.md, "The simulated
+// bench"). The contact point still follows Xc0 of the given (the bench's own) geometry, but:
+//   roll efficiency rho (micro-slip): each step the simulated ("real") ball turns by rho times the
+//     model's rolling vector, so its horizontal rotation, and the contact path dead-reckoned from
+//     its gyro, is rho times what the contact point's motion implies;
+//   spin efficiency eta: it then turns about e_z by whatever keeps its twist about the vertical
+//     (swing-twist decomposition, unwrapped) at eta times the twist of a ball rolled by the same
+//     reduced vectors without losing spin (the rolling constraint applied to its real rolling;
+//     with rho = 1 that is the model ball). Its spin about the vertical is eta times what its real
+//     rolling implies (to first order in the axis tilt).
+// rho = eta = 1 is the model.
 //
 // The IMU reports, for the real ball: the body-frame gyro in deg/s as an ideal integrating gyro
 // does, the constant body rate that turns the ball from its orientation at the previous reading to
@@ -85,6 +89,9 @@ class BallSimulator {
   model::RollingBall modelBall_;
   double modelTwistRad_ = 0.0;  // unwrapped twist of the model ball about e_z
   double twistRad_ = 0.0;       // the same for the real ball
+  // The ball that rolls the real (reduced) rolling without losing spin, used when rho < 1.
+  Eigen::Quaterniond slipFreeQ_ = Eigen::Quaterniond::Identity();
+  double slipFreeTwistRad_ = 0.0;
   Eigen::Quaterniond Q_ = Eigen::Quaterniond::Identity();
   Eigen::Vector3d omegaBase_ = Eigen::Vector3d::Zero();
   std::deque<Pose> history_;  // poses of the last latencyS (+ one), for the delayed IMU

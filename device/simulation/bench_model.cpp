@@ -86,6 +86,13 @@ model::Params benchParams(const model::Params& planner, const BenchModel& b) {
   return p;
 }
 
+void applyToImu(const BenchModel& b, ImuModel& imu) {
+  imu.rollingEfficiency = b.spinEfficiency;
+  imu.rollEfficiency = b.rollEfficiency;
+  imu.gyroNoiseDps = b.gyroNoiseDps;
+  imu.gyroBiasDps = b.gyroBiasDps;
+}
+
 nlohmann::json toJson(const BenchModel& b) {
   nlohmann::json j = {{"preset", b.preset},
                       {"roll_efficiency", b.rollEfficiency},
@@ -114,10 +121,15 @@ BenchModel benchModelFromJson(const nlohmann::json& j, const BenchModel& base) {
     if (!j["preset"].is_string()) {
       throw std::invalid_argument("bench model: \"preset\" must be a string");
     }
-    const auto name = j["preset"].get<std::string>();
+    // The name toJson() wrote: a preset, "+overrides" when the keys below change it.
+    const auto label = j["preset"].get<std::string>();
+    const auto name = label.substr(0, label.find('+'));
     auto p = benchPreset(name);
-    if (!p) throw std::invalid_argument("bench model: unknown preset \"" + name + "\"");
+    if (!p || (label != name && label != name + "+overrides")) {
+      throw std::invalid_argument("bench model: unknown preset \"" + label + "\"");
+    }
     b = *p;
+    b.preset = label;
   }
   bool overridden = false;
   const auto take = [&](const char* key, double& field) {
@@ -150,12 +162,17 @@ BenchModel benchModelFromJson(const nlohmann::json& j, const BenchModel& base) {
     b.gyroBiasDps = {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
     overridden = true;
   }
-  if (overridden && b.preset.find("+overrides") == std::string::npos) b.preset += "+overrides";
+  // "+overrides" when a key changed the preset (a key that repeats its value changes nothing).
+  if (overridden && b.preset.find("+overrides") == std::string::npos) {
+    auto reference = benchPreset(b.preset);
+    if (reference) reference->preset = b.preset;
+    if (!reference || !(*reference == b)) b.preset += "+overrides";
+  }
   if (auto e = validate(b)) throw std::invalid_argument(*e);
   return b;
 }
 
-BenchModel loadBenchModel(const std::string& path) {
+BenchModel loadBenchModel(const std::string& path, const BenchModel& base) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read bench model file " + path);
   nlohmann::json j;
@@ -165,7 +182,7 @@ BenchModel loadBenchModel(const std::string& path) {
     throw std::runtime_error(path + ": not valid JSON (" + e.what() + ")");
   }
   try {
-    return benchModelFromJson(j);
+    return benchModelFromJson(j, base);
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": " + e.what());
   }

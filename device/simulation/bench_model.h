@@ -24,6 +24,7 @@
 #include <string_view>
 #include <vector>
 
+#include "device/simulation/imu_model.h"
 #include "model/params.h"
 
 namespace ballcloth::device {
@@ -40,6 +41,8 @@ struct BenchModel {
   Eigen::Vector3d gyroBiasDps{0, 0, 0};
   double imuRateHz = 50.0;  // (0, 1000]
   std::string preset = "ideal";  // the preset it started from, "+overrides" when changed since
+
+  friend bool operator==(const BenchModel&, const BenchModel&) = default;
 };
 
 // The names benchPreset() knows, in the order --help lists them.
@@ -53,13 +56,17 @@ std::optional<std::string> validate(const BenchModel& b);
 // The bench's own geometry: the planner's params with a, A, R replaced where the bench sets them.
 model::Params benchParams(const model::Params& planner, const BenchModel& b);
 
+// Sets what the bench model says about the ball and its IMU: spin and roll efficiency, gyro noise
+// and bias (the IMU rate is the caller's to set).
+void applyToImu(const BenchModel& b, ImuModel& imu);
+
 // JSON with the option names (roll_efficiency, spin_efficiency, a, A, R, servo_lag_s, backlash_mm,
 // noise_dps, gyro_bias_dps [x, y, z], imu_rate_hz, preset). fromJson starts from `base` (usually a
 // preset, or the file's own "preset" key) and overrides the keys present; it throws
 // std::invalid_argument naming the field for a wrong type, an unknown key or a value out of range.
 nlohmann::json toJson(const BenchModel& b);
 BenchModel benchModelFromJson(const nlohmann::json& j, const BenchModel& base = {});
-// Reads a bench model file; throws std::runtime_error naming the file and the field.
-BenchModel loadBenchModel(const std::string& path);
+// Reads a bench model file over `base`; throws std::runtime_error naming the file and the field.
+BenchModel loadBenchModel(const std::string& path, const BenchModel& base = {});
 
 }  // namespace ballcloth::device

@@ -38,9 +38,20 @@ std::optional<std::string> validate(const ServoProfile& p) {
   return std::nullopt;
 }
 
-ServoMotion::ServoMotion(const ServoProfile& profile, double position)
-    : position_(position), goal_(position) {
+std::optional<std::string> validate(const ServoDrive& d) {
+  if (!std::isfinite(d.lagS) || d.lagS < 0.0) {
+    return "servo drive: lag must be finite and >= 0 s, got " + std::to_string(d.lagS);
+  }
+  if (!std::isfinite(d.backlash) || d.backlash < 0.0) {
+    return "servo drive: backlash must be finite and >= 0, got " + std::to_string(d.backlash);
+  }
+  return std::nullopt;
+}
+
+ServoMotion::ServoMotion(const ServoProfile& profile, double position, const ServoDrive& drive)
+    : profilePosition_(position), goal_(position), horn_(position), output_(position) {
   setProfile(profile);
+  setDrive(drive);
   if (!std::isfinite(position)) throw std::invalid_argument("servo: start position must be finite");
 }
 
@@ -49,37 +60,65 @@ void ServoMotion::setProfile(const ServoProfile& profile) {
   profile_ = profile;
 }
 
+void ServoMotion::setDrive(const ServoDrive& drive) {
+  if (auto error = validate(drive)) throw std::invalid_argument(*error);
+  drive_ = drive;
+}
+
 void ServoMotion::setGoal(double goal) {
   if (std::isfinite(goal)) goal_ = goal;
 }
 
 void ServoMotion::hold() {
   velocity_ = 0.0;
-  goal_ = position_;
+  profilePosition_ = horn_;
+  goal_ = horn_;
 }
 
 void ServoMotion::reset(double position) {
   if (!std::isfinite(position)) return;
-  position_ = position;
+  profilePosition_ = position;
   goal_ = position;
+  horn_ = position;
+  output_ = position;
   velocity_ = 0.0;
 }
 
 void ServoMotion::step(double dtS) {
   if (!(dtS > 0.0) || !std::isfinite(dtS)) return;
+  stepProfile(dtS);
+  followProfile(dtS);
+}
+
+void ServoMotion::followProfile(double dtS) {
+  if (drive_.lagS > 0.0) {
+    // Exact for a profile held over the step: x += (p - x) (1 - exp(-dt / tau)).
+    horn_ += (profilePosition_ - horn_) * -std::expm1(-dtS / drive_.lagS);
+  } else {
+    horn_ = profilePosition_;
+  }
+  if (drive_.backlash > 0.0) {
+    const double half = 0.5 * drive_.backlash;
+    output_ = std::clamp(output_, horn_ - half, horn_ + half);
+  } else {
+    output_ = horn_;
+  }
+}
+
+void ServoMotion::stepProfile(double dtS) {
   const double vMax = limitOrInfinity(profile_.maxVelocity);
   const double aMax = limitOrInfinity(profile_.maxAcceleration);
 
   if (std::isinf(aMax)) {
     // Velocity-limited only (or not at all): a rectangular profile.
-    const double distance = goal_ - position_;
+    const double distance = goal_ - profilePosition_;
     const double reach = vMax * dtS;
     if (std::abs(distance) <= reach) {
-      position_ = goal_;
+      profilePosition_ = goal_;
       velocity_ = 0.0;
     } else {
       velocity_ = std::copysign(vMax, distance);
-      position_ += velocity_ * dtS;
+      profilePosition_ += velocity_ * dtS;
     }
     return;
   }
@@ -87,7 +126,7 @@ void ServoMotion::step(double dtS) {
   const int substeps = static_cast<int>(std::ceil(dtS / kMaxSubstepS));
   const double h = dtS / substeps;
   for (int i = 0; i < substeps; ++i) {
-    const double distance = goal_ - position_;
+    const double distance = goal_ - profilePosition_;
     const double dir = distance >= 0.0 ? 1.0 : -1.0;
     const double d = std::abs(distance);
     const double v = dir * velocity_;  // speed towards the goal (negative: moving away)
@@ -104,10 +143,10 @@ void ServoMotion::step(double dtS) {
     } else if (d > 0.0 && (move >= d || (d <= aMax * h * h && std::abs(vNew) <= 2.0 * aMax * h))) {
       // Reaches the goal within this substep (or is within rounding of it), at a speed of about
       // aMax h: stop on it.
-      position_ = goal_;
+      profilePosition_ = goal_;
       velocity_ = 0.0;
     } else {
-      position_ += dir * move;
+      profilePosition_ += dir * move;
       velocity_ = dir * vNew;
     }
   }

@@ -35,10 +35,12 @@ void BM_ServoMotionStep(benchmark::State& state) {
 BENCHMARK(BM_ServoMotionStep);
 
 // One 1 ms step of the simulated ball along a 1 Hz circle of inputs: warm-started equilibrium,
-// rolling, efficiency correction.
+// rolling, efficiency correction. Arg 1: the "paper" bench, where micro-slip also rolls a
+// slip-free twin for the spin the reduced rolling implies.
 void BM_BallSimulatorStep(benchmark::State& state) {
   ImuModel imu;
   imu.rollingEfficiency = 0.7;
+  if (state.range(0) == 1) applyToImu(*benchPreset("paper"), imu);
   BallSimulator ball(model::Params{}, imu);
   double t = 0.0;
   for (auto _ : state) {
@@ -48,15 +50,17 @@ void BM_BallSimulatorStep(benchmark::State& state) {
     benchmark::DoNotOptimize(ball.contactMm());
   }
 }
-BENCHMARK(BM_BallSimulatorStep);
+BENCHMARK(BM_BallSimulatorStep)->Arg(0)->Arg(1);
 
 // A whole headless run (--time-scale 0): 10 s of simulated spin at the given IMU rate, 1 kHz
-// control. The counter is simulated seconds per wall second.
+// control, on the ideal bench (range(1) = 0) or the "paper" one (1). The counter is simulated
+// seconds per wall second.
 void BM_SimulatedSpinRun(benchmark::State& state) {
   const model::LinearMap map = model::fitLinearMap(model::Params{}).map;
   const double simulatedS = 10.0;
   for (auto _ : state) {
     SimulatedHandOptions o;
+    if (state.range(1) == 1) applyBenchModel(*benchPreset("paper"), o);
     o.timeScale = 0.0;
     o.imuRateHz = static_cast<double>(state.range(0));
     SimulatedHand hand(o);
@@ -73,7 +77,12 @@ void BM_SimulatedSpinRun(benchmark::State& state) {
   state.counters["x_real_time"] = benchmark::Counter(
       simulatedS * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_SimulatedSpinRun)->Arg(50)->Arg(200)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SimulatedSpinRun)
+    ->Args({50, 0})
+    ->Args({200, 0})
+    ->Args({50, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 SessionRow benchRow(int i) {
   SessionRow r;

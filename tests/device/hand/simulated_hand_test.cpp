@@ -6,6 +6,7 @@
 #include <memory>
 #include <thread>
 
+#include "model/equilibrium_solver.h"
 #include "tests/support/manual_hand_clock.h"
 
 namespace ballcloth::device {
@@ -202,6 +203,40 @@ TEST(SimulatedHand, BadOptionsAreRefused) {
   o = {};
   o.timeScale = -1.0;
   EXPECT_THROW(SimulatedHand{o}, std::invalid_argument);
+}
+
+// The bench model reaches the ball: its own geometry sets the equilibrium, and the ball lies on the
+// fingertips, behind the servos' reported horns by the backlash.
+TEST(SimulatedHand, TheBallLiesOnTheBenchsGeometryBehindTheBacklash) {
+  SimulatedHandOptions o = fast();
+  BenchModel bench;
+  bench.a = 78.0;
+  bench.backlashMm = 1.0;
+  bench.preset = "ideal+overrides";
+  applyBenchModel(bench, o);
+  EXPECT_EQ(benchModelOf(o), bench);
+  SimulatedHand hand(o);
+  EXPECT_NE(hand.describe().find("bench model ideal+overrides"), std::string::npos)
+      << hand.describe();
+  ASSERT_EQ(hand.connect(), "");
+  hand.setTargets(Eigen::Vector2d(5.0, 0.0));
+  const auto samples = collectUntil(hand, 1.0);
+  ASSERT_FALSE(samples.empty());
+  EXPECT_NEAR(samples.back().zMm.x(), 5.0, 1e-9);  // the horn reaches the command
+  model::EquilibriumSolver benchBall(benchParams(o.params, bench));
+  model::EquilibriumSolver plannerBall(o.params);
+  const Eigen::Vector2d want = benchBall.solve(Eigen::Vector2d(4.5, 0.0)).Xc;
+  EXPECT_NEAR((samples.back().XcModelMm - want).norm(), 0.0, 1e-5);
+  EXPECT_GT((plannerBall.solve(Eigen::Vector2d(4.5, 0.0)).Xc - want).norm(), 1e-3);
+}
+
+TEST(SimulatedHand, ABadBenchModelIsRefusedByName) {
+  SimulatedHandOptions o = fast();
+  o.bench.servoLagS = -1.0;
+  EXPECT_NE(validate(o).value_or("").find("servo lag"), std::string::npos);
+  o = fast();
+  o.bench.R = -3.0;
+  EXPECT_NE(validate(o).value_or("").find("R must be"), std::string::npos);
 }
 
 }  // namespace

@@ -95,7 +95,12 @@ TEST(SessionManifest, RoundTripKeepsASimulatedHandAndAnEmptyManifest) {
   m.ports->imuPort.clear();
   m.ports->servoBaud = 0;
   m.ports->imuBaud = 0;
-  m.ports->simulated = SimulatedHandRecord{0.0, 100.0, 0.8, 0.5, 7};
+  BenchModel bench = *benchPreset("paper");
+  bench.a = 78.0;
+  bench.gyroBiasDps = {0.1, -0.2, 0.3};
+  bench.imuRateHz = 100.0;
+  bench.preset = "paper+overrides";
+  m.ports->simulated = SimulatedHandRecord{0.0, 7, bench};
   m.calibration.reset();
   m.plan->plan = RunPlan{};
   EXPECT_EQ(roundTrip(m), m);
@@ -143,7 +148,7 @@ TEST(SessionManifest, ReadsACliSessionOfSchema1) {
   EXPECT_NE(m.ports->description.find("simulated hand"), std::string::npos);
   ASSERT_TRUE(m.ports->simulated);
   EXPECT_EQ(m.ports->simulated->timeScale, 0.0);
-  EXPECT_EQ(m.ports->simulated->imuRateHz, 50.0);
+  EXPECT_EQ(m.ports->simulated->bench, BenchModel{});  // 50 Hz, efficiency 1, no noise
   EXPECT_EQ(m.ports->simulated->seed, 1u);
   EXPECT_FALSE(m.calibration);
   EXPECT_EQ(*m.rows, 3);

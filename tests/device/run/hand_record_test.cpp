@@ -38,7 +38,12 @@ TEST(HandRecord, TheSimulatedHandRecordsWhatChangesItsMeasurementsAndNoCalibrati
   const HandRecord r = handRecord(o, "simulated hand");
   EXPECT_EQ(r.ports.kind, HandKind::kSimulated);
   ASSERT_TRUE(r.ports.simulated);
-  EXPECT_EQ(*r.ports.simulated, (SimulatedHandRecord{0.0, 100.0, 0.8, 0.25, 9}));
+  BenchModel bench;
+  bench.imuRateHz = 100.0;
+  bench.spinEfficiency = 0.8;
+  bench.gyroNoiseDps = 0.25;
+  bench.preset = "ideal+overrides";
+  EXPECT_EQ(*r.ports.simulated, (SimulatedHandRecord{0.0, 9, bench}));
   EXPECT_EQ(r.ports.servoPort, "");
   EXPECT_FALSE(r.calibration);
 }

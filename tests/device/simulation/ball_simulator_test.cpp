@@ -51,7 +51,7 @@ TEST(BallSimulator, GyroIntegratesBackToTheOrientation) {
 
 // Rolls the contact point round the planned spin circle for whole cycles and returns the
 // accumulated spin, deg.
-double spinOverCycles(double efficiency, int cycles) {
+double spinOverCycles(double efficiency, int cycles, double rollEfficiency = 1.0) {
   const model::Params p;
   const model::LinearFit fit = model::fitLinearMap(p);
   EXPECT_TRUE(fit.ok);
@@ -66,6 +66,7 @@ double spinOverCycles(double efficiency, int cycles) {
       << plan.error << " P " << plan.PMm << " mm, fMin " << plan.fMinHz << " Hz, k " << fit.map.k;
   ImuModel imu;
   imu.rollingEfficiency = efficiency;
+  imu.rollEfficiency = rollEfficiency;
   BallSimulator ball(p, imu, plan.inputAt(0.0));
   model::OrientationSeries series;
   series.tS.push_back(0.0);
@@ -102,6 +103,47 @@ TEST(BallSimulator, EfficiencyKeepsTheRollingAboutTheHorizontal) {
   }
   const Eigen::Vector3d tiltReal = ball.orientation() * Eigen::Vector3d::UnitZ();
   EXPECT_GT(std::abs(tiltReal.z()), 0.5);
+}
+
+// Micro-slip: the contact path dead-reckoned from the ball's horizontal rotation, dXce = R (w_y,
+// -w_x) dt, is rho times the contact point's real path, step by step.
+TEST(BallSimulator, RollEfficiencyShrinksTheDeadReckonedPathByItsFactor) {
+  ImuModel imu;
+  imu.rollEfficiency = 0.9;
+  const model::Params p;
+  BallSimulator ball(p, imu);
+  const Eigen::Vector2d start = ball.contactMm();
+  Eigen::Vector2d reckoned = start;
+  double pathLength = 0.0;
+  const double dt = 0.001;
+  for (int i = 1; i <= 3000; ++i) {
+    const double t = i * dt;
+    const Eigen::Vector2d before = ball.contactMm();
+    ASSERT_TRUE(ball.step(dt, Eigen::Vector2d(8.0 * std::sin(2.0 * t), 6.0 * std::sin(3.0 * t))));
+    pathLength += (ball.contactMm() - before).norm();
+    const Eigen::Vector3d w = ball.omegaBase();
+    reckoned += p.R * dt * Eigen::Vector2d(w.y(), -w.x());
+    ASSERT_NEAR((reckoned - start - 0.9 * (ball.contactMm() - start)).norm(), 0.0, 1e-9) << t;
+  }
+  EXPECT_GT(pathLength, 20.0);
+  // And the model ball keeps the full rolling.
+  EXPECT_GT(ball.orientation().angularDistance(ball.modelOrientation()), 0.01);
+}
+
+// The spin a circle builds up grows with the area the rolling sweeps, so rolling by rho of the
+// contact path implies rho^2 of the spin; the spin efficiency then keeps eta of that.
+TEST(BallSimulator, SpinEfficiencyActsOnTheSpinTheRealRollingImplies) {
+  const double full = spinOverCycles(1.0, 3);
+  const double slipping = spinOverCycles(1.0, 3, 0.9);
+  const double both = spinOverCycles(0.5, 3, 0.9);
+  EXPECT_NEAR(slipping / full, 0.81, 0.02);
+  EXPECT_NEAR(both / slipping, 0.5, 0.02);
+}
+
+TEST(BallSimulator, RollEfficiencyOutOfRangeIsRefusedByName) {
+  ImuModel imu;
+  imu.rollEfficiency = 0.0;
+  EXPECT_NE(validate(imu)->find("roll efficiency"), std::string::npos);
 }
 
 TEST(BallSimulator, NoiseAndBiasAreDeterministicPerSeed) {

@@ -128,5 +128,48 @@ TEST(ServoMotion, BadProfilesAreRefusedByName) {
   EXPECT_THROW(ServoMotion(ServoProfile{-1.0, 0.0}), std::invalid_argument);
 }
 
+TEST(ServoMotion, LagIsFirstOrderWithItsTimeConstant) {
+  ServoMotion m(ServoProfile{}, 0.0, ServoDrive{0.02, 0.0});
+  m.setGoal(10.0);
+  const double dt = 0.001;
+  for (int i = 0; i < 20; ++i) m.step(dt);
+  // After one time constant of a unit step: 1 - 1/e of the way (the profile is unlimited).
+  EXPECT_NEAR(m.position(), 10.0 * (1.0 - std::exp(-1.0)), 1e-9);
+  EXPECT_TRUE(m.moving());
+  for (int i = 0; i < 480; ++i) m.step(dt);
+  EXPECT_NEAR(m.position(), 10.0, 1e-9);
+  EXPECT_DOUBLE_EQ(m.output(), m.position());  // no backlash
+}
+
+TEST(ServoMotion, BacklashHoldsTheFingertipUntilTheHornHasTravelledBack) {
+  ServoMotion m(ServoProfile{}, 0.0, ServoDrive{0.0, 0.4});
+  m.setGoal(5.0);
+  m.step(0.001);
+  EXPECT_DOUBLE_EQ(m.position(), 5.0);
+  EXPECT_DOUBLE_EQ(m.output(), 4.8);  // dragged behind by half the dead band
+  // Reversing: nothing moves at the fingertip until the horn has come back the full 0.4 mm.
+  m.setGoal(4.7);
+  m.step(0.001);
+  EXPECT_DOUBLE_EQ(m.output(), 4.8);
+  m.setGoal(4.61);  // 0.39 mm back
+  m.step(0.001);
+  EXPECT_DOUBLE_EQ(m.output(), 4.8);
+  // Beyond it, the fingertip follows half the dead band ahead of the horn.
+  m.setGoal(4.3);
+  m.step(0.001);
+  EXPECT_NEAR(m.output(), 4.5, 1e-12);
+  m.setGoal(3.0);
+  m.step(0.001);
+  EXPECT_NEAR(m.output(), 3.2, 1e-12);
+  m.reset(1.0);
+  EXPECT_DOUBLE_EQ(m.output(), 1.0);
+}
+
+TEST(ServoMotion, BadDrivesAreRefusedByName) {
+  EXPECT_NE(validate(ServoDrive{-0.1, 0.0})->find("lag"), std::string::npos);
+  EXPECT_NE(validate(ServoDrive{0.0, std::nan("")})->find("backlash"), std::string::npos);
+  EXPECT_THROW(ServoMotion(ServoProfile{}, 0.0, ServoDrive{0.0, -1.0}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace ballcloth::device
