@@ -8,8 +8,6 @@
 namespace ballcloth::device::dxl {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 std::string servoName(std::uint8_t id) { return "servo " + std::to_string(id); }
 
 BusStatus invalid(std::uint8_t id, std::string message) {
@@ -40,8 +38,9 @@ const char* toString(BusError error) {
   return "unknown";
 }
 
-BusClient::BusClient(std::unique_ptr<Transport> transport, BusOptions options)
-    : transport_(std::move(transport)), options_(options) {}
+BusClient::BusClient(std::unique_ptr<Transport> transport, BusOptions options,
+                     std::shared_ptr<HandClock> clock)
+    : transport_(std::move(transport)), options_(options), clock_(std::move(clock)) {}
 
 BusStatus BusClient::transportFailure(std::uint8_t id, TransportError error, const char* doing) {
   const TransportStatus last = transport_->lastError();
@@ -79,10 +78,10 @@ std::vector<SyncReadReply> BusClient::transact(const Bytes& packet,
       failure = transportFailure(expectedIds.front(), w.error, "writing to");
       return replies;
     }
-    const auto deadline = Clock::now() + options_.timeout;
+    const double deadlineS =
+        clock_->nowS() + std::chrono::duration<double>(options_.timeout).count();
     while (std::find(answered.begin(), answered.end(), false) != answered.end()) {
-      const auto left =
-          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+      const auto left = clock_->msUntil(deadlineS);
       if (left.count() <= 0) break;
       const IoResult r = transport_->read(buffer, left);
       if (!r.ok()) {

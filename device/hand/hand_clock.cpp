@@ -1,8 +1,15 @@
 #include "device/hand/hand_clock.h"
 
 #include <chrono>
+#include <cmath>
 
 namespace ballcloth::device {
+
+std::chrono::milliseconds HandClock::msUntil(double deadlineS) const {
+  const double leftMs = (deadlineS - nowS()) * 1000.0 - 1e-3;
+  if (!(leftMs > 0.0)) return std::chrono::milliseconds(0);
+  return std::chrono::milliseconds(static_cast<long>(std::ceil(leftMs)));
+}
 
 double SteadyHandClock::nowS() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();

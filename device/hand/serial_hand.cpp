@@ -23,6 +23,7 @@ SafetyConfig withoutImuWatchdog(SafetyConfig c) {
 
 SerialHandOptions checked(SerialHandOptions o) {
   if (!o.transportFactory) o.transportFactory = makeTransport;
+  if (!o.clock) o.clock = steadyHandClock();
   if (auto e = validate(o)) throw std::invalid_argument(*e);
   return o;
 }
@@ -81,13 +82,11 @@ std::string SerialHand::describe() const {
          options_.ports.imuPort;
 }
 
-double SerialHand::timeS() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch_).count();
-}
+double SerialHand::timeS() const { return options_.clock->nowS() - epochS_; }
 
 std::string SerialHand::connect() {
   disconnect();
-  epoch_ = std::chrono::steady_clock::now();
+  epochS_ = options_.clock->nowS();
   if (std::string e = servo_->open(); !e.empty()) {
     return portMessage("servo bus", options_.ports.servoPort, e);
   }
@@ -140,6 +139,8 @@ void SerialHand::disconnect() {
     stop_ = true;
   }
   wake_.notify_all();
+  servoWake_.notify_all();
+  imuWake_.notify_all();
   if (servoThread_.joinable()) servoThread_.join();
   if (imuThread_.joinable()) imuThread_.join();
   if (servo_->isOpen()) servo_->servos().setTorque(false);  // leave the bench limp
@@ -172,7 +173,7 @@ void SerialHand::setTorque(bool on) {
     return;
   }
   torqueRequestPending_ = true;
-  wake_.notify_all();
+  servoWake_.notify_all();
   if (!connected_) return;
   wake_.wait_for(lock, kTorqueConfirmTimeout, [&] {
     return servoTorqueOn_ == safety_.torqueOn() || status_.servoLink != LinkState::kUp;
@@ -183,7 +184,7 @@ void SerialHand::emergencyStop() {
   std::unique_lock lock(mutex_);
   safety_.emergencyStop();
   torqueRequestPending_ = true;
-  wake_.notify_all();
+  servoWake_.notify_all();
   if (!connected_) return;
   wake_.wait_for(lock, kTorqueConfirmTimeout,
                  [&] { return !servoTorqueOn_ || status_.servoLink != LinkState::kUp; });

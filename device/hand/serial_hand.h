@@ -31,6 +31,13 @@
 // Files: this class's lifecycle, commands and status in serial_hand.cpp, its two threads in
 // serial_hand_servo_loop.cpp and serial_hand_imu_loop.cpp, the links they drive in
 // serial_servo_link.h and serial_imu_link.h.
+//
+// Time: hand time, the pacing of both threads, the bus client's reply timeouts and both link
+// watches run on SerialHandOptions::clock (the steady clock unless a test injects a
+// ManualHandClock). Every wait of the two threads goes through it (a transport read waits on it
+// too when the transport is a test's in-memory one), and nothing but the caller's own requests
+// wakes them early, so a test that owns the clock decides what each thread sees. Only the 200 ms
+// a torque request waits for the servo thread is the caller's wall-clock bound.
 #pragma once
 
 #include <atomic>
@@ -43,6 +50,7 @@
 
 #include "device/dynamixel/fingertip_calibration.h"
 #include "device/hand/hand.h"
+#include "device/hand/hand_clock.h"
 #include "device/hand/hand_factory.h"
 #include "device/hand/hand_targets.h"
 #include "device/hand/rate_meter.h"
@@ -83,6 +91,8 @@ struct SerialHandOptions {
   // them ordinary threads.
   int realtimePriority = 10;
   bool torqueOnConnect = true;
+  // The time the hand runs on; steadyHandClock() when null.
+  std::shared_ptr<HandClock> clock;
   // Makes the transport for a port path; makeTransport() (pty or libserialport) by default. Tests
   // substitute fakes.
   std::function<std::unique_ptr<Transport>(const std::string& path)> transportFactory;
@@ -148,9 +158,18 @@ class SerialHand : public Hand {
   void checkBusWatchdog(double spellS);
   void noteLoss(LinkState& state, const std::string& message);
   void noteRoundTrip(double ms);
+  // Whether hand time tS is still ahead, judged on the clock's own time as waitUntilHandTime() does
+  // (timeS() < tS can differ from it by a rounding error, and a loop on one that waits on the
+  // other would spin).
+  bool beforeHandTime(double tS) const { return options_.clock->nowS() < epochS_ + tS; }
+  // Waits on the hand's clock until hand time tS, a notification on cv or a spurious wakeup.
+  void waitUntilHandTime(std::unique_lock<std::mutex>& lock, std::condition_variable& cv,
+                         double tS) {
+    options_.clock->waitUntil(lock, cv, epochS_ + tS);
+  }
 
   SerialHandOptions options_;
-  std::chrono::steady_clock::time_point epoch_;
+  double epochS_ = 0.0;  // the clock's time at connect()
   std::unique_ptr<SerialServoLink> servo_;
   std::unique_ptr<SerialImuLink> imu_;
   std::thread servoThread_;
@@ -159,7 +178,12 @@ class SerialHand : public Hand {
   std::atomic<int> imuBaud_{0};
 
   mutable std::mutex mutex_;
-  std::condition_variable wake_;  // servo loop: e-stop and torque requests act at once
+  std::condition_variable wake_;  // torque requests waiting for the servos' confirmation
+  // The two threads' waits on the clock. Only the caller's requests (torque, e-stop, disconnect)
+  // notify them, never the other thread, so a thread waiting on a manual clock stays asleep until
+  // its time comes or it is asked to act.
+  std::condition_variable servoWake_;
+  std::condition_variable imuWake_;
   // Guarded by mutex_.
   SafetyLimits safety_;
   HandTargets targets_;

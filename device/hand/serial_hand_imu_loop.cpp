@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cstdint>
 #include <span>
-#include <thread>
 #include <vector>
 
 #include "device/hand/serial_hand.h"
@@ -30,10 +29,10 @@ void SerialHand::imuLoop() {
   double lastFrameS = timeS();
   double nextAttemptS = 0.0;
   while (!stop_) {
-    const double now = timeS();
     if (!imu_->isOpen()) {
-      if (now < nextAttemptS) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      if (beforeHandTime(nextAttemptS)) {
+        std::unique_lock lock(mutex_);
+        if (!stop_) waitUntilHandTime(lock, imuWake_, nextAttemptS);
         continue;
       }
       int baud = 0;

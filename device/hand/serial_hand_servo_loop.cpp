@@ -1,6 +1,5 @@
 // SerialHand's servo thread (serial_hand.h): the control loop at servoRateHz and the link watch.
 #include <algorithm>
-#include <chrono>
 #include <string>
 
 #include "device/hand/serial_hand.h"
@@ -17,8 +16,8 @@ std::string milliseconds(double s) { return std::to_string(static_cast<long>(s *
 
 void SerialHand::servoLoop() {
   raiseToRealtimePriority(options_.realtimePriority);  // best effort: see thread_priority.h
-  const auto period = std::chrono::duration<double>(1.0 / options_.servoRateHz);
-  auto next = std::chrono::steady_clock::now();
+  const double periodS = 1.0 / options_.servoRateHz;
+  double nextS = timeS();
   double nextAttemptS = 0.0;
   double lastGoodS = timeS();
   double nextWatchdogCheckS = lastGoodS + kBusWatchdogCheckIntervalS;
@@ -77,12 +76,14 @@ void SerialHand::servoLoop() {
         nextWatchdogCheckS = after + kBusWatchdogCheckIntervalS;
       }
     }
-    next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
+    nextS += periodS;
     std::unique_lock lock(mutex_);
-    wake_.wait_until(lock, next, [this] { return stop_.load() || torqueRequestPending_; });
+    while (!stop_ && !torqueRequestPending_ && beforeHandTime(nextS)) {
+      waitUntilHandTime(lock, servoWake_, nextS);
+    }
     torqueRequestPending_ = false;
-    if (std::chrono::steady_clock::now() > next + std::chrono::seconds(1))
-      next = std::chrono::steady_clock::now();
+    // After a stall of more than a second the loop picks up from now rather than catching up.
+    if (timeS() > nextS + 1.0) nextS = timeS();
   }
 }
 

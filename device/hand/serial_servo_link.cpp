@@ -29,7 +29,7 @@ std::string SerialServoLink::open() {
   auto transport = options_.transportFactory(options_.ports.servoPort);
   const TransportStatus opened = transport->open(options_.ports.servoBaud);
   if (!opened.ok()) return opened.message;
-  bus_ = std::make_unique<dxl::BusClient>(std::move(transport), kBusOptions);
+  bus_ = std::make_unique<dxl::BusClient>(std::move(transport), kBusOptions, options_.clock);
   servos_ = std::make_unique<dxl::FingertipServos>(*bus_, options_.calibration);
   const auto ping = servos_->ping();
   if (!ping.ok()) {

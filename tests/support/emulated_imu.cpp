@@ -12,12 +12,13 @@ constexpr double kMaxCatchUpS = 1.0;
 }  // namespace
 
 EmulatedImu::EmulatedImu(std::string path, WitmotionImuSim sensor, int deviceBaud,
-                         PresentTicks presentTicks)
+                         PresentTicks presentTicks, std::shared_ptr<HandClock> clock)
     : path_(std::move(path)),
       deviceBaud_(deviceBaud),
       presentTicks_(std::move(presentTicks)),
+      clock_(std::move(clock)),
       sensor_(std::move(sensor)),
-      last_(Clock::now()) {}
+      lastS_(clock_->nowS()) {}
 
 TransportStatus EmulatedImu::open(int baud) {
   std::lock_guard lock(mutex_);
@@ -26,7 +27,7 @@ TransportStatus EmulatedImu::open(int baud) {
   baud_ = baud;
   pending_.clear();
   frontOffset_ = 0;
-  last_ = Clock::now();  // what the sensor sent while the port was closed is lost
+  lastS_ = clock_->nowS();  // what the sensor sent while the port was closed is lost
   return {};
 }
 
@@ -63,9 +64,9 @@ IoResult EmulatedImu::write(std::span<const std::uint8_t> bytes) {
 }
 
 void EmulatedImu::catchUpLocked() {
-  const auto now = Clock::now();
-  double dtS = std::chrono::duration<double>(now - last_).count();
-  last_ = now;
+  const double now = clock_->nowS();
+  double dtS = now - lastS_;
+  lastS_ = now;
   if (dtS > kMaxCatchUpS) dtS = kMaxCatchUpS;
   const std::array<std::int32_t, 2> ticks = presentTicks_ ? presentTicks_()
                                                           : std::array<std::int32_t, 2>{2048, 2048};
@@ -84,17 +85,17 @@ void EmulatedImu::catchUpLocked() {
 }
 
 IoResult EmulatedImu::read(std::span<std::uint8_t> buffer, std::chrono::milliseconds timeout) {
-  const auto deadline = Clock::now() + timeout;
+  const double deadlineS = clock_->nowS() + std::chrono::duration<double>(timeout).count();
   std::unique_lock lock(mutex_);
   while (true) {
     if (!open_) return {0, TransportError::kNotOpen};
     catchUpLocked();
     if (!pending_.empty()) break;
-    const auto now = Clock::now();
-    if (now >= deadline) return {0, TransportError::kNone};
-    const auto due = now + std::chrono::duration_cast<Clock::duration>(
-                               std::chrono::duration<double>(sensor_.timeToNextFrameS()));
-    closed_.wait_until(lock, std::min(deadline, due));
+    const double now = clock_->nowS();
+    if (now >= deadlineS) return {0, TransportError::kNone};
+    // At least a microsecond on: a set due a rounding error from now must not spin the loop.
+    clock_->waitUntil(lock, closed_,
+                      std::min(deadlineS, now + std::max(sensor_.timeToNextFrameS(), 1e-6)));
   }
   const auto& chunk = pending_.front();
   const std::size_t n = std::min(buffer.size(), chunk.size() - frontOffset_);

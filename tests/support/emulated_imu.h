@@ -2,9 +2,10 @@
 // in-memory Transport, the sensor's end of its serial link. Reads return the frame sets the sensor
 // has sent by now, one set per chunk; writes reach the sensor's command receiver (output rate).
 //
-// Paced by the steady clock, because the drivers that read it (the serial hand's IMU thread, the
-// baud detector) time their waits and their watchdogs on it: a read waits until the next set is
-// due or its timeout ends. A stall longer than a second is skipped, as the sensor does. At any
+// Paced by the HandClock given (the steady clock by default), which must be the one the drivers
+// that read it (the serial hand's IMU thread, the baud detector) time their waits and watchdogs
+// on: a read waits until the next set is due or its timeout ends. With a ManualHandClock the
+// sensor sends exactly the sets that fall due in the test's time. A stall longer than a second is skipped, as the sensor does. At any
 // baud but the sensor's, every set is replaced by as many bytes of noise (a UART sampling at the
 // wrong rate sees garbage, never frames), and commands are lost.
 //
@@ -17,11 +18,13 @@
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <random>
 #include <vector>
 
 #include "device/emulators/witmotion_imu_sim.h"
+#include "device/hand/hand_clock.h"
 #include "device/transport/transport.h"
 
 namespace ballcloth::device {
@@ -32,7 +35,8 @@ class EmulatedImu final : public Transport {
 
   // The sensor talks at deviceBaud; presentTicks empty = both fingertips at their zero.
   EmulatedImu(std::string path, WitmotionImuSim sensor, int deviceBaud,
-              PresentTicks presentTicks = {});
+              PresentTicks presentTicks = {},
+              std::shared_ptr<HandClock> clock = steadyHandClock());
 
   std::string path() const override { return path_; }
   TransportStatus open(int baud) override;
@@ -49,20 +53,20 @@ class EmulatedImu final : public Transport {
   double rateHz() const;
 
  private:
-  using Clock = std::chrono::steady_clock;
   // Lets the sensor catch up with the clock; queues what it sent. mutex_ held.
   void catchUpLocked();
 
   const std::string path_;
   const int deviceBaud_;
   PresentTicks presentTicks_;
+  const std::shared_ptr<HandClock> clock_;
   mutable std::mutex mutex_;
   std::condition_variable closed_;
   WitmotionImuSim sensor_;
   std::mt19937 noise_{12345};
   bool open_ = false;
   int baud_ = 0;
-  Clock::time_point last_;
+  double lastS_ = 0.0;
   std::vector<std::uint8_t> sent_;  // one frame set, reused
   std::vector<std::vector<std::uint8_t>> pending_;
   std::size_t frontOffset_ = 0;

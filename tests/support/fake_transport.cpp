@@ -5,7 +5,8 @@
 
 namespace ballcloth::device {
 
-FakeTransport::FakeTransport(std::string path) : path_(std::move(path)) {}
+FakeTransport::FakeTransport(std::string path, std::shared_ptr<HandClock> clock)
+    : clock_(std::move(clock)), path_(std::move(path)) {}
 
 std::string FakeTransport::path() const { return path_; }
 
@@ -92,14 +93,17 @@ IoResult FakeTransport::read(std::span<std::uint8_t> buffer, std::chrono::millis
     setErrorLocked(e, path_ + ": injected read failure");
     return {0, e};
   }
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  const double deadlineS = clock_->nowS() + std::chrono::duration<double>(timeout).count();
+  const auto waitUntil = [&](const auto& done) {
+    while (!done() && clock_->nowS() < deadlineS) clock_->waitUntil(lock, inputArrived_, deadlineS);
+  };
   if (stalledReads_ > 0) {
     --stalledReads_;
-    inputArrived_.wait_until(lock, deadline, [&] { return !open_ || unplugged_; });
+    waitUntil([&] { return !open_ || unplugged_; });
     if (unplugged_) return {0, TransportError::kDisconnected};
     return {0, open_ ? TransportError::kNone : TransportError::kNotOpen};
   }
-  inputArrived_.wait_until(lock, deadline, [&] { return !input_.empty() || unplugged_ || !open_; });
+  waitUntil([&] { return !input_.empty() || unplugged_ || !open_; });
   if (unplugged_) return {0, TransportError::kDisconnected};
   if (!open_) return {0, TransportError::kNotOpen};
   if (input_.empty() || buffer.empty()) return {0, TransportError::kNone};

@@ -3,14 +3,20 @@
 // and errors, stalls and unplugging can be injected. A responder hook lets a test play the device:
 // it is called after every write with the bytes written and may queue a reply. Thread-safe: another
 // thread may push input while a read waits for it.
+//
+// Time: a read's timeout runs on the HandClock given (the steady clock by default), so with a
+// ManualHandClock a silent line answers "nothing came" only once the test's time has passed the
+// timeout, exactly, however slow the machine.
 #pragma once
 
 #include <condition_variable>
 #include <deque>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <vector>
 
+#include "device/hand/hand_clock.h"
 #include "device/transport/transport.h"
 
 namespace ballcloth::device {
@@ -21,7 +27,8 @@ class FakeTransport final : public Transport {
   // Called (without the fake's lock held) after each successful write.
   using Responder = std::function<void(FakeTransport& self, std::span<const std::uint8_t> written)>;
 
-  explicit FakeTransport(std::string path = "fake");
+  explicit FakeTransport(std::string path = "fake",
+                         std::shared_ptr<HandClock> clock = steadyHandClock());
 
   std::string path() const override;
   TransportStatus open(int baud) override;
@@ -69,6 +76,7 @@ class FakeTransport final : public Transport {
  private:
   void setErrorLocked(TransportError error, std::string message);
 
+  const std::shared_ptr<HandClock> clock_;
   mutable std::mutex mutex_;
   std::condition_variable inputArrived_;
   std::string path_;

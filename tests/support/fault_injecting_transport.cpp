@@ -13,8 +13,9 @@ constexpr std::uint8_t kCorruptionMask = 0x5A;
 
 }  // namespace
 
-FaultInjectingTransport::FaultInjectingTransport(std::unique_ptr<Transport> inner)
-    : inner_(std::move(inner)) {}
+FaultInjectingTransport::FaultInjectingTransport(std::unique_ptr<Transport> inner,
+                                                 std::shared_ptr<HandClock> clock)
+    : inner_(std::move(inner)), clock_(std::move(clock)) {}
 
 std::string FaultInjectingTransport::path() const { return inner_->path(); }
 
@@ -86,10 +87,12 @@ void FaultInjectingTransport::stageLocked(Bytes chunk) {
   const std::size_t lost = std::min(droppedBytesLeft_, chunk.size());
   droppedBytesLeft_ -= lost;
   chunk.erase(chunk.begin(), chunk.begin() + static_cast<std::ptrdiff_t>(lost));
-  const Clock::time_point due = fault == PacketFault::kDelay ? Clock::now() + delay_ : Clock::now();
+  const double due = clock_->nowS() + (fault == PacketFault::kDelay
+                                           ? std::chrono::duration<double>(delay_).count()
+                                           : 0.0);
   // Kept in the order they fall due: a packet sent after a delayed one may overtake it.
   auto at = std::upper_bound(staged_.begin(), staged_.end(), due,
-                             [](Clock::time_point t, const Staged& s) { return t < s.dueAt; });
+                             [](double t, const Staged& s) { return t < s.dueAtS; });
   if (!chunk.empty()) at = staged_.insert(at, {std::move(chunk), 0, due});
   if (!injectBefore_.empty()) {
     staged_.insert(at, {std::move(injectBefore_), 0, due});
@@ -99,17 +102,16 @@ void FaultInjectingTransport::stageLocked(Bytes chunk) {
 
 IoResult FaultInjectingTransport::read(std::span<std::uint8_t> buffer,
                                        std::chrono::milliseconds timeout) {
-  const auto deadline = Clock::now() + timeout;
+  const double deadlineS = clock_->nowS() + std::chrono::duration<double>(timeout).count();
   std::array<std::uint8_t, kInnerReadSize> incoming{};
   while (true) {
-    auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+    auto wait = clock_->msUntil(deadlineS);
     {
       std::lock_guard lock(mutex_);
       if (unplugged_) return failLocked(TransportError::kDisconnected, "unplugged");
       if (!staged_.empty()) {
         Staged& front = staged_.front();
-        const auto now = Clock::now();
-        if (front.dueAt <= now) {
+        if (front.dueAtS <= clock_->nowS()) {
           std::size_t n = std::min(buffer.size(), front.bytes.size() - front.offset);
           if (maxBytesPerRead_ > 0) n = std::min(n, maxBytesPerRead_);
           std::memcpy(buffer.data(), front.bytes.data() + front.offset, n);
@@ -118,7 +120,7 @@ IoResult FaultInjectingTransport::read(std::span<std::uint8_t> buffer,
           return {n, TransportError::kNone};
         }
         // Wake when the delayed packet falls due, even if the device sends nothing else.
-        wait = std::min(wait, std::chrono::ceil<std::chrono::milliseconds>(front.dueAt - now));
+        wait = std::min(wait, std::max(clock_->msUntil(front.dueAtS), std::chrono::milliseconds(1)));
       }
     }
     if (wait.count() <= 0) return {0, TransportError::kNone};
@@ -133,8 +135,8 @@ IoResult FaultInjectingTransport::read(std::span<std::uint8_t> buffer,
 void FaultInjectingTransport::flushInput() {
   {
     std::lock_guard lock(mutex_);
-    const auto now = Clock::now();
-    std::erase_if(staged_, [&](const Staged& s) { return s.dueAt <= now; });
+    const double now = clock_->nowS();
+    std::erase_if(staged_, [&](const Staged& s) { return s.dueAtS <= now; });
   }
   inner_->flushInput();
 }

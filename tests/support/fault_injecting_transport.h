@@ -14,7 +14,9 @@
 //
 // A delayed packet is still "on the wire" until it is due: flushInput() does not discard it, so a
 // late reply can meet the next request, as on a real bus. Thread-safe in the way Transport asks
-// for (one reader, one writer), and the fault controls may be called from any thread.
+// for (one reader, one writer), and the fault controls may be called from any thread. Delays and
+// read timeouts run on the HandClock given (the steady clock by default; the inner transport
+// should share it).
 #pragma once
 
 #include <chrono>
@@ -24,6 +26,7 @@
 #include <mutex>
 #include <vector>
 
+#include "device/hand/hand_clock.h"
 #include "device/transport/transport.h"
 
 namespace ballcloth::device {
@@ -31,12 +34,12 @@ namespace ballcloth::device {
 class FaultInjectingTransport final : public Transport {
  public:
   using Bytes = std::vector<std::uint8_t>;
-  using Clock = std::chrono::steady_clock;
 
   // What happens to one packet from the device.
   enum class PacketFault { kPass, kDrop, kCorrupt, kTruncate, kDelay };
 
-  explicit FaultInjectingTransport(std::unique_ptr<Transport> inner);
+  explicit FaultInjectingTransport(std::unique_ptr<Transport> inner,
+                                   std::shared_ptr<HandClock> clock = steadyHandClock());
 
   Transport& inner() { return *inner_; }
 
@@ -89,7 +92,7 @@ class FaultInjectingTransport final : public Transport {
   struct Staged {
     Bytes bytes;
     std::size_t offset = 0;
-    Clock::time_point dueAt;
+    double dueAtS = 0.0;
   };
 
   void repeat(PacketFault fault, int count);
@@ -98,6 +101,7 @@ class FaultInjectingTransport final : public Transport {
   IoResult failLocked(TransportError error, const char* what);
 
   std::unique_ptr<Transport> inner_;
+  const std::shared_ptr<HandClock> clock_;
   mutable std::mutex mutex_;
   std::deque<Staged> staged_;
   std::deque<PacketFault> schedule_;

@@ -1,5 +1,6 @@
 // waitFor: polls a condition until it holds or a bound passes, for tests of code that runs its own
-// threads on the steady clock (the serial hand) and so cannot be given an injected clock. The bound
+// threads on the steady clock (a hand on pseudo-terminals, the GUI) and so is not given an
+// injected clock. The bound
 // is a ceiling for an event that must happen, never a stretch of time to sit out: a test passes as
 // soon as the condition holds.
 #pragma once

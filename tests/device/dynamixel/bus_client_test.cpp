@@ -7,6 +7,7 @@
 #include "tests/support/fake_transport.h"
 #include "tests/support/fault_injecting_transport.h"
 #include "tests/support/hex_support.h"
+#include "tests/support/manual_hand_clock.h"
 
 namespace ballcloth::device::dxl {
 namespace {
@@ -17,19 +18,24 @@ using Fault = FaultInjectingTransport::PacketFault;
 
 // A bus client talking to the emulated bus of ballcloth-sim (two XM430 servos, ids 1 and 2) through
 // a fault injector. The emulator's clock stands still, so nothing moves unless a test places it.
-// Timeouts are short because the emulator answers at once; the retry count is the default.
+// The client's reply timeouts and the injector's delays run on a ManualHandClock that moves to a
+// wait's deadline at once (autoAdvance): a reply that does not come times out in the test's time,
+// exactly and without sleeping, whatever the load. The retry count is the default.
 class BusClientTest : public ::testing::Test {
  protected:
   BusClientTest() {
-    auto fake = std::make_unique<FakeTransport>("/dev/ttyFAKE");
+    clock_->autoAdvance(true);
+    auto fake = std::make_unique<FakeTransport>("/dev/ttyFAKE", clock_);
     fake_ = fake.get();
     fake_->open(57600);
     servos_.attach(*fake_);
-    auto faults = std::make_unique<FaultInjectingTransport>(std::move(fake));
+    auto faults = std::make_unique<FaultInjectingTransport>(std::move(fake), clock_);
     faults_ = faults.get();
     bus_ = std::make_unique<BusClient>(std::move(faults),
-                                       BusOptions{std::chrono::milliseconds(15), 2});
+                                       BusOptions{std::chrono::milliseconds(15), 2}, clock_);
   }
+
+  std::shared_ptr<ManualHandClock> clock_ = std::make_shared<ManualHandClock>();
 
   EmulatedServoBus servos_;
   FakeTransport* fake_ = nullptr;  // the wire: what reached the servos
@@ -129,8 +135,10 @@ TEST_F(BusClientTest, ReplyLaterThanTheTimeoutCountsAsLost) {
   // and the late one, still on its way during the retry, does not hold it up.
   faults_->setDelay(std::chrono::milliseconds(60));
   faults_->delayReplies(1);
+  const double before = clock_->nowS();
   const auto r = bus_->ping(1);
   ASSERT_TRUE(r.ok()) << r.status.message;
+  EXPECT_NEAR(clock_->nowS() - before, 0.015, 1e-9) << "one timeout, then the retry's answer";
   EXPECT_EQ(bus_->stats().timeouts, 1u);
   EXPECT_EQ(bus_->stats().retries, 1u);
   EXPECT_EQ(fake_->writes().size(), 2u);
@@ -138,8 +146,10 @@ TEST_F(BusClientTest, ReplyLaterThanTheTimeoutCountsAsLost) {
 
 TEST_F(BusClientTest, SilentServoTimesOutAfterAllRetries) {
   faults_->setSilent(true);
+  const double before = clock_->nowS();
   const auto r = bus_->ping(1);
   EXPECT_EQ(r.status.error, BusError::kTimeout);
+  EXPECT_NEAR(clock_->nowS() - before, 0.045, 1e-9) << "three attempts of 15 ms";
   EXPECT_NE(r.status.message.find("no reply from servo 1"), std::string::npos) << r.status.message;
   EXPECT_NE(r.status.message.find("3 attempts"), std::string::npos);
   EXPECT_NE(r.status.message.find("baud rate"), std::string::npos);
