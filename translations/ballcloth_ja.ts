@@ -174,6 +174,50 @@ serial number: %2</source>
         <source>watchdog: IMU link silent for more than %1 ms, torque turned off</source>
         <translation>ウォッチドッグ：IMU からの受信が %1 ms 以上ないため、トルクをオフにしました</translation>
     </message>
+    <message>
+        <source>The run has already been started.</source>
+        <translation>この実行はすでに開始されています。</translation>
+    </message>
+    <message>
+        <source>Not a usable geometry: %1</source>
+        <translation>使用できない形状です：%1</translation>
+    </message>
+    <message>
+        <source>The run duration must be positive, got %1 s.</source>
+        <translation>実行時間は正の値でなければなりません（指定値 %1 s）。</translation>
+    </message>
+    <message>
+        <source>The linear fit failed: %1</source>
+        <translation>線形フィットに失敗しました：%1</translation>
+    </message>
+    <message>
+        <source>The linear fit failed.</source>
+        <translation>線形フィットに失敗しました。</translation>
+    </message>
+    <message>
+        <source>No plan: %1</source>
+        <translation>計画なし：%1</translation>
+    </message>
+    <message>
+        <source>The fingertips did not reach the start position (%1, %2) mm within %3 s.</source>
+        <translation>指先が %3 s 以内に開始位置 (%1, %2) mm に到達しませんでした。</translation>
+    </message>
+    <message>
+        <source>Recording failed: %1</source>
+        <translation>記録に失敗しました：%1</translation>
+    </message>
+    <message>
+        <source>The torque went off during the run.</source>
+        <translation>実行中にトルクがオフになりました。</translation>
+    </message>
+    <message>
+        <source>The torque went off during the run: %1</source>
+        <translation>実行中にトルクがオフになりました：%1</translation>
+    </message>
+    <message>
+        <source>No samples from the hand for %1 s.</source>
+        <translation>ハンドから %1 s の間サンプルが届きませんでした。</translation>
+    </message>
 </context>
 <context>
     <name>ballcloth::gui::HandController</name>
@@ -912,6 +956,10 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
     <message>
         <source>Torque ON</source>
         <translation>トルク オン</translation>
+    </message>
+    <message>
+        <source>Replay: no torque to drive</source>
+        <translation>再生中：駆動するトルクなし</translation>
     </message>
 </context>
 <context>

@@ -93,10 +93,11 @@ QString HandController::startRun(const device::RunOptions& options) {
   run_ = std::make_unique<device::RunController>(*hand_, options);
   const std::string error = run_->start();
   if (!error.empty()) {
-    // A spin beyond the travel comes as data too: word it in the UI's language.
-    const std::optional<model::SpinWarning> travel = run_->plan().travel;
+    // The failure comes as data too (a spin beyond the travel among it): word it in the UI's
+    // language.
+    const QString text = widgets::DeviceText::runFailure(run_->failure());
     run_.reset();
-    return travel ? widgets::ModelText::spinWarning(*travel) : QString::fromStdString(error);
+    return text.isEmpty() ? QString::fromStdString(error) : text;
   }
   recordingReported_ = false;
   emit runStarted(QString::fromStdString(run_->sessionDir().string()));
@@ -110,7 +111,8 @@ void HandController::stopRun() {
 }
 
 void HandController::finishRun() {
-  emit runEnded(run_->state() == device::RunState::kFailed, QString::fromStdString(run_->error()),
+  const bool failed = run_->state() == device::RunState::kFailed;
+  emit runEnded(failed, failed ? widgets::DeviceText::runFailure(run_->failure()) : QString(),
                 QString::fromStdString(run_->sessionDir().string()));
 }
 
@@ -151,7 +153,9 @@ void HandController::poll() {
     if (!samples_.empty()) {
       rows_.clear();
       rows_.reserve(samples_.size());
-      for (const device::Sample& s : samples_) rows_.push_back(device::SessionRow{s, {0, 0}, {0, 0}});
+      for (const device::Sample& s : samples_) {
+        rows_.push_back(device::SessionRow{s, {0, 0}, {0, 0}, std::nullopt});
+      }
       emit rowsArrived(rows_, false);
     }
   }

@@ -33,6 +33,8 @@ void LiveModel::setParams(const model::Params& p) {
 void LiveModel::reset() {
   estimate_.reset();
   estimateHasReference_ = false;
+  followsRun_ = false;
+  orientation_ = Eigen::Quaterniond::Identity();
   twistDeg_ = 0.0;
   twistTimes_.clear();
   hasSample_ = false;
@@ -50,24 +52,43 @@ std::vector<widgets::PlotSample> LiveModel::add(std::span<const device::SessionR
   for (const device::SessionRow& row : rows) {
     const device::Sample& s = row.sample;
     if (hasSample_ && s.tS < last_.tS) reset();  // time went back: a new stream
-    // A run's rows carry the run's estimate: ours starts again on its first row so that it is the
-    // run's own, whatever came before.
-    if (hasReference && !estimateHasReference_ && estimate_.started()) {
-      estimate_.reset();
-      twistDeg_ = 0.0;
-      twistTimes_.clear();
-    }
-    if (s.hasImu && !estimate_.started()) {
-      estimate_.add(s, startContact(row, hasReference));
-      estimateHasReference_ = hasReference;
+    if (row.orientation) {
+      // A live run: its estimator's Q and Xce are shown; ours stays idle, so that after the run it
+      // starts afresh rather than from wherever it was before.
+      if (!followsRun_) {
+        estimate_.reset();
+        estimateHasReference_ = false;
+        twistDeg_ = 0.0;
+        twistTimes_.clear();
+      }
+      followsRun_ = true;
+      orientation_ = *row.orientation;
     } else {
-      estimate_.add(s, Eigen::Vector2d::Zero());  // the start point is used on the first only
+      if (followsRun_) {
+        twistDeg_ = 0.0;
+        twistTimes_.clear();
+      }
+      followsRun_ = false;
+      // A replay's rows carry the recording's estimate: ours starts again on its first row so that
+      // it is the recording's own, whatever came before.
+      if (hasReference && !estimateHasReference_ && estimate_.started()) {
+        estimate_.reset();
+        twistDeg_ = 0.0;
+        twistTimes_.clear();
+      }
+      if (s.hasImu && !estimate_.started()) {
+        estimate_.add(s, startContact(row, hasReference));
+        estimateHasReference_ = hasReference;
+      } else {
+        estimate_.add(s, Eigen::Vector2d::Zero());  // the start point is used on the first only
+      }
+      orientation_ = estimate_.orientation();
     }
     widgets::PlotSample p;
     p.tS = s.tS;
     if (s.hasImu) {
       addSpin(p);
-      p.eulerDeg = model::rollPitchYawFromQuaternion(estimate_.orientation()) * kDegPerRad;
+      p.eulerDeg = model::rollPitchYawFromQuaternion(orientation_) * kDegPerRad;
     }
     if (hasReference) {
       p.XcrMm = row.XcrMm;
@@ -90,7 +111,7 @@ std::vector<widgets::PlotSample> LiveModel::add(std::span<const device::SessionR
 }
 
 void LiveModel::addSpin(widgets::PlotSample& p) {
-  const Eigen::Quaterniond& q = estimate_.orientation();
+  const Eigen::Quaterniond& q = orientation_;
   const double twist = 2.0 * std::atan2(q.z(), q.w()) * kDegPerRad;
   const double previous = twistTimes_.empty() ? 0.0 : std::remainder(twistDeg_, 360.0);
   twistDeg_ += std::remainder(twist - previous, 360.0);

@@ -2,11 +2,18 @@
 // orientation and the orbit tails for the 3-D view, and the equilibrium at the measured fingertip
 // heights. The interpretation (docs/model.md section 5) lives here rather than in the main window:
 //
-//   Q and Xce: device::BallEstimator, the estimator the run's evaluator uses, with its start rule
-//   (Q from the IMU's own angles at the first sample). Rows of a run or a replay carry the run's
-//   Xce: its first one starts our estimate, so Q here is the run's Q to the bit, and the rows' own
-//   Xce is shown. Without a reference (manual mode) the estimate starts at the model's contact
-//   point for the measured heights. Spin rate: the rate of the twist of Q about the vertical (2
+//   Q and Xce: one estimator per stream of rows, device::BallEstimator with its start rule (Q from
+//   the IMU's own angles at the first sample).
+//     - A live run: the rows carry the run's Q and Xce (SessionRow::orientation, from the
+//       RunEvaluator inside RunController), and they are shown as they are. This class's own
+//       estimator stays idle (reset), so there is one estimator during a run, the run's.
+//     - A replay: the recorded rows carry Xce but no Q. The first row's Xce starts this class's
+//       estimator on the recorded gyro, so Q here is the recording's Q to the bit (the replay's
+//       end shows the summary's net rotation).
+//     - No run (manual driving, a connected hand at rest): nothing else estimates the ball, so this
+//       class's estimator does, started at the model's contact point for the measured heights.
+//       After a run it starts afresh on the next rows (the IMU's own angles), not from the run's
+//       last Q. Spin rate: the rate of the twist of Q about the vertical (2
 //   atan2(q_z, q_w), unwrapped) over the last spinWindowS: rolling round the circle spins the ball
 //   by the geometric phase of section 6 while omega_z stays near zero, so omega_z itself would not
 //   show the spin. Roll, pitch, yaw as the IMU reports them (model::rollPitchYawFromQuaternion).
@@ -46,9 +53,13 @@ class LiveModel {
 
   bool hasSample() const { return hasSample_; }
   const device::Sample& lastSample() const { return last_; }
-  const Eigen::Quaterniond& orientation() const { return estimate_.orientation(); }
-  // The estimate behind the views (what the run's evaluator computes from the same rows).
+  // The orientation shown: the run's (rows that carry one), else this class's estimate.
+  const Eigen::Quaterniond& orientation() const { return orientation_; }
+  // This class's own estimator: in a replay and without a run; idle (not started) while the rows
+  // carry the run's estimate.
   const device::BallEstimator& estimate() const { return estimate_; }
+  // Whether the last row came with the run's estimate.
+  bool followsRun() const { return followsRun_; }
   // Equilibrium at the last measured fingertip heights (warm-started, ~20 us).
   const model::Equilibrium& equilibrium();
 
@@ -66,6 +77,8 @@ class LiveModel {
   model::EquilibriumSolver solver_;
   device::BallEstimator estimate_;
   bool estimateHasReference_ = false;  // the estimate started on rows of a run or a replay
+  bool followsRun_ = false;
+  Eigen::Quaterniond orientation_ = Eigen::Quaterniond::Identity();
   std::optional<double> spinTargetDegPerS_;
   double tailS_ = 3.0;
   double spinWindowS_ = 1.0;

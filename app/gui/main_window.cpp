@@ -308,7 +308,7 @@ void MainWindow::updateRunControl() {
   // In manual mode Start explains that it needs Spin or Orbit; the torque state shows in every
   // mode.
   controlsDock_->runControl()->setState(live, controller_.isRunning(), s.torqueOn,
-                                        s.emergencyStopped);
+                                        s.emergencyStopped, controller_.playback() != nullptr);
   menus_->actions().start->setEnabled(live && !controller_.isRunning());
   menus_->actions().stop->setEnabled(controller_.isRunning());
   menus_->actions().playPause->setEnabled(controller_.playback() != nullptr);

@@ -7,10 +7,17 @@
 //
 // Numbers are written in the shortest form that reads back to the same double, so a summary
 // computed from a recording equals the one computed live.
+//
+// A live run's rows also carry the run's estimate of the ball's orientation (`orientation`, from
+// RunEvaluator's BallEstimator), so the views show the run's own Q without a second estimator. It
+// is not a CSV column: a replay's rows have none, and the replay derives Q from the recorded gyro
+// with the same estimator and start rule, to the same bits.
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
+#include <optional>
 #include <string_view>
 
 #include "device/hand/sample.h"
@@ -21,6 +28,8 @@ struct SessionRow {
   Sample sample;                // tS is the run's time (0 at the start of the plan)
   Eigen::Vector2d XcrMm{0, 0};  // reference contact point
   Eigen::Vector2d XceMm{0, 0};  // dead-reckoned contact point from the gyro
+  // The run's Q (body -> base) after this sample; set by RunEvaluator::add(), empty elsewhere.
+  std::optional<Eigen::Quaterniond> orientation;
 };
 
 inline constexpr std::array<std::string_view, 18> kSessionColumns = {

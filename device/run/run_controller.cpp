@@ -27,13 +27,17 @@ RunController::RunController(Hand& hand, RunOptions options)
 RunController::~RunController() { stop(); }
 
 std::string RunController::start() {
-  if (state_ != RunState::kIdle) return "the run has already been started";
+  if (state_ != RunState::kIdle) {
+    failure_ = {RunFailureCode::kAlreadyStarted};
+    return "the run has already been started";
+  }
   if (auto e = model::validate(options_.params)) {
-    fail(*e);
+    fail(*e, {RunFailureCode::kInvalidParams, 0, 0, 0, *e});
     return error_;
   }
   if (!std::isfinite(options_.durationS) || options_.durationS <= 0.0) {
-    fail("the run duration must be positive, got " + std::to_string(options_.durationS) + " s");
+    fail("the run duration must be positive, got " + std::to_string(options_.durationS) + " s",
+         {RunFailureCode::kBadDuration, options_.durationS});
     return error_;
   }
   if (options_.map) {
@@ -41,14 +45,18 @@ std::string RunController::start() {
   } else {
     const model::LinearFit fit = model::fitLinearMap(options_.params);
     if (!fit.ok) {
-      fail("fitting the linear map failed: " + fit.error);
+      RunFailure why{RunFailureCode::kFitFailed};
+      why.fit = fit;
+      fail("fitting the linear map failed: " + fit.error, std::move(why));
       return error_;
     }
     map_ = fit.map;
   }
   resolved_ = resolvePlan(options_.plan, map_, options_.params, options_.zLimitMm);
   if (!resolved_.ok) {
-    fail(resolved_.error);
+    RunFailure why{RunFailureCode::kNoPlan, 0, 0, 0, resolved_.error};
+    why.travel = resolved_.travel;
+    fail(resolved_.error, std::move(why));
     return error_;
   }
   evaluator_ = std::make_unique<RunEvaluator>(options_.params.R, resolved_.periodS);
@@ -87,7 +95,7 @@ void RunController::beginRunning(bool hasModelXc) {
   info.calibration = options_.hand.calibration;
   info.hasModelXc = hasModelXc;
   const std::string error = recorder_.open(newSessionDir(options_.recordParent), info);
-  if (!error.empty()) fail("recording: " + error);
+  if (!error.empty()) fail("recording: " + error, {RunFailureCode::kRecording, 0, 0, 0, error});
 }
 
 std::vector<SessionRow> RunController::poll() {
@@ -105,8 +113,9 @@ std::vector<SessionRow> RunController::poll() {
         beginRunning(s.hasModelXc);
       } else if (s.tS - positioningSinceS_ > options_.positionTimeoutS) {
         fail("the fingertips did not reach the start position (" + std::to_string(u0.x()) + ", " +
-             std::to_string(u0.y()) + ") mm within " + std::to_string(options_.positionTimeoutS) +
-             " s");
+                 std::to_string(u0.y()) + ") mm within " +
+                 std::to_string(options_.positionTimeoutS) + " s",
+             {RunFailureCode::kPositioningTimeout, options_.positionTimeoutS, u0.x(), u0.y()});
       }
       continue;
     }
@@ -137,7 +146,9 @@ std::vector<SessionRow> RunController::poll() {
     }
   }
   if (state_ == RunState::kRunning && recorder_.isOpen()) {
-    if (std::string e = recorder_.error(); !e.empty()) fail("recording: " + e);
+    if (std::string e = recorder_.error(); !e.empty()) {
+      fail("recording: " + e, {RunFailureCode::kRecording, 0, 0, 0, e});
+    }
   }
   if (state_ == RunState::kPositioning || state_ == RunState::kRunning) {
     const HandStatus status = hand_.status();
@@ -145,7 +156,8 @@ std::vector<SessionRow> RunController::poll() {
       // The hand names the watchdog or fault that cut the torque; session.json keeps it apart.
       torqueOffCause_ = status.torqueOffCause.empty() ? status.message : status.torqueOffCause;
       fail("torque went off during the run" +
-           (torqueOffCause_.empty() ? std::string() : ": " + torqueOffCause_));
+               (torqueOffCause_.empty() ? std::string() : ": " + torqueOffCause_),
+           {RunFailureCode::kTorqueOff, 0, 0, 0, torqueOffCause_});
     }
   }
   return rows;
@@ -175,14 +187,16 @@ void RunController::finish() {
   if (error.empty()) error = closeError;
   if (!error.empty()) {
     error_ = "recording: " + error;
+    failure_ = {RunFailureCode::kRecording, 0, 0, 0, error};
     state_ = RunState::kFailed;
   }
 }
 
-void RunController::fail(const std::string& message) {
+void RunController::fail(const std::string& message, RunFailure why) {
   const bool wasActive = state_ == RunState::kPositioning || state_ == RunState::kRunning;
   finalDropped_ = hand_.status().droppedFrames - droppedAtStart_;
   error_ = message;
+  failure_ = std::move(why);
   state_ = RunState::kFailed;
   if (wasActive) hand_.setTargets(lastCommandMm_);
   if (recorder_.isOpen()) {
@@ -203,7 +217,8 @@ RunSummary RunController::runFor() {
     if (progressed) {
       lastRows = now;
     } else if (std::chrono::duration<double>(now - lastRows).count() > options_.stallTimeoutS) {
-      fail("no samples from the hand for " + std::to_string(options_.stallTimeoutS) + " s");
+      fail("no samples from the hand for " + std::to_string(options_.stallTimeoutS) + " s",
+           {RunFailureCode::kStalled, options_.stallTimeoutS});
       break;
     } else {
       std::this_thread::sleep_for(std::chrono::microseconds(500));

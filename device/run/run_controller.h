@@ -30,6 +30,7 @@
 #include "device/recording/session_recorder.h"
 #include "device/run/hand_record.h"
 #include "device/run/run_evaluator.h"
+#include "device/run/run_failure.h"
 #include "device/run/run_summary_record.h"
 #include "device/run/run_plan.h"
 #include "model/linear_map.h"
@@ -72,13 +73,15 @@ class RunController {
   RunState state() const { return state_; }
   bool done() const { return state_ == RunState::kFinished || state_ == RunState::kFailed; }
   const std::string& error() const { return error_; }
+  // The same failure as data, for a front end to word (kNone while not failed).
+  const RunFailure& failure() const { return failure_; }
   RunSummary summary() const;
   const ResolvedPlan& plan() const { return resolved_; }
   const model::LinearMap& map() const { return map_; }
   std::filesystem::path sessionDir() const { return recorder_.dir(); }
 
  private:
-  void fail(const std::string& message);
+  void fail(const std::string& message, RunFailure why);
   void finish();
   void beginRunning(bool hasModelXc);
 
@@ -86,6 +89,7 @@ class RunController {
   RunOptions options_;
   RunState state_ = RunState::kIdle;
   std::string error_;
+  RunFailure failure_;
   std::string torqueOffCause_;  // HandStatus::torqueOffCause when the torque went off mid-run
   model::LinearMap map_;
   ResolvedPlan resolved_;

@@ -19,7 +19,7 @@ RunEvaluator::RunEvaluator(double R, double periodS) : estimate_(R), spin_(perio
 SessionRow RunEvaluator::add(const Sample& s, const Eigen::Vector2d& XcrMm,
                              const Eigen::Vector2d& Xce0Mm) {
   estimate_.add(s, Xce0Mm);
-  SessionRow row{s, XcrMm, estimate_.contactEstimate()};
+  SessionRow row{s, XcrMm, estimate_.contactEstimate(), estimate_.orientation()};
   spin_.add(s.tS, estimate_.orientation());
   ++samples_;
   errorSumMm_ += (row.XcrMm - row.XceMm).norm();

@@ -47,7 +47,7 @@ class RunEvaluator {
 
   // Takes the IMU sample into the estimate (the first sample sets Xce to Xce0Mm) and accumulates
   // the figures. Live runs and replays call this with the same numbers, so they agree exactly.
-  // Returns the complete row.
+  // Returns the complete row, with the estimate's orientation after the sample.
   SessionRow add(const Sample& s, const Eigen::Vector2d& XcrMm, const Eigen::Vector2d& Xce0Mm);
 
   const BallEstimator& estimate() const { return estimate_; }

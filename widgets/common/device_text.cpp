@@ -55,4 +55,36 @@ QString DeviceText::handMessage(const std::string& message) {
   return text;
 }
 
+QString DeviceText::runFailure(const device::RunFailure& f) {
+  using Code = device::RunFailureCode;
+  const QString detail = QString::fromStdString(f.detail);
+  switch (f.code) {
+    case Code::kNone:
+      return {};
+    case Code::kAlreadyStarted:
+      return tr("The run has already been started.");
+    case Code::kInvalidParams:
+      return tr("Not a usable geometry: %1").arg(detail);
+    case Code::kBadDuration:
+      return tr("The run duration must be positive, got %1 s.").arg(ModelText::number(f.value));
+    case Code::kFitFailed:
+      return f.fit ? tr("The linear fit failed: %1").arg(ModelText::fitStatus(*f.fit))
+                   : tr("The linear fit failed.");
+    case Code::kNoPlan:
+      return f.travel ? ModelText::spinWarning(*f.travel) : tr("No plan: %1").arg(detail);
+    case Code::kPositioningTimeout:
+      return tr("The fingertips did not reach the start position (%1, %2) mm within %3 s.")
+          .arg(ModelText::mm(f.x), ModelText::mm(f.y), ModelText::number(f.value));
+    case Code::kRecording:
+      return tr("Recording failed: %1").arg(detail);
+    case Code::kTorqueOff:
+      return f.detail.empty() ? tr("The torque went off during the run.")
+                              : tr("The torque went off during the run: %1")
+                                    .arg(handMessage(f.detail));
+    case Code::kStalled:
+      return tr("No samples from the hand for %1 s.").arg(ModelText::number(f.value));
+  }
+  return {};
+}
+
 }  // namespace ballcloth::widgets

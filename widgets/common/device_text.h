@@ -12,6 +12,7 @@
 #include <string>
 
 #include "device/hand/hand_factory.h"
+#include "device/run/run_failure.h"
 
 namespace ballcloth::widgets {
 
@@ -25,6 +26,10 @@ class DeviceText {
                                  std::optional<long> replaySamples = std::nullopt);
   // A hand's status message for the status bar: the fixed ones translated, others as they are.
   static QString handMessage(const std::string& message);
+  // Why a run failed (RunController::failure()), worded from its code and numbers; the lower
+  // layer's detail where it has one goes through handMessage() (a torque-off cause) or, for a fit
+  // or a spin beyond the travel, ModelText.
+  static QString runFailure(const device::RunFailure& failure);
 };
 
 }  // namespace ballcloth::widgets

@@ -58,15 +58,17 @@ RunControl::RunControl(QWidget* parent) : QWidget(parent) {
   setState(false, false, false, false);
 }
 
-void RunControl::setState(bool connected, bool running, bool torqueOn, bool emergencyStopped) {
+void RunControl::setState(bool connected, bool running, bool torqueOn, bool emergencyStopped,
+                          bool replay) {
   const bool same = connected == connected_ && running == running_ && torqueOn == torqueOn_ &&
-                    emergencyStopped == stopped_;
+                    emergencyStopped == stopped_ && replay == replay_;
   if (same && initialized_) return;  // called at the poll rate: restyling costs a re-polish
   initialized_ = true;
   connected_ = connected;
   running_ = running;
   torqueOn_ = torqueOn;
   stopped_ = emergencyStopped;
+  replay_ = replay;
   start_->setEnabled(connected && !running && !emergencyStopped);
   stop_->setEnabled(connected && running);
   torque_->setEnabled(connected && !emergencyStopped);
@@ -88,6 +90,8 @@ void RunControl::retranslate() {
   QString state;
   if (stopped_) {
     state = tr("Emergency stop: torque OFF");
+  } else if (replay_) {
+    state = tr("Replay: no torque to drive");
   } else if (!connected_) {
     state = tr("Not connected");
   } else {

@@ -18,7 +18,10 @@ class RunControl : public QWidget {
   explicit RunControl(QWidget* parent = nullptr);
 
   // What the hand reports; drives the labels and which buttons are enabled.
-  void setState(bool connected, bool running, bool torqueOn, bool emergencyStopped);
+  // replay: the hand plays a recording (connected is false then: nothing can be driven); the
+  // torque label says so instead of "Not connected".
+  void setState(bool connected, bool running, bool torqueOn, bool emergencyStopped,
+                bool replay = false);
 
   QPushButton* startButton() const { return start_; }
   QPushButton* stopButton() const { return stop_; }
@@ -48,6 +51,7 @@ class RunControl : public QWidget {
   bool running_ = false;
   bool torqueOn_ = false;
   bool stopped_ = false;
+  bool replay_ = false;
   bool initialized_ = false;
 };
 

@@ -29,6 +29,10 @@
 #include "app/gui/app_settings.h"
 #include "app/gui/main_window.h"
 #include "app/gui/translation.h"
+#include "device/hand/simulated_hand.h"
+#include "device/run/run_controller.h"
+#include "model/linear_map.h"
+#include "widgets/common/device_text.h"
 #include "tests/app/gui/recorded_session_support.h"
 
 namespace ballcloth::gui {
@@ -210,6 +214,38 @@ TEST(JapaneseTextWalker, FlagsEnglishWordsAndNotUnitsOrPaths) {
   units.add(QStringLiteral("label"),
             QStringLiteral("<b>P = 29.0 mm</b>、IMU 50 Hz、Xc、samples.csv"));
   EXPECT_TRUE(units.clean()) << units.report();
+}
+
+}  // namespace
+}  // namespace ballcloth::gui
+
+namespace ballcloth::gui {
+namespace {
+
+// A real run failure, worded for the GUI: a run on the simulated hand that allows the fingertips
+// 1 ms to reach the plan's start (they need tens of ms at the speed limit) times out positioning, and under the Japanese translation
+// the text the GUI shows for it (DeviceText::runFailure, what HandController emits) is Japanese
+// with the run's numbers, while the English error stays the CLI's.
+TEST_F(JapaneseText, APositioningTimeoutIsWordedInJapanese) {
+  device::SimulatedHandOptions o;
+  o.timeScale = 0.0;
+  device::SimulatedHand hand(o);
+  ASSERT_EQ(hand.connect(), "");
+  device::RunOptions r;
+  r.plan.kind = device::PlanKind::kSpin;
+  r.map = model::fitLinearMap(r.params).map;
+  r.positionTimeoutS = 0.001;
+  device::RunController run(hand, r);
+  ASSERT_EQ(run.start(), "");
+  while (!run.done()) run.poll();
+  ASSERT_EQ(run.failure().code, device::RunFailureCode::kPositioningTimeout)
+      << static_cast<int>(run.state()) << " " << run.error();
+  EXPECT_NE(run.error().find("did not reach the start position"), std::string::npos);
+  const QString text = widgets::DeviceText::runFailure(run.failure());
+  EXPECT_TRUE(text.contains(QStringLiteral("開始位置"))) << text.toStdString();
+  EXPECT_TRUE(text.contains(QStringLiteral("0.001 s"))) << text.toStdString();
+  static const QRegularExpression english(QStringLiteral("[A-Za-z]{3,}"));
+  EXPECT_FALSE(english.match(text).hasMatch()) << text.toStdString();
 }
 
 }  // namespace

@@ -184,3 +184,59 @@ TEST(LiveModel, AReplayedSessionEndsTurnedByTheSummarysNetRotation) {
 
 }  // namespace
 }  // namespace ballcloth::gui
+
+namespace ballcloth::gui {
+namespace {
+
+// One estimator during a live run: the rows RunController::poll() returns carry its evaluator's
+// Q, and the view side shows that Q and Xce as they are, with its own estimator idle. At every
+// poll the view's orientation is the run's to the bit, and at the end the ball is turned from the
+// first row by exactly the run summary's net rotation.
+TEST(LiveModel, ALiveRunShowsTheRunsOwnEstimate) {
+  device::SimulatedHandOptions o;
+  o.timeScale = 0.0;
+  o.imuRateHz = 200.0;
+  o.imu.rollingEfficiency = 0.8;
+  o.imu.gyroNoiseDps = 0.5;
+  device::SimulatedHand hand(o);
+  ASSERT_EQ(hand.connect(), "");
+  device::RunOptions r;
+  r.plan.kind = device::PlanKind::kSpin;
+  r.plan.spinDegPerS = 20.0;
+  r.plan.fHz = 1.0;
+  r.durationS = 1.0;  // one period
+  r.map = model::fitLinearMap(r.params).map;
+  device::RunController controller(hand, r);
+  ASSERT_EQ(controller.start(), "");
+  LiveModel live(r.params);
+  std::optional<Eigen::Quaterniond> first;
+  long rows = 0;
+  while (!controller.done()) {
+    const std::vector<device::SessionRow> polled = controller.poll();
+    if (polled.empty()) continue;
+    ASSERT_TRUE(polled.back().orientation.has_value());
+    if (!first) first = *polled.front().orientation;
+    const auto out = live.add(polled, true);
+    ASSERT_EQ(out.size(), polled.size());
+    rows += static_cast<long>(polled.size());
+    EXPECT_TRUE(live.followsRun());
+    EXPECT_FALSE(live.estimate().started()) << "the view side runs no estimator of its own";
+    EXPECT_EQ(live.orientation().coeffs(), polled.back().orientation->coeffs());
+    EXPECT_EQ(out.back().XceMm, polled.back().XceMm);
+  }
+  ASSERT_EQ(controller.state(), device::RunState::kFinished) << controller.error();
+  ASSERT_GT(rows, 100);
+  const device::RunSummary summary = controller.summary();
+  ASSERT_EQ(summary.cycles, 1);
+  const Eigen::Quaterniond net(
+      Eigen::AngleAxisd(summary.netRotationDeg * std::numbers::pi / 180.0, summary.netAxis));
+  EXPECT_LT(live.orientation().angularDistance(net * *first), 1e-9);
+
+  // After the run, rows without the run's estimate start the view side's own again.
+  live.add(std::vector<device::SessionRow>{imuRow(5.0, {0, 0, 0})}, false);
+  EXPECT_FALSE(live.followsRun());
+  EXPECT_TRUE(live.estimate().started());
+}
+
+}  // namespace
+}  // namespace ballcloth::gui

@@ -127,3 +127,39 @@ TEST(DeviceText, TheSafetyMessagesAreTranslated) {
 
 }  // namespace
 }  // namespace ballcloth::widgets
+
+namespace ballcloth::widgets {
+namespace {
+
+// Every run failure is worded through tr() from its code and numbers (a spin beyond the travel
+// through ModelText); untranslated, the words carry the run's numbers.
+TEST(DeviceText, EveryRunFailureGoesThroughTr) {
+  using Code = device::RunFailureCode;
+  const std::vector<device::RunFailure> failures = {
+      {Code::kAlreadyStarted},
+      {Code::kInvalidParams, 0, 0, 0, "a must be positive"},
+      {Code::kBadDuration, -1.0},
+      {Code::kFitFailed},
+      {Code::kNoPlan, 0, 0, 0, "the input plan is empty"},
+      {Code::kPositioningTimeout, 5.0, 1.5, -2.0},
+      {Code::kRecording, 0, 0, 0, "disk full"},
+      {Code::kTorqueOff},
+      {Code::kTorqueOff, 0, 0, 0, "emergency stop: torque off until the stop is cleared"},
+      {Code::kStalled, 2.0},
+  };
+  EXPECT_TRUE(DeviceText::runFailure({}).isEmpty());
+  EXPECT_EQ(DeviceText::runFailure(failures[5]),
+            QStringLiteral("The fingertips did not reach the start position (1.5, -2.0) mm "
+                           "within 5 s."));
+  Translated ja;
+  for (const device::RunFailure& f : failures) {
+    EXPECT_TRUE(DeviceText::runFailure(f).startsWith(QStringLiteral("訳")))
+        << static_cast<int>(f.code) << ": " << DeviceText::runFailure(f).toStdString();
+  }
+  // The torque-off cause is the hand's message, translated as such.
+  EXPECT_TRUE(DeviceText::runFailure(failures[8])
+                  .endsWith(QStringLiteral("訳emergency stop: torque off until the stop is cleared")));
+}
+
+}  // namespace
+}  // namespace ballcloth::widgets
