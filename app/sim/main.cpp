@@ -4,6 +4,7 @@
 #include <atomic>
 #include <csignal>
 #include <iostream>
+#include <vector>
 
 #include "ballcloth_version.h"
 #include "device/emulators/bench_server.h"
@@ -39,6 +40,21 @@ int main(int argc, char** argv) {
   app.add_option("--noise-dps", noiseDps, "gyro white noise, standard deviation per axis, deg/s")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  std::vector<double> biasDps;
+  std::vector<double> mountDeg;
+  app.add_option("--gyro-bias-dps", biasDps,
+                 "constant gyro bias X,Y,Z of the ball's frame, deg/s (a value chosen for the simulation, "
+                 "not a measurement)")
+      ->delimiter(',')
+      ->expected(3);
+  app.add_option("--imu-baud", options.imuBaud,
+                 "the IMU's baud rate at start; the host's `imu set-baud` moves it")
+      ->capture_default_str()
+      ->check(CLI::IsMember({4800, 9600, 19200, 38400, 57600, 115200, 230400}));
+  app.add_option("--imu-mount-deg", mountDeg,
+                 "the IMU's mounting tilt in the ball, ROLL,PITCH deg (shown by `imu level`)")
+      ->delimiter(',')
+      ->expected(2);
   app.add_option("--a", options.params.a, "fingertip triangle side, mm")->capture_default_str();
   app.add_option("--A", options.params.A, "cloth triangle side, mm")->capture_default_str();
   app.add_option("--R", options.params.R, "ball radius, mm")->capture_default_str();
@@ -48,6 +64,8 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   options.imu.gyroNoiseDps = noiseDps;
+  if (biasDps.size() == 3) options.imu.gyroBiasDps = {biasDps[0], biasDps[1], biasDps[2]};
+  if (mountDeg.size() == 2) options.imuMountingTiltDeg = {mountDeg[0], mountDeg[1]};
 
   std::string error;
   auto server = BenchServer::create(options, &error);
@@ -65,7 +83,7 @@ int main(int argc, char** argv) {
   std::cout << "ballcloth-sim: servos (ids " << int(options.calibration.fingers[0].servoId) << ", "
             << int(options.calibration.fingers[1].servoId) << ") on " << server->servoPort().linkPath()
             << " -> " << server->servoPort().slavePath() << "; IMU at " << options.imuRateHz
-            << " Hz on " << server->imuPort().linkPath() << " -> " << server->imuPort().slavePath()
+            << " Hz, " << options.imuBaud << " baud on " << server->imuPort().linkPath() << " -> " << server->imuPort().slavePath()
             << std::endl;
   // The bench loop answers the servos and paces the IMU: ahead of ordinary work when allowed, so a
   // busy PC does not make the emulated bench late (device/hand/thread_priority.h).

@@ -38,6 +38,8 @@ std::unique_ptr<BenchServer> BenchServer::create(const BenchOptions& options, st
   std::optional<WitmotionImuSim> imuSim;
   try {
     imuSim.emplace(options.params, options.imu, options.imuRateHz, options.calibration);
+    imuSim->setBaud(options.imuBaud);
+    imuSim->setMountingTiltDeg(options.imuMountingTiltDeg.x(), options.imuMountingTiltDeg.y());
   } catch (const std::exception& e) {
     *error = e.what();
     return nullptr;
@@ -72,6 +74,11 @@ std::array<std::int32_t, 2> BenchServer::presentTicks() const {
   return ticks;
 }
 
+bool BenchServer::imuBaudMatches() const {
+  const int host = imuPty_->lineBaud();
+  return host == 0 || host == imuSim_.baud();
+}
+
 void BenchServer::advanceTo(double nowS) {
   const double dt = nowS - clockS_;
   clockS_ = nowS;
@@ -79,6 +86,9 @@ void BenchServer::advanceTo(double nowS) {
   bus_.advance(dt);
   frames_.clear();
   imuSim_.advance(dt, presentTicks(), frames_);
+  if (!imuBaudMatches()) {
+    for (auto& b : frames_) b = static_cast<std::uint8_t>(noise_());
+  }
   if (!frames_.empty() && !imuPty_->write(frames_)) {
     droppedImuFrameSets_ += frames_.size() / kFrameSetBytes;
   }
@@ -97,7 +107,7 @@ void BenchServer::serveServoInput() {
 void BenchServer::serveImuInput() {
   std::array<std::uint8_t, 256> buf{};
   const std::size_t n = imuPty_->read(buf, 0);
-  if (n > 0) imuSim_.feed(std::span<const std::uint8_t>(buf.data(), n));
+  if (n > 0 && imuBaudMatches()) imuSim_.feed(std::span<const std::uint8_t>(buf.data(), n));
 }
 
 void BenchServer::run(const std::atomic<bool>& stop) {

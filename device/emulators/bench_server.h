@@ -4,12 +4,17 @@
 // instant. The loop waits with ppoll() for whichever comes first, host bytes or the next IMU frame
 // set, so frames leave within a fraction of a millisecond of their due time.
 //
+// The IMU talks at its own baud rate (WitmotionImuSim::baud(), changed by the host's baud command
+// and save): while the host's end of the pty is set to another rate, the host gets noise instead of
+// frames and its commands are lost, as on a real UART.
+//
 // Clients may come and go: while nobody has a port open its output is dropped (PseudoTerminal), the
 // servos keep their state, and the next client finds the bench where the last one left it.
 #pragma once
 
 #include <atomic>
 #include <memory>
+#include <random>
 #include <string>
 
 #include "device/dynamixel/fingertip_calibration.h"
@@ -25,6 +30,8 @@ struct BenchOptions {
   std::string servoLink;
   std::string imuLink;
   double imuRateHz = 50.0;
+  int imuBaud = 115200;                                  // the IMU's UART rate at power-up
+  Eigen::Vector2d imuMountingTiltDeg{0.0, 0.0};          // roll, pitch of the sensor in the ball
   model::Params params;
   ImuModel imu;
   dxl::FingertipCalibration calibration;  // maps servo ticks to fingertip heights for the ball
@@ -56,6 +63,7 @@ class BenchServer {
   void advanceTo(double nowS);
   void serveServoInput();
   void serveImuInput();
+  bool imuBaudMatches() const;
   std::array<std::int32_t, 2> presentTicks() const;
 
   std::unique_ptr<PseudoTerminal> servoPty_;
@@ -67,6 +75,7 @@ class BenchServer {
   double lastServoByteS_ = 0.0;
   std::atomic<std::uint64_t> droppedImuFrameSets_{0};
   std::vector<std::uint8_t> frames_;
+  std::mt19937 noise_{12345};
 };
 
 }  // namespace ballcloth::device

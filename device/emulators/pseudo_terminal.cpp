@@ -117,6 +117,25 @@ bool PseudoTerminal::clientConnected() const {
   return (p.revents & POLLHUP) == 0;
 }
 
+int PseudoTerminal::lineBaud() const {
+  struct Entry {
+    speed_t speed;
+    int baud;
+  };
+  static constexpr Entry kSpeeds[] = {
+      {B1200, 1200},     {B2400, 2400},     {B4800, 4800},     {B9600, 9600},
+      {B19200, 19200},   {B38400, 38400},   {B57600, 57600},   {B115200, 115200},
+      {B230400, 230400}, {B460800, 460800}, {B921600, 921600}, {B1000000, 1000000},
+  };
+  termios tio{};
+  if (::tcgetattr(master_, &tio) != 0) return 0;
+  const speed_t speed = ::cfgetospeed(&tio);
+  for (const Entry& e : kSpeeds) {
+    if (e.speed == speed) return e.baud;
+  }
+  return 0;
+}
+
 std::size_t PseudoTerminal::read(std::span<std::uint8_t> out, int timeoutMs) {
   if (out.empty()) return 0;
   pollfd p{master_, POLLIN, 0};

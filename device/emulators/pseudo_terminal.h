@@ -35,6 +35,9 @@ class PseudoTerminal {
 
   // True while some process holds the slave open.
   bool clientConnected() const;
+  // The baud rate the client set on its end (a pty's master reads the slave's termios), 0 when it
+  // cannot be read. Lets a serving loop model a device whose UART rate differs from the host's.
+  int lineBaud() const;
 
   // Waits up to timeoutMs for input and reads what is there, at most out.size() bytes. Returns the
   // number of bytes read; 0 on timeout or while no client is connected (it then still waits, so a

@@ -6,6 +6,7 @@
 
 #include "device/witmotion/commands.h"
 #include "device/witmotion/frame_encoder.h"
+#include "model/orientation.h"
 
 namespace ballcloth::device {
 namespace {
@@ -61,7 +62,14 @@ void WitmotionImuSim::emitFrameSet(const std::array<std::int32_t, 2>& presentTic
   const double step = nextFrameS_ - lastStepS_;
   lastStepS_ = nextFrameS_;
   if (step > 0.0 && !ball_.step(step, heights(calibration_, presentTicks))) ++stats_.modelFailures;
-  const ImuReading r = ball_.readImu();
+  ImuReading r = ball_.readImu();
+  if (!mount_.isApprox(Eigen::Quaterniond::Identity())) {
+    const Eigen::Quaterniond toSensor = mount_.conjugate();
+    r.gyroDps = toSensor * r.gyroDps;
+    r.accG = toSensor * r.accG;
+    const Eigen::Quaterniond ball = model::quaternionFromRollPitchYaw(r.anglesDeg * (M_PI / 180.0));
+    r.anglesDeg = model::rollPitchYawFromQuaternion(ball * mount_) * (180.0 / M_PI);
+  }
   for (const auto& frame : {wit::encodeAcceleration(r.accG, kTemperatureC),
                             wit::encodeAngularVelocity(r.gyroDps, kTemperatureC),
                             wit::encodeAngles(r.anglesDeg)}) {
@@ -86,15 +94,37 @@ void WitmotionImuSim::feed(std::span<const std::uint8_t> bytes) {
   if (input_.size() >= kCommandSize) input_.clear();
 }
 
+void WitmotionImuSim::setMountingTiltDeg(double rollDeg, double pitchDeg) {
+  mount_ = model::quaternionFromRollPitchYaw(Eigen::Vector3d(rollDeg, pitchDeg, 0.0) * (M_PI / 180.0));
+}
+
 void WitmotionImuSim::applyCommand(std::uint8_t reg, std::uint8_t lo, std::uint8_t hi) {
   ++stats_.commands;
-  constexpr std::uint8_t kRegUnlock = 0x69;
+  constexpr std::uint8_t kRegSave = 0x00;
   constexpr std::uint8_t kRegRate = 0x03;
+  constexpr std::uint8_t kRegBaud = 0x04;
+  constexpr std::uint8_t kRegUnlock = 0x69;
   if (reg == kRegUnlock && lo == 0x88 && hi == 0xB5) {
     unlockedUntilS_ = tS_ + kUnlockWindowS;
     return;
   }
-  if (reg == kRegRate && hi == 0 && tS_ <= unlockedUntilS_) {
+  if (tS_ > unlockedUntilS_) {
+    ++stats_.refusedWrites;
+    return;
+  }
+  if (reg == kRegSave && lo == 0 && hi == 0) {
+    ++stats_.saves;
+    if (pendingBaud_ != 0) baud_ = pendingBaud_;
+    pendingBaud_ = 0;
+    return;
+  }
+  if (reg == kRegBaud && hi == 0) {
+    for (int b : wit::commonBauds()) {
+      if (wit::baudCommand(b)->at(3) == lo) pendingBaud_ = b;
+    }
+    return;
+  }
+  if (reg == kRegRate && hi == 0) {
     for (auto rate : {wit::OutputRate::k10Hz, wit::OutputRate::k50Hz, wit::OutputRate::k100Hz,
                       wit::OutputRate::k200Hz}) {
       if (static_cast<std::uint8_t>(rate) == lo) {

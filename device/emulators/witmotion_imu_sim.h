@@ -5,12 +5,20 @@
 // the fingertip calibration, and emits one frame set 0x51 (acceleration), 0x52 (angular velocity),
 // 0x53 (angles), in that order, as the sensor does.
 //
-// It also listens as the sensor does: FF AA 03 <rate> 00 changes the output rate (10, 50, 100 or
-// 200 Hz codes of wit::OutputRate) while unlocked (FF AA 69 88 B5, valid 10 s); other commands are
-// accepted and ignored, and garbage is skipped. Pure: time only advances through advance().
+// It also listens as the sensor does (docs/hardware.md section 6.4): a write is taken only while unlocked
+// (FF AA 69 88 B5, valid 10 s) and refused (ignored, counted) otherwise. FF AA 03 <rate> 00 changes
+// the output rate (10, 50, 100 or 200 Hz codes of wit::OutputRate) at once; FF AA 04 <code> 00 sets
+// the baud rate, which takes effect at the next save (FF AA 00 00 00), as the sensor switches its
+// UART only then; other registers are accepted and ignored, and garbage is skipped. Whoever carries
+// the bytes (BenchServer, the tests' EmulatedImu) compares baud() with the host's line rate and
+// passes noise instead of frames when they differ. Pure: time only advances through advance().
+//
+// A mounting tilt turns the sensor in the ball: every reading (gyro with its bias, accelerometer,
+// angles) is reported in the tilted sensor frame, so the accelerometer at rest shows the tilt.
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
 #include <span>
@@ -26,6 +34,8 @@ struct ImuSimStats {
   std::uint64_t frameSets = 0;
   std::uint64_t modelFailures = 0;  // periods where the model had no equilibrium (ball held)
   std::uint64_t commands = 0;       // configuration commands recognised
+  std::uint64_t refusedWrites = 0;  // register writes while locked (ignored)
+  std::uint64_t saves = 0;          // saves taken
 };
 
 class WitmotionImuSim {
@@ -46,6 +56,13 @@ class WitmotionImuSim {
   void feed(std::span<const std::uint8_t> bytes);
 
   double rateHz() const { return rateHz_; }
+  // The UART rate the sensor talks at now; 115200 until set (the old JY61's default).
+  int baud() const { return baud_; }
+  // The rate it powers up at (as if saved before).
+  void setBaud(int baud) { baud_ = baud; }
+  // Turns the sensor in the ball by roll then pitch (deg; Z-Y-X convention of
+  // model::quaternionFromRollPitchYaw): readings are then in the sensor's frame.
+  void setMountingTiltDeg(double rollDeg, double pitchDeg);
   const BallSimulator& ball() const { return ball_; }
   const ImuSimStats& stats() const { return stats_; }
 
@@ -60,6 +77,9 @@ class WitmotionImuSim {
   double nextFrameS_ = 0.0;
   double lastStepS_ = 0.0;
   double unlockedUntilS_ = -1.0;
+  int baud_ = 115200;
+  int pendingBaud_ = 0;  // written, not yet saved
+  Eigen::Quaterniond mount_ = Eigen::Quaterniond::Identity();  // sensor -> ball
   std::vector<std::uint8_t> input_;
   ImuSimStats stats_;
 };

@@ -14,10 +14,11 @@ constexpr double kMaxCatchUpS = 1.0;
 EmulatedImu::EmulatedImu(std::string path, WitmotionImuSim sensor, int deviceBaud,
                          PresentTicks presentTicks)
     : path_(std::move(path)),
-      deviceBaud_(deviceBaud),
       presentTicks_(std::move(presentTicks)),
       sensor_(std::move(sensor)),
-      last_(Clock::now()) {}
+      last_(Clock::now()) {
+  sensor_.setBaud(deviceBaud);
+}
 
 TransportStatus EmulatedImu::open(int baud) {
   std::lock_guard lock(mutex_);
@@ -58,7 +59,7 @@ IoResult EmulatedImu::write(std::span<const std::uint8_t> bytes) {
   std::lock_guard lock(mutex_);
   if (!open_) return {0, TransportError::kNotOpen};
   catchUpLocked();  // a command acts from now on, not on sets already due
-  if (baud_ == deviceBaud_) sensor_.feed(bytes);
+  if (baud_ == sensor_.baud()) sensor_.feed(bytes);
   return {bytes.size(), TransportError::kNone};
 }
 
@@ -76,7 +77,7 @@ void EmulatedImu::catchUpLocked() {
     sensor_.advance(step, ticks, sent_);
     dtS -= step;
     if (sent_.empty()) continue;
-    if (baud_ != deviceBaud_) {
+    if (baud_ != sensor_.baud()) {
       for (auto& b : sent_) b = static_cast<std::uint8_t>(noise_());
     }
     pending_.push_back(sent_);
@@ -119,6 +120,16 @@ TransportStatus EmulatedImu::lastError() const { return {}; }
 std::uint64_t EmulatedImu::frameSetsSent() const {
   std::lock_guard lock(mutex_);
   return sensor_.stats().frameSets;
+}
+
+int EmulatedImu::deviceBaud() const {
+  std::lock_guard lock(mutex_);
+  return sensor_.baud();
+}
+
+ImuSimStats EmulatedImu::sensorStats() const {
+  std::lock_guard lock(mutex_);
+  return sensor_.stats();
 }
 
 double EmulatedImu::rateHz() const {

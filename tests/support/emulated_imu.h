@@ -7,6 +7,7 @@
 // due or its timeout ends. A stall longer than a second is skipped, as the sensor does. At any
 // baud but the sensor's, every set is replaced by as many bytes of noise (a UART sampling at the
 // wrong rate sees garbage, never frames), and commands are lost.
+// The sensor's baud is its own (WitmotionImuSim::baud()): a baud command and a save move it.
 //
 // The ball rests on the fingertips that presentTicks() reports (EmulatedServoBus::presentTicks()
 // for a whole bench). Thread-safe in the way Transport asks for.
@@ -30,7 +31,8 @@ class EmulatedImu final : public Transport {
  public:
   using PresentTicks = std::function<std::array<std::int32_t, 2>()>;
 
-  // The sensor talks at deviceBaud; presentTicks empty = both fingertips at their zero.
+  // The sensor talks at deviceBaud until a baud command and a save change it; presentTicks empty =
+  // both fingertips at their zero.
   EmulatedImu(std::string path, WitmotionImuSim sensor, int deviceBaud,
               PresentTicks presentTicks = {});
 
@@ -47,6 +49,8 @@ class EmulatedImu final : public Transport {
 
   std::uint64_t frameSetsSent() const;
   double rateHz() const;
+  int deviceBaud() const;
+  ImuSimStats sensorStats() const;
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -54,7 +58,6 @@ class EmulatedImu final : public Transport {
   void catchUpLocked();
 
   const std::string path_;
-  const int deviceBaud_;
   PresentTicks presentTicks_;
   mutable std::mutex mutex_;
   std::condition_variable closed_;
