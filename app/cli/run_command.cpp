@@ -2,12 +2,15 @@
 // records the session and prints the run's summary (device/run/run_controller.h).
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "app/cli/command.h"
 #include "app/cli/json_output.h"
 #include "app/cli/run_summary_output.h"
+#include "device/hand/bench_profile.h"
 #include "device/hand/hand_factory.h"
+#include "device/transport/port_list.h"
 #include "device/run/run_controller.h"
 #include "model/number_text.h"
 
@@ -33,6 +36,8 @@ struct RunCommandOptions {
   double noiseDps = 0.0;
   std::uint64_t seed = 1;
   std::string calibrationFile;
+  std::string profileFile;
+  bool geometryGiven = false;  // --a, --A or --R on the command line: they win over the profile's
   model::Params params;
 };
 
@@ -40,7 +45,19 @@ int runRun(const RunCommandOptions& o, Io& io) {
   const auto fail = [&](const std::string& message, int status) {
     return reportFailure(io, "run", message, status, o.json);
   };
-  const bool serial = !o.servoPort.empty() || !o.imuPort.empty();
+  std::optional<device::BenchProfile> profile;
+  if (!o.profileFile.empty()) {
+    if (o.simulated) return fail("--profile is for the serial hand", kExitUsage);
+    if (!o.calibrationFile.empty()) {
+      return fail("choose one of --profile and --calibration (a profile holds the calibration)",
+                  kExitUsage);
+    }
+    device::ProfileLoad loaded = device::loadBenchProfile(o.profileFile);
+    if (!loaded.profile) return fail(loaded.error, kExitUsage);
+    if (!loaded.note.empty()) io.err << "ballcloth-cli run: " << loaded.note << "\n";
+    profile = std::move(loaded.profile);
+  }
+  const bool serial = !o.servoPort.empty() || !o.imuPort.empty() || profile.has_value();
   if (o.simulated == serial) {
     return fail("choose the hand: --simulated, or --servo-port P and --imu-port P", kExitUsage);
   }
@@ -48,7 +65,15 @@ int runRun(const RunCommandOptions& o, Io& io) {
   if (spinGiven && !o.orbitType.empty()) {
     return fail("choose the plan: --spin-deg-s W, or --orbit TYPE --param V", kExitUsage);
   }
-  if (auto error = model::validate(o.params)) return fail(*error, kExitUsage);
+  device::HandOptions handOptions;
+  handOptions.params = o.params;
+  handOptions.serial.servoPort = o.servoPort;
+  handOptions.serial.imuPort = o.imuPort;
+  if (profile) {
+    device::applyBenchProfile(*profile, device::listPorts(), !o.geometryGiven, handOptions);
+  }
+  const model::Params params = handOptions.params;
+  if (auto error = model::validate(params)) return fail(*error, kExitUsage);
 
   device::RunPlan plan;
   plan.fHz = o.fHz;
@@ -65,16 +90,12 @@ int runRun(const RunCommandOptions& o, Io& io) {
   if (o.exact) plan.inverse = device::InverseKind::kExact;
   if (auto error = device::validate(plan)) return fail(*error, kExitUsage);
 
-  device::HandOptions handOptions;
-  handOptions.params = o.params;
   handOptions.kind = o.simulated ? device::HandKind::kSimulated : device::HandKind::kSerial;
   handOptions.simulated.timeScale = o.timeScale;
   handOptions.simulated.imuRateHz = o.imuRateHz;
   handOptions.simulated.imu.rollingEfficiency = o.rollingEfficiency;
   handOptions.simulated.imu.gyroNoiseDps = o.noiseDps;
   handOptions.simulated.imu.seed = o.seed;
-  handOptions.serial.servoPort = o.servoPort;
-  handOptions.serial.imuPort = o.imuPort;
   if (!o.calibrationFile.empty()) {
     if (o.simulated) return fail("--calibration is for the serial hand", kExitUsage);
     device::dxl::CalibrationLoad loaded = device::dxl::loadCalibration(o.calibrationFile);
@@ -89,7 +110,7 @@ int runRun(const RunCommandOptions& o, Io& io) {
   }
 
   device::RunOptions runOptions;
-  runOptions.params = o.params;
+  runOptions.params = params;
   runOptions.plan = plan;
   runOptions.durationS = o.seconds;
   runOptions.recordParent = o.recordDir;
@@ -118,6 +139,9 @@ void addRunCommand(CLI::App& app, Action& action) {
   sub->add_option("--imu-port", opts->imuPort, "IMU port of the bench hand");
   sub->add_option("--calibration", opts->calibrationFile,
                   "serial hand: fingertip calibration JSON (zero ticks, sign, mm per tick)");
+  sub->add_option("--profile", opts->profileFile,
+                  "serial hand: bench profile (ports by USB serial, bauds, calibration, IMU bias "
+                  "and tilt, geometry); a calibration file is read as a profile too");
   sub->add_option("--spin-deg-s", opts->spinDegPerS,
                   "spin the ball about the vertical, deg/s (the plan without --orbit; default " +
                       model::numberText(device::kDefaultSpinDegPerS) + ")")
@@ -154,7 +178,10 @@ void addRunCommand(CLI::App& app, Action& action) {
       ->capture_default_str();
   sub->add_option("--seed", opts->seed, "simulated hand: noise seed")->capture_default_str();
   addParamsOptions(*sub, opts->params);
-  sub->callback([opts, &action] { action = [opts](Io& io) { return runRun(*opts, io); }; });
+  sub->callback([opts, sub, &action] {
+    opts->geometryGiven = sub->count("--a") + sub->count("--A") + sub->count("--R") > 0;
+    action = [opts](Io& io) { return runRun(*opts, io); };
+  });
 }
 
 }  // namespace ballcloth::cli

@@ -28,6 +28,7 @@ HandCreation createSerial(const HandOptions& options) {
   SerialHandOptions serial;
   serial.ports = options.serial;
   serial.calibration = options.calibration;
+  serial.imuCorrection = options.imuCorrection;
   serial.safety = options.safety;
   // Checks the safety limits and the calibration too.
   if (auto error = validate(serial)) return {nullptr, *error};

@@ -11,6 +11,7 @@
 
 #include "device/dynamixel/fingertip_calibration.h"
 #include "device/hand/hand.h"
+#include "device/hand/imu_correction.h"
 #include "device/hand/safety_limits.h"
 #include "device/hand/simulated_hand_options.h"
 
@@ -28,6 +29,7 @@ struct HandOptions {
   SimulatedHandOptions simulated;   // kind == kSimulated (its safety field is replaced by safety)
   SerialHandPorts serial;           // kind == kSerial
   dxl::FingertipCalibration calibration;  // kind == kSerial: ticks <-> mm per finger
+  ImuCorrection imuCorrection;            // kind == kSerial: gyro bias and mounting tilt
   std::filesystem::path replayDir;  // kind == kReplay
   model::Params params;             // the bench geometry (also copied into the simulated options)
   SafetyConfig safety;

@@ -13,6 +13,10 @@ struct Sample {
   Eigen::Vector3d accG{0, 0, 0};       // IMU acceleration, body frame, g
   Eigen::Vector3d anglesDeg{0, 0, 0};  // IMU's own roll, pitch, yaw, deg
   bool hasImu = false;                 // false when the sample carries servo data only
+  // The IMU's readings as it sent them, when gyroDps and accG are corrected (imu_correction.h).
+  bool hasRawImu = false;
+  Eigen::Vector3d gyroRawDps{0, 0, 0};
+  Eigen::Vector3d accRawG{0, 0, 0};
   // The model's contact point Xc0 at the measured heights, when the hand knows it (simulated hand:
   // its ground truth; replay: as recorded). Cloth frame, mm.
   bool hasModelXc = false;

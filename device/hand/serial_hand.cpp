@@ -44,6 +44,7 @@ std::optional<std::string> validate(const SerialHandOptions& o) {
   if (o.ports.imuBaud < 0) return "IMU baud must be positive, or 0 to auto-detect";
   if (auto e = validate(o.safety)) return e;
   if (auto e = dxl::validate(o.calibration)) return e;
+  if (auto e = validate(o.imuCorrection)) return "IMU correction: " + *e;
   if (!(o.servoRateHz >= 1.0 && o.servoRateHz <= 1000.0)) return "servo rate must be 1..1000 Hz";
   if (!(o.imuTimeoutS > 0.0 && o.imuTimeoutS < 10.0)) return "IMU timeout must be in (0, 10) s";
   if (!(o.servoTimeoutS > 0.0 && o.servoTimeoutS < 10.0))

@@ -45,6 +45,7 @@
 #include "device/hand/hand.h"
 #include "device/hand/hand_factory.h"
 #include "device/hand/hand_targets.h"
+#include "device/hand/imu_correction.h"
 #include "device/hand/rate_meter.h"
 #include "device/hand/safety_limits.h"
 #include "device/hand/sample_queue.h"
@@ -59,6 +60,8 @@ struct SerialHandOptions {
   SerialHandPorts ports;
   SafetyConfig safety;
   dxl::FingertipCalibration calibration;
+  // Taken off every IMU sample (the raw readings stay in the sample): imu_correction.h.
+  ImuCorrection imuCorrection;
   double servoRateHz = 100.0;
   // Silence that counts as a lost link.
   //

@@ -78,6 +78,7 @@ void SerialHand::imuLoop() {
       s.accG = sets[k].accG;
       s.anglesDeg = sets[k].anglesDeg;
       s.hasImu = true;
+      if (!options_.imuCorrection.isIdentity()) applyImuCorrection(options_.imuCorrection, s);
       queue_.push(s);
       safety_.noteImuSample(t);
       sampleRate_.note(tS);

@@ -230,6 +230,17 @@ SessionSummary summaryFrom(const Fields& f) {
   return s;
 }
 
+ImuCorrection imuCorrectionFrom(const Fields& f) {
+  ImuCorrection c;
+  const std::vector<double> bias = f.numbers("gyro_bias_dps", 3);
+  c.gyroBiasDps = {bias[0], bias[1], bias[2]};
+  c.mountRollDeg = f.number("mount_roll_deg");
+  c.mountPitchDeg = f.number("mount_pitch_deg");
+  // validate() names the field first ("mount_roll_deg: ...").
+  if (auto e = validate(c)) Fields::fail("imu_correction", *e);
+  return c;
+}
+
 SessionManifest manifestFrom(const nlohmann::json& j) {
   const Fields f(j, "");
   SessionManifest m;
@@ -257,6 +268,7 @@ SessionManifest manifestFrom(const nlohmann::json& j) {
     if (!c.calibration) Fields::fail("calibration", c.error);
     m.calibration = c.calibration;
   }
+  if (f.has("imu_correction")) m.imuCorrection = imuCorrectionFrom(f.object("imu_correction"));
   m.samplesFile = f.text("samples_file", m.samplesFile);
   if (f.has("columns")) {
     const nlohmann::json& columns = f.raw("columns");
@@ -344,6 +356,7 @@ bool operator==(const SessionManifest& a, const SessionManifest& b) {
   return a.schemaVersion == b.schemaVersion && a.programVersion == b.programVersion &&
          a.startTime == b.startTime && a.endTime == b.endTime && a.parameters == b.parameters &&
          a.plan == b.plan && a.ports == b.ports && sameCalibration(a.calibration, b.calibration) &&
+         a.imuCorrection == b.imuCorrection &&
          a.samplesFile == b.samplesFile && a.columns == b.columns && a.rows == b.rows &&
          a.summary == b.summary;
 }
@@ -377,6 +390,13 @@ nlohmann::json toJson(const SessionManifest& m) {
        m.calibration ? nlohmann::json::parse(dxl::toJson(*m.calibration)) : nlohmann::json()},
       {"samples_file", m.samplesFile},
       {"columns", m.columns}};
+  if (m.imuCorrection) {
+    const ImuCorrection& c = *m.imuCorrection;
+    j["imu_correction"] = {
+        {"gyro_bias_dps", {c.gyroBiasDps.x(), c.gyroBiasDps.y(), c.gyroBiasDps.z()}},
+        {"mount_roll_deg", c.mountRollDeg},
+        {"mount_pitch_deg", c.mountPitchDeg}};
+  }
   if (m.endTime) j["end_time"] = *m.endTime;
   if (m.rows) j["rows"] = *m.rows;
   if (m.summary) j["summary"] = toJson(*m.summary);

@@ -6,7 +6,10 @@
 //   1  the sessions recorded before the manifest: no schema_version (format_version 1); ports as
 //      {"hand": description, time_scale.. | servo_port, imu_port} as each program wrote them
 //   2  schema_version 2; ports with "kind" and "description" beside the same keys
-// A reader accepts 1 and 2; a newer version, a wrong type or a missing required field is refused
+//   3  an optional "imu_correction" {"gyro_bias_dps": [x, y, z], "mount_roll_deg",
+//      "mount_pitch_deg"}: the correction the serial hand applied to the IMU (imu_correction.h),
+//      whose raw readings samples.csv then carries beside the corrected ones
+// A reader accepts 1 to 3; a newer version, a wrong type or a missing required field is refused
 // with a message that names the field.
 #pragma once
 
@@ -20,13 +23,14 @@
 
 #include "device/dynamixel/fingertip_calibration.h"
 #include "device/hand/hand.h"
+#include "device/hand/imu_correction.h"
 #include "device/recording/session_plan.h"
 #include "model/linear_map.h"
 #include "model/params.h"
 
 namespace ballcloth::device {
 
-inline constexpr int kSessionSchemaVersion = 2;
+inline constexpr int kSessionSchemaVersion = 3;
 inline constexpr std::string_view kSessionFormat = "ballcloth-session";
 
 // The geometry, the fitted map the plan was made with and the run's limits.
@@ -91,6 +95,7 @@ struct SessionManifest {
   std::optional<SessionPlan> plan;
   std::optional<SessionPorts> ports;
   std::optional<dxl::FingertipCalibration> calibration;
+  std::optional<ImuCorrection> imuCorrection;  // schema 3; absent: the readings are raw
   std::string samplesFile = "samples.csv";
   std::vector<std::string> columns;
   std::optional<long> rows;  // rows on the disk at close

@@ -51,7 +51,7 @@ std::string expectedHeader(bool withModel) {
   return h;
 }
 
-SessionRow rowFrom(const std::vector<double>& v, bool hasModelXc) {
+SessionRow rowFrom(const std::vector<double>& v, bool hasModelXc, bool hasRawImu) {
   SessionRow row;
   Sample& s = row.sample;
   s.tS = v[0];
@@ -66,6 +66,12 @@ SessionRow rowFrom(const std::vector<double>& v, bool hasModelXc) {
   if (hasModelXc) {
     s.hasModelXc = true;
     s.XcModelMm = {v[18], v[19]};
+  }
+  if (hasRawImu) {
+    const std::size_t at = hasModelXc ? 20 : 18;
+    s.hasRawImu = true;
+    s.gyroRawDps = {v[at], v[at + 1], v[at + 2]};
+    s.accRawG = {v[at + 3], v[at + 4], v[at + 5]};
   }
   return row;
 }
@@ -89,21 +95,31 @@ SamplesCsv parseSamplesCsv(std::string_view text) {
   if (lines.empty()) return refuse(1, "the file is empty; expected the header line");
 
   const auto header = splitFields(lines[0]);
-  const bool hasModelXc = header.size() == kSessionColumns.size() + kSessionModelColumns.size();
-  bool headerOk = header.size() == kSessionColumns.size() || hasModelXc;
-  for (std::size_t i = 0; headerOk && i < header.size(); ++i) {
-    const std::string_view want = i < kSessionColumns.size()
-                                      ? kSessionColumns[i]
-                                      : kSessionModelColumns[i - kSessionColumns.size()];
-    headerOk = header[i] == want;
+  // The base columns, then the optional groups in their order: model Xc, raw IMU.
+  const auto groupAt = [&](std::size_t at, auto group) {
+    if (header.size() < at + group.size()) return false;
+    for (std::size_t i = 0; i < group.size(); ++i) {
+      if (header[at + i] != group[i]) return false;
+    }
+    return true;
+  };
+  const bool hasModelXc = groupAt(kSessionColumns.size(), kSessionModelColumns);
+  const std::size_t rawAt = kSessionColumns.size() + (hasModelXc ? kSessionModelColumns.size() : 0);
+  const bool hasRawImu = groupAt(rawAt, kSessionRawImuColumns);
+  const std::size_t columns = rawAt + (hasRawImu ? kSessionRawImuColumns.size() : 0);
+  bool headerOk = header.size() == columns;
+  for (std::size_t i = 0; headerOk && i < kSessionColumns.size(); ++i) {
+    headerOk = header[i] == kSessionColumns[i];
   }
   if (!headerOk) {
     return refuse(1, "not a ballcloth samples header; expected \"" + expectedHeader(false) +
-                         "\" (optionally followed by ,Xc_model_mm,Yc_model_mm)");
+                         "\" (optionally followed by ,Xc_model_mm,Yc_model_mm and then by "
+                         ",gyro_raw_x_dps,...,acc_raw_z_g)");
   }
 
   SamplesCsv result;
   result.hasModelXc = hasModelXc;
+  result.hasRawImu = hasRawImu;
   std::size_t last = lines.size();
   if (!lastTerminated && lines.size() > 1) {
     --last;
@@ -135,7 +151,7 @@ SamplesCsv parseSamplesCsv(std::string_view text) {
       return refuse(lineNo, "t_s does not increase (" + std::string(fields[0]) + " after " +
                                 std::to_string(result.rows.back().sample.tS) + ")");
     }
-    result.rows.push_back(rowFrom(values, hasModelXc));
+    result.rows.push_back(rowFrom(values, hasModelXc, hasRawImu));
   }
   result.ok = true;
   return result;

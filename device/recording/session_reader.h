@@ -24,6 +24,7 @@ struct SamplesCsv {
   int errorLine = 0;  // 1-based; 0 when ok
   std::vector<SessionRow> rows;
   bool hasModelXc = false;
+  bool hasRawImu = false;  // the raw IMU columns (the readings were corrected)
   bool tornLastLine = false;
   std::string note;  // e.g. the torn last line that was skipped
 };

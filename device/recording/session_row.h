@@ -4,6 +4,9 @@
 //   t_s, z1_cmd_mm, z2_cmd_mm, z1_mm, z2_mm, gyro_x_dps, gyro_y_dps, gyro_z_dps,
 //   acc_x_g, acc_y_g, acc_z_g, roll_deg, pitch_deg, yaw_deg, Xcr_mm, Ycr_mm, Xce_mm, Yce_mm
 //   [, Xc_model_mm, Yc_model_mm]    (only when the hand knows the model's Xc, e.g. simulated)
+//   [, gyro_raw_x_dps, gyro_raw_y_dps, gyro_raw_z_dps, acc_raw_x_g, acc_raw_y_g, acc_raw_z_g]
+//                                   (only when the hand corrected the IMU's readings: gyro_* and
+//                                   acc_* are then corrected, these are as the IMU sent them)
 //
 // Numbers are written in the shortest form that reads back to the same double, so a summary
 // computed from a recording equals the one computed live.
@@ -29,5 +32,7 @@ inline constexpr std::array<std::string_view, 18> kSessionColumns = {
     "pitch_deg",  "yaw_deg",    "Xcr_mm",    "Ycr_mm",  "Xce_mm",  "Yce_mm"};
 inline constexpr std::array<std::string_view, 2> kSessionModelColumns = {"Xc_model_mm",
                                                                          "Yc_model_mm"};
+inline constexpr std::array<std::string_view, 6> kSessionRawImuColumns = {
+    "gyro_raw_x_dps", "gyro_raw_y_dps", "gyro_raw_z_dps", "acc_raw_x_g", "acc_raw_y_g", "acc_raw_z_g"};
 
 }  // namespace ballcloth::device

@@ -57,6 +57,7 @@ std::string SessionWriter::open(const std::filesystem::path& dir, const SessionI
   }
   dir_ = dir;
   hasModelXc_ = info.hasModelXc;
+  hasRawImu_ = info.imuCorrection.has_value();
   rows_ = 0;
   durableRows_ = 0;
 
@@ -67,9 +68,13 @@ std::string SessionWriter::open(const std::filesystem::path& dir, const SessionI
   manifest_.plan = info.plan;
   manifest_.ports = info.ports;
   manifest_.calibration = info.calibration;
+  manifest_.imuCorrection = info.imuCorrection;
   for (auto c : kSessionColumns) manifest_.columns.emplace_back(c);
   if (hasModelXc_) {
     for (auto c : kSessionModelColumns) manifest_.columns.emplace_back(c);
+  }
+  if (hasRawImu_) {
+    for (auto c : kSessionRawImuColumns) manifest_.columns.emplace_back(c);
   }
   writeManifest();
   if (!error_.empty()) return error_;
@@ -115,6 +120,15 @@ bool SessionWriter::append(const SessionRow& row) {
     appendNumber(line, s.XcModelMm.x());
     line += ',';
     appendNumber(line, s.XcModelMm.y());
+  }
+  if (hasRawImu_) {
+    // A sample the hand did not correct has raw = what it carries.
+    const Eigen::Vector3d& g = s.hasRawImu ? s.gyroRawDps : s.gyroDps;
+    const Eigen::Vector3d& a = s.hasRawImu ? s.accRawG : s.accG;
+    for (double v : {g.x(), g.y(), g.z(), a.x(), a.y(), a.z()}) {
+      line += ',';
+      appendNumber(line, v);
+    }
   }
   line += '\n';
   if (std::fwrite(line.data(), 1, line.size(), file_) != line.size()) {

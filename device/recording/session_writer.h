@@ -32,6 +32,9 @@ struct SessionInfo {
   std::optional<SessionPorts> ports;            // which hand, on which ports or options
   std::optional<dxl::FingertipCalibration> calibration;  // the serial hand's, when it has one
   bool hasModelXc = false;                                // write the Xc_model columns
+  // The correction the hand applied to the IMU's readings; with one, the raw readings are written
+  // too (the raw columns of session_row.h).
+  std::optional<ImuCorrection> imuCorrection;
 };
 
 // A folder name for a session started now: "YYYYMMDD-HHMMSS" (UTC) plus "-N" when it exists.
@@ -70,6 +73,7 @@ class SessionWriter {
   std::filesystem::path dir_;
   SessionManifest manifest_;
   bool hasModelXc_ = false;
+  bool hasRawImu_ = false;
   std::FILE* file_ = nullptr;
   long rows_ = 0;
   long durableRows_ = 0;

@@ -13,6 +13,7 @@ HandRecord handRecord(const HandOptions& options, const std::string& description
       r.ports.servoBaud = options.serial.servoBaud;
       r.ports.imuBaud = options.serial.imuBaud;
       r.calibration = options.calibration;
+      if (!options.imuCorrection.isIdentity()) r.imuCorrection = options.imuCorrection;
       break;
     case HandKind::kSimulated: {
       SimulatedHandRecord s;

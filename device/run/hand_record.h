@@ -15,6 +15,7 @@ namespace ballcloth::device {
 struct HandRecord {
   SessionPorts ports;
   std::optional<dxl::FingertipCalibration> calibration;  // the serial hand's only
+  std::optional<ImuCorrection> imuCorrection;            // the serial hand's, when it corrects
 };
 
 // description: the hand's own words (Hand::describe()), kept for a person reading session.json.

@@ -85,6 +85,7 @@ void RunController::beginRunning(bool hasModelXc) {
   info.plan = SessionPlan{options_.plan, resolved_.periodS, resolved_.reference.amplitudeMm};
   info.ports = options_.hand.ports;
   info.calibration = options_.hand.calibration;
+  info.imuCorrection = options_.hand.imuCorrection;
   info.hasModelXc = hasModelXc;
   const std::string error = recorder_.open(newSessionDir(options_.recordParent), info);
   if (!error.empty()) fail("recording: " + error);

@@ -16,12 +16,15 @@ add_library(ballcloth_fuzz_protocols STATIC
   ${device_dir}/dynamixel/packet_parser.cpp
   ${device_dir}/dynamixel/control_table.cpp
   ${device_dir}/dynamixel/fingertip_calibration.cpp
+  ${device_dir}/recording/atomic_file.cpp
   ${device_dir}/witmotion/frame.cpp
   ${device_dir}/witmotion/frame_encoder.cpp
   ${device_dir}/witmotion/frame_parser.cpp
   ${device_dir}/recording/session_reader.cpp
   ${device_dir}/recording/session_manifest.cpp
   ${device_dir}/recording/session_plan.cpp
+  ${device_dir}/hand/imu_correction.cpp
+  ${PROJECT_SOURCE_DIR}/model/orientation.cpp
   ${PROJECT_SOURCE_DIR}/model/orbit.cpp)
 target_include_directories(ballcloth_fuzz_protocols PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ballcloth_fuzz_protocols PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)

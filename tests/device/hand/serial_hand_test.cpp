@@ -83,6 +83,17 @@ class SerialHandTest : public ::testing::Test {
   std::int32_t ticks(int finger, double zMm) const {
     return options_.calibration.fingers[finger].toTicks(zMm);
   }
+  // The hand's samples once there are at least count (2 s ceiling; fewer when they do not come).
+  std::vector<Sample> samplesAtLeast(std::size_t count) {
+    std::vector<Sample> samples;
+    waitFor(
+        [&] {
+          hand_->takeSamples(samples);
+          return samples.size() >= count;
+        },
+        2000ms);
+    return samples;
+  }
   bool connectedAndHolding() {
     return waitFor(
         [&] {
@@ -115,15 +126,29 @@ TEST_F(SerialHandTest, ConnectProgramsTheTravelAndTurnsTorqueOn) {
     EXPECT_EQ(limits[1], static_cast<std::uint32_t>(ticks(id - 1, 20.0))) << "servo " << int(id);
   }
   ASSERT_TRUE(connectedAndHolding()) << hand_->status().message;
-  std::vector<Sample> samples;
-  ASSERT_TRUE(waitFor(
-      [&] {
-        hand_->takeSamples(samples);
-        return samples.size() >= 3;
-      },
-      2000ms));
+  const std::vector<Sample> samples = samplesAtLeast(3);
+  ASSERT_GE(samples.size(), 3u);
   EXPECT_TRUE(samples.back().hasImu);
   EXPECT_NEAR(samples.back().accG.norm(), 1.0, 0.01) << "at rest the IMU reads 1 g";
+}
+
+// The profile's gyro bias and mounting tilt are taken off every sample and the raw readings kept:
+// the emulated IMU at rest reads no rate and 1 g up, so the corrected sample must read the closed
+// form mount * (0 - bias) and mount * (0, 0, 1).
+TEST_F(SerialHandTest, CorrectsEverySampleAndKeepsTheRawReadings) {
+  options_.imuCorrection.gyroBiasDps = {0.5, -0.3, 0.2};
+  options_.imuCorrection.mountRollDeg = 3.0;
+  options_.imuCorrection.mountPitchDeg = -2.0;
+  ASSERT_EQ(connect(), "");
+  const std::vector<Sample> samples = samplesAtLeast(3);
+  ASSERT_GE(samples.size(), 3u);
+  const Eigen::Quaterniond mount = options_.imuCorrection.mounting();
+  const Sample& s = samples.back();
+  ASSERT_TRUE(s.hasRawImu);
+  EXPECT_NEAR(s.gyroRawDps.norm(), 0.0, 1e-9);
+  EXPECT_NEAR((s.accRawG - Eigen::Vector3d::UnitZ()).norm(), 0.0, 1.0 / 2048);
+  EXPECT_NEAR((s.gyroDps + mount * options_.imuCorrection.gyroBiasDps).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((s.accG - mount * Eigen::Vector3d::UnitZ()).norm(), 0.0, 1.0 / 2048);
 }
 
 TEST_F(SerialHandTest, ConnectFailsAndSaysSoWhenTheServosDoNotAnswer) {

@@ -201,6 +201,25 @@ std::string refusal(nlohmann::json j) {
 
 nlohmann::json validJson() { return toJson(fullManifest()); }
 
+TEST(SessionManifest, TheImuCorrectionRoundTripsAndIsRefusedByName) {
+  SessionManifest m = fullManifest();
+  ImuCorrection c;
+  c.gyroBiasDps = {0.5, -0.3, 0.2};
+  c.mountPitchDeg = -2.0;
+  m.imuCorrection = c;
+  const ManifestRead back = manifestFromJson(toJson(m));
+  ASSERT_TRUE(back.manifest) << back.error;
+  EXPECT_EQ(*back.manifest->imuCorrection, c);
+  EXPECT_FALSE(manifestFromJson(toJson(fullManifest())).manifest->imuCorrection)
+      << "a session without a correction (as all of schema 1 and 2) reads as raw";
+  nlohmann::json j = toJson(m);
+  j["imu_correction"]["gyro_bias_dps"] = {1, 2};
+  EXPECT_EQ(refusal(j).rfind("imu_correction.gyro_bias_dps:", 0), 0u) << refusal(j);
+  j = toJson(m);
+  j["imu_correction"]["mount_roll_deg"] = 200;
+  EXPECT_EQ(refusal(j).rfind("imu_correction: mount_roll_deg", 0), 0u) << refusal(j);
+}
+
 TEST(SessionManifest, ANewerSchemaIsRefusedByName) {
   nlohmann::json j = validJson();
   j["schema_version"] = kSessionSchemaVersion + 1;

@@ -55,6 +55,45 @@ TEST(SessionRecording, WriteReadRoundTripIsExact) {
   fs::remove_all(dir);
 }
 
+// A hand that corrected its IMU records the raw readings beside the corrected ones and the
+// correction in session.json; both read back exactly, after the model columns.
+TEST(SessionRecording, KeepsTheRawImuReadingsAndTheCorrection) {
+  const fs::path dir = freshDir("raw");
+  SessionInfo info;
+  info.hasModelXc = true;
+  ImuCorrection c;
+  c.gyroBiasDps = {0.5, -0.3, 0.2};
+  c.mountRollDeg = 3.0;
+  info.imuCorrection = c;
+  SessionWriter w;
+  ASSERT_EQ(w.open(dir, info), "");
+  for (int i = 0; i < 20; ++i) {
+    SessionRow row = makeRow(i);
+    applyImuCorrection(c, row.sample);
+    ASSERT_TRUE(w.append(row));
+  }
+  w.close(SessionSummary{});
+  const RecordedSession s = readSession(dir);
+  ASSERT_TRUE(s.ok) << s.error;
+  EXPECT_TRUE(s.samples.hasModelXc);
+  EXPECT_TRUE(s.samples.hasRawImu);
+  ASSERT_EQ(s.samples.rows.size(), 20u);
+  for (int i = 0; i < 20; ++i) {
+    SessionRow want = makeRow(i);
+    applyImuCorrection(c, want.sample);
+    const Sample& got = s.samples.rows[i].sample;
+    EXPECT_EQ(got.gyroDps, want.sample.gyroDps) << i;
+    EXPECT_EQ(got.gyroRawDps, makeRow(i).sample.gyroDps) << i;
+    EXPECT_EQ(got.accRawG, makeRow(i).sample.accG) << i;
+    EXPECT_EQ(got.XcModelMm, want.sample.XcModelMm) << i;
+  }
+  ASSERT_TRUE(s.manifest.imuCorrection);
+  EXPECT_EQ(*s.manifest.imuCorrection, c);
+  EXPECT_EQ(s.manifest.columns.size(),
+            kSessionColumns.size() + kSessionModelColumns.size() + kSessionRawImuColumns.size());
+  fs::remove_all(dir);
+}
+
 TEST(SessionRecording, CsvIsPlainWithOneHeaderLineAndUnits) {
   const fs::path dir = freshDir("plain");
   SessionWriter w;
