@@ -1122,4 +1122,321 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
         <translation>3D ビューが %1 ミリ秒以内に描画されませんでした。</translation>
     </message>
 </context>
+<context>
+    <name>ballcloth::widgets::FingertipZeroPage</name>
+    <message>
+        <source>Fingertip zero and direction</source>
+        <translation>指先のゼロ点と向き</translation>
+    </message>
+    <message>
+        <source>With torque on, jog each fingertip until the cloth is level, then set the zero. Then check that each fingertip rises when asked to.</source>
+        <translation>トルクをオンにして布が水平になるまで各指先を寸動し、ゼロ点を設定します。次に、各指先が指示どおりに上がることを確認します。</translation>
+    </message>
+    <message>
+        <source>Level the cloth</source>
+        <translation>布を水平にする</translation>
+    </message>
+    <message>
+        <source>Finger %1</source>
+        <translation>指 %1</translation>
+    </message>
+    <message>
+        <source>+%1 mm</source>
+        <translation>+%1 mm</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <source>not read yet</source>
+        <translation>未読み取り</translation>
+    </message>
+    <message>
+        <source>Keys: Up/Down move finger 1, Page Up/Page Down finger 2 by 0.1 mm; with Shift by 1 mm.</source>
+        <translation>キー: ↑/↓ で指 1、Page Up/Page Down で指 2 を 0.1 mm 動かします（Shift 併用で 1 mm）。</translation>
+    </message>
+    <message>
+        <source>Set zero here</source>
+        <translation>ここをゼロ点にする</translation>
+    </message>
+    <message>
+        <source>Direction</source>
+        <translation>向き</translation>
+    </message>
+    <message>
+        <source>Check direction (each fingertip up 2 mm and back)</source>
+        <translation>向きを確認（各指先を 2 mm 上げて戻す）</translation>
+    </message>
+    <message>
+        <source>Did finger %1 rise?</source>
+        <translation>指 %1 は上がりましたか？</translation>
+    </message>
+    <message>
+        <source>It rose</source>
+        <translation>上がった</translation>
+    </message>
+    <message>
+        <source>It went down</source>
+        <translation>下がった</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Pinion pitch radius</source>
+        <translation>ピニオンのピッチ半径</translation>
+    </message>
+    <message>
+        <source>%1 ticks (%2 mm from zero)</source>
+        <translation>%1 ティック（ゼロ点から %2 mm）</translation>
+    </message>
+    <message>
+        <source>Finger %1 did not move: %2</source>
+        <translation>指 %1 は動きませんでした: %2</translation>
+    </message>
+    <message>
+        <source>Finger %1 moved to %2 ticks.</source>
+        <translation>指 %1 は %2 ティックへ移動しました。</translation>
+    </message>
+    <message>
+        <source>The zero was not set: %1</source>
+        <translation>ゼロ点は設定されませんでした: %1</translation>
+    </message>
+    <message>
+        <source>Zero set: finger 1 at %1 ticks, finger 2 at %2 ticks.</source>
+        <translation>ゼロ点を設定しました: 指 1 は %1 ティック、指 2 は %2 ティック。</translation>
+    </message>
+    <message>
+        <source>Watch the fingertips: each moves up 2 mm and back.</source>
+        <translation>指先を見ていてください。それぞれ 2 mm 上がってから戻ります。</translation>
+    </message>
+    <message>
+        <source>Finger %1 could not be checked: %2</source>
+        <translation>指 %1 を確認できませんでした: %2</translation>
+    </message>
+    <message>
+        <source>Finger %1 moved %2 ticks up and back.</source>
+        <translation>指 %1 は %2 ティック上がって戻りました。</translation>
+    </message>
+    <message>
+        <source>Say for each finger whether it rose.</source>
+        <translation>各指が上がったかどうかを答えてください。</translation>
+    </message>
+    <message>
+        <source>Finger %1: sign %2.</source>
+        <translation>指 %1: 符号 %2。</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::widgets::ImuSetupPage</name>
+    <message>
+        <source>IMU</source>
+        <translation>IMU</translation>
+    </message>
+    <message>
+        <source>Find the IMU in the ball, set its output rate, and measure its gyro bias and mounting tilt with the ball at rest.</source>
+        <translation>ボール内の IMU を見つけて出力レートを設定し、ボールを静止させたままジャイロのバイアスと取り付けの傾きを測定します。</translation>
+    </message>
+    <message>
+        <source>Link</source>
+        <translation>接続</translation>
+    </message>
+    <message>
+        <source>Find the IMU</source>
+        <translation>IMU を探す</translation>
+    </message>
+    <message>
+        <source>not checked yet</source>
+        <translation>未確認</translation>
+    </message>
+    <message>
+        <source>%1 Hz</source>
+        <translation>%1 Hz</translation>
+    </message>
+    <message>
+        <source>Set and save the rate</source>
+        <translation>レートを設定して保存</translation>
+    </message>
+    <message>
+        <source>Output rate</source>
+        <translation>出力レート</translation>
+    </message>
+    <message>
+        <source>At rest (leave the ball and the fingertips still)</source>
+        <translation>静止時（ボールと指先を動かさないでください）</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> 秒</translation>
+    </message>
+    <message>
+        <source>Measure for</source>
+        <translation>測定時間</translation>
+    </message>
+    <message>
+        <source>Measure gyro bias</source>
+        <translation>ジャイロのバイアスを測定</translation>
+    </message>
+    <message>
+        <source>bias %1 deg/s (not measured)</source>
+        <translation>バイアス %1 deg/s（未測定）</translation>
+    </message>
+    <message>
+        <source>Measure mounting tilt</source>
+        <translation>取り付けの傾きを測定</translation>
+    </message>
+    <message>
+        <source>roll %1 deg, pitch %2 deg (not measured)</source>
+        <translation>ロール %1 deg、ピッチ %2 deg（未測定）</translation>
+    </message>
+    <message>
+        <source>Choose the IMU&apos;s port first.</source>
+        <translation>先に IMU のポートを選んでください。</translation>
+    </message>
+    <message>
+        <source>Looking for the IMU on %1…</source>
+        <translation>%1 で IMU を探しています…</translation>
+    </message>
+    <message>
+        <source>Setting the output rate…</source>
+        <translation>出力レートを設定しています…</translation>
+    </message>
+    <message>
+        <source>Measuring for %1 s: keep the ball and the fingertips still…</source>
+        <translation>%1 秒間測定しています。ボールと指先を動かさないでください…</translation>
+    </message>
+    <message>
+        <source>The IMU was not found: %1</source>
+        <translation>IMU が見つかりません: %1</translation>
+    </message>
+    <message>
+        <source>%1 baud, %2 Hz (setting %3 Hz); in 1 s: %4 acceleration, %5 angular velocity, %6 angle frames, %7 checksum errors</source>
+        <translation>%1 baud、%2 Hz（設定 %3 Hz）。1 秒間に加速度 %4、角速度 %5、角度 %6 フレーム、チェックサムエラー %7</translation>
+    </message>
+    <message>
+        <source>The IMU answers at %1 baud but sent no gyro frames.</source>
+        <translation>IMU は %1 baud で応答しましたが、ジャイロのフレームを送ってきません。</translation>
+    </message>
+    <message>
+        <source>IMU found.</source>
+        <translation>IMU が見つかりました。</translation>
+    </message>
+    <message>
+        <source>The IMU did not take the rate of %1 Hz: it sends at %2 Hz. Try again.</source>
+        <translation>IMU は %1 Hz のレートを受け付けませんでした（%2 Hz で送信中）。もう一度試してください。</translation>
+    </message>
+    <message>
+        <source>Output rate set to %1 Hz and saved.</source>
+        <translation>出力レートを %1 Hz に設定して保存しました。</translation>
+    </message>
+    <message>
+        <source>Refused: the ball moved during the measurement. Leave it and the fingertips still and measure again.</source>
+        <translation>却下: 測定中にボールが動きました。ボールと指先を動かさずに、もう一度測定してください。</translation>
+    </message>
+    <message>
+        <source>Refused: the IMU stopped sending for %1 s during the measurement. Check its power and link, then measure again.</source>
+        <translation>却下: 測定中に IMU の送信が %1 秒間止まりました。電源と接続を確認してから、もう一度測定してください。</translation>
+    </message>
+    <message>
+        <source>Refused: only %1 readings came. Measure for longer.</source>
+        <translation>却下: 読み取りが %1 件しかありません。測定時間を長くしてください。</translation>
+    </message>
+    <message>
+        <source>bias %1 deg/s, spread %2 deg/s, %3 samples</source>
+        <translation>バイアス %1 deg/s、ばらつき %2 deg/s、%3 サンプル</translation>
+    </message>
+    <message>
+        <source>Gyro bias measured.</source>
+        <translation>ジャイロのバイアスを測定しました。</translation>
+    </message>
+    <message>
+        <source>roll %1 deg, pitch %2 deg, %3 samples</source>
+        <translation>ロール %1 deg、ピッチ %2 deg、%3 サンプル</translation>
+    </message>
+    <message>
+        <source>Mounting tilt measured.</source>
+        <translation>取り付けの傾きを測定しました。</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::widgets::SaveProfilePage</name>
+    <message>
+        <source>Save profile</source>
+        <translation>プロファイルを保存</translation>
+    </message>
+    <message>
+        <source>Keep everything this bench needs in one profile file.</source>
+        <translation>このベンチに必要なすべてを 1 つのプロファイルファイルに保存します。</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>参照…</translation>
+    </message>
+    <message>
+        <source>Save</source>
+        <translation>保存</translation>
+    </message>
+    <message>
+        <source>Profile file</source>
+        <translation>プロファイルファイル</translation>
+    </message>
+    <message>
+        <source>Save bench profile</source>
+        <translation>ベンチプロファイルを保存</translation>
+    </message>
+    <message>
+        <source>Bench profiles (*.json)</source>
+        <translation>ベンチプロファイル (*.json)</translation>
+    </message>
+    <message>
+        <source>not set</source>
+        <translation>未設定</translation>
+    </message>
+    <message>
+        <source>Servo bus: %1 (USB serial %2), %3 baud</source>
+        <translation>サーボバス: %1（USB シリアル %2）、%3 baud</translation>
+    </message>
+    <message>
+        <source>IMU: %1 (USB serial %2), %3, %4 Hz</source>
+        <translation>IMU: %1（USB シリアル %2）、%3、%4 Hz</translation>
+    </message>
+    <message>
+        <source>baud detected at start</source>
+        <translation>baud は起動時に検出</translation>
+    </message>
+    <message>
+        <source>%1 baud</source>
+        <translation>%1 baud</translation>
+    </message>
+    <message>
+        <source>Finger %1: servo %2, zero %3 ticks, sign %4, %5 mm per tick (pinion radius %6 mm)</source>
+        <translation>指 %1: サーボ %2、ゼロ点 %3 ティック、符号 %4、1 ティックあたり %5 mm（ピニオン半径 %6 mm）</translation>
+    </message>
+    <message>
+        <source>Gyro bias: (%1, %2, %3) deg/s</source>
+        <translation>ジャイロのバイアス: (%1, %2, %3) deg/s</translation>
+    </message>
+    <message>
+        <source>Mounting tilt: roll %1 deg, pitch %2 deg</source>
+        <translation>取り付けの傾き: ロール %1 deg、ピッチ %2 deg</translation>
+    </message>
+    <message>
+        <source>Choose a file for the profile.</source>
+        <translation>プロファイルのファイルを選んでください。</translation>
+    </message>
+    <message>
+        <source>Not saved: the file there cannot be read (%1). Save again to replace it.</source>
+        <translation>保存していません: その場所のファイルを読めません（%1）。置き換えるには、もう一度保存してください。</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>保存していません: %1</translation>
+    </message>
+    <message>
+        <source>Saved to %1.</source>
+        <translation>%1 に保存しました。</translation>
+    </message>
+</context>
 </TS>
