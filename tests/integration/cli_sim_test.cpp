@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <cmath>
 #include <atomic>
 #include <cstdio>
 #include <fstream>
@@ -58,6 +59,36 @@ TEST(CliOnBallclothSim, RunsAnOrbitOnTheSerialHandAndReplaysIt) {
   EXPECT_NEAR(replayed.at("tracking_error_mm").get<double>(),
               live.at("tracking_error_mm").get<double>(), 1e-3);
   std::filesystem::remove_all(record);
+}
+
+// The IMU bring-up: ballcloth-sim started with a gyro bias and a mounting tilt (values chosen for
+// the simulation, not data) gives them back through `ballcloth-cli imu`, and `set-baud` moves the
+// simulated sensor's UART so the next run detects the new rate.
+TEST(CliOnBallclothSim, ImuBiasAndTiltComeBackAndTheBaudMoves) {
+  ballcloth::testing::SimProcess sim({"--gyro-bias-dps", "0.5,-0.3,0.2", "--noise-dps", "0.05",
+                                      "--imu-rate-hz", "100", "--imu-mount-deg", "3,-2"});
+  ASSERT_TRUE(sim.start()) << sim.error();
+  const Output bias = runCli("imu --imu-port " + sim.imuLink() + " --json bias --seconds 2");
+  ASSERT_EQ(bias.status, 0) << bias.out;
+  std::printf("[ figure ] ballcloth-sim --gyro-bias-dps 0.5,-0.3,0.2 --imu-mount-deg 3,-2 -> %s",
+              bias.out.c_str());
+  const auto b = nlohmann::json::parse(bias.out);
+  // The tilt turns the bias into the sensor's frame, which keeps its length.
+  const double x = b["bias_dps"][0], y = b["bias_dps"][1], z = b["bias_dps"][2];
+  EXPECT_NEAR(std::sqrt(x * x + y * y + z * z), std::sqrt(0.25 + 0.09 + 0.04), 0.03);
+
+  const Output level = runCli("imu --imu-port " + sim.imuLink() + " --json level --seconds 1");
+  ASSERT_EQ(level.status, 0) << level.out;
+  std::printf("[ figure ] level -> %s", level.out.c_str());
+  const auto l = nlohmann::json::parse(level.out);
+  EXPECT_NEAR(l["roll_deg"].get<double>(), 3.0, 0.05);
+  EXPECT_NEAR(l["pitch_deg"].get<double>(), -2.0, 0.05);
+
+  const Output baud = runCli("imu --imu-port " + sim.imuLink() + " --json set-baud 9600");
+  ASSERT_EQ(baud.status, 0) << baud.out;
+  const Output info = runCli("imu --imu-port " + sim.imuLink() + " --json info");
+  ASSERT_EQ(info.status, 0) << info.out;
+  EXPECT_EQ(nlohmann::json::parse(info.out)["baud"], 9600);
 }
 
 TEST(CliOnBallclothSim, SaysWhenTheBenchIsNotThere) {
