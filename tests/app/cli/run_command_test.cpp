@@ -5,7 +5,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "device/hand/bench_profile.h"
 #include "tests/app/cli/run_cli_support.h"
+#include "tests/support/bench_thread.h"
 
 namespace ballcloth::cli {
 namespace {
@@ -172,6 +174,43 @@ TEST(ReplayCommand, RefusesADamagedSessionWithTheLine) {
   EXPECT_EQ(replay.status, 1);
   EXPECT_NE(replay.err.find("line 53"), std::string::npos) << replay.err;  // header + 51 rows + 1
   EXPECT_EQ(runCliCapture({"replay", (dir / "nothing-here").string()}).status, 1);
+  fs::remove_all(dir);
+}
+
+// A bench profile gives the serial hand its ports, calibration and IMU correction: the run on
+// ballcloth-sim records the correction in session.json and the raw readings beside the corrected.
+TEST(RunCommand, AProfileGivesThePortsAndTheImuCorrection) {
+  testing::BenchThread bench("run-profile");
+  ASSERT_TRUE(bench.ok()) << bench.error();
+  device::BenchProfile profile;
+  profile.servo = device::ProfilePort{bench.servoLink(), "", 57600};
+  device::ProfileImu imu;
+  imu.port = device::ProfilePort{bench.imuLink(), "", 115200};
+  imu.correction.gyroBiasDps = {0.5, -0.3, 0.2};
+  profile.imu = imu;
+  profile.calibration = device::dxl::FingertipCalibration{};
+  const fs::path dir = freshDir("profile");
+  fs::create_directories(dir);
+  const std::string file = (dir / "bench.json").string();
+  ASSERT_EQ(device::saveBenchProfile(file, profile), "");
+  const CliResult run = runCliCapture({"run", "--profile", file, "--spin-deg-s", "10", "--seconds",
+                                       "1", "--record-dir", (dir / "rec").string(), "--json"});
+  ASSERT_EQ(run.status, 0) << run.err << run.out;
+  const fs::path session = nlohmann::json::parse(run.out)["session"].get<std::string>();
+  const auto manifest = nlohmann::json::parse(std::ifstream(session / "session.json"));
+  EXPECT_EQ(manifest["imu_correction"]["gyro_bias_dps"], nlohmann::json({0.5, -0.3, 0.2}));
+  EXPECT_EQ(manifest["ports"]["imu_port"], bench.imuLink());
+  std::ifstream csv(session / "samples.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_NE(header.find(",gyro_raw_x_dps,gyro_raw_y_dps,gyro_raw_z_dps,acc_raw_x_g"),
+            std::string::npos)
+      << header;
+
+  const CliResult bad = runCliCapture({"run", "--profile", (dir / "none.json").string(),
+                                       "--spin-deg-s", "10", "--seconds", "1"});
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("missing or not readable"), std::string::npos) << bad.err;
   fs::remove_all(dir);
 }
 
