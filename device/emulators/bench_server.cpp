@@ -41,6 +41,8 @@ std::unique_ptr<BenchServer> BenchServer::create(const BenchOptions& options, st
     if (auto problem = validate(options.bench)) throw std::invalid_argument(*problem);
     imuSim.emplace(benchParams(options.params, options.bench), options.imu, options.imuRateHz,
                    options.calibration);
+    imuSim->setBaud(options.imuBaud);
+    imuSim->setMountingTiltDeg(options.imuMountingTiltDeg.x(), options.imuMountingTiltDeg.y());
   } catch (const std::exception& e) {
     *error = e.what();
     return nullptr;
@@ -80,6 +82,11 @@ std::array<std::int32_t, 2> BenchServer::fingertipTicks() const {
   return ticks;
 }
 
+bool BenchServer::imuBaudMatches() const {
+  const int host = imuPty_->lineBaud();
+  return host == 0 || host == imuSim_.baud();
+}
+
 void BenchServer::advanceTo(double nowS) {
   const double dt = nowS - clockS_;
   clockS_ = nowS;
@@ -87,6 +94,9 @@ void BenchServer::advanceTo(double nowS) {
   bus_.advance(dt);
   frames_.clear();
   imuSim_.advance(dt, fingertipTicks(), frames_);
+  if (!imuBaudMatches()) {
+    for (auto& b : frames_) b = static_cast<std::uint8_t>(noise_());
+  }
   if (!frames_.empty() && !imuPty_->write(frames_)) {
     droppedImuFrameSets_ += frames_.size() / kFrameSetBytes;
   }
@@ -105,7 +115,7 @@ void BenchServer::serveServoInput() {
 void BenchServer::serveImuInput() {
   std::array<std::uint8_t, 256> buf{};
   const std::size_t n = imuPty_->read(buf, 0);
-  if (n > 0) imuSim_.feed(std::span<const std::uint8_t>(buf.data(), n));
+  if (n > 0 && imuBaudMatches()) imuSim_.feed(std::span<const std::uint8_t>(buf.data(), n));
 }
 
 void BenchServer::run(const std::atomic<bool>& stop) {

@@ -4,12 +4,17 @@
 // instant. The loop waits with ppoll() for whichever comes first, host bytes or the next IMU frame
 // set, so frames leave within a fraction of a millisecond of their due time.
 //
+// The IMU talks at its own baud rate (WitmotionImuSim::baud(), changed by the host's baud command
+// and save): while the host's end of the pty is set to another rate, the host gets noise instead of
+// frames and its commands are lost, as on a real UART.
+//
 // Clients may come and go: while nobody has a port open its output is dropped (PseudoTerminal), the
 // servos keep their state, and the next client finds the bench where the last one left it.
 #pragma once
 
 #include <atomic>
 #include <memory>
+#include <random>
 #include <string>
 
 #include "device/dynamixel/fingertip_calibration.h"
@@ -26,6 +31,8 @@ struct BenchOptions {
   std::string servoLink;
   std::string imuLink;
   double imuRateHz = 50.0;
+  int imuBaud = 115200;                                  // the IMU's UART rate at power-up
+  Eigen::Vector2d imuMountingTiltDeg{0.0, 0.0};          // roll, pitch of the sensor in the ball
   model::Params params;
   ImuModel imu;
   // The bench's own a, A, R (for the ball) and the servos' lag and backlash; the rest of the bench
@@ -62,6 +69,7 @@ class BenchServer {
   void serveImuInput();
   // Where the fingertips are, in ticks, for the ball (behind Present Position by the backlash).
   std::array<std::int32_t, 2> fingertipTicks() const;
+  bool imuBaudMatches() const;
 
   std::unique_ptr<PseudoTerminal> servoPty_;
   std::unique_ptr<PseudoTerminal> imuPty_;
@@ -72,6 +80,7 @@ class BenchServer {
   double lastServoByteS_ = 0.0;
   std::atomic<std::uint64_t> droppedImuFrameSets_{0};
   std::vector<std::uint8_t> frames_;
+  std::mt19937 noise_{12345};
 };
 
 }  // namespace ballcloth::device

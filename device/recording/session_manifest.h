@@ -10,6 +10,9 @@
 //      device/simulation/bench_model.h) in place of imu_rate_hz, rolling_efficiency and
 //      gyro_noise_dps; read from 1 and 2, those become the ideal bench with that IMU rate, spin
 //      efficiency and gyro noise
+//      and hold an optional "imu_correction" {"gyro_bias_dps": [x, y, z], "mount_roll_deg",
+//      "mount_pitch_deg"}: the correction the serial hand applied to the IMU (imu_correction.h),
+//      whose raw readings samples.csv then carries beside the corrected ones
 // A reader accepts 1 to 3; a newer version, a wrong type or a missing required field is refused
 // with a message that names the field.
 #pragma once
@@ -24,6 +27,7 @@
 
 #include "device/dynamixel/fingertip_calibration.h"
 #include "device/hand/hand.h"
+#include "device/hand/imu_correction.h"
 #include "device/recording/session_plan.h"
 #include "device/simulation/bench_model.h"
 #include "model/linear_map.h"
@@ -94,6 +98,7 @@ struct SessionManifest {
   std::optional<SessionPlan> plan;
   std::optional<SessionPorts> ports;
   std::optional<dxl::FingertipCalibration> calibration;
+  std::optional<ImuCorrection> imuCorrection;  // schema 3; absent: the readings are raw
   std::string samplesFile = "samples.csv";
   std::vector<std::string> columns;
   std::optional<long> rows;  // rows on the disk at close

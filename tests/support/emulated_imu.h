@@ -8,6 +8,7 @@
 // sensor sends exactly the sets that fall due in the test's time. A stall longer than a second is skipped, as the sensor does. At any
 // baud but the sensor's, every set is replaced by as many bytes of noise (a UART sampling at the
 // wrong rate sees garbage, never frames), and commands are lost.
+// The sensor's baud is its own (WitmotionImuSim::baud()): a baud command and a save move it.
 //
 // The ball rests on the fingertips that presentTicks() reports (EmulatedServoBus::presentTicks()
 // for a whole bench). Thread-safe in the way Transport asks for.
@@ -33,7 +34,8 @@ class EmulatedImu final : public Transport {
  public:
   using PresentTicks = std::function<std::array<std::int32_t, 2>()>;
 
-  // The sensor talks at deviceBaud; presentTicks empty = both fingertips at their zero.
+  // The sensor talks at deviceBaud until a baud command and a save change it; presentTicks empty =
+  // both fingertips at their zero.
   EmulatedImu(std::string path, WitmotionImuSim sensor, int deviceBaud,
               PresentTicks presentTicks = {},
               std::shared_ptr<HandClock> clock = steadyHandClock());
@@ -51,13 +53,14 @@ class EmulatedImu final : public Transport {
 
   std::uint64_t frameSetsSent() const;
   double rateHz() const;
+  int deviceBaud() const;
+  ImuSimStats sensorStats() const;
 
  private:
   // Lets the sensor catch up with the clock; queues what it sent. mutex_ held.
   void catchUpLocked();
 
   const std::string path_;
-  const int deviceBaud_;
   PresentTicks presentTicks_;
   const std::shared_ptr<HandClock> clock_;
   mutable std::mutex mutex_;

@@ -76,6 +76,16 @@ class SerialHandTest : public ::testing::Test {
   std::int32_t ticks(int finger, double zMm) const {
     return options_.calibration.fingers[finger].toTicks(zMm);
   }
+  // The hand's samples once there are at least count, running hand time a tenth of a second at a
+  // time (2 s of hand time at most; fewer when they do not come).
+  std::vector<Sample> samplesAtLeast(std::size_t count) {
+    std::vector<Sample> samples;
+    for (int i = 0; i < 20 && samples.size() < count; ++i) {
+      if (!run(0.1)) break;
+      hand_->takeSamples(samples);
+    }
+    return samples;
+  }
   // After connect(): a tenth of a second brings the first IMU frame sets (50 Hz) in.
   bool connectedAndHolding() {
     if (!run(0.1)) return false;
@@ -119,6 +129,25 @@ TEST_F(SerialHandTest, ConnectProgramsTheTravelAndTurnsTorqueOn) {
   }
   EXPECT_TRUE(samples.back().hasImu);
   EXPECT_NEAR(samples.back().accG.norm(), 1.0, 0.01) << "at rest the IMU reads 1 g";
+}
+
+// The profile's gyro bias and mounting tilt are taken off every sample and the raw readings kept:
+// the emulated IMU at rest reads no rate and 1 g up, so the corrected sample must read the closed
+// form mount * (0 - bias) and mount * (0, 0, 1).
+TEST_F(SerialHandTest, CorrectsEverySampleAndKeepsTheRawReadings) {
+  options_.imuCorrection.gyroBiasDps = {0.5, -0.3, 0.2};
+  options_.imuCorrection.mountRollDeg = 3.0;
+  options_.imuCorrection.mountPitchDeg = -2.0;
+  ASSERT_EQ(connect(), "");
+  const std::vector<Sample> samples = samplesAtLeast(3);
+  ASSERT_GE(samples.size(), 3u);
+  const Eigen::Quaterniond mount = options_.imuCorrection.mounting();
+  const Sample& s = samples.back();
+  ASSERT_TRUE(s.hasRawImu);
+  EXPECT_NEAR(s.gyroRawDps.norm(), 0.0, 1e-9);
+  EXPECT_NEAR((s.accRawG - Eigen::Vector3d::UnitZ()).norm(), 0.0, 1.0 / 2048);
+  EXPECT_NEAR((s.gyroDps + mount * options_.imuCorrection.gyroBiasDps).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((s.accG - mount * Eigen::Vector3d::UnitZ()).norm(), 0.0, 1.0 / 2048);
 }
 
 TEST_F(SerialHandTest, ConnectFailsAndSaysSoWhenTheServosDoNotAnswer) {
