@@ -4,7 +4,9 @@
 #include <atomic>
 #include <csignal>
 #include <iostream>
+#include <stdexcept>
 
+#include "app/common/bench_model_options.h"
 #include "ballcloth_version.h"
 #include "device/emulators/bench_server.h"
 #include "device/hand/thread_priority.h"
@@ -22,23 +24,14 @@ int main(int argc, char** argv) {
   using ballcloth::device::BenchServer;
 
   BenchOptions options;
-  double noiseDps = 0.0;
+  ballcloth::app::BenchModelCliOptions benchOptions;
   CLI::App app{"ballcloth-sim: two Dynamixel XM430-W210 servos and a WitMotion IMU on "
                "pseudo-terminals, driven by the ball-on-cloth model"};
   app.set_version_flag("--version", std::string("ballcloth-sim ") + ballcloth::kVersion);
   app.add_option("--servo-link", options.servoLink, "path of the symlink to the servo bus pty")
       ->required();
   app.add_option("--imu-link", options.imuLink, "path of the symlink to the IMU pty")->required();
-  app.add_option("--imu-rate-hz", options.imuRateHz, "IMU output rate, Hz")
-      ->capture_default_str()
-      ->check(CLI::Range(0.1, 1000.0));
-  app.add_option("--rolling-efficiency", options.imu.rollingEfficiency,
-                 "fraction of the model's spin the ball really makes, (0, 1]")
-      ->capture_default_str()
-      ->check(CLI::Range(1e-6, 1.0));
-  app.add_option("--noise-dps", noiseDps, "gyro white noise, standard deviation per axis, deg/s")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+  ballcloth::app::addBenchModelOptions(app, benchOptions);
   app.add_option("--a", options.params.a, "fingertip triangle side, mm")->capture_default_str();
   app.add_option("--A", options.params.A, "cloth triangle side, mm")->capture_default_str();
   app.add_option("--R", options.params.R, "ball radius, mm")->capture_default_str();
@@ -47,7 +40,14 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
-  options.imu.gyroNoiseDps = noiseDps;
+  try {
+    options.bench = ballcloth::app::resolveBenchModel(benchOptions);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "ballcloth-sim: " << e.what() << "\n";
+    return 2;
+  }
+  ballcloth::device::applyToImu(options.bench, options.imu);
+  options.imuRateHz = options.bench.imuRateHz;
 
   std::string error;
   auto server = BenchServer::create(options, &error);
@@ -66,6 +66,8 @@ int main(int argc, char** argv) {
             << int(options.calibration.fingers[1].servoId) << ") on " << server->servoPort().linkPath()
             << " -> " << server->servoPort().slavePath() << "; IMU at " << options.imuRateHz
             << " Hz on " << server->imuPort().linkPath() << " -> " << server->imuPort().slavePath()
+            << "; bench model " << options.bench.preset
+            << (options.bench.preset.rfind("paper", 0) == 0 ? " (a calibrated model, not data)" : "")
             << std::endl;
   // The bench loop answers the servos and paces the IMU: ahead of ordinary work when allowed, so a
   // busy PC does not make the emulated bench late (device/hand/thread_priority.h).

@@ -38,7 +38,7 @@ std::optional<BenchModel> benchPreset(std::string_view name) {
     b.preset = "paper";
     b.rollEfficiency = 0.9;
     b.spinEfficiency = 0.55;
-    b.servoLagS = 0.02;
+    b.servoLagS = 0.04;
     b.backlashMm = 0.05;
     b.gyroNoiseDps = 0.3;
     return b;
