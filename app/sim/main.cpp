@@ -4,8 +4,10 @@
 #include <atomic>
 #include <csignal>
 #include <iostream>
+#include <stdexcept>
 #include <vector>
 
+#include "app/common/bench_model_options.h"
 #include "ballcloth_version.h"
 #include "device/emulators/bench_server.h"
 #include "device/hand/thread_priority.h"
@@ -23,30 +25,15 @@ int main(int argc, char** argv) {
   using ballcloth::device::BenchServer;
 
   BenchOptions options;
-  double noiseDps = 0.0;
+  ballcloth::app::BenchModelCliOptions benchOptions;
   CLI::App app{"ballcloth-sim: two Dynamixel XM430-W210 servos and a WitMotion IMU on "
                "pseudo-terminals, driven by the ball-on-cloth model"};
   app.set_version_flag("--version", std::string("ballcloth-sim ") + ballcloth::kVersion);
   app.add_option("--servo-link", options.servoLink, "path of the symlink to the servo bus pty")
       ->required();
   app.add_option("--imu-link", options.imuLink, "path of the symlink to the IMU pty")->required();
-  app.add_option("--imu-rate-hz", options.imuRateHz, "IMU output rate, Hz")
-      ->capture_default_str()
-      ->check(CLI::Range(0.1, 1000.0));
-  app.add_option("--rolling-efficiency", options.imu.rollingEfficiency,
-                 "fraction of the model's spin the ball really makes, (0, 1]")
-      ->capture_default_str()
-      ->check(CLI::Range(1e-6, 1.0));
-  app.add_option("--noise-dps", noiseDps, "gyro white noise, standard deviation per axis, deg/s")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  std::vector<double> biasDps;
+  ballcloth::app::addBenchModelOptions(app, benchOptions);
   std::vector<double> mountDeg;
-  app.add_option("--gyro-bias-dps", biasDps,
-                 "constant gyro bias X,Y,Z of the ball's frame, deg/s (a value chosen for the simulation, "
-                 "not a measurement)")
-      ->delimiter(',')
-      ->expected(3);
   app.add_option("--imu-baud", options.imuBaud,
                  "the IMU's baud rate at start; the host's `imu set-baud` moves it")
       ->capture_default_str()
@@ -63,8 +50,14 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
-  options.imu.gyroNoiseDps = noiseDps;
-  if (biasDps.size() == 3) options.imu.gyroBiasDps = {biasDps[0], biasDps[1], biasDps[2]};
+  try {
+    options.bench = ballcloth::app::resolveBenchModel(benchOptions);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "ballcloth-sim: " << e.what() << "\n";
+    return 2;
+  }
+  ballcloth::device::applyToImu(options.bench, options.imu);
+  options.imuRateHz = options.bench.imuRateHz;
   if (mountDeg.size() == 2) options.imuMountingTiltDeg = {mountDeg[0], mountDeg[1]};
 
   std::string error;
@@ -83,7 +76,9 @@ int main(int argc, char** argv) {
   std::cout << "ballcloth-sim: servos (ids " << int(options.calibration.fingers[0].servoId) << ", "
             << int(options.calibration.fingers[1].servoId) << ") on " << server->servoPort().linkPath()
             << " -> " << server->servoPort().slavePath() << "; IMU at " << options.imuRateHz
-            << " Hz, " << options.imuBaud << " baud on " << server->imuPort().linkPath() << " -> " << server->imuPort().slavePath()
+            << " Hz, " << options.imuBaud << " baud on " << server->imuPort().linkPath() << " -> "
+            << server->imuPort().slavePath() << "; bench model " << options.bench.preset
+            << (options.bench.preset.rfind("paper", 0) == 0 ? " (a calibrated model, not data)" : "")
             << std::endl;
   // The bench loop answers the servos and paces the IMU: ahead of ordinary work when allowed, so a
   // busy PC does not make the emulated bench late (device/hand/thread_priority.h).
