@@ -63,6 +63,12 @@ class Fields {
   std::string text(const char* key, const std::string& fallback) const {
     return has(key) ? text(key) : fallback;
   }
+  bool boolean(const char* key, bool fallback) const {
+    if (!has(key)) return fallback;
+    const nlohmann::json& v = raw(key);
+    if (!v.is_boolean()) fail(path(key), "expected true or false, found " + describeValue(v));
+    return v.get<bool>();
+  }
   std::vector<double> numbers(const char* key, std::size_t count) const {
     const nlohmann::json& v = raw(key);
     if (!v.is_array() || v.size() != count) {
@@ -211,6 +217,24 @@ SessionPorts portsFrom(const Fields& f, int schema) {
   return p;
 }
 
+SessionController controllerFrom(const Fields& f) {
+  SessionController c;
+  c.kind = f.text("kind");
+  if (c.kind != "spin_rate" && c.kind != "orbit_learning") {
+    Fields::fail(f.path("kind"), "expected \"spin_rate\" or \"orbit_learning\", found \"" + c.kind +
+                                     "\"");
+  }
+  c.CMm = f.number("c_mm", 0.0);
+  c.fHz = f.number("f_hz", 0.0);
+  c.efficiency = f.number("efficiency", 0.0);
+  c.gain = f.number("gain", 0.0);
+  c.correctionMm = f.number("correction_mm", 0.0);
+  c.updates = static_cast<int>(f.integer("updates", 0));
+  c.saturated = f.boolean("saturated", false);
+  c.message = f.text("message", "");
+  return c;
+}
+
 SessionSummary summaryFrom(const Fields& f) {
   SessionSummary s;
   s.samples = f.integer("samples", 0);
@@ -223,6 +247,9 @@ SessionSummary summaryFrom(const Fields& f) {
     s.netAxis = {a[0], a[1], a[2]};
   }
   s.cycles = static_cast<int>(f.integer("cycles", 0));
+  s.spinRateFinalDegPerS = f.number("spin_rate_final_deg_s", 0.0);
+  s.trackingErrorFinalMm = f.number("tracking_error_final_mm", 0.0);
+  if (f.has("controller")) s.controller = controllerFrom(f.object("controller"));
   s.droppedFrames = f.integer("dropped_frames", 0);
   s.session = f.text("session", "");
   s.error = f.text("error", "");
@@ -313,10 +340,18 @@ bool operator==(const SessionPorts& a, const SessionPorts& b) {
          a.simulated == b.simulated && a.replayDir == b.replayDir;
 }
 
+bool operator==(const SessionController& a, const SessionController& b) {
+  return a.kind == b.kind && a.CMm == b.CMm && a.fHz == b.fHz && a.efficiency == b.efficiency &&
+         a.gain == b.gain && a.correctionMm == b.correctionMm && a.updates == b.updates &&
+         a.saturated == b.saturated && a.message == b.message;
+}
+
 bool operator==(const SessionSummary& a, const SessionSummary& b) {
   return a.samples == b.samples && a.durationS == b.durationS &&
          a.trackingErrorMm == b.trackingErrorMm && a.meanSpinDegPerS == b.meanSpinDegPerS &&
          a.netRotationDeg == b.netRotationDeg && a.netAxis == b.netAxis && a.cycles == b.cycles &&
+         a.spinRateFinalDegPerS == b.spinRateFinalDegPerS &&
+         a.trackingErrorFinalMm == b.trackingErrorFinalMm && a.controller == b.controller &&
          a.droppedFrames == b.droppedFrames && a.session == b.session && a.error == b.error &&
          a.torqueOffCause == b.torqueOffCause;
 }
@@ -348,6 +383,21 @@ bool operator==(const SessionManifest& a, const SessionManifest& b) {
          a.summary == b.summary;
 }
 
+nlohmann::json toJson(const SessionController& c) {
+  nlohmann::json j = {{"kind", c.kind}, {"f_hz", c.fHz}};
+  if (c.kind == "spin_rate") {
+    j["c_mm"] = c.CMm;
+    j["efficiency"] = c.efficiency;
+  } else {
+    j["gain"] = c.gain;
+    j["correction_mm"] = c.correctionMm;
+  }
+  j["updates"] = c.updates;
+  j["saturated"] = c.saturated;
+  j["message"] = c.message;
+  return j;
+}
+
 nlohmann::json toJson(const SessionSummary& s) {
   nlohmann::json j = {{"samples", s.samples},
                       {"duration_s", s.durationS},
@@ -356,8 +406,11 @@ nlohmann::json toJson(const SessionSummary& s) {
                       {"net_rotation_deg", s.netRotationDeg},
                       {"net_axis", {s.netAxis.x(), s.netAxis.y(), s.netAxis.z()}},
                       {"cycles", s.cycles},
+                      {"spin_rate_final_deg_s", s.spinRateFinalDegPerS},
+                      {"tracking_error_final_mm", s.trackingErrorFinalMm},
                       {"dropped_frames", s.droppedFrames},
                       {"session", s.session}};
+  if (s.controller) j["controller"] = toJson(*s.controller);
   if (!s.error.empty()) j["error"] = s.error;
   if (!s.torqueOffCause.empty()) j["torque_off_cause"] = s.torqueOffCause;
   return j;

@@ -65,6 +65,21 @@ struct SessionPorts {
   std::string replayDir;                         // replay
 };
 
+// Where a feedback loop of the run control ended (device/run/feedback_loop.h): the spin-rate
+// loop's circle and frequency and its estimate of the spin efficiency, or the orbit learning's
+// gain and largest correction; whether it was held at a limit, and what it said in plain words.
+struct SessionController {
+  std::string kind;  // "spin_rate" | "orbit_learning"
+  double CMm = 0.0;          // spin_rate: the circle radius
+  double fHz = 0.0;          // the contact point's frequency
+  double efficiency = 0.0;   // spin_rate: measured rotation / the model's, filtered
+  double gain = 0.0;         // orbit_learning: the learning gain
+  double correctionMm = 0.0; // orbit_learning: the largest |correction| of the commanded path
+  int updates = 0;           // cycles the loop learned from
+  bool saturated = false;
+  std::string message;
+};
+
 // The run's figures at close (device/run/run_evaluator.h), and why it failed if it did.
 struct SessionSummary {
   long samples = 0;
@@ -74,6 +89,10 @@ struct SessionSummary {
   double netRotationDeg = 0.0;
   Eigen::Vector3d netAxis{0, 0, 1};
   int cycles = 0;
+  // Means over the last 5 completed cycles (all of them when fewer; device/run/cycle_figures.h).
+  double spinRateFinalDegPerS = 0.0;
+  double trackingErrorFinalMm = 0.0;
+  std::optional<SessionController> controller;  // feedback runs only
   long droppedFrames = 0;
   std::string session;  // the session folder as the run knew it
   std::string error;    // empty: the run finished
@@ -101,11 +120,13 @@ bool operator==(const SessionParameters& a, const SessionParameters& b);
 bool operator==(const SessionPlan& a, const SessionPlan& b);
 bool operator==(const SimulatedHandRecord& a, const SimulatedHandRecord& b);
 bool operator==(const SessionPorts& a, const SessionPorts& b);
+bool operator==(const SessionController& a, const SessionController& b);
 bool operator==(const SessionSummary& a, const SessionSummary& b);
 bool operator==(const SessionManifest& a, const SessionManifest& b);
 
 std::string_view toString(HandKind k);  // "serial", "simulated", "replay"
 
+nlohmann::json toJson(const SessionController& c);
 nlohmann::json toJson(const SessionSummary& s);
 nlohmann::json toJson(const SessionManifest& m);
 

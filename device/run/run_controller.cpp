@@ -51,6 +51,14 @@ std::string RunController::start() {
     fail(resolved_.error);
     return error_;
   }
+  FeedbackLoopCreation loop = makeFeedbackLoop(options_.feedback, resolved_, map_,
+                                               options_.params, options_.zLimitMm);
+  if (!loop.error.empty()) {
+    fail(loop.error);
+    return error_;
+  }
+  feedback_ = std::move(loop.loop);
+  startInputMm_ = feedback_ ? feedback_->input()(0.0) : resolved_.inputAt(0.0);
   evaluator_ = std::make_unique<RunEvaluator>(options_.params.R, resolved_.periodS);
   droppedAtStart_ = hand_.status().droppedFrames;
   // Samples from before the run say nothing about it (and would start the positioning clock early).
@@ -58,8 +66,8 @@ std::string RunController::start() {
   hand_.takeSamples(buffer_);
   buffer_.clear();
   hand_.setTorque(true);
-  hand_.setTargets(resolved_.inputAt(0.0));
-  lastCommandMm_ = resolved_.inputAt(0.0);
+  hand_.setTargets(startInputMm_);
+  lastCommandMm_ = startInputMm_;
   state_ = RunState::kPositioning;
   return {};
 }
@@ -69,14 +77,18 @@ void RunController::beginRunning(bool hasModelXc) {
   // samples we have seen (a fast simulation) or behind (a serial bus), and either way the input
   // starts at u(0) without a jump. Samples from before that instant are not part of the run.
   planStart_ = std::make_shared<std::atomic<double>>(std::nan(""));
-  const model::InputPlan input = *resolved_.input;
+  // A feedback loop's input shares only the loop's thread-safe schedule with this thread.
+  const PlanInput input = feedback_ ? feedback_->input()
+                                    : PlanInput([plan = *resolved_.input](double tS) {
+                                        return plan.inputAt(tS);
+                                      });
   hand_.setTargetFunction([input, start = planStart_](double tS) {
     double t0 = start->load();
     if (std::isnan(t0)) {
       start->store(tS);
       t0 = tS;
     }
-    return input.inputAt(tS - t0);
+    return input(tS - t0);
   });
   state_ = RunState::kRunning;
   if (options_.recordParent.empty()) return;
@@ -99,7 +111,7 @@ std::vector<SessionRow> RunController::poll() {
     if (!s.hasImu) continue;
     if (state_ == RunState::kPositioning) {
       if (positioningSinceS_ < 0.0) positioningSinceS_ = s.tS;
-      const Eigen::Vector2d u0 = resolved_.inputAt(0.0);
+      const Eigen::Vector2d& u0 = startInputMm_;
       if ((s.zMm - u0).cwiseAbs().maxCoeff() <= options_.positionToleranceMm &&
           (s.zCmdMm - u0).cwiseAbs().maxCoeff() <= 1e-9) {
         beginRunning(s.hasModelXc);
@@ -127,7 +139,17 @@ std::vector<SessionRow> RunController::poll() {
     const Eigen::Vector2d Xce0 = options_.plan.inverse == InverseKind::kExact
                                      ? resolved_.referenceAt(t)
                                      : map_.forward(s.zMm);
-    const SessionRow row = evaluator_->add(runSample, resolved_.referenceAt(t), Xce0);
+    SessionRow row;
+    if (feedback_) {
+      const long completed = evaluator_->cycles().completed();
+      row = evaluator_->add(runSample, feedback_->referenceAt(t), Xce0, feedback_->positionAt(t));
+      if (evaluator_->cycles().completed() > completed) {
+        feedback_->cycleCompleted(evaluator_->cycles().last());
+      }
+      feedback_->add(row);
+    } else {
+      row = evaluator_->add(runSample, resolved_.referenceAt(t), Xce0);
+    }
     lastCommandMm_ = s.zCmdMm;
     recorder_.append(row);
     rows.push_back(row);
@@ -155,6 +177,10 @@ RunSummary RunController::summary() const {
   RunSummary s = evaluator_ ? evaluator_->summary() : RunSummary{};
   s.droppedFrames = done() ? finalDropped_ : hand_.status().droppedFrames - droppedAtStart_;
   s.session = recorder_.dir().empty() ? std::string() : recorder_.dir().string();
+  if (feedback_) {
+    s.cycles = static_cast<int>(evaluator_->cycles().completed());
+    s.controller = feedback_->status();
+  }
   return s;
 }
 
@@ -222,6 +248,14 @@ RunSummary summarizeSession(const RecordedSession& session) {
   for (const SessionRow& row : rows) evaluator.add(row.sample, row.XcrMm, rows.front().XceMm);
   RunSummary s = evaluator.summary();
   s.session = session.dir.string();
+  if (m.summary && m.summary->controller) {
+    // A feedback loop set the cycles' boundaries (its f may have changed), which the rows do not
+    // hold: the figures per cycle are the ones the live run computed.
+    s.cycles = m.summary->cycles;
+    s.spinRateFinalDegPerS = m.summary->spinRateFinalDegPerS;
+    s.trackingErrorFinalMm = m.summary->trackingErrorFinalMm;
+    s.controller = m.summary->controller;
+  }
   if (m.summary) {
     s.droppedFrames = m.summary->droppedFrames;
   } else if (rows.size() >= 3) {

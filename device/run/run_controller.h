@@ -6,6 +6,9 @@
 //      time at which the hand first evaluated it. Every IMU sample from then on becomes a row:
 //      reference Xcr(t), dead-reckoned Xce (RunEvaluator), written to the session folder as it
 //      comes (t_s is plan time, so the first row is within one IMU period of 0);
+//      With a feedback loop (feedback_loop.h, options.feedback), the loop's input replaces the
+//      plan's and its reference is the one scored; each completed cycle goes to the loop, which
+//      changes the input from a later cycle boundary on;
 //   3. finished durationS after the first row: the hand holds the last command, the session is
 //      closed with the summary.
 //
@@ -28,6 +31,8 @@
 #include "device/hand/hand.h"
 #include "device/recording/session_reader.h"
 #include "device/recording/session_recorder.h"
+#include "device/run/feedback_loop.h"
+#include "device/run/feedback_options.h"
 #include "device/run/hand_record.h"
 #include "device/run/run_evaluator.h"
 #include "device/run/run_summary_record.h"
@@ -48,6 +53,7 @@ struct RunOptions {
   double positionToleranceMm = 0.2;
   double positionTimeoutS = 5.0;  // hand time allowed for positioning
   double stallTimeoutS = 2.0;     // runFor(): wall time without samples before it fails
+  FeedbackOptions feedback;       // off by default: open loop
 };
 
 enum class RunState { kIdle, kPositioning, kRunning, kFinished, kFailed };
@@ -76,6 +82,10 @@ class RunController {
   const ResolvedPlan& plan() const { return resolved_; }
   const model::LinearMap& map() const { return map_; }
   std::filesystem::path sessionDir() const { return recorder_.dir(); }
+  // The run's feedback loop, null for an open-loop run (or before start()).
+  const FeedbackLoop* feedback() const { return feedback_.get(); }
+  // The figures of the cycles completed so far; null before start().
+  const CycleFigures* cycles() const { return evaluator_ ? &evaluator_->cycles() : nullptr; }
 
  private:
   void fail(const std::string& message);
@@ -90,6 +100,8 @@ class RunController {
   model::LinearMap map_;
   ResolvedPlan resolved_;
   std::unique_ptr<RunEvaluator> evaluator_;
+  std::unique_ptr<FeedbackLoop> feedback_;
+  Eigen::Vector2d startInputMm_{0, 0};  // u(0): where positioning takes the fingertips
   SessionRecorder recorder_;
   std::vector<Sample> buffer_;
   std::shared_ptr<std::atomic<double>> planStart_;  // hand time of t = 0; NaN until it starts

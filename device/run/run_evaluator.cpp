@@ -14,15 +14,23 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 nlohmann::json toJson(const RunSummary& s) { return toJson(toSessionSummary(s)); }
 
-RunEvaluator::RunEvaluator(double R, double periodS) : estimate_(R), spin_(periodS) {}
+RunEvaluator::RunEvaluator(double R, double periodS)
+    : estimate_(R), spin_(periodS), periodS_(periodS) {}
 
 SessionRow RunEvaluator::add(const Sample& s, const Eigen::Vector2d& XcrMm,
                              const Eigen::Vector2d& Xce0Mm) {
+  return add(s, XcrMm, Xce0Mm, fixedCyclePosition(s.tS, periodS_));
+}
+
+SessionRow RunEvaluator::add(const Sample& s, const Eigen::Vector2d& XcrMm,
+                             const Eigen::Vector2d& Xce0Mm, const CyclePosition& cycle) {
   estimate_.add(s, Xce0Mm);
   SessionRow row{s, XcrMm, estimate_.contactEstimate()};
   spin_.add(s.tS, estimate_.orientation());
   ++samples_;
-  errorSumMm_ += (row.XcrMm - row.XceMm).norm();
+  const double error = (row.XcrMm - row.XceMm).norm();
+  errorSumMm_ += error;
+  cycles_.add(s.tS, cycle, estimate_.orientation(), error);
   return row;
 }
 
@@ -34,6 +42,8 @@ RunSummary RunEvaluator::summary() const {
   // Rounded to the nanosecond, like the sample times.
   r.durationS = std::round(span * 1e9) * 1e-9;
   r.trackingErrorMm = errorSumMm_ / static_cast<double>(r.samples);
+  r.spinRateFinalDegPerS = cycles_.finalSpinDegPerS();
+  r.trackingErrorFinalMm = cycles_.finalTrackingErrorMm();
   if (const int cycles = spin_.wholeCycles(); cycles >= 1) {
     const model::SpinEvaluation e = spin_.evaluate();
     r.cycles = cycles;

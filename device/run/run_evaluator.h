@@ -16,10 +16,13 @@
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "device/recording/session_row.h"
+#include "device/recording/session_manifest.h"
 #include "device/run/ball_estimator.h"
+#include "device/run/cycle_figures.h"
 #include "model/spin_accumulator.h"
 
 namespace ballcloth::device {
@@ -31,13 +34,18 @@ struct RunSummary {
   double meanSpinDegPerS = 0.0;
   double netRotationDeg = 0.0;  // signed: positive = counter-clockwise about the vertical
   Eigen::Vector3d netAxis{0, 0, 1};
-  int cycles = 0;  // whole reference periods evaluated
+  int cycles = 0;  // whole reference periods evaluated (cycles completed, for a feedback run)
+  // Means over the last 5 completed cycles, or all when fewer (cycle_figures.h).
+  double spinRateFinalDegPerS = 0.0;
+  double trackingErrorFinalMm = 0.0;
+  std::optional<SessionController> controller;  // where a feedback loop ended (feedback_loop.h)
   long droppedFrames = 0;
   std::string session;  // the session folder, empty when not recorded
 };
 
 // The CLI's contract: samples, duration_s, tracking_error_mm, mean_spin_deg_s, net_rotation_deg,
-// dropped_frames, session (plus cycles and net_axis).
+// dropped_frames, session (plus cycles, net_axis, spin_rate_final_deg_s, tracking_error_final_mm
+// and, for a feedback run, controller).
 nlohmann::json toJson(const RunSummary& s);
 
 class RunEvaluator {
@@ -48,15 +56,22 @@ class RunEvaluator {
   // Takes the IMU sample into the estimate (the first sample sets Xce to Xce0Mm) and accumulates
   // the figures. Live runs and replays call this with the same numbers, so they agree exactly.
   // Returns the complete row.
+  // The cycle figures count cycles of the fixed period.
   SessionRow add(const Sample& s, const Eigen::Vector2d& XcrMm, const Eigen::Vector2d& Xce0Mm);
+  // The same, with the cycle the sample falls in given by the caller (a feedback loop's schedule).
+  SessionRow add(const Sample& s, const Eigen::Vector2d& XcrMm, const Eigen::Vector2d& Xce0Mm,
+                 const CyclePosition& cycle);
 
   const BallEstimator& estimate() const { return estimate_; }
+  const CycleFigures& cycles() const { return cycles_; }
   long samples() const { return samples_; }
   RunSummary summary() const;
 
  private:
   BallEstimator estimate_;
   model::SpinAccumulator spin_;
+  CycleFigures cycles_;
+  double periodS_;
   long samples_ = 0;
   double errorSumMm_ = 0.0;
 };

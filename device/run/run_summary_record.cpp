@@ -11,6 +11,9 @@ SessionSummary toSessionSummary(const RunSummary& s, const std::string& error) {
   r.netRotationDeg = s.netRotationDeg;
   r.netAxis = s.netAxis;
   r.cycles = s.cycles;
+  r.spinRateFinalDegPerS = s.spinRateFinalDegPerS;
+  r.trackingErrorFinalMm = s.trackingErrorFinalMm;
+  r.controller = s.controller;
   r.droppedFrames = s.droppedFrames;
   r.session = s.session;
   r.error = error;

@@ -69,6 +69,17 @@ SessionManifest fullManifest() {
   s.netRotationDeg = 78.5;
   s.netAxis = {0.32, 0.01, 0.95};
   s.cycles = 4;
+  s.spinRateFinalDegPerS = 9.9;
+  s.trackingErrorFinalMm = 0.28;
+  SessionController controller;
+  controller.kind = "spin_rate";
+  controller.CMm = 14.2;
+  controller.fHz = 0.62;
+  controller.efficiency = 0.55;
+  controller.updates = 3;
+  controller.saturated = true;
+  controller.message = "saturated: holding the best feasible circle";
+  s.controller = controller;
   s.droppedFrames = 3;
   s.session = "sessions/20261215-050000";
   s.error = "recording: disk full";
@@ -120,6 +131,27 @@ TEST(SessionManifest, TheComparisonSeesEachPart) {
   m = base;
   m.summary->netAxis.z() = 0.9;
   EXPECT_FALSE(m == base);
+  m = base;
+  m.summary->trackingErrorFinalMm = 0.3;
+  EXPECT_FALSE(m == base);
+  m = base;
+  m.summary->controller->saturated = false;
+  EXPECT_FALSE(m == base);
+}
+
+// The orbit learning's controller keeps its own fields through the round trip.
+TEST(SessionManifest, RoundTripKeepsTheOrbitLearningController) {
+  SessionManifest m = fullManifest();
+  SessionController c;
+  c.kind = "orbit_learning";
+  c.fHz = 0.5;
+  c.gain = 0.5;
+  c.correctionMm = 0.8;
+  c.updates = 19;
+  c.message = "learning: largest correction 0.8 mm after 19 cycles";
+  m.summary->controller = c;
+  EXPECT_EQ(roundTrip(m), m);
+  EXPECT_FALSE(toJson(m)["summary"]["controller"].contains("c_mm"));
 }
 
 // A session recorded by ballcloth-cli before the manifest: schema 1, the simulated hand's options
@@ -232,6 +264,12 @@ TEST(SessionManifest, ADamagedFieldIsRefusedWithItsName) {
   j = validJson();
   j["summary"]["net_axis"] = {0, 1};
   refusedAt("summary.net_axis", j);
+  j = validJson();
+  j["summary"]["controller"] = {{"kind", "psychic"}};
+  refusedAt("summary.controller.kind", j);
+  j = validJson();
+  j["summary"]["controller"] = {{"kind", "spin_rate"}, {"saturated", "yes"}};
+  refusedAt("summary.controller.saturated", j);
   j = validJson();
   j["rows"] = -1;
   refusedAt("rows", j);

@@ -86,6 +86,36 @@ RunSummary fullHistorySummary(const RecordedSession& session, double R, double p
     r.netAxis = sign * net.axis;
     r.meanSpinDegPerS = r.netRotationDeg / span;
   }
+  // The last five whole cycles of plan time (boundaries at k T; the first starts at the first
+  // sample): rotation between the slerped boundary orientations, error averaged per cycle.
+  const long completed = static_cast<long>(std::floor((series.tS.back() + 1e-9) / periodS));
+  if (completed == 0) {
+    r.spinRateFinalDegPerS = r.meanSpinDegPerS;
+    r.trackingErrorFinalMm = r.trackingErrorMm;
+    return r;
+  }
+  double rotation = 0.0;
+  double time = 0.0;
+  double errorOfCycles = 0.0;
+  const long from = std::max(0L, completed - 5);
+  for (long k = from; k < completed; ++k) {
+    const double a = std::max(k * periodS, series.tS.front());
+    const double b = (k + 1) * periodS;
+    const model::AxisAngle net = model::netRotation(series.at(a), series.at(b));
+    rotation += (net.axis.z() >= 0.0 ? 1.0 : -1.0) * net.angleRad * kDegPerRad;
+    time += b - a;
+    double sum = 0.0;
+    long n = 0;
+    for (const SessionRow& row : rows) {
+      if (row.sample.tS >= k * periodS - 1e-9 && row.sample.tS < b - 1e-9) {
+        sum += (row.XcrMm - row.XceMm).norm();
+        ++n;
+      }
+    }
+    errorOfCycles += sum / static_cast<double>(n);
+  }
+  r.spinRateFinalDegPerS = rotation / time;
+  r.trackingErrorFinalMm = errorOfCycles / static_cast<double>(completed - from);
   return r;
 }
 
@@ -109,6 +139,11 @@ TEST(RunEvaluator, SummaryEqualsTheFullHistoryComputationOnARecordedRun) {
     // session folder and the dropped frames come from the recording, not from the evaluator.
     full.session = replayed.session;
     full.droppedFrames = replayed.droppedFrames;
+    // The per-cycle figures agree to rounding (the sums run in a different order).
+    EXPECT_NEAR(replayed.spinRateFinalDegPerS, full.spinRateFinalDegPerS, 1e-9);
+    EXPECT_NEAR(replayed.trackingErrorFinalMm, full.trackingErrorFinalMm, 1e-12);
+    full.spinRateFinalDegPerS = replayed.spinRateFinalDegPerS;
+    full.trackingErrorFinalMm = replayed.trackingErrorFinalMm;
     EXPECT_EQ(toJson(replayed), toJson(full));
   }
   fs::remove_all(parent);

@@ -1,0 +1,66 @@
+#include "device/run/orbit_learning_loop.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "tests/device/run/feedback_run_support.h"
+
+namespace ballcloth::device {
+namespace {
+
+FeedbackOptions learning() {
+  FeedbackOptions o;
+  o.learn = true;
+  return o;
+}
+
+struct Case {
+  const char* name;
+  model::OrbitType type;
+  double param;
+  double amplitudeMm;
+};
+
+// On the simulated ball (the equilibrium model, servos that lag their commands a little) the
+// linear inverse leaves a tracking error that the learning at least halves within 20 cycles.
+TEST(OrbitLearningLoop, HalvesTheTrackingErrorOfEveryOrbitType) {
+  const Case cases[] = {{"ellipse eta 1", model::OrbitType::kEllipse, 1.0, 10.0},
+                        {"ellipse eta 0.5", model::OrbitType::kEllipse, 0.5, 10.0},
+                        {"line phi 0.3", model::OrbitType::kLine, 0.3, 10.0},
+                        {"lissajous kappa 2", model::OrbitType::kLissajous, 2.0, 8.0},
+                        {"circle", model::OrbitType::kCircle, 0.0, 10.0}};
+  for (const Case& c : cases) {
+    const RunPlan plan = orbitPlan(c.type, c.param, c.amplitudeMm, 0.5);
+    const FeedbackRun open = runWithFeedback(fastHand(1.0), plan, 40.0, {});
+    const FeedbackRun learned = runWithFeedback(fastHand(1.0), plan, 40.0, learning());
+    ASSERT_EQ(open.state, RunState::kFinished) << c.name << ": " << open.error;
+    ASSERT_EQ(learned.state, RunState::kFinished) << c.name << ": " << learned.error;
+    std::printf("[figure] %s: final tracking error open %.3f mm, learned %.3f mm (%d cycles)\n",
+                c.name, open.summary.trackingErrorFinalMm, learned.summary.trackingErrorFinalMm,
+                learned.summary.cycles);
+    EXPECT_LE(learned.summary.trackingErrorFinalMm, 0.5 * open.summary.trackingErrorFinalMm)
+        << c.name;
+    EXPECT_LE(learned.maxCommandMm, 20.0 + 1e-9) << c.name;
+    ASSERT_TRUE(learned.summary.controller) << c.name;
+    EXPECT_EQ(learned.summary.controller->kind, "orbit_learning");
+    EXPECT_GE(learned.summary.controller->updates, 15) << c.name;
+  }
+}
+
+// Gyro noise does not build up in the correction: the Q-filter and the limit keep it bounded and
+// the error still falls.
+TEST(OrbitLearningLoop, StaysBoundedUnderGyroNoise) {
+  const RunPlan plan = orbitPlan(model::OrbitType::kEllipse, 1.0, 10.0, 0.5);
+  const FeedbackRun open = runWithFeedback(fastHand(1.0, 1.0), plan, 40.0, {});
+  const FeedbackRun learned = runWithFeedback(fastHand(1.0, 1.0), plan, 40.0, learning());
+  ASSERT_EQ(learned.state, RunState::kFinished) << learned.error;
+  std::printf("[figure] ellipse, 1 deg/s noise: open %.3f mm, learned %.3f mm\n",
+              open.summary.trackingErrorFinalMm, learned.summary.trackingErrorFinalMm);
+  EXPECT_LT(learned.summary.trackingErrorFinalMm, open.summary.trackingErrorFinalMm);
+  ASSERT_TRUE(learned.summary.controller);
+  EXPECT_LE(learned.summary.controller->correctionMm, kDefaultLearnLimitMm + 1e-9);
+}
+
+}  // namespace
+}  // namespace ballcloth::device

@@ -1,0 +1,121 @@
+#include "device/run/spin_rate_loop.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "device/hand/simulated_hand.h"
+#include "tests/device/run/feedback_run_support.h"
+
+namespace ballcloth::device {
+namespace {
+
+FeedbackOptions closedLoop() {
+  FeedbackOptions o;
+  o.closedLoop = true;
+  return o;
+}
+
+void print(const char* what, const FeedbackRun& run, double target) {
+  std::printf("[figure] %s: final spin %.3f deg/s (target %.3f), settled within 10 %% from cycle "
+              "%ld, %d cycles\n",
+              what, run.summary.spinRateFinalDegPerS, target, settledFrom(run.cycles, target, 0.1),
+              run.summary.cycles);
+}
+
+// The acceptance case: a spin efficiency of 0.7 leaves the open loop near 70 % of 10 deg/s at
+// 0.5 Hz; the closed loop is within 10 % of the target by cycle 20 and stays there.
+TEST(SpinRateLoop, ReachesTenDegPerSecondWithSpinEfficiency07) {
+  const FeedbackRun open = runWithFeedback(fastHand(0.7), spinPlan(10.0, 0.5), 40.0, {});
+  const FeedbackRun closed = runWithFeedback(fastHand(0.7), spinPlan(10.0, 0.5), 40.0, closedLoop());
+  ASSERT_EQ(open.state, RunState::kFinished) << open.error;
+  ASSERT_EQ(closed.state, RunState::kFinished) << closed.error;
+  print("open loop, eta 0.7, 10 deg/s", open, 10.0);
+  print("closed loop, eta 0.7, 10 deg/s", closed, 10.0);
+  EXPECT_NEAR(open.summary.spinRateFinalDegPerS, 7.0, 0.7);
+  const long settled = settledFrom(closed.cycles, 10.0, 0.1);
+  EXPECT_GE(settled, 0);
+  EXPECT_LE(settled, 19);
+  EXPECT_NEAR(closed.summary.spinRateFinalDegPerS, 10.0, 1.0);
+  ASSERT_TRUE(closed.summary.controller);
+  EXPECT_EQ(closed.summary.controller->kind, "spin_rate");
+  EXPECT_NEAR(closed.summary.controller->efficiency, 0.7, 0.1);
+  EXPECT_FALSE(closed.summary.controller->saturated) << closed.summary.controller->message;
+  EXPECT_FALSE(open.summary.controller);
+}
+
+TEST(SpinRateLoop, ReachesThreeDegPerSecondWithSpinEfficiency07) {
+  const FeedbackRun closed = runWithFeedback(fastHand(0.7), spinPlan(3.0, 0.5), 40.0, closedLoop());
+  ASSERT_EQ(closed.state, RunState::kFinished) << closed.error;
+  print("closed loop, eta 0.7, 3 deg/s", closed, 3.0);
+  const long settled = settledFrom(closed.cycles, 3.0, 0.1);
+  EXPECT_GE(settled, 0);
+  EXPECT_LE(settled, 19);
+  EXPECT_NEAR(closed.summary.spinRateFinalDegPerS, 3.0, 0.3);
+}
+
+// 1 deg/s of gyro noise: the efficiency estimate stays put and the spin on target.
+TEST(SpinRateLoop, StaysOnTargetWithOneDegPerSecondOfGyroNoise) {
+  const FeedbackRun closed =
+      runWithFeedback(fastHand(0.7, 1.0), spinPlan(10.0, 0.5), 40.0, closedLoop());
+  ASSERT_EQ(closed.state, RunState::kFinished) << closed.error;
+  print("closed loop, eta 0.7, 1 deg/s noise", closed, 10.0);
+  const long settled = settledFrom(closed.cycles, 10.0, 0.1);
+  EXPECT_GE(settled, 0);
+  EXPECT_LE(settled, 19);
+  ASSERT_GE(closed.statuses.size(), 10u);
+  // After settling, C moves little from cycle to cycle.
+  for (std::size_t i = 10; i < closed.statuses.size(); ++i) {
+    EXPECT_NEAR(closed.statuses[i].CMm, closed.statuses[i - 1].CMm, 0.5) << "cycle " << i;
+  }
+}
+
+// The changes come at cycle boundaries with a continuous input: no command jumps by more than the
+// circle moves in one IMU period, and the travel holds.
+TEST(SpinRateLoop, TheInputNeverStepsWhenTheCircleChanges) {
+  const FeedbackRun closed = runWithFeedback(fastHand(0.7), spinPlan(10.0, 0.5), 16.0, closedLoop());
+  ASSERT_EQ(closed.state, RunState::kFinished) << closed.error;
+  ASSERT_GE(closed.statuses.size(), 3u);
+  EXPECT_GT(closed.statuses.back().CMm, closed.statuses.front().CMm - 1e-9);
+  // Peak finger speed under 100 mm/s over a 20 ms IMU period: at most 2 mm between rows.
+  EXPECT_LT(closed.maxCommandStepMm, 2.0);
+  EXPECT_LE(closed.maxCommandMm, 20.0 + 1e-9);
+}
+
+// A target the travel cannot reach at any f up to f max: the loop raises f, then holds the best
+// feasible circle within the travel and says so.
+TEST(SpinRateLoop, SaturatesWithinTheTravelAndSaysSo) {
+  FeedbackOptions o = closedLoop();
+  o.fMaxHz = 0.8;
+  const FeedbackRun run = runWithFeedback(fastHand(0.3), spinPlan(10.0, 0.5), 20.0, o);
+  ASSERT_EQ(run.state, RunState::kFinished) << run.error;
+  ASSERT_TRUE(run.summary.controller);
+  EXPECT_TRUE(run.summary.controller->saturated);
+  EXPECT_NE(run.summary.controller->message.find("saturated"), std::string::npos)
+      << run.summary.controller->message;
+  EXPECT_LE(run.summary.controller->fHz, 0.8 + 1e-9);
+  EXPECT_LE(run.maxCommandMm, 20.0 + 1e-9);
+}
+
+// The e-stop wins over the loop: the run fails with the cause and the torque stays off.
+TEST(SpinRateLoop, EmergencyStopEndsAClosedLoopRun) {
+  SimulatedHand hand(fastHand(0.7));
+  ASSERT_EQ(hand.connect(), "");
+  RunOptions r;
+  r.plan = spinPlan(10.0, 0.5);
+  r.durationS = 20.0;
+  r.feedback = closedLoop();
+  RunController controller(hand, r);
+  ASSERT_EQ(controller.start(), "");
+  while (!controller.done() && (!controller.cycles() || controller.cycles()->completed() < 3)) {
+    controller.poll();
+  }
+  hand.emergencyStop();
+  while (!controller.done()) controller.poll();
+  EXPECT_EQ(controller.state(), RunState::kFailed);
+  EXPECT_NE(controller.error().find("emergency stop"), std::string::npos) << controller.error();
+  EXPECT_FALSE(hand.status().torqueOn);
+}
+
+}  // namespace
+}  // namespace ballcloth::device
