@@ -8,6 +8,7 @@
 #include "app/cli/json_output.h"
 #include "app/cli/run_summary_output.h"
 #include "device/hand/hand_factory.h"
+#include "device/run/feedback_options.h"
 #include "device/run/run_controller.h"
 #include "model/number_text.h"
 
@@ -34,6 +35,7 @@ struct RunCommandOptions {
   std::uint64_t seed = 1;
   std::string calibrationFile;
   model::Params params;
+  device::FeedbackOptions feedback;
 };
 
 int runRun(const RunCommandOptions& o, Io& io) {
@@ -64,6 +66,7 @@ int runRun(const RunCommandOptions& o, Io& io) {
   }
   if (o.exact) plan.inverse = device::InverseKind::kExact;
   if (auto error = device::validate(plan)) return fail(*error, kExitUsage);
+  if (auto error = device::validate(o.feedback, plan)) return fail(*error, kExitUsage);
 
   device::HandOptions handOptions;
   handOptions.params = o.params;
@@ -94,6 +97,8 @@ int runRun(const RunCommandOptions& o, Io& io) {
   runOptions.durationS = o.seconds;
   runOptions.recordParent = o.recordDir;
   runOptions.hand = device::handRecord(handOptions, hand.describe());
+  runOptions.feedback = o.feedback;
+  runOptions.feedback.maxSpeedMmPerS = handOptions.safety.maxSpeedMmPerS;
   device::RunController controller(hand, runOptions);
   const device::RunSummary summary = controller.runFor();
   hand.disconnect();
@@ -153,8 +158,34 @@ void addRunCommand(CLI::App& app, Action& action) {
   sub->add_option("--noise-dps", opts->noiseDps, "simulated hand: gyro noise, deg/s (1 sigma)")
       ->capture_default_str();
   sub->add_option("--seed", opts->seed, "simulated hand: noise seed")->capture_default_str();
+  sub->add_flag("--closed-loop", opts->feedback.closedLoop,
+                "spin: adapt the circle radius C (then f) each cycle from the IMU's measured spin "
+                "until the spin meets --spin-deg-s");
+  sub->add_option("--f-max-hz", opts->feedback.fMaxHz,
+                  "with --closed-loop: the highest f the loop may raise f to, Hz (slip grows with "
+                  "f)")
+      ->capture_default_str();
+  sub->add_flag("--learn", opts->feedback.learn,
+                "orbit: correct the commanded contact path cycle by cycle from the measured "
+                "tracking error (iterative learning)");
+  sub->add_option("--learn-gain", opts->feedback.learnGain,
+                  "with --learn: the learning gain, (0, 1]")
+      ->capture_default_str();
+  sub->add_option("--learn-limit-mm", opts->feedback.learnLimitMm,
+                  "with --learn: the largest correction of the commanded path, mm")
+      ->capture_default_str();
   addParamsOptions(*sub, opts->params);
-  sub->callback([opts, &action] { action = [opts](Io& io) { return runRun(*opts, io); }; });
+  sub->callback([opts, &action, sub] {
+    // The loops' own options mean nothing without the loop: refuse them rather than ignore them.
+    if (!opts->feedback.closedLoop && sub->count("--f-max-hz") > 0) {
+      throw CLI::ValidationError("--f-max-hz", "goes with --closed-loop");
+    }
+    if (!opts->feedback.learn &&
+        (sub->count("--learn-gain") > 0 || sub->count("--learn-limit-mm") > 0)) {
+      throw CLI::ValidationError("--learn-gain/--learn-limit-mm", "go with --learn");
+    }
+    action = [opts](Io& io) { return runRun(*opts, io); };
+  });
 }
 
 }  // namespace ballcloth::cli

@@ -2,7 +2,20 @@
 
 #include "app/cli/json_output.h"
 
+#include <algorithm>
+#include <string>
+
 namespace ballcloth::cli {
+
+namespace {
+
+std::string finalCycles(const device::RunSummary& s) {
+  if (s.cycles <= 0) return "run, less than one cycle";
+  const int n = std::min(s.cycles, device::CycleFigures::kFinalCycles);
+  return n == 1 ? std::string("cycle") : std::to_string(n) + " cycles";
+}
+
+}  // namespace
 
 void printRunSummary(std::ostream& out, const device::RunSummary& s, bool json) {
   if (json) {
@@ -15,8 +28,23 @@ void printRunSummary(std::ostream& out, const device::RunSummary& s, bool json) 
       << "mean spin:         " << s.meanSpinDegPerS << " deg/s over " << s.cycles << " cycles\n"
       << "net rotation:      " << s.netRotationDeg << " deg about " << formatVector(s.netAxis)
       << "\n"
+      << "final spin:        " << s.spinRateFinalDegPerS << " deg/s (mean over the last "
+      << finalCycles(s) << ")\n"
+      << "final tracking:    " << s.trackingErrorFinalMm << " mm (mean over the last "
+      << finalCycles(s) << ")\n"
       << "dropped frames:    " << s.droppedFrames << "\n"
       << "session:           " << (s.session.empty() ? "(not recorded)" : s.session) << "\n";
+  if (!s.controller) return;
+  const device::SessionController& c = *s.controller;
+  if (c.kind == "spin_rate") {
+    out << "closed loop:       C = " << c.CMm << " mm, f = " << c.fHz
+        << " Hz, estimated spin efficiency " << c.efficiency << " after " << c.updates
+        << " cycles\n";
+  } else {
+    out << "orbit learning:    gain " << c.gain << ", largest correction " << c.correctionMm
+        << " mm after " << c.updates << " cycles\n";
+  }
+  out << "controller:        " << (c.saturated ? "SATURATED: " : "") << c.message << "\n";
 }
 
 }  // namespace ballcloth::cli

@@ -175,5 +175,63 @@ TEST(ReplayCommand, RefusesADamagedSessionWithTheLine) {
   fs::remove_all(dir);
 }
 
+// --closed-loop on a bench that spins the ball at 0.7 of the model: the summary reaches the target
+// and says where the loop ended, and the replay of the session shows the same.
+TEST(RunCommand, ClosedLoopSpinReachesTheTargetAndTheReplayShowsTheController) {
+  const fs::path dir = freshDir("closed-loop");
+  const CliResult run = runCliCapture(
+      {"run", "--simulated", "--spin-deg-s", "10", "--f", "0.5", "--seconds", "30", "--time-scale",
+       "0", "--rolling-efficiency", "0.7", "--closed-loop", "--record-dir", dir.string(), "--json"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto live = nlohmann::json::parse(run.out);
+  EXPECT_EQ(live["cycles"], 15);
+  EXPECT_NEAR(live["spin_rate_final_deg_s"].get<double>(), 10.0, 1.0);
+  ASSERT_TRUE(live.contains("controller")) << run.out;
+  EXPECT_EQ(live["controller"]["kind"], "spin_rate");
+  EXPECT_NEAR(live["controller"]["efficiency"].get<double>(), 0.7, 0.1);
+  EXPECT_EQ(live["controller"]["saturated"], false);
+  EXPECT_GT(live["controller"]["c_mm"].get<double>(), 10.0);
+  const CliResult replay = runCliCapture({"replay", live["session"].get<std::string>(), "--json"});
+  ASSERT_EQ(replay.status, 0) << replay.err;
+  EXPECT_EQ(nlohmann::json::parse(replay.out), live);
+  const CliResult text = runCliCapture({"replay", live["session"].get<std::string>()});
+  EXPECT_NE(text.out.find("closed loop:"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("on target"), std::string::npos) << text.out;
+  fs::remove_all(dir);
+}
+
+TEST(RunCommand, LearnedOrbitPrintsTheLearningController) {
+  const fs::path dir = freshDir("learn");
+  const CliResult run = runCliCapture({"run", "--simulated", "--orbit", "ellipse", "--param", "1",
+                                       "--seconds", "12", "--time-scale", "0", "--learn",
+                                       "--learn-gain", "0.5", "--record-dir", dir.string()});
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("orbit learning:    gain 0.5"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("final tracking:"), std::string::npos) << run.out;
+  fs::remove_all(dir);
+}
+
+// Every feedback option refuses a bad value or a plan it does not suit, naming itself.
+TEST(RunCommand, FeedbackOptionsRefuseBadValuesByName) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--closed-loop", "--f-max-hz", "0"}, "--f-max-hz"},
+      {{"--closed-loop", "--f-max-hz", "0.3"}, "--f-max-hz"},
+      {{"--f-max-hz", "1.0"}, "--f-max-hz"},
+      {{"--closed-loop", "--orbit", "line"}, "--closed-loop"},
+      {{"--closed-loop", "--exact"}, "--closed-loop"},
+      {{"--learn"}, "--learn"},
+      {{"--learn", "--orbit", "line", "--learn-gain", "1.5"}, "--learn-gain"},
+      {{"--learn", "--orbit", "line", "--learn-gain", "nan"}, "--learn-gain"},
+      {{"--orbit", "line", "--learn-gain", "0.2"}, "--learn-gain"},
+      {{"--learn", "--orbit", "line", "--learn-limit-mm", "-1"}, "--learn-limit-mm"}};
+  for (const auto& [extra, name] : cases) {
+    std::vector<std::string> args = {"run", "--simulated", "--seconds", "1", "--time-scale", "0"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CliResult r = runCliCapture(args);
+    EXPECT_NE(r.status, 0) << name;
+    EXPECT_NE((r.out + r.err).find(name), std::string::npos) << name << ": " << r.out << r.err;
+  }
+}
+
 }  // namespace
 }  // namespace ballcloth::cli
