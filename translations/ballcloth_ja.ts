@@ -630,6 +630,14 @@ serial number: %2</source>
 <context>
     <name>ballcloth::widgets::OrbitPanel</name>
     <message>
+        <source>Learn the path (iterative learning)</source>
+        <translation>経路を学習（反復学習制御）</translation>
+    </message>
+    <message>
+        <source>Correct the commanded contact path cycle by cycle from the measured tracking error</source>
+        <translation>測定した追従誤差から、指令する接触点の経路を周期ごとに補正します</translation>
+    </message>
+    <message>
         <source>Repeats every %1 s</source>
         <translation>%1 秒ごとに繰り返し</translation>
     </message>
@@ -916,6 +924,26 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
 </context>
 <context>
     <name>ballcloth::widgets::SpinPanel</name>
+    <message>
+        <source>Closed loop (adapt C and f)</source>
+        <translation>閉ループ（C と f を適応）</translation>
+    </message>
+    <message>
+        <source>Measure each cycle&apos;s spin with the IMU and adapt the circle radius C, then f, until the spin meets the target</source>
+        <translation>各周期のスピンを IMU で測り、スピンが目標に達するまで円の半径 C、次に f を適応させます</translation>
+    </message>
+    <message>
+        <source>Closed loop: C = %1 mm, f = %2 Hz, estimated spin efficiency %3</source>
+        <translation>閉ループ：C = %1 mm、f = %2 Hz、推定スピン効率 %3</translation>
+    </message>
+    <message>
+        <source>Saturated: the target needs more travel or finger speed than the hand allows up to the highest f; holding the best feasible circle</source>
+        <translation>飽和：目標には、最大の f までの範囲でハンドが許す以上のストロークまたは指の速度が必要です。実行可能な最良の円を保持しています</translation>
+    </message>
+    <message>
+        <source>Waiting for the first whole cycle</source>
+        <translation>最初の 1 周期の完了を待っています</translation>
+    </message>
     <message>
         <source>Waiting for the fitted map (k, B) of this geometry…</source>
         <translation>この形状のフィット結果（k, B）を待っています…</translation>

@@ -235,9 +235,16 @@ void MainWindow::wireHand() {
     lastHandMessage_ = message;
   });
   connect(&controller_, &HandController::runStarted, this, [this](const QString& dir) {
+    controlsDock_->spin()->showLoopStatus(std::nullopt);
     linkStatus_->setRecording(!dir.isEmpty(), dir);
     message_->setText(dir.isEmpty() ? tr("Running") : tr("Running, recording to %1").arg(dir));
     updateRunControl();
+  });
+  // The spin-rate loop's C, f and efficiency as they adapt, shown by the Spin panel.
+  connect(&controller_, &HandController::rowsArrived, this, [this] {
+    const device::RunController* run = controller_.run();
+    const device::FeedbackLoop* loop = run ? run->feedback() : nullptr;
+    if (loop) controlsDock_->spin()->showLoopStatus(loop->status());
   });
   connect(&controller_, &HandController::recordingStarted, this, [this](const QString& dir) {
     linkStatus_->setRecording(true, dir);

@@ -57,13 +57,16 @@ void RunLauncher::tryStart() {
       spin.useLowestFittingF();
     }
     run.plan = spin.runPlan();
+    run.feedback.closedLoop = spin.closedLoop();
     settings_.setSpin(run.plan.spinDegPerS, run.plan.fHz);
   } else {
     run.plan.kind = device::PlanKind::kOrbit;
     run.plan.orbit = panels_.orbit->orbit();
     run.plan.fHz = run.plan.orbit.fHz;
     settings_.setOrbit(run.plan.orbit);
+    run.feedback.learn = panels_.orbit->learn();
   }
+  run.feedback.maxSpeedMmPerS = controller_.handOptions().safety.maxSpeedMmPerS;
   const QString error = controller_.startRun(run);
   if (!error.isEmpty()) {
     emit startFailed(error);

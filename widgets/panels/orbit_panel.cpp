@@ -1,5 +1,6 @@
 #include "widgets/panels/orbit_panel.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QEvent>
@@ -72,6 +73,9 @@ OrbitPanel::OrbitPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(amplitudeLabel_, amplitude_);
   form->addRow(frequencyLabel_, frequency_);
   form->addRow(periodLabel_);
+  learnBox_ = new QCheckBox(this);
+  learnBox_->setObjectName(QStringLiteral("learnPath"));
+  form->addRow(learnBox_);
 
   auto changed = [this] {
     if (updating_) return;
@@ -95,6 +99,10 @@ OrbitPanel::OrbitPanel(QWidget* parent) : QWidget(parent) {
   onTypeChanged();
   changed();
 }
+
+bool OrbitPanel::learn() const { return learnBox_->isChecked(); }
+
+void OrbitPanel::setLearn(bool on) { learnBox_->setChecked(on); }
 
 model::Orbit OrbitPanel::orbit() const {
   model::Orbit o;
@@ -154,6 +162,9 @@ void OrbitPanel::onTypeChanged() {
 }
 
 void OrbitPanel::retranslate() {
+  learnBox_->setText(tr("Learn the path (iterative learning)"));
+  learnBox_->setToolTip(
+      tr("Correct the commanded contact path cycle by cycle from the measured tracking error"));
   type_->setItemText(0, tr("Line"));
   type_->setItemText(1, tr("Ellipse"));
   type_->setItemText(2, tr("Lissajous"));

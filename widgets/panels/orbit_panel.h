@@ -6,6 +6,7 @@
 
 #include "model/orbit.h"
 
+class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -20,6 +21,9 @@ class OrbitPanel : public QWidget {
 
   model::Orbit orbit() const;
   void setOrbit(const model::Orbit& orbit);
+  // Orbit learning for the next run (device/run/orbit_learning_loop.h): off by default.
+  bool learn() const;
+  void setLearn(bool on);
 
  signals:
   void orbitChanged(const ballcloth::model::Orbit& orbit);
@@ -42,6 +46,7 @@ class OrbitPanel : public QWidget {
   QLabel* amplitudeLabel_ = nullptr;
   QLabel* frequencyLabel_ = nullptr;
   QLabel* presetsLabel_ = nullptr;
+  QCheckBox* learnBox_ = nullptr;
   bool updating_ = false;
 };
 

@@ -56,6 +56,11 @@ SpinPanel::SpinPanel(QWidget* parent) : QWidget(parent) {
   useFMin_->setObjectName(QStringLiteral("useSuggestedF"));
   exactBox_ = new QCheckBox(this);
   exactBox_->setObjectName(QStringLiteral("exactInverse"));
+  closedLoopBox_ = new QCheckBox(this);
+  closedLoopBox_->setObjectName(QStringLiteral("closedLoop"));
+  loopStatus_ = new QLabel(this);
+  loopStatus_->setObjectName(QStringLiteral("loopStatus"));
+  loopStatus_->setWordWrap(true);
   exactJob_ = std::make_unique<LatestJob<ExactRequest, model::ExactPlan>>(
       [](const ExactRequest& r, TaskProgress&) {
         return model::planExactInput(r.orbit, r.map, r.params, r.zLimitMm);
@@ -70,6 +75,8 @@ SpinPanel::SpinPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(omegaLabel_, omega_);
   form->addRow(fLabel_, f_);
   form->addRow(exactBox_);
+  form->addRow(closedLoopBox_);
+  form->addRow(loopStatus_);
   form->addRow(result_);
   form->addRow(warning_);
   form->addRow(useFMin_);
@@ -78,6 +85,13 @@ SpinPanel::SpinPanel(QWidget* parent) : QWidget(parent) {
   connect(f_, &QDoubleSpinBox::valueChanged, this, &SpinPanel::replan);
   connect(useFMin_, &QPushButton::clicked, this, &SpinPanel::useLowestFittingF);
   connect(exactBox_, &QCheckBox::toggled, this, &SpinPanel::replan);
+  // The loop plans its circles through the linear map: the two choices exclude each other.
+  connect(closedLoopBox_, &QCheckBox::toggled, this, [this](bool on) {
+    if (on) exactBox_->setChecked(false);
+  });
+  connect(exactBox_, &QCheckBox::toggled, this, [this](bool on) {
+    if (on) closedLoopBox_->setChecked(false);
+  });
 
   retranslate();
   replan();
@@ -109,6 +123,34 @@ void SpinPanel::setSpeedLimitMmPerS(double v) {
 bool SpinPanel::exactInverse() const { return exactBox_->isChecked(); }
 
 void SpinPanel::setExactInverse(bool on) { exactBox_->setChecked(on); }
+
+bool SpinPanel::closedLoop() const { return closedLoopBox_->isChecked(); }
+
+void SpinPanel::setClosedLoop(bool on) { closedLoopBox_->setChecked(on); }
+
+void SpinPanel::showLoopStatus(const std::optional<device::SessionController>& status) {
+  loopStatusData_ = status;
+  loopStatus_->setText(loopStatusText());
+  loopStatus_->setStyleSheet(status && status->saturated ? QStringLiteral("color: #b26a00;")
+                                                         : QString());
+}
+
+QString SpinPanel::loopStatusText() const {
+  if (!loopStatusData_ || loopStatusData_->kind != "spin_rate") return {};
+  const device::SessionController& c = *loopStatusData_;
+  QString text = tr("Closed loop: C = %1 mm, f = %2 Hz, estimated spin efficiency %3")
+                     .arg(c.CMm, 0, 'f', 1)
+                     .arg(c.fHz, 0, 'f', 2)
+                     .arg(c.efficiency, 0, 'f', 2);
+  if (c.saturated) {
+    text += QStringLiteral("\n") +
+            tr("Saturated: the target needs more travel or finger speed than the hand allows up "
+               "to the highest f; holding the best feasible circle");
+  } else if (c.updates == 0) {
+    text += QStringLiteral("\n") + tr("Waiting for the first whole cycle");
+  }
+  return text;
+}
 
 device::RunPlan SpinPanel::runPlan() const {
   device::RunPlan p;
@@ -239,6 +281,11 @@ void SpinPanel::retranslate() {
   exactBox_->setToolTip(
       tr("Plan the fingertip input through the exact equilibrium model instead of the linear map "
          "(better beyond C ≈ 10 mm)"));
+  closedLoopBox_->setText(tr("Closed loop (adapt C and f)"));
+  closedLoopBox_->setToolTip(
+      tr("Measure each cycle's spin with the IMU and adapt the circle radius C, then f, until the "
+         "spin meets the target"));
+  loopStatus_->setText(loopStatusText());
   omegaLabel_->setText(tr("Target spin rate"));
   fLabel_->setText(tr("Contact frequency f"));
   omega_->setToolTip(tr("Counter-clockwise spin about the vertical, seen from above"));

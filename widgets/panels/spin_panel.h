@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 
+#include "device/recording/session_manifest.h"
 #include "device/run/run_plan.h"
 #include "model/exact_input_plan.h"
 #include "model/linear_map.h"
@@ -43,6 +44,12 @@ class SpinPanel : public QWidget {
 
   bool exactInverse() const;
   void setExactInverse(bool on);
+  // Spin-rate feedback for the next run (device/run/spin_rate_loop.h): off by default.
+  bool closedLoop() const;
+  void setClosedLoop(bool on);
+  // What the running loop reports (C, f, estimated efficiency, saturated); nothing: no loop runs.
+  void showLoopStatus(const std::optional<device::SessionController>& status);
+  QString loopStatusText() const;
   // The exact plan for the current request, once computed (empty while planning, when unchecked).
   const std::optional<model::ExactPlan>& exactPlan() const { return exact_; }
   bool exactPlanning() const { return exactJob_->busy(); }
@@ -86,6 +93,9 @@ class SpinPanel : public QWidget {
   QLabel* warning_ = nullptr;
   QPushButton* useFMin_ = nullptr;
   QCheckBox* exactBox_ = nullptr;
+  QCheckBox* closedLoopBox_ = nullptr;
+  QLabel* loopStatus_ = nullptr;
+  std::optional<device::SessionController> loopStatusData_;
 
   model::SpinRequest request_;
   model::SpinPlan plan_;
