@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "device/hand/simulated_hand.h"
+#include "device/simulation/bench_model.h"
 #include "model/linear_map.h"
 
 namespace ballcloth::device {
@@ -14,6 +15,13 @@ SimulatedHandOptions fastHand(double spinEfficiency, double noiseDps) {
   o.timeScale = 0.0;
   o.imu.rollingEfficiency = spinEfficiency;
   o.imu.gyroNoiseDps = noiseDps;
+  return o;
+}
+
+SimulatedHandOptions paperHand() {
+  SimulatedHandOptions o;
+  o.timeScale = 0.0;
+  applyBenchModel(*benchPreset("paper"), o);
   return o;
 }
 

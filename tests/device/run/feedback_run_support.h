@@ -23,6 +23,9 @@ struct FeedbackRun {
 // The options of a hand that computes as fast as it can, with the given spin efficiency and noise.
 SimulatedHandOptions fastHand(double spinEfficiency, double noiseDps = 0.0);
 
+// The same on the simulated bench's "paper" preset (a calibrated model, not data).
+SimulatedHandOptions paperHand();
+
 FeedbackRun runWithFeedback(const SimulatedHandOptions& hand, const RunPlan& plan, double seconds,
                             const FeedbackOptions& feedback);
 

@@ -62,5 +62,29 @@ TEST(OrbitLearningLoop, StaysBoundedUnderGyroNoise) {
   EXPECT_LE(learned.summary.controller->correctionMm, kDefaultLearnLimitMm + 1e-9);
 }
 
+// The "paper" bench (a calibrated model, not data), ellipse eta = 1 at 0.5 Hz: the learned final
+// error at least halves the open loop's and is at most 1 mm within 20 cycles; the other orbit
+// types halve too.
+TEST(OrbitLearningLoop, OnThePaperBenchHalvesTheErrorOfEveryOrbitType) {
+  const Case cases[] = {{"ellipse eta 1", model::OrbitType::kEllipse, 1.0, 10.0},
+                        {"line phi 0.3", model::OrbitType::kLine, 0.3, 10.0},
+                        {"lissajous kappa 2", model::OrbitType::kLissajous, 2.0, 8.0},
+                        {"circle", model::OrbitType::kCircle, 0.0, 10.0}};
+  for (const Case& c : cases) {
+    const RunPlan plan = orbitPlan(c.type, c.param, c.amplitudeMm, 0.5);
+    const FeedbackRun open = runWithFeedback(paperHand(), plan, 40.0, {});
+    const FeedbackRun learned = runWithFeedback(paperHand(), plan, 40.0, learning());
+    ASSERT_EQ(open.state, RunState::kFinished) << c.name << ": " << open.error;
+    ASSERT_EQ(learned.state, RunState::kFinished) << c.name << ": " << learned.error;
+    std::printf("[figure] paper bench, %s: final tracking error open %.3f mm, learned %.3f mm\n",
+                c.name, open.summary.trackingErrorFinalMm, learned.summary.trackingErrorFinalMm);
+    EXPECT_LE(learned.summary.trackingErrorFinalMm, 0.5 * open.summary.trackingErrorFinalMm)
+        << c.name;
+    if (c.type == model::OrbitType::kEllipse) {
+      EXPECT_LE(learned.summary.trackingErrorFinalMm, 1.0);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ballcloth::device

@@ -117,5 +117,26 @@ TEST(SpinRateLoop, EmergencyStopEndsAClosedLoopRun) {
   EXPECT_FALSE(hand.status().torqueOn);
 }
 
+// The "paper" bench (a calibrated model, not data): the open loop falls well short of 10 deg/s;
+// the closed loop trades P against f and reaches it within 10 %.
+TEST(SpinRateLoop, ReachesTenDegPerSecondOnThePaperBench) {
+  const FeedbackRun open = runWithFeedback(paperHand(), spinPlan(10.0, 0.5), 40.0, {});
+  const FeedbackRun closed = runWithFeedback(paperHand(), spinPlan(10.0, 0.5), 40.0, closedLoop());
+  ASSERT_EQ(open.state, RunState::kFinished) << open.error;
+  ASSERT_EQ(closed.state, RunState::kFinished) << closed.error;
+  print("open loop, paper bench, 10 deg/s", open, 10.0);
+  print("closed loop, paper bench, 10 deg/s", closed, 10.0);
+  ASSERT_TRUE(closed.summary.controller);
+  std::printf("[figure] paper bench: C = %.2f mm, f = %.2f Hz, efficiency %.3f, %s\n",
+              closed.summary.controller->CMm, closed.summary.controller->fHz,
+              closed.summary.controller->efficiency, closed.summary.controller->message.c_str());
+  EXPECT_LT(open.summary.spinRateFinalDegPerS, 9.0);
+  EXPECT_NEAR(closed.summary.spinRateFinalDegPerS, 10.0, 1.0);
+  const long settled = settledFrom(closed.cycles, 10.0, 0.1);
+  EXPECT_GE(settled, 0);
+  EXPECT_LE(settled, 19);
+  EXPECT_LE(closed.maxCommandMm, 20.0 + 1e-9);
+}
+
 }  // namespace
 }  // namespace ballcloth::device
