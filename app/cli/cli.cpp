@@ -24,6 +24,7 @@ int runCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   addOrbitCommand(app, action);
   addRunCommand(app, action);
   addReplayCommand(app, action);
+  addIdentifyCommand(app, action);
   addPortsCommand(app, action);
 
   try {

@@ -34,6 +34,7 @@ void addPlanRotationCommand(CLI::App& app, Action& action);
 void addOrbitCommand(CLI::App& app, Action& action);
 void addRunCommand(CLI::App& app, Action& action);
 void addReplayCommand(CLI::App& app, Action& action);
+void addIdentifyCommand(CLI::App& app, Action& action);
 void addPortsCommand(CLI::App& app, Action& action);
 
 // Parses argv, runs the chosen subcommand and returns the exit status. Never throws.

@@ -1,7 +1,11 @@
-// ballcloth-cli run: runs a spin or an orbit plan on a hand (simulated, or the serial bench hand),
-// records the session and prints the run's summary (device/run/run_controller.h).
+// ballcloth-cli run: runs a spin, an orbit or an excitation plan on a hand (simulated, or the
+// serial bench hand), records the session and prints the run's summary
+// (device/run/run_controller.h). --identified pre-compensates the plan with a model that
+// `ballcloth-cli identify --out` saved.
 #include <cmath>
 #include <memory>
+#include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "app/cli/command.h"
@@ -27,6 +31,8 @@ struct RunCommandOptions {
   std::string recordDir = "ballcloth-sessions";
   bool json = false;
   bool exact = false;  // plan the input through the exact inverse
+  bool excite = false;  // the excitation plan for identification
+  std::string identifiedFile;
   double timeScale = 1.0;
   double imuRateHz = 50.0;
   double rollingEfficiency = 1.0;
@@ -45,14 +51,17 @@ int runRun(const RunCommandOptions& o, Io& io) {
     return fail("choose the hand: --simulated, or --servo-port P and --imu-port P", kExitUsage);
   }
   const bool spinGiven = !std::isnan(o.spinDegPerS);
-  if (spinGiven && !o.orbitType.empty()) {
-    return fail("choose the plan: --spin-deg-s W, or --orbit TYPE --param V", kExitUsage);
+  if ((spinGiven ? 1 : 0) + (o.orbitType.empty() ? 0 : 1) + (o.excite ? 1 : 0) > 1) {
+    return fail("choose the plan: --spin-deg-s W, --orbit TYPE --param V, or --excite", kExitUsage);
   }
+  if (o.excite && o.exact) return fail("--exact has no meaning for --excite", kExitUsage);
   if (auto error = model::validate(o.params)) return fail(*error, kExitUsage);
 
   device::RunPlan plan;
   plan.fHz = o.fHz;
-  if (o.orbitType.empty()) {
+  if (o.excite) {
+    plan.kind = device::PlanKind::kExcite;
+  } else if (o.orbitType.empty()) {
     plan.kind = device::PlanKind::kSpin;
     plan.spinDegPerS = spinGiven ? o.spinDegPerS : device::kDefaultSpinDegPerS;
   } else {
@@ -64,6 +73,15 @@ int runRun(const RunCommandOptions& o, Io& io) {
   }
   if (o.exact) plan.inverse = device::InverseKind::kExact;
   if (auto error = device::validate(plan)) return fail(*error, kExitUsage);
+
+  std::optional<device::IdentifiedModel> identified;
+  if (!o.identifiedFile.empty()) {
+    try {
+      identified = device::loadIdentifiedModel(o.identifiedFile);
+    } catch (const std::runtime_error& e) {
+      return fail(std::string("--identified: ") + e.what(), kExitUsage);
+    }
+  }
 
   device::HandOptions handOptions;
   handOptions.params = o.params;
@@ -92,6 +110,7 @@ int runRun(const RunCommandOptions& o, Io& io) {
   runOptions.params = o.params;
   runOptions.plan = plan;
   runOptions.durationS = o.seconds;
+  runOptions.identified = identified;
   runOptions.recordParent = o.recordDir;
   runOptions.hand = device::handRecord(handOptions, hand.describe());
   device::RunController controller(hand, runOptions);
@@ -112,7 +131,8 @@ int runRun(const RunCommandOptions& o, Io& io) {
 void addRunCommand(CLI::App& app, Action& action) {
   auto opts = std::make_shared<RunCommandOptions>();
   CLI::App* sub = app.add_subcommand(
-      "run", "Run a spin or an orbit on a hand, record the session and print the summary");
+      "run",
+      "Run a spin, an orbit or an excitation on a hand, record the session and print the summary");
   sub->add_flag("--simulated", opts->simulated, "use the in-process simulated hand");
   sub->add_option("--servo-port", opts->servoPort, "Dynamixel bus port of the bench hand");
   sub->add_option("--imu-port", opts->imuPort, "IMU port of the bench hand");
@@ -134,6 +154,12 @@ void addRunCommand(CLI::App& app, Action& action) {
   sub->add_option("--seconds", opts->seconds, "run time, s")
       ->required()
       ->check(CLI::PositiveNumber);
+  sub->add_flag("--excite", opts->excite,
+                "run the excitation plan for identification: a rest for the gyro bias, then a sum "
+                "of sinusoids on each finger within the travel and speed limits (for `identify`)");
+  sub->add_option("--identified", opts->identifiedFile,
+                  "pre-compensate the plan with a model saved by `identify --out FILE`: its k and "
+                  "B, its spin efficiency (a larger circle) and its servo lag (the input leads)");
   sub->add_option("--record-dir", opts->recordDir,
                   "folder for the session folders (each run makes a new one)")
       ->capture_default_str();

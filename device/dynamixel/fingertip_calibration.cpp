@@ -9,6 +9,7 @@
 
 #include "device/dynamixel/control_table.h"
 #include "device/dynamixel/packet.h"
+#include "device/recording/replace_file.h"
 
 namespace ballcloth::device::dxl {
 namespace {
@@ -119,21 +120,7 @@ CalibrationLoad parseCalibrationJson(std::string_view text) {
 
 std::string saveCalibration(const std::string& path, const FingertipCalibration& c) {
   if (auto e = validate(c)) return "not saving an invalid calibration: " + *e;
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return "cannot write " + tmp + ": check that the folder exists and is writable";
-    out << toJson(c);
-    out.flush();
-    if (!out) return "writing " + tmp + " failed (disk full?)";
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    return "cannot replace " + path + ": " + ec.message();
-  }
-  return {};
+  return replaceFile(path, toJson(c));
 }
 
 CalibrationLoad loadCalibration(const std::string& path) {

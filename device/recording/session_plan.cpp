@@ -28,6 +28,8 @@ nlohmann::json toJson(const RunPlan& p) {
   if (p.kind == PlanKind::kSpin) {
     j["kind"] = "spin";
     j["spin_deg_s"] = p.spinDegPerS;
+  } else if (p.kind == PlanKind::kExcite) {
+    j["kind"] = "excite";
   } else {
     j["kind"] = "orbit";
     j["orbit"] = std::string(model::toString(p.orbit.type));
@@ -84,8 +86,10 @@ RunPlan runPlanFromJson(const nlohmann::json& j) {
     p.orbit.param = number(j, "param");
     p.orbit.amplitudeMm = number(j, "amplitude_mm");
     p.orbit.fHz = p.fHz;
+  } else if (kind == "excite") {
+    p.kind = PlanKind::kExcite;
   } else {
-    refuse("kind", "unknown plan kind \"" + kind + "\" (spin or orbit)");
+    refuse("kind", "unknown plan kind \"" + kind + "\" (spin, orbit or excite)");
   }
   if (j.contains("inverse")) {
     const std::string inverse = text(j, "inverse");

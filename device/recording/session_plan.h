@@ -16,7 +16,8 @@
 
 namespace ballcloth::device {
 
-enum class PlanKind { kSpin, kOrbit };
+// kExcite: the excitation input for identification (model/excitation.h); fHz is its base 0.1 Hz.
+enum class PlanKind { kSpin, kOrbit, kExcite };
 // How the reference becomes fingertip inputs. JSON: "inverse": "linear" | "exact" (absent: linear).
 enum class InverseKind { kLinear, kExact };
 
@@ -38,7 +39,7 @@ struct RunPlan {
   bool operator==(const RunPlan& o) const;
 };
 
-// {"f_hz", "kind": "spin"|"orbit", "spin_deg_s" | "orbit", "param", "amplitude_mm", "inverse",
+// {"f_hz", "kind": "spin"|"orbit"|"excite", "spin_deg_s" | "orbit", "param", "amplitude_mm", "inverse",
 // "exact_points" (exact only)}.
 nlohmann::json toJson(const RunPlan& p);
 // Throws std::invalid_argument naming the field on a malformed object.

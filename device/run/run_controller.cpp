@@ -36,7 +36,9 @@ std::string RunController::start() {
     fail("the run duration must be positive, got " + std::to_string(options_.durationS) + " s");
     return error_;
   }
-  if (options_.map) {
+  if (options_.identified) {
+    map_ = options_.identified->map;
+  } else if (options_.map) {
     map_ = *options_.map;
   } else {
     const model::LinearFit fit = model::fitLinearMap(options_.params);
@@ -46,7 +48,10 @@ std::string RunController::start() {
     }
     map_ = fit.map;
   }
-  resolved_ = resolvePlan(options_.plan, map_, options_.params, options_.zLimitMm);
+  resolved_ = options_.identified
+                  ? resolvePlan(options_.plan, *options_.identified, options_.params,
+                                options_.zLimitMm)
+                  : resolvePlan(options_.plan, map_, options_.params, options_.zLimitMm);
   if (!resolved_.ok) {
     fail(resolved_.error);
     return error_;
@@ -69,7 +74,7 @@ void RunController::beginRunning(bool hasModelXc) {
   // samples we have seen (a fast simulation) or behind (a serial bus), and either way the input
   // starts at u(0) without a jump. Samples from before that instant are not part of the run.
   planStart_ = std::make_shared<std::atomic<double>>(std::nan(""));
-  const model::InputPlan input = *resolved_.input;
+  const ResolvedPlan input = resolved_;
   hand_.setTargetFunction([input, start = planStart_](double tS) {
     double t0 = start->load();
     if (std::isnan(t0)) {

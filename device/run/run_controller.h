@@ -29,6 +29,7 @@
 #include "device/recording/session_reader.h"
 #include "device/recording/session_recorder.h"
 #include "device/run/hand_record.h"
+#include "device/run/identified_model.h"
 #include "device/run/run_evaluator.h"
 #include "device/run/run_summary_record.h"
 #include "device/run/run_plan.h"
@@ -43,6 +44,9 @@ struct RunOptions {
   double durationS = 10.0;
   double zLimitMm = 20.0;               // the planner's travel check (the hand clamps anyway)
   std::optional<model::LinearMap> map;  // a fit the caller already has; else fitted at start()
+  // A model identified from a recorded run: the plan is pre-compensated with it (its map replaces
+  // `map`; run_plan.h), and feedback starts from it.
+  std::optional<IdentifiedModel> identified;
   std::filesystem::path recordParent;   // sessions go to recordParent/<timestamp>; empty: none
   HandRecord hand;                      // the hand's ports and calibration, for session.json
   double positionToleranceMm = 0.2;

@@ -1,8 +1,10 @@
 #include "device/run/run_plan.h"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
+#include "device/hand/safety_limits.h"
 #include "model/number_text.h"
 #include "model/spin_plan.h"
 
@@ -15,6 +17,7 @@ constexpr int kMaxExactPoints = 4096;
 }  // namespace
 
 std::optional<std::string> validate(const RunPlan& p) {
+  if (p.kind == PlanKind::kExcite) return std::nullopt;  // its tones are fixed, f unused
   if (!std::isfinite(p.fHz) || p.fHz <= 0.0 || p.fHz > 10.0) {
     return "plan: f must be in (0, 10] Hz, got " + model::numberText(p.fHz);
   }
@@ -52,8 +55,27 @@ ResolvedPlan resolvePlan(const RunPlan& plan, const model::LinearMap& map,
                          const model::Params& params, double zLimitMm) {
   ResolvedPlan r;
   r.plan = plan;
+  r.map = map;
+  r.plannedSpinDegPerS = plan.spinDegPerS;
   if (auto e = validate(plan)) {
     r.error = *e;
+    return r;
+  }
+  if (plan.kind == PlanKind::kExcite) {
+    if (!(map.k > 0.0) || !(std::abs(map.B.determinant()) > 1e-9)) {
+      r.error = "excitation: the map needs k > 0 and a regular B";
+      return r;
+    }
+    model::Excitation e = model::defaultExcitation(zLimitMm, SafetyConfig{}.maxSpeedMmPerS);
+    if (auto error = model::validate(e)) {
+      r.error = *error;
+      return r;
+    }
+    r.reference.amplitudeMm = 0.0;
+    r.reference.fHz = 1.0 / e.periodS();
+    r.periodS = e.periodS();
+    r.excitation = std::move(e);
+    r.ok = true;
     return r;
   }
   if (plan.kind == PlanKind::kSpin) {
@@ -104,6 +126,34 @@ ResolvedPlan resolvePlan(const RunPlan& plan, const model::LinearMap& map,
   }
   r.periodS = r.reference.periodS();
   r.ok = true;
+  return r;
+}
+
+double lagAdvanceS(double fHz, double tauS) {
+  if (!(fHz > 0.0) || !(tauS > 0.0)) return 0.0;
+  const double w = 2.0 * std::numbers::pi * fHz;
+  return std::atan(w * tauS) / w;
+}
+
+ResolvedPlan resolvePlan(const RunPlan& plan, const IdentifiedModel& identified,
+                         const model::Params& params, double zLimitMm) {
+  if (plan.kind == PlanKind::kExcite) return resolvePlan(plan, identified.map, params, zLimitMm);
+  if (auto e = validate(identified)) {
+    ResolvedPlan r;
+    r.plan = plan;
+    r.error = "identified model: " + *e;
+    return r;
+  }
+  RunPlan planned = plan;
+  if (plan.kind == PlanKind::kSpin) planned.spinDegPerS = plan.spinDegPerS / identified.spinEfficiency;
+  ResolvedPlan r = resolvePlan(planned, identified.map, params, zLimitMm);
+  r.plan = plan;
+  if (!r.ok && plan.kind == PlanKind::kSpin) {
+    r.error = "with the identified spin efficiency " + model::numberText(identified.spinEfficiency) +
+              ", " + r.error;
+  }
+  r.plannedSpinDegPerS = planned.spinDegPerS;
+  r.inputAdvanceS = lagAdvanceS(plan.fHz, identified.lagS);
   return r;
 }
 

@@ -2,8 +2,15 @@
 // 6) or track a reference orbit (section 7), both turned into fingertip inputs through the fitted
 // linear inverse u = (1/k) B^-1 Xcr(t) (model/spin_plan.h, model/input_plan.h) or, chosen by
 // RunPlan::inverse, the exact inverse of the equilibrium map sampled over one period
-// (model/exact_input_plan.h), which keeps large circles on target. The plan itself (RunPlan, its
-// defaults and JSON) is data a session records: device/recording/session_plan.h.
+// (model/exact_input_plan.h), which keeps large circles on target. The excitation plan (kExcite)
+// drives the fingers directly with model/excitation.h, for identification; its reference is the
+// map's image of its input. The plan itself (RunPlan, its defaults and JSON) is data a session
+// records: device/recording/session_plan.h.
+//
+// An identified model (identified_model.h, docs/model.md section 11) pre-compensates a spin or an
+// orbit: the plan is made with its k and B, a spin is planned for target / spin efficiency, and
+// the input runs ahead of the reference by the phase a first-order lag tau takes at f,
+// atan(2 pi f tau) / (2 pi f).
 #pragma once
 
 #include <Eigen/Core>
@@ -11,6 +18,8 @@
 #include <string>
 
 #include "device/recording/session_plan.h"
+#include "device/run/identified_model.h"
+#include "model/excitation.h"
 #include "model/exact_input_plan.h"
 #include "model/input_plan.h"
 #include "model/linear_map.h"
@@ -34,9 +43,19 @@ struct ResolvedPlan {
   std::optional<model::InputPlan> input;
   double periodS = 0.0;  // the reference repeats after this
   std::optional<model::ExactPlanReport> exact;  // the exact plan's figures, for InverseKind::kExact
+  std::optional<model::Excitation> excitation;  // PlanKind::kExcite: the input, instead of `input`
+  model::LinearMap map;                         // the map the plan was resolved against
+  // With an identified model: how far the input runs ahead of the reference (s), and the spin the
+  // circle was planned for (the target over the spin efficiency); without, 0 and the target.
+  double inputAdvanceS = 0.0;
+  double plannedSpinDegPerS = 0.0;
 
-  Eigen::Vector2d referenceAt(double tS) const { return reference.at(tS); }
-  Eigen::Vector2d inputAt(double tS) const { return input->inputAt(tS); }
+  Eigen::Vector2d referenceAt(double tS) const {
+    return excitation ? map.forward(excitation->inputAt(tS)) : reference.at(tS);
+  }
+  Eigen::Vector2d inputAt(double tS) const {
+    return excitation ? excitation->inputAt(tS) : input->inputAt(tS + inputAdvanceS);
+  }
 };
 
 // The spin request of a plan (its rate and f) on one fitted map and geometry.
@@ -47,5 +66,14 @@ model::SpinRequest spinRequest(const RunPlan& plan, const model::LinearMap& map,
 // equilibrium model the exact inverse solves.
 ResolvedPlan resolvePlan(const RunPlan& plan, const model::LinearMap& map,
                          const model::Params& params, double zLimitMm);
+
+// The same plan pre-compensated with an identified model (see above). An excitation plan is not
+// compensated: it is what identification measures.
+ResolvedPlan resolvePlan(const RunPlan& plan, const IdentifiedModel& identified,
+                         const model::Params& params, double zLimitMm);
+
+// atan(2 pi f tau) / (2 pi f): the time by which a sinusoid at f must lead to come out of a
+// first-order lag tau in phase.
+double lagAdvanceS(double fHz, double tauS);
 
 }  // namespace ballcloth::device

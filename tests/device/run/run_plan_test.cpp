@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 
+#include "device/hand/safety_limits.h"
 #include "model/equilibrium_solver.h"
 #include "model/number_text.h"
 #include "model/spin_plan.h"
@@ -115,6 +117,73 @@ TEST(RunPlan, ASpinBeyondTheTravelSaysSoInPlainNumbers) {
                          model::mmText(r.travel->PMm) + " mm, beyond the travel of 20.0 mm; f >= " +
                          model::numberText(r.travel->fMinHz) + " Hz fits");
   EXPECT_NEAR(r.travel->PMm, 29.0, 0.5);
+}
+
+}  // namespace
+}  // namespace ballcloth::device
+
+namespace ballcloth::device {
+namespace {
+
+const model::LinearMap kBenchMap{0.72, model::idealB()};
+
+TEST(RunPlan, TheExcitationStaysWithinTheTravelAndTheSpeedLimitAndRestsFirst) {
+  RunPlan p;
+  p.kind = PlanKind::kExcite;
+  const nlohmann::json j = toJson(p);
+  EXPECT_EQ(j.at("kind"), "excite");
+  EXPECT_EQ(runPlanFromJson(j).kind, PlanKind::kExcite);
+  const ResolvedPlan r = resolvePlan(p, kBenchMap, model::Params{}, 20.0);
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_TRUE(r.excitation.has_value());
+  EXPECT_DOUBLE_EQ(r.periodS, 10.0);
+  // Scanned independently of Excitation::peakMm(): 2 ms steps over 40 s.
+  double peak = 0.0;
+  double speed = 0.0;
+  for (int i = 0; i <= 20000; ++i) {
+    const double t = i * 0.002;
+    peak = std::max(peak, r.inputAt(t).cwiseAbs().maxCoeff());
+    if (i > 0) speed = std::max(speed, ((r.inputAt(t) - r.inputAt(t - 0.002)) / 0.002).cwiseAbs().maxCoeff());
+    // The reference is the planner's map of the input.
+    EXPECT_LT((r.referenceAt(t) - kBenchMap.forward(r.inputAt(t))).norm(), 1e-12);
+  }
+  EXPECT_LE(peak, 20.0);
+  EXPECT_GT(peak, 15.0);  // it uses the travel
+  EXPECT_LE(speed, SafetyConfig{}.maxSpeedMmPerS);
+  EXPECT_EQ(r.inputAt(0.0), Eigen::Vector2d::Zero());
+  EXPECT_EQ(r.inputAt(3.9), Eigen::Vector2d::Zero());  // the rest for the gyro bias
+}
+
+TEST(RunPlan, AnIdentifiedModelPlansALargerCircleWithItsMapAndLeadsTheInput) {
+  IdentifiedModel id;
+  id.map = {0.6, model::idealB()};
+  id.kModel = 0.72;
+  id.spinEfficiency = 0.8;
+  id.lagS = 0.04;
+  const RunPlan target = spin(InverseKind::kLinear, 10.0, 1.0);
+  const ResolvedPlan plain = resolvePlan(target, kBenchMap, model::Params{}, 20.0);
+  const ResolvedPlan compensated = resolvePlan(target, id, model::Params{}, 20.0);
+  ASSERT_TRUE(plain.ok) << plain.error;
+  ASSERT_TRUE(compensated.ok) << compensated.error;
+  EXPECT_EQ(compensated.plan.spinDegPerS, 10.0);  // the target is what the session records
+  EXPECT_DOUBLE_EQ(compensated.plannedSpinDegPerS, 12.5);
+  // The circle for 12.5 deg/s at 1 Hz (docs/model.md section 6.2): C = R sqrt(w^2 + 2w).
+  const double w = 12.5 / 360.0 / 1.0;
+  EXPECT_NEAR(compensated.reference.amplitudeMm, 30.0 * std::sqrt(w * w + 2.0 * w), 1e-9);
+  EXPECT_EQ(compensated.input->map().k, 0.6);
+  // The input leads by atan(2 pi f tau) / (2 pi f).
+  const double omega = 2.0 * M_PI * 1.0;
+  const double lead = std::atan(omega * 0.04) / omega;
+  EXPECT_NEAR(compensated.inputAdvanceS, lead, 1e-15);
+  EXPECT_LT((compensated.inputAt(0.3) - compensated.input->inputAt(0.3 + lead)).norm(), 1e-12);
+  EXPECT_EQ(compensated.referenceAt(0.3), compensated.reference.at(0.3));
+  EXPECT_EQ(lagAdvanceS(0.5, 0.0), 0.0);
+
+  // An unusable model is refused, naming the field.
+  id.spinEfficiency = 0.0;
+  const ResolvedPlan bad = resolvePlan(target, id, model::Params{}, 20.0);
+  EXPECT_FALSE(bad.ok);
+  EXPECT_NE(bad.error.find("spin_efficiency"), std::string::npos) << bad.error;
 }
 
 }  // namespace
