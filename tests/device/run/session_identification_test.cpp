@@ -3,10 +3,14 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "device/hand/simulated_hand.h"
 #include "device/run/run_controller.h"
+#include "device/simulation/bench_model.h"
 #include "model/linear_map.h"
 
 namespace ballcloth::device {
@@ -113,6 +117,88 @@ TEST(SessionIdentification, RefusesASpinWithoutIndependentFingers) {
   const SessionIdentification id = identifySession(session);
   EXPECT_FALSE(id.ok);
   EXPECT_NE(id.error.find("moved together"), std::string::npos) << id.error;
+  fs::remove_all(parent);
+}
+
+
+// The acceptance bench: the planner believes a = 75, the bench has a = 78, keeps 0.6 of the spin
+// and 0.9 of the rolling, lags its commands by 30 ms and has 0.5 deg/s of gyro noise (a simulated
+// bench: a calibrated model, not data). Identification from a 30 s excitation run must recover
+// k within 3 % of 0.9 times the bench geometry's own fitted k, B's column angles within 2 deg, the
+// spin efficiency within 0.05 and the lag within 10 ms; with the identified model an open-loop
+// spin must land within 15 % of its target.
+BenchModel acceptanceBench() {
+  BenchModel b;
+  b.a = 78.0;
+  b.spinEfficiency = 0.6;
+  b.rollEfficiency = 0.9;
+  b.servoLagS = 0.03;
+  b.gyroNoiseDps = 0.5;
+  return b;
+}
+
+SimulatedHandOptions benchHand(const BenchModel& bench) {
+  SimulatedHandOptions o = fastHand();
+  o.params = model::Params{};  // the planner's geometry; the ball uses the bench's
+  applyBenchModel(bench, o);
+  return o;
+}
+
+RunSummary spinOn(const SimulatedHandOptions& hand, const std::optional<IdentifiedModel>& id) {
+  SimulatedHand h(hand);
+  EXPECT_EQ(h.connect(), "");
+  RunOptions r;
+  // The default 10 deg/s, at 0.8 Hz: planned for 10 / 0.6 deg/s, 0.5 Hz would pass the travel.
+  r.plan = RunPlan{};
+  r.plan.fHz = 0.8;
+  r.durationS = 5.0;
+  r.identified = id;
+  RunController controller(h, r);
+  const RunSummary s = controller.runFor();
+  EXPECT_EQ(controller.state(), RunState::kFinished) << controller.error();
+  return s;
+}
+
+TEST(SessionIdentification, RecoversTheAcceptanceBenchAndItsModelLandsTheOpenLoopSpin) {
+  const BenchModel bench = acceptanceBench();
+  const SimulatedHandOptions hand = benchHand(bench);
+  const fs::path parent = scratch("acceptance");
+  const RecordedSession session = record(excite(), 30.0, hand, parent);
+  ASSERT_TRUE(session.ok) << session.error;
+  const SessionIdentification id = identifySession(session);
+  ASSERT_TRUE(id.ok) << id.error;
+  const IdentifiedModel& m = id.model;
+
+  const model::LinearMap benchMap = model::fitLinearMap(benchParams(model::Params{}, bench)).map;
+  const double kExpected = bench.rollEfficiency * benchMap.k;
+  EXPECT_NEAR(m.map.k / kExpected, 1.0, 0.03);
+  for (int c = 0; c < 2; ++c) {
+    const double benchDeg = std::atan2(benchMap.B(1, c), benchMap.B(0, c)) * 180.0 / M_PI;
+    EXPECT_NEAR(m.columnDeg[c], benchDeg, 2.0) << c;
+    std::printf("B column %d: %.3f deg (bench %.3f, error %.3f, SE %.3f)\n", c + 1, m.columnDeg[c],
+                benchDeg, m.columnDeg[c] - benchDeg, m.columnStdErrorDeg[c]);
+  }
+  EXPECT_NEAR(m.spinEfficiency, bench.spinEfficiency, 0.05);
+  EXPECT_NEAR(m.lagS, bench.servoLagS, 0.01);
+  std::printf("k: %.4f (0.9 x bench k %.4f = %.4f, error %+.2f %%, SE %.4f); k_model %.4f, "
+              "gain ratio %.4f\n",
+              m.map.k, benchMap.k, kExpected, 100.0 * (m.map.k / kExpected - 1.0), m.kStdError,
+              m.kModel, m.gainRatio());
+  std::printf("spin efficiency: %.4f (bench 0.6, error %+.4f, SE %.4f)\n", m.spinEfficiency,
+              m.spinEfficiency - 0.6, m.spinEfficiencyStdError);
+  std::printf("lag: %.2f ms (bench 30, error %+.2f ms, SE %.2f ms)\n", m.lagS * 1e3,
+              (m.lagS - 0.03) * 1e3, m.lagStdErrorS * 1e3);
+  std::printf("residual %.3f mm; identification took %.3f s for %d samples\n", m.residualMm,
+              id.seconds, m.samples);
+
+  const RunSummary plain = spinOn(hand, std::nullopt);
+  const RunSummary compensated = spinOn(hand, m);
+  const double target = kDefaultSpinDegPerS;
+  EXPECT_NEAR(compensated.meanSpinDegPerS / target, 1.0, 0.15);
+  std::printf("open-loop spin, target %.1f deg/s: planner's model %.2f (%+.1f %%), identified "
+              "model %.2f (%+.1f %%)\n",
+              target, plain.meanSpinDegPerS, 100.0 * (plain.meanSpinDegPerS / target - 1.0),
+              compensated.meanSpinDegPerS, 100.0 * (compensated.meanSpinDegPerS / target - 1.0));
   fs::remove_all(parent);
 }
 
