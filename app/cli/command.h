@@ -34,6 +34,7 @@ void addPlanRotationCommand(CLI::App& app, Action& action);
 void addOrbitCommand(CLI::App& app, Action& action);
 void addRunCommand(CLI::App& app, Action& action);
 void addReplayCommand(CLI::App& app, Action& action);
+void addIdentifyCommand(CLI::App& app, Action& action);
 void addPortsCommand(CLI::App& app, Action& action);
 void addImuCommand(CLI::App& app, Action& action);
 void addCalibrateCommand(CLI::App& app, Action& action);

@@ -40,7 +40,9 @@ std::string RunController::start() {
          {RunFailureCode::kBadDuration, options_.durationS});
     return error_;
   }
-  if (options_.map) {
+  if (options_.identified) {
+    map_ = options_.identified->map;
+  } else if (options_.map) {
     map_ = *options_.map;
   } else {
     const model::LinearFit fit = model::fitLinearMap(options_.params);
@@ -52,7 +54,10 @@ std::string RunController::start() {
     }
     map_ = fit.map;
   }
-  resolved_ = resolvePlan(options_.plan, map_, options_.params, options_.zLimitMm);
+  resolved_ = options_.identified
+                  ? resolvePlan(options_.plan, *options_.identified, options_.params,
+                                options_.zLimitMm)
+                  : resolvePlan(options_.plan, map_, options_.params, options_.zLimitMm);
   if (!resolved_.ok) {
     RunFailure why{RunFailureCode::kNoPlan, 0, 0, 0, resolved_.error};
     why.travel = resolved_.travel;
@@ -85,9 +90,10 @@ void RunController::beginRunning(bool hasModelXc) {
   // samples we have seen (a fast simulation) or behind (a serial bus), and either way the input
   // starts at u(0) without a jump. Samples from before that instant are not part of the run.
   planStart_ = std::make_shared<std::atomic<double>>(std::nan(""));
-  // A feedback loop's input shares only the loop's thread-safe schedule with this thread.
+  // A feedback loop's input shares only the loop's thread-safe schedule with this thread; a plan's
+  // input is a copy of the resolved plan.
   const PlanInput input = feedback_ ? feedback_->input()
-                                    : PlanInput([plan = *resolved_.input](double tS) {
+                                    : PlanInput([plan = resolved_](double tS) {
                                         return plan.inputAt(tS);
                                       });
   hand_.setTargetFunction([input, start = planStart_](double tS) {

@@ -34,6 +34,7 @@
 #include "device/run/feedback_loop.h"
 #include "device/run/feedback_options.h"
 #include "device/run/hand_record.h"
+#include "device/run/identified_model.h"
 #include "device/run/run_evaluator.h"
 #include "device/run/run_failure.h"
 #include "device/run/run_summary_record.h"
@@ -49,6 +50,9 @@ struct RunOptions {
   double durationS = 10.0;
   double zLimitMm = 20.0;               // the planner's travel check (the hand clamps anyway)
   std::optional<model::LinearMap> map;  // a fit the caller already has; else fitted at start()
+  // A model identified from a recorded run: the plan is pre-compensated with it (its map replaces
+  // `map`; run_plan.h), and feedback starts from it.
+  std::optional<IdentifiedModel> identified;
   std::filesystem::path recordParent;   // sessions go to recordParent/<timestamp>; empty: none
   HandRecord hand;                      // the hand's ports and calibration, for session.json
   double positionToleranceMm = 0.2;
