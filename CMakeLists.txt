@@ -22,6 +22,9 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBSERIALPORT REQUIRED IMPORTED_TARGET libserialport)
+# The sweep's figures (device/run/sweep_plot.*): PNG through the pngcairo driver
+# (plplot-driver-cairo), SVG through the svg driver.
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 
 # Program version and source root for session files and --version.
 configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/ballcloth_version.h @ONLY)

@@ -70,4 +70,10 @@ std::string mmText(double v) {
   return s;
 }
 
+std::string roundTripText(double v) {
+  std::array<char, 32> buf{};
+  const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), v + 0.0);
+  return ec == std::errc() ? std::string(buf.data(), end) : std::string();
+}
+
 }  // namespace ballcloth::model

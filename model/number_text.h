@@ -14,5 +14,8 @@ namespace ballcloth::model {
 std::string numberText(double v);
 // A length in mm with one decimal, as travel and amplitudes are read off a ruler: 29.0, -0.5.
 std::string mmText(double v);
+// The shortest text that reads back as the same double (std::to_chars), for files and command
+// lines that must carry a value exactly: 0.1, 0.30000000000000004, 1e-07.
+std::string roundTripText(double v);
 
 }  // namespace ballcloth::model

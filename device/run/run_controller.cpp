@@ -192,11 +192,15 @@ void RunController::fail(const std::string& message) {
   }
 }
 
-RunSummary RunController::runFor() {
+RunSummary RunController::runFor(const std::function<bool()>& cancelled) {
   if (state_ == RunState::kIdle && !start().empty()) return summary();
   using Clock = std::chrono::steady_clock;
   auto lastRows = Clock::now();
   while (!done()) {
+    if (cancelled && cancelled()) {
+      stop();
+      break;
+    }
     const bool progressed = !poll().empty() || !buffer_.empty();
     const auto now = Clock::now();
     if (done()) break;  // poll() ended it; a stall check now would overwrite why

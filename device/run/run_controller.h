@@ -20,6 +20,7 @@
 
 #include <atomic>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -66,8 +67,9 @@ class RunController {
   // Ends the run early (same as reaching durationS).
   void stop();
   // Blocking: start() if idle, poll until finished or failed. Returns the summary; on failure
-  // error() says why.
-  RunSummary runFor();
+  // error() says why. cancelled, when given, is asked between polls; true ends the run early as
+  // stop() does.
+  RunSummary runFor(const std::function<bool()>& cancelled = {});
 
   RunState state() const { return state_; }
   bool done() const { return state_ == RunState::kFinished || state_ == RunState::kFailed; }

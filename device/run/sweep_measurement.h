@@ -1,0 +1,25 @@
+// What one run of a sweep (sweep_plan.h) measured, from its recorded session, so that the CLI's
+// child processes and the GUI's in-process runs are scored by the same code:
+//
+//   radius_mm   the contact point's circle as the paper reads it: the mean distance of the
+//               dead-reckoned Xce from its centre (the mean Xce), over the rows of the whole
+//               cycles the run's summary evaluates (0 <= t <= N / f);
+//   spin_deg_s  |mean spin| of the run's summary (summarizeSession, the same figure the run
+//               printed): the net rotation over those whole cycles divided by their time.
+#pragma once
+
+#include "device/recording/session_reader.h"
+#include "device/run/sweep_plan.h"
+#include "device/run/sweep_table.h"
+
+namespace ballcloth::device {
+
+struct SweepMeasurement {
+  bool ok = false;
+  std::string error;  // names the session and what it lacks
+  SweepRow row;
+};
+
+SweepMeasurement measureSweepRun(const RecordedSession& session, const SweepJob& job);
+
+}  // namespace ballcloth::device

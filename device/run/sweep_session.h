@@ -1,0 +1,21 @@
+// One run of a spin-rate sweep (sweep_plan.h) in this process: a hand made from the options, the
+// job's spin plan run and recorded by RunController under recordParent, and the recorded session
+// scored by measureSweepRun. The GUI's Experiments tab runs its sweeps this way on a background
+// thread; ballcloth-cli runs the same plan through `run` in child processes.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+
+#include "device/hand/hand_factory.h"
+#include "device/run/sweep_measurement.h"
+
+namespace ballcloth::device {
+
+// Blocks for the run. cancelled: asked between polls; true: a cancelled run stops, its partial session
+// stays on disk, and the result says "cancelled" (ok = false).
+SweepMeasurement runSweepSession(const SweepJob& job, const HandOptions& hand,
+                                 const std::filesystem::path& recordParent,
+                                 const std::function<bool()>& cancelled);
+
+}  // namespace ballcloth::device

@@ -1,0 +1,162 @@
+// ballcloth-cli sweep, as the built program: the sweep spawns its own executable for every run,
+// so it is tested as a process (the refusals before any run also in-process).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "app/cli/child_process_pool.h"
+#include "device/run/sweep_table.h"
+#include "tests/app/cli/run_cli_support.h"
+
+namespace ballcloth::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path freshDir(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("ballcloth-sweep-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+ChildResult runProgram(std::vector<std::string> args) {
+  args.insert(args.begin(), BALLCLOTH_CLI_PATH);
+  ChildResult result;
+  runChildProcesses({{args}}, 1, [&](std::size_t, const ChildResult& r) {
+    result = r;
+    return true;
+  });
+  return result;
+}
+
+std::string fileText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// On the ideal bench the simulation is the planner's own model, so each run's dead-reckoned circle
+// and spin land on the plan: radius within 3 % of C, spin within 3 % of the target. What differs:
+// the plan inverts the fitted linear map while the simulated ball sits on the exact equilibrium,
+// so the circle comes out about 1 % small, and for small C the spin goes as C^2 (about 2 % short);
+// measured 0.989-0.994 (radius) and 0.978-0.985 (spin) from 0.06 to 10 deg/s.
+TEST(SweepCommand, SimulatedSweepWritesTheTableThePlotsAndTheJson) {
+  const fs::path dir = freshDir("ideal");
+  const ChildResult r =
+      runProgram({"sweep", "--simulated", "--spin-deg-s", "0.06,1,10", "--repeats", "2",
+                  "--cycles", "2", "--out", dir.string(), "--json"});
+  ASSERT_TRUE(r.succeeded()) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.contains("rows") && j.contains("csv") && j.contains("plots") &&
+              j.contains("seconds"))
+      << j.dump();
+  EXPECT_EQ(j.size(), 4U);
+  EXPECT_EQ(j["rows"].size(), 6U);
+  EXPECT_EQ(j["csv"], (dir / "sweep.csv").string());
+  EXPECT_GT(j["seconds"].get<double>(), 0.0);
+  ASSERT_EQ(j["plots"].size(), 4U);
+  for (const auto& p : j["plots"]) EXPECT_TRUE(fs::exists(p.get<std::string>())) << p;
+  for (const char* name : {"sweep_radius.png", "sweep_spin.png", "sweep_radius.svg",
+                           "sweep_spin.svg"}) {
+    EXPECT_TRUE(fs::exists(dir / name)) << name;
+  }
+
+  const std::string csvText = fileText(dir / "sweep.csv");
+  EXPECT_EQ(csvText.substr(0, csvText.find('\n')),
+            "target_deg_s,repeat,closed_loop,f_hz,radius_mm,radius_planned_mm,spin_deg_s,"
+            "spin_planned_deg_s,session");
+  const device::SweepCsv csv = device::parseSweepCsv(csvText);
+  ASSERT_TRUE(csv.ok) << csv.error;
+  ASSERT_EQ(csv.rows.size(), 6U);
+  for (const device::SweepRow& row : csv.rows) {
+    SCOPED_TRACE(row.targetDegPerS);
+    EXPECT_FALSE(row.closedLoop);
+    EXPECT_DOUBLE_EQ(row.fHz, 0.5);
+    EXPECT_NEAR(row.radiusMm / row.radiusPlannedMm, 1.0, 0.03);
+    EXPECT_NEAR(row.spinDegPerS / row.spinPlannedDegPerS, 1.0, 0.03);
+    EXPECT_NEAR(row.spinPlannedDegPerS, row.targetDegPerS, 1e-9);
+    EXPECT_TRUE(fs::exists(fs::path(row.session) / "samples.csv")) << row.session;
+  }
+  EXPECT_EQ(csv.rows[0].repeat, 1);
+  EXPECT_EQ(csv.rows[1].repeat, 2);
+  EXPECT_DOUBLE_EQ(csv.rows[5].targetDegPerS, 10.0);
+  fs::remove_all(dir);
+}
+
+// A target the travel cannot take at f runs at the lowest f that fits; a second sweep into the
+// same folder merges into its table.
+TEST(SweepCommand, UnreachableTargetRaisesFAndASecondSweepMerges) {
+  const fs::path dir = freshDir("merge");
+  ChildResult r = runProgram({"sweep", "--simulated", "--spin-deg-s", "2", "--repeats", "1",
+                              "--cycles", "1", "--out", dir.string()});
+  ASSERT_TRUE(r.succeeded()) << r.err;
+  r = runProgram({"sweep", "--simulated", "--spin-deg-s", "40", "--repeats", "1", "--cycles", "1",
+                  "--out", dir.string(), "--json"});
+  ASSERT_TRUE(r.succeeded()) << r.err;
+  const device::SweepCsv csv = device::readSweepCsv(dir / "sweep.csv");
+  ASSERT_TRUE(csv.ok) << csv.error;
+  ASSERT_EQ(csv.rows.size(), 2U);
+  EXPECT_DOUBLE_EQ(csv.rows[0].targetDegPerS, 2.0);
+  EXPECT_DOUBLE_EQ(csv.rows[0].fHz, 0.5);
+  EXPECT_DOUBLE_EQ(csv.rows[1].targetDegPerS, 40.0);
+  EXPECT_GT(csv.rows[1].fHz, 0.5);
+  EXPECT_NEAR(csv.rows[1].spinPlannedDegPerS, 40.0, 1e-9);
+  // At the raised f the circle (C = 12.4 mm) lies beyond the ~10 mm where the linear map holds,
+  // so the run falls short of the plan (measured 0.69 of it): the table shows that, it is not
+  // hidden by a tolerance here.
+  EXPECT_GT(csv.rows[1].radiusPlannedMm, 10.0);
+  EXPECT_GT(csv.rows[1].spinDegPerS, 0.0);
+  fs::remove_all(dir);
+}
+
+// A run that fails names its target and repeat; the runs that finished stay in the table.
+TEST(SweepCommand, AFailingRunIsNamedAndTheFinishedRowsAreKept) {
+  const fs::path dir = freshDir("fail");
+  // The record folder of the second repeat of 1 deg/s is a file, so that run cannot record.
+  fs::create_directories(dir / "runs");
+  std::ofstream(dir / "runs" / "w1-open-2") << "not a folder\n";
+  const ChildResult r =
+      runProgram({"sweep", "--simulated", "--spin-deg-s", "1", "--repeats", "2", "--cycles", "1",
+                  "--parallel", "1", "--out", dir.string()});
+  EXPECT_EQ(r.exitStatus, 1);
+  EXPECT_NE(r.err.find("target 1 deg/s, repeat 2 (open loop): the run exited with status 1"),
+            std::string::npos)
+      << r.err;
+  const device::SweepCsv csv = device::readSweepCsv(dir / "sweep.csv");
+  ASSERT_TRUE(csv.ok) << csv.error;
+  ASSERT_EQ(csv.rows.size(), 1U);
+  EXPECT_EQ(csv.rows[0].repeat, 1);
+  fs::remove_all(dir);
+}
+
+TEST(SweepCommand, BadOptionsAreRefusedNamingTheOption) {
+  const fs::path dir = freshDir("bad");
+  const auto refused = [&](std::vector<std::string> args, const std::string& option) {
+    args.insert(args.begin(), "sweep");
+    const CliResult r = runCliCapture(args);
+    EXPECT_EQ(r.status, 2) << option;
+    EXPECT_NE(r.err.find(option), std::string::npos) << r.err;
+  };
+  const std::string out = dir.string();
+  refused({"--simulated", "--spin-deg-s", "1", "--repeats", "0", "--out", out}, "--repeats");
+  refused({"--simulated", "--spin-deg-s", "1,-2", "--out", out}, "--spin-deg-s");
+  refused({"--simulated", "--spin-deg-s", "1", "--f", "20", "--out", out}, "--f");
+  refused({"--simulated", "--spin-deg-s", "1", "--cycles", "0", "--out", out}, "--cycles");
+  refused({"--simulated", "--spin-deg-s", "1", "--closed-loop", "sometimes", "--out", out},
+          "--closed-loop");
+  refused({"--simulated", "--spin-deg-s", "5000", "--out", out}, "--spin-deg-s");
+  refused({"--simulated", "--spin-deg-s", "1"}, "--out");
+  refused({"--spin-deg-s", "1", "--out", out}, "--simulated");
+  refused({"--servo-port", "/dev/null", "--spin-deg-s", "1", "--out", out}, "--imu-port");
+  EXPECT_FALSE(fs::exists(dir / "sweep.csv"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace ballcloth::cli
