@@ -3,6 +3,7 @@
 // the sweep scores the recorded sessions (sweep_measurement.h), merges the rows into DIR/sweep.csv
 // (sweep_table.h) and draws the figures (sweep_plot.h).
 #include <algorithm>
+#include <stdexcept>
 #include <chrono>
 #include <filesystem>
 #include <memory>
@@ -14,6 +15,7 @@
 #include "app/cli/child_process_pool.h"
 #include "app/cli/command.h"
 #include "app/cli/json_output.h"
+#include "app/common/bench_model_options.h"
 #include "device/recording/session_reader.h"
 #include "device/run/run_controller.h"
 #include "device/run/sweep_measurement.h"
@@ -26,12 +28,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The simulated hand's options that `run` takes, forwarded to every child.
+// The simulated hand's options that `run` takes, forwarded to every child: the bench model
+// (app/common/bench_model_options.h), the time scale and the noise seed.
 struct SimulatedBenchOptions {
   double timeScale = 0.0;
-  double imuRateHz = 50.0;
-  double rollingEfficiency = 1.0;
-  double noiseDps = 0.0;
+  app::BenchModelCliOptions model;
   std::uint64_t seed = 1;
 };
 
@@ -64,18 +65,22 @@ fs::path jobRecordDir(const fs::path& out, const device::SweepJob& job) {
           "-" + std::to_string(job.repeat));
 }
 
-std::string caption(const SweepCommandOptions& o) {
+// Says on every figure where the runs came from; a simulated bench is a model, not data.
+std::string caption(const SweepCommandOptions& o, const device::BenchModel& bench) {
   if (!o.simulated) return "bench hand on " + o.servoPort + " and " + o.imuPort;
-  const SimulatedBenchOptions& b = o.bench;
-  if (b.rollingEfficiency == 1.0 && b.noiseDps == 0.0) {
+  if (bench == device::BenchModel{}) {
     return "simulated bench, ideal (the planner's own model, not data)";
   }
-  return "simulated bench (rolling efficiency " + model::numberText(b.rollingEfficiency) +
-         ", gyro noise " + model::numberText(b.noiseDps) + " deg/s): a model, not data";
+  if (bench.preset == "paper") {
+    return "simulated bench, preset paper: a calibrated model, not data";
+  }
+  return "simulated bench, preset " + bench.preset + ": a model, not data";
 }
 
-std::vector<std::string> childArguments(const SweepCommandOptions& o, const device::SweepJob& job,
-                                        std::size_t index, const fs::path& recordDir) {
+std::vector<std::string> childArguments(const SweepCommandOptions& o,
+                                        const device::BenchModel& bench,
+                                        const device::SweepJob& job, std::size_t index,
+                                        const fs::path& recordDir) {
   using model::roundTripText;
   std::vector<std::string> a = {"/proc/self/exe",
                                 "run",
@@ -98,14 +103,12 @@ std::vector<std::string> childArguments(const SweepCommandOptions& o, const devi
   if (o.simulated) {
     // Each run draws its own noise, so repeats differ as runs on a bench do.
     const std::uint64_t seed = o.bench.seed + index;
-    for (const std::string& s :
-         {std::string("--simulated"), std::string("--time-scale"), roundTripText(o.bench.timeScale),
-          std::string("--imu-rate-hz"), roundTripText(o.bench.imuRateHz),
-          std::string("--rolling-efficiency"), roundTripText(o.bench.rollingEfficiency),
-          std::string("--noise-dps"), roundTripText(o.bench.noiseDps), std::string("--seed"),
-          std::to_string(seed)}) {
+    for (const std::string& s : {std::string("--simulated"), std::string("--time-scale"),
+                                 roundTripText(o.bench.timeScale), std::string("--seed"),
+                                 std::to_string(seed)}) {
       a.push_back(s);
     }
+    for (std::string& s : app::benchModelArguments(bench)) a.push_back(std::move(s));
   } else {
     for (const std::string& s : {std::string("--servo-port"), o.servoPort,
                                  std::string("--imu-port"), o.imuPort}) {
@@ -144,6 +147,17 @@ int runSweep(const SweepCommandOptions& o, Io& io) {
     return fail("--servo-port and --imu-port: the bench hand needs both", kExitUsage);
   }
   if (auto error = model::validate(o.params)) return fail(*error, kExitUsage);
+  device::BenchModel bench;
+  try {
+    bench = app::resolveBenchModel(o.bench.model);
+  } catch (const std::invalid_argument& e) {
+    return fail(e.what(), kExitUsage);
+  }
+  if (serial && !(bench == device::BenchModel{})) {
+    return fail("the bench model options (--bench-preset, --spin-efficiency, ...) are for the "
+                "simulated hand",
+                kExitUsage);
+  }
   device::SweepRequest request;
   request.targetsDegPerS = o.targetsDegPerS;
   request.repeats = o.repeats;
@@ -171,7 +185,7 @@ int runSweep(const SweepCommandOptions& o, Io& io) {
   std::vector<ChildJob> children;
   for (std::size_t i = 0; i < schedule.jobs.size(); ++i) {
     const fs::path recordDir = jobRecordDir(out, schedule.jobs[i]);
-    children.push_back({childArguments(o, schedule.jobs[i], i, recordDir)});
+    children.push_back({childArguments(o, bench, schedule.jobs[i], i, recordDir)});
   }
   const int cores = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
   const int parallel = !o.simulated ? 1 : o.parallel > 0 ? o.parallel : cores;
@@ -227,7 +241,7 @@ int runSweep(const SweepCommandOptions& o, Io& io) {
       [](const auto& a, const auto& b) { return a.targetDegPerS < b.targetDegPerS; });
   plot.model = device::sweepModelCurve(lo->targetDegPerS, hi->targetDegPerS, o.fHz, fit.map,
                                        o.params, zLimitMm);
-  plot.caption = caption(o);
+  plot.caption = caption(o, bench);
   std::string plotError;
   const std::vector<fs::path> plots = device::drawSweepPlots(plot, out, plotError);
   if (!plotError.empty()) return fail(plotError, kExitFailure);
@@ -248,7 +262,7 @@ int runSweep(const SweepCommandOptions& o, Io& io) {
          << "table:   " << csvFile.string() << "\n";
   for (const fs::path& p : plots) io.out << "plot:    " << p.string() << "\n";
   io.out << "time:    " << model::numberText(seconds) << " s\n"
-         << "source:  " << caption(o) << "\n";
+         << "source:  " << caption(o, bench) << "\n";
   return kExitOk;
 }
 
@@ -292,14 +306,7 @@ void addSweepCommand(CLI::App& app, Action& action) {
                   "simulated hand: X times real time, 0 = as fast as it computes")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  sub->add_option("--imu-rate-hz", opts->bench.imuRateHz, "simulated hand: IMU sample rate, Hz")
-      ->capture_default_str();
-  sub->add_option("--rolling-efficiency", opts->bench.rollingEfficiency,
-                  "simulated hand: fraction of the model's spin the ball really makes, (0, 1]")
-      ->capture_default_str();
-  sub->add_option("--noise-dps", opts->bench.noiseDps,
-                  "simulated hand: gyro noise, deg/s (1 sigma)")
-      ->capture_default_str();
+  app::addBenchModelOptions(*sub, opts->bench.model);
   sub->add_option("--seed", opts->bench.seed,
                   "simulated hand: noise seed of the first run; run k uses seed + k - 1")
       ->capture_default_str();

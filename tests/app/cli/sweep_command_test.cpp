@@ -154,7 +154,28 @@ TEST(SweepCommand, BadOptionsAreRefusedNamingTheOption) {
   refused({"--simulated", "--spin-deg-s", "1"}, "--out");
   refused({"--spin-deg-s", "1", "--out", out}, "--simulated");
   refused({"--servo-port", "/dev/null", "--spin-deg-s", "1", "--out", out}, "--imu-port");
+  refused({"--servo-port", "/dev/null", "--imu-port", "/dev/null", "--bench-preset", "paper",
+           "--spin-deg-s", "1", "--out", out},
+          "--bench-preset");
+  refused({"--simulated", "--bench-preset", "nope", "--spin-deg-s", "1", "--out", out},
+          "--bench-preset");
   EXPECT_FALSE(fs::exists(dir / "sweep.csv"));
+  fs::remove_all(dir);
+}
+
+// The bench flags reach every run: on the "paper" bench (a calibrated model, not data) the spin
+// falls well short of the plan, as it does not on the ideal bench (measured 0.44 of it at 1 deg/s).
+TEST(SweepCommand, TheBenchModelIsForwardedToTheRuns) {
+  const fs::path dir = freshDir("paper");
+  const ChildResult r =
+      runProgram({"sweep", "--simulated", "--bench-preset", "paper", "--spin-deg-s", "1",
+                  "--repeats", "1", "--cycles", "2", "--out", dir.string()});
+  ASSERT_TRUE(r.succeeded()) << r.err;
+  EXPECT_NE(r.out.find("calibrated model, not data"), std::string::npos) << r.out;
+  const device::SweepCsv csv = device::readSweepCsv(dir / "sweep.csv");
+  ASSERT_TRUE(csv.ok) << csv.error;
+  ASSERT_EQ(csv.rows.size(), 1U);
+  EXPECT_LT(csv.rows[0].spinDegPerS / csv.rows[0].spinPlannedDegPerS, 0.9);
   fs::remove_all(dir);
 }
 
