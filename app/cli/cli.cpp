@@ -28,6 +28,7 @@ int runCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   addPortsCommand(app, action);
   addImuCommand(app, action);
   addCalibrateCommand(app, action);
+  addSweepCommand(app, action);
 
   try {
     app.parse(argc, argv);
