@@ -4,6 +4,8 @@
 #include <atomic>
 #include <csignal>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "ballcloth_version.h"
 #include "device/emulators/bench_server.h"
@@ -23,12 +25,23 @@ int main(int argc, char** argv) {
 
   BenchOptions options;
   double noiseDps = 0.0;
+  std::vector<int> servoIds{1, 2};
   CLI::App app{"ballcloth-sim: two Dynamixel XM430-W210 servos and a WitMotion IMU on "
                "pseudo-terminals, driven by the ball-on-cloth model"};
   app.set_version_flag("--version", std::string("ballcloth-sim ") + ballcloth::kVersion);
   app.add_option("--servo-link", options.servoLink, "path of the symlink to the servo bus pty")
       ->required();
   app.add_option("--imu-link", options.imuLink, "path of the symlink to the IMU pty")->required();
+  app.add_option("--servo-ids", servoIds,
+                 "IDs of the emulated servos, comma-separated; the first two are the fingers; a "
+                 "repeated ID puts two servos on one ID (the fault a scan reports)")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->check(CLI::Range(0, 252));
+  app.add_option("--servo-baud", options.servoBaud,
+                 "the baud every servo listens at when the bench starts (its Baud Rate register)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({9600, 57600, 115200, 1000000, 2000000, 3000000, 4000000, 4500000}));
   app.add_option("--imu-rate-hz", options.imuRateHz, "IMU output rate, Hz")
       ->capture_default_str()
       ->check(CLI::Range(0.1, 1000.0));
@@ -48,6 +61,7 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   options.imu.gyroNoiseDps = noiseDps;
+  options.servoIds.assign(servoIds.begin(), servoIds.end());
 
   std::string error;
   auto server = BenchServer::create(options, &error);
@@ -62,8 +76,10 @@ int main(int argc, char** argv) {
   sigaction(SIGTERM, &sa, nullptr);
   std::signal(SIGPIPE, SIG_IGN);
 
-  std::cout << "ballcloth-sim: servos (ids " << int(options.calibration.fingers[0].servoId) << ", "
-            << int(options.calibration.fingers[1].servoId) << ") on " << server->servoPort().linkPath()
+  std::string idList;
+  for (int id : servoIds) idList += (idList.empty() ? "" : ",") + std::to_string(id);
+  std::cout << "ballcloth-sim: servos (ids " << idList << ", at " << options.servoBaud
+            << " baud) on " << server->servoPort().linkPath()
             << " -> " << server->servoPort().slavePath() << "; IMU at " << options.imuRateHz
             << " Hz on " << server->imuPort().linkPath() << " -> " << server->imuPort().slavePath()
             << std::endl;

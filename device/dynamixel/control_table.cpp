@@ -14,9 +14,22 @@ int baudFromCode(std::uint8_t code) {
       return 1000000;
     case baud_code::k2M:
       return 2000000;
+    case baud_code::k3M:
+      return 3000000;
+    case baud_code::k4M:
+      return 4000000;
+    case baud_code::k4_5M:
+      return 4500000;
     default:
       return -1;
   }
+}
+
+int codeFromBaud(int baud) {
+  for (std::uint8_t code = 0; code <= baud_code::k4_5M; ++code) {
+    if (baudFromCode(code) == baud) return code;
+  }
+  return -1;
 }
 
 }  // namespace ballcloth::device::dxl

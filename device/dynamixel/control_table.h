@@ -47,10 +47,15 @@ inline constexpr std::uint8_t k57600 = 1;  // factory default
 inline constexpr std::uint8_t k115200 = 2;
 inline constexpr std::uint8_t k1M = 3;
 inline constexpr std::uint8_t k2M = 4;
+inline constexpr std::uint8_t k3M = 5;
+inline constexpr std::uint8_t k4M = 6;
+inline constexpr std::uint8_t k4_5M = 7;
 }  // namespace baud_code
 inline constexpr int kDefaultBaud = 57600;
 
 // The bit rate for a Baud Rate register value, or -1 when the code is not one of the above.
 int baudFromCode(std::uint8_t code);
+// The Baud Rate register value for a bit rate, or -1 when the X series has no such rate.
+int codeFromBaud(int baud);
 
 }  // namespace ballcloth::device::dxl

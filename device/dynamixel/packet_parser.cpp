@@ -62,8 +62,10 @@ bool PacketParser::headerPlausible(std::size_t at) const {
   }
   if (avail > kInstructionAt) {
     const std::uint8_t inst = buffer_[at + kInstructionAt];
+    // A servo must see every instruction code but the status's, to answer the ones it does not
+    // know with the Instruction error.
     if (direction_ == Direction::kStatus ? inst != instruction::kStatus
-                                         : !isKnownInstruction(inst)) {
+                                         : inst == instruction::kStatus) {
       return false;
     }
   }

@@ -46,12 +46,28 @@ std::unique_ptr<BenchServer> BenchServer::create(const BenchOptions& options, st
   if (!servoPty) return nullptr;
   auto imuPty = PseudoTerminal::create(options.imuLink, error);
   if (!imuPty) return nullptr;
-  std::array<std::uint8_t, 2> ids{options.calibration.fingers[0].servoId,
-                                  options.calibration.fingers[1].servoId};
-  DynamixelBusSim bus(ids);
+  if (options.servoIds.empty()) {
+    *error = "--servo-ids: at least one servo ID is needed";
+    return nullptr;
+  }
+  for (std::uint8_t id : options.servoIds) {
+    if (id > dxl::kMaxId) {
+      *error = "--servo-ids: " + std::to_string(id) + " is not a servo ID (0..252)";
+      return nullptr;
+    }
+  }
+  if (dxl::codeFromBaud(options.servoBaud) < 0) {
+    *error = "--servo-baud: " + std::to_string(options.servoBaud) +
+             " is not a Dynamixel X-series baud (9600, 57600, 115200, 1000000, 2000000, 3000000, "
+             "4000000, 4500000)";
+    return nullptr;
+  }
+  DynamixelBusSim bus(options.servoIds, 2048, options.servoBaud);
   auto server = std::unique_ptr<BenchServer>(
       new BenchServer(std::move(servoPty), std::move(imuPty), std::move(bus), std::move(*imuSim)));
-  server->fingerIds_ = ids;
+  // The first two IDs given are the fingers; with one servo the second finger stays level.
+  server->fingerIds_ = {options.servoIds[0],
+                        options.servoIds.size() > 1 ? options.servoIds[1] : dxl::kBroadcastId};
   return server;
 }
 
@@ -90,8 +106,25 @@ void BenchServer::serveServoInput() {
   if (n == 0) return;
   if (clockS_ - lastServoByteS_ > kPacketTimeoutS) bus_.resetReceiver();
   lastServoByteS_ = clockS_;
-  const dxl::Bytes reply = bus_.feed(std::span<const std::uint8_t>(buf.data(), n));
-  if (!reply.empty()) servoPty_->write(reply);
+  bus_.setHostBaud(servoPty_->clientBaud());
+  const double nowS = clockS_;
+  for (BusReply& r : bus_.feedTimed(std::span<const std::uint8_t>(buf.data(), n))) {
+    replies_.push_back({nowS + r.delayS, std::move(r.bytes)});
+  }
+  sendDueReplies();
+}
+
+void BenchServer::sendDueReplies() {
+  std::size_t sent = 0;
+  while (sent < replies_.size() && replies_[sent].dueS <= clockS_) {
+    servoPty_->write(replies_[sent].bytes);
+    ++sent;
+  }
+  replies_.erase(replies_.begin(), replies_.begin() + static_cast<std::ptrdiff_t>(sent));
+}
+
+double BenchServer::timeToNextReplyS() const {
+  return replies_.empty() ? kMaxWaitS : replies_.front().dueS - clockS_;
 }
 
 void BenchServer::serveImuInput() {
@@ -117,7 +150,8 @@ void BenchServer::run(const std::atomic<bool>& stop) {
       imuIndex = static_cast<int>(count);
       fds[count++] = pollfd{imuPty_->masterFd(), POLLIN, 0};
     }
-    const double waitS = std::clamp(imuSim_.timeToNextFrameS(), 0.0, kMaxWaitS);
+    const double waitS =
+        std::clamp(std::min(imuSim_.timeToNextFrameS(), timeToNextReplyS()), 0.0, kMaxWaitS);
     timespec ts{0, static_cast<long>(waitS * 1e9)};
     const int ready = ppoll(fds.data(), count, &ts, nullptr);
     const bool servoInput =
@@ -126,6 +160,7 @@ void BenchServer::run(const std::atomic<bool>& stop) {
     // they count for its bus watchdog before the clock moves over the emulator's own stall.
     if (servoInput) bus_.noteTraffic();
     advanceTo(monotonicS() - startS);
+    sendDueReplies();
     if (ready <= 0) continue;
     if (servoInput) serveServoInput();
     if (imuIndex >= 0 && (fds[imuIndex].revents & POLLIN) != 0) serveImuInput();

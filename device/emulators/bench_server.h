@@ -1,8 +1,12 @@
 // The bench of ballcloth-sim on two pseudo-terminals: the servo bus (DynamixelBusSim, servos 1 and
-// 2) on one, the IMU (WitmotionImuSim) on the other, both advanced on the wall clock by one
+// 2 unless told otherwise; the first two IDs are the fingers the ball rests on) on one, the IMU (WitmotionImuSim) on the other, both advanced on the wall clock by one
 // single-threaded loop, so the IMU's ball always sees the servos' present positions of the same
 // instant. The loop waits with ppoll() for whichever comes first, host bytes or the next IMU frame
 // set, so frames leave within a fraction of a millisecond of their due time.
+//
+// The servos hear the host only at their own baud: before each chunk of host bytes the bench reads
+// the rate the client set on its side of the pty (PseudoTerminal::clientBaud()). Each status packet
+// leaves after its servo's Return Delay Time (BusReply::delayS), held in a queue the loop drains.
 //
 // Clients may come and go: while nobody has a port open its output is dropped (PseudoTerminal), the
 // servos keep their state, and the next client finds the bench where the last one left it.
@@ -11,6 +15,7 @@
 #include <atomic>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "device/dynamixel/fingertip_calibration.h"
 #include "device/simulation/ball_simulator.h"
@@ -28,6 +33,8 @@ struct BenchOptions {
   model::Params params;
   ImuModel imu;
   dxl::FingertipCalibration calibration;  // maps servo ticks to fingertip heights for the ball
+  std::vector<std::uint8_t> servoIds{1, 2};  // a repeated ID puts two servos on one ID
+  int servoBaud = 57600;                     // what every servo listens at when the bench starts
 };
 
 struct BenchCounters {
@@ -56,6 +63,8 @@ class BenchServer {
   void advanceTo(double nowS);
   void serveServoInput();
   void serveImuInput();
+  void sendDueReplies();
+  double timeToNextReplyS() const;
   std::array<std::int32_t, 2> presentTicks() const;
 
   std::unique_ptr<PseudoTerminal> servoPty_;
@@ -67,6 +76,11 @@ class BenchServer {
   double lastServoByteS_ = 0.0;
   std::atomic<std::uint64_t> droppedImuFrameSets_{0};
   std::vector<std::uint8_t> frames_;
+  struct QueuedReply {
+    double dueS;
+    dxl::Bytes bytes;
+  };
+  std::vector<QueuedReply> replies_;  // status packets waiting for their return delay, by due time
 };
 
 }  // namespace ballcloth::device

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace ballcloth::device {
 namespace {
@@ -47,13 +49,7 @@ std::int32_t DynamixelServoSim::goalPositionTicks() const {
 
 std::int64_t DynamixelServoSim::get(std::uint16_t address) const {
   const Field f = *xm430::fieldAt(address);
-  std::uint64_t raw = 0;
-  for (int i = f.size - 1; i >= 0; --i) raw = (raw << 8) | table_[f.address + i];
-  if (f.minValue < 0) {  // signed field: sign-extend from its width
-    const std::uint64_t sign = std::uint64_t{1} << (8 * f.size - 1);
-    return static_cast<std::int64_t>(raw ^ sign) - static_cast<std::int64_t>(sign);
-  }
-  return static_cast<std::int64_t>(raw);
+  return xm430::decode(f, std::span<const std::uint8_t>(table_).subspan(f.address, f.size));
 }
 
 void DynamixelServoSim::set(std::uint16_t address, std::int64_t value) {
@@ -97,13 +93,7 @@ StatusErrorCode DynamixelServoSim::checkWrite(std::uint16_t address,
     }
     if (f->access == Access::kReadOnly) return StatusErrorCode::kAccess;
     if (f->access == Access::kEeprom && torqueOn()) return StatusErrorCode::kAccess;
-    std::uint64_t raw = 0;
-    for (int i = f->size - 1; i >= 0; --i) raw = (raw << 8) | data[offset + i];
-    std::int64_t value = static_cast<std::int64_t>(raw);
-    if (f->minValue < 0) {
-      const std::uint64_t sign = std::uint64_t{1} << (8 * f->size - 1);
-      value = static_cast<std::int64_t>(raw ^ sign) - static_cast<std::int64_t>(sign);
-    }
+    const std::int64_t value = xm430::decode(*f, data.subspan(offset, f->size));
     if (value < f->minValue || value > f->maxValue) return StatusErrorCode::kDataRange;
     if (f->address == dxl::reg::kGoalPosition.address && busWatchdogFired()) {
       return StatusErrorCode::kDataRange;  // goals are read-only after a bus watchdog error
@@ -147,8 +137,64 @@ ServoStatus DynamixelServoSim::reboot() {
   // The status goes out before the servo restarts, so it still carries the alert.
   ServoStatus s{alert(), {}};
   table_[dxl::reg::kHardwareErrorStatus.address] = 0;
+  registeredData_.clear();
   resetRam();
   return s;
+}
+
+ServoStatus DynamixelServoSim::registerWrite(std::uint16_t address,
+                                             std::span<const std::uint8_t> data) {
+  // The write is checked now, so a REG WRITE the servo could never carry out is refused at once.
+  if (const auto error = checkWrite(address, data); error != StatusErrorCode::kNone) {
+    return refuse(error);
+  }
+  registeredAddress_ = address;
+  registeredData_.assign(data.begin(), data.end());
+  table_[xm430::kAddrRegisteredInstruction] = 1;
+  return ServoStatus{alert(), {}};
+}
+
+ServoStatus DynamixelServoSim::action() {
+  if (table_[xm430::kAddrRegisteredInstruction] == 0) return ServoStatus{alert(), {}};
+  table_[xm430::kAddrRegisteredInstruction] = 0;
+  const std::vector<std::uint8_t> data = std::move(registeredData_);
+  registeredData_.clear();
+  return write(registeredAddress_, data);
+}
+
+ServoStatus DynamixelServoSim::factoryReset(std::uint8_t option) {
+  if (option != kResetAll && option != kResetAllButId && option != kResetAllButIdAndBaud) {
+    return refuse(StatusErrorCode::kDataRange);
+  }
+  // The status goes out before the reset, from the servo as it was.
+  ServoStatus s{alert(), {}};
+  const std::uint8_t id = table_[dxl::reg::kId.address];
+  const std::uint8_t baud = table_[dxl::reg::kBaudRate.address];
+  const std::int32_t present = presentPositionTicks();
+  for (const Field& f : xm430::fields()) set(f.address, f.defaultValue);
+  if (option != kResetAll) table_[dxl::reg::kId.address] = id;
+  if (option == kResetAllButIdAndBaud) table_[dxl::reg::kBaudRate.address] = baud;
+  registeredData_.clear();
+  set(dxl::reg::kPresentPosition.address, present);
+  set(xm430::kAddrPositionTrajectory, present);
+  set(dxl::reg::kGoalPosition.address, present);
+  motion_.reset(present);
+  applyProfile();
+  return s;
+}
+
+int DynamixelServoSim::listenBaud() const {
+  return dxl::baudFromCode(table_[dxl::reg::kBaudRate.address]);
+}
+
+double DynamixelServoSim::returnDelayS() const {
+  return 2e-6 * table_[dxl::reg::kReturnDelayTime.address];
+}
+
+void DynamixelServoSim::setBaud(int baud) {
+  const int code = dxl::codeFromBaud(baud);
+  if (code < 0) throw std::invalid_argument("no Dynamixel X-series baud " + std::to_string(baud));
+  table_[dxl::reg::kBaudRate.address] = static_cast<std::uint8_t>(code);
 }
 
 void DynamixelServoSim::resetRam() {

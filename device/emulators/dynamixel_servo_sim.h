@@ -1,5 +1,5 @@
 // One emulated Dynamixel XM430-W210 (model 1030) in position mode: its control table
-// (device/emulators/dynamixel_control_table.h) and how it answers PING, READ, WRITE and REBOOT, per
+// (device/dynamixel/xm430_control_table.h) and how it answers PING, READ, WRITE and REBOOT, per
 // ROBOTIS' Protocol 2.0 and X-series e-Manual:
 //   - the EEPROM area (addresses below 64) is writable only with torque off, else Access error;
 //   - read-only and undefined addresses refuse writes with Access error; a write that covers part
@@ -15,7 +15,14 @@
 //     packet for longer than that stops where it is and the register reads -1 (0xFF); from then on
 //     a Goal Position write is a Data Range error, until the host writes 0 to the register. The
 //     bus (DynamixelBusSim) reports every well-formed packet on the line through
-//     noteInstruction(): a servo hears the whole bus.
+//     noteInstruction(): a servo hears the whole bus;
+//   - REG WRITE checks the write as WRITE would and holds it (Registered Instruction reads 1) until
+//     ACTION carries it out; a REBOOT or FACTORY RESET forgets it;
+//   - FACTORY RESET restores every field's default: 0xFF all of them (ID 1, 57600 baud), 0x01 all
+//     but the ID, 0x02 all but the ID and the baud; any other option is a Data Range error. The
+//     servo restarts, so torque is off; its status goes out before the reset, from the old ID;
+//   - the servo listens at the bit rate of its Baud Rate register (listenBaud()); a new baud takes
+//     effect after the status of the write that set it, as that status is built first.
 // Instruction framing, broadcast and SYNC handling live in DynamixelBusSim; this class sees one
 // decoded instruction at a time. Not thread-safe: the bus serialises access.
 #pragma once
@@ -26,7 +33,7 @@
 #include <vector>
 
 #include "device/dynamixel/status_error.h"
-#include "device/emulators/dynamixel_control_table.h"
+#include "device/dynamixel/xm430_control_table.h"
 #include "device/simulation/servo_motion.h"
 
 namespace ballcloth::device {
@@ -50,6 +57,20 @@ class DynamixelServoSim {
   ServoStatus read(std::uint16_t address, std::uint16_t length) const;
   ServoStatus write(std::uint16_t address, std::span<const std::uint8_t> data);
   ServoStatus reboot();
+  ServoStatus registerWrite(std::uint16_t address, std::span<const std::uint8_t> data);
+  ServoStatus action();
+  static constexpr std::uint8_t kResetAll = 0xFF;
+  static constexpr std::uint8_t kResetAllButId = 0x01;
+  static constexpr std::uint8_t kResetAllButIdAndBaud = 0x02;
+  ServoStatus factoryReset(std::uint8_t option);
+
+  // The bit rate the servo listens and answers at (its Baud Rate register).
+  int listenBaud() const;
+  // Sets the Baud Rate register as a previous project left it; throws std::invalid_argument for a
+  // rate the X series does not have.
+  void setBaud(int baud);
+  // Return Delay Time: how long after an instruction's last byte the status starts.
+  double returnDelayS() const;
   // The status for an instruction the servo does not implement, or a malformed one.
   ServoStatus refuse(dxl::StatusErrorCode error) const;
 
@@ -79,6 +100,8 @@ class DynamixelServoSim {
   ServoMotion motion_;
   double tickClockS_ = 0.0;
   double silentS_ = 0.0;  // with torque on, since the last instruction packet
+  std::uint16_t registeredAddress_ = 0;  // the REG WRITE waiting for ACTION
+  std::vector<std::uint8_t> registeredData_;
 };
 
 }  // namespace ballcloth::device

@@ -12,6 +12,8 @@
 #include <cstring>
 #include <thread>
 
+#include "device/transport/termios_speed.h"
+
 namespace ballcloth::device {
 namespace {
 
@@ -109,6 +111,12 @@ PseudoTerminal::~PseudoTerminal() {
     unlink(linkPath_.c_str());
   }
   close(master_);
+}
+
+int PseudoTerminal::clientBaud() const {
+  termios tio{};
+  if (::tcgetattr(master_, &tio) != 0) return 0;
+  return baudFromTermiosSpeed(::cfgetospeed(&tio));
 }
 
 bool PseudoTerminal::clientConnected() const {

@@ -33,6 +33,12 @@ class PseudoTerminal {
   const std::string& slavePath() const { return slavePath_; }
   int masterFd() const { return master_; }
 
+  // The bit rate the client last set on its side (0 when it is not one the transports know). A pty
+  // carries bytes at no rate at all, but Linux keeps one termios for the pair and tcgetattr() on
+  // the master returns what the client set with tcsetattr() on the slave: the emulator reads the
+  // host's baud from it, to let a servo hear only the host that talks at its own rate.
+  int clientBaud() const;
+
   // True while some process holds the slave open.
   bool clientConnected() const;
 

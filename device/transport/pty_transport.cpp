@@ -11,6 +11,7 @@
 #include <cstring>
 
 #include "device/transport/open_failure.h"
+#include "device/transport/termios_speed.h"
 
 namespace ballcloth::device {
 namespace {
@@ -19,23 +20,9 @@ using Clock = std::chrono::steady_clock;
 constexpr std::chrono::milliseconds kWriteTimeout{1000};
 
 bool speedFor(int baud, speed_t& speed) {
-  struct Entry {
-    int baud;
-    speed_t speed;
-  };
-  static constexpr Entry kSpeeds[] = {
-      {1200, B1200},       {2400, B2400},       {4800, B4800},       {9600, B9600},
-      {19200, B19200},     {38400, B38400},     {57600, B57600},     {115200, B115200},
-      {230400, B230400},   {460800, B460800},   {500000, B500000},   {921600, B921600},
-      {1000000, B1000000}, {2000000, B2000000}, {3000000, B3000000}, {4000000, B4000000},
-  };
-  for (const Entry& e : kSpeeds) {
-    if (e.baud == baud) {
-      speed = e.speed;
-      return true;
-    }
-  }
-  return false;
+  const auto found = termiosSpeedFor(baud);
+  if (found) speed = *found;
+  return found.has_value();
 }
 
 int remainingMs(Clock::time_point deadline) {

@@ -7,32 +7,15 @@
 namespace ballcloth::device {
 namespace {
 
-// Header (4), ID, LENGTH (2): LENGTH counts what follows it, stuffing included.
-constexpr std::size_t kLengthOffset = 5;
-constexpr std::size_t kBytesBeforeBody = 7;
 // Far longer than any move across one turn at the slowest profile the tests set.
 constexpr double kPlacementS = 60.0;
-
-// Cuts the servos' answer into its status packets (the emulator only sends well-formed ones).
-std::vector<dxl::Bytes> splitPackets(const dxl::Bytes& out) {
-  std::vector<dxl::Bytes> packets;
-  std::size_t at = 0;
-  while (out.size() - at > kLengthOffset + 1) {
-    const std::size_t length = out[at + kLengthOffset] | (out[at + kLengthOffset + 1] << 8);
-    const std::size_t size = std::min(kBytesBeforeBody + length, out.size() - at);
-    packets.emplace_back(out.begin() + static_cast<std::ptrdiff_t>(at),
-                         out.begin() + static_cast<std::ptrdiff_t>(at + size));
-    at += size;
-  }
-  return packets;
-}
 
 std::uint8_t byte(std::int64_t v, int i) { return static_cast<std::uint8_t>(v >> (8 * i)); }
 
 }  // namespace
 
-EmulatedServoBus::EmulatedServoBus(std::vector<std::uint8_t> ids, ClockS nowS)
-    : sim_(ids), nowS_(std::move(nowS)), lastS_(nowS_ ? nowS_() : 0.0) {}
+EmulatedServoBus::EmulatedServoBus(std::vector<std::uint8_t> ids, ClockS nowS, int servoBaud)
+    : sim_(ids, 2048, servoBaud), nowS_(std::move(nowS)), lastS_(nowS_ ? nowS_() : 0.0) {}
 
 void EmulatedServoBus::attach(FakeTransport& transport) {
   transport.setResponder(
@@ -60,7 +43,9 @@ void EmulatedServoBus::onWrite(FakeTransport& transport, std::span<const std::ui
     std::lock_guard lock(mutex_);
     advanceToNowLocked();
     const auto before = goalsLocked();
-    packets = splitPackets(sim_.feed(bytes));
+    // The servos hear the driver only at their own baud (a transport not yet set has none).
+    if (transport.baud() > 0) sim_.setHostBaud(transport.baud());
+    for (BusReply& r : sim_.feedTimed(bytes)) packets.push_back(std::move(r.bytes));
     if (const auto after = goalsLocked(); after != before) {
       goalLog_.push_back({nowS_ ? lastS_ : 0.0, after});
     }

@@ -2,8 +2,8 @@
 // servos, device/emulators) on an in-memory line instead of a pseudo-terminal. attach() makes it
 // the device behind a FakeTransport: every write the driver makes is fed to the servos, and each
 // status packet they send back is queued as one input chunk, as each servo on a real bus sends its
-// own packet after its return delay. That lets a FaultInjectingTransport in front of the fake hit
-// one servo's packet of a SYNC READ.
+// own packet after its return delay (the delay itself is not waited for). That lets a
+// FaultInjectingTransport in front of the fake hit one servo's packet of a SYNC READ.
 //
 // Time: the servos move (torque on: Present Position follows the goal along its profile) by the
 // clock given, read before every instruction; without one the clock stands still and only
@@ -35,7 +35,9 @@ class EmulatedServoBus {
     std::array<std::int32_t, 2> ticks{};
   };
 
-  explicit EmulatedServoBus(std::vector<std::uint8_t> ids = {1, 2}, ClockS nowS = {});
+  // The servos listen at servoBaud; the driver's port must be set to it for them to hear.
+  explicit EmulatedServoBus(std::vector<std::uint8_t> ids = {1, 2}, ClockS nowS = {},
+                            int servoBaud = 57600);
 
   // Plays the bus behind transport (replaces its responder); this bus must outlive the transport's
   // use. Several transports may be attached over time (a hand that reopens its port).

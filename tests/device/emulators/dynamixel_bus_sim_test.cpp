@@ -10,6 +10,7 @@
 
 #include "device/dynamixel/packet.h"
 #include "device/dynamixel/packet_parser.h"
+#include "tests/device/emulators/bus_sim_support.h"
 
 namespace ballcloth::device {
 namespace {
@@ -19,23 +20,8 @@ namespace reg = dxl::reg;
 
 constexpr std::array<std::uint8_t, 2> kIds{1, 2};
 
-Bytes le(std::uint32_t v, std::size_t n) {
-  Bytes b;
-  dxl::appendLe(b, v, n);
-  return b;
-}
-
-// Parses what the bus sent back into status packets (all must be well-formed).
-std::vector<dxl::Packet> statuses(const Bytes& bytes) {
-  dxl::PacketParser parser(dxl::PacketParser::Direction::kStatus);
-  std::vector<dxl::Packet> out;
-  for (const auto& r : parser.feed(bytes)) {
-    EXPECT_TRUE(r.ok());
-    out.push_back(r.packet);
-  }
-  EXPECT_EQ(parser.buffered(), 0u);
-  return out;
-}
+using testing::le;
+using testing::statuses;
 
 std::uint8_t errorOf(DynamixelBusSim& bus, const Bytes& packet) {
   const auto s = statuses(bus.feed(packet));
@@ -164,16 +150,15 @@ TEST(DynamixelBusSim, RefusesBadWritesWithTheServosErrorCodes) {
   EXPECT_EQ(readValue(bus, 1, reg::kProfileAcceleration.address, 4), 0u);
 }
 
-TEST(DynamixelBusSim, UnsupportedInstructionsGetTheInstructionError) {
+TEST(DynamixelBusSim, UnknownInstructionsGetTheInstructionError) {
   DynamixelBusSim bus(kIds);
-  for (std::uint8_t inst : {dxl::instruction::kRegWrite, dxl::instruction::kAction,
-                            dxl::instruction::kFactoryReset, dxl::instruction::kClear,
+  for (std::uint8_t inst : {dxl::instruction::kClear, std::uint8_t{0x77}, std::uint8_t{0x8A},
                             dxl::instruction::kBulkRead, dxl::instruction::kBulkWrite}) {
     EXPECT_EQ(errorOf(bus, dxl::buildInstruction(2, inst, Bytes{0x01})),
               code(dxl::StatusErrorCode::kInstruction))
         << int(inst);
   }
-  EXPECT_TRUE(bus.feed(dxl::buildInstruction(dxl::kBroadcastId, dxl::instruction::kAction, {})).empty());
+  EXPECT_TRUE(bus.feed(dxl::buildInstruction(dxl::kBroadcastId, 0x77, {})).empty());
 }
 
 TEST(DynamixelBusSim, CrcErrorsAreAnsweredAndGarbageIsSurvived) {
