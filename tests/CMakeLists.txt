@@ -46,7 +46,8 @@ if(BALLCLOTH_BUILD_TESTS)
   ballcloth_add_test_suite(support support unit 60 ballcloth::test_support)
   ballcloth_add_test_suite(device device unit 60
     ballcloth::run ballcloth::emulators ballcloth::device ballcloth::test_support)
-  ballcloth_add_test_suite(cli app/cli integration 120 ballcloth::cli ballcloth::emulators)
+  ballcloth_add_test_suite(cli app/cli integration 120 ballcloth::cli ballcloth::emulators
+    ballcloth::test_support)
   if(TARGET ballcloth_cli_tests)
     target_compile_definitions(ballcloth_cli_tests PRIVATE
       BALLCLOTH_CLI_PATH="$<TARGET_FILE:ballcloth-cli>")

@@ -25,6 +25,8 @@ int runCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   addRunCommand(app, action);
   addReplayCommand(app, action);
   addPortsCommand(app, action);
+  addScanCommand(app, action);
+  addServoCommand(app, action);
 
   try {
     app.parse(argc, argv);

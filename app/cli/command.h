@@ -35,6 +35,8 @@ void addOrbitCommand(CLI::App& app, Action& action);
 void addRunCommand(CLI::App& app, Action& action);
 void addReplayCommand(CLI::App& app, Action& action);
 void addPortsCommand(CLI::App& app, Action& action);
+void addScanCommand(CLI::App& app, Action& action);
+void addServoCommand(CLI::App& app, Action& action);
 
 // Parses argv, runs the chosen subcommand and returns the exit status. Never throws.
 int runCli(int argc, const char* const* argv, std::ostream& out, std::ostream& err);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ballcloth_version.h"
+#include "device/dynamixel/x_series_bauds.h"
 #include "device/emulators/bench_server.h"
 #include "device/hand/thread_priority.h"
 
@@ -41,7 +42,8 @@ int main(int argc, char** argv) {
   app.add_option("--servo-baud", options.servoBaud,
                  "the baud every servo listens at when the bench starts (its Baud Rate register)")
       ->capture_default_str()
-      ->check(CLI::IsMember({9600, 57600, 115200, 1000000, 2000000, 3000000, 4000000, 4500000}));
+      ->check(CLI::IsMember(std::vector<int>(ballcloth::device::dxl::kXSeriesBauds.begin(),
+                                                ballcloth::device::dxl::kXSeriesBauds.end())));
   app.add_option("--imu-rate-hz", options.imuRateHz, "IMU output rate, Hz")
       ->capture_default_str()
       ->check(CLI::Range(0.1, 1000.0));
