@@ -20,22 +20,9 @@
 namespace ballcloth::device {
 namespace {
 
-struct Output {
-  int status = -1;
-  std::string out;
-};
+using Output = ballcloth::testing::CliOutput;
 
-Output runCli(const std::string& args) {
-  Output o;
-  FILE* pipe = popen((std::string(BALLCLOTH_CLI_PATH) + " " + args + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return o;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) o.out.append(buf.data(), n);
-  const int raw = pclose(pipe);
-  o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return o;
-}
+Output runCli(const std::string& args) { return ballcloth::testing::runCliProgram(args, true); }
 
 TEST(CliOnBallclothSim, RunsAnOrbitOnTheSerialHandAndReplaysIt) {
   ballcloth::testing::SimProcess sim;

@@ -5,8 +5,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -113,6 +115,22 @@ std::string SimProcess::output() const {
     all << in.rdbuf();
   }
   return all.str();
+}
+
+CliOutput runCliProgram(const std::string& args, bool mergeStderr) {
+  CliOutput o;
+  std::string command = BALLCLOTH_CLI_PATH;
+  command += " ";
+  command += args;
+  command += mergeStderr ? " 2>&1" : " 2>/dev/null";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return o;
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) o.out.append(buf.data(), n);
+  const int raw = pclose(pipe);
+  o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return o;
 }
 
 }  // namespace ballcloth::testing

@@ -46,6 +46,15 @@ class SimProcess {
   std::string error_;
 };
 
+// What the built ballcloth-cli (BALLCLOTH_CLI_PATH) printed and its exit status (-1 when it did not
+// exit normally), run with args through the shell; stderr joins stdout when mergeStderr, else it is
+// dropped (for output parsed as JSON).
+struct CliOutput {
+  int status = -1;
+  std::string out;
+};
+CliOutput runCliProgram(const std::string& args, bool mergeStderr = true);
+
 // A folder under the system temp dir, unique to this process and name; removed by the caller.
 std::filesystem::path makeTempDir(const std::string& name);
 
