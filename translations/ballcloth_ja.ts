@@ -323,6 +323,22 @@ serial number: %2</source>
         <source>3-D view from the s&amp;ide</source>
         <translation>3D ビュー：側面から(&amp;I)</translation>
     </message>
+    <message>
+        <source>&amp;Bench</source>
+        <translation>ベンチ(&amp;B)</translation>
+    </message>
+    <message>
+        <source>Bench &amp;set-up…</source>
+        <translation>ベンチのセットアップ(&amp;S)…</translation>
+    </message>
+    <message>
+        <source>&amp;Ports…</source>
+        <translation>ポート(&amp;P)…</translation>
+    </message>
+    <message>
+        <source>S&amp;ervos…</source>
+        <translation>サーボ(&amp;E)…</translation>
+    </message>
 </context>
 <context>
     <name>ballcloth::gui::MainWindow</name>
@@ -1120,6 +1136,201 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
     <message>
         <source>The 3-D view did not render within %1 ms.</source>
         <translation>3D ビューが %1 ミリ秒以内に描画されませんでした。</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::widgets::BenchSetupWizard</name>
+    <message>
+        <source>Bench set-up</source>
+        <translation>ベンチのセットアップ</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::widgets::PortsPage</name>
+    <message>
+        <source>Ports</source>
+        <translation>ポート</translation>
+    </message>
+    <message>
+        <source>Choose the port of the servo bus (the USB adapter of the Dynamixel servos) and the port of the IMU. A simulator&apos;s link can be typed in.</source>
+        <translation>サーボバスのポート（Dynamixel サーボの USB アダプタ）と IMU のポートを選んでください。シミュレータのリンクは入力できます。</translation>
+    </message>
+    <message>
+        <source>Refresh list</source>
+        <translation>一覧を更新</translation>
+    </message>
+    <message>
+        <source>Servo bus port:</source>
+        <translation>サーボバスのポート:</translation>
+    </message>
+    <message>
+        <source>USB serial number:</source>
+        <translation>USB シリアル番号:</translation>
+    </message>
+    <message>
+        <source>IMU port:</source>
+        <translation>IMU のポート:</translation>
+    </message>
+    <message>
+        <source>none (not a USB port, or not listed)</source>
+        <translation>なし（USB ポートでないか、一覧にありません）</translation>
+    </message>
+    <message>
+        <source>No serial ports are listed. Type the port&apos;s path (a simulator&apos;s link is not listed).</source>
+        <translation>シリアルポートが見つかりません。ポートのパスを入力してください（シミュレータのリンクは一覧に出ません）。</translation>
+    </message>
+    <message>
+        <source>Choose or type the servo bus port.</source>
+        <translation>サーボバスのポートを選ぶか入力してください。</translation>
+    </message>
+    <message>
+        <source>The servo bus and the IMU need two different ports.</source>
+        <translation>サーボバスと IMU には別々のポートが必要です。</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::widgets::ServosPage</name>
+    <message>
+        <source>Servos</source>
+        <translation>サーボ</translation>
+    </message>
+    <message>
+        <source>Find the servos at whatever ID and baud they have, then give them the IDs, baud and position limits ballcloth expects.</source>
+        <translation>ID とボーレートが何であってもサーボを見つけ、ballcloth が期待する ID、ボーレート、位置リミットを設定します。</translation>
+    </message>
+    <message>
+        <source>Scan the bus</source>
+        <translation>バスをスキャン</translation>
+    </message>
+    <message>
+        <source>The highest ID to wait for after each PING; a lower one scans faster.</source>
+        <translation>各 PING の後に応答を待つ最大の ID。小さいほどスキャンが速くなります。</translation>
+    </message>
+    <message>
+        <source>ID</source>
+        <translation>ID</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>モデル</translation>
+    </message>
+    <message>
+        <source>Firmware</source>
+        <translation>ファームウェア</translation>
+    </message>
+    <message>
+        <source>Baud</source>
+        <translation>ボーレート</translation>
+    </message>
+    <message>
+        <source>Set ID</source>
+        <translation>ID を設定</translation>
+    </message>
+    <message>
+        <source>Set baud</source>
+        <translation>ボーレートを設定</translation>
+    </message>
+    <message>
+        <source>Set limits</source>
+        <translation>リミットを設定</translation>
+    </message>
+    <message>
+        <source>Torque off</source>
+        <translation>トルクオフ</translation>
+    </message>
+    <message>
+        <source>The servo goes limp: hold what it carries. ID, baud and limits can only be written with torque off.</source>
+        <translation>サーボの力が抜けます。支えているものを手で保持してください。ID、ボーレート、リミットはトルクオフの時だけ書き込めます。</translation>
+    </message>
+    <message>
+        <source>up to ID</source>
+        <translation>最大 ID</translation>
+    </message>
+    <message>
+        <source>Selected servo</source>
+        <translation>選択したサーボ</translation>
+    </message>
+    <message>
+        <source>New ID:</source>
+        <translation>新しい ID:</translation>
+    </message>
+    <message>
+        <source>New baud:</source>
+        <translation>新しいボーレート:</translation>
+    </message>
+    <message>
+        <source>Position limits (ticks):</source>
+        <translation>位置リミット（ティック）:</translation>
+    </message>
+    <message>
+        <source>Choose the servo bus port on the Ports page first.</source>
+        <translation>先に「ポート」ページでサーボバスのポートを選んでください。</translation>
+    </message>
+    <message>
+        <source>Servo bus: %1. Press Scan the bus.</source>
+        <translation>サーボバス: %1。「バスをスキャン」を押してください。</translation>
+    </message>
+    <message>
+        <source>Scanning %1 at %2 bauds (about %3 s)…</source>
+        <translation>%1 を %2 種類のボーレートでスキャン中（約 %3 秒）…</translation>
+    </message>
+    <message>
+        <source>Two servos answer at ID %1 (%2 baud).</source>
+        <translation>ID %1 に 2 台のサーボが応答しています（%2 bps）。</translation>
+    </message>
+    <message>
+        <source>Garbled answers at %1 baud: two servos may share an ID.</source>
+        <translation>%1 bps で応答が乱れています。2 台のサーボが同じ ID を持っている可能性があります。</translation>
+    </message>
+    <message>
+        <source>Connect one servo at a time, scan, and give each its own ID; then connect them together again.</source>
+        <translation>サーボを 1 台ずつ接続してスキャンし、それぞれに別の ID を設定してから、再びまとめて接続してください。</translation>
+    </message>
+    <message>
+        <source>The servo bus port could not be opened. Check the port on the Ports page, that no other program holds it, and your permission to use it.</source>
+        <translation>サーボバスのポートを開けません。「ポート」ページのポート、他のプログラムが使用していないこと、使用権限を確認してください。</translation>
+    </message>
+    <message>
+        <source>No servo answered at any baud (tried %1). Check the servos&apos; power, the bus cable and the adapter.</source>
+        <translation>どのボーレートでもサーボが応答しませんでした（試したボーレート: %1）。サーボの電源、バスケーブル、アダプタを確認してください。</translation>
+    </message>
+    <message>
+        <source>ballcloth expects servos %1 at one baud: give the servos these IDs.</source>
+        <translation>ballcloth は同じボーレートのサーボ %1 を必要とします。サーボにこれらの ID を設定してください。</translation>
+    </message>
+    <message>
+        <source>Talking to servo %1…</source>
+        <translation>サーボ %1 と通信中…</translation>
+    </message>
+    <message>
+        <source>Done, and checked: the servo answers as set.</source>
+        <translation>完了し、確認しました。サーボは設定どおりに応答します。</translation>
+    </message>
+    <message>
+        <source>The servo&apos;s torque is on: ID, baud and limits can only be written with torque off. Press Torque off (the servo goes limp: hold what it carries) and try again.</source>
+        <translation>サーボのトルクがオンです。ID、ボーレート、リミットはトルクオフの時だけ書き込めます。「トルクオフ」を押して（サーボの力が抜けるので、支えているものを保持してください）やり直してください。</translation>
+    </message>
+    <message>
+        <source>Another servo already answers at that ID: choose a free one.</source>
+        <translation>その ID には別のサーボがすでに応答しています。空いている ID を選んでください。</translation>
+    </message>
+    <message>
+        <source>That value is not possible: the limits need 0 ≤ min ≤ max ≤ 4095, and a new ID or baud must differ from the present one.</source>
+        <translation>その値は設定できません。リミットは 0 ≤ 最小 ≤ 最大 ≤ 4095 で、新しい ID やボーレートは現在の値と異なる必要があります。</translation>
+    </message>
+    <message>
+        <source>The change went out, but the servo does not answer as set: scan the bus to find it.</source>
+        <translation>変更は送信されましたが、サーボが設定どおりに応答しません。バスをスキャンして探してください。</translation>
+    </message>
+    <message>
+        <source>The servo did not answer. Check its power and cable, or scan the bus again.</source>
+        <translation>サーボが応答しませんでした。電源とケーブルを確認するか、もう一度バスをスキャンしてください。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n servo(s) found in %1 s (tried %2 baud).</source>
+        <translation>
+            <numerusform>%1 秒で %n 台のサーボが見つかりました（試したボーレート: %2）。</numerusform>
+        </translation>
     </message>
 </context>
 </TS>

@@ -9,7 +9,8 @@ file(GLOB_RECURSE BALLCLOTH_WIDGETS_TEST_SUPPORT CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*_support.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*_support.h)
 add_executable(ballcloth_widgets_tests
   ${BALLCLOTH_WIDGETS_TEST_SOURCES} ${BALLCLOTH_WIDGETS_TEST_SUPPORT})
-target_link_libraries(ballcloth_widgets_tests PRIVATE ballcloth::widgets ballcloth::gui_test_support Qt6::Test GTest::gmock)
+target_link_libraries(ballcloth_widgets_tests PRIVATE ballcloth::widgets ballcloth::gui_test_support
+  ballcloth::test_support Qt6::Test GTest::gmock)
 # The shared test support (csv_read_support.h, ...) sits at this folder's top, above the tests.
 target_include_directories(ballcloth_widgets_tests PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(ballcloth_widgets_tests PROPERTIES AUTOMOC ON)
