@@ -16,7 +16,7 @@ MainMenus::MainMenus(QMenuBar* bar, QObject* parent) : QObject(parent) {
   for (QMenu*& m : menus_) {
     m = bar->addMenu(QString());
   }
-  auto [file, hand, view, help] = menus_;
+  auto [file, hand, bench, view, help] = menus_;
   actions_.open = add(file, QKeySequence::Open);
   actions_.exportCsv = add(file, QKeySequence(Qt::CTRL | Qt::Key_E));
   actions_.screenshot = add(file, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
@@ -30,6 +30,11 @@ MainMenus::MainMenus(QMenuBar* bar, QObject* parent) : QObject(parent) {
   actions_.stop = add(hand, QKeySequence(Qt::SHIFT | Qt::Key_F5));
   // Esc itself belongs to the run control's application-wide shortcut; the menu shows it.
   actions_.estop = add(hand, QKeySequence());
+
+  actions_.benchSetup = add(bench, QKeySequence());
+  bench->addSeparator();
+  actions_.benchPorts = add(bench, QKeySequence());
+  actions_.benchServos = add(bench, QKeySequence());
 
   actions_.resetView = add(view, QKeySequence(Qt::CTRL | Qt::Key_R));
   actions_.viewFront = add(view, QKeySequence(Qt::CTRL | Qt::Key_1));
@@ -45,8 +50,9 @@ MainMenus::MainMenus(QMenuBar* bar, QObject* parent) : QObject(parent) {
 void MainMenus::retranslate() {
   menus_[0]->setTitle(tr("&File"));
   menus_[1]->setTitle(tr("&Hand"));
-  menus_[2]->setTitle(tr("&View"));
-  menus_[3]->setTitle(tr("&Help"));
+  menus_[2]->setTitle(tr("&Bench"));
+  menus_[3]->setTitle(tr("&View"));
+  menus_[4]->setTitle(tr("&Help"));
   actions_.open->setText(tr("&Open session…"));
   actions_.exportCsv->setText(tr("&Export plots as CSV…"));
   actions_.screenshot->setText(tr("Save 3-D view as &PNG…"));
@@ -56,6 +62,9 @@ void MainMenus::retranslate() {
   actions_.start->setText(tr("&Start"));
   actions_.stop->setText(tr("S&top"));
   actions_.estop->setText(tr("&Emergency stop") + QStringLiteral("\tEsc"));
+  actions_.benchSetup->setText(tr("Bench &set-up…"));
+  actions_.benchPorts->setText(tr("&Ports…"));
+  actions_.benchServos->setText(tr("S&ervos…"));
   actions_.resetView->setText(tr("&Reset 3-D view"));
   actions_.viewFront->setText(tr("3-D view from the &front"));
   actions_.viewTop->setText(tr("3-D view from &above"));

@@ -1,4 +1,4 @@
-// The main window's menu bar: File, Hand, View and Help with their actions, shortcuts and texts.
+// The main window's menu bar: File, Hand, Bench, View and Help with their actions, shortcuts and texts.
 // It holds no behaviour: the window connects each action's triggered() to what it does.
 #pragma once
 
@@ -25,6 +25,9 @@ class MainMenus : public QObject {
     QAction* start = nullptr;
     QAction* stop = nullptr;
     QAction* estop = nullptr;  // shows Esc, which the run control's own shortcut handles
+    QAction* benchSetup = nullptr;   // the Bench set-up flow from its first page
+    QAction* benchPorts = nullptr;   // ... at its Ports page
+    QAction* benchServos = nullptr;  // ... at its Servos page
     QAction* resetView = nullptr;
     QAction* viewFront = nullptr;
     QAction* viewTop = nullptr;
@@ -42,7 +45,7 @@ class MainMenus : public QObject {
   void retranslate();
 
  private:
-  std::array<QMenu*, 4> menus_{};  // File, Hand, View, Help
+  std::array<QMenu*, 5> menus_{};  // File, Hand, Bench, View, Help
   Actions actions_;
 };
 

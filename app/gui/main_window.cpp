@@ -21,6 +21,7 @@
 #include "app/gui/timeline_binding.h"
 #include "app/gui/view_router.h"
 #include "widgets/common/device_text.h"
+#include "widgets/setup/bench_setup_wizard.h"
 #include "widgets/view3d/cloth_view.h"
 #include "widgets/panels/connection_panel.h"
 #include "widgets/panels/manual_panel.h"
@@ -192,6 +193,15 @@ void MainWindow::buildMenus() {
     if (auto* r = controller_.playback()) r->playing() ? r->pause() : r->play();
   });
   connect(a.about, &QAction::triggered, this, [this] { showAboutDialog(this); });
+  using widgets::BenchSetupWizard;
+  connect(a.benchSetup, &QAction::triggered, this, [this] { openBenchSetup(BenchSetupWizard::kPortsPage); });
+  connect(a.benchPorts, &QAction::triggered, this, [this] { openBenchSetup(BenchSetupWizard::kPortsPage); });
+  connect(a.benchServos, &QAction::triggered, this, [this] { openBenchSetup(BenchSetupWizard::kServosPage); });
+}
+
+void MainWindow::openBenchSetup(int pageId) {
+  if (benchWizard_ == nullptr) benchWizard_ = new widgets::BenchSetupWizard(benchContext_, this);
+  benchWizard_->openAt(pageId);
 }
 
 void MainWindow::wireHand() {

@@ -18,6 +18,7 @@
 #include "app/gui/fit_service.h"
 #include "app/gui/gui_options.h"
 #include "app/gui/hand_controller.h"
+#include "widgets/setup/bench_setup_context.h"
 #include "model/linear_map.h"
 #include "widgets/panels/connection_panel.h"
 
@@ -35,6 +36,7 @@ class ParametersPanel;
 class ReplayTimeline;
 class RunControl;
 class SpinPanel;
+class BenchSetupWizard;
 class TimePlots;
 }  // namespace ballcloth::widgets
 
@@ -99,6 +101,8 @@ class MainWindow : public QMainWindow {
   void fitToScreen();
   void saveLayout();
   void retranslate();
+  // Opens the Bench set-up flow (non-modal, made on first use) at the page with id.
+  void openBenchSetup(int pageId);
 
   GuiOptions options_;
   AppSettings& settings_;
@@ -117,6 +121,9 @@ class MainWindow : public QMainWindow {
   QLabel* message_ = nullptr;
 
   MainMenus* menus_ = nullptr;
+  // What the Bench set-up pages share; outlives the wizard, a child of this window.
+  widgets::BenchSetupContext benchContext_;
+  widgets::BenchSetupWizard* benchWizard_ = nullptr;
 
   bool fittedOnShow_ = false;
   QString lastHandMessage_;
