@@ -29,6 +29,8 @@ int runCli(int argc, const char* const* argv, std::ostream& out, std::ostream& e
   addImuCommand(app, action);
   addCalibrateCommand(app, action);
   addSweepCommand(app, action);
+  addScanCommand(app, action);
+  addServoCommand(app, action);
 
   try {
     app.parse(argc, argv);

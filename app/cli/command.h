@@ -39,6 +39,8 @@ void addPortsCommand(CLI::App& app, Action& action);
 void addImuCommand(CLI::App& app, Action& action);
 void addCalibrateCommand(CLI::App& app, Action& action);
 void addSweepCommand(CLI::App& app, Action& action);
+void addScanCommand(CLI::App& app, Action& action);
+void addServoCommand(CLI::App& app, Action& action);
 
 // Parses argv, runs the chosen subcommand and returns the exit status. Never throws.
 int runCli(int argc, const char* const* argv, std::ostream& out, std::ostream& err);

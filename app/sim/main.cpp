@@ -5,10 +5,12 @@
 #include <csignal>
 #include <iostream>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "app/common/bench_model_options.h"
 #include "ballcloth_version.h"
+#include "device/dynamixel/x_series_bauds.h"
 #include "device/emulators/bench_server.h"
 #include "device/hand/thread_priority.h"
 
@@ -26,12 +28,24 @@ int main(int argc, char** argv) {
 
   BenchOptions options;
   ballcloth::app::BenchModelCliOptions benchOptions;
+  std::vector<int> servoIds{1, 2};
   CLI::App app{"ballcloth-sim: two Dynamixel XM430-W210 servos and a WitMotion IMU on "
                "pseudo-terminals, driven by the ball-on-cloth model"};
   app.set_version_flag("--version", std::string("ballcloth-sim ") + ballcloth::kVersion);
   app.add_option("--servo-link", options.servoLink, "path of the symlink to the servo bus pty")
       ->required();
   app.add_option("--imu-link", options.imuLink, "path of the symlink to the IMU pty")->required();
+  app.add_option("--servo-ids", servoIds,
+                 "IDs of the emulated servos, comma-separated; the first two are the fingers; a "
+                 "repeated ID puts two servos on one ID (the fault a scan reports)")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->check(CLI::Range(0, 252));
+  app.add_option("--servo-baud", options.servoBaud,
+                 "the baud every servo listens at when the bench starts (its Baud Rate register)")
+      ->capture_default_str()
+      ->check(CLI::IsMember(std::vector<int>(ballcloth::device::dxl::kXSeriesBauds.begin(),
+                                                ballcloth::device::dxl::kXSeriesBauds.end())));
   ballcloth::app::addBenchModelOptions(app, benchOptions);
   std::vector<double> mountDeg;
   app.add_option("--imu-baud", options.imuBaud,
@@ -59,6 +73,7 @@ int main(int argc, char** argv) {
   ballcloth::device::applyToImu(options.bench, options.imu);
   options.imuRateHz = options.bench.imuRateHz;
   if (mountDeg.size() == 2) options.imuMountingTiltDeg = {mountDeg[0], mountDeg[1]};
+  options.servoIds.assign(servoIds.begin(), servoIds.end());
 
   std::string error;
   auto server = BenchServer::create(options, &error);
@@ -73,8 +88,10 @@ int main(int argc, char** argv) {
   sigaction(SIGTERM, &sa, nullptr);
   std::signal(SIGPIPE, SIG_IGN);
 
-  std::cout << "ballcloth-sim: servos (ids " << int(options.calibration.fingers[0].servoId) << ", "
-            << int(options.calibration.fingers[1].servoId) << ") on " << server->servoPort().linkPath()
+  std::string idList;
+  for (int id : servoIds) idList += (idList.empty() ? "" : ",") + std::to_string(id);
+  std::cout << "ballcloth-sim: servos (ids " << idList << ", at " << options.servoBaud
+            << " baud) on " << server->servoPort().linkPath()
             << " -> " << server->servoPort().slavePath() << "; IMU at " << options.imuRateHz
             << " Hz, " << options.imuBaud << " baud on " << server->imuPort().linkPath() << " -> "
             << server->imuPort().slavePath() << "; bench model " << options.bench.preset

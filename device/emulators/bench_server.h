@@ -1,5 +1,5 @@
 // The bench of ballcloth-sim on two pseudo-terminals: the servo bus (DynamixelBusSim, servos 1 and
-// 2) on one, the IMU (WitmotionImuSim) on the other, both advanced on the wall clock by one
+// 2 unless told otherwise; the first two IDs are the fingers the ball rests on) on one, the IMU (WitmotionImuSim) on the other, both advanced on the wall clock by one
 // single-threaded loop, so the IMU's ball always sees the servos' present positions of the same
 // instant. The loop waits with ppoll() for whichever comes first, host bytes or the next IMU frame
 // set, so frames leave within a fraction of a millisecond of their due time.
@@ -7,6 +7,10 @@
 // The IMU talks at its own baud rate (WitmotionImuSim::baud(), changed by the host's baud command
 // and save): while the host's end of the pty is set to another rate, the host gets noise instead of
 // frames and its commands are lost, as on a real UART.
+//
+// The servos hear the host only at their own baud: before each chunk of host bytes the bench reads
+// the rate the client set on its side of the pty (PseudoTerminal::clientBaud()). Each status packet
+// leaves after its servo's Return Delay Time (BusReply::delayS), held in a queue the loop drains.
 //
 // Clients may come and go: while nobody has a port open its output is dropped (PseudoTerminal), the
 // servos keep their state, and the next client finds the bench where the last one left it.
@@ -16,6 +20,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "device/dynamixel/fingertip_calibration.h"
 #include "device/simulation/ball_simulator.h"
@@ -39,6 +44,8 @@ struct BenchOptions {
   // model is in imu and imuRateHz (applyToImu(), device/simulation/bench_model.h).
   BenchModel bench;
   dxl::FingertipCalibration calibration;  // maps servo ticks to fingertip heights for the ball
+  std::vector<std::uint8_t> servoIds{1, 2};  // a repeated ID puts two servos on one ID
+  int servoBaud = 57600;                     // what every servo listens at when the bench starts
 };
 
 struct BenchCounters {
@@ -70,6 +77,8 @@ class BenchServer {
   // Where the fingertips are, in ticks, for the ball (behind Present Position by the backlash).
   std::array<std::int32_t, 2> fingertipTicks() const;
   bool imuBaudMatches() const;
+  void sendDueReplies();
+  double timeToNextReplyS() const;
 
   std::unique_ptr<PseudoTerminal> servoPty_;
   std::unique_ptr<PseudoTerminal> imuPty_;
@@ -81,6 +90,11 @@ class BenchServer {
   std::atomic<std::uint64_t> droppedImuFrameSets_{0};
   std::vector<std::uint8_t> frames_;
   std::mt19937 noise_{12345};
+  struct QueuedReply {
+    double dueS;
+    dxl::Bytes bytes;
+  };
+  std::vector<QueuedReply> replies_;  // status packets waiting for their return delay, by due time
 };
 
 }  // namespace ballcloth::device
