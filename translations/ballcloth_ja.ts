@@ -1529,6 +1529,9 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
     <message>
         <source>Saved to %1.</source>
         <translation>%1 に保存しました。</translation>
+    </message>
+</context>
+<context>
     <name>ballcloth::widgets::BenchSetupWizard</name>
     <message>
         <source>Bench set-up</source>

@@ -67,7 +67,7 @@ std::string RunController::start() {
   FeedbackLoopCreation loop = makeFeedbackLoop(options_.feedback, resolved_, map_,
                                                options_.params, options_.zLimitMm);
   if (!loop.error.empty()) {
-    fail(loop.error);
+    fail(loop.error, RunFailure{RunFailureCode::kNoPlan, 0, 0, 0, loop.error});
     return error_;
   }
   feedback_ = std::move(loop.loop);
