@@ -1,4 +1,4 @@
-// The spin-rate loop's commanded circles over plan time (docs/model.md section 10.2), shared
+// The spin-rate loop's commanded circles over plan time (docs/model.md section 12.2), shared
 // between the hand's thread, which evaluates the input, and the run control's thread, which
 // changes it. Thread-safe.
 //

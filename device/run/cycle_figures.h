@@ -1,4 +1,4 @@
-// The figures of a run cycle by cycle (docs/model.md section 10.1): for each completed cycle of
+// The figures of a run cycle by cycle (docs/model.md section 12.1): for each completed cycle of
 // the reference, the net rotation of the ball about the vertical between the cycle's boundaries
 // (the estimator's orientation there, slerped between the two samples that bracket a boundary,
 // signed positive counter-clockwise as in section 7.4), the spin rate it makes over the cycle's

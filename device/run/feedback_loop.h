@@ -1,4 +1,4 @@
-// A feedback loop of the run control (docs/model.md section 10): it owns the input the hand
+// A feedback loop of the run control (docs/model.md section 12): it owns the input the hand
 // follows and changes it from what the run measures, cycle by cycle. It sees only what a real
 // bench gives: the rows (commanded and measured fingertip heights, the IMU's samples and the
 // estimate made of them) and the figures of each completed cycle; the same code runs on the

@@ -1,5 +1,5 @@
 // What the operator asks of the feedback loops of a run (device/run/feedback_loop.h,
-// docs/model.md section 10): the spin-rate loop for a spin plan, the orbit learning for an orbit
+// docs/model.md section 12): the spin-rate loop for a spin plan, the orbit learning for an orbit
 // plan. Both are off by default: a run is open loop unless asked.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The orbit learning's commanded contact path over plan time (docs/model.md section 10.3),
+// The orbit learning's commanded contact path over plan time (docs/model.md section 12.3),
 // shared between the hand's thread, which evaluates the input, and the run control's thread,
 // which changes it. Thread-safe.
 //

@@ -1,4 +1,4 @@
-// The orbit learning law (docs/model.md section 10.3), iterative learning control over the
+// The orbit learning law (docs/model.md section 12.3), iterative learning control over the
 // cycles of a reference orbit: from the correction c_k applied in cycle k and the error
 // e_k = Xcr - Xce measured over it (both on the same bins of the period),
 //

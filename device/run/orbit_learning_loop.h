@@ -1,4 +1,4 @@
-// The orbit learning loop (docs/model.md section 10.3): the law of orbit_learning_law.h on the
+// The orbit learning loop (docs/model.md section 12.3): the law of orbit_learning_law.h on the
 // commanded path of learned_path_schedule.h. It bins the error Xcr - Xce of every row by its phase
 // in the period; each completed cycle turns the bins into the next correction.
 #pragma once

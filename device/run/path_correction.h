@@ -1,6 +1,6 @@
 // A correction of the commanded contact path over one period of the reference: `bins` values
 // (x, y) in mm at the phases (j + 0.5) / bins, read between them by periodic linear interpolation
-// (docs/model.md section 10.3).
+// (docs/model.md section 12.3).
 #pragma once
 
 #include <Eigen/Core>

@@ -1,4 +1,4 @@
-// The spin-rate feedback law (docs/model.md section 10.2): from the net rotation each completed
+// The spin-rate feedback law (docs/model.md section 12.2): from the net rotation each completed
 // cycle made about the vertical, estimate the spin efficiency eta (measured rotation / the
 // rotation 2 pi w(C) the model gives for the circle that was commanded), then choose the circle
 // radius C and the frequency f for the next cycles so that eta 2 pi w(C) = omega / f:

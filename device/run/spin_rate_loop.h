@@ -1,4 +1,4 @@
-// The spin-rate feedback loop (docs/model.md section 10.2): the law of spin_rate_law.h on the
+// The spin-rate feedback loop (docs/model.md section 12.2): the law of spin_rate_law.h on the
 // circles of circle_schedule.h. Each completed cycle's rotation about the vertical updates the
 // efficiency estimate and the next circle.
 #pragma once

@@ -76,7 +76,10 @@ TEST(SpinRateLoop, TheInputNeverStepsWhenTheCircleChanges) {
   const FeedbackRun closed = runWithFeedback(fastHand(0.7), spinPlan(10.0, 0.5), 16.0, closedLoop());
   ASSERT_EQ(closed.state, RunState::kFinished) << closed.error;
   ASSERT_GE(closed.statuses.size(), 3u);
-  EXPECT_GT(closed.statuses.back().CMm, closed.statuses.front().CMm - 1e-9);
+  // The circle did change: from the open-loop plan's 10.1 mm towards the 12.1 mm that a spin
+  // efficiency of 0.7 needs (C grows as 1 / sqrt(efficiency)); it may settle from either side.
+  EXPECT_GT(closed.statuses.front().CMm, 11.0);
+  EXPECT_GT(closed.statuses.back().CMm, 11.0);
   // Peak finger speed under 100 mm/s over a 20 ms IMU period: at most 2 mm between rows.
   EXPECT_LT(closed.maxCommandStepMm, 2.0);
   EXPECT_LE(closed.maxCommandMm, 20.0 + 1e-9);
