@@ -1,6 +1,11 @@
 #include "widgets/setup/bench_setup_wizard.h"
 
+#include <QStandardPaths>
+
+#include "widgets/setup/fingertip_zero_page.h"
+#include "widgets/setup/imu_setup_page.h"
 #include "widgets/setup/ports_page.h"
+#include "widgets/setup/save_profile_page.h"
 #include "widgets/setup/servos_page.h"
 
 namespace ballcloth::widgets {
@@ -14,6 +19,12 @@ BenchSetupWizard::BenchSetupWizard(BenchSetupContext& context, QWidget* parent)
   setOption(QWizard::NoBackButtonOnStartPage, false);
   addSetupPage(new PortsPage(context_));
   addSetupPage(new ServosPage(context_));
+  addSetupPage(new FingertipZeroPage(context_));
+  addSetupPage(new ImuSetupPage(context_));
+  // The profile goes beside the program's settings unless the person picks another file.
+  addSetupPage(new SaveProfilePage(
+      context_,
+      QStandardPaths::writableLocation(QStandardPaths::AppConfigLocation) + "/bench-profile.json"));
 }
 
 int BenchSetupWizard::addSetupPage(QWizardPage* page) {

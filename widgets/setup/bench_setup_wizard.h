@@ -1,8 +1,8 @@
 // The Bench set-up flow: a non-modal wizard over one BenchSetupContext, so the main window (and its
 // e-stop) stays in reach while a person brings a bench up. Its pages are QWizardPage subclasses
 // that read what earlier pages found from the context and write what they find; this class adds
-// the first two, Ports and Servos, and any later page is one addSetupPage() call. The Bench menu
-// opens it at one page (openAt()), so each page also works on its own.
+// Ports, Servos, Fingertip zero, IMU and Save profile, and any later page is one addSetupPage()
+// call. The Bench menu opens it at one page (openAt()), so each page also works on its own.
 #pragma once
 
 #include <QWizard>
@@ -15,7 +15,7 @@ class BenchSetupWizard : public QWizard {
   Q_OBJECT
 
  public:
-  enum PageId { kPortsPage = 0, kServosPage = 1 };
+  enum PageId { kPortsPage = 0, kServosPage = 1, kZeroPage = 2, kImuPage = 3, kSaveProfilePage = 4 };
 
   // context must outlive the wizard.
   explicit BenchSetupWizard(BenchSetupContext& context, QWidget* parent = nullptr);

@@ -3,6 +3,9 @@
 // servos (or reports two on one ID), an ID fixed and checked, an EEPROM write refused with torque
 // on, and the flow opened at a page.
 #include "widgets/setup/bench_setup_wizard.h"
+#include "widgets/setup/fingertip_zero_page.h"
+#include "widgets/setup/imu_setup_page.h"
+#include "widgets/setup/save_profile_page.h"
 
 #include <gtest/gtest.h>
 
@@ -193,9 +196,15 @@ TEST_F(BenchSetupWizardTest, OpensAtAPageAndTakesMorePagesInOneCall) {
   wizard.openAt(BenchSetupWizard::kServosPage);
   EXPECT_EQ(wizard.currentId(), BenchSetupWizard::kServosPage);
   EXPECT_TRUE(wizard.isVisible());
+  // The flow's five pages, in order, and one more after them.
+  EXPECT_EQ(wizard.pageIds(), QList<int>({0, 1, 2, 3, 4}));
+  EXPECT_NE(qobject_cast<FingertipZeroPage*>(wizard.page(BenchSetupWizard::kZeroPage)), nullptr);
+  EXPECT_NE(qobject_cast<ImuSetupPage*>(wizard.page(BenchSetupWizard::kImuPage)), nullptr);
+  EXPECT_NE(qobject_cast<SaveProfilePage*>(wizard.page(BenchSetupWizard::kSaveProfilePage)),
+            nullptr);
   const int id = wizard.addSetupPage(new QWizardPage);
-  EXPECT_EQ(id, 2);
-  EXPECT_EQ(wizard.pageIds().size(), 3);
+  EXPECT_EQ(id, 5);
+  EXPECT_EQ(wizard.pageIds().size(), 6);
 }
 
 }  // namespace
