@@ -45,7 +45,8 @@ TEST(SweepTable, RoundTripsEveryColumnExactly) {
 }
 
 TEST(SweepTable, DamagedLinesAreRefusedNamingTheLineAndColumn) {
-  const std::string header = std::string(kSweepCsvHeader) + "\n";
+  std::string header(kSweepCsvHeader);
+  header += "\n";
   std::string badNumber = header;
   badNumber += "1,1,0,0.5,abc,1,1,1,s\n";
   SweepCsv r = parseSweepCsv(badNumber);
