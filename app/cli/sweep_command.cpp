@@ -147,17 +147,9 @@ int runSweep(const SweepCommandOptions& o, Io& io) {
     return fail("--servo-port and --imu-port: the bench hand needs both", kExitUsage);
   }
   if (auto error = model::validate(o.params)) return fail(*error, kExitUsage);
-  device::BenchModel bench;
-  try {
-    bench = app::resolveBenchModel(o.bench.model);
-  } catch (const std::invalid_argument& e) {
-    return fail(e.what(), kExitUsage);
-  }
-  if (serial && !(bench == device::BenchModel{})) {
-    return fail("the bench model options (--bench-preset, --spin-efficiency, ...) are for the "
-                "simulated hand",
-                kExitUsage);
-  }
+  const app::BenchModelResolve resolved = app::resolveBenchModelFor(o.bench.model, !serial);
+  if (!resolved.error.empty()) return fail(resolved.error, kExitUsage);
+  const device::BenchModel& bench = resolved.model;
   device::SweepRequest request;
   request.targetsDegPerS = o.targetsDegPerS;
   request.repeats = o.repeats;

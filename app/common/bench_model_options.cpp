@@ -164,4 +164,20 @@ std::vector<std::string> benchModelArguments(const BenchModel& b) {
   return args;
 }
 
+BenchModelResolve resolveBenchModelFor(const BenchModelCliOptions& o, bool simulatedHand) {
+  BenchModelResolve r;
+  try {
+    r.model = resolveBenchModel(o);
+  } catch (const std::invalid_argument& e) {
+    r.error = e.what();
+    return r;
+  }
+  if (!simulatedHand && !(r.model == device::BenchModel{})) {
+    r.error =
+        "the bench model options (--bench-preset, --spin-efficiency, ...) are for the simulated "
+        "hand";
+  }
+  return r;
+}
+
 }  // namespace ballcloth::app

@@ -38,6 +38,15 @@ void addBenchModelOptions(CLI::App& app, BenchModelCliOptions& o);
 // Preset, then file, then single flags; throws std::invalid_argument naming the option.
 device::BenchModel resolveBenchModel(const BenchModelCliOptions& o);
 
+// resolveBenchModel() for a hand that is simulated or not: for the bench hand any bench-model
+// flag is refused, since the bench is the real one. Returns the model, or the error naming the
+// option.
+struct BenchModelResolve {
+  device::BenchModel model;
+  std::string error;  // set when the flags cannot be used
+};
+BenchModelResolve resolveBenchModelFor(const BenchModelCliOptions& o, bool simulatedHand);
+
 // The flags again as arguments, to hand the same bench to a child process: the preset, then each
 // ingredient that differs from it.
 std::vector<std::string> benchModelArguments(const device::BenchModel& b);

@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "ballcloth_version.h"
+#include "device/recording/atomic_file.h"
 
 namespace ballcloth::device {
 
@@ -173,20 +174,11 @@ void SessionWriter::close(const std::optional<SessionSummary>& summary) {
 
 void SessionWriter::writeManifest() {
   // Written beside and renamed over, so a crash leaves the old or the new file, never half of one.
-  const std::filesystem::path target = dir_ / "session.json";
-  const std::filesystem::path temp = dir_ / "session.json.tmp";
-  {
-    std::ofstream out(temp, std::ios::trunc);
-    out << toJson(manifest_).dump(2) << '\n';
-    out.flush();
-    if (!out) {
-      error_ = "cannot write " + temp.string();
-      return;
-    }
+  std::string text = toJson(manifest_).dump(2);
+  text += '\n';
+  if (std::string e = writeFileAtomically((dir_ / "session.json").string(), text); !e.empty()) {
+    error_ = std::move(e);
   }
-  std::error_code ec;
-  std::filesystem::rename(temp, target, ec);
-  if (ec) error_ = "cannot write " + target.string() + ": " + ec.message();
 }
 
 }  // namespace ballcloth::device

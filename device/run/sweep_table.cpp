@@ -7,6 +7,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "device/recording/atomic_file.h"
 #include "model/number_text.h"
 
 namespace ballcloth::device {
@@ -143,17 +144,7 @@ SweepCsv readSweepCsv(const std::filesystem::path& file) {
 }
 
 std::string writeSweepCsv(const std::filesystem::path& file, const std::vector<SweepRow>& rows) {
-  std::filesystem::path temp = file;
-  temp += ".tmp";
-  {
-    std::ofstream out(temp, std::ios::trunc | std::ios::binary);
-    out << formatSweepCsv(rows);
-    out.flush();
-    if (!out) return "cannot write " + temp.string();
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, file, ec);
-  return ec ? "cannot write " + file.string() + ": " + ec.message() : std::string();
+  return writeFileAtomically(file.string(), formatSweepCsv(rows));
 }
 
 }  // namespace ballcloth::device

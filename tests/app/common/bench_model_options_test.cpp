@@ -104,5 +104,21 @@ TEST(BenchModelOptions, ArgumentsHandTheSameBenchToAChild) {
   }
 }
 
+// The bench hand is the real bench: a bench-model flag is refused for it, none is fine.
+TEST(BenchModelOptions, TheBenchHandRefusesABenchModelAndNamesTheOptions) {
+  const BenchModelResolve none = resolveBenchModelFor(parsed({}), false);
+  EXPECT_EQ(none.error, "");
+  EXPECT_EQ(none.model, BenchModel{});
+  const BenchModelResolve paper = resolveBenchModelFor(parsed({"--bench-preset", "paper"}), false);
+  EXPECT_NE(paper.error.find("--bench-preset"), std::string::npos) << paper.error;
+  EXPECT_NE(paper.error.find("simulated hand"), std::string::npos) << paper.error;
+  const BenchModelResolve simulated =
+      resolveBenchModelFor(parsed({"--bench-preset", "paper"}), true);
+  EXPECT_EQ(simulated.error, "");
+  EXPECT_EQ(simulated.model.preset, "paper");
+  const BenchModelResolve bad = resolveBenchModelFor(parsed({"--spin-efficiency", "1.5"}), true);
+  EXPECT_NE(bad.error.find("--spin-efficiency"), std::string::npos) << bad.error;
+}
+
 }  // namespace
 }  // namespace ballcloth::app
