@@ -37,7 +37,7 @@ std::optional<std::string> validate(const Params& p) {
   // symmetric contact Xc = 0 that length is the cloth's reach A/sqrt(3) and the distance is the
   // anchors' circumradius a/sqrt(3), whatever R is: a cloth no larger than the anchor triangle lies
   // flat or tears, and cannot cradle a ball.
-  if (!(p.A > p.a)) {
+  if (!clothCanHoldBall(p)) {
     const double s3 = std::sqrt(3.0);
     return "A (cloth triangle side) = " + numberText(p.A) +
            " mm cannot hold the ball with a = " + numberText(p.a) +

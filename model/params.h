@@ -25,6 +25,8 @@ struct Grid {
 
 // Returns a message naming the offending value, or nothing when p can describe a taut cloth that
 // holds the ball.
+// The necessary condition for a taut cloth to cradle the ball: A > a (validate() explains it).
+inline bool clothCanHoldBall(const Params& p) { return p.A > p.a; }
 std::optional<std::string> validate(const Params& p);
 std::optional<std::string> validate(const Grid& g);
 

@@ -18,29 +18,46 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 // model's, not something to move so that a default looks clean.
 constexpr double kLinearMapRangeMm = 10.0;
 
-std::optional<std::string> validateRequest(const SpinRequest& r) {
+struct RequestProblem {
+  SpinRequestProblem problem = SpinRequestProblem::kNone;
+  double value = 0.0;
+  std::string text;
+};
+
+std::optional<RequestProblem> validateRequest(const SpinRequest& r) {
+  using P = SpinRequestProblem;
   std::ostringstream m;
+  RequestProblem p;
   if (!std::isfinite(r.R) || r.R <= 0.0) {
+    p = {P::kBallRadius, r.R, {}};
     m << "ball radius R must be positive and finite, got " << r.R << " mm";
   } else if (!std::isfinite(r.k) || r.k <= 0.0) {
+    p = {P::kGain, r.k, {}};
     m << "linear-map gain k must be positive and finite, got " << r.k;
   } else if (!std::isfinite(r.omegaDegPerS)) {
+    p = {P::kOmegaNotFinite, r.omegaDegPerS, {}};
     m << "target spin omega must be finite, got " << r.omegaDegPerS << " deg/s";
   } else if (r.omegaDegPerS < 0.0) {
+    p = {P::kOmegaNegative, r.omegaDegPerS, {}};
     m << "target spin omega must be >= 0 (the clockwise circle spins the ball counter-clockwise), "
       << "got " << r.omegaDegPerS << " deg/s";
   } else if (!std::isfinite(r.fHz) || r.fHz <= 0.0) {
+    p = {P::kFrequency, r.fHz, {}};
     m << "circle frequency f must be positive and finite, got " << r.fHz << " Hz";
   } else if (!std::isfinite(r.zLimitMm) || r.zLimitMm <= 0.0) {
+    p = {P::kTravel, r.zLimitMm, {}};
     m << "travel limit must be positive and finite, got " << r.zLimitMm << " mm";
   } else if (!std::isfinite(r.maxSpeedMmPerS) || r.maxSpeedMmPerS < 0.0) {
+    p = {P::kSpeed, r.maxSpeedMmPerS, {}};
     m << "speed limit must be >= 0 and finite (0: none), got " << r.maxSpeedMmPerS << " mm/s";
   } else if (!r.B.allFinite() || std::abs(r.B.determinant()) < 1e-9) {
+    p = {P::kMatrixB, r.B.determinant(), {}};
     m << "matrix B must be finite and invertible, got det(B) = " << r.B.determinant();
   } else {
     return std::nullopt;
   }
-  return m.str();
+  p.text = m.str();
+  return p;
 }
 
 double omegaRadPerS(const SpinRequest& r) { return r.omegaDegPerS * kPi / 180.0; }
@@ -72,8 +89,10 @@ double spinAmplitudeMm(const SpinRequest& request, double fHz) {
 SpinPlan planSpin(const SpinRequest& request) {
   SpinPlan plan;
   plan.request = request;
-  if (auto error = validateRequest(request)) {
-    plan.error = *error;
+  if (auto problem = validateRequest(request)) {
+    plan.error = problem->text;
+    plan.problem = problem->problem;
+    plan.problemValue = problem->value;
     return plan;
   }
   plan.ok = true;

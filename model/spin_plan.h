@@ -80,9 +80,24 @@ struct SpinWarning {
 // E.g. "C = 11.9 mm is beyond the ~10 mm where the linear map holds; ...".
 std::string describe(const SpinWarning& w);
 
+// Which input of a SpinRequest is not usable, as data; the value is the one given.
+enum class SpinRequestProblem {
+  kNone,
+  kBallRadius,      // R not positive and finite, mm
+  kGain,            // k not positive and finite
+  kOmegaNotFinite,  // deg/s
+  kOmegaNegative,   // deg/s: the clockwise circle spins the ball counter-clockwise
+  kFrequency,       // f not positive and finite, Hz
+  kTravel,          // zLimit not positive and finite, mm
+  kSpeed,           // maxSpeed negative or not finite, mm/s
+  kMatrixB,         // B not finite or not invertible; value = det(B)
+};
+
 struct SpinPlan {
   bool ok = false;
-  std::string error;  // says which input is wrong when !ok
+  std::string error;  // says which input is wrong when !ok (English, for the CLI)
+  SpinRequestProblem problem = SpinRequestProblem::kNone;  // the same as data
+  double problemValue = 0.0;
 
   SpinRequest request;
   double w = 0.0;                  // omega / (2 pi f), revolutions of spin per contact revolution

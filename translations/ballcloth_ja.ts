@@ -218,6 +218,142 @@ serial number: %2</source>
         <source>No samples from the hand for %1 s.</source>
         <translation>ハンドから %1 s の間サンプルが届きませんでした。</translation>
     </message>
+    <message>
+        <source>%1 does not exist: check that the device is plugged in and powered, and the port name; after a replug the port may have a new name.</source>
+        <translation>%1 が存在しません。機器が接続され電源が入っていること、ポート名を確認してください。差し直すとポート名が変わることがあります。</translation>
+    </message>
+    <message>
+        <source>Permission denied on %1: add your user to the dialout group (sudo usermod -aG dialout $USER, then log out and in again) or give the device a udev rule.</source>
+        <translation>%1 へのアクセスが拒否されました。ユーザーを dialout グループに追加する（sudo usermod -aG dialout $USER の後、ログアウトして再ログイン）か、機器に udev ルールを設定してください。</translation>
+    </message>
+    <message>
+        <source>%1 is busy: another program holds it open (another ballcloth, a serial monitor, ModemManager); close it. `fuser %1` shows which process.</source>
+        <translation>%1 は使用中です。別のプログラム（別の ballcloth、シリアルモニタ、ModemManager）が開いています。閉じてください。どのプロセスかは `fuser %1` で分かります。</translation>
+    </message>
+    <message>
+        <source>%1 is not a serial device: choose a serial port (/dev/ttyUSB*, /dev/ttyACM*, /dev/rfcomm*) or a pseudo-terminal.</source>
+        <translation>%1 はシリアルデバイスではありません。シリアルポート（/dev/ttyUSB*、/dev/ttyACM*、/dev/rfcomm*）または擬似端末を選んでください。</translation>
+    </message>
+    <message>
+        <source>%1 does not accept the baud rate or line settings.</source>
+        <translation>%1 はこのボーレートまたは回線設定を受け付けません。</translation>
+    </message>
+    <message>
+        <source>%1 is not open.</source>
+        <translation>%1 は開いていません。</translation>
+    </message>
+    <message>
+        <source>%1 went away (unplugged, powered off or the simulator stopped); reconnect it.</source>
+        <translation>%1 が切断されました（抜けた、電源が切れた、またはシミュレータが停止した）。接続し直してください。</translation>
+    </message>
+    <message>
+        <source>%1 cannot be used: the operating system reported an error.</source>
+        <translation>%1 を使用できません。OS がエラーを報告しました。</translation>
+    </message>
+    <message>
+        <source>Servo bus on %1</source>
+        <translation>サーボバス（%1）</translation>
+    </message>
+    <message>
+        <source>IMU on %1</source>
+        <translation>IMU（%1）</translation>
+    </message>
+    <message>
+        <source>The hand&apos;s settings are not usable: %1</source>
+        <translation>ハンドの設定が使えません：%1</translation>
+    </message>
+    <message>
+        <source>The serial hand needs both ports: the servo bus adapter and the IMU&apos;s serial or Bluetooth port.</source>
+        <translation>シリアル接続のハンドには 2 つのポートが必要です：サーボバスのアダプタと、IMU のシリアルまたは Bluetooth のポート。</translation>
+    </message>
+    <message>
+        <source>The servo and IMU ports are the same path (%1): choose two ports.</source>
+        <translation>サーボと IMU のポートが同じパス（%1）です。別々のポートを選んでください。</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>Servo bus on %1: the fingertip servos do not answer; check the IDs, the baud rate and the bus power (Bench &gt; Servos… scans the bus).</source>
+        <translation>サーボバス（%1）：指先のサーボが応答しません。ID、ボーレート、バスの電源を確認してください（ベンチ &gt; サーボ… でバスを走査できます）。</translation>
+    </message>
+    <message>
+        <source>Servo bus on %1: the servos answered but refused their position limits or bus watchdog; check that no other program drives them.</source>
+        <translation>サーボバス（%1）：サーボは応答しましたが、位置制限またはバスウォッチドッグの設定を受け付けませんでした。他のプログラムがサーボを動かしていないか確認してください。</translation>
+    </message>
+    <message>
+        <source>IMU on %1: no WitMotion frames at any common baud rate; check that the IMU is powered and paired, and the port.</source>
+        <translation>IMU（%1）：どの一般的なボーレートでも WitMotion のフレームが届きません。IMU の電源とペアリング、ポートを確認してください。</translation>
+    </message>
+    <message>
+        <source>The simulated ball has no equilibrium on this geometry at the start heights: %1</source>
+        <translation>この形状では、開始時の高さでシミュレーションのボールに平衡がありません：%1</translation>
+    </message>
+    <message>
+        <source>%1 cannot be replayed: %2</source>
+        <translation>%1 は再生できません：%2</translation>
+    </message>
+    <message>
+        <source>the file is missing or not readable</source>
+        <translation>ファイルが見つからないか、読み取れません</translation>
+    </message>
+    <message>
+        <source>not valid JSON (the file is damaged or truncated)</source>
+        <translation>JSON として正しくありません（ファイルが壊れているか途中で切れています）</translation>
+    </message>
+    <message>
+        <source>the top level must be a JSON object</source>
+        <translation>最上位は JSON オブジェクトでなければなりません</translation>
+    </message>
+    <message>
+        <source>not a fingertip calibration (&quot;format&quot; must be &quot;ballcloth-fingertip-calibration&quot;)</source>
+        <translation>指先のキャリブレーションではありません（&quot;format&quot; は &quot;ballcloth-fingertip-calibration&quot; でなければなりません）</translation>
+    </message>
+    <message>
+        <source>unsupported calibration version (this program reads version 1)</source>
+        <translation>対応していないキャリブレーションのバージョンです（このプログラムが読めるのはバージョン 1）</translation>
+    </message>
+    <message>
+        <source>&quot;fingers&quot; must be an array of exactly 2 entries</source>
+        <translation>&quot;fingers&quot; はちょうど 2 要素の配列でなければなりません</translation>
+    </message>
+    <message>
+        <source>fingers[%1] is not an object</source>
+        <translation>fingers[%1] がオブジェクトではありません</translation>
+    </message>
+    <message>
+        <source>%1 is missing</source>
+        <translation>%1 がありません</translation>
+    </message>
+    <message>
+        <source>%1 must be an integer</source>
+        <translation>%1 は整数でなければなりません</translation>
+    </message>
+    <message>
+        <source>%1 must be a number</source>
+        <translation>%1 は数値でなければなりません</translation>
+    </message>
+    <message>
+        <source>a positive number</source>
+        <translation>正の数</translation>
+    </message>
+    <message>
+        <source>1 or -1</source>
+        <translation>1 または -1</translation>
+    </message>
+    <message>
+        <source>%1 must be %2, got %3</source>
+        <translation>%1 は %2 でなければなりません（値：%3）</translation>
+    </message>
+    <message>
+        <source>both fingers use servo id %1</source>
+        <translation>両方の指がサーボ ID %1 を使っています</translation>
+    </message>
+    <message>
+        <source>the file could not be written: %1</source>
+        <translation>ファイルを書き込めませんでした：%1</translation>
+    </message>
 </context>
 <context>
     <name>ballcloth::gui::HandController</name>
@@ -383,6 +519,22 @@ serial number: %2</source>
         <source>S&amp;ervos…</source>
         <translation>サーボ(&amp;E)…</translation>
     </message>
+    <message>
+        <source>Fingertip &amp;zero and direction…</source>
+        <translation>指先のゼロ点と向き(&amp;Z)…</translation>
+    </message>
+    <message>
+        <source>&amp;IMU…</source>
+        <translation>&amp;IMU…</translation>
+    </message>
+    <message>
+        <source>Save bench &amp;profile…</source>
+        <translation>ベンチプロファイルを保存(&amp;P)…</translation>
+    </message>
+    <message>
+        <source>&amp;Open bench profile…</source>
+        <translation>ベンチプロファイルを開く(&amp;O)…</translation>
+    </message>
 </context>
 <context>
     <name>ballcloth::gui::MainWindow</name>
@@ -469,6 +621,18 @@ serial number: %2</source>
     <message>
         <source>Running</source>
         <translation>実行中</translation>
+    </message>
+    <message>
+        <source>Open bench profile</source>
+        <translation>ベンチプロファイルを開く</translation>
+    </message>
+    <message>
+        <source>Bench profiles (*.json)</source>
+        <translation>ベンチプロファイル (*.json)</translation>
+    </message>
+    <message>
+        <source>Bench profile: %1</source>
+        <translation>ベンチプロファイル：%1</translation>
     </message>
 </context>
 <context>
@@ -685,6 +849,42 @@ serial number: %2</source>
     <message>
         <source>between its %1 points the input misses the orbit by up to %2 mm: use more points</source>
         <translation>%1 点の間で入力が軌道から最大 %2 mm ずれます：点数を増やしてください</translation>
+    </message>
+    <message>
+        <source>the ball radius R must be positive, got %1 mm</source>
+        <translation>ボールの半径 R は正でなければなりません（値：%1 mm）</translation>
+    </message>
+    <message>
+        <source>the linear map&apos;s gain k must be positive, got %1</source>
+        <translation>線形写像のゲイン k は正でなければなりません（値：%1）</translation>
+    </message>
+    <message>
+        <source>the target spin must be a finite number of deg/s</source>
+        <translation>目標スピンは有限の deg/s でなければなりません</translation>
+    </message>
+    <message>
+        <source>the target spin must be 0 or more (the clockwise circle spins the ball counter-clockwise), got %1 deg/s</source>
+        <translation>目標スピンは 0 以上でなければなりません（時計回りの円はボールを反時計回りにスピンさせます）（値：%1 deg/s）</translation>
+    </message>
+    <message>
+        <source>the circle frequency f must be positive, got %1 Hz</source>
+        <translation>円の周波数 f は正でなければなりません（値：%1 Hz）</translation>
+    </message>
+    <message>
+        <source>the travel limit must be positive, got %1 mm</source>
+        <translation>ストローク制限は正でなければなりません（値：%1 mm）</translation>
+    </message>
+    <message>
+        <source>the speed limit must be 0 (none) or more, got %1 mm/s</source>
+        <translation>速度制限は 0（なし）以上でなければなりません（値：%1 mm/s）</translation>
+    </message>
+    <message>
+        <source>the matrix B must be invertible, got det(B) = %1</source>
+        <translation>行列 B は正則でなければなりません（det(B) = %1）</translation>
+    </message>
+    <message>
+        <source>the cloth side A = %1 mm cannot hold the ball with the fingertip spacing a = %2 mm: the cloth must be larger than the fingertip triangle (A &gt; a) to wrap the ball</source>
+        <translation>布の辺 A = %1 mm では、指先の間隔 a = %2 mm でボールを支えられません。ボールを包むには布が指先の三角形より大きくなければなりません（A &gt; a）</translation>
     </message>
 </context>
 <context>
@@ -1724,6 +1924,13 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
         <translation>
             <numerusform>%1 秒で %n 台のサーボが見つかりました（試したボーレート: %2）。</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::gui::BenchProfileText</name>
+    <message>
+        <source>Could not open the bench profile %1: %2</source>
+        <translation>ベンチプロファイル %1 を開けませんでした：%2</translation>
     </message>
 </context>
 </TS>

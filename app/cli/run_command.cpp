@@ -81,17 +81,9 @@ int runRun(const RunCommandOptions& o, Io& io) {
   }
   const model::Params params = handOptions.params;
   if (auto error = model::validate(params)) return fail(*error, kExitUsage);
-  device::BenchModel bench;
-  try {
-    bench = app::resolveBenchModel(o.bench);
-  } catch (const std::invalid_argument& e) {
-    return fail(e.what(), kExitUsage);
-  }
-  if (serial && !(bench == device::BenchModel{})) {
-    return fail("the bench model options (--bench-preset, --spin-efficiency, ...) are for the "
-                "simulated hand",
-                kExitUsage);
-  }
+  const app::BenchModelResolve resolved = app::resolveBenchModelFor(o.bench, !serial);
+  if (!resolved.error.empty()) return fail(resolved.error, kExitUsage);
+  const device::BenchModel& bench = resolved.model;
 
   device::RunPlan plan;
   plan.fHz = o.fHz;
@@ -130,10 +122,10 @@ int runRun(const RunCommandOptions& o, Io& io) {
     handOptions.calibration = *loaded.calibration;
   }
   device::HandCreation created = device::createHand(handOptions);
-  if (!created.hand) return fail(created.error, kExitUsage);
+  if (!created.hand) return fail(created.failure.message, kExitUsage);
   device::Hand& hand = *created.hand;
-  if (const std::string error = hand.connect(); !error.empty()) {
-    return fail("cannot connect the hand: " + error, kExitFailure);
+  if (const device::ConnectFailure f = hand.connect(); !f.ok()) {
+    return fail("cannot connect the hand: " + f.message, kExitFailure);
   }
 
   device::RunOptions runOptions;

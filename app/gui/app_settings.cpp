@@ -94,6 +94,13 @@ QString AppSettings::recordDir() const {
 
 void AppSettings::setRecordDir(const QString& dir) { s_->setValue(QStringLiteral("recording/dir"), dir); }
 
+QString AppSettings::benchProfilePath() const {
+  return s_->value(QStringLiteral("bench/profile")).toString();
+}
+void AppSettings::setBenchProfilePath(const QString& path) {
+  s_->setValue(QStringLiteral("bench/profile"), path);
+}
+
 QString AppSettings::language() const { return s_->value(QStringLiteral("ui/language")).toString(); }
 void AppSettings::setLanguage(const QString& lang) { s_->setValue(QStringLiteral("ui/language"), lang); }
 

@@ -35,6 +35,9 @@ class AppSettings {
   // Default: the "sessions" folder in the user's application data.
   QString recordDir() const;
   void setRecordDir(const QString& dir);
+  // The bench profile last opened or saved; empty when there is none.
+  QString benchProfilePath() const;
+  void setBenchProfilePath(const QString& path);
   QString language() const;  // empty: the system locale
   void setLanguage(const QString& lang);
   QByteArray windowGeometry() const;

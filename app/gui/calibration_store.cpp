@@ -1,6 +1,7 @@
 #include "app/gui/calibration_store.h"
 
 #include "widgets/common/background_tasks.h"
+#include "widgets/common/device_text.h"
 #include "widgets/panels/parameters_panel.h"
 
 namespace ballcloth::gui {
@@ -16,22 +17,22 @@ void CalibrationStore::load(const QString& path) {
                 if (load.calibration) {
                   emit loaded(path, *load.calibration);
                 } else {
-                  emit loadFailed(path, QString::fromStdString(load.error));
+                  emit loadFailed(path, widgets::DeviceText::calibrationProblem(load.problem));
                 }
               });
 }
 
 void CalibrationStore::save(const QString& path, const device::dxl::FingertipCalibration& c) {
-  if (const auto error = device::dxl::validate(c)) {
-    emit saveFailed(path, QString::fromStdString(*error));
+  if (const auto problem = device::dxl::checkCalibration(c)) {
+    emit saveFailed(path, widgets::DeviceText::calibrationProblem(*problem));
     return;
   }
-  tasks_->run([file = path.toStdString(), c] { return device::dxl::saveCalibration(file, c); },
-              [this, path](const std::string& error) {
-                if (error.empty()) {
+  tasks_->run([file = path.toStdString(), c] { return device::dxl::writeCalibration(file, c); },
+              [this, path](const device::dxl::CalibrationProblem& problem) {
+                if (problem.code == device::dxl::CalibrationProblemCode::kNone) {
                   emit saved(path);
                 } else {
-                  emit saveFailed(path, QString::fromStdString(error));
+                  emit saveFailed(path, widgets::DeviceText::calibrationProblem(problem));
                 }
               });
 }

@@ -79,6 +79,11 @@ struct Parser {
         ->check(kNotEmpty);
     app.add_option("--replay", o.replayDir, "open a recorded session folder for replay")
         ->check(kNotEmpty);
+    app.add_option("--profile", o.profileFile,
+                   "bench profile to open and connect the bench hand with (ports by USB serial, "
+                   "bauds, calibration, IMU bias and tilt, geometry); default: the last profile "
+                   "opened or saved, without connecting it")
+        ->check(CLI::ExistingFile);
     app.add_option("--quit-after", quitAfterS, "quit after S seconds (demos, tests)")
         ->check(atLeast(0.0, true));
     app.add_option("--screenshot", o.screenshotPath,
@@ -126,6 +131,10 @@ GuiOptionsParse parseGuiOptions(const std::vector<std::string>& args) {
   }
   if (o.servoPort.empty() != o.imuPort.empty()) {
     return refuse("the bench hand needs both --servo-port and --imu-port");
+  }
+  if (!o.profileFile.empty() && o.simulated) {
+    return refuse("--profile opens a bench profile for the bench hand: it cannot be combined "
+                  "with --simulated");
   }
   if (!o.replayDir.empty() && (o.simulated || !o.servoPort.empty() || o.demo != Demo::kNone)) {
     return refuse("--replay plays a recorded session: it cannot be combined with a hand or --demo");

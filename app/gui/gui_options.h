@@ -1,7 +1,7 @@
 // The operator GUI's command line (README, "Operating the bench with `ballcloth`"):
 //   ballcloth [--simulated | --servo-port P --imu-port P] [--demo spin|orbit] [--spin-deg-s W]
 //             [--record-dir DIR] [--replay SESSION_DIR] [--quit-after S] [--screenshot FILE]
-//             [--lang ja] [--bench]
+//             [--profile FILE] [--lang ja] [--bench]
 // Parsed with CLI11 as ballcloth-cli and ballcloth-sim parse theirs (one style of --help and of
 // error messages across the three), before the QApplication exists (the display check needs it),
 // so this is plain C++ with no Qt: the result is a struct or an error message for a person that
@@ -24,6 +24,7 @@ struct GuiOptions {
   std::optional<double> spinDegPerS;
   std::string recordDir;   // empty: the settings' folder (default: a sessions folder in app data)
   std::string replayDir;
+  std::string profileFile;  // a bench profile to open; empty: the last one opened or saved
   std::optional<double> quitAfterS;
   std::string screenshotPath;
   std::string language;    // "ja", "en"; empty: the system locale

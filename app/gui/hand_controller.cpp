@@ -12,11 +12,11 @@ HandController::HandController(QObject* parent)
             Connection c;
             device::HandCreation created = device::createHand(options);
             if (!created.hand) {
-              c.error = created.error;
+              c.failure = std::move(created.failure);
               return c;
             }
-            c.error = created.hand->connect();
-            if (c.error.empty()) c.hand = std::move(created.hand);
+            c.failure = created.hand->connect();
+            if (c.failure.ok()) c.hand = std::move(created.hand);
             return c;
           },
           [this](const device::HandOptions& options, Connection c) {
@@ -41,7 +41,7 @@ void HandController::connectHand(const device::HandOptions& options) {
 void HandController::onConnected(const device::HandOptions& options, Connection c) {
   connecting_ = false;
   if (!c.hand) {
-    emit connectFailed(QString::fromStdString(c.error));
+    emit connectFailed(widgets::DeviceText::connectFailure(c.failure));
     return;
   }
   hand_ = std::move(c.hand);

@@ -88,7 +88,7 @@ class HandController : public QObject {
   // What a connect job returns; a dropped one disconnects its hand as it is destroyed.
   struct Connection {
     std::unique_ptr<device::Hand> hand;
-    std::string error;
+    device::ConnectFailure failure;
   };
 
   void onConnected(const device::HandOptions& options, Connection c);

@@ -35,6 +35,11 @@ MainMenus::MainMenus(QMenuBar* bar, QObject* parent) : QObject(parent) {
   bench->addSeparator();
   actions_.benchPorts = add(bench, QKeySequence());
   actions_.benchServos = add(bench, QKeySequence());
+  actions_.benchZero = add(bench, QKeySequence());
+  actions_.benchImu = add(bench, QKeySequence());
+  actions_.benchSaveProfile = add(bench, QKeySequence());
+  bench->addSeparator();
+  actions_.benchOpenProfile = add(bench, QKeySequence());
 
   actions_.resetView = add(view, QKeySequence(Qt::CTRL | Qt::Key_R));
   actions_.viewFront = add(view, QKeySequence(Qt::CTRL | Qt::Key_1));
@@ -65,6 +70,10 @@ void MainMenus::retranslate() {
   actions_.benchSetup->setText(tr("Bench &set-up…"));
   actions_.benchPorts->setText(tr("&Ports…"));
   actions_.benchServos->setText(tr("S&ervos…"));
+  actions_.benchZero->setText(tr("Fingertip &zero and direction…"));
+  actions_.benchImu->setText(tr("&IMU…"));
+  actions_.benchSaveProfile->setText(tr("Save bench &profile…"));
+  actions_.benchOpenProfile->setText(tr("&Open bench profile…"));
   actions_.resetView->setText(tr("&Reset 3-D view"));
   actions_.viewFront->setText(tr("3-D view from the &front"));
   actions_.viewTop->setText(tr("3-D view from &above"));

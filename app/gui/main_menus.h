@@ -28,6 +28,10 @@ class MainMenus : public QObject {
     QAction* benchSetup = nullptr;   // the Bench set-up flow from its first page
     QAction* benchPorts = nullptr;   // ... at its Ports page
     QAction* benchServos = nullptr;  // ... at its Servos page
+    QAction* benchZero = nullptr;    // ... at its Fingertip zero and direction page
+    QAction* benchImu = nullptr;     // ... at its IMU page
+    QAction* benchSaveProfile = nullptr;  // ... at its Save profile page
+    QAction* benchOpenProfile = nullptr;  // open a bench profile file and use it
     QAction* resetView = nullptr;
     QAction* viewFront = nullptr;
     QAction* viewTop = nullptr;

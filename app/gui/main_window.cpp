@@ -4,6 +4,7 @@
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QLabel>
 #include <QMenuBar>
 #include <QScreen>
@@ -14,6 +15,7 @@
 
 #include "app/gui/about_dialog.h"
 #include "app/gui/app_settings.h"
+#include "app/gui/bench_profile_binding.h"
 #include "app/gui/link_status.h"
 #include "app/gui/main_menus.h"
 #include "app/gui/run_launcher.h"
@@ -21,17 +23,19 @@
 #include "app/gui/timeline_binding.h"
 #include "app/gui/view_router.h"
 #include "widgets/common/device_text.h"
-#include "widgets/setup/bench_setup_wizard.h"
-#include "widgets/view3d/cloth_view.h"
+#include "widgets/common/model_text.h"
 #include "widgets/panels/connection_panel.h"
 #include "widgets/panels/manual_panel.h"
 #include "widgets/panels/orbit_panel.h"
-#include "widgets/plots/orbit_plot.h"
 #include "widgets/panels/parameters_panel.h"
 #include "widgets/panels/replay_timeline.h"
 #include "widgets/panels/run_control.h"
 #include "widgets/panels/spin_panel.h"
+#include "widgets/plots/orbit_plot.h"
 #include "widgets/plots/time_plots.h"
+#include "widgets/setup/bench_setup_wizard.h"
+#include "widgets/setup/setup_profile.h"
+#include "widgets/view3d/cloth_view.h"
 
 namespace ballcloth::gui {
 namespace {
@@ -78,6 +82,16 @@ MainWindow::MainWindow(const GuiOptions& options, AppSettings& settings, QWidget
     choice.kind = device::HandKind::kSimulated;  // nothing configured: the simulated hand
   }
   controlsDock_->connection()->setChoice(choice);
+  // The bench profile: the one asked for connects the bench hand; the last one used only fills
+  // in the bench's settings (the hand chosen above stays).
+  const bool profileAsked = !options_.profileFile.empty();
+  const QString profile =
+      profileAsked ? QString::fromStdString(options_.profileFile) : settings_.benchProfilePath();
+  if (!profile.isEmpty() && (profileAsked || QFileInfo::exists(profile))) {
+    openProfile(profile, false);
+    if (profileAsked && options_.replayDir.empty()) choice = controlsDock_->connection()->choice();
+    if (profileAsked && options_.replayDir.empty()) choice.kind = device::HandKind::kSerial;
+  }
   resize(1280, 800);
   restoreGeometry(settings_.windowGeometry());
   // Neither the default size nor a layout saved on a bigger monitor may leave the window larger
@@ -197,11 +211,57 @@ void MainWindow::buildMenus() {
   connect(a.benchSetup, &QAction::triggered, this, [this] { openBenchSetup(BenchSetupWizard::kPortsPage); });
   connect(a.benchPorts, &QAction::triggered, this, [this] { openBenchSetup(BenchSetupWizard::kPortsPage); });
   connect(a.benchServos, &QAction::triggered, this, [this] { openBenchSetup(BenchSetupWizard::kServosPage); });
+  connect(a.benchZero, &QAction::triggered, this, [this] { openBenchSetup(BenchSetupWizard::kZeroPage); });
+  connect(a.benchImu, &QAction::triggered, this, [this] { openBenchSetup(BenchSetupWizard::kImuPage); });
+  connect(a.benchSaveProfile, &QAction::triggered, this,
+          [this] { openBenchSetup(BenchSetupWizard::kSaveProfilePage); });
+  connect(a.benchOpenProfile, &QAction::triggered, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Open bench profile"), profilePath_, tr("Bench profiles (*.json)"));
+    if (!path.isEmpty()) openProfile(path, true);
+  });
 }
 
 void MainWindow::openBenchSetup(int pageId) {
-  if (benchWizard_ == nullptr) benchWizard_ = new widgets::BenchSetupWizard(benchContext_, this);
+  if (benchWizard_ == nullptr) {
+    const QString path =
+        profilePath_.isEmpty() ? widgets::BenchSetupWizard::defaultProfilePath() : profilePath_;
+    benchWizard_ = new widgets::BenchSetupWizard(benchContext_, path, this);
+    // A saved profile is the one in use from then on, and the one opened at the next start.
+    connect(benchWizard_, &widgets::BenchSetupWizard::profileSaved, this,
+            [this](const QString& saved) { openProfile(saved, false); });
+  }
   benchWizard_->openAt(pageId);
+}
+
+void MainWindow::openProfile(const QString& path, bool connectBench) {
+  widgets::ConnectionChoice base = controlsDock_->connection()->choice();
+  ProfileOpen open = openBenchProfile(path, base, device::listPorts());
+  if (!open.opened) {
+    message_->setText(open.error);
+    return;
+  }
+  const OpenedProfile& p = *open.opened;
+  profilePath_ = p.path;
+  settings_.setBenchProfilePath(p.path);
+  benchContext_ = widgets::contextFromProfile(p.profile);
+  if (p.profile.imu) imuCorrection_ = p.profile.imu->correction;
+  widgets::ParametersPanel* parameters = controlsDock_->parameters();
+  if (p.profile.calibration) parameters->setCalibration(*p.profile.calibration);
+  if (p.profile.geometry) {
+    model::Params geometry = parameters->params();
+    geometry.a = p.hand.params.a;
+    geometry.A = p.hand.params.A;
+    geometry.R = p.hand.params.R;
+    parameters->setParams(geometry);
+  }
+  widgets::ConnectionChoice choice = p.choice;
+  if (connectBench) choice.kind = device::HandKind::kSerial;
+  controlsDock_->connection()->setChoice(choice);
+  QString text = tr("Bench profile: %1").arg(p.path);
+  if (!p.note.isEmpty()) text += QStringLiteral(" (") + p.note + QStringLiteral(")");
+  message_->setText(text);
+  if (connectBench) connectChoice(choice);
 }
 
 void MainWindow::wireHand() {
@@ -295,6 +355,7 @@ device::HandOptions MainWindow::handOptions(const widgets::ConnectionChoice& cho
   o.kind = choice.kind;
   o.serial = choice.serial;
   o.calibration = controlsDock_->parameters()->calibration();
+  o.imuCorrection = imuCorrection_;
   o.params = controlsDock_->parameters()->params();
   o.simulated.params = o.params;
   o.simulated.imuRateHz = options_.bench ? kBenchImuHz : kSimImuHz;
@@ -345,7 +406,9 @@ void MainWindow::onParamsChanged(const model::Params& p) {
 
 void MainWindow::onFitted(const model::LinearFit& fit, const model::Params& p) {
   if (!fit.ok) {
-    message_->setText(tr("The linear fit failed: %1").arg(QString::fromStdString(fit.error)));
+    QString why = widgets::ModelText::fitStatus(fit);
+    if (fit.status == model::FitStatus::kInvalidParams) why = widgets::ModelText::params(p);
+    message_->setText(tr("The linear fit failed: %1").arg(why));
     return;
   }
   // The spin panel replans (and the router shows the plan) before a waiting run takes the map.

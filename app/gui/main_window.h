@@ -78,6 +78,10 @@ class MainWindow : public QMainWindow {
   ControlDock* controlDock() const { return controlsDock_; }
   LinkStatus* linkStatus() const { return linkStatus_; }
   const std::optional<model::LinearMap>& linearMap() const;
+  // The bench profile in use (empty: none), and what the serial hand takes from it.
+  const QString& profilePath() const { return profilePath_; }
+  const device::ImuCorrection& imuCorrection() const { return imuCorrection_; }
+  const widgets::BenchSetupContext& benchContext() const { return benchContext_; }
 
  public slots:
   void openSession(const QString& dir);
@@ -103,6 +107,9 @@ class MainWindow : public QMainWindow {
   void retranslate();
   // Opens the Bench set-up flow (non-modal, made on first use) at the page with id.
   void openBenchSetup(int pageId);
+  // Opens the bench profile at path and uses it (ports, calibration, IMU correction, geometry,
+  // the set-up pages' values); connectBench: also connect the bench hand with it.
+  void openProfile(const QString& path, bool connectBench);
 
   GuiOptions options_;
   AppSettings& settings_;
@@ -123,6 +130,8 @@ class MainWindow : public QMainWindow {
   MainMenus* menus_ = nullptr;
   // What the Bench set-up pages share; outlives the wizard, a child of this window.
   widgets::BenchSetupContext benchContext_;
+  QString profilePath_;  // the bench profile in use; empty: none
+  device::ImuCorrection imuCorrection_;  // from the profile, for the serial hand
   widgets::BenchSetupWizard* benchWizard_ = nullptr;
 
   bool fittedOnShow_ = false;

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "device/hand/connect_failure.h"
 #include "device/hand/sample.h"
 
 namespace ballcloth::device {
@@ -57,9 +58,9 @@ class Hand {
   // which has no position to seek. Owned by the hand and valid as long as it is.
   virtual Playback* playback() { return nullptr; }
 
-  // Opens links / starts threads. Returns an error message, empty on success. Blocks: the serial
+  // Opens links / starts threads. Returns why it failed (ok() on success). Blocks: the serial
   // hand opens both ports, detects the IMU's baud rate and talks to the servos (seconds at most).
-  virtual std::string connect() = 0;
+  virtual ConnectFailure connect() = 0;
   // Stops the threads and closes the links; blocks until they have (the serial hand also turns the
   // servos' torque off, one bus exchange).
   virtual void disconnect() = 0;

@@ -11,19 +11,29 @@ namespace ballcloth::device {
 
 namespace {
 
+HandCreation invalid(std::string message) {
+  return {nullptr, connectFailure(ConnectFailureCode::kInvalidOptions, {}, std::move(message))};
+}
+
 HandCreation createSimulated(const HandOptions& options) {
   SimulatedHandOptions sim = options.simulated;
   sim.params = options.params;
   sim.safety = options.safety;
-  if (auto error = validate(sim)) return {nullptr, *error};
+  if (auto error = validate(sim)) return invalid(*error);
   return {std::make_unique<SimulatedHand>(sim), {}};
 }
 
 HandCreation createSerial(const HandOptions& options) {
   if (options.serial.servoPort.empty() || options.serial.imuPort.empty()) {
     return {nullptr,
-            "the serial hand needs both ports: --servo-port (the Dynamixel bus adapter) and "
-            "--imu-port (the IMU's serial or Bluetooth port)"};
+            connectFailure(ConnectFailureCode::kMissingPorts, {},
+                           "the serial hand needs both ports: --servo-port (the Dynamixel bus "
+                           "adapter) and --imu-port (the IMU's serial or Bluetooth port)")};
+  }
+  if (options.serial.servoPort == options.serial.imuPort) {
+    return {nullptr, connectFailure(ConnectFailureCode::kSamePort, options.serial.servoPort,
+                                    "the servo and IMU ports are the same path (" +
+                                        options.serial.servoPort + ")")};
   }
   SerialHandOptions serial;
   serial.ports = options.serial;
@@ -31,13 +41,16 @@ HandCreation createSerial(const HandOptions& options) {
   serial.imuCorrection = options.imuCorrection;
   serial.safety = options.safety;
   // Checks the safety limits and the calibration too.
-  if (auto error = validate(serial)) return {nullptr, *error};
+  if (auto error = validate(serial)) return invalid(*error);
   return {std::make_unique<SerialHand>(std::move(serial)), {}};
 }
 
 HandCreation createReplay(const HandOptions& options) {
   RecordedSession session = readSession(options.replayDir);
-  if (!session.ok) return {nullptr, session.error};
+  if (!session.ok) {
+    return {nullptr, connectFailure(ConnectFailureCode::kSessionUnreadable,
+                                    options.replayDir.string(), session.error)};
+  }
   return {std::make_unique<ReplayHand>(std::move(session)), {}};
 }
 
@@ -52,7 +65,7 @@ HandCreation createHand(const HandOptions& options) {
     case HandKind::kReplay:
       return createReplay(options);
   }
-  return {nullptr, "unknown hand kind"};
+  return invalid("unknown hand kind");
 }
 
 }  // namespace ballcloth::device

@@ -37,7 +37,7 @@ struct HandOptions {
 
 struct HandCreation {
   std::unique_ptr<Hand> hand;  // null on error
-  std::string error;           // for a person: which option is wrong and what to do
+  ConnectFailure failure;      // why not: which option is wrong and what to do (message: English)
 };
 
 // Does not connect the hand.

@@ -28,7 +28,7 @@ std::string ReplayHand::describe() const {
          std::to_string(session_.samples.rows.size()) + " samples)";
 }
 
-std::string ReplayHand::connect() {
+ConnectFailure ReplayHand::connect() {
   std::lock_guard lock(mutex_);
   connected_ = true;
   lastWallS_ = clock_();

@@ -35,7 +35,7 @@ class ReplayHand : public Hand, public Playback {
   HandKind kind() const override { return HandKind::kReplay; }
   std::string describe() const override;
   Playback* playback() override { return this; }
-  std::string connect() override;
+  ConnectFailure connect() override;
   void disconnect() override;
   void setTargets(const Eigen::Vector2d& zMm) override;
   void setTargetFunction(TargetFunction f) override;

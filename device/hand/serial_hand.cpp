@@ -85,23 +85,23 @@ std::string SerialHand::describe() const {
 
 double SerialHand::timeS() const { return options_.clock->nowS() - epochS_; }
 
-std::string SerialHand::connect() {
+ConnectFailure SerialHand::connect() {
   disconnect();
   epochS_ = options_.clock->nowS();
-  if (std::string e = servo_->open(); !e.empty()) {
-    return portMessage("servo bus", options_.ports.servoPort, e);
-  }
+  if (ConnectFailure f = servo_->open(); !f.ok()) return f;
   int baud = 0;
-  if (std::string e = imu_->open(options_.ports.imuBaud, &baud); !e.empty()) {
+  if (ConnectFailure f = imu_->open(options_.ports.imuBaud, &baud); !f.ok()) {
     servo_->close();
-    return portMessage("IMU", options_.ports.imuPort, e);
+    return f;
   }
   imuBaud_ = baud;
   const auto present = servo_->servos().presentMm();
   if (!present.ok()) {
     servo_->close();
     imu_->close();
-    return portMessage("servo bus", options_.ports.servoPort, present.status.message);
+    const std::string& port = options_.ports.servoPort;
+    return connectFailure(ConnectFailureCode::kServosSilent, port,
+                          portMessage("servo bus", port, present.status.message));
   }
   {
     std::lock_guard lock(mutex_);

@@ -117,7 +117,7 @@ class SerialHand : public Hand {
   // Opens both ports, pings the servos and programs their position limits to the travel limits,
   // then starts both threads. Fails (and leaves nothing running) when either device does not
   // answer; once connected, later losses are handled by reconnecting.
-  std::string connect() override;
+  ConnectFailure connect() override;
   void disconnect() override;
 
   void setTargets(const Eigen::Vector2d& zMm) override;

@@ -36,9 +36,9 @@ void SerialHand::imuLoop() {
         continue;
       }
       int baud = 0;
-      const std::string e = imu_->open(imuBaud_.load(), &baud);
+      const bool opened = imu_->open(imuBaud_.load(), &baud).ok();
       nextAttemptS = timeS() + options_.reconnectIntervalS;
-      if (!e.empty()) continue;
+      if (!opened) continue;
       lastFrameS = timeS();
       std::lock_guard lock(mutex_);
       // A lost link stays reported lost until frames flow again: an open port proves nothing.

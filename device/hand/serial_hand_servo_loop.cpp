@@ -26,10 +26,10 @@ void SerialHand::servoLoop() {
     const double now = timeS();
     if (!servo_->isOpen()) {
       if (now >= nextAttemptS) {
-        const std::string e = servo_->open();
+        const bool opened = servo_->open().ok();
         nextAttemptS = now + options_.reconnectIntervalS;
         std::lock_guard lock(mutex_);
-        if (e.empty()) {
+        if (opened) {
           status_.servoLink = LinkState::kUp;
           status_.message = "servo bus on " + options_.ports.servoPort +
                             " is back; torque stays off until turned on";

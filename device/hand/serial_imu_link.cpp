@@ -10,19 +10,23 @@ SerialImuLink::SerialImuLink(const SerialHandOptions& options) : options_(option
 
 SerialImuLink::~SerialImuLink() = default;
 
-std::string SerialImuLink::open(int baud, int* usedBaud) {
+ConnectFailure SerialImuLink::open(int baud, int* usedBaud) {
   close();
-  transport_ = options_.transportFactory(options_.ports.imuPort);
+  const std::string& port = options_.ports.imuPort;
+  transport_ = options_.transportFactory(port);
   const TransportStatus opened = transport_->open(baud != 0 ? baud : wit::commonBauds()[0]);
   if (!opened.ok()) {
     transport_.reset();
-    return opened.message;
+    return portOpenFailure(HandLink::kImu, port, opened);
   }
   if (baud == 0) {
     const wit::BaudDetectResult detected = wit::detectBaud(*transport_);
     if (!detected.ok()) {
       transport_.reset();
-      return detected.error;
+      ConnectFailure f = connectFailure(ConnectFailureCode::kImuSilent, port,
+                                        "IMU on " + port + ": " + detected.error);
+      f.link = HandLink::kImu;
+      return f;
     }
     baud = detected.baud;
   }

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "device/hand/connect_failure.h"
 #include "device/hand/imu_frame_assembler.h"
 #include "device/transport/transport.h"
 #include "device/witmotion/frame_parser.h"
@@ -23,9 +24,9 @@ class SerialImuLink {
   SerialImuLink(const SerialImuLink&) = delete;
   SerialImuLink& operator=(const SerialImuLink&) = delete;
 
-  // Opens the port at baud, or auto-detects the rate when baud is 0. Returns the error, empty on
+  // Opens the port at baud, or auto-detects the rate when baud is 0. Returns why it failed, ok() on
   // success; *usedBaud gets the rate in use.
-  std::string open(int baud, int* usedBaud);
+  ConnectFailure open(int baud, int* usedBaud);
   void close() { transport_.reset(); }
   bool isOpen() const { return transport_ != nullptr; }
   // Only while open.

@@ -24,30 +24,34 @@ SerialServoLink::SerialServoLink(const SerialHandOptions& options) : options_(op
 
 SerialServoLink::~SerialServoLink() = default;
 
-std::string SerialServoLink::open() {
+ConnectFailure SerialServoLink::open() {
   close();
-  auto transport = options_.transportFactory(options_.ports.servoPort);
+  const std::string& port = options_.ports.servoPort;
+  auto transport = options_.transportFactory(port);
   const TransportStatus opened = transport->open(options_.ports.servoBaud);
-  if (!opened.ok()) return opened.message;
+  if (!opened.ok()) return portOpenFailure(HandLink::kServoBus, port, opened);
   bus_ = std::make_unique<dxl::BusClient>(std::move(transport), kBusOptions, options_.clock);
   servos_ = std::make_unique<dxl::FingertipServos>(*bus_, options_.calibration);
   const auto ping = servos_->ping();
   if (!ping.ok()) {
-    const std::string message = "the fingertip servos do not answer (" + ping.status.message +
-                                "); check the IDs, the baud rate and the bus power";
+    std::string message = "servo bus on " + port + ": the fingertip servos do not answer (";
+    message += ping.status.message;
+    message += "); check the IDs, the baud rate and the bus power";
     close();
-    return message;
+    return connectFailure(ConnectFailureCode::kServosSilent, port, std::move(message));
   }
   const double travel = options_.safety.travelMm;
   if (const auto limits = servos_->writePositionLimits(-travel, travel); !limits.ok()) {
-    const std::string message = "cannot program the servo position limits: " + limits.message;
     close();
-    return message;
+    return connectFailure(ConnectFailureCode::kServoSetup, port,
+                          "servo bus on " + port + ": cannot program the servo position limits: " +
+                              limits.message);
   }
   if (const auto armed = armBusWatchdog(); !armed.ok()) {
-    const std::string message = "cannot arm the servos' bus watchdog: " + armed.message;
     close();
-    return message;
+    return connectFailure(ConnectFailureCode::kServoSetup, port,
+                          "servo bus on " + port + ": cannot arm the servos' bus watchdog: " +
+                              armed.message);
   }
   return {};
 }

@@ -9,6 +9,7 @@
 
 #include "device/dynamixel/bus_client.h"
 #include "device/dynamixel/fingertip_servos.h"
+#include "device/hand/connect_failure.h"
 
 namespace ballcloth::device {
 
@@ -23,9 +24,9 @@ class SerialServoLink {
   SerialServoLink& operator=(const SerialServoLink&) = delete;
 
   // Opens the port, pings both servos, writes their position limits to the travel limits and arms
-  // their Bus Watchdog to SerialHandOptions::busWatchdogS (torque is off after). Returns the error,
-  // empty on success; on failure nothing stays open.
-  std::string open();
+  // their Bus Watchdog to SerialHandOptions::busWatchdogS (torque is off after). Returns why it
+  // failed, ok() on success; on failure nothing stays open.
+  ConnectFailure open();
   void close();
   bool isOpen() const { return servos_ != nullptr; }
   // Only while open.

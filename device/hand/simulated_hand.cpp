@@ -66,15 +66,19 @@ std::string SimulatedHand::describe() const {
   return s.str();
 }
 
-std::string SimulatedHand::connect() {
+ConnectFailure SimulatedHand::connect() {
   std::lock_guard lock(mutex_);
   if (running_) return {};
   if (!ball_) {
     try {
       ball_ = std::make_unique<BallSimulator>(benchParams(options_.params, options_.bench),
                                               options_.imu);
+    } catch (const NoStartEquilibrium& e) {
+      ConnectFailure f = connectFailure(ConnectFailureCode::kNoEquilibrium, {}, e.what());
+      f.noEquilibrium = e.why;
+      return f;
     } catch (const std::exception& e) {
-      return e.what();
+      return connectFailure(ConnectFailureCode::kInvalidOptions, {}, e.what());
     }
     servo1_.reset(0.0);
     servo2_.reset(0.0);

@@ -47,7 +47,7 @@ class SimulatedHand : public Hand {
   HandKind kind() const override { return HandKind::kSimulated; }
   std::string describe() const override;
 
-  std::string connect() override;
+  ConnectFailure connect() override;
   void disconnect() override;
 
   void setTargets(const Eigen::Vector2d& zMm) override;

@@ -15,12 +15,12 @@ SweepMeasurement runSweepSession(const SweepJob& job, const HandOptions& handOpt
   }
   HandCreation created = createHand(handOptions);
   if (!created.hand) {
-    m.error = created.error;
+    m.error = created.failure.message;
     return m;
   }
   Hand& hand = *created.hand;
-  if (const std::string error = hand.connect(); !error.empty()) {
-    m.error = "cannot connect the hand: " + error;
+  if (const ConnectFailure f = hand.connect(); !f.ok()) {
+    m.error = "cannot connect the hand: " + f.message;
     return m;
   }
   RunOptions options;

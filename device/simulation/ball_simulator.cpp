@@ -53,8 +53,8 @@ BallSimulator::BallSimulator(const model::Params& p, const ImuModel& imu,
   if (auto error = validate(imu)) throw std::invalid_argument(*error);
   eq_ = solver_.solve(zStartMm);
   if (!eq_.ok()) {
-    throw std::invalid_argument("simulated ball: no equilibrium at the start heights: " +
-                                eq_.reason);
+    throw NoStartEquilibrium("simulated ball: no equilibrium at the start heights: " + eq_.reason,
+                             eq_.why);
   }
   modelBall_ = model::RollingBall(p.R, eq_.Xc);
   history_.push_back({0.0, Q_});

@@ -32,6 +32,7 @@
 #include <deque>
 #include <optional>
 #include <random>
+#include <stdexcept>
 #include <string>
 
 #include "device/simulation/imu_model.h"
@@ -49,10 +50,18 @@ struct ImuReading {
   Eigen::Vector3d anglesDeg{0, 0, 0};  // roll, pitch, yaw
 };
 
+// Thrown by BallSimulator when the cloth cannot hold the ball at the start heights; why says so as
+// data, for front ends that word it themselves.
+struct NoStartEquilibrium : std::invalid_argument {
+  NoStartEquilibrium(const std::string& what, model::NoEquilibriumReason reason)
+      : std::invalid_argument(what), why(std::move(reason)) {}
+  model::NoEquilibriumReason why;
+};
+
 class BallSimulator {
  public:
-  // Throws std::invalid_argument for invalid params or IMU model, or when no equilibrium exists at
-  // the start heights.
+  // Throws std::invalid_argument for invalid params or IMU model, and NoStartEquilibrium when no
+  // equilibrium exists at the start heights.
   BallSimulator(const model::Params& p, const ImuModel& imu = {},
                 const Eigen::Vector2d& zStartMm = Eigen::Vector2d::Zero());
 

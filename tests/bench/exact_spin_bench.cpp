@@ -98,7 +98,7 @@ RunFigures runOnSimulatedHand(const ResolvedPlan& plan, double seconds, double m
   o.timeScale = 0.0;
   o.imuRateHz = 200.0;
   SimulatedHand hand(o);
-  hand.connect();
+  hand.connect().message;
   hand.setTorque(true);
   const Eigen::Vector2d u0 = plan.inputAt(0.0);
   hand.setTargets(u0);

@@ -64,7 +64,7 @@ void BM_SimulatedSpinRun(benchmark::State& state) {
     o.timeScale = 0.0;
     o.imuRateHz = static_cast<double>(state.range(0));
     SimulatedHand hand(o);
-    hand.connect();
+    hand.connect().message;
     RunOptions r;
     r.plan.spinDegPerS = 20.0;
     r.plan.fHz = 1.0;

@@ -94,7 +94,7 @@ void BM_SerialImuLatency(benchmark::State& state) {
   options.ports = {(dir / "servo").string(), (dir / "imu").string(), 57600, 115200};
   options.safety.requireImu = false;  // frames start only once the measurement does
   SerialHand hand(options);
-  if (const std::string e = hand.connect(); !e.empty()) {
+  if (const std::string e = hand.connect().message; !e.empty()) {
     state.SkipWithError(e.c_str());
     return;
   }
@@ -179,7 +179,7 @@ void BM_SerialHandCpu(benchmark::State& state) {
   SerialHandOptions options;
   options.ports = {bench.servoLink, bench.imuLink, 57600, 115200};
   SerialHand hand(options);
-  if (const std::string e = hand.connect(); !e.empty()) {
+  if (const std::string e = hand.connect().message; !e.empty()) {
     kill(child, SIGTERM);
     waitpid(child, nullptr, 0);
     state.SkipWithError(e.c_str());

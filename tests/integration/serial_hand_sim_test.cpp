@@ -64,7 +64,7 @@ class SerialHandSimTest : public ::testing::Test {
 
 TEST_F(SerialHandSimTest, ConnectsWithBaudDetectionAndStreamsSamples) {
   SerialHand hand(serialOptions(sim_, 0));
-  ASSERT_EQ(hand.connect(), "");
+  ASSERT_EQ(hand.connect().message, "");
   EXPECT_GT(hand.imuBaud(), 0);
   ASSERT_TRUE(waitFor([&] { return hand.status().imuLink == LinkState::kUp; }, 1000ms));
   std::this_thread::sleep_for(1100ms);
@@ -87,7 +87,7 @@ TEST_F(SerialHandSimTest, ConnectsWithBaudDetectionAndStreamsSamples) {
 
 TEST_F(SerialHandSimTest, ServosFollowTargetsWithinTravel) {
   SerialHand hand(serialOptions(sim_));
-  ASSERT_EQ(hand.connect(), "");
+  ASSERT_EQ(hand.connect().message, "");
   hand.setTargets({5.0, -30.0});  // -30 is beyond the 20 mm travel: clamped
   const double tick = 2.0 * M_PI * 10.0 / 4096.0;
   std::vector<Sample> samples;
@@ -106,7 +106,7 @@ TEST_F(SerialHandSimTest, ServosFollowTargetsWithinTravel) {
 TEST_F(SerialHandSimTest, SpinAndOrbitAreRecordedAndReplayIdentically) {
   const auto record = ballcloth::testing::makeTempDir("record");
   SerialHand hand(serialOptions(sim_));
-  ASSERT_EQ(hand.connect(), "");
+  ASSERT_EQ(hand.connect().message, "");
   RunPlan spin;
   spin.kind = PlanKind::kSpin;
   spin.spinDegPerS = 30.0;
@@ -145,7 +145,7 @@ TEST_F(SerialHandSimTest, SpinAndOrbitAreRecordedAndReplayIdentically) {
 TEST_F(SerialHandSimTest, TracksAsWellAsTheSimulatedHand) {
   const double seconds = kSanitized ? 2.0 : 4.0;  // whole periods of the 0.5 Hz orbit
   SerialHand serial(serialOptions(sim_));
-  ASSERT_EQ(serial.connect(), "");
+  ASSERT_EQ(serial.connect().message, "");
   RunController serialRun(serial, runOptions(ellipseOrbit(), seconds, {}));
   const RunSummary viaSim = serialRun.runFor();
   ASSERT_EQ(serialRun.state(), RunState::kFinished) << serialRun.error();
@@ -154,7 +154,7 @@ TEST_F(SerialHandSimTest, TracksAsWellAsTheSimulatedHand) {
   simOptions.timeScale = 0.0;
   if (kSanitized) simOptions.controlRateHz = 250.0;
   SimulatedHand inProcess(simOptions);
-  ASSERT_EQ(inProcess.connect(), "");
+  ASSERT_EQ(inProcess.connect().message, "");
   RunController simRun(inProcess, runOptions(ellipseOrbit(), seconds, {}));
   const RunSummary direct = simRun.runFor();
   ASSERT_EQ(simRun.state(), RunState::kFinished) << simRun.error();
@@ -172,7 +172,7 @@ TEST_F(SerialHandSimTest, TracksAsWellAsTheSimulatedHand) {
 TEST_F(SerialHandSimTest, PullingThePlugTurnsTorqueOffAndReportsTheLoss) {
   const auto record = ballcloth::testing::makeTempDir("plug");
   SerialHand hand(serialOptions(sim_));
-  ASSERT_EQ(hand.connect(), "");
+  ASSERT_EQ(hand.connect().message, "");
   RunController run(hand, runOptions(ellipseOrbit(), 30.0, record));
   ASSERT_EQ(run.start(), "");
   std::size_t rows = 0;
@@ -230,7 +230,7 @@ TEST_F(SerialHandSimTest, PullingThePlugTurnsTorqueOffAndReportsTheLoss) {
 TEST_F(SerialHandSimTest, ASilentLinkIsDetectedByItsSilence) {
   const SerialHandOptions options = serialOptions(sim_);
   SerialHand hand(options);
-  ASSERT_EQ(hand.connect(), "");
+  ASSERT_EQ(hand.connect().message, "");
   ASSERT_TRUE(waitFor([&] { return hand.status().imuLink == LinkState::kUp; }, 1000ms));
   const auto frozen = Clock::now();
   sim_.freeze();
@@ -275,7 +275,7 @@ TEST_F(SerialHandSimTest, ASilentLinkIsDetectedByItsSilence) {
 
 TEST_F(SerialHandSimTest, EmergencyStopTurnsTorqueOffUntilCleared) {
   SerialHand hand(serialOptions(sim_));
-  ASSERT_EQ(hand.connect(), "");
+  ASSERT_EQ(hand.connect().message, "");
   ASSERT_TRUE(waitFor([&] { return hand.status().torqueOn; }, 500ms));
   hand.emergencyStop();
   EXPECT_TRUE(waitFor([&] { return !hand.status().torqueOn; }, 50ms));
@@ -292,7 +292,7 @@ TEST_F(SerialHandSimTest, EmergencyStopTurnsTorqueOffUntilCleared) {
 TEST(SerialHandConnect, SaysWhichPortIsMissing) {
   SimProcess sim;  // never started: no links
   SerialHand hand(serialOptions(sim));
-  const std::string error = hand.connect();
+  const std::string error = hand.connect().message;
   EXPECT_NE(error.find("servo bus on " + sim.servoLink()), std::string::npos) << error;
   EXPECT_EQ(hand.status().servoLink, LinkState::kDisconnected);
 }

@@ -55,6 +55,123 @@ QString DeviceText::handMessage(const std::string& message) {
   return text;
 }
 
+QString DeviceText::transportError(device::TransportError error, const QString& port) {
+  using device::TransportError;
+  switch (error) {
+    case TransportError::kNone:
+      return {};
+    case TransportError::kNotFound:
+      return tr("%1 does not exist: check that the device is plugged in and powered, and the port "
+                "name; after a replug the port may have a new name.")
+          .arg(port);
+    case TransportError::kPermissionDenied:
+      return tr("Permission denied on %1: add your user to the dialout group (sudo usermod -aG "
+                "dialout $USER, then log out and in again) or give the device a udev rule.")
+          .arg(port);
+    case TransportError::kBusy:
+      return tr("%1 is busy: another program holds it open (another ballcloth, a serial monitor, "
+                "ModemManager); close it. `fuser %1` shows which process.")
+          .arg(port);
+    case TransportError::kNotSerialDevice:
+      return tr("%1 is not a serial device: choose a serial port (/dev/ttyUSB*, /dev/ttyACM*, "
+                "/dev/rfcomm*) or a pseudo-terminal.")
+          .arg(port);
+    case TransportError::kBadSettings:
+      return tr("%1 does not accept the baud rate or line settings.").arg(port);
+    case TransportError::kNotOpen:
+      return tr("%1 is not open.").arg(port);
+    case TransportError::kDisconnected:
+      return tr("%1 went away (unplugged, powered off or the simulator stopped); reconnect it.")
+          .arg(port);
+    case TransportError::kIo:
+      return tr("%1 cannot be used: the operating system reported an error.").arg(port);
+  }
+  return {};
+}
+
+QString DeviceText::calibrationProblem(const device::dxl::CalibrationProblem& p) {
+  using Code = device::dxl::CalibrationProblemCode;
+  const QString field = QStringLiteral("fingers[%1].%2")
+                            .arg(p.finger - 1)
+                            .arg(QString::fromStdString(p.field));
+  switch (p.code) {
+    case Code::kNone:
+      return {};
+    case Code::kUnreadable:
+      return tr("the file is missing or not readable");
+    case Code::kNotJson:
+      return tr("not valid JSON (the file is damaged or truncated)");
+    case Code::kNotObject:
+      return tr("the top level must be a JSON object");
+    case Code::kNotCalibration:
+      return tr("not a fingertip calibration (\"format\" must be "
+                "\"ballcloth-fingertip-calibration\")");
+    case Code::kVersion:
+      return tr("unsupported calibration version (this program reads version 1)");
+    case Code::kFingerCount:
+      return tr("\"fingers\" must be an array of exactly 2 entries");
+    case Code::kFingerNotObject:
+      return tr("fingers[%1] is not an object").arg(p.finger - 1);
+    case Code::kMissing:
+      return tr("%1 is missing").arg(field);
+    case Code::kNotInteger:
+      return tr("%1 must be an integer").arg(field);
+    case Code::kNotNumber:
+      return tr("%1 must be a number").arg(field);
+    case Code::kOutOfRange: {
+      QString range = tr("a positive number");
+      if (p.field == "servo_id") range = QStringLiteral("0..252");
+      if (p.field == "zero_ticks") range = QStringLiteral("0..4095");
+      if (p.field == "sign") range = tr("1 or -1");
+      return tr("%1 must be %2, got %3").arg(field, range, ModelText::number(p.value));
+    }
+    case Code::kSameServoId:
+      return tr("both fingers use servo id %1").arg(ModelText::number(p.value));
+    case Code::kWriteFailed:
+      return tr("the file could not be written: %1").arg(QString::fromStdString(p.detail));
+  }
+  return {};
+}
+
+QString DeviceText::connectFailure(const device::ConnectFailure& f) {
+  using Code = device::ConnectFailureCode;
+  const QString port = QString::fromStdString(f.port);
+  const QString link =
+      f.link == device::HandLink::kServoBus ? tr("Servo bus on %1").arg(port) : tr("IMU on %1").arg(port);
+  switch (f.code) {
+    case Code::kNone:
+      return {};
+    case Code::kInvalidOptions:
+      return tr("The hand's settings are not usable: %1")
+          .arg(QString::fromStdString(f.message));
+    case Code::kMissingPorts:
+      return tr("The serial hand needs both ports: the servo bus adapter and the IMU's serial or "
+                "Bluetooth port.");
+    case Code::kSamePort:
+      return tr("The servo and IMU ports are the same path (%1): choose two ports.").arg(port);
+    case Code::kPortOpen:
+      return tr("%1: %2").arg(link, transportError(f.transport, port));
+    case Code::kServosSilent:
+      return tr("Servo bus on %1: the fingertip servos do not answer; check the IDs, the baud "
+                "rate and the bus power (Bench > Servos… scans the bus).")
+          .arg(port);
+    case Code::kServoSetup:
+      return tr("Servo bus on %1: the servos answered but refused their position limits or bus "
+                "watchdog; check that no other program drives them.")
+          .arg(port);
+    case Code::kImuSilent:
+      return tr("IMU on %1: no WitMotion frames at any common baud rate; check that the IMU is "
+                "powered and paired, and the port.")
+          .arg(port);
+    case Code::kNoEquilibrium:
+      return tr("The simulated ball has no equilibrium on this geometry at the start heights: %1")
+          .arg(ModelText::noEquilibrium(f.noEquilibrium));
+    case Code::kSessionUnreadable:
+      return tr("%1 cannot be replayed: %2").arg(port, QString::fromStdString(f.message));
+  }
+  return QString::fromStdString(f.message);
+}
+
 QString DeviceText::runFailure(const device::RunFailure& f) {
   using Code = device::RunFailureCode;
   const QString detail = QString::fromStdString(f.detail);

@@ -11,6 +11,8 @@
 #include <optional>
 #include <string>
 
+#include "device/dynamixel/fingertip_calibration.h"
+#include "device/hand/connect_failure.h"
 #include "device/hand/hand_factory.h"
 #include "device/run/run_failure.h"
 
@@ -30,6 +32,13 @@ class DeviceText {
   // layer's detail where it has one goes through handMessage() (a torque-off cause) or, for a fit
   // or a spin beyond the travel, ModelText.
   static QString runFailure(const device::RunFailure& failure);
+  // Why a hand could not be made or connected (device/hand/connect_failure.h), with the port and
+  // what to do; an option the GUI's fields cannot produce keeps its English detail.
+  static QString connectFailure(const device::ConnectFailure& failure);
+  // What is wrong with a fingertip calibration or its file, naming the finger and the field.
+  static QString calibrationProblem(const device::dxl::CalibrationProblem& problem);
+  // Why a port did not open or went away, and what to do, e.g. "/dev/ttyUSB0 is busy: ...".
+  static QString transportError(device::TransportError error, const QString& port);
 };
 
 }  // namespace ballcloth::widgets

@@ -153,6 +153,46 @@ QString ModelText::spinWarning(const model::SpinWarning& w) {
   return tr("unknown warning");
 }
 
+QString ModelText::spinRequest(const model::SpinPlan& plan) {
+  using P = model::SpinRequestProblem;
+  const QString v = number(plan.problemValue);
+  switch (plan.problem) {
+    case P::kNone:
+      return plan.ok ? QString() : QString::fromStdString(plan.error);
+    case P::kBallRadius:
+      return tr("the ball radius R must be positive, got %1 mm").arg(v);
+    case P::kGain:
+      return tr("the linear map's gain k must be positive, got %1").arg(v);
+    case P::kOmegaNotFinite:
+      return tr("the target spin must be a finite number of deg/s");
+    case P::kOmegaNegative:
+      return tr("the target spin must be 0 or more (the clockwise circle spins the ball "
+                "counter-clockwise), got %1 deg/s")
+          .arg(v);
+    case P::kFrequency:
+      return tr("the circle frequency f must be positive, got %1 Hz").arg(v);
+    case P::kTravel:
+      return tr("the travel limit must be positive, got %1 mm").arg(v);
+    case P::kSpeed:
+      return tr("the speed limit must be 0 (none) or more, got %1 mm/s").arg(v);
+    case P::kMatrixB:
+      return tr("the matrix B must be invertible, got det(B) = %1").arg(v);
+  }
+  return QString::fromStdString(plan.error);
+}
+
+QString ModelText::params(const model::Params& p) {
+  const auto error = model::validate(p);
+  if (!error) return {};
+  const bool sidesUsable = p.a > 0.0 && p.A > 0.0 && std::isfinite(p.a) && std::isfinite(p.A);
+  if (sidesUsable && !model::clothCanHoldBall(p)) {
+    return tr("the cloth side A = %1 mm cannot hold the ball with the fingertip spacing a = %2 mm: "
+              "the cloth must be larger than the fingertip triangle (A > a) to wrap the ball")
+        .arg(mm(p.A), mm(p.a));
+  }
+  return QString::fromStdString(*error);
+}
+
 QString ModelText::fitStatus(const model::LinearFit& fit) {
   switch (fit.status) {
     case model::FitStatus::kOk:

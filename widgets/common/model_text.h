@@ -26,6 +26,11 @@ class ModelText {
   static QString noEquilibrium(const model::Equilibrium& eq) { return noEquilibrium(eq.why); }
   static QString reducedFailure(model::ReducedFailure f);
   static QString spinWarning(const model::SpinWarning& w);
+  // Why a spin request has no plan (SpinPlan::problem); "" for a plan.
+  static QString spinRequest(const model::SpinPlan& plan);
+  // Why a geometry is not usable; "" when it is. The cloth-smaller-than-the-fingertips case (the
+  // one the GUI's bounded fields can reach) is worded here; the others keep the model's English.
+  static QString params(const model::Params& p);
   // Why a fit did not succeed (cancelled, too few inputs, ...); "" for a good fit.
   static QString fitStatus(const model::LinearFit& fit);
   // Why an exact-inverse plan failed; "" for a good one.

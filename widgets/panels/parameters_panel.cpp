@@ -16,6 +16,7 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
+#include "widgets/common/device_text.h"
 #include "widgets/common/model_text.h"
 
 namespace ballcloth::widgets {
@@ -183,8 +184,8 @@ void ParametersPanel::onGeometryEdited() {
   p.a = a_->value();
   p.A = A_->value();
   p.R = R_->value();
-  if (const auto error = model::validate(p)) {
-    geometryError_->setText(tr("Not a usable geometry: %1").arg(QString::fromStdString(*error)));
+  if (const QString error = ModelText::params(p); !error.isEmpty()) {
+    geometryError_->setText(tr("Not a usable geometry: %1").arg(error));
     geometryError_->show();
     return;  // keep the last good params
   }
@@ -296,8 +297,8 @@ void ParametersPanel::loadCalibrationFile() {
 void ParametersPanel::saveCalibrationFile() {
   const device::dxl::FingertipCalibration c = calibration();
   // Checked before the file dialog, so the operator fixes the values before choosing a file.
-  if (const auto error = device::dxl::validate(c)) {
-    calibrationStatus_->setText(tr("Not saved: %1").arg(QString::fromStdString(*error)));
+  if (const auto problem = device::dxl::checkCalibration(c)) {
+    calibrationStatus_->setText(tr("Not saved: %1").arg(DeviceText::calibrationProblem(*problem)));
     return;
   }
   const QString path = QFileDialog::getSaveFileName(this, tr("Save calibration"),

@@ -212,7 +212,7 @@ void SpinPanel::showPlan() {
     return;
   }
   if (!plan_.ok) {
-    result_->setText(tr("No plan: %1").arg(QString::fromStdString(plan_.error).toHtmlEscaped()));
+    result_->setText(tr("No plan: %1").arg(ModelText::spinRequest(plan_).toHtmlEscaped()));
     warning_->clear();
     return;
   }

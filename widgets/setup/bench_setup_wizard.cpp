@@ -11,6 +11,15 @@
 namespace ballcloth::widgets {
 
 BenchSetupWizard::BenchSetupWizard(BenchSetupContext& context, QWidget* parent)
+    : BenchSetupWizard(context, defaultProfilePath(), parent) {}
+
+QString BenchSetupWizard::defaultProfilePath() {
+  return QStandardPaths::writableLocation(QStandardPaths::AppConfigLocation) +
+         QStringLiteral("/bench-profile.json");
+}
+
+BenchSetupWizard::BenchSetupWizard(BenchSetupContext& context, const QString& profilePath,
+                                   QWidget* parent)
     : QWizard(parent), context_(context) {
   setWindowTitle(tr("Bench set-up"));
   setModal(false);
@@ -21,10 +30,9 @@ BenchSetupWizard::BenchSetupWizard(BenchSetupContext& context, QWidget* parent)
   addSetupPage(new ServosPage(context_));
   addSetupPage(new FingertipZeroPage(context_));
   addSetupPage(new ImuSetupPage(context_));
-  // The profile goes beside the program's settings unless the person picks another file.
-  addSetupPage(new SaveProfilePage(
-      context_,
-      QStandardPaths::writableLocation(QStandardPaths::AppConfigLocation) + "/bench-profile.json"));
+  auto* save = new SaveProfilePage(context_, profilePath);
+  connect(save, &SaveProfilePage::saved, this, &BenchSetupWizard::profileSaved);
+  addSetupPage(save);
 }
 
 int BenchSetupWizard::addSetupPage(QWizardPage* page) {

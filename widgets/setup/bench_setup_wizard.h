@@ -17,8 +17,14 @@ class BenchSetupWizard : public QWizard {
  public:
   enum PageId { kPortsPage = 0, kServosPage = 1, kZeroPage = 2, kImuPage = 3, kSaveProfilePage = 4 };
 
-  // context must outlive the wizard.
+  // context must outlive the wizard. The Save profile page offers profilePath, by default
+  // defaultProfilePath().
   explicit BenchSetupWizard(BenchSetupContext& context, QWidget* parent = nullptr);
+  BenchSetupWizard(BenchSetupContext& context, const QString& profilePath,
+                   QWidget* parent = nullptr);
+
+  // bench-profile.json beside the program's settings.
+  static QString defaultProfilePath();
 
   // Appends page (the wizard takes it) after the pages already there; returns its id.
   int addSetupPage(QWizardPage* page);
@@ -26,6 +32,10 @@ class BenchSetupWizard : public QWizard {
   void openAt(int id);
 
   BenchSetupContext& context() { return context_; }
+
+ signals:
+  // The Save profile page wrote the profile to path.
+  void profileSaved(const QString& path);
 
  private:
   BenchSetupContext& context_;

@@ -52,7 +52,13 @@ ServosPage::ServosPage(BenchSetupContext& context, QWidget* parent)
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  // Each column as wide as its widest entry ("XM430-W210 (1030)" on one line), the baud column
+  // taking what is left.
+  for (int column = 0; column < 3; ++column) {
+    table_->horizontalHeader()->setSectionResizeMode(column, QHeaderView::ResizeToContents);
+  }
   table_->horizontalHeader()->setStretchLastSection(true);
+  table_->setWordWrap(false);
   table_->verticalHeader()->setVisible(false);
   collisions_ = new QLabel(this);
   collisions_->setWordWrap(true);

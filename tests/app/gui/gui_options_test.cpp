@@ -64,6 +64,17 @@ TEST(GuiOptions, RefusesBadValuesNamingTheOption) {
   expectRefused({"--record-dir="}, "--record-dir", "missing");
   expectRefused({"--record-dir", ""}, "--record-dir", "needs a value");
   expectRefused({"--lang"}, "--lang", "");
+  expectRefused({"--profile", "/nonexistent/bench-profile.json"}, "--profile", "does not exist");
+}
+
+TEST(GuiOptions, AProfileIsForTheBenchHand) {
+  const auto r = parse({"--profile", BALLCLOTH_SOURCE_DIR "/CMakeLists.txt"});
+  ASSERT_TRUE(r.options) << r.error;
+  EXPECT_EQ(r.options->profileFile, BALLCLOTH_SOURCE_DIR "/CMakeLists.txt");
+  const auto both = parse({"--simulated", "--profile", BALLCLOTH_SOURCE_DIR "/CMakeLists.txt"});
+  EXPECT_FALSE(both.options);
+  EXPECT_NE(both.error.find("--profile"), std::string::npos) << both.error;
+  EXPECT_NE(both.error.find("--simulated"), std::string::npos) << both.error;
 }
 
 TEST(GuiOptions, LeavesQtsOptionsToQt) {

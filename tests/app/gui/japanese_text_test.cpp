@@ -230,7 +230,7 @@ TEST_F(JapaneseText, APositioningTimeoutIsWordedInJapanese) {
   device::SimulatedHandOptions o;
   o.timeScale = 0.0;
   device::SimulatedHand hand(o);
-  ASSERT_EQ(hand.connect(), "");
+  ASSERT_EQ(hand.connect().message, "");
   device::RunOptions r;
   r.plan.kind = device::PlanKind::kSpin;
   r.map = model::fitLinearMap(r.params).map;

@@ -145,7 +145,7 @@ TEST(LiveModel, AReplayedSessionEndsTurnedByTheSummarysNetRotation) {
   o.imu.rollingEfficiency = 0.8;
   o.imu.gyroNoiseDps = 0.5;
   device::SimulatedHand hand(o);
-  ASSERT_EQ(hand.connect(), "");
+  ASSERT_EQ(hand.connect().message, "");
   device::RunOptions r;
   r.plan.kind = device::PlanKind::kSpin;
   r.plan.spinDegPerS = 20.0;
@@ -199,7 +199,7 @@ TEST(LiveModel, ALiveRunShowsTheRunsOwnEstimate) {
   o.imu.rollingEfficiency = 0.8;
   o.imu.gyroNoiseDps = 0.5;
   device::SimulatedHand hand(o);
-  ASSERT_EQ(hand.connect(), "");
+  ASSERT_EQ(hand.connect().message, "");
   device::RunOptions r;
   r.plan.kind = device::PlanKind::kSpin;
   r.plan.spinDegPerS = 20.0;

@@ -16,6 +16,7 @@
 
 #include "app/gui/app_settings.h"
 #include "app/gui/link_status.h"
+#include "device/hand/bench_profile.h"
 #include "device/recording/session_reader.h"
 #include "device/run/run_controller.h"
 #include "tests/app/gui/recorded_session_support.h"
@@ -255,6 +256,63 @@ TEST(MainWindow, TheTopViewShortcutAndTheSavedCameraSurviveARestart) {
   QTest::keyClick(again.manualPanel()->slider(1), Qt::Key_1, Qt::ControlModifier);
   EXPECT_FALSE(looksDown(again.clothView()->cameraPose()));
   again.close();
+}
+
+QString writeProfile(const QTemporaryDir& dir, const std::string& servoPort) {
+  device::BenchProfile p;
+  p.servo = device::ProfilePort{servoPort, "", 57600};
+  device::ProfileImu imu;
+  imu.port = device::ProfilePort{"/nonexistent/imu", "", 0};
+  imu.correction.mountRollDeg = 3.0;
+  p.imu = imu;
+  device::dxl::FingertipCalibration c;
+  c.fingers[0].zeroTicks = 2100;
+  p.calibration = c;
+  const QString path = dir.filePath(QStringLiteral("bench-profile.json"));
+  EXPECT_EQ(device::saveBenchProfile(path.toStdString(), p), "");
+  return path;
+}
+
+// At start the last profile fills in the bench's settings, while the hand chosen stays.
+TEST(MainWindow, TheLastBenchProfileOpensAtStartWithoutTakingTheHand) {
+  QTemporaryDir dir;
+  const QString profile = writeProfile(dir, "/nonexistent/servo-bus");
+  AppSettings settings(dir.filePath(QStringLiteral("settings.ini")));
+  settings.setBenchProfilePath(profile);
+  GuiOptions options;
+  options.simulated = true;
+  options.recordDir = dir.filePath(QStringLiteral("sessions")).toStdString();
+  MainWindow w(options, settings);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.controller().isConnected(); }, kConnectTimeoutMs));
+  EXPECT_EQ(w.controller().handOptions().kind, device::HandKind::kSimulated);
+  EXPECT_EQ(w.profilePath(), profile);
+  EXPECT_EQ(w.parametersPanel()->calibration().fingers[0].zeroTicks, 2100);
+  EXPECT_DOUBLE_EQ(w.imuCorrection().mountRollDeg, 3.0);
+  EXPECT_EQ(w.benchContext().servoPort, "/nonexistent/servo-bus");
+  w.close();
+}
+
+// --profile connects the bench hand with it; a port that is not there fails the connect with the
+// link, the port and what to do, in the UI's words.
+TEST(MainWindow, AProfileAskedForConnectsTheBenchHandAndSaysWhichPortIsMissing) {
+  QTemporaryDir dir;
+  const QString profile = writeProfile(dir, "/nonexistent/servo-bus");
+  AppSettings settings(dir.filePath(QStringLiteral("settings.ini")));
+  GuiOptions options;
+  options.profileFile = profile.toStdString();
+  options.recordDir = dir.filePath(QStringLiteral("sessions")).toStdString();
+  QString failure;
+  MainWindow w(options, settings);
+  QObject::connect(&w.controller(), &HandController::connectFailed,
+                   [&](const QString& why) { failure = why; });
+  w.show();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !failure.isEmpty(); }, kConnectTimeoutMs));
+  EXPECT_TRUE(failure.startsWith(QStringLiteral("Servo bus on /nonexistent/servo-bus: "
+                                                "/nonexistent/servo-bus does not exist")))
+      << failure.toStdString();
+  EXPECT_EQ(settings.benchProfilePath(), profile);
+  w.close();
 }
 
 }  // namespace

@@ -11,7 +11,7 @@ std::filesystem::path recordOrbitSession(const std::filesystem::path& parent) {
   device::SimulatedHandOptions sim;
   sim.timeScale = 0.0;
   device::SimulatedHand hand(sim);
-  EXPECT_EQ(hand.connect(), "");
+  EXPECT_EQ(hand.connect().message, "");
   device::RunOptions run;
   run.plan.kind = device::PlanKind::kOrbit;
   run.plan.orbit.type = model::OrbitType::kCircle;

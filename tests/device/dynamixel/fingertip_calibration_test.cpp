@@ -77,6 +77,9 @@ TEST(FingertipCalibration, DamagedInputIsRefusedWithAClearReason) {
     const CalibrationLoad load = parseCalibrationJson(c.text);
     EXPECT_FALSE(load.calibration) << c.text;
     EXPECT_NE(load.error.find(c.reason), std::string::npos) << load.error << "\n for: " << c.text;
+    // The same problem as data, for a front end that words it itself.
+    EXPECT_NE(load.problem.code, CalibrationProblemCode::kNone) << c.text;
+    EXPECT_EQ(describe(load.problem), load.error) << c.text;
   }
   std::string negative = good;
   const std::string key = "\"mm_per_tick\": ";
@@ -84,8 +87,12 @@ TEST(FingertipCalibration, DamagedInputIsRefusedWithAClearReason) {
   negative.insert(at, "-");
   const CalibrationLoad load = parseCalibrationJson(negative);
   EXPECT_FALSE(load.calibration);
-  EXPECT_NE(load.error.find("mm per tick must be a positive number"), std::string::npos)
+  EXPECT_NE(load.error.find("fingers[0].mm_per_tick must be a positive number"), std::string::npos)
       << load.error;
+  EXPECT_EQ(load.problem.code, CalibrationProblemCode::kOutOfRange);
+  EXPECT_EQ(load.problem.finger, 1);
+  EXPECT_EQ(load.problem.field, "mm_per_tick");
+  EXPECT_LT(load.problem.value, 0.0);
 }
 
 TEST(FingertipCalibration, SaveAndLoadFile) {

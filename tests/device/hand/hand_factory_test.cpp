@@ -46,7 +46,7 @@ TEST(HandFactory, MakesTheSimulatedHandWithTheBenchParameters) {
   o.params.a = 90.0;
   o.safety.travelMm = 15.0;
   HandCreation c = createHand(o);
-  ASSERT_NE(c.hand, nullptr) << c.error;
+  ASSERT_NE(c.hand, nullptr) << c.failure.message;
   EXPECT_EQ(c.hand->kind(), HandKind::kSimulated);
   const auto* sim = dynamic_cast<const SimulatedHand*>(c.hand.get());
   ASSERT_NE(sim, nullptr);
@@ -60,20 +60,46 @@ TEST(HandFactory, ExplainsWhatIsMissing) {
   serial.serial.servoPort = "/dev/ttyUSB0";
   HandCreation c = createHand(serial);
   EXPECT_EQ(c.hand, nullptr);
-  EXPECT_NE(c.error.find("--imu-port"), std::string::npos) << c.error;
+  EXPECT_EQ(c.failure.code, ConnectFailureCode::kMissingPorts);
+  EXPECT_NE(c.failure.message.find("--imu-port"), std::string::npos) << c.failure.message;
+
+  serial.serial.imuPort = "/dev/ttyUSB0";
+  c = createHand(serial);
+  EXPECT_EQ(c.hand, nullptr);
+  EXPECT_EQ(c.failure.code, ConnectFailureCode::kSamePort);
+  EXPECT_EQ(c.failure.port, "/dev/ttyUSB0");
 
   HandOptions replay;
   replay.kind = HandKind::kReplay;
   replay.replayDir = "/nonexistent/session";
   c = createHand(replay);
   EXPECT_EQ(c.hand, nullptr);
-  EXPECT_NE(c.error.find("/nonexistent/session"), std::string::npos) << c.error;
+  EXPECT_EQ(c.failure.code, ConnectFailureCode::kSessionUnreadable);
+  EXPECT_EQ(c.failure.port, "/nonexistent/session");
+  EXPECT_NE(c.failure.message.find("/nonexistent/session"), std::string::npos)
+      << c.failure.message;
 
   HandOptions bad;
   bad.params.R = -1.0;
   c = createHand(bad);
   EXPECT_EQ(c.hand, nullptr);
-  EXPECT_FALSE(c.error.empty());
+  EXPECT_EQ(c.failure.code, ConnectFailureCode::kInvalidOptions);
+  EXPECT_FALSE(c.failure.message.empty());
+}
+
+TEST(HandFactory, AMissingPortFailsTheConnectWithItsLinkPortAndCause) {
+  HandOptions serial;
+  serial.kind = HandKind::kSerial;
+  serial.serial.servoPort = "/nonexistent/servo-bus";
+  serial.serial.imuPort = "/nonexistent/imu";
+  HandCreation c = createHand(serial);
+  ASSERT_NE(c.hand, nullptr) << c.failure.message;
+  const ConnectFailure f = c.hand->connect();
+  EXPECT_EQ(f.code, ConnectFailureCode::kPortOpen);
+  EXPECT_EQ(f.link, HandLink::kServoBus);
+  EXPECT_EQ(f.port, "/nonexistent/servo-bus");
+  EXPECT_EQ(f.transport, TransportError::kNotFound);
+  EXPECT_EQ(f.message.rfind("servo bus on /nonexistent/servo-bus: ", 0), 0u) << f.message;
 }
 
 }  // namespace

@@ -44,7 +44,7 @@ std::vector<Sample> take(ReplayHand& hand) {
 TEST(ReplayHand, PlaysAtRecordedPaceAndSpeed) {
   FakeClock clock;
   ReplayHand hand(recording(101), clock.clock());  // 0 .. 2 s
-  ASSERT_EQ(hand.connect(), "");
+  ASSERT_EQ(hand.connect().message, "");
   EXPECT_FALSE(hand.playing());
   EXPECT_EQ(take(hand).size(), 1u) << "paused at the first sample, which is due at once";
   hand.play();
@@ -71,7 +71,7 @@ TEST(ReplayHand, PlaysAtRecordedPaceAndSpeed) {
 TEST(ReplayHand, SamplesComeOutInOrderOnce) {
   FakeClock clock;
   ReplayHand hand(recording(200), clock.clock());
-  hand.connect();
+  hand.connect().message;
   hand.play();
   std::vector<Sample> all;
   for (int i = 0; i < 120; ++i) {  // 4.44 s of wall time for 3.98 s of recording
@@ -85,7 +85,7 @@ TEST(ReplayHand, SamplesComeOutInOrderOnce) {
 TEST(ReplayHand, PauseAndStep) {
   FakeClock clock;
   ReplayHand hand(recording(50), clock.clock());
-  hand.connect();
+  hand.connect().message;
   take(hand);  // the sample at 0
   hand.play();
   clock.now += 0.1;
@@ -109,7 +109,7 @@ TEST(ReplayHand, PauseAndStep) {
 TEST(ReplayHand, SeekStartsANewRunOfSamples) {
   FakeClock clock;
   ReplayHand hand(recording(100), clock.clock());
-  hand.connect();
+  hand.connect().message;
   const long g0 = hand.generation();
   hand.seek(1.0);
   EXPECT_EQ(hand.generation(), g0 + 1);
@@ -134,7 +134,7 @@ TEST(ReplayHand, SeekStartsANewRunOfSamples) {
 TEST(ReplayHand, SpeedIsClampedAndEmergencyStopPauses) {
   FakeClock clock;
   ReplayHand hand(recording(10), clock.clock());
-  hand.connect();
+  hand.connect().message;
   hand.setSpeed(50.0);
   EXPECT_DOUBLE_EQ(hand.speed(), ReplayHand::kMaxSpeed);
   hand.setSpeed(0.0);
@@ -164,7 +164,7 @@ TEST(ReplayHand, IsThePlaybackOfItsHandAndLiveHandsHaveNone) {
   HandOptions simulated;
   simulated.kind = HandKind::kSimulated;
   HandCreation live = createHand(simulated);
-  ASSERT_NE(live.hand, nullptr) << live.error;
+  ASSERT_NE(live.hand, nullptr) << live.failure.message;
   EXPECT_EQ(live.hand->playback(), nullptr);
 }
 
@@ -173,7 +173,7 @@ TEST(ReplayHand, IsThePlaybackOfItsHandAndLiveHandsHaveNone) {
 TEST(ReplayHand, TakeRowsGivesTheRecordedRowsOnTheSameHead) {
   FakeClock clock;
   ReplayHand hand(recording(50), clock.clock());
-  hand.connect();
+  hand.connect().message;
   Playback& playback = *hand.playback();
   std::vector<SessionRow> rows;
   EXPECT_EQ(playback.takeRows(rows), 1u);  // the first sample, due at once
@@ -198,7 +198,7 @@ TEST(ReplayHand, TakeRowsGivesTheRecordedRowsOnTheSameHead) {
 TEST(ReplayHand, StepBackShowsTheSampleBeforeTheShownOne) {
   FakeClock clock;
   ReplayHand hand(recording(50), clock.clock());
-  hand.connect();
+  hand.connect().message;
   hand.play();
   clock.now += 0.2;
   take(hand);  // up to t = 0.2

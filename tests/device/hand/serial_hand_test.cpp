@@ -55,7 +55,7 @@ class SerialHandTest : public ::testing::Test {
   // Builds the hand from options_ and connects it; returns connect()'s error.
   std::string connect() {
     hand_ = std::make_unique<SerialHand>(options_);
-    return hand_->connect();
+    return hand_->connect().message;
   }
   // Lets dtS of hand time pass for the hand's threads.
   [[nodiscard]] bool run(double dtS) { return clock_->runFor(dtS, kHandThreads); }

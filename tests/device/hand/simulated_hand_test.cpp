@@ -34,7 +34,7 @@ TEST(SimulatedHand, EmitsOneSamplePerImuPeriodInSimulatedTime) {
   SimulatedHandOptions o = fast(200.0);
   o.fastModeLeadSamples = 256;  // lets the hand run ahead: still nothing is dropped
   SimulatedHand hand(o);
-  ASSERT_EQ(hand.connect(), "");
+  ASSERT_EQ(hand.connect().message, "");
   const auto samples = collectUntil(hand, 2.0);
   ASSERT_GE(samples.size(), 400u);
   for (std::size_t i = 0; i < samples.size(); ++i) {
@@ -50,7 +50,7 @@ TEST(SimulatedHand, EmitsOneSamplePerImuPeriodInSimulatedTime) {
 
 TEST(SimulatedHand, FollowsTargetsWithinTheSafetyLimits) {
   SimulatedHand hand(fast());
-  ASSERT_EQ(hand.connect(), "");
+  ASSERT_EQ(hand.connect().message, "");
   hand.setTargets(Eigen::Vector2d(35.0, -8.0));  // z1 beyond the 20 mm travel
   const auto samples = collectUntil(hand, 1.5);
   double fastest = 0.0;
@@ -71,7 +71,7 @@ TEST(SimulatedHand, EmergencyStopHoldsTheFingersUntilClearedAndReenabled) {
   SimulatedHandOptions o = fast();
   o.safety.maxSpeedMmPerS = 20.0;  // 0.75 s to get to 15 mm: the stop comes well before
   SimulatedHand hand(o);
-  ASSERT_EQ(hand.connect(), "");
+  ASSERT_EQ(hand.connect().message, "");
   hand.setTargets(Eigen::Vector2d(15.0, 15.0));
   collectUntil(hand, 0.06);
   hand.emergencyStop();
@@ -127,7 +127,7 @@ SimulatedHandOptions paced(double imuRateHz, double timeScale) {
 TEST(SimulatedHand, LostImuTurnsTorqueOffWithin200ms) {
   ManualClockHand m(paced(100.0, 1.0));
   SimulatedHand& hand = m.hand();
-  ASSERT_EQ(hand.connect(), "");
+  ASSERT_EQ(hand.connect().message, "");
   m.advance(0.5, 0.5);
   ASSERT_TRUE(hand.status().torqueOn);
   hand.setImuSilent(true);
@@ -149,7 +149,7 @@ TEST(SimulatedHand, LostImuTurnsTorqueOffWithin200ms) {
 
 TEST(SimulatedHand, ThrowingTargetFunctionTripsTheCommandWatchdog) {
   SimulatedHand hand(fast());
-  ASSERT_EQ(hand.connect(), "");
+  ASSERT_EQ(hand.connect().message, "");
   hand.setTargetFunction([](double t) -> Eigen::Vector2d {
     if (t > 0.5) throw std::runtime_error("plan ran out");
     return {5.0, 0.0};
@@ -163,7 +163,7 @@ TEST(SimulatedHand, ThrowingTargetFunctionTripsTheCommandWatchdog) {
 TEST(SimulatedHand, RealTimeScaleKeepsPace) {
   ManualClockHand m(paced(50.0, 4.0));
   SimulatedHand& hand = m.hand();
-  ASSERT_EQ(hand.connect(), "");
+  ASSERT_EQ(hand.connect().message, "");
   m.advance(0.25, 1.0);
   // 0.25 s of clock time at 4x is 1 s of simulated time: 50 samples, and not one more, since the
   // clock stands still.
@@ -186,7 +186,7 @@ TEST(SimulatedHand, ConsumerThatStopsDrainingLosesTheOldestSamplesCounted) {
   o.maxQueuedSamples = 30;
   ManualClockHand m(o);
   SimulatedHand& hand = m.hand();
-  ASSERT_EQ(hand.connect(), "");
+  ASSERT_EQ(hand.connect().message, "");
   m.advance(0.5, 0.5);  // 50 samples into a queue of 30
   std::vector<Sample> samples;
   hand.takeSamples(samples);
@@ -218,7 +218,7 @@ TEST(SimulatedHand, TheBallLiesOnTheBenchsGeometryBehindTheBacklash) {
   SimulatedHand hand(o);
   EXPECT_NE(hand.describe().find("bench model ideal+overrides"), std::string::npos)
       << hand.describe();
-  ASSERT_EQ(hand.connect(), "");
+  ASSERT_EQ(hand.connect().message, "");
   hand.setTargets(Eigen::Vector2d(5.0, 0.0));
   const auto samples = collectUntil(hand, 1.0);
   ASSERT_FALSE(samples.empty());

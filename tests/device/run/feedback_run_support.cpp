@@ -29,7 +29,7 @@ FeedbackRun runWithFeedback(const SimulatedHandOptions& handOptions, const RunPl
                             double seconds, const FeedbackOptions& feedback) {
   static const model::LinearMap map = model::fitLinearMap(model::Params{}).map;
   SimulatedHand hand(handOptions);
-  EXPECT_EQ(hand.connect(), "");
+  EXPECT_EQ(hand.connect().message, "");
   RunOptions r;
   r.plan = plan;
   r.durationS = seconds;

@@ -32,7 +32,7 @@ SpinRun runSimulated(const RunPlan& plan, double seconds, double efficiency,
   o.timeScale = 0.0;
   o.imu.rollingEfficiency = efficiency;
   SimulatedHand hand(o);
-  EXPECT_EQ(hand.connect(), "");
+  EXPECT_EQ(hand.connect().message, "");
   RunOptions r;
   r.plan = plan;
   r.durationS = seconds;
@@ -154,7 +154,7 @@ TEST(RunController, APlanBeyondTheTravelIsRefusedWithTheFrequencyThatFits) {
     o.timeScale = 0.0;
     return o;
   }());
-  ASSERT_EQ(hand.connect(), "");
+  ASSERT_EQ(hand.connect().message, "");
   RunOptions r;
   r.plan = spin(60.0, 0.5);
   r.map = benchMap();
@@ -189,7 +189,7 @@ std::size_t pollRows(RunController& controller, std::size_t n) {
 
 TEST(RunController, EmergencyStopEndsTheRun) {
   SimulatedHand hand(asFastAsItComputes());
-  ASSERT_EQ(hand.connect(), "");
+  ASSERT_EQ(hand.connect().message, "");
   RunController controller(hand, spinRun(5.0));
   ASSERT_EQ(controller.start(), "");
   pollRows(controller, 50);
@@ -207,7 +207,7 @@ TEST(RunController, AFullDiskFailsTheRunCleanly) {
       fs::temp_directory_path() / ("ballcloth-run-full-" + std::to_string(::getpid()));
   fs::remove_all(parent);
   SimulatedHand hand(asFastAsItComputes());
-  ASSERT_EQ(hand.connect(), "");
+  ASSERT_EQ(hand.connect().message, "");
   RunController controller(hand, spinRun(60.0, parent));
   ASSERT_EQ(controller.start(), "");
   std::size_t rows = pollRows(controller, 50);
@@ -241,7 +241,7 @@ TEST(RunController, AWriteErrorBeforeStopFailsTheRun) {
       fs::temp_directory_path() / ("ballcloth-run-stop-" + std::to_string(::getpid()));
   fs::remove_all(parent);
   SimulatedHand hand(asFastAsItComputes());
-  ASSERT_EQ(hand.connect(), "");
+  ASSERT_EQ(hand.connect().message, "");
   RunController controller(hand, spinRun(60.0, parent));
   ASSERT_EQ(controller.start(), "");
   pollRows(controller, 50);

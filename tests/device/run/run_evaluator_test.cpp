@@ -35,7 +35,7 @@ fs::path recordSpinRun(double seconds, const fs::path& parent) {
   o.imu.rollingEfficiency = 0.7;
   o.imu.gyroNoiseDps = 0.5;
   SimulatedHand hand(o);
-  EXPECT_EQ(hand.connect(), "");
+  EXPECT_EQ(hand.connect().message, "");
   RunOptions r;
   r.plan.kind = PlanKind::kSpin;
   r.plan.spinDegPerS = 20.0;

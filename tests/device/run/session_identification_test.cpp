@@ -29,7 +29,7 @@ fs::path scratch(const std::string& name) {
 RecordedSession record(const RunPlan& plan, double seconds, const SimulatedHandOptions& hand,
                        const fs::path& parent) {
   SimulatedHand h(hand);
-  EXPECT_EQ(h.connect(), "");
+  EXPECT_EQ(h.connect().message, "");
   RunOptions r;
   r.plan = plan;
   r.durationS = seconds;
@@ -146,7 +146,7 @@ SimulatedHandOptions benchHand(const BenchModel& bench) {
 
 RunSummary spinOn(const SimulatedHandOptions& hand, const std::optional<IdentifiedModel>& id) {
   SimulatedHand h(hand);
-  EXPECT_EQ(h.connect(), "");
+  EXPECT_EQ(h.connect().message, "");
   RunOptions r;
   // The default 10 deg/s, at 0.8 Hz: planned for 10 / 0.6 deg/s, 0.5 Hz would pass the travel.
   r.plan = RunPlan{};

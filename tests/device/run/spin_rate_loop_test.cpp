@@ -103,7 +103,7 @@ TEST(SpinRateLoop, SaturatesWithinTheTravelAndSaysSo) {
 // The e-stop wins over the loop: the run fails with the cause and the torque stays off.
 TEST(SpinRateLoop, EmergencyStopEndsAClosedLoopRun) {
   SimulatedHand hand(fastHand(0.7));
-  ASSERT_EQ(hand.connect(), "");
+  ASSERT_EQ(hand.connect().message, "");
   RunOptions r;
   r.plan = spinPlan(10.0, 0.5);
   r.durationS = 20.0;

@@ -161,5 +161,44 @@ TEST(DeviceText, EveryRunFailureGoesThroughTr) {
                   .endsWith(QStringLiteral("訳emergency stop: torque off until the stop is cleared")));
 }
 
+TEST(DeviceText, EveryConnectFailureGoesThroughTrAndNamesItsPort) {
+  using Code = device::ConnectFailureCode;
+  using device::TransportError;
+  std::vector<device::ConnectFailure> failures;
+  for (Code code : {Code::kInvalidOptions, Code::kMissingPorts, Code::kSamePort,
+                    Code::kServosSilent, Code::kServoSetup, Code::kImuSilent,
+                    Code::kNoEquilibrium, Code::kSessionUnreadable}) {
+    failures.push_back(device::connectFailure(code, "/dev/ttyUSB7", "english detail"));
+  }
+  for (TransportError e :
+       {TransportError::kNotFound, TransportError::kPermissionDenied, TransportError::kBusy,
+        TransportError::kNotSerialDevice, TransportError::kBadSettings, TransportError::kNotOpen,
+        TransportError::kDisconnected, TransportError::kIo}) {
+    for (device::HandLink link : {device::HandLink::kServoBus, device::HandLink::kImu}) {
+      device::TransportStatus opened{e, "english detail"};
+      failures.push_back(device::portOpenFailure(link, "/dev/ttyUSB7", opened));
+    }
+  }
+  EXPECT_TRUE(DeviceText::connectFailure({}).isEmpty());
+  const QString busy = DeviceText::connectFailure(device::portOpenFailure(
+      device::HandLink::kImu, "/dev/rfcomm0", {TransportError::kBusy, "english detail"}));
+  EXPECT_TRUE(busy.startsWith(QStringLiteral("IMU on /dev/rfcomm0: /dev/rfcomm0 is busy"))) << busy.toStdString();
+  EXPECT_TRUE(busy.contains(QStringLiteral("fuser /dev/rfcomm0"))) << busy.toStdString();
+  Translated ja;
+  for (const device::ConnectFailure& f : failures) {
+    const QString text = DeviceText::connectFailure(f);
+    EXPECT_TRUE(text.startsWith(QStringLiteral("訳"))) << static_cast<int>(f.code) << ": "
+                                                       << text.toStdString();
+    // Only the fixed "needs both ports" text has no port to name; only an option the GUI cannot
+    // produce, and a session's reading error, keep the English detail.
+    if (f.code != Code::kMissingPorts && f.code != Code::kInvalidOptions &&
+        f.code != Code::kNoEquilibrium) {
+      EXPECT_TRUE(text.contains(QStringLiteral("/dev/ttyUSB7"))) << text.toStdString();
+    }
+    const bool keepsDetail = f.code == Code::kInvalidOptions || f.code == Code::kSessionUnreadable;
+    EXPECT_EQ(text.contains(QStringLiteral("english detail")), keepsDetail) << text.toStdString();
+  }
+}
+
 }  // namespace
 }  // namespace ballcloth::widgets

@@ -6,6 +6,7 @@
 #include <QLabel>
 #include <QLocale>
 #include <QTranslator>
+#include <cmath>
 #include <initializer_list>
 #include <iterator>
 
@@ -199,6 +200,53 @@ TEST(ModelText, PanelsShowTheTranslatedReasonNotTheModelsEnglish) {
     EXPECT_TRUE(warning->text().contains(ModelText::spinWarning(w))) << warning->text().toStdString();
   }
   EXPECT_TRUE(warning->text().startsWith(QStringLiteral("訳")));
+}
+
+// Each spin request the planner refuses names its input in words, through tr().
+TEST(ModelText, EverySpinRequestProblemIsTranslatedWithItsValue) {
+  using P = model::SpinRequestProblem;
+  const auto planFor = [](auto edit) {
+    model::SpinRequest r;
+    r.k = 0.72;
+    r.omegaDegPerS = 10.0;
+    edit(r);
+    return model::planSpin(r);
+  };
+  const std::vector<std::pair<P, model::SpinPlan>> cases = {
+      {P::kBallRadius, planFor([](model::SpinRequest& r) { r.R = -3.0; })},
+      {P::kGain, planFor([](model::SpinRequest& r) { r.k = 0.0; })},
+      {P::kOmegaNotFinite, planFor([](model::SpinRequest& r) { r.omegaDegPerS = NAN; })},
+      {P::kOmegaNegative, planFor([](model::SpinRequest& r) { r.omegaDegPerS = -4.0; })},
+      {P::kFrequency, planFor([](model::SpinRequest& r) { r.fHz = 0.0; })},
+      {P::kTravel, planFor([](model::SpinRequest& r) { r.zLimitMm = -1.0; })},
+      {P::kSpeed, planFor([](model::SpinRequest& r) { r.maxSpeedMmPerS = -5.0; })},
+      {P::kMatrixB, planFor([](model::SpinRequest& r) { r.B.setZero(); })},
+  };
+  EXPECT_TRUE(ModelText::spinRequest(planFor([](model::SpinRequest&) {})).isEmpty());
+  EXPECT_EQ(ModelText::spinRequest(cases[3].second),
+            QStringLiteral("the target spin must be 0 or more (the clockwise circle spins the ball "
+                           "counter-clockwise), got -4 deg/s"));
+  Translated ja;
+  for (const auto& [problem, plan] : cases) {
+    EXPECT_FALSE(plan.ok);
+    EXPECT_EQ(plan.problem, problem) << plan.error;
+    EXPECT_TRUE(ModelText::spinRequest(plan).startsWith(QStringLiteral("訳")))
+        << static_cast<int>(problem);
+  }
+}
+
+TEST(ModelText, AClothSmallerThanTheFingertipsIsWordedWithBothSides) {
+  model::Params p;
+  EXPECT_TRUE(ModelText::params(p).isEmpty());
+  p.A = 70.0;
+  p.a = 75.0;
+  ASSERT_TRUE(model::validate(p));
+  EXPECT_EQ(ModelText::params(p),
+            QStringLiteral("the cloth side A = 70.0 mm cannot hold the ball with the fingertip "
+                           "spacing a = 75.0 mm: the cloth must be larger than the fingertip "
+                           "triangle (A > a) to wrap the ball"));
+  Translated ja;
+  EXPECT_TRUE(ModelText::params(p).startsWith(QStringLiteral("訳")));
 }
 
 }  // namespace

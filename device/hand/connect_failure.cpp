@@ -1,0 +1,27 @@
+#include "device/hand/connect_failure.h"
+
+namespace ballcloth::device {
+
+ConnectFailure connectFailure(ConnectFailureCode code, std::string port, std::string message) {
+  ConnectFailure f;
+  f.code = code;
+  f.port = std::move(port);
+  f.message = std::move(message);
+  return f;
+}
+
+ConnectFailure portOpenFailure(HandLink link, const std::string& port,
+                               const TransportStatus& opened) {
+  ConnectFailure f;
+  f.code = ConnectFailureCode::kPortOpen;
+  f.link = link;
+  f.port = port;
+  f.transport = opened.error;
+  f.message = link == HandLink::kServoBus ? "servo bus on " : "IMU on ";
+  f.message += port;
+  f.message += ": ";
+  f.message += opened.message;
+  return f;
+}
+
+}  // namespace ballcloth::device
