@@ -21,6 +21,10 @@ constexpr double kPacketTimeoutS = 0.1;
 // Longest wait in one loop turn: how quickly stop and a returning client are noticed.
 constexpr double kMaxWaitS = 0.01;
 constexpr std::size_t kFrameSetBytes = 3 * wit::kFrameSize;
+// Catching up frame by frame after a stall of this process: up to this long, in steps no shorter
+// than this (a frame already due goes out at once).
+constexpr double kMaxCatchUpS = 1.0;
+constexpr double kMinCatchUpStepS = 1e-9;
 
 double monotonicS() {
   using namespace std::chrono;
@@ -106,11 +110,25 @@ bool BenchServer::imuBaudMatches() const {
 }
 
 void BenchServer::advanceTo(double nowS) {
-  const double dt = nowS - clockS_;
+  double dt = nowS - clockS_;
   clockS_ = nowS;
   if (dt <= 0.0) return;
-  bus_.advance(dt);
   frames_.clear();
+  // When this process was not scheduled for a while, the servos and the ball catch up one IMU
+  // period at a time: the ball sees the fingertips where the servos were at each frame, as on a
+  // bench, whose physics does not wait for a process. Advanced in one step, the servos' whole
+  // motion would reach the ball at the first frame and the frames after it would report a ball at
+  // rest. (A stall past a second is skipped by the IMU anyway: witmotion_imu_sim.h.)
+  if (dt <= kMaxCatchUpS) {
+    for (double toFrame = imuSim_.timeToNextFrameS(); toFrame < dt;
+         toFrame = imuSim_.timeToNextFrameS()) {
+      const double step = std::max(toFrame, kMinCatchUpStepS);
+      bus_.advance(step);
+      imuSim_.advance(step, fingertipTicks(), frames_);
+      dt -= step;
+    }
+  }
+  bus_.advance(dt);
   imuSim_.advance(dt, fingertipTicks(), frames_);
   if (!imuBaudMatches()) {
     for (auto& b : frames_) b = static_cast<std::uint8_t>(noise_());

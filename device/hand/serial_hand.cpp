@@ -122,6 +122,7 @@ std::string SerialHand::connect() {
     status_.imuLink = LinkState::kConnecting;
     queue_.clear();
     sampleRate_.reset();
+    sampleClock_.reset();
     roundTripNext_ = 0;
     roundTripCount_ = 0;
     connected_ = true;

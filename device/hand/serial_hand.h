@@ -4,8 +4,9 @@
 // pseudo-terminals; it cannot tell them from the bench.
 //
 // Two threads:
-//   - the IMU reader turns every frame set (ImuFrameAssembler) into one Sample, stamped on arrival
-//     with hand time and carrying the latest servo positions and the latest command;
+//   - the IMU reader turns every frame set (ImuFrameAssembler) into one Sample, dated in hand time
+//     on the sensor's clock (ImuSampleClock: never after its arrival, one output period after the
+//     previous set unless it came later) and carrying the latest servo positions and command;
 //   - the servo loop, at servoRateHz (default 100 Hz): evaluates the target (fixed or
 //     TargetFunction at hand time), passes it through SafetyLimits (travel, speed, e-stop, command
 //     and IMU watchdogs), sends both goals in one SYNC WRITE and reads both positions in one SYNC
@@ -54,6 +55,7 @@
 #include "device/hand/hand_factory.h"
 #include "device/hand/hand_targets.h"
 #include "device/hand/imu_correction.h"
+#include "device/hand/imu_sample_clock.h"
 #include "device/hand/rate_meter.h"
 #include "device/hand/safety_limits.h"
 #include "device/hand/sample_queue.h"
@@ -80,7 +82,7 @@ struct SerialHandOptions {
   //
   // IMU: no valid frame for this long is a lost link, and (with SafetyConfig::requireImu) the torque
   // goes off. This hand watches the IMU here rather than in the safety layer's 200 ms watchdog,
-  // which would trip on every late burst; the samples are dated on arrival either way.
+  // which would trip on every late burst; the silence is measured between arrivals either way.
   double imuTimeoutS = 1.0;
   // The servos' Bus Watchdog (XM430 address 98, a multiple of 20 ms up to 2.54 s; 0 leaves it off):
   // they stop by themselves when no instruction reaches them for this long. It is what keeps the
@@ -197,6 +199,7 @@ class SerialHand : public Hand {
   HandStatus status_;
   SampleQueue queue_;
   RateMeter sampleRate_;
+  ImuSampleClock sampleClock_;  // dates the IMU's frame sets
   bool connected_ = false;
   std::vector<double> roundTripsMs_;  // a ring of kRoundTripWindow, preallocated at construction
   std::size_t roundTripNext_ = 0;

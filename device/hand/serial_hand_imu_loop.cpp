@@ -15,7 +15,6 @@ namespace ballcloth::device {
 namespace {
 
 constexpr auto kImuReadTimeout = std::chrono::milliseconds(5);
-constexpr double kMinSampleSpacingS = 1e-4;
 // Silence after which the link shows as in doubt (kConnecting), well before it counts as lost.
 constexpr double kImuDoubtS = 0.15;
 
@@ -41,6 +40,7 @@ void SerialHand::imuLoop() {
       if (!e.empty()) continue;
       lastFrameS = timeS();
       std::lock_guard lock(mutex_);
+      sampleClock_.reset();
       // A lost link stays reported lost until frames flow again: an open port proves nothing.
       if (status_.imuLink != LinkState::kLost) status_.imuLink = LinkState::kConnecting;
       continue;
@@ -65,10 +65,9 @@ void SerialHand::imuLoop() {
     // The IMU's output interval over the last second's sets; 0 while unknown.
     const double interval = sampleRate_.intervalS();
     for (std::size_t k = 0; k < sets.size(); ++k) {
-      // Sets that arrive together (the reader was late) were sent an interval apart: date them so,
-      // and never at or before the previous sample, so time stays strictly increasing.
-      const double tS = std::max(t - double(sets.size() - 1 - k) * interval,
-                                 sampleRate_.lastS() + kMinSampleSpacingS);
+      // Late sets, and sets that arrive together, are dated on the sensor's clock
+      // (imu_sample_clock.h), so each one's gyro rate is integrated over its own period.
+      const double tS = sampleClock_.date(t);
       Sample s;
       s.tS = tS;
       s.zCmdMm = lastCmdMm_;

@@ -134,7 +134,7 @@ TEST_F(SerialHandSimTest, SpinAndOrbitAreRecordedAndReplayIdentically) {
 // The serial path adds the 100 Hz servo loop and the servos' own profile, so the tracking errors
 // may differ by the lag that adds: at most 0.5 mm, or 20 % of the simulated hand's error.
 //
-// Only the serial run has to keep the wall clock's pace (its hand stamps samples on arrival). The
+// Only the serial run has to keep the wall clock's pace (its hand dates samples in wall time). The
 // in-process hand runs as fast as it computes: its samples carry simulated time and the run
 // controller works in hand time, so its result is the same at any pace. Paced to the wall clock it
 // raced it: under AddressSanitizer one 1 ms step of its ball costs about 4 ms of CPU, so it fell
