@@ -93,6 +93,7 @@ std::vector<widgets::PlotSample> LiveModel::add(std::span<const device::SessionR
     if (hasReference) {
       p.XcrMm = row.XcrMm;
       p.XceMm = row.XceMm;
+      if (row.commandMm) p.XccMm = *row.commandMm;
     } else if (s.hasImu) {
       p.XceMm = estimate_.contactEstimate();
     }

@@ -33,6 +33,10 @@ struct SessionRow {
   Eigen::Vector2d XceMm{0, 0};  // dead-reckoned contact point from the gyro
   // The run's Q (body -> base) after this sample; set by RunEvaluator::add(), empty elsewhere.
   std::optional<Eigen::Quaterniond> orientation;
+  // The contact path the run's feedback loop commanded at this row's time (the reference plus its
+  // correction, FeedbackLoop::commandAt()); set by RunController when the run has a loop. Not a
+  // CSV column either: a replay's rows have none.
+  std::optional<Eigen::Vector2d> commandMm;
 };
 
 inline constexpr std::array<std::string_view, 18> kSessionColumns = {

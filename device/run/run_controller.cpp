@@ -163,6 +163,7 @@ std::vector<SessionRow> RunController::poll() {
         feedback_->cycleCompleted(evaluator_->cycles().last());
       }
       feedback_->add(row);
+      row.commandMm = feedback_->commandAt(t);
     } else {
       row = evaluator_->add(runSample, resolved_.referenceAt(t), Xce0);
     }

@@ -25,7 +25,7 @@ SessionRow RunEvaluator::add(const Sample& s, const Eigen::Vector2d& XcrMm,
 SessionRow RunEvaluator::add(const Sample& s, const Eigen::Vector2d& XcrMm,
                              const Eigen::Vector2d& Xce0Mm, const CyclePosition& cycle) {
   estimate_.add(s, Xce0Mm);
-  SessionRow row{s, XcrMm, estimate_.contactEstimate(), estimate_.orientation()};
+  SessionRow row{s, XcrMm, estimate_.contactEstimate(), estimate_.orientation(), std::nullopt};
   spin_.add(s.tS, estimate_.orientation());
   ++samples_;
   const double error = (row.XcrMm - row.XceMm).norm();

@@ -1,5 +1,6 @@
-// Both feedback loops through the real protocols: ballcloth-cli run --closed-loop and --learn on the
-// ports of ballcloth-sim, a simulated bench whose ball rolls at 0.7 of the model (the bench model's
+// Both feedback loops through the real protocols: ballcloth-cli run --closed-loop and --learn on
+// the ports of ballcloth-sim, a simulated bench whose ball rolls at 0.7 of the model (the bench
+// model's
 // --spin-efficiency, device/simulation/bench_model.h: a calibrated model, not data). The acceptance
 // is the in-process one (tests/app/cli/run_command_test.cpp, tests/device/run/
 // orbit_learning_loop_test.cpp): the final spin rate within 10 % of the target, and the learned
@@ -25,7 +26,8 @@ const std::vector<std::string> kBench = {"--spin-efficiency", "0.7"};
 
 // ballcloth-cli run on sim's ports with the given plan and feedback flags, recorded under dir;
 // stdout only, for the JSON.
-CliOutput runOnSim(const SimProcess& sim, const std::string& args, const std::filesystem::path& dir) {
+CliOutput runOnSim(const SimProcess& sim, const std::string& args,
+                   const std::filesystem::path& dir) {
   std::string command = "run --servo-port ";
   command += sim.servoLink();
   command += " --imu-port ";
@@ -42,18 +44,18 @@ TEST(ClosedLoopOnBallclothSim, RaisesTheSpinRateToTheTarget) {
   SimProcess sim(kBench);
   ASSERT_TRUE(sim.start()) << sim.error();
   const auto dir = ballcloth::testing::makeTempDir("closed-loop-sim");
-  const CliOutput run =
-      runOnSim(sim, "--spin-deg-s 10 --f 0.5 --seconds 30 --closed-loop", dir);
+  const CliOutput run = runOnSim(sim, "--spin-deg-s 10 --f 0.5 --seconds 30 --closed-loop", dir);
   ASSERT_EQ(run.status, 0) << run.out << sim.output();
   const auto live = nlohmann::json::parse(run.out);
   ASSERT_TRUE(live.contains("controller")) << run.out;
   const auto& loop = live.at("controller");
-  std::printf("[figure] closed loop through ballcloth-sim (spin efficiency 0.7, 10 deg/s at 0.5 Hz):"
-              " final spin %.3f deg/s over the last 5 of %d cycles, C = %.2f mm, f = %.2f Hz, "
-              "efficiency %.3f\n",
-              live.at("spin_rate_final_deg_s").get<double>(), live.at("cycles").get<int>(),
-              loop.at("c_mm").get<double>(), loop.at("f_hz").get<double>(),
-              loop.at("efficiency").get<double>());
+  std::printf(
+      "[figure] closed loop through ballcloth-sim (spin efficiency 0.7, 10 deg/s at 0.5 Hz):"
+      " final spin %.3f deg/s over the last 5 of %d cycles, C = %.2f mm, f = %.2f Hz, "
+      "efficiency %.3f\n",
+      live.at("spin_rate_final_deg_s").get<double>(), live.at("cycles").get<int>(),
+      loop.at("c_mm").get<double>(), loop.at("f_hz").get<double>(),
+      loop.at("efficiency").get<double>());
   EXPECT_EQ(loop.at("kind"), "spin_rate");
   EXPECT_NEAR(live.at("spin_rate_final_deg_s").get<double>(), 10.0, 1.0);
   EXPECT_EQ(loop.at("saturated"), false) << loop.at("message");
@@ -86,9 +88,10 @@ TEST(ClosedLoopOnBallclothSim, LearningHalvesTheEllipsesTrackingError) {
   const auto learnJson = nlohmann::json::parse(learnRun.out);
   const double openMm = openJson.at("tracking_error_final_mm").get<double>();
   const double learnMm = learnJson.at("tracking_error_final_mm").get<double>();
-  std::printf("[figure] ellipse through ballcloth-sim (spin efficiency 0.7, 0.5 Hz, %d cycles): "
-              "final tracking error open %.3f mm, learned %.3f mm\n",
-              learnJson.at("cycles").get<int>(), openMm, learnMm);
+  std::printf(
+      "[figure] ellipse through ballcloth-sim (spin efficiency 0.7, 0.5 Hz, %d cycles): "
+      "final tracking error open %.3f mm, learned %.3f mm\n",
+      learnJson.at("cycles").get<int>(), openMm, learnMm);
   ASSERT_TRUE(learnJson.contains("controller")) << learnRun.out;
   EXPECT_EQ(learnJson.at("controller").at("kind"), "orbit_learning");
   EXPECT_FALSE(openJson.contains("controller"));

@@ -15,6 +15,7 @@ namespace ballcloth::widgets {
 namespace {
 const QColor kReference(30, 150, 60);
 const QColor kMeasured(200, 50, 170);
+const QColor kCommand(230, 130, 20);
 constexpr double kMinSpanMm = 10.0;
 constexpr double kMinDataSide = 100.0;  // px
 }  // namespace
@@ -65,29 +66,26 @@ std::size_t OrbitPlot::visibleCount() const {
   return n;
 }
 
-std::size_t OrbitPlot::visibleReferenceCount() const {
+std::size_t OrbitPlot::visibleFiniteCount(Eigen::Vector2d PlotSample::*field) const {
   const double end = viewEnd();
   std::size_t n = 0;
   for (auto it = firstVisible(); it != samples_.end() && it->tS <= end; ++it) {
-    n += it->XcrMm.allFinite() ? 1 : 0;
+    n += ((*it).*field).allFinite() ? 1 : 0;
   }
   return n;
 }
 
-std::size_t OrbitPlot::visibleMeasuredCount() const {
-  const double end = viewEnd();
-  std::size_t n = 0;
-  for (auto it = firstVisible(); it != samples_.end() && it->tS <= end; ++it) {
-    n += it->XceMm.allFinite() ? 1 : 0;
-  }
-  return n;
-}
+std::size_t OrbitPlot::visibleReferenceCount() const { return visibleFiniteCount(&PlotSample::XcrMm); }
+
+std::size_t OrbitPlot::visibleMeasuredCount() const { return visibleFiniteCount(&PlotSample::XceMm); }
+
+std::size_t OrbitPlot::visibleCommandCount() const { return visibleFiniteCount(&PlotSample::XccMm); }
 
 AxisRange OrbitPlot::range() const {
   double m = 0.0;
   const double end = viewEnd();
   for (auto it = firstVisible(); it != samples_.end() && it->tS <= end; ++it) {
-    for (const Eigen::Vector2d* p : {&it->XcrMm, &it->XceMm}) {
+    for (const Eigen::Vector2d* p : {&it->XcrMm, &it->XceMm, &it->XccMm}) {
       if (p->allFinite()) m = std::max(m, p->cwiseAbs().maxCoeff());
     }
   }
@@ -123,7 +121,13 @@ QString OrbitPlot::shownTitle() const {
 }
 
 std::vector<LegendEntry> OrbitPlot::legendEntries() const {
-  return {{tr("reference Xcr"), kReference}, {tr("measured Xce"), kMeasured}};
+  std::vector<LegendEntry> entries = {{tr("reference Xcr"), kReference},
+                                      {tr("measured Xce"), kMeasured}};
+  // The corrected command only while a feedback loop's rows are in view.
+  if (visibleCommandCount() > 0) {
+    entries.push_back({tr("commanded Xc"), kCommand, Qt::DashLine});
+  }
+  return entries;
 }
 
 PlotLayout OrbitPlot::plotLayout() const {
@@ -159,14 +163,15 @@ void OrbitPlot::paintEvent(QPaintEvent*) {
   // caps and bevel joins), and points closer than half a pixel to the last one drawn are merged:
   // a stroke per 200 Hz segment with round caps cost most of the UI thread's time.
   constexpr int kFadeSteps = 12;
-  auto drawTail = [&](const QColor& base, Eigen::Vector2d PlotSample::*field, double width) {
+  auto drawTail = [&](const QColor& base, Eigen::Vector2d PlotSample::*field, double width,
+                      Qt::PenStyle style) {
     QPolygonF run;
     int runLevel = -1;
     auto flushRun = [&] {
       if (run.size() >= 2) {
         QColor c = base;
         c.setAlphaF(std::clamp((runLevel + 1.0) / kFadeSteps, 0.05, 1.0));
-        p.setPen(QPen(c, width, Qt::SolidLine, Qt::FlatCap, Qt::BevelJoin));
+        p.setPen(QPen(c, width, style, Qt::FlatCap, Qt::BevelJoin));
         p.drawPolyline(run);
       }
       run.clear();
@@ -200,8 +205,10 @@ void OrbitPlot::paintEvent(QPaintEvent*) {
       p.drawEllipse(toPx((*last).*field), 4.5, 4.5);
     }
   };
-  drawTail(kReference, &PlotSample::XcrMm, 2.0);
-  drawTail(kMeasured, &PlotSample::XceMm, 2.0);
+  // The command first, dashed, so the reference and the measured orbit stay on top of it.
+  drawTail(kCommand, &PlotSample::XccMm, 1.5, Qt::DashLine);
+  drawTail(kReference, &PlotSample::XcrMm, 2.0, Qt::SolidLine);
+  drawTail(kMeasured, &PlotSample::XceMm, 2.0, Qt::SolidLine);
 }
 
 void OrbitPlot::wheelEvent(QWheelEvent* event) {

@@ -1,4 +1,5 @@
-// The XY orbit plot: reference Xcr against measured Xce in cloth coordinates (mm), each with a tail
+// The XY orbit plot: reference Xcr against measured Xce in cloth coordinates (mm), and, while a
+// feedback loop runs, the contact path it commands (dashed), each with a tail
 // of the last tailSeconds() that fades with age, on equal axis scales so a circle looks round.
 // QPainter rather than QtCharts: a fading tail needs a colour per segment, which QLineSeries lacks.
 // Pause freezes the picture; the wheel zooms about the origin; double-click returns to auto range.
@@ -20,7 +21,7 @@ class OrbitPlot : public QWidget {
  public:
   explicit OrbitPlot(QWidget* parent = nullptr);
 
-  // Uses tS, XcrMm and XceMm of each sample; times must not decrease.
+  // Uses tS, XcrMm, XceMm and XccMm of each sample; times must not decrease.
   void appendSamples(std::span<const PlotSample> samples);
   void clear();
 
@@ -28,10 +29,12 @@ class OrbitPlot : public QWidget {
   void setTailSeconds(double s);
   bool isPaused() const { return paused_; }
 
-  // Samples inside the visible tail, and how many of them carry a reference / a measured point.
+  // Samples inside the visible tail, and how many of them carry a reference / a measured point /
+  // a command.
   std::size_t visibleCount() const;
   std::size_t visibleReferenceCount() const;
   std::size_t visibleMeasuredCount() const;
+  std::size_t visibleCommandCount() const;
   AxisRange range() const;  // the square range shown on both axes, mm
 
   // Visible tail as rows t_s, Xcr_mm, Ycr_mm, Xce_mm, Yce_mm; empty string on success.
@@ -39,7 +42,7 @@ class OrbitPlot : public QWidget {
 
   // Where the title, legend and the square data area go at the current size.
   PlotLayout plotLayout() const;
-  // The legend's entries: reference Xcr, then measured Xce.
+  // The legend's entries: reference Xcr, measured Xce, and the commanded Xc while one is in view.
   std::vector<LegendEntry> legendEntries() const;
 
   QSize sizeHint() const override { return {360, 360}; }
@@ -59,6 +62,7 @@ class OrbitPlot : public QWidget {
 
  private:
   std::deque<PlotSample>::const_iterator firstVisible() const;
+  std::size_t visibleFiniteCount(Eigen::Vector2d PlotSample::*field) const;
   double viewEnd() const;
   QString shownTitle() const;
 

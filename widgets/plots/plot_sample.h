@@ -14,6 +14,7 @@ struct PlotSample {
   double tS = 0.0;
   Eigen::Vector2d XcrMm{kNaN, kNaN};  // reference contact point, cloth coordinates
   Eigen::Vector2d XceMm{kNaN, kNaN};  // measured (estimated from the gyro) contact point
+  Eigen::Vector2d XccMm{kNaN, kNaN};  // the contact path a feedback loop commanded, when one runs
   double spinDegPerS = kNaN;          // measured spin rate about the vertical
   double spinTargetDegPerS = kNaN;
   Eigen::Vector3d eulerDeg{kNaN, kNaN, kNaN};  // ball roll, pitch, yaw

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "tests/device/run/feedback_run_support.h"
@@ -46,6 +47,31 @@ TEST(OrbitLearningLoop, HalvesTheTrackingErrorOfEveryOrbitType) {
     EXPECT_EQ(learned.summary.controller->kind, "orbit_learning");
     EXPECT_GE(learned.summary.controller->updates, 15) << c.name;
   }
+}
+
+// Every row of a learning run carries the contact path the loop commanded at its time (what the
+// GUI's XY plot draws beside the reference and the measured orbit): the reference itself until
+// the first cycle has been learned from, then the reference plus a correction within the limit.
+// An open-loop run's rows carry none.
+TEST(OrbitLearningLoop, RowsCarryTheCommandedPath) {
+  const RunPlan plan = orbitPlan(model::OrbitType::kEllipse, 1.0, 10.0, 0.5);
+  const FeedbackRun open = runWithFeedback(fastHand(1.0), plan, 6.0, {});
+  ASSERT_FALSE(open.rows.empty());
+  for (const SessionRow& row : open.rows) EXPECT_FALSE(row.commandMm.has_value());
+  const FeedbackRun learned = runWithFeedback(fastHand(1.0), plan, 10.0, learning());
+  ASSERT_EQ(learned.state, RunState::kFinished) << learned.error;
+  ASSERT_FALSE(learned.rows.empty());
+  double firstCycleMm = 0.0;
+  double lastCycleMm = 0.0;
+  for (const SessionRow& row : learned.rows) {
+    ASSERT_TRUE(row.commandMm.has_value());
+    const double departureMm = (*row.commandMm - row.XcrMm).norm();
+    EXPECT_LE(departureMm, kDefaultLearnLimitMm + 1e-9);
+    if (row.sample.tS < 2.0) firstCycleMm = std::max(firstCycleMm, departureMm);
+    if (row.sample.tS > 8.0) lastCycleMm = std::max(lastCycleMm, departureMm);
+  }
+  EXPECT_LT(firstCycleMm, 1e-9);
+  EXPECT_GT(lastCycleMm, 0.1);
 }
 
 // Gyro noise does not build up in the correction: the Q-filter and the limit keep it bounded and

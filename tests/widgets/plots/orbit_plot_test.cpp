@@ -52,6 +52,41 @@ TEST(OrbitPlot, LegendIsBesideTheDataNeverOverIt) {
   EXPECT_GE(beside.legend.left(), beside.plot.right());
 }
 
+// With a feedback loop's command in the rows the plot shows a third curve, the commanded path
+// (here 1.2 of the reference, leading it), with a legend entry of its own, still off the data; the
+// curve is painted in the data area and only the command widens the range.
+TEST(OrbitPlot, ShowsTheCommandedPathWhenTheRowsCarryOne) {
+  OrbitPlot plot;
+  plot.resize(460, 360);
+  plot.appendSamples(circle(0.0, 4.0));
+  EXPECT_EQ(plot.legendEntries().size(), 2u);
+  EXPECT_EQ(plot.visibleCommandCount(), 0u);
+  const double withoutCommand = plot.range().hi;
+  plot.clear();
+  std::vector<PlotSample> samples = circle(0.0, 4.0);
+  for (PlotSample& s : samples) {
+    const double w = 2 * M_PI * 0.5 * s.tS;
+    s.XccMm = {12 * std::cos(w + 0.2), -12 * std::sin(w + 0.2)};
+  }
+  plot.appendSamples(samples);
+  EXPECT_EQ(plot.visibleCommandCount(), plot.visibleCount());
+  EXPECT_GT(plot.range().hi, withoutCommand);
+  const std::vector<LegendEntry> entries = plot.legendEntries();
+  ASSERT_EQ(entries.size(), 3u);
+  EXPECT_EQ(entries[2].style, Qt::DashLine);
+  for (const QSize size : {QSize(460, 360), QSize(230, 320), QSize(330, 150)}) {
+    SCOPED_TRACE(size.width());
+    plot.resize(size);
+    const PlotLayout layout = plot.plotLayout();
+    ASSERT_EQ(layout.legendEntries.size(), 3u);
+    EXPECT_FALSE(layout.legend.intersects(layout.plot));
+    EXPECT_TRUE(QRectF(plot.rect()).contains(layout.legend));
+    const QImage img = plot.grab().toImage().convertToFormat(QImage::Format_RGB32);
+    EXPECT_GE(testing::pixelsOfColour(img, layout.legendEntries[2], entries[2].color), 5);
+    EXPECT_GE(testing::pixelsOfColour(img, layout.plot.toRect(), entries[2].color), 20);
+  }
+}
+
 TEST(OrbitPlot, KeepsTheTailOfBothOrbits) {
   OrbitPlot plot;
   plot.setTailSeconds(3.0);
