@@ -780,6 +780,10 @@ serial number: %2</source>
         <source>measured Xce</source>
         <translation>計測 Xce</translation>
     </message>
+    <message>
+        <source>commanded Xc</source>
+        <translation>指令 Xc</translation>
+    </message>
 </context>
 <context>
     <name>ballcloth::widgets::ParametersPanel</name>
@@ -1724,6 +1728,69 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
         <translation>
             <numerusform>%1 秒で %n 台のサーボが見つかりました（試したボーレート: %2）。</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::widgets::RunSummaryText</name>
+    <message>
+        <source>%1 °/s</source>
+        <translation>%1 °/s</translation>
+    </message>
+    <message>
+        <source>%1 °/s, on the target of %2 °/s</source>
+        <translation>%1 °/s（目標の %2 °/s どおり）</translation>
+    </message>
+    <message>
+        <source>%1 °/s, %2 % below the target of %3 °/s</source>
+        <translation>%1 °/s（目標の %3 °/s より %2 % 低い）</translation>
+    </message>
+    <message>
+        <source>%1 °/s, %2 % above the target of %3 °/s</source>
+        <translation>%1 °/s（目標の %3 °/s より %2 % 高い）</translation>
+    </message>
+    <message>
+        <source>Closed loop: C = %1 mm, f = %2 Hz, estimated spin efficiency %3</source>
+        <translation>閉ループ：C = %1 mm、f = %2 Hz、推定スピン効率 %3</translation>
+    </message>
+    <message>
+        <source>no whole cycle to adjust from</source>
+        <translation>調整に使える完全な周期がまだありません</translation>
+    </message>
+    <message>
+        <source>saturated by the finger travel or speed limit at C = %1 mm, f = %2 Hz</source>
+        <translation>C = %1 mm、f = %2 Hz で指のストロークまたは速度の限界により飽和</translation>
+    </message>
+    <message>
+        <source>on target after %1 adjustments</source>
+        <translation>%1 回の調整で目標に到達</translation>
+    </message>
+    <message>
+        <source>Orbit learning: gain %1, largest correction %2 mm after %3 cycles</source>
+        <translation>軌道学習：ゲイン %1、%3 周期後の最大補正 %2 mm</translation>
+    </message>
+    <message>
+        <source>no whole cycle to learn from</source>
+        <translation>学習に使える完全な周期がまだありません</translation>
+    </message>
+    <message>
+        <source>saturated: the correction is held at the limit of the fingers&apos; travel or speed</source>
+        <translation>飽和：補正は指のストロークまたは速度の限界で保持されています</translation>
+    </message>
+    <message>
+        <source>learning</source>
+        <translation>学習中</translation>
+    </message>
+    <message>
+        <source>Cycles: %1</source>
+        <translation>周期数：%1</translation>
+    </message>
+    <message>
+        <source>Final spin rate: %1</source>
+        <translation>最終回転速度：%1</translation>
+    </message>
+    <message>
+        <source>Final tracking error: %1 mm</source>
+        <translation>最終追従誤差：%1 mm</translation>
     </message>
 </context>
 </TS>

@@ -8,6 +8,7 @@
 #include <QTabBar>
 #include <QTabWidget>
 #include <QTimer>
+#include <QLabel>
 #include <QVBoxLayout>
 #include <algorithm>
 
@@ -73,6 +74,12 @@ ControlDock::ControlDock(QWidget* parent) : QDockWidget(parent) {
   layout->setSpacing(kMargin);
   layout->addWidget(runControl_);  // above the tabs: the emergency stop never scrolls away
   layout->addWidget(tabs_, 1);
+  runSummary_ = new QLabel;
+  runSummary_->setObjectName(QStringLiteral("runSummary"));
+  runSummary_->setWordWrap(true);
+  runSummary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  runSummary_->hide();
+  layout->addWidget(runSummary_);
   setWidget(controls_.get());
 
   connect(tabs_, &QTabWidget::currentChanged, this, [this](int index) {
@@ -125,6 +132,11 @@ void ControlDock::changeEvent(QEvent* event) {
     retranslate();
   }
   QDockWidget::changeEvent(event);
+}
+
+void ControlDock::showRunSummary(const QString& text) {
+  runSummary_->setText(text);
+  runSummary_->setVisible(!text.isEmpty());
 }
 
 }  // namespace ballcloth::gui

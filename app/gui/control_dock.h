@@ -10,6 +10,7 @@
 #include <memory>
 
 class QGroupBox;
+class QLabel;
 class QTabWidget;
 
 namespace ballcloth::widgets {
@@ -46,6 +47,9 @@ class ControlDock : public QDockWidget {
   widgets::OrbitPanel* orbit() const { return orbit_; }
   widgets::ConnectionPanel* connection() const { return connection_; }
   widgets::ParametersPanel* parameters() const { return parameters_; }
+  // The figures of the run that ended last, or of the session being replayed (RunSummaryText);
+  // hidden while empty.
+  void showRunSummary(const QString& text);
 
  signals:
   void modeChanged(RunMode m);
@@ -65,6 +69,7 @@ class ControlDock : public QDockWidget {
   widgets::ParametersPanel* parameters_ = nullptr;
   QGroupBox* connectionBox_ = nullptr;
   QTabWidget* tabs_ = nullptr;
+  QLabel* runSummary_ = nullptr;
   RunMode mode_ = RunMode::kManual;
   // The dock's content (run control and tabs). Owned here rather than left to QWidget's deletion
   // of children, and declared last, so it dies first, while this is still a whole ControlDock: a

@@ -107,7 +107,7 @@ QString HandController::startRun(const device::RunOptions& options) {
 void HandController::stopRun() {
   if (!isRunning()) return;
   run_->stop();
-  poll();  // reports the end at once
+  finishRun();  // reports the end at once: poll() polls only a run that is still going
 }
 
 void HandController::finishRun() {
@@ -119,7 +119,10 @@ void HandController::finishRun() {
 void HandController::emergencyStop() {
   if (!hand_) return;
   hand_->emergencyStop();  // first: torque off before anything else happens
-  if (isRunning()) run_->stop();
+  if (isRunning()) {
+    run_->stop();
+    finishRun();
+  }
   poll();
 }
 
@@ -154,7 +157,7 @@ void HandController::poll() {
       rows_.clear();
       rows_.reserve(samples_.size());
       for (const device::Sample& s : samples_) {
-        rows_.push_back(device::SessionRow{s, {0, 0}, {0, 0}, std::nullopt});
+        rows_.push_back(device::SessionRow{s, {0, 0}, {0, 0}, std::nullopt, std::nullopt});
       }
       emit rowsArrived(rows_, false);
     }

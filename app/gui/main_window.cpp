@@ -20,6 +20,8 @@
 #include "app/gui/screen_fit.h"
 #include "app/gui/timeline_binding.h"
 #include "app/gui/view_router.h"
+#include "device/run/run_summary_record.h"
+#include "widgets/common/run_summary_text.h"
 #include "widgets/common/device_text.h"
 #include "widgets/setup/bench_setup_wizard.h"
 #include "widgets/view3d/cloth_view.h"
@@ -220,6 +222,12 @@ void MainWindow::wireHand() {
     device::Playback* playback = controller_.playback();
     timelineDock_->setVisible(playback != nullptr);
     controlsDock_->manual()->setEnabled(playback == nullptr);
+    // A replayed session shows the figures its run ended with, as a run that just ended does.
+    const device::SessionManifest* recorded = playback ? &playback->manifest() : nullptr;
+    controlsDock_->showRunSummary(
+        recorded && recorded->summary && recorded->plan && recorded->summary->error.empty()
+            ? widgets::RunSummaryText::describe(*recorded->summary, recorded->plan->plan)
+            : QString());
     if (playback != nullptr) {
       timeline_->setDurationS(playback->durationS());
       timeline_->setTimeS(0.0);
@@ -246,6 +254,7 @@ void MainWindow::wireHand() {
   });
   connect(&controller_, &HandController::runStarted, this, [this](const QString& dir) {
     controlsDock_->spin()->showLoopStatus(std::nullopt);
+    controlsDock_->showRunSummary(QString());
     linkStatus_->setRecording(!dir.isEmpty(), dir);
     message_->setText(dir.isEmpty() ? tr("Running") : tr("Running, recording to %1").arg(dir));
     updateRunControl();
@@ -265,6 +274,11 @@ void MainWindow::wireHand() {
             linkStatus_->setRecording(false, dir);
             message_->setText(failed ? tr("Run failed: %1").arg(error)
                                      : tr("Run finished; recorded in %1").arg(dir));
+            // The figures ballcloth-cli run --json reports, for the run that just ended.
+            if (const device::RunController* run = controller_.run(); run != nullptr && !failed) {
+              controlsDock_->showRunSummary(widgets::RunSummaryText::describe(
+                  device::toSessionSummary(run->summary()), run->plan().plan));
+            }
             updateRunControl();
           });
 }

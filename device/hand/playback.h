@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "device/recording/session_manifest.h"
 #include "device/recording/session_row.h"
 
 namespace ballcloth::device {
@@ -35,6 +36,9 @@ class Playback {
   virtual long sampleCount() const = 0;
   // Counts the runs of samples: a seek starts a new one, so a consumer knows to clear its plots.
   virtual long generation() const = 0;
+  // The recording's session.json: its plan, and the summary written when the run closed (empty
+  // for a session whose run never closed it).
+  virtual const SessionManifest& manifest() const = 0;
 
   // Hand::takeSamples() for a recording: moves the recorded rows due since the last take (with the
   // reference Xcr and the estimate Xce recorded with them) to the end of out; returns how many.

@@ -60,6 +60,7 @@ class ReplayHand : public Hand, public Playback {
   std::size_t takeRows(std::vector<SessionRow>& out) override;
 
   const RecordedSession& session() const { return session_; }
+  const SessionManifest& manifest() const override { return session_.manifest; }
   // Index of the last row at or before tS (0 when before the first), for views that show a row.
   std::size_t rowIndexAt(double tS) const;
 

@@ -33,6 +33,7 @@
 #include "device/run/run_controller.h"
 #include "model/linear_map.h"
 #include "widgets/common/device_text.h"
+#include "widgets/common/run_summary_text.h"
 #include "tests/app/gui/recorded_session_support.h"
 
 namespace ballcloth::gui {
@@ -189,6 +190,52 @@ TEST_F(JapaneseText, TheMainWindowOnTheSimulatedHandHasNoEnglish) {
     QTest::qWait(200);
     SCOPED_TRACE(static_cast<int>(mode));
     expectNoEnglish(w);
+  }
+}
+
+// The run summary of both feedback loops, in each of their states, is all Japanese but for the
+// units and the model's symbols; the numbers are the summary's.
+TEST_F(JapaneseText, TheFeedbackRunSummaryHasNoEnglish) {
+  device::RunPlan spin;
+  spin.kind = device::PlanKind::kSpin;
+  spin.spinDegPerS = 10.0;
+  device::SessionSummary s;
+  s.cycles = 15;
+  s.spinRateFinalDegPerS = 9.63;
+  s.trackingErrorFinalMm = 0.512;
+  device::SessionController c;
+  c.kind = "spin_rate";
+  c.CMm = 12.14;
+  c.fHz = 0.51;
+  c.efficiency = 0.692;
+  c.updates = 14;
+  c.message = "on target: ...";  // the loop's English, which the GUI must not show
+  const QRegularExpression english(QStringLiteral("[A-Za-z]{3,}"));
+  std::vector<QString> texts;
+  for (bool saturated : {false, true}) {
+    c.saturated = saturated;
+    s.controller = c;
+    texts.push_back(widgets::RunSummaryText::describe(s, spin));
+  }
+  EXPECT_TRUE(texts[0].contains(QStringLiteral("9.6 °/s"))) << texts[0].toStdString();
+  EXPECT_TRUE(texts[0].contains(QStringLiteral("3.7 %"))) << texts[0].toStdString();
+  EXPECT_TRUE(texts[0].contains(QStringLiteral("12.1 mm"))) << texts[0].toStdString();
+  EXPECT_TRUE(texts[1].contains(QStringLiteral("0.51 Hz"))) << texts[1].toStdString();
+  device::RunPlan orbit;
+  orbit.kind = device::PlanKind::kOrbit;
+  c.kind = "orbit_learning";
+  c.gain = 0.5;
+  c.correctionMm = 2.3;
+  for (bool saturated : {false, true}) {
+    c.saturated = saturated;
+    s.controller = c;
+    texts.push_back(widgets::RunSummaryText::describe(s, orbit));
+  }
+  c.updates = 0;
+  s.controller = c;
+  texts.push_back(widgets::RunSummaryText::describe(s, orbit));
+  for (const QString& text : texts) {
+    EXPECT_FALSE(text.contains(english)) << text.toStdString();
   }
 }
 

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <QLabel>
+
 #include <QKeyEvent>
 #include <QSlider>
 #include <QTemporaryDir>
@@ -128,6 +130,15 @@ TEST(MainWindow, SpinDemoRecordsSamplesAndTheXyPlotHoldsBothCurves) {
   ASSERT_FALSE(session.empty());
   w.controller().stopRun();
   ASSERT_FALSE(w.controller().isRunning());
+  // The run's figures, those ballcloth-cli run --json reports, show once it has ended.
+  auto* summary = w.findChild<QLabel*>(QStringLiteral("runSummary"));
+  ASSERT_NE(summary, nullptr);
+  EXPECT_TRUE(summary->isVisible());
+  EXPECT_TRUE(summary->text().contains(QStringLiteral("Final spin rate: ")))
+      << summary->text().toStdString();
+  EXPECT_TRUE(summary->text().contains(QStringLiteral("the target of 20 °/s")))
+      << summary->text().toStdString();
+  EXPECT_TRUE(summary->text().contains(QStringLiteral("Final tracking error: ")));
   const device::RecordedSession recorded = device::readSession(session);
   ASSERT_TRUE(recorded.ok) << recorded.error;
   EXPECT_GT(recorded.samples.rows.size(), 50u);

@@ -1,0 +1,63 @@
+#include "widgets/common/run_summary_text.h"
+
+#include <QStringList>
+#include <cmath>
+
+#include "widgets/common/model_text.h"
+
+namespace ballcloth::widgets {
+
+QString RunSummaryText::spinAgainstTarget(double finalDegPerS, double targetDegPerS) {
+  const QString rate = ModelText::number(std::round(finalDegPerS * 10.0) / 10.0);
+  const QString target = ModelText::number(targetDegPerS);
+  if (!(std::abs(targetDegPerS) > 0.0)) return tr("%1 °/s").arg(rate);
+  const double offPercent = std::round((finalDegPerS / targetDegPerS - 1.0) * 1000.0) / 10.0;
+  if (offPercent == 0.0) return tr("%1 °/s, on the target of %2 °/s").arg(rate, target);
+  const QString off = ModelText::number(std::abs(offPercent));
+  return offPercent < 0.0 ? tr("%1 °/s, %2 % below the target of %3 °/s").arg(rate, off, target)
+                          : tr("%1 °/s, %2 % above the target of %3 °/s").arg(rate, off, target);
+}
+
+QString RunSummaryText::controller(const device::SessionController& c) {
+  const QString f = ModelText::number(std::round(c.fHz * 100.0) / 100.0);
+  if (c.kind == "spin_rate") {
+    const QString loop = tr("Closed loop: C = %1 mm, f = %2 Hz, estimated spin efficiency %3")
+                             .arg(ModelText::mm(c.CMm), f,
+                                  ModelText::number(std::round(c.efficiency * 100.0) / 100.0));
+    QString state;
+    if (c.updates == 0) {
+      state = tr("no whole cycle to adjust from");
+    } else if (c.saturated) {
+      state = tr("saturated by the finger travel or speed limit at C = %1 mm, f = %2 Hz")
+                  .arg(ModelText::mm(c.CMm), f);
+    } else {
+      state = tr("on target after %1 adjustments").arg(c.updates);
+    }
+    return loop + QStringLiteral("\n") + state;
+  }
+  if (c.kind == "orbit_learning") {
+    const QString loop = tr("Orbit learning: gain %1, largest correction %2 mm after %3 cycles")
+                             .arg(ModelText::number(c.gain), ModelText::mm(c.correctionMm))
+                             .arg(c.updates);
+    if (c.updates == 0) return loop + QStringLiteral("\n") + tr("no whole cycle to learn from");
+    if (c.saturated) {
+      return loop + QStringLiteral("\n") +
+             tr("saturated: the correction is held at the limit of the fingers' travel or speed");
+    }
+    return loop + QStringLiteral("\n") + tr("learning");
+  }
+  return {};
+}
+
+QString RunSummaryText::describe(const device::SessionSummary& s, const device::RunPlan& plan) {
+  QStringList lines;
+  lines << tr("Cycles: %1").arg(s.cycles);
+  const double target = plan.kind == device::PlanKind::kSpin ? plan.spinDegPerS : 0.0;
+  lines << tr("Final spin rate: %1").arg(spinAgainstTarget(s.spinRateFinalDegPerS, target));
+  lines << tr("Final tracking error: %1 mm")
+               .arg(ModelText::number(std::round(s.trackingErrorFinalMm * 100.0) / 100.0));
+  if (s.controller) lines << controller(*s.controller);
+  return lines.join(QStringLiteral("\n"));
+}
+
+}  // namespace ballcloth::widgets
