@@ -38,6 +38,10 @@
 <context>
     <name>ballcloth::widgets::ConnectionPanel</name>
     <message>
+        <source>Simulated bench</source>
+        <translation>シミュレーションの実験台</translation>
+    </message>
+    <message>
         <source>%1
 serial number: %2</source>
         <translation>%1
@@ -288,6 +292,18 @@ serial number: %2</source>
 <context>
     <name>ballcloth::gui::MainMenus</name>
     <message>
+        <source>&amp;Identify from session…</source>
+        <translation>セッションから同定(&amp;I)…</translation>
+    </message>
+    <message>
+        <source>Save identified &amp;model…</source>
+        <translation>同定したモデルを保存(&amp;M)…</translation>
+    </message>
+    <message>
+        <source>&amp;Use identified model</source>
+        <translation>同定したモデルを使う(&amp;U)</translation>
+    </message>
+    <message>
         <source>&amp;File</source>
         <translation>ファイル(&amp;F)</translation>
     </message>
@@ -518,6 +534,42 @@ serial number: %2</source>
 </context>
 <context>
     <name>ballcloth::widgets::ModelText</name>
+    <message>
+        <source>the session has %1 IMU samples, too few to identify anything (needs %2)</source>
+        <translation>セッションの IMU サンプルは %1 個で、同定には少なすぎます（%2 個必要）</translation>
+    </message>
+    <message>
+        <source>the session lasts %1 s, too short to identify anything (needs %2 s)</source>
+        <translation>セッションの長さは %1 秒で、同定には短すぎます（%2 秒必要）</translation>
+    </message>
+    <message>
+        <source>z1 barely moved (standard deviation %1 mm, needs %2 mm): cannot identify B&apos;s first column</source>
+        <translation>z1 がほとんど動いていません（標準偏差 %1 mm、%2 mm 必要）：B の第 1 列を同定できません</translation>
+    </message>
+    <message>
+        <source>z2 barely moved (standard deviation %1 mm, needs %2 mm): cannot identify B&apos;s second column</source>
+        <translation>z2 がほとんど動いていません（標準偏差 %1 mm、%2 mm 必要）：B の第 2 列を同定できません</translation>
+    </message>
+    <message>
+        <source>z1 and z2 moved together (correlation %1): cannot tell B&apos;s two columns apart</source>
+        <translation>z1 と z2 が一緒に動いています（相関 %1）：B の 2 列を区別できません</translation>
+    </message>
+    <message>
+        <source>the rolling built up too little spin about the vertical (spread %1°, needs %2°): cannot identify the spin efficiency</source>
+        <translation>転がりによる鉛直軸まわりのスピンが小さすぎます（幅 %1°、%2° 必要）：スピン効率を同定できません</translation>
+    </message>
+    <message>
+        <source>the commanded heights barely moved (standard deviation %1 mm): cannot identify the servo lag</source>
+        <translation>指令高さがほとんど動いていません（標準偏差 %1 mm）：サーボの遅れを同定できません</translation>
+    </message>
+    <message>
+        <source>sample %1 is not finite or not later than the one before: cannot identify from it</source>
+        <translation>サンプル %1 が有限値でないか、前のサンプルより後の時刻ではありません：同定できません</translation>
+    </message>
+    <message>
+        <source>cannot identify</source>
+        <translation>同定できません</translation>
+    </message>
     <message>
         <source>(%1, %2) mm</source>
         <translation>(%1, %2) mm</translation>
@@ -1724,6 +1776,265 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
         <translation>
             <numerusform>%1 秒で %n 台のサーボが見つかりました（試したボーレート: %2）。</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::widgets::SimulatedBenchEditor</name>
+    <message>
+        <source>Ideal (the planner&apos;s own model)</source>
+        <translation>理想（計画側のモデルそのもの）</translation>
+    </message>
+    <message>
+        <source>Paper (a calibrated model, not data)</source>
+        <translation>論文（較正したモデル、データではない）</translation>
+    </message>
+    <message>
+        <source>Custom</source>
+        <translation>カスタム</translation>
+    </message>
+    <message>
+        <source>The paper preset is a calibrated model: its values are tuned so that the simulation reproduces the losses the paper measured. It is not data from any bench.</source>
+        <translation>論文プリセットは較正したモデルです。シミュレーションが論文で測定された損失を再現するよう値を調整したもので、どの実験台のデータでもありません。</translation>
+    </message>
+    <message>
+        <source>Custom values: a model of a bench, not data.</source>
+        <translation>カスタムの値：実験台のモデルであり、データではありません。</translation>
+    </message>
+    <message>
+        <source>The simulated ball does what the planner&apos;s model says.</source>
+        <translation>シミュレーションのボールは計画側のモデルどおりに動きます。</translation>
+    </message>
+    <message>
+        <source>Bench model</source>
+        <translation>実験台モデル</translation>
+    </message>
+    <message>
+        <source>Spin efficiency</source>
+        <translation>スピン効率</translation>
+    </message>
+    <message>
+        <source>Roll efficiency</source>
+        <translation>転がり効率</translation>
+    </message>
+    <message>
+        <source>Bench a (mm)</source>
+        <translation>実験台の a (mm)</translation>
+    </message>
+    <message>
+        <source>Bench A (mm)</source>
+        <translation>実験台の A (mm)</translation>
+    </message>
+    <message>
+        <source>Bench R (mm)</source>
+        <translation>実験台の R (mm)</translation>
+    </message>
+    <message>
+        <source>Servo lag (s)</source>
+        <translation>サーボの遅れ (s)</translation>
+    </message>
+    <message>
+        <source>Backlash (mm)</source>
+        <translation>バックラッシ (mm)</translation>
+    </message>
+    <message>
+        <source>Gyro noise (°/s)</source>
+        <translation>ジャイロのノイズ (°/s)</translation>
+    </message>
+    <message>
+        <source>Gyro bias X (°/s)</source>
+        <translation>ジャイロのバイアス X (°/s)</translation>
+    </message>
+    <message>
+        <source>Gyro bias Y (°/s)</source>
+        <translation>ジャイロのバイアス Y (°/s)</translation>
+    </message>
+    <message>
+        <source>Gyro bias Z (°/s)</source>
+        <translation>ジャイロのバイアス Z (°/s)</translation>
+    </message>
+    <message>
+        <source>IMU rate (Hz)</source>
+        <translation>IMU のレート (Hz)</translation>
+    </message>
+    <message>
+        <source>planner&apos;s</source>
+        <translation>計画側の値</translation>
+    </message>
+    <message>
+        <source>Range %1</source>
+        <translation>範囲 %1</translation>
+    </message>
+    <message>
+        <source>Range %1; empty: the planner&apos;s value</source>
+        <translation>範囲 %1。空欄：計画側の値</translation>
+    </message>
+    <message>
+        <source>The ball&apos;s spin about the vertical as a fraction of what its real rolling implies; range %1</source>
+        <translation>鉛直軸まわりのボールのスピンの、実際の転がりから決まるスピンに対する割合。範囲 %1</translation>
+    </message>
+    <message>
+        <source>Micro-slip: the ball&apos;s horizontal rotation as a fraction of what the contact point&apos;s motion implies; range %1</source>
+        <translation>微小すべり：水平軸まわりのボールの回転の、接触点の動きから決まる回転に対する割合。範囲 %1</translation>
+    </message>
+    <message>
+        <source>%1: enter a value in %2.</source>
+        <translation>%1：%2 の値を入力してください。</translation>
+    </message>
+    <message>
+        <source>%1: &quot;%2&quot; is not a number.</source>
+        <translation>%1：「%2」は数値ではありません。</translation>
+    </message>
+    <message>
+        <source>%1: %2 is out of range; it must be in %3.</source>
+        <translation>%1：%2 は範囲外です。%3 の値にしてください。</translation>
+    </message>
+    <message>
+        <source>Bench a, A and R do not make a valid hand together: %1</source>
+        <translation>実験台の a、A、R の組み合わせではハンドが成り立ちません：%1</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::gui::IdentificationService</name>
+    <message>
+        <source>There is no identified model to save.</source>
+        <translation>保存する同定モデルがありません。</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::gui::IdentificationDialog</name>
+    <message>
+        <source>Identifying…</source>
+        <translation>同定しています…</translation>
+    </message>
+    <message>
+        <source>Identification</source>
+        <translation>同定</translation>
+    </message>
+    <message>
+        <source>Save identified model…</source>
+        <translation>同定したモデルを保存…</translation>
+    </message>
+    <message>
+        <source>Use identified model</source>
+        <translation>同定したモデルを使う</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>閉じる</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::gui::IdentificationText</name>
+    <message>
+        <source>cannot identify from it: %1</source>
+        <translation>同定できません：%1</translation>
+    </message>
+    <message>
+        <source>%1: identified</source>
+        <translation>%1：同定済み</translation>
+    </message>
+    <message>
+        <source>%1: not identified</source>
+        <translation>%1：同定できず</translation>
+    </message>
+    <message>
+        <source>%1 cannot be identified: %2</source>
+        <translation>%1 は同定できません：%2</translation>
+    </message>
+    <message>
+        <source>Identified from %1 (%2 IMU samples, %3 s)</source>
+        <translation>%1 から同定（IMU サンプル %2 個、%3 秒）</translation>
+    </message>
+    <message>
+        <source>k (effective): %1</source>
+        <translation>k（実効）：%1</translation>
+    </message>
+    <message>
+        <source>k of the planner: %1 (gain ratio %2: roll efficiency and geometry together)</source>
+        <translation>計画側の k：%1（ゲイン比 %2：転がり効率と形状の両方を含む）</translation>
+    </message>
+    <message>
+        <source>B column angles: %1°, %2°</source>
+        <translation>B の列の角度：%1°、%2°</translation>
+    </message>
+    <message>
+        <source>B: (%1, %2) (%3, %4)</source>
+        <translation>B：(%1, %2) (%3, %4)</translation>
+    </message>
+    <message>
+        <source>Spin efficiency: %1</source>
+        <translation>スピン効率：%1</translation>
+    </message>
+    <message>
+        <source>Servo lag: %1 ms</source>
+        <translation>サーボの遅れ：%1 ms</translation>
+    </message>
+    <message>
+        <source>Gyro bias: %1 °/s ± %2 (from %3 s at rest)</source>
+        <translation>ジャイロのバイアス：%1 °/s ± %2（静止 %3 秒から）</translation>
+    </message>
+    <message>
+        <source>Gyro bias: not identified, no rest of at least %1 s (taken as 0)</source>
+        <translation>ジャイロのバイアス：同定できず、%1 秒以上の静止区間がありません（0 とみなします）</translation>
+    </message>
+    <message>
+        <source>Residual: %1 mm rms</source>
+        <translation>残差：二乗平均平方根 %1 mm</translation>
+    </message>
+    <message>
+        <source>Plans with the nominal model</source>
+        <translation>計画：公称モデル</translation>
+    </message>
+    <message>
+        <source>Plans with the identified model (k %1, spin efficiency %2, from %3)</source>
+        <translation>計画：同定モデル（k %1、スピン効率 %2、%3 から）</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::gui::IdentificationBinding</name>
+    <message>
+        <source>Saved the identified model to %1</source>
+        <translation>同定したモデルを %1 に保存しました</translation>
+    </message>
+    <message>
+        <source>Could not save the identified model: %1</source>
+        <translation>同定したモデルを保存できませんでした：%1</translation>
+    </message>
+    <message>
+        <source>Identify from session</source>
+        <translation>セッションから同定</translation>
+    </message>
+    <message>
+        <source>An identification is still running.</source>
+        <translation>同定はまだ実行中です。</translation>
+    </message>
+    <message>
+        <source>Identifying %1…</source>
+        <translation>%1 を同定しています…</translation>
+    </message>
+    <message>
+        <source>Identifying %1 sessions…</source>
+        <translation>%1 個のセッションを同定しています…</translation>
+    </message>
+    <message>
+        <source>None of the sessions could be identified.</source>
+        <translation>どのセッションも同定できませんでした。</translation>
+    </message>
+    <message>
+        <source>Identified; %1 of the sessions could not be identified.</source>
+        <translation>同定しました。%1 個のセッションは同定できませんでした。</translation>
+    </message>
+    <message>
+        <source>Identified the model of %1.</source>
+        <translation>%1 のモデルを同定しました。</translation>
+    </message>
+    <message>
+        <source>Save identified model</source>
+        <translation>同定したモデルを保存</translation>
+    </message>
+    <message>
+        <source>Identified model (*.json)</source>
+        <translation>同定モデル (*.json)</translation>
     </message>
 </context>
 </TS>

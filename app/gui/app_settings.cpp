@@ -5,6 +5,8 @@
 #include <QStandardPaths>
 #include <QVariantList>
 #include <cmath>
+#include <exception>
+#include <nlohmann/json.hpp>
 
 #include "device/recording/session_plan.h"
 
@@ -41,6 +43,17 @@ widgets::ConnectionChoice AppSettings::connection() const {
   c.serial.imuPort = s_->value(QStringLiteral("connection/imuPort")).toString().toStdString();
   c.serial.servoBaud = s_->value(QStringLiteral("connection/servoBaud"), c.serial.servoBaud).toInt();
   c.serial.imuBaud = s_->value(QStringLiteral("connection/imuBaud"), c.serial.imuBaud).toInt();
+  // The bench model as its JSON (device/simulation/bench_model.h). One that no longer reads
+  // (edited by hand, or from a version with other fields) leaves the ideal bench.
+  const std::string bench =
+      s_->value(QStringLiteral("connection/benchModel")).toString().toStdString();
+  if (!bench.empty()) {
+    try {
+      c.bench = device::benchModelFromJson(nlohmann::json::parse(bench));
+    } catch (const std::exception&) {
+      c.bench = device::BenchModel{};
+    }
+  }
   return c;
 }
 
@@ -52,6 +65,8 @@ void AppSettings::setConnection(const widgets::ConnectionChoice& c) {
   s_->setValue(QStringLiteral("connection/imuPort"), QString::fromStdString(c.serial.imuPort));
   s_->setValue(QStringLiteral("connection/servoBaud"), c.serial.servoBaud);
   s_->setValue(QStringLiteral("connection/imuBaud"), c.serial.imuBaud);
+  s_->setValue(QStringLiteral("connection/benchModel"),
+               QString::fromStdString(device::toJson(c.bench).dump()));
 }
 
 double AppSettings::spinDegPerS() const {

@@ -18,6 +18,9 @@ MainMenus::MainMenus(QMenuBar* bar, QObject* parent) : QObject(parent) {
   }
   auto [file, hand, bench, view, help] = menus_;
   actions_.open = add(file, QKeySequence::Open);
+  actions_.identify = add(file, QKeySequence(Qt::CTRL | Qt::Key_I));
+  actions_.saveIdentified = add(file, QKeySequence());
+  actions_.saveIdentified->setEnabled(false);
   actions_.exportCsv = add(file, QKeySequence(Qt::CTRL | Qt::Key_E));
   actions_.screenshot = add(file, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
   file->addSeparator();
@@ -30,6 +33,10 @@ MainMenus::MainMenus(QMenuBar* bar, QObject* parent) : QObject(parent) {
   actions_.stop = add(hand, QKeySequence(Qt::SHIFT | Qt::Key_F5));
   // Esc itself belongs to the run control's application-wide shortcut; the menu shows it.
   actions_.estop = add(hand, QKeySequence());
+  hand->addSeparator();
+  actions_.useIdentified = add(hand, QKeySequence());
+  actions_.useIdentified->setCheckable(true);
+  actions_.useIdentified->setEnabled(false);
 
   actions_.benchSetup = add(bench, QKeySequence());
   bench->addSeparator();
@@ -54,6 +61,8 @@ void MainMenus::retranslate() {
   menus_[3]->setTitle(tr("&View"));
   menus_[4]->setTitle(tr("&Help"));
   actions_.open->setText(tr("&Open session…"));
+  actions_.identify->setText(tr("&Identify from session…"));
+  actions_.saveIdentified->setText(tr("Save identified &model…"));
   actions_.exportCsv->setText(tr("&Export plots as CSV…"));
   actions_.screenshot->setText(tr("Save 3-D view as &PNG…"));
   actions_.quit->setText(tr("&Quit"));
@@ -62,6 +71,7 @@ void MainMenus::retranslate() {
   actions_.start->setText(tr("&Start"));
   actions_.stop->setText(tr("S&top"));
   actions_.estop->setText(tr("&Emergency stop") + QStringLiteral("\tEsc"));
+  actions_.useIdentified->setText(tr("&Use identified model"));
   actions_.benchSetup->setText(tr("Bench &set-up…"));
   actions_.benchPorts->setText(tr("&Ports…"));
   actions_.benchServos->setText(tr("S&ervos…"));

@@ -17,6 +17,8 @@ class MainMenus : public QObject {
  public:
   struct Actions {
     QAction* open = nullptr;
+    QAction* identify = nullptr;       // "Identify from session…"
+    QAction* saveIdentified = nullptr;  // enabled while there is an identified model
     QAction* exportCsv = nullptr;
     QAction* screenshot = nullptr;
     QAction* quit = nullptr;
@@ -25,6 +27,7 @@ class MainMenus : public QObject {
     QAction* start = nullptr;
     QAction* stop = nullptr;
     QAction* estop = nullptr;  // shows Esc, which the run control's own shortcut handles
+    QAction* useIdentified = nullptr;  // checkable: runs plan with the identified model
     QAction* benchSetup = nullptr;   // the Bench set-up flow from its first page
     QAction* benchPorts = nullptr;   // ... at its Ports page
     QAction* benchServos = nullptr;  // ... at its Servos page

@@ -14,6 +14,7 @@
 
 #include "app/gui/about_dialog.h"
 #include "app/gui/app_settings.h"
+#include "app/gui/identification_binding.h"
 #include "app/gui/link_status.h"
 #include "app/gui/main_menus.h"
 #include "app/gui/run_launcher.h"
@@ -30,14 +31,15 @@
 #include "widgets/panels/parameters_panel.h"
 #include "widgets/panels/replay_timeline.h"
 #include "widgets/panels/run_control.h"
+#include "widgets/panels/simulated_bench_editor.h"
 #include "widgets/panels/spin_panel.h"
 #include "widgets/plots/time_plots.h"
 
 namespace ballcloth::gui {
 namespace {
 
-// IMU rate of the simulated hand: the bench IMU's 50 Hz, or 200 Hz for the --bench figures.
-constexpr double kSimImuHz = 50.0;
+// IMU rate of the simulated hand for the --bench figures (else the bench model's, 50 Hz for its
+// presets).
 constexpr double kBenchImuHz = 200.0;
 
 }  // namespace
@@ -131,7 +133,10 @@ void MainWindow::buildPanels() {
 
   linkStatus_ = new LinkStatus;
   message_ = new QLabel;
+  message_->setObjectName(QStringLiteral("statusMessage"));
+  planningModel_ = new QLabel;
   statusBar()->addWidget(message_, 1);
+  statusBar()->addPermanentWidget(planningModel_);
   statusBar()->addPermanentWidget(linkStatus_);
 }
 
@@ -155,6 +160,11 @@ void MainWindow::wirePanels() {
 void MainWindow::buildMenus() {
   menus_ = new MainMenus(menuBar(), this);
   const MainMenus::Actions& a = menus_->actions();
+  identification_ = std::make_unique<IdentificationBinding>(
+      *this, *launcher_, a, *planningModel_, *message_, [this] {
+        return options_.recordDir.empty() ? settings_.recordDir()
+                                          : QString::fromStdString(options_.recordDir);
+      });
   connect(a.open, &QAction::triggered, this, [this] {
     const QString dir =
         QFileDialog::getExistingDirectory(this, tr("Open session"), settings_.recordDir());
@@ -276,6 +286,10 @@ void MainWindow::connectChoice(const widgets::ConnectionChoice& choice) {
 }
 
 void MainWindow::connectSimulated() {
+  if (const QString e = controlsDock_->connection()->benchEditor()->error(); !e.isEmpty()) {
+    message_->setText(e);  // the field keeps what was typed for the operator to correct
+    return;
+  }
   widgets::ConnectionChoice c = controlsDock_->connection()->choice();
   c.kind = device::HandKind::kSimulated;
   controlsDock_->connection()->setChoice(c);
@@ -297,7 +311,10 @@ device::HandOptions MainWindow::handOptions(const widgets::ConnectionChoice& cho
   o.calibration = controlsDock_->parameters()->calibration();
   o.params = controlsDock_->parameters()->params();
   o.simulated.params = o.params;
-  o.simulated.imuRateHz = options_.bench ? kBenchImuHz : kSimImuHz;
+  // The simulated bench from the connection panel; --bench measures the GUI at its own IMU rate.
+  device::BenchModel bench = choice.bench;
+  if (options_.bench) bench.imuRateHz = kBenchImuHz;
+  device::applyBenchModel(bench, o.simulated);
   return o;
 }
 
@@ -394,6 +411,7 @@ void MainWindow::retranslate() {
   setWindowTitle(tr("ballcloth — ball on cloth bench"));
   timelineDock_->setWindowTitle(tr("Replay"));
   menus_->retranslate();
+  identification_->retranslate();
 }
 
 void MainWindow::changeEvent(QEvent* event) {

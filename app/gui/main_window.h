@@ -1,7 +1,7 @@
 // The operator's main window: the 3-D view and the live plots in the middle, the control panels in
 // a dock, the replay timeline in a bottom dock, link health in the status bar. It creates the
-// HandController, the FitService, the CalibrationStore, the RunLauncher and the ViewRouter (which
-// decides what the views show) and connects them to the panels; it computes nothing itself.
+// HandController, the FitService, the CalibrationStore, the RunLauncher, the ViewRouter (which
+// decides what the views show) and the IdentificationBinding and connects them to the panels; it computes nothing itself.
 //
 // Lifetimes: the widgets are children of the window, deleted by QWidget after every member. The
 // members that route signals die before them (the last declared first), and every handler on a
@@ -43,6 +43,7 @@ class TimePlots;
 namespace ballcloth::gui {
 
 class AppSettings;
+class IdentificationBinding;
 class MainMenus;
 class RunLauncher;
 class LinkStatus;
@@ -77,6 +78,9 @@ class MainWindow : public QMainWindow {
   widgets::ReplayTimeline* timeline() const { return timeline_; }
   ControlDock* controlDock() const { return controlsDock_; }
   LinkStatus* linkStatus() const { return linkStatus_; }
+  IdentificationBinding& identification() { return *identification_; }
+  RunLauncher& launcher() { return *launcher_; }
+  const MainMenus& menus() const { return *menus_; }
   const std::optional<model::LinearMap>& linearMap() const;
 
  public slots:
@@ -119,6 +123,7 @@ class MainWindow : public QMainWindow {
   QDockWidget* timelineDock_ = nullptr;
   LinkStatus* linkStatus_ = nullptr;
   QLabel* message_ = nullptr;
+  QLabel* planningModel_ = nullptr;  // which model the next runs plan with
 
   MainMenus* menus_ = nullptr;
   // What the Bench set-up pages share; outlives the wizard, a child of this window.
@@ -131,6 +136,7 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<RunLauncher> launcher_;
   std::unique_ptr<ViewRouter> router_;
   std::unique_ptr<TimelineBinding> timelineBinding_;
+  std::unique_ptr<IdentificationBinding> identification_;
   // Context of the window's own handlers on widget signals: declared last, it dies first of the
   // members and so cuts those connections before anything they touch is gone.
   QObject wiring_;

@@ -46,6 +46,7 @@ void RunLauncher::tryStart() {
   device::RunOptions run;
   run.params = panels_.parameters->params();
   run.map = map_;
+  run.identified = identified_;
   run.durationS = kInteractiveRunS;
   run.recordParent = (recordDir_.isEmpty() ? settings_.recordDir() : recordDir_).toStdString();
   run.hand = device::handRecord(controller_.handOptions(), controller_.hand()->describe());

@@ -2,7 +2,8 @@
 // is connected (not a replay) and the linear fit is ready; the run then takes its plan from the
 // Spin panel (rate, f, linear or exact inverse) or the Orbit panel, the geometry and calibration
 // from the Parameters panel, records under the recording folder and is remembered in the
-// settings. A --demo spin whose P exceeds the travel takes the lowest f that fits rather than
+// settings; with an identified model in use the plan is pre-compensated with it, as `ballcloth-cli
+// run --identified` does. A --demo spin whose P exceeds the travel takes the lowest f that fits rather than
 // stopping at the check.
 #pragma once
 
@@ -11,6 +12,7 @@
 #include <optional>
 
 #include "app/gui/control_dock.h"
+#include "device/run/identified_model.h"
 #include "model/linear_map.h"
 
 namespace ballcloth::widgets {
@@ -49,6 +51,12 @@ class RunLauncher : public QObject {
   void setLinearMap(const std::optional<model::LinearMap>& map);
   const std::optional<model::LinearMap>& linearMap() const { return map_; }
 
+  // The identified model the next runs plan with (device/run/run_plan.h); empty: the nominal model.
+  void setIdentifiedModel(const std::optional<device::IdentifiedModel>& model) {
+    identified_ = model;
+  }
+  const std::optional<device::IdentifiedModel>& identifiedModel() const { return identified_; }
+
   // Whether the run started last is a spin run (else an orbit run).
   bool runningSpin() const { return runningSpin_; }
 
@@ -66,6 +74,7 @@ class RunLauncher : public QObject {
   Panels panels_;
   QString recordDir_;
   std::optional<model::LinearMap> map_;
+  std::optional<device::IdentifiedModel> identified_;
   std::optional<Request> pending_;
   bool runningSpin_ = false;
 };

@@ -173,6 +173,43 @@ QString ModelText::fitStatus(const model::LinearFit& fit) {
   return tr("unknown fit status");
 }
 
+QString ModelText::identificationRefusal(model::IdentificationRefusal code, double value) {
+  using model::IdentificationRefusal;
+  const auto n = [](double v) { return number(v); };
+  switch (code) {
+    case IdentificationRefusal::kTooFewSamples:
+      return tr("the session has %1 IMU samples, too few to identify anything (needs %2)")
+          .arg(n(value), n(model::kMinIdentificationSamples));
+    case IdentificationRefusal::kTooShort:
+      return tr("the session lasts %1 s, too short to identify anything (needs %2 s)")
+          .arg(n(value), n(model::kMinIdentificationS));
+    case IdentificationRefusal::kZ1Still:
+      return tr("z1 barely moved (standard deviation %1 mm, needs %2 mm): cannot identify B's "
+                "first column")
+          .arg(n(value), n(model::kMinExcitationMm));
+    case IdentificationRefusal::kZ2Still:
+      return tr("z2 barely moved (standard deviation %1 mm, needs %2 mm): cannot identify B's "
+                "second column")
+          .arg(n(value), n(model::kMinExcitationMm));
+    case IdentificationRefusal::kFingersTogether:
+      return tr("z1 and z2 moved together (correlation %1): cannot tell B's two columns apart")
+          .arg(n(value));
+    case IdentificationRefusal::kNoSpin:
+      return tr("the rolling built up too little spin about the vertical (spread %1°, needs %2°): "
+                "cannot identify the spin efficiency")
+          .arg(n(value), n(model::kMinSpinSpreadDeg));
+    case IdentificationRefusal::kCommandStill:
+      return tr("the commanded heights barely moved (standard deviation %1 mm): cannot identify "
+                "the servo lag")
+          .arg(n(value));
+    case IdentificationRefusal::kBadSamples:
+      return tr("sample %1 is not finite or not later than the one before: cannot identify from "
+                "it")
+          .arg(n(value));
+  }
+  return tr("cannot identify");
+}
+
 QString ModelText::exactInverse(const model::ExactInverse& inverse) {
   using model::ExactInverseStatus;
   switch (inverse.status) {

@@ -11,6 +11,7 @@
 #include "model/equilibrium.h"
 #include "model/equilibrium_reason.h"
 #include "model/exact_input_plan.h"
+#include "model/identification.h"
 #include "model/linear_map.h"
 #include "model/spin_plan.h"
 
@@ -31,6 +32,8 @@ class ModelText {
   // Why an exact-inverse plan failed; "" for a good one.
   static QString exactPlan(const model::ExactPlan& plan);
   static QString exactInverse(const model::ExactInverse& inverse);
+  // Why a session cannot be identified (model::IdentificationRefusal and its figure).
+  static QString identificationRefusal(model::IdentificationRefusal code, double value);
   // A number as model::numberText writes it (the shortest form with the meaningful digits: 0.5,
   // 10, 1.02), in the default QLocale's digits and decimal sign.
   static QString number(double v);

@@ -3,6 +3,7 @@
 #include <QComboBox>
 #include <QEvent>
 #include <QFormLayout>
+#include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -10,6 +11,7 @@
 #include <QVBoxLayout>
 
 #include "widgets/common/background_tasks.h"
+#include "widgets/panels/simulated_bench_editor.h"
 
 namespace ballcloth::widgets {
 namespace {
@@ -44,6 +46,11 @@ ConnectionPanel::ConnectionPanel(QWidget* parent) : QWidget(parent) {
   serial_ = new QRadioButton(this);
   serial_->setObjectName(QStringLiteral("connectSerial"));
   simulated_->setChecked(true);
+  benchGroup_ = new QGroupBox(this);
+  benchGroup_->setObjectName(QStringLiteral("simulatedBench"));
+  bench_ = new SimulatedBenchEditor(benchGroup_);
+  auto* benchLayout = new QVBoxLayout(benchGroup_);
+  benchLayout->addWidget(bench_);
   servoPort_ = new QComboBox(this);
   servoPort_->setEditable(true);
   servoPort_->setObjectName(QStringLiteral("servoPort"));
@@ -86,6 +93,7 @@ ConnectionPanel::ConnectionPanel(QWidget* parent) : QWidget(parent) {
   buttons->addWidget(disconnect_);
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(kind);
+  layout->addWidget(benchGroup_);
   layout->addLayout(form);
   layout->addLayout(buttons);
   layout->addWidget(state_);
@@ -93,7 +101,8 @@ ConnectionPanel::ConnectionPanel(QWidget* parent) : QWidget(parent) {
 
   connect(simulated_, &QRadioButton::toggled, this, &ConnectionPanel::updateEnabled);
   connect(refresh_, &QPushButton::clicked, this, &ConnectionPanel::refreshPorts);
-  connect(connect_, &QPushButton::clicked, this, [this] { emit connectRequested(choice()); });
+  connect(connect_, &QPushButton::clicked, this, &ConnectionPanel::requestConnect);
+  connect(bench_, &SimulatedBenchEditor::benchChanged, this, &ConnectionPanel::retranslate);
   connect(disconnect_, &QPushButton::clicked, this, &ConnectionPanel::disconnectRequested);
 
   retranslate();
@@ -107,6 +116,7 @@ ConnectionChoice ConnectionPanel::choice() const {
   c.serial.imuPort = pickedPath(imuPort_).toStdString();
   c.serial.servoBaud = servoBaud_->currentData().toInt();
   c.serial.imuBaud = imuBaud_->currentData().toInt();
+  c.bench = bench_->bench();
   return c;
 }
 
@@ -116,7 +126,18 @@ void ConnectionPanel::setChoice(const ConnectionChoice& c) {
   selectOrAddPath(imuPort_, c.serial.imuPort);
   if (const int i = servoBaud_->findData(c.serial.servoBaud); i >= 0) servoBaud_->setCurrentIndex(i);
   if (const int i = imuBaud_->findData(c.serial.imuBaud); i >= 0) imuBaud_->setCurrentIndex(i);
+  bench_->setBench(c.bench);
   updateEnabled();
+}
+
+void ConnectionPanel::requestConnect() {
+  // A simulated bench with a bad field does not connect: the field keeps what was typed, and the
+  // state line names it.
+  if (simulated_->isChecked() && !bench_->error().isEmpty()) {
+    state_->setText(bench_->error());
+    return;
+  }
+  emit connectRequested(choice());
 }
 
 void ConnectionPanel::setConnected(bool connected, const QString& description) {
@@ -159,6 +180,7 @@ void ConnectionPanel::updateEnabled() {
   for (QWidget* w : std::initializer_list<QWidget*>{servoPort_, imuPort_, servoBaud_, imuBaud_, refresh_}) {
     w->setEnabled(serial && !connected_);
   }
+  benchGroup_->setEnabled(!serial && !connected_);
   simulated_->setEnabled(!connected_);
   serial_->setEnabled(!connected_);
   connect_->setEnabled(!connected_);
@@ -168,6 +190,7 @@ void ConnectionPanel::updateEnabled() {
 void ConnectionPanel::retranslate() {
   simulated_->setText(tr("Simulated hand"));
   serial_->setText(tr("Bench (serial)"));
+  benchGroup_->setTitle(tr("Simulated bench"));
   servoLabel_->setText(tr("Servo port"));
   imuLabel_->setText(tr("IMU port"));
   servoBaudLabel_->setText(tr("Servo baud"));

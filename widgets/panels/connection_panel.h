@@ -1,4 +1,5 @@
-// Connection: the simulated hand or the bench's serial devices. The port pickers list what the
+// Connection: the simulated hand, with its bench model (SimulatedBenchEditor), or the bench's
+// serial devices. The port pickers list what the
 // system has (device::listPorts(), on a background thread) with description and USB serial
 // number; the fields stay editable so a pseudo-terminal from ballcloth-sim can be typed in. The
 // panel only asks: the app's hand controller connects.
@@ -9,9 +10,11 @@
 
 #include "device/hand/hand.h"
 #include "device/hand/hand_factory.h"
+#include "device/simulation/bench_model.h"
 #include "device/transport/port_list.h"
 
 class QComboBox;
+class QGroupBox;
 class QLabel;
 class QPushButton;
 class QRadioButton;
@@ -19,10 +22,12 @@ class QRadioButton;
 namespace ballcloth::widgets {
 
 class BackgroundTasks;
+class SimulatedBenchEditor;
 
 struct ConnectionChoice {
   device::HandKind kind = device::HandKind::kSimulated;  // kSimulated or kSerial
   device::SerialHandPorts serial;
+  device::BenchModel bench;  // kSimulated: how the simulated bench departs from the model
 };
 
 class ConnectionPanel : public QWidget {
@@ -37,6 +42,7 @@ class ConnectionPanel : public QWidget {
   void setConnected(bool connected, const QString& description);
 
   const std::vector<device::PortInfo>& ports() const { return ports_; }
+  SimulatedBenchEditor* benchEditor() const { return bench_; }
 
  public slots:
   void refreshPorts();
@@ -50,12 +56,15 @@ class ConnectionPanel : public QWidget {
   void changeEvent(QEvent* event) override;
 
  private:
+  void requestConnect();
   void fillPortPickers();
   void updateEnabled();
   void retranslate();
 
   QRadioButton* simulated_ = nullptr;
   QRadioButton* serial_ = nullptr;
+  QGroupBox* benchGroup_ = nullptr;
+  SimulatedBenchEditor* bench_ = nullptr;
   QComboBox* servoPort_ = nullptr;
   QComboBox* imuPort_ = nullptr;
   QComboBox* servoBaud_ = nullptr;

@@ -1,13 +1,20 @@
-// A recorded session for the GUI tests that replay one: a short orbit run on the simulated hand, as
-// fast as it computes.
+// Recorded sessions for the GUI tests that replay or identify one: short runs on the simulated
+// hand, as fast as it computes.
 #pragma once
 
 #include <filesystem>
 
+#include "device/simulation/bench_model.h"
+
 namespace ballcloth::gui {
 
-// Records a 4 s circle of 4 mm at 0.5 Hz under parent; returns the session folder (empty on error,
+// Records a 4 s circle orbit under parent; returns the session folder (empty on failure, together
 // with a GoogleTest failure).
 std::filesystem::path recordOrbitSession(const std::filesystem::path& parent);
+
+// Records an excitation run (PlanKind::kExcite, as `ballcloth-cli run --excite`) of `seconds` on
+// the simulated bench `bench` under parent, for identification.
+std::filesystem::path recordExcitationSession(const std::filesystem::path& parent, double seconds,
+                                              const device::BenchModel& bench = {});
 
 }  // namespace ballcloth::gui

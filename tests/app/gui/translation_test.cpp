@@ -9,19 +9,13 @@
 #include <QTranslator>
 
 #include "app/gui/about_dialog.h"
+#include "tests/app/gui/translation_support.h"
 #include "model/linear_map.h"
 #include "widgets/common/model_text.h"
 #include "widgets/panels/run_control.h"
 
 namespace ballcloth::gui {
 namespace {
-
-void removeTranslations() {
-  for (QTranslator* t : qApp->findChildren<QTranslator*>()) {
-    QCoreApplication::removeTranslator(t);
-    delete t;
-  }
-}
 
 TEST(Translation, JapaneseLoadsAndReachesTheWidgets) {
   QString error;

@@ -101,6 +101,16 @@ void expectEachTranslated(std::initializer_list<Code> codes, Text text) {
   }
 }
 
+TEST(ModelText, EveryIdentificationRefusalIsTranslated) {
+  using model::IdentificationRefusal;
+  expectEachTranslated(
+      {IdentificationRefusal::kTooFewSamples, IdentificationRefusal::kTooShort,
+       IdentificationRefusal::kZ1Still, IdentificationRefusal::kZ2Still,
+       IdentificationRefusal::kFingersTogether, IdentificationRefusal::kNoSpin,
+       IdentificationRefusal::kCommandStill, IdentificationRefusal::kBadSamples},
+      [](IdentificationRefusal code) { return ModelText::identificationRefusal(code, 0.5); });
+}
+
 TEST(ModelText, EverySpinWarningFitStatusAndExactPlanFailureIsTranslated) {
   using model::ExactInverseStatus;
   using model::ExactPlanStatus;

@@ -1,0 +1,174 @@
+// The simulated-bench editor: a preset fills every field, editing a field makes the choice
+// "custom" with the bench model's "+overrides", a bad value is refused with a message naming the
+// field and stays as typed, a model round-trips through setBench(), and every text goes through
+// the translator (the real Japanese is checked in tests/app/gui/simulated_bench_settings_test.cpp).
+#include "widgets/panels/simulated_bench_editor.h"
+
+#include <gtest/gtest.h>
+
+#include <QComboBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QTest>
+
+#include "tests/widgets/common/scoped_translator_support.h"
+#include "widgets/panels/connection_panel.h"
+
+namespace ballcloth::widgets {
+namespace {
+
+QLineEdit* field(const SimulatedBenchEditor& e, const char* name) {
+  auto* f = e.findChild<QLineEdit*>(QString::fromLatin1(name));
+  EXPECT_NE(f, nullptr) << name;
+  return f;
+}
+
+// Types text into the field as a person would (textEdited fires, unlike setText()).
+void retype(QLineEdit* f, const QString& text) {
+  f->selectAll();
+  QTest::keyClick(f, Qt::Key_Delete);
+  QTest::keyClicks(f, text);
+}
+
+void choose(SimulatedBenchEditor& e, const char* preset) {
+  auto* box = e.findChild<QComboBox*>(QStringLiteral("benchPreset"));
+  ASSERT_NE(box, nullptr);
+  const int index = box->findData(QString::fromLatin1(preset));
+  ASSERT_GE(index, 0) << preset;
+  box->setCurrentIndex(index);
+  emit box->activated(index);  // what a person's choice emits
+}
+
+TEST(SimulatedBenchEditor, StartsIdealAndThePaperPresetFillsEveryField) {
+  SimulatedBenchEditor editor;
+  EXPECT_EQ(editor.presetChoice(), QStringLiteral("ideal"));
+  EXPECT_EQ(editor.bench(), device::BenchModel{});
+  EXPECT_EQ(field(editor, "benchSpinEfficiency")->text(), QStringLiteral("1"));
+  EXPECT_TRUE(field(editor, "benchA")->text().isEmpty()) << "the planner's a";
+
+  choose(editor, "paper");
+  EXPECT_EQ(editor.presetChoice(), QStringLiteral("paper"));
+  const device::BenchModel paper = *device::benchPreset("paper");
+  EXPECT_EQ(editor.bench(), paper);
+  EXPECT_EQ(field(editor, "benchSpinEfficiency")->text().toDouble(), paper.spinEfficiency);
+  EXPECT_EQ(field(editor, "benchRollEfficiency")->text().toDouble(), paper.rollEfficiency);
+  EXPECT_EQ(field(editor, "benchServoLag")->text().toDouble(), paper.servoLagS);
+  EXPECT_EQ(field(editor, "benchBacklash")->text().toDouble(), paper.backlashMm);
+  EXPECT_EQ(field(editor, "benchGyroNoise")->text().toDouble(), paper.gyroNoiseDps);
+  EXPECT_EQ(field(editor, "benchImuRate")->text().toDouble(), paper.imuRateHz);
+  auto* note = editor.findChild<QLabel*>(QStringLiteral("benchPresetNote"));
+  ASSERT_NE(note, nullptr);
+  EXPECT_TRUE(note->text().contains(QStringLiteral("calibrated model"))) << note->text().toStdString();
+  EXPECT_TRUE(note->text().contains(QStringLiteral("not data"))) << note->text().toStdString();
+
+  choose(editor, "ideal");
+  EXPECT_EQ(editor.bench(), device::BenchModel{});
+  EXPECT_EQ(field(editor, "benchSpinEfficiency")->text(), QStringLiteral("1"));
+}
+
+TEST(SimulatedBenchEditor, EditingAFieldMakesTheBenchCustom) {
+  SimulatedBenchEditor editor;
+  choose(editor, "paper");
+  int changes = 0;
+  QObject::connect(&editor, &SimulatedBenchEditor::benchChanged, [&] { ++changes; });
+  retype(field(editor, "benchSpinEfficiency"), QStringLiteral("0.7"));
+  retype(field(editor, "benchA"), QStringLiteral("78"));
+  EXPECT_GT(changes, 0);
+  EXPECT_EQ(editor.presetChoice(), QStringLiteral("custom"));
+  EXPECT_TRUE(editor.error().isEmpty()) << editor.error().toStdString();
+  const device::BenchModel b = editor.bench();
+  EXPECT_EQ(b.preset, "paper+overrides");
+  EXPECT_DOUBLE_EQ(b.spinEfficiency, 0.7);
+  EXPECT_EQ(b.a, std::optional<double>(78.0));
+  EXPECT_DOUBLE_EQ(b.servoLagS, device::benchPreset("paper")->servoLagS) << "the rest stays paper";
+  EXPECT_EQ(device::validate(b), std::nullopt);
+}
+
+TEST(SimulatedBenchEditor, ABadValueIsRefusedNamingTheFieldAndKeptAsTyped) {
+  SimulatedBenchEditor editor;
+  auto* spin = field(editor, "benchSpinEfficiency");
+  retype(spin, QStringLiteral("1.5"));
+  EXPECT_TRUE(editor.error().contains(QStringLiteral("Spin efficiency"))) << editor.error().toStdString();
+  EXPECT_TRUE(editor.error().contains(QStringLiteral("(0, 1]"))) << editor.error().toStdString();
+  EXPECT_EQ(spin->text(), QStringLiteral("1.5")) << "nothing is clamped or lost";
+  auto* shown = editor.findChild<QLabel*>(QStringLiteral("benchError"));
+  ASSERT_NE(shown, nullptr);
+  EXPECT_EQ(shown->text(), editor.error());
+
+  retype(spin, QStringLiteral("0.5"));
+  EXPECT_TRUE(editor.error().isEmpty());
+  retype(field(editor, "benchServoLag"), QStringLiteral("fast"));
+  EXPECT_TRUE(editor.error().contains(QStringLiteral("Servo lag (s)"))) << editor.error().toStdString();
+  EXPECT_TRUE(editor.error().contains(QStringLiteral("fast")));
+  retype(field(editor, "benchServoLag"), QStringLiteral("0"));
+  retype(field(editor, "benchGyroBiasY"), QStringLiteral("-150"));
+  EXPECT_TRUE(editor.error().contains(QStringLiteral("Gyro bias Y"))) << editor.error().toStdString();
+  retype(field(editor, "benchGyroBiasY"), QStringLiteral("0"));
+  retype(field(editor, "benchImuRate"), QStringLiteral("0"));
+  EXPECT_TRUE(editor.error().contains(QStringLiteral("IMU rate"))) << editor.error().toStdString();
+}
+
+TEST(SimulatedBenchEditor, TheConnectionPanelDoesNotConnectABadBench) {
+  ConnectionPanel panel;
+  int requests = 0;
+  QObject::connect(&panel, &ConnectionPanel::connectRequested, [&] { ++requests; });
+  retype(field(*panel.benchEditor(), "benchBacklash"), QStringLiteral("9"));
+  auto* button = panel.findChild<QWidget*>(QStringLiteral("connectButton"));
+  ASSERT_NE(button, nullptr);
+  QTest::mouseClick(button, Qt::LeftButton);
+  EXPECT_EQ(requests, 0);
+  bool named = false;
+  for (auto* l : panel.findChildren<QLabel*>()) {
+    named = named || (l->text().contains(QStringLiteral("Backlash (mm)")) && l->text().contains(QStringLiteral("9")));
+  }
+  EXPECT_TRUE(named) << "the panel says which field is wrong";
+  retype(field(*panel.benchEditor(), "benchBacklash"), QStringLiteral("0.1"));
+  QTest::mouseClick(button, Qt::LeftButton);
+  EXPECT_EQ(requests, 1);
+  EXPECT_DOUBLE_EQ(panel.choice().bench.backlashMm, 0.1);
+}
+
+TEST(SimulatedBenchEditor, SetBenchShowsAPresetOrCustomModel) {
+  SimulatedBenchEditor editor;
+  device::BenchModel b = *device::benchPreset("paper");
+  b.gyroBiasDps = {0.5, -0.25, 2.0};
+  b.R = 31.0;
+  b.preset = "paper+overrides";
+  editor.setBench(b);
+  EXPECT_EQ(editor.presetChoice(), QStringLiteral("custom"));
+  EXPECT_EQ(editor.bench(), b);
+  editor.setBench(*device::benchPreset("paper"));
+  EXPECT_EQ(editor.presetChoice(), QStringLiteral("paper"));
+  EXPECT_EQ(editor.bench(), *device::benchPreset("paper"));
+}
+
+// Every text comes through tr() in the editor's own context.
+class MarkingTranslator : public QTranslator {
+ public:
+  QString translate(const char* context, const char* source, const char* = nullptr,
+                    int = -1) const override {
+    if (QByteArrayView(context) != "ballcloth::widgets::SimulatedBenchEditor") return {};
+    return QStringLiteral("訳") + QString::fromUtf8(source);
+  }
+  bool isEmpty() const override { return false; }
+};
+
+TEST(SimulatedBenchEditor, EveryTextIsTranslated) {
+  ScopedTranslator<MarkingTranslator> ja;
+  SimulatedBenchEditor editor;
+  choose(editor, "paper");
+  retype(field(editor, "benchRollEfficiency"), QStringLiteral("2"));
+  EXPECT_TRUE(editor.error().startsWith(QStringLiteral("訳"))) << editor.error().toStdString();
+  for (auto* l : editor.findChildren<QLabel*>()) {
+    if (!l->text().isEmpty()) {
+      EXPECT_TRUE(l->text().startsWith(QStringLiteral("訳"))) << l->text().toStdString();
+    }
+  }
+  auto* box = editor.findChild<QComboBox*>(QStringLiteral("benchPreset"));
+  for (int i = 0; i < box->count(); ++i) {
+    EXPECT_TRUE(box->itemText(i).startsWith(QStringLiteral("訳"))) << box->itemText(i).toStdString();
+  }
+}
+
+}  // namespace
+}  // namespace ballcloth::widgets
