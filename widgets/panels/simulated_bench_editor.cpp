@@ -54,7 +54,7 @@ SimulatedBenchEditor::SimulatedBenchEditor(QWidget* parent) : QWidget(parent) {
 
   form_ = new QFormLayout(this);
   form_->setContentsMargins(0, 0, 0, 0);
-  form_->addRow(QString(), preset_);
+  form_->addRow(new QLabel(this), preset_);  // each label's text is set in retranslate()
   form_->addRow(note_);
   // The ranges are BenchModel's validate() (device/simulation/bench_model.cpp).
   spin_ = addField("benchSpinEfficiency", 0.0, 1.0, true);
@@ -82,7 +82,7 @@ QLineEdit* SimulatedBenchEditor::addField(const char* name, double min, double m
   e->setObjectName(QString::fromLatin1(name));
   e->setMaximumWidth(110);
   fields_.push_back(Field{e, min, max, minOpen, optional});
-  form_->addRow(QString(), e);
+  form_->addRow(new QLabel(this), e);
   connect(e, &QLineEdit::textEdited, this, &SimulatedBenchEditor::fieldEdited);
   return e;
 }

@@ -17,3 +17,11 @@ ballcloth_target_defaults(ballcloth_gui_tests)
 gtest_discover_tests(ballcloth_gui_tests
   DISCOVERY_MODE PRE_TEST
   PROPERTIES LABELS gui TIMEOUT 120)
+
+# Screenshots of the simulated-bench editor and of identification in the main window (not a test).
+# Run under Xvfb: xvfb-run -a -s "-screen 0 1280x800x24" ballcloth-identification-shots DIR [ja]
+add_executable(ballcloth-identification-shots identification_shots_main.cpp
+  recorded_session_support.cpp)
+target_link_libraries(ballcloth-identification-shots PRIVATE ballcloth::gui Qt6::Test GTest::gtest)
+target_include_directories(ballcloth-identification-shots PRIVATE ${PROJECT_SOURCE_DIR})
+ballcloth_target_defaults(ballcloth-identification-shots)
