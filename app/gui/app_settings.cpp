@@ -1,6 +1,7 @@
 #include "app/gui/app_settings.h"
 
 #include <QDir>
+#include <QtGlobal>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QVariantList>
@@ -50,7 +51,8 @@ widgets::ConnectionChoice AppSettings::connection() const {
   if (!bench.empty()) {
     try {
       c.bench = device::benchModelFromJson(nlohmann::json::parse(bench));
-    } catch (const std::exception&) {
+    } catch (const std::exception& e) {
+      qWarning("settings: connection/benchModel does not read (%s); using the ideal bench", e.what());
       c.bench = device::BenchModel{};
     }
   }

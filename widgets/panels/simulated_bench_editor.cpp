@@ -39,6 +39,9 @@ void setLength(QLineEdit* e, const std::optional<double>& v) { e->setText(v ? te
 SimulatedBenchEditor::SimulatedBenchEditor(QWidget* parent) : QWidget(parent) {
   preset_ = new QComboBox(this);
   preset_->setObjectName(QStringLiteral("benchPreset"));
+  // The item texts are long in some languages: the dock must not widen for them.
+  preset_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  preset_->setMinimumContentsLength(12);
   for (const std::string& name : device::benchPresetNames()) {
     preset_->addItem(QString(), QString::fromStdString(name));
   }
