@@ -1986,8 +1986,16 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
         <translation>計画：公称モデル</translation>
     </message>
     <message>
-        <source>Plans with the identified model (k %1, spin efficiency %2, from %3)</source>
-        <translation>計画：同定モデル（k %1、スピン効率 %2、%3 から）</translation>
+        <source>Plans with the identified model (k %1, spin efficiency %2)</source>
+        <translation>計画：同定モデル（k %1、スピン効率 %2）</translation>
+    </message>
+    <message>
+        <source>The runs plan with the planner&apos;s geometry and its fitted map.</source>
+        <translation>実行は計画側の形状とそのフィットした写像で計画します。</translation>
+    </message>
+    <message>
+        <source>Identified from %1</source>
+        <translation>%1 から同定</translation>
     </message>
 </context>
 <context>

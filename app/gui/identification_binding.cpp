@@ -119,6 +119,7 @@ void IdentificationBinding::save() {
 void IdentificationBinding::retranslate() {
   const std::optional<device::IdentifiedModel>& inUse = launcher_.identifiedModel();
   planning_.setText(IdentificationText::planningModel(inUse ? &*inUse : nullptr));
+  planning_.setToolTip(IdentificationText::planningModelSource(inUse ? &*inUse : nullptr));
 }
 
 }  // namespace ballcloth::gui

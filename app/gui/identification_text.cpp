@@ -69,9 +69,13 @@ QString IdentificationText::report(const SessionIdentificationResult& r) {
 
 QString IdentificationText::planningModel(const device::IdentifiedModel* inUse) {
   if (!inUse) return tr("Plans with the nominal model");
-  return tr("Plans with the identified model (k %1, spin efficiency %2, from %3)")
-      .arg(fixed(inUse->map.k, 4), fixed(inUse->spinEfficiency, 3),
-           folderName(QString::fromStdString(inUse->session)));
+  return tr("Plans with the identified model (k %1, spin efficiency %2)")
+      .arg(fixed(inUse->map.k, 4), fixed(inUse->spinEfficiency, 3));
+}
+
+QString IdentificationText::planningModelSource(const device::IdentifiedModel* inUse) {
+  if (!inUse) return tr("The runs plan with the planner's geometry and its fitted map.");
+  return tr("Identified from %1").arg(QString::fromStdString(inUse->session));
 }
 
 }  // namespace ballcloth::gui

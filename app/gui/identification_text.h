@@ -22,6 +22,8 @@ class IdentificationText {
   static QString failure(const SessionIdentificationResult& r);
   // What the next runs plan with, for the status bar.
   static QString planningModel(const device::IdentifiedModel* inUse);
+  // Where that model comes from, for the label's tooltip.
+  static QString planningModelSource(const device::IdentifiedModel* inUse);
 };
 
 }  // namespace ballcloth::gui
