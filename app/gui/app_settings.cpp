@@ -1,10 +1,13 @@
 #include "app/gui/app_settings.h"
 
 #include <QDir>
+#include <QtGlobal>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QVariantList>
 #include <cmath>
+#include <exception>
+#include <nlohmann/json.hpp>
 
 #include "device/recording/session_plan.h"
 
@@ -41,6 +44,18 @@ widgets::ConnectionChoice AppSettings::connection() const {
   c.serial.imuPort = s_->value(QStringLiteral("connection/imuPort")).toString().toStdString();
   c.serial.servoBaud = s_->value(QStringLiteral("connection/servoBaud"), c.serial.servoBaud).toInt();
   c.serial.imuBaud = s_->value(QStringLiteral("connection/imuBaud"), c.serial.imuBaud).toInt();
+  // The bench model as its JSON (device/simulation/bench_model.h). One that no longer reads
+  // (edited by hand, or from a version with other fields) leaves the ideal bench.
+  const std::string bench =
+      s_->value(QStringLiteral("connection/benchModel")).toString().toStdString();
+  if (!bench.empty()) {
+    try {
+      c.bench = device::benchModelFromJson(nlohmann::json::parse(bench));
+    } catch (const std::exception& e) {
+      qWarning("settings: connection/benchModel does not read (%s); using the ideal bench", e.what());
+      c.bench = device::BenchModel{};
+    }
+  }
   return c;
 }
 
@@ -52,6 +67,8 @@ void AppSettings::setConnection(const widgets::ConnectionChoice& c) {
   s_->setValue(QStringLiteral("connection/imuPort"), QString::fromStdString(c.serial.imuPort));
   s_->setValue(QStringLiteral("connection/servoBaud"), c.serial.servoBaud);
   s_->setValue(QStringLiteral("connection/imuBaud"), c.serial.imuBaud);
+  s_->setValue(QStringLiteral("connection/benchModel"),
+               QString::fromStdString(device::toJson(c.bench).dump()));
 }
 
 double AppSettings::spinDegPerS() const {
