@@ -15,6 +15,7 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;        // the command ran and failed (I/O, device)
 inline constexpr int kExitUsage = 2;          // bad arguments
 inline constexpr int kExitNoEquilibrium = 3;  // the model has no answer for this input
+inline constexpr int kExitStopped = 130;      // SIGINT or SIGTERM stopped it (128 + SIGINT)
 
 struct Io {
   std::ostream& out;

@@ -1,7 +1,9 @@
 // ballcloth-cli sweep: the spin-rate sweep (device/run/sweep_plan.h, the paper's Fig. 12). Each run
 // is a normal recorded session made by this program's own `run` subcommand in a child process;
 // the sweep scores the recorded sessions (sweep_measurement.h), merges the rows into DIR/sweep.csv
-// (sweep_table.h) and draws the figures (sweep_plot.h).
+// (sweep_table.h) and draws the figures (sweep_plot.h). SIGINT or SIGTERM (Ctrl-C, the GUI's
+// Cancel) stops the runs still going and keeps the finished ones: their rows go into the table and
+// the figures, and the exit status is kExitStopped.
 #include <algorithm>
 #include <stdexcept>
 #include <chrono>
@@ -15,6 +17,7 @@
 #include "app/cli/child_process_pool.h"
 #include "app/cli/command.h"
 #include "app/cli/json_output.h"
+#include "app/cli/stop_signals.h"
 #include "app/common/bench_model_options.h"
 #include "device/recording/session_reader.h"
 #include "device/run/run_controller.h"
@@ -193,8 +196,11 @@ int runSweep(const SweepCommandOptions& o, Io& io) {
   std::vector<device::SweepRow> rows;
   std::string failure;
   std::size_t finished = 0;
-  runChildProcesses(children, parallel, [&](std::size_t index, const ChildResult& result) {
+  const StopSignals stopSignals;
+  const auto onRunDone = [&](std::size_t index, const ChildResult& result) {
     const device::SweepJob& job = schedule.jobs[index];
+    // Ctrl-C reaches the children too: a run that a stop ended is not a failure.
+    if (!result.succeeded() && stopSignals.stopRequested()) return false;
     if (!result.succeeded()) {
       failure = jobLabel(job) + ": " +
                 (result.spawned ? "the run exited with status " +
@@ -221,7 +227,10 @@ int runSweep(const SweepCommandOptions& o, Io& io) {
            << ": radius " << model::numberText(m.row.radiusMm) << " mm, spin "
            << model::numberText(m.row.spinDegPerS) << " deg/s\n";
     return true;
-  });
+  };
+  runChildProcesses(children, parallel, onRunDone, [&] { return stopSignals.stopRequested(); });
+  const bool stopped = failure.empty() && stopSignals.stopRequested();
+  if (stopped) io.err << "stopped: " << finished << " of " << children.size() << " runs finished\n";
   if (!failure.empty()) {
     // The finished runs are kept: their sessions are on disk and their rows go into the table.
     if (!rows.empty()) {
@@ -234,17 +243,15 @@ int runSweep(const SweepCommandOptions& o, Io& io) {
   if (std::string error = device::writeSweepCsv(csvFile, table); !error.empty()) {
     return fail(error, kExitFailure);
   }
-  device::SweepPlotInput plot;
-  plot.rows = table;
-  const auto [lo, hi] = std::minmax_element(
-      table.begin(), table.end(),
-      [](const auto& a, const auto& b) { return a.targetDegPerS < b.targetDegPerS; });
-  plot.model = device::sweepModelCurve(lo->targetDegPerS, hi->targetDegPerS, o.fHz, fit.map,
-                                       o.params, zLimitMm);
-  plot.caption = caption(o, bench);
-  std::string plotError;
-  const std::vector<fs::path> plots = device::drawSweepPlots(plot, out, plotError);
-  if (!plotError.empty()) return fail(plotError, kExitFailure);
+  std::vector<fs::path> plots;
+  if (!table.empty()) {  // a sweep stopped before its first run ended has nothing to draw
+    device::SweepPlotInput plot = device::sweepPlotInput(table, o.fHz, fit.map, o.params, zLimitMm);
+    plot.caption = caption(o, bench);
+    std::string plotError;
+    plots = device::drawSweepPlots(plot, out, plotError);
+    if (!plotError.empty()) return fail(plotError, kExitFailure);
+  }
+  const int status = stopped ? kExitStopped : kExitOk;
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
@@ -255,15 +262,20 @@ int runSweep(const SweepCommandOptions& o, Io& io) {
                         {"seconds", seconds}};
     for (const device::SweepRow& r : table) j["rows"].push_back(toJson(r));
     for (const fs::path& p : plots) j["plots"].push_back(p.string());
+    if (stopped) {
+      j["stopped"] = true;
+      j["runs_planned"] = children.size();
+    }
     printJson(io.out, j);
-    return kExitOk;
+    return status;
   }
+  if (stopped) io.out << "stopped: " << rows.size() << " of " << children.size() << " runs\n";
   io.out << "runs:    " << rows.size() << " (" << table.size() << " rows in the table)\n"
          << "table:   " << csvFile.string() << "\n";
   for (const fs::path& p : plots) io.out << "plot:    " << p.string() << "\n";
   io.out << "time:    " << model::numberText(seconds) << " s\n"
          << "source:  " << caption(o, bench) << "\n";
-  return kExitOk;
+  return status;
 }
 
 }  // namespace
@@ -275,9 +287,16 @@ void addSweepCommand(CLI::App& app, Action& action) {
       "Spin-rate sweep (the paper's Fig. 12): run each target spin rate several times, record "
       "every run, write DIR/sweep.csv and the radius and spin plots (PNG and SVG). On the "
       "simulated hand the figures come from a model, not from data");
+  opts->targetsDegPerS = device::paperSweepTargets();
+  std::string paperTargets;
+  for (double w : opts->targetsDegPerS) {
+    if (!paperTargets.empty()) paperTargets += ',';
+    paperTargets += model::numberText(w);
+  }
   sub->add_option("--spin-deg-s", opts->targetsDegPerS,
-                  "target spin rates, deg/s, comma-separated (e.g. 0.06,1,5,10)")
-      ->required()
+                  "target spin rates, deg/s, comma-separated (e.g. 0.06,1,5,10); the default is "
+                  "the paper's 12 targets from 0.06 to 15 deg/s")
+      ->default_str(paperTargets)
       ->delimiter(',');
   sub->add_option("--repeats", opts->repeats, "runs per target")->capture_default_str();
   sub->add_option("--closed-loop", opts->closedLoop,
@@ -298,7 +317,9 @@ void addSweepCommand(CLI::App& app, Action& action) {
   sub->add_option("--imu-port", opts->imuPort, "IMU port of the bench hand");
   sub->add_option("--out", opts->outDir, "folder for sweep.csv, the plots and the runs' sessions")
       ->required();
-  sub->add_flag("--json", opts->json, "print {rows, csv, plots, seconds} as JSON");
+  sub->add_flag("--json", opts->json,
+                "print {rows, csv, plots, seconds} as JSON (with stopped and runs_planned when "
+                "SIGINT or SIGTERM stopped the sweep: the finished runs are kept, exit status 130)");
   sub->add_option("--parallel", opts->parallel,
                   "simulated hand: processes at a time (default: one per core)")
       ->check(CLI::NonNegativeNumber);

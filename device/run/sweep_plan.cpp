@@ -27,6 +27,20 @@ model::SpinPlan spinAt(double targetDegPerS, double fHz, const model::LinearMap&
 
 }  // namespace
 
+std::vector<double> paperSweepTargets() {
+  constexpr int kTargets = 12;
+  constexpr double kLo = 0.06;
+  constexpr double kHi = 15.0;
+  std::vector<double> targets;
+  for (int i = 0; i < kTargets; ++i) {
+    const double w = kLo * std::pow(kHi / kLo, i / double(kTargets - 1));
+    // Two digits, divided by an exact power of ten so that each is the double its text reads as.
+    const double scale = std::pow(10.0, 1.0 - std::floor(std::log10(w)));
+    targets.push_back(std::round(w * scale) / scale);
+  }
+  return targets;
+}
+
 std::optional<std::string> validate(const SweepRequest& r) {
   using model::numberText;
   if (r.targetsDegPerS.empty()) return "--spin-deg-s: give at least one target rate";

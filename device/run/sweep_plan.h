@@ -31,6 +31,11 @@ struct SweepRequest {
   int cycles = 4;    // whole cycles per run, >= 1
 };
 
+// The paper's targets (Fig. 12): 12 rates from 0.06 to 15 deg/s, evenly spaced on a log scale and
+// rounded to two significant digits (0.06, 0.099, ..., 9.1, 15). The default of ballcloth-cli sweep
+// and of the GUI's Experiments tab.
+std::vector<double> paperSweepTargets();
+
 // A message naming the option (--spin-deg-s, --repeats, --f, --cycles) and the bad value, or
 // nothing.
 std::optional<std::string> validate(const SweepRequest& r);

@@ -208,6 +208,19 @@ std::string drawSweepFigure(const SweepPlotInput& input, SweepFigure figure, Plo
   return {};
 }
 
+SweepPlotInput sweepPlotInput(std::vector<SweepRow> rows, double fHz, const model::LinearMap& map,
+                              const model::Params& params, double zLimitMm) {
+  SweepPlotInput input;
+  const auto [lo, hi] = std::minmax_element(
+      rows.begin(), rows.end(),
+      [](const SweepRow& a, const SweepRow& b) { return a.targetDegPerS < b.targetDegPerS; });
+  if (lo != rows.end()) {
+    input.model = sweepModelCurve(lo->targetDegPerS, hi->targetDegPerS, fHz, map, params, zLimitMm);
+  }
+  input.rows = std::move(rows);
+  return input;
+}
+
 std::vector<std::filesystem::path> drawSweepPlots(const SweepPlotInput& input,
                                                   const std::filesystem::path& dir,
                                                   std::string& error) {

@@ -54,6 +54,11 @@ struct SweepSeriesPoint {
 std::vector<SweepSeriesPoint> sweepSeries(const std::vector<SweepRow>& rows, bool closedLoop,
                                           SweepFigure figure);
 
+// The figures' input for a table: its rows and the model's curve (sweepModelCurve) from the least
+// to the greatest target of the table at the sweep's f (none for an empty table).
+SweepPlotInput sweepPlotInput(std::vector<SweepRow> rows, double fHz, const model::LinearMap& map,
+                              const model::Params& params, double zLimitMm);
+
 // Draws one figure into `file` (widthPx x heightPx). Returns an error message, empty on success.
 // Serialised internally: PLplot keeps global state.
 std::string drawSweepFigure(const SweepPlotInput& input, SweepFigure figure, PlotFormat format,

@@ -125,5 +125,16 @@ TEST(SweepPlan, TheModelCurveSpansTheTargetsOnALogScale) {
   }
 }
 
+TEST(SweepPlan, ThePapersTargetsAreTwelveRatesFromPointZeroSixToFifteen) {
+  const std::vector<double> expected = {0.06, 0.099, 0.16, 0.27, 0.45, 0.74,
+                                        1.2,  2.0,   3.3,  5.5,  9.1,  15.0};
+  const std::vector<double> targets = paperSweepTargets();
+  ASSERT_EQ(targets.size(), expected.size());
+  for (std::size_t i = 0; i < targets.size(); ++i) EXPECT_NEAR(targets[i], expected[i], 1e-12) << i;
+  SweepRequest r;
+  r.targetsDegPerS = targets;
+  EXPECT_FALSE(validate(r).has_value());
+}
+
 }  // namespace
 }  // namespace ballcloth::device
