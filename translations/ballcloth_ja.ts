@@ -123,6 +123,14 @@ serial number: %2</source>
         <translation>接続、形状、線形写像、サーボのキャリブレーション</translation>
     </message>
     <message>
+        <source>Experiments</source>
+        <translation>実験</translation>
+    </message>
+    <message>
+        <source>Spin-rate sweep on the simulated bench, with its plots</source>
+        <translation>シミュレーションの実験台での回転速度スイープとそのグラフ</translation>
+    </message>
+    <message>
         <source>Connection</source>
         <translation>接続</translation>
     </message>
@@ -1724,6 +1732,184 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
         <translation>
             <numerusform>%1 秒で %n 台のサーボが見つかりました（試したボーレート: %2）。</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::widgets::SweepPanel</name>
+    <message>
+        <source>Targets: &quot;%1&quot; is not a rate above 0 deg/s.</source>
+        <translation>目標: 「%1」は 0 deg/s を超える速度ではありません。</translation>
+    </message>
+    <message>
+        <source>Targets: give at least one rate in deg/s, separated by commas.</source>
+        <translation>目標: deg/s の速度をカンマ区切りで 1 つ以上入力してください。</translation>
+    </message>
+    <message>
+        <source>Output folder: give a folder for the sweeps.</source>
+        <translation>出力フォルダー: スイープの保存先フォルダーを指定してください。</translation>
+    </message>
+    <message>
+        <source>Spin-rate sweep: contact circle radius</source>
+        <translation>回転速度スイープ: 接触円の半径</translation>
+    </message>
+    <message>
+        <source>Spin-rate sweep: spin rate reached</source>
+        <translation>回転速度スイープ: 到達した回転速度</translation>
+    </message>
+    <message>
+        <source>target spin rate (deg/s)</source>
+        <translation>目標回転速度 (deg/s)</translation>
+    </message>
+    <message>
+        <source>radius of the dead-reckoned contact point (mm)</source>
+        <translation>推定した接触点の半径 (mm)</translation>
+    </message>
+    <message>
+        <source>spin rate reached |ω#dG#u| (deg/s)</source>
+        <translation>到達した回転速度 |ω#dG#u| (deg/s)</translation>
+    </message>
+    <message>
+        <source>model (planned)</source>
+        <translation>モデル (計画値)</translation>
+    </message>
+    <message>
+        <source>open loop: mean, min-max</source>
+        <translation>開ループ: 平均と最小〜最大</translation>
+    </message>
+    <message>
+        <source>closed loop: mean, min-max</source>
+        <translation>閉ループ: 平均と最小〜最大</translation>
+    </message>
+    <message>
+        <source>simulated bench, preset paper: a calibrated model, not data</source>
+        <translation>シミュレーションの実験台 (論文のプリセット): 較正したモデルであり、実測データではありません</translation>
+    </message>
+    <message>
+        <source>simulated bench, ideal (the planner's own model, not data)</source>
+        <translation>シミュレーションの実験台 (理想): 計画と同じモデルであり、実測データではありません</translation>
+    </message>
+    <message>
+        <source>simulated bench, preset %1: a model, not data</source>
+        <translation>シミュレーションの実験台 (プリセット %1): モデルであり、実測データではありません</translation>
+    </message>
+    <message>
+        <source>%1 runs done</source>
+        <translation>%1 回完了</translation>
+    </message>
+    <message>
+        <source>run %1 of %2</source>
+        <translation>%2 回中 %1 回目</translation>
+    </message>
+    <message>
+        <source>Targets (deg/s)</source>
+        <translation>目標 (deg/s)</translation>
+    </message>
+    <message>
+        <source>Spin rates to run, separated by commas; the default is the paper's 12 targets from 0.06 to 15 deg/s</source>
+        <translation>実行する回転速度をカンマ区切りで入力します。既定値は論文の 0.06〜15 deg/s の 12 個の目標です</translation>
+    </message>
+    <message>
+        <source>Repeats</source>
+        <translation>繰り返し</translation>
+    </message>
+    <message>
+        <source>f</source>
+        <translation>f</translation>
+    </message>
+    <message>
+        <source>f of the contact point's circle. A target that needs more finger travel than the hand has at this f runs at the lowest f that fits.</source>
+        <translation>接触点の円の f。この f で指の可動範囲を超える目標は、収まる最小の f で実行します。</translation>
+    </message>
+    <message>
+        <source>Cycles per run</source>
+        <translation>1 回あたりの周期数</translation>
+    </message>
+    <message>
+        <source>Closed loop</source>
+        <translation>閉ループ</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>オフ</translation>
+    </message>
+    <message>
+        <source>on</source>
+        <translation>オン</translation>
+    </message>
+    <message>
+        <source>both (open and closed loop)</source>
+        <translation>両方 (開ループと閉ループ)</translation>
+    </message>
+    <message>
+        <source>Simulated bench</source>
+        <translation>シミュレーションの実験台</translation>
+    </message>
+    <message>
+        <source>paper (a calibrated model)</source>
+        <translation>論文 (較正したモデル)</translation>
+    </message>
+    <message>
+        <source>ideal (the planner's model)</source>
+        <translation>理想 (計画と同じモデル)</translation>
+    </message>
+    <message>
+        <source>Output folder</source>
+        <translation>出力フォルダー</translation>
+    </message>
+    <message>
+        <source>Each sweep writes sweep.csv, the plots and its runs into a new folder here</source>
+        <translation>各スイープは sweep.csv、グラフ、各実行の記録をここの新しいフォルダーに書き込みます</translation>
+    </message>
+    <message>
+        <source>Open folder</source>
+        <translation>フォルダーを開く</translation>
+    </message>
+    <message>
+        <source>Runs ballcloth-cli sweep on the simulated bench, as fast as it computes; every run is recorded. The figures of a simulated bench come from a model, not from data.</source>
+        <translation>シミュレーションの実験台で ballcloth-cli のスイープを計算できる最速で実行します。各実行は記録されます。シミュレーションの結果はモデルによるもので、実測データではありません。</translation>
+    </message>
+    <message>
+        <source>Start sweep</source>
+        <translation>スイープ開始</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>キャンセル</translation>
+    </message>
+    <message>
+        <source>Recording into %1</source>
+        <translation>%1 に記録中</translation>
+    </message>
+    <message>
+        <source>The sweep stopped: %1 (%2 of %3 runs kept in %4)</source>
+        <translation>スイープが停止しました: %1 (%3 回中 %2 回分を %4 に保存)</translation>
+    </message>
+    <message>
+        <source>Cancelled: %1 of %2 runs kept in %3</source>
+        <translation>キャンセルしました: %2 回中 %1 回分を %3 に保存</translation>
+    </message>
+    <message>
+        <source>%1 runs in %2</source>
+        <translation>%1 回分を %2 に保存</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::gui::SweepService</name>
+    <message>
+        <source>The sweep needs ballcloth-cli, which is not at %1.</source>
+        <translation>スイープには ballcloth-cli が必要ですが、%1 にありません。</translation>
+    </message>
+    <message>
+        <source>Output folder: cannot write into %1.</source>
+        <translation>出力フォルダー: %1 に書き込めません。</translation>
+    </message>
+    <message>
+        <source>ballcloth-cli did not start: %1</source>
+        <translation>ballcloth-cli を起動できませんでした: %1</translation>
+    </message>
+    <message>
+        <source>ballcloth-cli ended with status %1</source>
+        <translation>ballcloth-cli が終了コード %1 で終了しました</translation>
     </message>
 </context>
 </TS>

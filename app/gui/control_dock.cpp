@@ -17,6 +17,7 @@
 #include "widgets/panels/parameters_panel.h"
 #include "widgets/panels/run_control.h"
 #include "widgets/panels/spin_panel.h"
+#include "widgets/panels/sweep_panel.h"
 
 namespace ballcloth::gui {
 namespace {
@@ -45,6 +46,7 @@ ControlDock::ControlDock(QWidget* parent) : QDockWidget(parent) {
   orbit_ = new widgets::OrbitPanel;
   connection_ = new widgets::ConnectionPanel;
   parameters_ = new widgets::ParametersPanel;
+  sweep_ = new widgets::SweepPanel;
 
   // Connection and parameters are both set up before a run: one page, connection first.
   auto* setup = new QWidget;
@@ -66,6 +68,7 @@ ControlDock::ControlDock(QWidget* parent) : QDockWidget(parent) {
   tabs_->addTab(scrolled(spin_), QString());
   tabs_->addTab(scrolled(orbit_), QString());
   tabs_->addTab(scrolled(setup), QString());
+  tabs_->addTab(scrolled(sweep_), QString());
 
   controls_ = std::make_unique<QWidget>();
   auto* layout = new QVBoxLayout(controls_.get());
@@ -76,7 +79,7 @@ ControlDock::ControlDock(QWidget* parent) : QDockWidget(parent) {
   setWidget(controls_.get());
 
   connect(tabs_, &QTabWidget::currentChanged, this, [this](int index) {
-    if (index < 0 || index == static_cast<int>(Page::kSetup)) {
+    if (index < 0 || index > static_cast<int>(Page::kOrbit)) {  // Setup, Experiments: no mode
       return;
     }
     const auto m = static_cast<RunMode>(index);
@@ -114,6 +117,9 @@ void ControlDock::retranslate() {
   tabs_->setTabText(static_cast<int>(Page::kSetup), tr("Setup"));
   tabs_->setTabToolTip(static_cast<int>(Page::kSetup),
                        tr("Connection, geometry, linear map and servo calibration"));
+  tabs_->setTabText(static_cast<int>(Page::kExperiments), tr("Experiments"));
+  tabs_->setTabToolTip(static_cast<int>(Page::kExperiments),
+                       tr("Spin-rate sweep on the simulated bench, with its plots"));
   connectionBox_->setTitle(tr("Connection"));
   // The panels retranslate on the same event, in no set order: measure once they all have.
   QTimer::singleShot(0, this, &ControlDock::fitWidthToContents);

@@ -1,9 +1,9 @@
 // The control dock: the run control (emergency stop, Start/Stop, torque) pinned at the top, and
-// under it four tabs: the three modes (Manual, Spin, Orbit) and Setup (connection and
-// parameters). Each tab scrolls vertically on its own, so the dock fits a 640 px high screen while
-// the emergency stop and Start/Stop never scroll away; the tab bar never scrolls either (the dock
-// is as wide as its tabs and pages need). The mode is that of the last mode tab chosen: looking at
-// Setup keeps it.
+// under it five tabs: the three modes (Manual, Spin, Orbit), Setup (connection and parameters) and
+// Experiments (the spin-rate sweep). Each tab scrolls vertically on its own, so the dock fits a
+// 640 px high screen while the emergency stop and Start/Stop never scroll away; the tab bar never
+// scrolls either (the dock is as wide as its tabs and pages need). The mode is that of the last
+// mode tab chosen: looking at Setup or Experiments keeps it.
 #pragma once
 
 #include <QDockWidget>
@@ -19,6 +19,7 @@ class OrbitPanel;
 class ParametersPanel;
 class RunControl;
 class SpinPanel;
+class SweepPanel;
 }  // namespace ballcloth::widgets
 
 namespace ballcloth::gui {
@@ -30,7 +31,7 @@ class ControlDock : public QDockWidget {
 
  public:
   // Tab order; the mode tabs come first, in RunMode order.
-  enum class Page { kManual, kSpin, kOrbit, kSetup };
+  enum class Page { kManual, kSpin, kOrbit, kSetup, kExperiments };
 
   explicit ControlDock(QWidget* parent = nullptr);
 
@@ -46,6 +47,7 @@ class ControlDock : public QDockWidget {
   widgets::OrbitPanel* orbit() const { return orbit_; }
   widgets::ConnectionPanel* connection() const { return connection_; }
   widgets::ParametersPanel* parameters() const { return parameters_; }
+  widgets::SweepPanel* sweep() const { return sweep_; }
 
  signals:
   void modeChanged(RunMode m);
@@ -63,6 +65,7 @@ class ControlDock : public QDockWidget {
   widgets::OrbitPanel* orbit_ = nullptr;
   widgets::ConnectionPanel* connection_ = nullptr;
   widgets::ParametersPanel* parameters_ = nullptr;
+  widgets::SweepPanel* sweep_ = nullptr;
   QGroupBox* connectionBox_ = nullptr;
   QTabWidget* tabs_ = nullptr;
   RunMode mode_ = RunMode::kManual;

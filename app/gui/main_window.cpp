@@ -2,12 +2,15 @@
 
 #include <QAction>
 #include <QCloseEvent>
+#include <QDateTime>
+#include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QLabel>
 #include <QMenuBar>
 #include <QScreen>
 #include <QShowEvent>
+#include <QStandardPaths>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTimer>
@@ -31,6 +34,7 @@
 #include "widgets/panels/replay_timeline.h"
 #include "widgets/panels/run_control.h"
 #include "widgets/panels/spin_panel.h"
+#include "widgets/panels/sweep_panel.h"
 #include "widgets/plots/time_plots.h"
 
 namespace ballcloth::gui {
@@ -150,6 +154,19 @@ void MainWindow::wirePanels() {
           &HandController::disconnectHand);
   connect(view_, &widgets::ClothView::frameShown, linkStatus_,
           [this] { linkStatus_->setFrameMs(view_->lastFrameMs()); });
+  // The Experiments tab's sweeps go under the app's data folder, one folder per sweep.
+  controlsDock_->sweep()->setOutputFolder(
+      QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
+          .filePath(QStringLiteral("sweeps")));
+  connectSweepService(sweepService_, *controlsDock_->sweep(), [this](const widgets::SweepStart&) {
+    SweepLaunch launch;
+    launch.params = controlsDock_->parameters()->params();
+    launch.dir = QDir(controlsDock_->sweep()->outputFolder())
+                     .filePath(QStringLiteral("sweep-") +
+                               QDateTime::currentDateTimeUtc().toString(
+                                   QStringLiteral("yyyyMMdd-HHmmss")));
+    return launch;
+  });
 }
 
 void MainWindow::buildMenus() {

@@ -18,6 +18,7 @@
 #include "app/gui/fit_service.h"
 #include "app/gui/gui_options.h"
 #include "app/gui/hand_controller.h"
+#include "app/gui/sweep_service.h"
 #include "widgets/setup/bench_setup_context.h"
 #include "model/linear_map.h"
 #include "widgets/panels/connection_panel.h"
@@ -66,6 +67,7 @@ class MainWindow : public QMainWindow {
 
   HandController& controller() { return controller_; }
   FitService& fitService() { return fitService_; }
+  SweepService& sweepService() { return sweepService_; }
   widgets::ClothView* clothView() const { return view_; }
   widgets::OrbitPlot* orbitPlot() const { return orbitPlot_; }
   widgets::TimePlots* timePlots() const { return timePlots_; }
@@ -110,6 +112,7 @@ class MainWindow : public QMainWindow {
   HandController controller_;
   FitService fitService_;
   CalibrationStore calibrationStore_;
+  SweepService sweepService_;
 
   widgets::ClothView* view_ = nullptr;
   widgets::OrbitPlot* orbitPlot_ = nullptr;

@@ -17,3 +17,9 @@ ballcloth_target_defaults(ballcloth_gui_tests)
 gtest_discover_tests(ballcloth_gui_tests
   DISCOVERY_MODE PRE_TEST
   PROPERTIES LABELS gui TIMEOUT 120)
+# sweep_service_test.cpp runs the built ballcloth-cli, as the Experiments tab does.
+if(TARGET ballcloth-cli)
+  target_compile_definitions(ballcloth_gui_tests PRIVATE
+    BALLCLOTH_CLI_PATH="$<TARGET_FILE:ballcloth-cli>")
+  add_dependencies(ballcloth_gui_tests ballcloth-cli)
+endif()

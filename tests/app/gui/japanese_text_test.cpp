@@ -16,6 +16,9 @@
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QTabWidget>
 #include <QRegularExpression>
 #include <QSet>
 #include <QStatusBar>
@@ -27,12 +30,14 @@
 #include <memory>
 
 #include "app/gui/app_settings.h"
+#include "app/gui/control_dock.h"
 #include "app/gui/main_window.h"
 #include "app/gui/translation.h"
 #include "device/hand/simulated_hand.h"
 #include "device/run/run_controller.h"
 #include "model/linear_map.h"
 #include "widgets/common/device_text.h"
+#include "widgets/panels/sweep_panel.h"
 #include "tests/app/gui/recorded_session_support.h"
 
 namespace ballcloth::gui {
@@ -53,8 +58,8 @@ const QSet<QString> kAllowed = {
     QStringLiteral("Xc"), QStringLiteral("Xce"), QStringLiteral("Xcr"), QStringLiteral("Yce"),
     QStringLiteral("Ycr"), QStringLiteral("zG"), QStringLiteral("eta"), QStringLiteral("kappa"),
     QStringLiteral("phi"), QStringLiteral("gamma"),
-    // names
-    QStringLiteral("ballcloth")};
+    // names (ballcloth-cli reads as "ballcloth" and "cli")
+    QStringLiteral("ballcloth"), QStringLiteral("cli")};
 
 // Paths, file names and numbers say nothing in any language: taken out before the words are read.
 const QRegularExpression kPathOrFile(QStringLiteral(R"((\S*/\S*)|(\S+\.(json|csv|png|ini)\b))"));
@@ -190,6 +195,32 @@ TEST_F(JapaneseText, TheMainWindowOnTheSimulatedHandHasNoEnglish) {
     SCOPED_TRACE(static_cast<int>(mode));
     expectNoEnglish(w);
   }
+}
+
+// The Experiments tab, before and after a sweep: its inputs, buttons, progress and status, and the
+// figures' words that the sweep draws with (device/run/sweep_plot.h), all Japanese.
+TEST_F(JapaneseText, TheExperimentsTabHasNoEnglish) {
+  GuiOptions options;
+  options.simulated = true;
+  MainWindow& w = open(options);
+  w.controlDock()->showPage(ControlDock::Page::kExperiments);
+  QTest::qWait(200);
+  widgets::SweepPanel& panel = *w.controlDock()->sweep();
+  EXPECT_EQ(panel.startButton()->text(), QStringLiteral("スイープ開始"));
+  EXPECT_EQ(w.controlDock()->tabs()->tabText(static_cast<int>(ControlDock::Page::kExperiments)),
+            QStringLiteral("実験"));
+  expectNoEnglish(w);
+  const device::SweepPlotText text = panel.plotText();
+  EXPECT_EQ(text.radiusTitle, "回転速度スイープ: 接触円の半径");
+  EXPECT_EQ(panel.caption("paper"),
+            QStringLiteral("シミュレーションの実験台 (論文のプリセット): 較正したモデルであり、"
+                           "実測データではありません"));
+  panel.setTargets(QStringLiteral("1, x"));
+  QTest::mouseClick(panel.startButton(), Qt::LeftButton);
+  EXPECT_EQ(panel.status(), QStringLiteral("目標: 「x」は 0 deg/s を超える速度ではありません。"));
+  panel.setProgress(1, 4);
+  EXPECT_EQ(panel.progressBar()->text(), QStringLiteral("4 回中 2 回目"));
+  expectNoEnglish(w);
 }
 
 TEST_F(JapaneseText, TheMainWindowOnAReplayHasNoEnglish) {

@@ -87,8 +87,9 @@ TEST_P(MainWindowLayout, FitsA1024x640ScreenWithTheStopsInSight) {
 
   // BALLCLOTH_LAYOUT_SHOTS=DIR saves each page as DIR/layout_<lang>_<page>.png to look at.
   const QString shots = qEnvironmentVariable("BALLCLOTH_LAYOUT_SHOTS");
-  for (ControlDock::Page page : {ControlDock::Page::kManual, ControlDock::Page::kSpin,
-                                 ControlDock::Page::kOrbit, ControlDock::Page::kSetup}) {
+  for (ControlDock::Page page :
+       {ControlDock::Page::kManual, ControlDock::Page::kSpin, ControlDock::Page::kOrbit,
+        ControlDock::Page::kSetup, ControlDock::Page::kExperiments}) {
     w.controlDock()->showPage(page);
     QCoreApplication::processEvents();
     SCOPED_TRACE(static_cast<int>(page));
@@ -108,7 +109,7 @@ TEST_P(MainWindowLayout, FitsA1024x640ScreenWithTheStopsInSight) {
   EXPECT_GE(w.timePlots()->width(), 240);
 
   const QTabBar* bar = w.controlDock()->tabs()->tabBar();
-  ASSERT_EQ(bar->count(), 4);
+  ASSERT_EQ(bar->count(), 5);
   for (int i = 0; i < bar->count(); ++i) {
     EXPECT_TRUE(bar->rect().contains(bar->tabRect(i))) << "tab " << i << " is cut off";
     EXPECT_FALSE(bar->tabText(i).isEmpty());
