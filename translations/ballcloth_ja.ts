@@ -1797,6 +1797,10 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
         <translation>%1 回完了</translation>
     </message>
     <message>
+        <source>%1 of %2 runs</source>
+        <translation>%2 回中 %1 回</translation>
+    </message>
+    <message>
         <source>run %1 of %2</source>
         <translation>%2 回中 %1 回目</translation>
     </message>

@@ -211,6 +211,7 @@ void SweepPanel::setRunning(bool running) {
                                                     bench_, folder_}) {
     w->setEnabled(!running);
   }
+  setProgress(done_, total_);
 }
 
 void SweepPanel::setProgress(int done, int total) {
@@ -222,6 +223,8 @@ void SweepPanel::setProgress(int done, int total) {
     progress_->setFormat(QString());
   } else if (done >= total) {
     progress_->setFormat(tr("%1 runs done").arg(total));
+  } else if (!running_) {  // stopped short: what it got to
+    progress_->setFormat(tr("%1 of %2 runs").arg(done).arg(total));
   } else {
     progress_->setFormat(tr("run %1 of %2").arg(done + 1).arg(total));
   }

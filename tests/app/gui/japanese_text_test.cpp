@@ -218,8 +218,11 @@ TEST_F(JapaneseText, TheExperimentsTabHasNoEnglish) {
   panel.setTargets(QStringLiteral("1, x"));
   QTest::mouseClick(panel.startButton(), Qt::LeftButton);
   EXPECT_EQ(panel.status(), QStringLiteral("目標: 「x」は 0 deg/s を超える速度ではありません。"));
+  panel.setRunning(true);
   panel.setProgress(1, 4);
   EXPECT_EQ(panel.progressBar()->text(), QStringLiteral("4 回中 2 回目"));
+  panel.setRunning(false);
+  EXPECT_EQ(panel.progressBar()->text(), QStringLiteral("4 回中 1 回"));
   expectNoEnglish(w);
 }
 

@@ -147,6 +147,8 @@ TEST(SweepService, CancelStopsTheRunsAndKeepsTheFinishedRows) {
   EXPECT_TRUE(b.panel.startButton()->isEnabled());
   EXPECT_FALSE(b.service.running());
   EXPECT_EQ(b.panel.status(), QStringLiteral("Cancelled: 1 of 2 runs kept in ") + b.dir);
+  EXPECT_EQ(b.panel.progressBar()->value(), 1);
+  EXPECT_EQ(b.panel.progressBar()->text(), QStringLiteral("1 of 2 runs"));
   const device::SweepCsv csv = csvOf(b.dir);
   ASSERT_TRUE(csv.ok) << csv.error;
   EXPECT_EQ(csv.rows.size(), 1U);

@@ -77,7 +77,9 @@ TEST(SweepPanel, RunningLocksTheInputsAndTheProgressSaysWhichRun) {
   EXPECT_EQ(panel.progressBar()->text(), QStringLiteral("run 6 of 12"));
   panel.setProgress(12, 12);
   EXPECT_EQ(panel.progressBar()->text(), QStringLiteral("12 runs done"));
-  panel.setRunning(false);
+  panel.setProgress(7, 12);
+  panel.setRunning(false);  // stopped short
+  EXPECT_EQ(panel.progressBar()->text(), QStringLiteral("7 of 12 runs"));
   EXPECT_TRUE(panel.startButton()->isEnabled());
   EXPECT_FALSE(panel.cancelButton()->isEnabled());
 }
