@@ -25,3 +25,10 @@ add_executable(ballcloth-identification-shots identification_shots_main.cpp
 target_link_libraries(ballcloth-identification-shots PRIVATE ballcloth::gui Qt6::Test GTest::gtest)
 target_include_directories(ballcloth-identification-shots PRIVATE ${PROJECT_SOURCE_DIR})
 ballcloth_target_defaults(ballcloth-identification-shots)
+
+# sweep_service_test.cpp runs the built ballcloth-cli, as the Experiments tab does.
+if(TARGET ballcloth-cli)
+  target_compile_definitions(ballcloth_gui_tests PRIVATE
+    BALLCLOTH_CLI_PATH="$<TARGET_FILE:ballcloth-cli>")
+  add_dependencies(ballcloth_gui_tests ballcloth-cli)
+endif()

@@ -16,6 +16,9 @@
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QTabWidget>
 #include <QRegularExpression>
 #include <QSet>
 #include <QStatusBar>
@@ -27,6 +30,7 @@
 #include <memory>
 
 #include "app/gui/app_settings.h"
+#include "app/gui/control_dock.h"
 #include "app/gui/main_window.h"
 #include "app/gui/translation.h"
 #include "device/hand/simulated_hand.h"
@@ -34,6 +38,7 @@
 #include "model/linear_map.h"
 #include "widgets/common/device_text.h"
 #include "widgets/common/run_summary_text.h"
+#include "widgets/panels/sweep_panel.h"
 #include "tests/app/gui/recorded_session_support.h"
 
 namespace ballcloth::gui {
@@ -54,8 +59,8 @@ const QSet<QString> kAllowed = {
     QStringLiteral("Xc"), QStringLiteral("Xce"), QStringLiteral("Xcr"), QStringLiteral("Yce"),
     QStringLiteral("Ycr"), QStringLiteral("zG"), QStringLiteral("eta"), QStringLiteral("kappa"),
     QStringLiteral("phi"), QStringLiteral("gamma"),
-    // names
-    QStringLiteral("ballcloth")};
+    // names (ballcloth-cli reads as "ballcloth" and "cli")
+    QStringLiteral("ballcloth"), QStringLiteral("cli")};
 
 // Paths, file names and numbers say nothing in any language: taken out before the words are read.
 const QRegularExpression kPathOrFile(QStringLiteral(R"((\S*/\S*)|(\S+\.(json|csv|png|ini)\b))"));
@@ -237,6 +242,35 @@ TEST_F(JapaneseText, TheFeedbackRunSummaryHasNoEnglish) {
   for (const QString& text : texts) {
     EXPECT_FALSE(text.contains(english)) << text.toStdString();
   }
+}
+
+// The Experiments tab, before and after a sweep: its inputs, buttons, progress and status, and the
+// figures' words that the sweep draws with (device/run/sweep_plot.h), all Japanese.
+TEST_F(JapaneseText, TheExperimentsTabHasNoEnglish) {
+  GuiOptions options;
+  options.simulated = true;
+  MainWindow& w = open(options);
+  w.controlDock()->showPage(ControlDock::Page::kExperiments);
+  QTest::qWait(200);
+  widgets::SweepPanel& panel = *w.controlDock()->sweep();
+  EXPECT_EQ(panel.startButton()->text(), QStringLiteral("スイープ開始"));
+  EXPECT_EQ(w.controlDock()->tabs()->tabText(static_cast<int>(ControlDock::Page::kExperiments)),
+            QStringLiteral("実験"));
+  expectNoEnglish(w);
+  const device::SweepPlotText text = panel.plotText();
+  EXPECT_EQ(text.radiusTitle, "回転速度スイープ: 接触円の半径");
+  EXPECT_EQ(panel.caption("paper"),
+            QStringLiteral("シミュレーションの実験台 (論文のプリセット): 較正したモデルであり、"
+                           "実測データではありません"));
+  panel.setTargets(QStringLiteral("1, x"));
+  QTest::mouseClick(panel.startButton(), Qt::LeftButton);
+  EXPECT_EQ(panel.status(), QStringLiteral("目標: 「x」は 0 deg/s を超える速度ではありません。"));
+  panel.setRunning(true);
+  panel.setProgress(1, 4);
+  EXPECT_EQ(panel.progressBar()->text(), QStringLiteral("4 回中 2 回目"));
+  panel.setRunning(false);
+  EXPECT_EQ(panel.progressBar()->text(), QStringLiteral("4 回中 1 回"));
+  expectNoEnglish(w);
 }
 
 TEST_F(JapaneseText, TheMainWindowOnAReplayHasNoEnglish) {
