@@ -202,6 +202,17 @@ TEST_F(BenchSetupWizardTest, OpensAtAPageAndTakesMorePagesInOneCall) {
   EXPECT_NE(qobject_cast<ImuSetupPage*>(wizard.page(BenchSetupWizard::kImuPage)), nullptr);
   EXPECT_NE(qobject_cast<SaveProfilePage*>(wizard.page(BenchSetupWizard::kSaveProfilePage)),
             nullptr);
+  // Each later page opens on its own, as the Bench menu opens it.
+  wizard.resize(960, 680);
+  const std::pair<BenchSetupWizard::PageId, const char*> later[] = {
+      {BenchSetupWizard::kZeroPage, "bench_setup_zero.png"},
+      {BenchSetupWizard::kImuPage, "bench_setup_imu.png"},
+      {BenchSetupWizard::kSaveProfilePage, "bench_setup_save_profile.png"}};
+  for (const auto& [page, shot] : later) {
+    wizard.openAt(page);
+    EXPECT_EQ(wizard.currentId(), page);
+    saveScreenshot(wizard, shot);
+  }
   const int id = wizard.addSetupPage(new QWizardPage);
   EXPECT_EQ(id, 5);
   EXPECT_EQ(wizard.pageIds().size(), 6);
