@@ -18,6 +18,7 @@
 #include "tests/support/emulated_servo_bus.h"
 #include "tests/support/fault_injecting_transport.h"
 #include "tests/support/forwarding_transport.h"
+#include "tests/support/manual_hand_clock.h"
 
 namespace ballcloth::device::wit {
 namespace {
@@ -25,10 +26,24 @@ namespace {
 constexpr char kPort[] = "/dev/rfcomm0";
 
 std::unique_ptr<EmulatedImu> emulatedImu(double rateHz, int baud, ImuModel imuModel = {},
-                                         EmulatedImu::PresentTicks ticks = {}) {
+                                         EmulatedImu::PresentTicks ticks = {},
+                                         std::shared_ptr<HandClock> clock = steadyHandClock()) {
   return std::make_unique<EmulatedImu>(kPort, WitmotionImuSim(model::Params{}, imuModel, rateHz),
-                                       baud, std::move(ticks));
+                                       baud, std::move(ticks), std::move(clock));
 }
+
+// The sensor and the measurement on one clock that jumps to each wait's deadline: the rates and
+// frame counts measured are the sensor's, whatever else the machine is doing.
+struct JumpingClock {
+  std::shared_ptr<ManualHandClock> clock = [] {
+    auto c = std::make_shared<ManualHandClock>();
+    c->autoAdvance(true);
+    return c;
+  }();
+  SecondsClock seconds() const {
+    return [c = clock] { return c->nowS(); };
+  }
+};
 
 TEST(ImuSetup, InfoCountsTheFramesAndMeasuresTheRate) {
   auto imu = emulatedImu(50.0, 115200);
@@ -47,9 +62,10 @@ TEST(ImuSetup, InfoCountsTheFramesAndMeasuresTheRate) {
 }
 
 TEST(ImuSetup, SetRateUnlocksSetsSavesAndChecks) {
-  auto imu = emulatedImu(50.0, 115200);
+  const JumpingClock time;
+  auto imu = emulatedImu(50.0, 115200, {}, {}, time.clock);
   ASSERT_TRUE(imu->open(115200).ok());
-  const ImuCommandResult r = setImuOutputRate(*imu, 10, steadySeconds(), 1.0);
+  const ImuCommandResult r = setImuOutputRate(*imu, 10, time.seconds(), 1.0);
   ASSERT_TRUE(r.ok()) << r.error;
   EXPECT_EQ(r.listen.nearestRateHz, 10);
   EXPECT_EQ(imu->rateHz(), 10.0);
@@ -58,9 +74,10 @@ TEST(ImuSetup, SetRateUnlocksSetsSavesAndChecks) {
 }
 
 TEST(ImuSetup, SetRateRefusesAnUnsupportedRateAndSendsNothing) {
-  auto imu = emulatedImu(50.0, 115200);
+  const JumpingClock time;
+  auto imu = emulatedImu(50.0, 115200, {}, {}, time.clock);
   ASSERT_TRUE(imu->open(115200).ok());
-  const ImuCommandResult r = setImuOutputRate(*imu, 60, steadySeconds());
+  const ImuCommandResult r = setImuOutputRate(*imu, 60, time.seconds());
   EXPECT_FALSE(r.ok());
   EXPECT_NE(r.error.find("10, 50, 100 or 200 Hz, got 60"), std::string::npos) << r.error;
   EXPECT_EQ(imu->sensorStats().commands, 0u);
@@ -69,7 +86,8 @@ TEST(ImuSetup, SetRateRefusesAnUnsupportedRateAndSendsNothing) {
 // The sensor refuses a register write that is not preceded by an unlock; the command that lost
 // its unlock on the link must say the rate did not change.
 TEST(ImuSetup, SetRateSaysWhenTheSensorRefusedTheWrite) {
-  FaultInjectingTransport line(emulatedImu(50.0, 115200));
+  const JumpingClock time;
+  FaultInjectingTransport line(emulatedImu(50.0, 115200, {}, {}, time.clock));
   ASSERT_TRUE(line.open(115200).ok());
   // Without unlock: the sensor ignores the rate and the save.
   const Command rate = outputRateCommand(OutputRate::k10Hz);
@@ -82,16 +100,17 @@ TEST(ImuSetup, SetRateSaysWhenTheSensorRefusedTheWrite) {
   EXPECT_EQ(imu.rateHz(), 50.0);
   // The whole sequence lost on the way: the rate the IMU still sends at is reported.
   line.dropWrites(1);
-  const ImuCommandResult r = setImuOutputRate(line, 10, steadySeconds(), 0.6);
+  const ImuCommandResult r = setImuOutputRate(line, 10, time.seconds(), 0.6);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error.find("did not take the rate: it sends at 5"), std::string::npos) << r.error;
   EXPECT_EQ(imu.rateHz(), 50.0);
 }
 
 TEST(ImuSetup, SetBaudSwitchesAtTheSaveAndIsDetectedAgain) {
-  auto imu = emulatedImu(100.0, 115200);
+  const JumpingClock time;
+  auto imu = emulatedImu(100.0, 115200, {}, {}, time.clock);
   ASSERT_TRUE(imu->open(115200).ok());
-  const ImuCommandResult r = setImuBaud(*imu, 9600, steadySeconds(), 0.3);
+  const ImuCommandResult r = setImuBaud(*imu, 9600, time.seconds(), 0.3);
   ASSERT_TRUE(r.ok()) << r.error;
   EXPECT_EQ(r.baud, 9600);
   EXPECT_EQ(imu->baud(), 9600) << "the line follows";
@@ -111,12 +130,13 @@ TEST(ImuSetup, SetBaudSaysWhenTheSensorStayedAtItsRate) {
 }
 
 TEST(ImuSetup, BiasGivesBackTheSimulatedBias) {
+  const JumpingClock time;
   ImuModel model;
   model.gyroBiasDps = {0.5, -0.3, 0.2};
   model.gyroNoiseDps = 0.05;
-  auto imu = emulatedImu(100.0, 115200, model);
+  auto imu = emulatedImu(100.0, 115200, model, {}, time.clock);
   ASSERT_TRUE(imu->open(115200).ok());
-  const RestResult r = measureRest(*imu, 1.0, steadySeconds());
+  const RestResult r = measureRest(*imu, 1.0, time.seconds());
   ASSERT_TRUE(r.ok()) << r.error;
   EXPECT_GT(r.samples, 90);
   // The mean of ~100 readings of noise 0.05 deg/s is within 0.02 (four standard errors) of the
