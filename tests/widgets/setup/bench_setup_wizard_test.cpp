@@ -159,9 +159,11 @@ TEST_F(BenchSetupWizardTest, ServosPageFixesAnIdAndTheFlowCanGoOn) {
   ASSERT_TRUE(waitIdle());
   EXPECT_TRUE(servos()->messageLabel()->text().contains(QStringLiteral("checked")))
       << servos()->messageLabel()->text().toStdString();
+  ASSERT_EQ(servos()->servoTable()->rowCount(), 2);
   EXPECT_EQ(servos()->servoTable()->item(1, 0)->text(), QStringLiteral("2"));
   EXPECT_TRUE(servos()->isComplete());
   ASSERT_TRUE(scan());
+  ASSERT_EQ(servos()->servoTable()->rowCount(), 2) << servos()->messageLabel()->text().toStdString();
   EXPECT_EQ(servos()->servoTable()->item(1, 0)->text(), QStringLiteral("2")) << "the servo kept it";
 }
 
