@@ -194,7 +194,7 @@ std::string drawSweepFigure(const SweepPlotInput& input, SweepFigure figure, Plo
   PLFLT legendHeight = 0.0;
   plschr(0.0, 0.8);
   pllegend(&legendWidth, &legendHeight, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-           PL_POSITION_RIGHT | PL_POSITION_TOP | PL_POSITION_OUTSIDE, 0.03, 0.0, 0.05, kBackground,
+           PL_POSITION_RIGHT | PL_POSITION_OUTSIDE, 0.02, 0.0, 0.05, kBackground,
            kForeground, 1, 0, 0, static_cast<PLINT>(texts.size()), opts.data(), 0.8, 1.0, 2.0,
            0.0, symbolColours.data(), texts.data(), nullptr, nullptr, nullptr, nullptr,
            lineColours.data(), lineStyles.data(), lineWidths.data(), symbolColours.data(),
