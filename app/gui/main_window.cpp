@@ -97,8 +97,10 @@ MainWindow::MainWindow(const GuiOptions& options, AppSettings& settings, QWidget
       profileAsked ? QString::fromStdString(options_.profileFile) : settings_.benchProfilePath();
   if (!profile.isEmpty() && (profileAsked || QFileInfo::exists(profile))) {
     openProfile(profile, false);
-    if (profileAsked && options_.replayDir.empty()) choice = controlsDock_->connection()->choice();
-    if (profileAsked && options_.replayDir.empty()) choice.kind = device::HandKind::kSerial;
+    if (profileAsked && options_.replayDir.empty()) {
+      choice = controlsDock_->connection()->choice();
+      choice.kind = device::HandKind::kSerial;
+    }
   }
   resize(1280, 800);
   restoreGeometry(settings_.windowGeometry());
