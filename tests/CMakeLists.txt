@@ -3,8 +3,11 @@
 # suites are listed under the same Xvfb display they run on.
 include(GoogleTest)
 
-# ballcloth_add_test_suite(NAME DIR LABEL TIMEOUT DEPS...)
+# ballcloth_add_test_suite(NAME DIR LABEL TIMEOUT DEPS... [RUN_ALONE gtest-filter])
+# Tests matching RUN_ALONE run with nothing beside them (they load the machine on purpose, as the
+# busy-disk run does, and would starve the timing of whatever ctest -j ran next to them).
 function(ballcloth_add_test_suite name dir label timeout)
+  cmake_parse_arguments(PARSE_ARGV 4 suite "" "RUN_ALONE" "")
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
   if(NOT srcs)
     return()
@@ -12,16 +15,27 @@ function(ballcloth_add_test_suite name dir label timeout)
   file(GLOB_RECURSE support CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_support.cpp)
   set(target ballcloth_${name}_tests)
   add_executable(${target} ${srcs} ${support})
-  target_link_libraries(${target} PRIVATE ${ARGN} GTest::gmock GTest::gtest_main)
+  target_link_libraries(${target} PRIVATE ${suite_UNPARSED_ARGUMENTS} GTest::gmock GTest::gtest_main)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${target} PRIVATE
     BALLCLOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     BALLCLOTH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   ballcloth_target_defaults(${target})
   ballcloth_precompile(${target} <gtest/gtest.h> <gmock/gmock.h> <Eigen/Dense>)
+  if(NOT suite_RUN_ALONE)
+    gtest_discover_tests(${target}
+      DISCOVERY_MODE PRE_TEST
+      PROPERTIES LABELS ${label} TIMEOUT ${timeout})
+    return()
+  endif()
   gtest_discover_tests(${target}
     DISCOVERY_MODE PRE_TEST
+    TEST_FILTER "-${suite_RUN_ALONE}"
     PROPERTIES LABELS ${label} TIMEOUT ${timeout})
+  gtest_discover_tests(${target}
+    DISCOVERY_MODE PRE_TEST
+    TEST_FILTER "${suite_RUN_ALONE}"
+    PROPERTIES LABELS ${label} TIMEOUT ${timeout} RUN_SERIAL TRUE)
 endfunction()
 
 # Test support shared by the suites and the benchmarks: the in-memory transport and its kin, and
@@ -55,7 +69,8 @@ if(BALLCLOTH_BUILD_TESTS)
     add_dependencies(ballcloth_cli_tests ballcloth-cli)
   endif()
   ballcloth_add_test_suite(integration integration integration 180
-    ballcloth::emulators ballcloth::device ballcloth::cli ballcloth::test_support)
+    ballcloth::emulators ballcloth::device ballcloth::cli ballcloth::test_support
+    RUN_ALONE CliOnBallclothSim.ASpinSurvivesABusyDisk)
   if(TARGET ballcloth_integration_tests)
     target_compile_definitions(ballcloth_integration_tests PRIVATE
       BALLCLOTH_SIM_PATH="$<TARGET_FILE:ballcloth-sim>"
