@@ -2,6 +2,14 @@
 
 namespace ballcloth::device {
 
+std::string linkOnPort(HandLink link, const std::string& port) {
+  return (link == HandLink::kServoBus ? "servo bus on " : "IMU on ") + port;
+}
+
+std::string portMessage(HandLink link, const std::string& port, const std::string& detail) {
+  return linkOnPort(link, port) + ": " + detail;
+}
+
 ConnectFailure connectFailure(ConnectFailureCode code, std::string port, std::string message) {
   ConnectFailure f;
   f.code = code;
@@ -17,10 +25,7 @@ ConnectFailure portOpenFailure(HandLink link, const std::string& port,
   f.link = link;
   f.port = port;
   f.transport = opened.error;
-  f.message = link == HandLink::kServoBus ? "servo bus on " : "IMU on ";
-  f.message += port;
-  f.message += ": ";
-  f.message += opened.message;
+  f.message = portMessage(link, port, opened.message);
   return f;
 }
 

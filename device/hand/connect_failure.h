@@ -38,6 +38,11 @@ struct ConnectFailure {
   bool ok() const { return code == ConnectFailureCode::kNone; }
 };
 
+// How every English message of the serial hand names a link: "servo bus on P" / "IMU on P".
+std::string linkOnPort(HandLink link, const std::string& port);
+// "<servo bus|IMU> on <port>: <detail>".
+std::string portMessage(HandLink link, const std::string& port, const std::string& detail);
+
 // A failure with only a code, a port and its English message.
 ConnectFailure connectFailure(ConnectFailureCode code, std::string port, std::string message);
 // A port that did not open: "<servo bus|IMU> on <port>: <transport's message>".

@@ -30,11 +30,6 @@ SerialHandOptions checked(SerialHandOptions o) {
 
 }  // namespace
 
-std::string SerialHand::portMessage(const char* what, const std::string& path,
-                                    const std::string& detail) {
-  return std::string(what) + " on " + path + ": " + detail;
-}
-
 std::optional<std::string> validate(const SerialHandOptions& o) {
   if (o.ports.servoPort.empty()) return "the serial hand needs a servo port";
   if (o.ports.imuPort.empty()) return "the serial hand needs an IMU port";
@@ -101,7 +96,7 @@ ConnectFailure SerialHand::connect() {
     imu_->close();
     const std::string& port = options_.ports.servoPort;
     return connectFailure(ConnectFailureCode::kServosSilent, port,
-                          portMessage("servo bus", port, present.status.message));
+                          portMessage(HandLink::kServoBus, port, present.status.message));
   }
   {
     std::lock_guard lock(mutex_);

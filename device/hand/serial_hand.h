@@ -80,9 +80,10 @@ struct SerialHandOptions {
   // (p99 60 ms) though nothing was lost. A late link is not a dead one, and a hand that cuts the
   // torque whenever the PC copies files cannot run an experiment.
   //
-  // IMU: no valid frame for this long is a lost link, and (with SafetyConfig::requireImu) the torque
-  // goes off. This hand watches the IMU here rather than in the safety layer's 200 ms watchdog,
-  // which would trip on every late burst; the silence is measured between arrivals either way.
+  // IMU: no valid frame for this long is a lost link, and (with SafetyConfig::requireImu) the
+  // torque goes off. This hand watches the IMU here rather than in the safety layer's 200 ms
+  // watchdog, which would trip on every late burst; the silence is measured between arrivals either
+  // way.
   double imuTimeoutS = 1.0;
   // The servos' Bus Watchdog (XM430 address 98, a multiple of 20 ms up to 2.54 s; 0 leaves it off):
   // they stop by themselves when no instruction reaches them for this long. It is what keeps the
@@ -92,8 +93,8 @@ struct SerialHandOptions {
   // have stopped on their own, so the host can afford to wait out a late reply.
   double servoTimeoutS = 1.5;
   double reconnectIntervalS = 0.1;
-  // SCHED_FIFO priority the servo and IMU threads ask for (thread_priority.h), best effort; 0 leaves
-  // them ordinary threads.
+  // SCHED_FIFO priority the servo and IMU threads ask for (thread_priority.h), best effort; 0
+  // leaves them ordinary threads.
   int realtimePriority = 10;
   bool torqueOnConnect = true;
   // The time the hand runs on; steadyHandClock() when null.
@@ -147,12 +148,11 @@ class SerialHand : public Hand {
   RoundTrips servoRoundTrips() const;
 
  private:
-  // "servo bus on /dev/ttyUSB0: <detail>".
-  static std::string portMessage(const char* what, const std::string& path,
-                                 const std::string& detail);
-  // "servo bus on P" / "IMU on P".
-  std::string servoPortName() const { return "servo bus on " + options_.ports.servoPort; }
-  std::string imuPortName() const { return "IMU on " + options_.ports.imuPort; }
+  // "servo bus on P" / "IMU on P" (linkOnPort(), device/hand/connect_failure.h).
+  std::string servoPortName() const {
+    return linkOnPort(HandLink::kServoBus, options_.ports.servoPort);
+  }
+  std::string imuPortName() const { return linkOnPort(HandLink::kImu, options_.ports.imuPort); }
   // What status().message says while a link is in doubt: silent, not yet lost, torque on.
   static std::string doubtMessage(const std::string& portName) {
     return portName + ": replies late; the torque stays on unless the silence lasts";

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "device/hand/serial_hand.h"
-#include "device/hand/thread_priority.h"
 #include "device/hand/serial_imu_link.h"
+#include "device/hand/thread_priority.h"
 
 namespace ballcloth::device {
 namespace {
@@ -51,7 +51,7 @@ void SerialHand::imuLoop() {
       const std::string why = imu_->transport().lastError().message;
       imu_->close();
       std::lock_guard lock(mutex_);
-      noteLoss(status_.imuLink, portMessage("IMU", options_.ports.imuPort, why));
+      noteLoss(status_.imuLink, portMessage(HandLink::kImu, options_.ports.imuPort, why));
       continue;
     }
     frames.clear();
@@ -95,7 +95,7 @@ void SerialHand::imuLoop() {
     }
     if (t - lastFrameS > timeout && status_.imuLink != LinkState::kLost) {
       noteLoss(status_.imuLink,
-               portMessage("IMU", options_.ports.imuPort,
+               portMessage(HandLink::kImu, options_.ports.imuPort,
                            "no frames for " + std::to_string(int((t - lastFrameS) * 1000)) +
                                " ms (limit " + std::to_string(int(timeout * 1000)) + " ms)"));
       imu_->close();

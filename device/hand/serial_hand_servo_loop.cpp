@@ -3,8 +3,8 @@
 #include <string>
 
 #include "device/hand/serial_hand.h"
-#include "device/hand/thread_priority.h"
 #include "device/hand/serial_servo_link.h"
+#include "device/hand/thread_priority.h"
 
 namespace ballcloth::device {
 
@@ -31,8 +31,7 @@ void SerialHand::servoLoop() {
         std::lock_guard lock(mutex_);
         if (opened) {
           status_.servoLink = LinkState::kUp;
-          status_.message = "servo bus on " + options_.ports.servoPort +
-                            " is back; torque stays off until turned on";
+          status_.message = servoPortName() + " is back; torque stays off until turned on";
           servoTorqueOn_ = false;
           safety_.reset(now, lastPresentMm_);
           lastGoodS = now;
@@ -60,7 +59,7 @@ void SerialHand::servoLoop() {
           }
           if (after - lastGoodS > options_.servoTimeoutS) {
             noteLoss(status_.servoLink,
-                     portMessage("servo bus", options_.ports.servoPort,
+                     portMessage(HandLink::kServoBus, options_.ports.servoPort,
                                  "no reply for " + milliseconds(after - lastGoodS) + " (limit " +
                                      milliseconds(options_.servoTimeoutS) + ")"));
             servoTorqueOn_ = false;
@@ -137,7 +136,8 @@ void SerialHand::servoTick(double nowS) {
   auto fail = [&](const dxl::BusStatus& s) {
     std::lock_guard lock(mutex_);
     if (s.error == dxl::BusError::kTransport) {
-      noteLoss(status_.servoLink, portMessage("servo bus", options_.ports.servoPort, s.message));
+      noteLoss(status_.servoLink,
+               portMessage(HandLink::kServoBus, options_.ports.servoPort, s.message));
       servoTorqueOn_ = false;
       servo_->close();
     } else if (status_.servoLink == LinkState::kUp) {

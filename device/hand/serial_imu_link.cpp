@@ -24,7 +24,7 @@ ConnectFailure SerialImuLink::open(int baud, int* usedBaud) {
     if (!detected.ok()) {
       transport_.reset();
       ConnectFailure f = connectFailure(ConnectFailureCode::kImuSilent, port,
-                                        "IMU on " + port + ": " + detected.error);
+                                        portMessage(HandLink::kImu, port, detected.error));
       f.link = HandLink::kImu;
       return f;
     }

@@ -34,24 +34,25 @@ ConnectFailure SerialServoLink::open() {
   servos_ = std::make_unique<dxl::FingertipServos>(*bus_, options_.calibration);
   const auto ping = servos_->ping();
   if (!ping.ok()) {
-    std::string message = "servo bus on " + port + ": the fingertip servos do not answer (";
-    message += ping.status.message;
-    message += "); check the IDs, the baud rate and the bus power";
     close();
-    return connectFailure(ConnectFailureCode::kServosSilent, port, std::move(message));
+    return connectFailure(ConnectFailureCode::kServosSilent, port,
+                          portMessage(HandLink::kServoBus, port,
+                                      "the fingertip servos do not answer (" + ping.status.message +
+                                          "); check the IDs, the baud rate and the bus power"));
   }
   const double travel = options_.safety.travelMm;
   if (const auto limits = servos_->writePositionLimits(-travel, travel); !limits.ok()) {
     close();
-    return connectFailure(ConnectFailureCode::kServoSetup, port,
-                          "servo bus on " + port + ": cannot program the servo position limits: " +
-                              limits.message);
+    return connectFailure(
+        ConnectFailureCode::kServoSetup, port,
+        portMessage(HandLink::kServoBus, port,
+                    "cannot program the servo position limits: " + limits.message));
   }
   if (const auto armed = armBusWatchdog(); !armed.ok()) {
     close();
     return connectFailure(ConnectFailureCode::kServoSetup, port,
-                          "servo bus on " + port + ": cannot arm the servos' bus watchdog: " +
-                              armed.message);
+                          portMessage(HandLink::kServoBus, port,
+                                      "cannot arm the servos' bus watchdog: " + armed.message));
   }
   return {};
 }
@@ -67,7 +68,8 @@ dxl::BusResult<bool> SerialServoLink::busWatchdogFired() {
   const auto r = bus_->syncRead(kBusWatchdog.address, kBusWatchdog.size, ids);
   result.status = r.status;
   if (r.ok()) {
-    result.value = r.value[0].data[0] == kBusWatchdogFired || r.value[1].data[0] == kBusWatchdogFired;
+    result.value =
+        r.value[0].data[0] == kBusWatchdogFired || r.value[1].data[0] == kBusWatchdogFired;
   }
   return result;
 }
