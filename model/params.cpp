@@ -22,15 +22,45 @@ std::optional<std::string> requirePositive(const char* name, double v, const cha
   return std::string(name) + " must be > 0 " + unit + " (got " + numberText(v) + ")";
 }
 
+struct FieldName {
+  const char* name;
+  const char* unit;
+};
+
+FieldName fieldName(ParamsField f) {
+  switch (f) {
+    case ParamsField::kA:
+      return {"a (fingertip triangle side)", "mm"};
+    case ParamsField::kClothA:
+      return {"A (cloth triangle side)", "mm"};
+    case ParamsField::kR:
+      return {"R (ball radius)", "mm"};
+    case ParamsField::kMass:
+      return {"M (ball mass)", "kg"};
+    case ParamsField::kGravity:
+      return {"g (gravity)", "m/s^2"};
+    case ParamsField::kZ3:
+      return {"z3 (fixed fingertip height)", "mm"};
+  }
+  return {"?", ""};
+}
+
+std::optional<ParamsProblem> requirePositive(ParamsField field, double v) {
+  if (!std::isfinite(v)) return ParamsProblem{ParamsProblemKind::kNotFinite, field, v};
+  if (v > 0.0) return std::nullopt;
+  return ParamsProblem{ParamsProblemKind::kNotPositive, field, v};
+}
+
 }  // namespace
 
-std::optional<std::string> validate(const Params& p) {
-  if (auto e = requirePositive("a (fingertip triangle side)", p.a, "mm")) return e;
-  if (auto e = requirePositive("A (cloth triangle side)", p.A, "mm")) return e;
-  if (auto e = requirePositive("R (ball radius)", p.R, "mm")) return e;
-  if (auto e = requirePositive("M (ball mass)", p.massKg, "kg")) return e;
-  if (auto e = requirePositive("g (gravity)", p.gMPerS2, "m/s^2")) return e;
-  if (auto e = requireFinite("z3 (fixed fingertip height)", p.z3, "mm")) return e;
+std::optional<ParamsProblem> checkParams(const Params& p) {
+  if (auto e = requirePositive(ParamsField::kA, p.a)) return e;
+  if (auto e = requirePositive(ParamsField::kClothA, p.A)) return e;
+  if (auto e = requirePositive(ParamsField::kR, p.R)) return e;
+  if (auto e = requirePositive(ParamsField::kMass, p.massKg)) return e;
+  if (auto e = requirePositive(ParamsField::kGravity, p.gMPerS2)) return e;
+  if (!std::isfinite(p.z3))
+    return ParamsProblem{ParamsProblemKind::kNotFinite, ParamsField::kZ3, p.z3};
   // Necessary condition for a taut cloth to hold the ball: with the anchors level, each strand runs
   // from the lowest point over an arc of angle gamma > 0 and then straight to its anchor, so its
   // length R gamma + sqrt(d^2 - R^2) exceeds the horizontal distance to the anchor. At the
@@ -38,14 +68,35 @@ std::optional<std::string> validate(const Params& p) {
   // anchors' circumradius a/sqrt(3), whatever R is: a cloth no larger than the anchor triangle lies
   // flat or tears, and cannot cradle a ball.
   if (!clothCanHoldBall(p)) {
-    const double s3 = std::sqrt(3.0);
-    return "A (cloth triangle side) = " + numberText(p.A) +
-           " mm cannot hold the ball with a = " + numberText(p.a) +
-           " mm: the cloth's reach from its centroid to a vertex, A/sqrt(3) = " +
-           numberText(p.A / s3) +
-           " mm, must exceed the anchors' circumradius a/sqrt(3) = " + numberText(p.a / s3) +
-           " mm for the cloth to wrap the ball (necessary condition A > a)";
+    return ParamsProblem{ParamsProblemKind::kClothTooSmall, ParamsField::kClothA, p.A};
   }
+  return std::nullopt;
+}
+
+std::string text(const ParamsProblem& problem, const Params& p) {
+  const FieldName f = fieldName(problem.field);
+  switch (problem.kind) {
+    case ParamsProblemKind::kNotFinite:
+      return std::string(f.name) + " must be a finite number of " + f.unit + " (got " +
+             numberText(problem.value) + ")";
+    case ParamsProblemKind::kNotPositive:
+      return std::string(f.name) + " must be > 0 " + f.unit + " (got " + numberText(problem.value) +
+             ")";
+    case ParamsProblemKind::kClothTooSmall: {
+      const double s3 = std::sqrt(3.0);
+      return "A (cloth triangle side) = " + numberText(p.A) +
+             " mm cannot hold the ball with a = " + numberText(p.a) +
+             " mm: the cloth's reach from its centroid to a vertex, A/sqrt(3) = " +
+             numberText(p.A / s3) +
+             " mm, must exceed the anchors' circumradius a/sqrt(3) = " + numberText(p.a / s3) +
+             " mm for the cloth to wrap the ball (necessary condition A > a)";
+    }
+  }
+  return "unusable parameters";
+}
+
+std::optional<std::string> validate(const Params& p) {
+  if (const auto problem = checkParams(p)) return text(*problem, p);
   return std::nullopt;
 }
 

@@ -23,10 +23,28 @@ struct Grid {
   double step = 4.0;
 };
 
-// Returns a message naming the offending value, or nothing when p can describe a taut cloth that
-// holds the ball.
-// The necessary condition for a taut cloth to cradle the ball: A > a (validate() explains it).
+// Why a Params cannot describe a taut cloth that holds the ball, as data, so a UI can word it in
+// its own language; text() gives the English message validate() returns.
+enum class ParamsField { kA, kClothA, kR, kMass, kGravity, kZ3 };
+enum class ParamsProblemKind {
+  kNotFinite,      // field is NaN or infinite
+  kNotPositive,    // field must be > 0
+  kClothTooSmall,  // A <= a: the cloth is no larger than the fingertip triangle
+};
+struct ParamsProblem {
+  ParamsProblemKind kind = ParamsProblemKind::kNotFinite;
+  ParamsField field = ParamsField::kA;  // kNotFinite, kNotPositive
+  double value = 0.0;                   // the field's value (kClothTooSmall: A)
+};
+
+// The necessary condition for a taut cloth to cradle the ball: A > a (params.cpp explains it).
 inline bool clothCanHoldBall(const Params& p) { return p.A > p.a; }
+// The first problem of p, in the order a, A, R, M, g, z3, then A > a; nothing when p is usable.
+std::optional<ParamsProblem> checkParams(const Params& p);
+// The English message of a problem of p, naming the offending value.
+std::string text(const ParamsProblem& problem, const Params& p);
+// Returns a message naming the offending value, or nothing when p can describe a taut cloth that
+// holds the ball: text(*checkParams(p), p).
 std::optional<std::string> validate(const Params& p);
 std::optional<std::string> validate(const Grid& g);
 

@@ -946,6 +946,42 @@ serial number: %2</source>
         <source>the cloth side A = %1 mm cannot hold the ball with the fingertip spacing a = %2 mm: the cloth must be larger than the fingertip triangle (A &gt; a) to wrap the ball</source>
         <translation>布の辺 A = %1 mm では、指先の間隔 a = %2 mm でボールを支えられません。ボールを包むには布が指先の三角形より大きくなければなりません（A &gt; a）</translation>
     </message>
+    <message>
+        <source>the fingertip spacing a</source>
+        <translation>指先の間隔 a</translation>
+    </message>
+    <message>
+        <source>the cloth side A</source>
+        <translation>布の辺 A</translation>
+    </message>
+    <message>
+        <source>the ball radius R</source>
+        <translation>ボールの半径 R</translation>
+    </message>
+    <message>
+        <source>the ball mass M</source>
+        <translation>ボールの質量 M</translation>
+    </message>
+    <message>
+        <source>gravity g</source>
+        <translation>重力加速度 g</translation>
+    </message>
+    <message>
+        <source>the fixed fingertip height z3</source>
+        <translation>固定指先の高さ z3</translation>
+    </message>
+    <message>
+        <source>a parameter</source>
+        <translation>パラメータ</translation>
+    </message>
+    <message>
+        <source>%1 must be a finite number, got %2</source>
+        <translation>%1 は有限の数値でなければなりません（値：%2）</translation>
+    </message>
+    <message>
+        <source>%1 must be more than 0, got %2</source>
+        <translation>%1 は 0 より大きくなければなりません（値：%2）</translation>
+    </message>
 </context>
 <context>
     <name>ballcloth::widgets::OrbitPanel</name>

@@ -78,8 +78,7 @@ QString localized(const std::string& text) {
   const std::size_t e = text.find('e');
   const std::size_t dot = text.find('.');
   const std::size_t mantissaEnd = e == std::string::npos ? text.size() : e;
-  const int decimals =
-      dot == std::string::npos ? 0 : static_cast<int>(mantissaEnd - dot - 1);
+  const int decimals = dot == std::string::npos ? 0 : static_cast<int>(mantissaEnd - dot - 1);
   return locale.toString(v, e == std::string::npos ? 'f' : 'e', decimals);
 }
 
@@ -118,8 +117,9 @@ QString ModelText::reducedFailure(model::ReducedFailure f) {
           "the cloth lengths cannot be met: no ball position makes all three strands as long as "
           "the cloth from the contact point to its corners");
     case ReducedFailure::kSingular:
-      return tr("the three strand tangents are coplanar, so the cloth cannot carry the ball's "
-                "weight");
+      return tr(
+          "the three strand tangents are coplanar, so the cloth cannot carry the ball's "
+          "weight");
     case ReducedFailure::kNonFinite:
       return tr("a non-finite value appeared in the solve");
   }
@@ -130,24 +130,20 @@ QString ModelText::spinWarning(const model::SpinWarning& w) {
   const auto n = [](double v) { return number(v); };
   switch (w.code) {
     case model::SpinWarningCode::kExceedsTravel:
-      return tr(
-                 "P = %1 mm exceeds the travel limit of %2 mm at f = %3 Hz; for %4 °/s use f ≥ %5 "
-                 "Hz (higher f shrinks the circle but makes slip on the cloth more likely)")
+      return tr("P = %1 mm exceeds the travel limit of %2 mm at f = %3 Hz; for %4 °/s use f ≥ %5 "
+                "Hz (higher f shrinks the circle but makes slip on the cloth more likely)")
           .arg(mm(w.PMm), mm(w.zLimitMm), n(w.fHz), n(w.omegaDegPerS), n(w.fMinHz));
     case model::SpinWarningCode::kBeyondLinearMap:
-      return tr(
-                 "C = %1 mm is beyond the ~%2 mm where the linear map holds; the real circle will "
-                 "differ from the plan (try Exact inverse)")
+      return tr("C = %1 mm is beyond the ~%2 mm where the linear map holds; the real circle will "
+                "differ from the plan (try Exact inverse)")
           .arg(mm(w.CMm), n(w.limitMm));
     case model::SpinWarningCode::kAmbiguousCycle:
-      return tr(
-                 "the ball turns %1° per cycle, 180° or more: the net rotation of one cycle cannot "
-                 "tell the spin's size or sign; raise f")
+      return tr("the ball turns %1° per cycle, 180° or more: the net rotation of one cycle cannot "
+                "tell the spin's size or sign; raise f")
           .arg(n(w.dthetaDeg));
     case model::SpinWarningCode::kExceedsSpeed:
-      return tr(
-                 "the fingers must move at up to %1 mm/s at f = %2 Hz, faster than the hand's limit "
-                 "of %3 mm/s: the hand slows them, the circle shrinks and the spin falls short")
+      return tr("the fingers must move at up to %1 mm/s at f = %2 Hz, faster than the hand's limit "
+                "of %3 mm/s: the hand slows them, the circle shrinks and the spin falls short")
           .arg(n(w.speedMmPerS), n(w.fHz), n(w.maxSpeedMmPerS));
   }
   return tr("unknown warning");
@@ -181,16 +177,41 @@ QString ModelText::spinRequest(const model::SpinPlan& plan) {
   return QString::fromStdString(plan.error);
 }
 
-QString ModelText::params(const model::Params& p) {
-  const auto error = model::validate(p);
-  if (!error) return {};
-  const bool sidesUsable = p.a > 0.0 && p.A > 0.0 && std::isfinite(p.a) && std::isfinite(p.A);
-  if (sidesUsable && !model::clothCanHoldBall(p)) {
-    return tr("the cloth side A = %1 mm cannot hold the ball with the fingertip spacing a = %2 mm: "
-              "the cloth must be larger than the fingertip triangle (A > a) to wrap the ball")
-        .arg(mm(p.A), mm(p.a));
+QString ModelText::paramsField(model::ParamsField f) {
+  switch (f) {
+    case model::ParamsField::kA:
+      return tr("the fingertip spacing a");
+    case model::ParamsField::kClothA:
+      return tr("the cloth side A");
+    case model::ParamsField::kR:
+      return tr("the ball radius R");
+    case model::ParamsField::kMass:
+      return tr("the ball mass M");
+    case model::ParamsField::kGravity:
+      return tr("gravity g");
+    case model::ParamsField::kZ3:
+      return tr("the fixed fingertip height z3");
   }
-  return QString::fromStdString(*error);
+  return tr("a parameter");
+}
+
+QString ModelText::params(const model::Params& p) {
+  const auto problem = model::checkParams(p);
+  if (!problem) return {};
+  switch (problem->kind) {
+    case model::ParamsProblemKind::kNotFinite:
+      return tr("%1 must be a finite number, got %2")
+          .arg(paramsField(problem->field), number(problem->value));
+    case model::ParamsProblemKind::kNotPositive:
+      return tr("%1 must be more than 0, got %2")
+          .arg(paramsField(problem->field), number(problem->value));
+    case model::ParamsProblemKind::kClothTooSmall:
+      return tr("the cloth side A = %1 mm cannot hold the ball with the fingertip spacing a = %2 "
+                "mm: "
+                "the cloth must be larger than the fingertip triangle (A > a) to wrap the ball")
+          .arg(mm(p.A), mm(p.a));
+  }
+  return QString::fromStdString(model::text(*problem, p));
 }
 
 QString ModelText::fitStatus(const model::LinearFit& fit) {
@@ -265,7 +286,8 @@ QString ModelText::exactInverse(const model::ExactInverse& inverse) {
     case ExactInverseStatus::kSingular:
       return tr("the equilibrium map is singular at u = %1").arg(point(inverse.u));
     case ExactInverseStatus::kOutOfReach:
-      return tr("out of reach: the closest equilibrium found is %1 mm off").arg(number(inverse.missMm));
+      return tr("out of reach: the closest equilibrium found is %1 mm off")
+          .arg(number(inverse.missMm));
     case ExactInverseStatus::kNoConvergence:
       return tr("Newton's method did not converge (%1 mm off)").arg(number(inverse.missMm));
   }

@@ -29,9 +29,10 @@ class ModelText {
   static QString spinWarning(const model::SpinWarning& w);
   // Why a spin request has no plan (SpinPlan::problem); "" for a plan.
   static QString spinRequest(const model::SpinPlan& plan);
-  // Why a geometry is not usable; "" when it is. The cloth-smaller-than-the-fingertips case (the
-  // one the GUI's bounded fields can reach) is worded here; the others keep the model's English.
+  // Why a geometry is not usable (model::checkParams()); "" when it is.
   static QString params(const model::Params& p);
+  // "the ball radius R", as params() names a field.
+  static QString paramsField(model::ParamsField f);
   // Why a fit did not succeed (cancelled, too few inputs, ...); "" for a good fit.
   static QString fitStatus(const model::LinearFit& fit);
   // Why an exact-inverse plan failed; "" for a good one.

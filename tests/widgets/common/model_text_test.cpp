@@ -67,7 +67,8 @@ TEST(ModelText, EveryNoEquilibriumCodeAndContextIsTranslated) {
       const QString translated = ModelText::noEquilibrium(r);
       EXPECT_TRUE(translated.startsWith(QStringLiteral("訳"))) << translated.toStdString();
       if (code != model::NoEquilibriumCode::kNone) {
-        EXPECT_GE(translated.count(QStringLiteral("訳")), c == model::NoEquilibriumContext::kDirect ? 1 : 2)
+        EXPECT_GE(translated.count(QStringLiteral("訳")),
+                  c == model::NoEquilibriumContext::kDirect ? 1 : 2)
             << "context and cause are both translated: " << translated.toStdString();
       }
     }
@@ -207,7 +208,8 @@ TEST(ModelText, PanelsShowTheTranslatedReasonNotTheModelsEnglish) {
   ASSERT_NE(warning, nullptr);
   for (const model::SpinWarning& w : spin.plan().warnings) {
     EXPECT_FALSE(warning->text().contains(QString::fromStdString(model::describe(w))));
-    EXPECT_TRUE(warning->text().contains(ModelText::spinWarning(w))) << warning->text().toStdString();
+    EXPECT_TRUE(warning->text().contains(ModelText::spinWarning(w)))
+        << warning->text().toStdString();
   }
   EXPECT_TRUE(warning->text().startsWith(QStringLiteral("訳")));
 }
@@ -257,6 +259,33 @@ TEST(ModelText, AClothSmallerThanTheFingertipsIsWordedWithBothSides) {
                            "triangle (A > a) to wrap the ball"));
   Translated ja;
   EXPECT_TRUE(ModelText::params(p).startsWith(QStringLiteral("訳")));
+}
+
+TEST(ModelText, EveryUnusableGeometryNamesItsFieldAndValue) {
+  const model::Params good;
+  std::vector<std::pair<model::Params, QString>> cases;
+  auto with = [&](auto change, const char* english) {
+    model::Params p = good;
+    change(p);
+    cases.emplace_back(p, QString::fromUtf8(english));
+  };
+  with([](model::Params& p) { p.a = 0.0; }, "the fingertip spacing a must be more than 0, got 0");
+  with([](model::Params& p) { p.A = -5.0; }, "the cloth side A must be more than 0, got -5");
+  with([](model::Params& p) { p.R = std::nan(""); },
+       "the ball radius R must be a finite number, got nan");
+  with([](model::Params& p) { p.massKg = 0.0; }, "the ball mass M must be more than 0, got 0");
+  with([](model::Params& p) { p.gMPerS2 = -9.81; }, "gravity g must be more than 0, got -9.81");
+  with([](model::Params& p) { p.z3 = INFINITY; },
+       "the fixed fingertip height z3 must be a finite number, got inf");
+  for (const auto& [p, english] : cases) {
+    ASSERT_TRUE(model::checkParams(p));
+    EXPECT_EQ(ModelText::params(p), english);
+  }
+  Translated ja;
+  for (const auto& [p, english] : cases) {
+    EXPECT_TRUE(ModelText::params(p).startsWith(QStringLiteral("訳訳")))
+        << "the sentence and its field are both translated: " << english.toStdString();
+  }
 }
 
 }  // namespace
