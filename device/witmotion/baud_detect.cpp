@@ -1,6 +1,7 @@
 #include "device/witmotion/baud_detect.h"
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "device/witmotion/commands.h"
@@ -10,7 +11,10 @@ namespace ballcloth::device::wit {
 
 BaudDetectResult detectBaud(Transport& transport, std::span<const int> rates,
                             const BaudDetectOptions& options) {
-  using Clock = std::chrono::steady_clock;
+  const std::function<double()> now = options.clock ? options.clock : [] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+  };
   if (rates.empty()) rates = commonBauds();
   BaudDetectResult result;
   if (!transport.isOpen()) {
@@ -31,11 +35,11 @@ BaudDetectResult detectBaud(Transport& transport, std::span<const int> rates,
     }
     transport.flushInput();
     FrameParser parser;
-    const auto deadline = Clock::now() + options.listenPerRate;
+    const double deadline =
+        now() + std::chrono::duration<double>(options.listenPerRate).count();
     int seen = 0;
     while (seen < options.framesNeeded) {
-      const auto left =
-          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+      const auto left = std::chrono::milliseconds(std::lround((deadline - now()) * 1000.0));
       if (left.count() <= 0) break;
       const IoResult r = transport.read(buffer, left);
       if (!r.ok()) {

@@ -102,11 +102,13 @@ ImuListen listenImu(Transport& transport, double seconds, const SecondsClock& cl
   return out;
 }
 
-std::string openImu(Transport& transport, int baud, int* usedBaud) {
+std::string openImu(Transport& transport, int baud, int* usedBaud, const SecondsClock& clock) {
   const TransportStatus opened = transport.open(baud != 0 ? baud : commonBauds()[0]);
   if (!opened.ok()) return opened.message;
   if (baud == 0) {
-    const BaudDetectResult detected = detectBaud(transport);
+    BaudDetectOptions detect;
+    detect.clock = clock;
+    const BaudDetectResult detected = detectBaud(transport, {}, detect);
     if (!detected.ok()) return detected.error;
     baud = detected.baud;
   }
@@ -163,7 +165,9 @@ ImuCommandResult setImuBaud(Transport& transport, int baud, const SecondsClock& 
   for (int b : commonBauds()) {
     if (b != baud) rates.push_back(b);
   }
-  const BaudDetectResult detected = detectBaud(transport, rates);
+  BaudDetectOptions detect;
+  detect.clock = clock;
+  const BaudDetectResult detected = detectBaud(transport, rates, detect);
   if (!detected.ok()) {
     result.error = "after unlock, baud " + std::to_string(baud) + " and save: " + detected.error;
     result.baud = 0;

@@ -36,9 +36,10 @@ struct ImuListen {
 // Listens for `seconds` on an open transport (discarding what arrived before).
 ImuListen listenImu(Transport& transport, double seconds, const SecondsClock& clock);
 
-// Opens transport at baud, or at the detected rate when baud is 0. Returns the error, empty on
-// success; *usedBaud gets the rate in use.
-std::string openImu(Transport& transport, int baud, int* usedBaud);
+// Opens transport at baud, or at the detected rate when baud is 0 (listening on clock). Returns the
+// error, empty on success; *usedBaud gets the rate in use.
+std::string openImu(Transport& transport, int baud, int* usedBaud,
+                    const SecondsClock& clock = steadySeconds());
 
 struct ImuCommandResult {
   std::string error;  // empty on success

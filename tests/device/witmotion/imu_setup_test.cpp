@@ -1,8 +1,10 @@
 // The IMU bring-up commands against ballcloth-sim's IMU (WitmotionImuSim) on an in-memory port,
 // with a fault injector in front where the link must misbehave, and its ball on the emulated servo
-// bus where a fingertip must move. The emulator paces itself on the steady clock, so the listening
-// windows are real time (a second at most); every check is on counts and values, never on how long
-// something took.
+// bus where a fingertip must move. Most tests run the emulator and the listening windows on one
+// manual clock that jumps to each wait's deadline (JumpingClock); the two in which another thread
+// acts during the window (the IMU falls silent, a fingertip moves) run on the steady clock, a
+// second and a half at most. Every check is on counts and values, never on how long something
+// took.
 #include "device/witmotion/imu_setup.h"
 
 #include <gtest/gtest.h>
@@ -46,11 +48,12 @@ struct JumpingClock {
 };
 
 TEST(ImuSetup, InfoCountsTheFramesAndMeasuresTheRate) {
-  auto imu = emulatedImu(50.0, 115200);
+  const JumpingClock time;
+  auto imu = emulatedImu(50.0, 115200, {}, {}, time.clock);
   int baud = 0;
-  ASSERT_EQ(openImu(*imu, 0, &baud), "");
+  ASSERT_EQ(openImu(*imu, 0, &baud, time.seconds()), "");
   EXPECT_EQ(baud, 115200) << "detected";
-  const ImuListen l = listenImu(*imu, 1.0, steadySeconds());
+  const ImuListen l = listenImu(*imu, 1.0, time.seconds());
   EXPECT_EQ(l.nearestRateHz, 50);
   EXPECT_NEAR(l.rateHz, 50.0, 5.0);
   ASSERT_EQ(l.frames.size(), 3u) << "acceleration, angular velocity, angle";
@@ -119,10 +122,11 @@ TEST(ImuSetup, SetBaudSwitchesAtTheSaveAndIsDetectedAgain) {
 }
 
 TEST(ImuSetup, SetBaudSaysWhenTheSensorStayedAtItsRate) {
-  FaultInjectingTransport line(emulatedImu(100.0, 115200));
+  const JumpingClock time;
+  FaultInjectingTransport line(emulatedImu(100.0, 115200, {}, {}, time.clock));
   ASSERT_TRUE(line.open(115200).ok());
   line.dropWrites(1);
-  const ImuCommandResult r = setImuBaud(line, 9600, steadySeconds(), 0.3);
+  const ImuCommandResult r = setImuBaud(line, 9600, time.seconds(), 0.3);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error.find("still answers at 115200 baud"), std::string::npos) << r.error;
   EXPECT_EQ(r.baud, 115200);
