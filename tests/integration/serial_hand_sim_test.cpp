@@ -56,6 +56,23 @@ RunPlan ellipseOrbit() {
   return plan;
 }
 
+// The longest stretch of a recorded run over which the serial hand's command did not change. Along
+// a moving orbit its servo loop moves the command every 10 ms, so a longer hold means the loop did
+// not run: the machine starved it.
+double longestCommandHoldS(const RecordedSession& session) {
+  const auto& rows = session.samples.rows;
+  double longest = 0.0;
+  std::size_t from = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    if (rows[i].sample.zCmdMm != rows[from].sample.zCmdMm) {
+      from = i;
+      continue;
+    }
+    longest = std::max(longest, rows[i].sample.tS - rows[from].sample.tS);
+  }
+  return longest;
+}
+
 class SerialHandSimTest : public ::testing::Test {
  protected:
   void SetUp() override { ASSERT_TRUE(sim_.start()) << sim_.error(); }
@@ -144,11 +161,24 @@ TEST_F(SerialHandSimTest, SpinAndOrbitAreRecordedAndReplayIdentically) {
 // CPU.
 TEST_F(SerialHandSimTest, TracksAsWellAsTheSimulatedHand) {
   const double seconds = kSanitized ? 2.0 : 4.0;  // whole periods of the 0.5 Hz orbit
+  const auto record = ballcloth::testing::makeTempDir("tracks");
   SerialHand serial(serialOptions(sim_));
   ASSERT_EQ(serial.connect().message, "");
-  RunController serialRun(serial, runOptions(ellipseOrbit(), seconds, {}));
+  RunController serialRun(serial, runOptions(ellipseOrbit(), seconds, record));
   const RunSummary viaSim = serialRun.runFor();
   ASSERT_EQ(serialRun.state(), RunState::kFinished) << serialRun.error();
+  const RecordedSession recorded = readSession(serialRun.sessionDir());
+  std::filesystem::remove_all(record);
+  ASSERT_TRUE(recorded.ok) << recorded.error;
+  // A control loop that did not run for many of its periods tracks worse for a reason this test
+  // does not judge (a full build beside it held it for 0.2 s and more). It says so and how long.
+  const double holdS = longestCommandHoldS(recorded);
+  RecordProperty("longest_command_hold_ms", std::to_string(holdS * 1000));
+  if (holdS > 0.05) {
+    GTEST_SKIP() << "the serial hand's command stood still for " << holdS * 1000
+                 << " ms (its loop runs every 10 ms): the machine starved the control loop, so "
+                    "its tracking says nothing about the hand";
+  }
 
   SimulatedHandOptions simOptions;
   simOptions.timeScale = 0.0;
