@@ -8,7 +8,9 @@ function(ballcloth_target_defaults target)
     target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
   endif()
   if(BALLCLOTH_SANITIZE)
-    target_compile_options(${target} PRIVATE -fsanitize=${BALLCLOTH_SANITIZE} -fno-omit-frame-pointer)
+    # No recovery: a sanitizer report aborts the process, so the test that met it fails.
+    target_compile_options(${target} PRIVATE -fsanitize=${BALLCLOTH_SANITIZE} -fno-omit-frame-pointer
+      -fno-sanitize-recover=all)
     target_link_options(${target} PRIVATE -fsanitize=${BALLCLOTH_SANITIZE})
   endif()
 endfunction()

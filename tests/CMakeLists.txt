@@ -3,11 +3,30 @@
 # suites are listed under the same Xvfb display they run on.
 include(GoogleTest)
 
+# A sanitized build (the asan preset: unoptimised, AddressSanitizer and UBSan) runs the models
+# several times slower: one 1 ms step of a simulated ball costs about 4 ms of CPU. Its test
+# timeouts stretch by this factor, so a timeout still means a hang, not the sanitizer's cost.
+if(BALLCLOTH_SANITIZE)
+  set(BALLCLOTH_TEST_TIMEOUT_SCALE 8)
+else()
+  set(BALLCLOTH_TEST_TIMEOUT_SCALE 1)
+endif()
+math(EXPR BALLCLOTH_GUI_TEST_TIMEOUT "120 * ${BALLCLOTH_TEST_TIMEOUT_SCALE}")
+# What every test process (and the ballcloth-cli and ballcloth-sim children it starts) runs with:
+# in a sanitized build, LeakSanitizer skips the system libraries' own leaks listed in
+# lsan_suppressions.txt.
+set(BALLCLOTH_TEST_ENVIRONMENT "")
+if(BALLCLOTH_SANITIZE)
+  set(BALLCLOTH_TEST_ENVIRONMENT
+    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_suppressions.txt")
+endif()
+
 # ballcloth_add_test_suite(NAME DIR LABEL TIMEOUT DEPS... [RUN_ALONE gtest-filter])
 # Tests matching RUN_ALONE run with nothing beside them (they load the machine on purpose, as the
 # busy-disk run does, and would starve the timing of whatever ctest -j ran next to them).
 function(ballcloth_add_test_suite name dir label timeout)
   cmake_parse_arguments(PARSE_ARGV 4 suite "" "RUN_ALONE" "")
+  math(EXPR timeout "${timeout} * ${BALLCLOTH_TEST_TIMEOUT_SCALE}")
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
   if(NOT srcs)
     return()
@@ -25,17 +44,18 @@ function(ballcloth_add_test_suite name dir label timeout)
   if(NOT suite_RUN_ALONE)
     gtest_discover_tests(${target}
       DISCOVERY_MODE PRE_TEST
-      PROPERTIES LABELS ${label} TIMEOUT ${timeout})
+      PROPERTIES LABELS ${label} TIMEOUT ${timeout} ENVIRONMENT "${BALLCLOTH_TEST_ENVIRONMENT}")
     return()
   endif()
   gtest_discover_tests(${target}
     DISCOVERY_MODE PRE_TEST
     TEST_FILTER "-${suite_RUN_ALONE}"
-    PROPERTIES LABELS ${label} TIMEOUT ${timeout})
+    PROPERTIES LABELS ${label} TIMEOUT ${timeout} ENVIRONMENT "${BALLCLOTH_TEST_ENVIRONMENT}")
   gtest_discover_tests(${target}
     DISCOVERY_MODE PRE_TEST
     TEST_FILTER "${suite_RUN_ALONE}"
-    PROPERTIES LABELS ${label} TIMEOUT ${timeout} RUN_SERIAL TRUE)
+    PROPERTIES LABELS ${label} TIMEOUT ${timeout} RUN_SERIAL TRUE
+      ENVIRONMENT "${BALLCLOTH_TEST_ENVIRONMENT}")
 endfunction()
 
 # Test support shared by the suites and the benchmarks: the in-memory transport and its kin, and

@@ -17,7 +17,8 @@ set_target_properties(ballcloth_widgets_tests PROPERTIES AUTOMOC ON)
 ballcloth_target_defaults(ballcloth_widgets_tests)
 gtest_discover_tests(ballcloth_widgets_tests
   DISCOVERY_MODE PRE_TEST
-  PROPERTIES LABELS gui TIMEOUT 120)
+  PROPERTIES LABELS gui TIMEOUT ${BALLCLOTH_GUI_TEST_TIMEOUT}
+    ENVIRONMENT "${BALLCLOTH_TEST_ENVIRONMENT}")
 
 # Frame-rate figures of the 3-D view and plots fed at 200 Hz (not a test: prints fps and
 # frame-time percentiles). Run under Xvfb: xvfb-run -a -s "-screen 0 1920x1080x24" ballcloth-view-bench

@@ -16,7 +16,8 @@ set_target_properties(ballcloth_gui_tests PROPERTIES AUTOMOC ON)
 ballcloth_target_defaults(ballcloth_gui_tests)
 gtest_discover_tests(ballcloth_gui_tests
   DISCOVERY_MODE PRE_TEST
-  PROPERTIES LABELS gui TIMEOUT 120)
+  PROPERTIES LABELS gui TIMEOUT ${BALLCLOTH_GUI_TEST_TIMEOUT}
+    ENVIRONMENT "${BALLCLOTH_TEST_ENVIRONMENT}")
 
 # Screenshots of the simulated-bench editor and of identification in the main window (not a test).
 # Run under Xvfb: xvfb-run -a -s "-screen 0 1280x800x24" ballcloth-identification-shots DIR [ja]
