@@ -135,6 +135,12 @@ double lagAdvanceS(double fHz, double tauS) {
   return std::atan(w * tauS) / w;
 }
 
+RunPlan compensatedPlan(const RunPlan& plan, const IdentifiedModel& identified) {
+  RunPlan planned = plan;
+  if (plan.kind == PlanKind::kSpin) planned.spinDegPerS = plan.spinDegPerS / identified.spinEfficiency;
+  return planned;
+}
+
 ResolvedPlan resolvePlan(const RunPlan& plan, const IdentifiedModel& identified,
                          const model::Params& params, double zLimitMm) {
   if (plan.kind == PlanKind::kExcite) return resolvePlan(plan, identified.map, params, zLimitMm);
@@ -144,8 +150,7 @@ ResolvedPlan resolvePlan(const RunPlan& plan, const IdentifiedModel& identified,
     r.error = "identified model: " + *e;
     return r;
   }
-  RunPlan planned = plan;
-  if (plan.kind == PlanKind::kSpin) planned.spinDegPerS = plan.spinDegPerS / identified.spinEfficiency;
+  const RunPlan planned = compensatedPlan(plan, identified);
   ResolvedPlan r = resolvePlan(planned, identified.map, params, zLimitMm);
   r.plan = plan;
   if (!r.ok && plan.kind == PlanKind::kSpin) {

@@ -67,6 +67,13 @@ model::SpinRequest spinRequest(const RunPlan& plan, const model::LinearMap& map,
 ResolvedPlan resolvePlan(const RunPlan& plan, const model::LinearMap& map,
                          const model::Params& params, double zLimitMm);
 
+// The plan an identified model runs in place of this one (see above): a spin asks for its target
+// over the spin efficiency; an orbit or an excitation is unchanged. The resolvePlan() below
+// resolves exactly this plan on identified.map, so a front end that shows what a run will do plans
+// spinRequest(compensatedPlan(plan, identified), identified.map, ...) and sees the same circle, P
+// and travel check.
+RunPlan compensatedPlan(const RunPlan& plan, const IdentifiedModel& identified);
+
 // The same plan pre-compensated with an identified model (see above). An excitation plan is not
 // compensated: it is what identification measures.
 ResolvedPlan resolvePlan(const RunPlan& plan, const IdentifiedModel& identified,

@@ -21,6 +21,15 @@ RunPlan spin(InverseKind inverse, double degPerS = 30.0, double fHz = 1.1) {
   return p;
 }
 
+IdentifiedModel identified(double k, double spinEfficiency) {
+  IdentifiedModel id;
+  id.map = {k, model::idealB()};
+  id.kModel = 0.72;
+  id.spinEfficiency = spinEfficiency;
+  id.lagS = 0.04;
+  return id;
+}
+
 TEST(RunPlan, JsonCarriesTheInverse) {
   for (InverseKind k : {InverseKind::kLinear, InverseKind::kExact}) {
     RunPlan p = spin(k);
@@ -155,11 +164,7 @@ TEST(RunPlan, TheExcitationStaysWithinTheTravelAndTheSpeedLimitAndRestsFirst) {
 }
 
 TEST(RunPlan, AnIdentifiedModelPlansALargerCircleWithItsMapAndLeadsTheInput) {
-  IdentifiedModel id;
-  id.map = {0.6, model::idealB()};
-  id.kModel = 0.72;
-  id.spinEfficiency = 0.8;
-  id.lagS = 0.04;
+  IdentifiedModel id = identified(0.6, 0.8);
   const RunPlan target = spin(InverseKind::kLinear, 10.0, 1.0);
   const ResolvedPlan plain = resolvePlan(target, kBenchMap, model::Params{}, 20.0);
   const ResolvedPlan compensated = resolvePlan(target, id, model::Params{}, 20.0);
@@ -184,6 +189,44 @@ TEST(RunPlan, AnIdentifiedModelPlansALargerCircleWithItsMapAndLeadsTheInput) {
   const ResolvedPlan bad = resolvePlan(target, id, model::Params{}, 20.0);
   EXPECT_FALSE(bad.ok);
   EXPECT_NE(bad.error.find("spin_efficiency"), std::string::npos) << bad.error;
+}
+
+// What a front end shows of a compensated spin (spinRequest() of compensatedPlan() on the
+// identified map) is what the run resolves: it fits exactly when the run is not refused, with the
+// same circle and P, over rates and frequencies on both sides of the travel.
+TEST(RunPlan, TheCompensatedSpinRequestIsTheOneTheRunChecksAgainstTheTravel) {
+  const IdentifiedModel id = identified(0.66, 0.6);
+  const model::Params params;
+  int fitting = 0;
+  int refused = 0;
+  for (double degPerS : {0.0, 5.0, 10.0, 20.0, 40.0}) {
+    for (double fHz : {0.3, 0.5, 0.8, 1.2}) {
+      const RunPlan target = spin(InverseKind::kLinear, degPerS, fHz);
+      const RunPlan planned = compensatedPlan(target, id);
+      EXPECT_DOUBLE_EQ(planned.spinDegPerS, degPerS / 0.6);
+      EXPECT_EQ(planned.fHz, fHz);
+      const model::SpinPlan shown = model::planSpin(spinRequest(planned, id.map, params, 20.0));
+      ASSERT_TRUE(shown.ok) << shown.error;
+      const ResolvedPlan run = resolvePlan(target, id, params, 20.0);
+      EXPECT_EQ(run.ok, shown.fits) << degPerS << " deg/s at " << fHz << " Hz: " << run.error;
+      if (run.ok) {
+        ++fitting;
+        EXPECT_DOUBLE_EQ(run.reference.amplitudeMm, shown.CMm);
+        EXPECT_NEAR(run.input->peakMm().maxCoeff(), shown.PMm, 1e-9);
+      } else {
+        ++refused;
+        ASSERT_TRUE(run.travel.has_value());
+        EXPECT_DOUBLE_EQ(run.travel->PMm, shown.PMm);
+      }
+    }
+  }
+  EXPECT_GT(fitting, 0);
+  EXPECT_GT(refused, 0);
+  // Orbits and excitations are not compensated.
+  RunPlan orbit;
+  orbit.kind = PlanKind::kOrbit;
+  orbit.spinDegPerS = 7.0;
+  EXPECT_EQ(compensatedPlan(orbit, id).spinDegPerS, 7.0);
 }
 
 }  // namespace
