@@ -1388,6 +1388,26 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
         <source>Plan the fingertip input through the exact equilibrium model instead of the linear map (better beyond C ≈ 10 mm)</source>
         <translation>線形写像の代わりに厳密な平衡モデルで指先入力を計画します（C ≈ 10 mm を超える場合に有効）</translation>
     </message>
+    <message>
+        <source>Plans with the identified model (k %1, spin efficiency %2).</source>
+        <translation>同定モデルで計画しています（k %1、スピン効率 %2）。</translation>
+    </message>
+    <message>
+        <source>The identified model cannot plan: %1</source>
+        <translation>同定モデルでは計画できません：%1</translation>
+    </message>
+    <message>
+        <source>To spin the ball at %1 °/s, the circle is planned for %2 °/s (the target over the spin efficiency).</source>
+        <translation>ボールを %1 °/s で回すため、円は %2 °/s（目標 ÷ スピン効率）で計画します。</translation>
+    </message>
+    <message>
+        <source>The fingers move %1 ms ahead of the circle to make up for the servo lag of %2 ms.</source>
+        <translation>サーボの遅れ %2 ms を補うため、指は円より %1 ms 先行して動きます。</translation>
+    </message>
+    <message>
+        <source>No plan</source>
+        <translation>計画なし</translation>
+    </message>
 </context>
 <context>
     <name>ballcloth::widgets::TimePlot</name>

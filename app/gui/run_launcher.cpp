@@ -37,6 +37,11 @@ void RunLauncher::setLinearMap(const std::optional<model::LinearMap>& map) {
   tryStart();
 }
 
+void RunLauncher::setIdentifiedModel(const std::optional<device::IdentifiedModel>& model) {
+  identified_ = model;
+  panels_.spin->setIdentifiedModel(model);
+}
+
 void RunLauncher::tryStart() {
   if (!pending_ || !controller_.isConnected() || !map_ || (controller_.playback() != nullptr)) {
     return;

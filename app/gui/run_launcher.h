@@ -52,9 +52,8 @@ class RunLauncher : public QObject {
   const std::optional<model::LinearMap>& linearMap() const { return map_; }
 
   // The identified model the next runs plan with (device/run/run_plan.h); empty: the nominal model.
-  void setIdentifiedModel(const std::optional<device::IdentifiedModel>& model) {
-    identified_ = model;
-  }
+  // The Spin panel plans with the same model, so that its figures are those of the next run.
+  void setIdentifiedModel(const std::optional<device::IdentifiedModel>& model);
   const std::optional<device::IdentifiedModel>& identifiedModel() const { return identified_; }
 
   // Whether the run started last is a spin run (else an orbit run).

@@ -62,9 +62,10 @@ void ViewRouter::resetViews() {
 void ViewRouter::onRunStarted() {
   resetViews();
   if (launcher_.runningSpin()) {
-    const model::SpinRequest& request = dock_.spin()->plan().request;
-    live_.setSpinTarget(request.omegaDegPerS);
-    live_.setSpinWindowSeconds(1.0 / request.fHz);
+    // The target, not the rate an identified model plans the circle for.
+    const device::RunPlan plan = dock_.spin()->runPlan();
+    live_.setSpinTarget(plan.spinDegPerS);
+    live_.setSpinWindowSeconds(1.0 / plan.fHz);
   } else {
     live_.setSpinTarget(std::nullopt);
   }

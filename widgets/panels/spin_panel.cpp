@@ -5,12 +5,14 @@
 #include <QEvent>
 #include <QFormLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QStringList>
 #include <cmath>
 #include <numbers>
 
+#include "device/run/run_plan.h"
 #include "widgets/common/model_text.h"
 
 namespace ballcloth::widgets {
@@ -46,12 +48,17 @@ SpinPanel::SpinPanel(QWidget* parent) : QWidget(parent) {
   omegaLabel_ = new QLabel(this);
   fLabel_ = new QLabel(this);
   result_ = new QLabel(this);
+  result_->setObjectName(QStringLiteral("spinResult"));
   result_->setTextFormat(Qt::RichText);
   result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   warning_ = new QLabel(this);
   warning_->setWordWrap(true);
   warning_->setStyleSheet(QStringLiteral("color: #b26a00;"));
   warning_->setObjectName(QStringLiteral("spinWarning"));
+  identifiedNote_ = new QLabel(this);
+  identifiedNote_->setObjectName(QStringLiteral("identifiedModelNote"));
+  identifiedNote_->setWordWrap(true);
+  identifiedNote_->setVisible(false);
   useFMin_ = new QPushButton(this);
   useFMin_->setObjectName(QStringLiteral("useSuggestedF"));
   exactBox_ = new QCheckBox(this);
@@ -77,6 +84,7 @@ SpinPanel::SpinPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(exactBox_);
   form->addRow(closedLoopBox_);
   form->addRow(loopStatus_);
+  form->addRow(identifiedNote_);
   form->addRow(result_);
   form->addRow(warning_);
   form->addRow(useFMin_);
@@ -118,6 +126,37 @@ void SpinPanel::setParams(const model::Params& p) {
 void SpinPanel::setSpeedLimitMmPerS(double v) {
   request_.maxSpeedMmPerS = v;
   replan();
+}
+
+void SpinPanel::setIdentifiedModel(const std::optional<device::IdentifiedModel>& model) {
+  identified_ = model;
+  replan();
+}
+
+QString SpinPanel::identifiedModelText() const {
+  if (!identified_) return {};
+  const QLocale locale;
+  QString text = tr("Plans with the identified model (k %1, spin efficiency %2).")
+                     .arg(locale.toString(identified_->map.k, 'f', 4),
+                          locale.toString(identified_->spinEfficiency, 'f', 3));
+  if (auto e = device::validate(*identified_)) {
+    return text + QLatin1Char('\n') +
+           tr("The identified model cannot plan: %1").arg(QString::fromStdString(*e));
+  }
+  if (request_.k <= 0.0 || !plan_.ok) return text;
+  text += QLatin1Char('\n') +
+          tr("To spin the ball at %1 °/s, the circle is planned for %2 °/s (the target over the "
+             "spin efficiency).")
+              .arg(locale.toString(request_.omegaDegPerS, 'f', 1),
+                   locale.toString(plan_.request.omegaDegPerS, 'f', 1));
+  const double leadS = device::lagAdvanceS(request_.fHz, identified_->lagS);
+  if (leadS > 0.0) {
+    text += QLatin1Char('\n') +
+            tr("The fingers move %1 ms ahead of the circle to make up for the servo lag of %2 ms.")
+                .arg(locale.toString(leadS * 1e3, 'f', 0),
+                     locale.toString(identified_->lagS * 1e3, 'f', 0));
+  }
+  return text;
 }
 
 bool SpinPanel::exactInverse() const { return exactBox_->isChecked(); }
@@ -178,11 +217,22 @@ bool SpinPanel::useLowestFittingF() {
   return plan_.fits;
 }
 
+model::SpinRequest SpinPanel::plannedRequest() const {
+  if (!identified_) return request_;
+  // The run's own compensation (device::resolvePlan() with an identified model), not a copy of it.
+  model::Params geometry = params_;
+  geometry.R = request_.R;
+  model::SpinRequest planned = device::spinRequest(device::compensatedPlan(runPlan(), *identified_),
+                                                   identified_->map, geometry, request_.zLimitMm);
+  planned.maxSpeedMmPerS = request_.maxSpeedMmPerS;
+  return planned;
+}
+
 void SpinPanel::replan() {
   request_.omegaDegPerS = omega_->value();
   request_.fHz = f_->value();
-  if (request_.k > 0.0) {
-    plan_ = model::planSpin(request_);
+  if (request_.k > 0.0 && !(identified_ && device::validate(*identified_))) {
+    plan_ = model::planSpin(plannedRequest());
   } else {
     plan_ = model::SpinPlan{};
     plan_.request = request_;
@@ -200,14 +250,22 @@ void SpinPanel::replan() {
 void SpinPanel::planExact() {
   model::Params params = params_;
   params.R = request_.R;
-  exactJob_->request(ExactRequest{plan_.orbit(), model::LinearMap{request_.k, request_.B}, params,
-                                  request_.zLimitMm});
+  // The map the circle was planned on: the identified one when it is in use.
+  exactJob_->request(ExactRequest{plan_.orbit(), model::LinearMap{plan_.request.k, plan_.request.B},
+                                  params, request_.zLimitMm});
 }
 
 void SpinPanel::showPlan() {
   useFMin_->setVisible(false);
+  identifiedNote_->setText(identifiedModelText());
+  identifiedNote_->setVisible(identified_.has_value());
   if (request_.k <= 0.0) {
     result_->setText(tr("Waiting for the fitted map (k, B) of this geometry…"));
+    warning_->clear();
+    return;
+  }
+  if (identified_ && device::validate(*identified_)) {
+    result_->setText(tr("No plan"));
     warning_->clear();
     return;
   }
@@ -224,8 +282,11 @@ void SpinPanel::showPlan() {
   html += row(tr("Phases"), tr("%1°, %2°")
                                 .arg(plan_.phaseRad[0] * kDegPerRad, 0, 'f', 1)
                                 .arg(plan_.phaseRad[1] * kDegPerRad, 0, 'f', 1));
-  html += row(tr("Predicted angle per cycle"),
-              tr("%1°").arg(plan_.dthetaRadPerCycle * kDegPerRad, 0, 'f', 2));
+  // The identified model expects the ball to turn the planned circle's angle times its spin
+  // efficiency: the target over f.
+  const double turnedRad =
+      plan_.dthetaRadPerCycle * (identified_ ? identified_->spinEfficiency : 1.0);
+  html += row(tr("Predicted angle per cycle"), tr("%1°").arg(turnedRad * kDegPerRad, 0, 'f', 2));
   html += row(tr("Axis tilt from vertical"), tr("%1°").arg(plan_.axisTiltRad * kDegPerRad, 0, 'f', 2));
   html += row(tr("Peak finger speed"), tr("%1 mm/s").arg(plan_.peakSpeedMmPerS, 0, 'f', 0));
   if (exactInverse()) html += exactRows();
@@ -236,7 +297,10 @@ void SpinPanel::showPlan() {
   for (const model::SpinWarning& w : plan_.warnings) {
     // The exact inverse is the answer to the linear map's limited range.
     if (exactInverse() && w.code == model::SpinWarningCode::kBeyondLinearMap) continue;
-    warnings << ModelText::spinWarning(w);
+    model::SpinWarning shown = w;
+    // "for X °/s use f >= fMin": the operator's target, whose compensated circle fMin fits.
+    if (w.code == model::SpinWarningCode::kExceedsTravel) shown.omegaDegPerS = request_.omegaDegPerS;
+    warnings << ModelText::spinWarning(shown);
   }
   if (exactInverse() && exact_) {
     if (!exact_->ok) {

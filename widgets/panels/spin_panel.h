@@ -6,6 +6,13 @@
 // (model/exact_input_plan.h, ~10-25 ms at N = 256) on a background thread, latest request wins
 // (LatestJob): the panel shows the exact input's peaks and how far the linear input would miss the
 // circle, and runPlan() asks for the exact inverse.
+//
+// With an identified model in use (setIdentifiedModel()) the figures are those of the plan the run
+// will execute: device::compensatedPlan() on the identified map, as device::resolvePlan() plans it
+// (device/run/run_plan.h, docs/model.md section 11), so the circle, P, the warnings, the travel
+// check and the lowest f that fits are the run's, and a plan shown as fitting is not refused at
+// Start for its travel. The panel then says so, with k, the spin efficiency, the rate the circle
+// is planned for and the input's lead.
 #pragma once
 
 #include <QWidget>
@@ -13,6 +20,7 @@
 #include <optional>
 
 #include "device/recording/session_manifest.h"
+#include "device/run/identified_model.h"
 #include "device/run/run_plan.h"
 #include "model/exact_input_plan.h"
 #include "model/linear_map.h"
@@ -41,6 +49,13 @@ class SpinPanel : public QWidget {
   void setParams(const model::Params& p);
   // The hand's fingertip speed limit (device::SafetyConfig::maxSpeedMmPerS), 0 for none.
   void setSpeedLimitMmPerS(double v);
+  // The identified model the next runs plan with (RunLauncher::setIdentifiedModel()); empty: the
+  // fitted map of setLinearMap(). The fitted map is still awaited before anything is planned,
+  // as a run waits for it.
+  void setIdentifiedModel(const std::optional<device::IdentifiedModel>& model);
+  const std::optional<device::IdentifiedModel>& identifiedModel() const { return identified_; }
+  // What the panel says of the identified model's compensation; empty without one.
+  QString identifiedModelText() const;
 
   bool exactInverse() const;
   void setExactInverse(bool on);
@@ -53,10 +68,12 @@ class SpinPanel : public QWidget {
   // The exact plan for the current request, once computed (empty while planning, when unchecked).
   const std::optional<model::ExactPlan>& exactPlan() const { return exact_; }
   bool exactPlanning() const { return exactJob_->busy(); }
-  // What a run of this panel's spin is: rate, f and the inverse chosen.
+  // What a run of this panel's spin is: the target rate, f and the inverse chosen.
   device::RunPlan runPlan() const;
 
   void setTarget(double omegaDegPerS, double fHz);
+  // The plan the run will execute: with an identified model, its request is the compensated one
+  // (plan().request.omegaDegPerS is the rate the circle is planned for, runPlan() the target).
   const model::SpinPlan& plan() const { return plan_; }
 
   // Raises f to the lowest value (at the spin box's resolution) at which P fits; false when no f
@@ -79,6 +96,8 @@ class SpinPanel : public QWidget {
     double zLimitMm = 0.0;
   };
 
+  // The request planned: request_, or its compensation with the identified model.
+  model::SpinRequest plannedRequest() const;
   void replan();
   void planExact();
   void showPlan();
@@ -91,13 +110,16 @@ class SpinPanel : public QWidget {
   QLabel* fLabel_ = nullptr;
   QLabel* result_ = nullptr;
   QLabel* warning_ = nullptr;
+  QLabel* identifiedNote_ = nullptr;
   QPushButton* useFMin_ = nullptr;
   QCheckBox* exactBox_ = nullptr;
   QCheckBox* closedLoopBox_ = nullptr;
   QLabel* loopStatus_ = nullptr;
   std::optional<device::SessionController> loopStatusData_;
 
+  // What the operator asks for on the fitted map: the target rate, f, k, B, R, the limits.
   model::SpinRequest request_;
+  std::optional<device::IdentifiedModel> identified_;
   model::SpinPlan plan_;
   model::Params params_;
   std::optional<model::ExactPlan> exact_;

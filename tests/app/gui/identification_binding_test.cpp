@@ -3,20 +3,34 @@
 // identified values as the CLI prints them, "Save identified model…" writes the CLI's file, "Use
 // identified model" makes the next run plan with it (its map in session.json, the spin planned
 // over the efficiency) and the status bar says so, and switching back restores the nominal model.
-// A session without excitation is refused with the translated reason.
+// A session without excitation is refused with the translated reason. The Spin panel plans with
+// the model in use, so a spin it shows as fitting starts and one it shows beyond the travel is the
+// one Start refuses.
 #include "app/gui/identification_binding.h"
 
 #include <gtest/gtest.h>
 
+#include <QAbstractItemView>
 #include <QAction>
+#include <QApplication>
+#include <QDir>
+#include <QDialogButtonBox>
+#include <QFileDialog>
 #include <QLabel>
+#include <QListView>
+#include <QListWidget>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <QTranslator>
+#include <QTreeView>
+#include <iostream>
 #include <memory>
 
 #include "app/gui/app_settings.h"
+#include "app/gui/control_dock.h"
 #include "app/gui/identification_dialog.h"
 #include "app/gui/main_window.h"
 #include "app/gui/run_launcher.h"
@@ -24,7 +38,9 @@
 #include "tests/app/gui/translation_support.h"
 #include "device/recording/session_reader.h"
 #include "device/run/run_controller.h"
+#include "device/run/run_plan.h"
 #include "tests/app/gui/recorded_session_support.h"
+#include "widgets/panels/parameters_panel.h"
 #include "widgets/panels/spin_panel.h"
 
 namespace ballcloth::gui {
@@ -61,6 +77,11 @@ struct Fixture {
   QString planningModel() const {
     return window->findChild<QLabel*>(QStringLiteral("planningModel"))->text();
   }
+  // A 30 s excitation session on the misfit bench, recorded beside the settings.
+  std::filesystem::path recordMisfitSession() const {
+    return recordExcitationSession(dir.filePath(QStringLiteral("recorded")).toStdString(), 30.0,
+                                   misfitBench());
+  }
   bool identifyAndWait(const QStringList& dirs) {
     IdentificationBinding& b = window->identification();
     b.identifySessions(dirs);
@@ -89,9 +110,7 @@ struct Fixture {
 TEST(IdentificationBinding, AnExcitationSessionIsIdentifiedSavedAndPlansTheNextRun) {
   Fixture f;
   MainWindow& w = *f.window;
-  const std::filesystem::path session =
-      recordExcitationSession(f.dir.filePath(QStringLiteral("recorded")).toStdString(), 30.0,
-                              misfitBench());
+  const std::filesystem::path session = f.recordMisfitSession();
   ASSERT_FALSE(session.empty());
   const MainMenus::Actions& a = w.menus().actions();
   EXPECT_FALSE(a.useIdentified->isEnabled()) << "nothing identified yet";
@@ -190,6 +209,77 @@ TEST(IdentificationBinding, ASessionWithoutExcitationIsRefusedWithTheTranslatedR
   EXPECT_TRUE(japanese.contains(QStringLiteral("同定できません"))) << japanese.toStdString();
   EXPECT_TRUE(japanese.contains(QStringLiteral("短すぎます"))) << japanese.toStdString();
   EXPECT_TRUE(planning.contains(QStringLiteral("公称モデル"))) << planning.toStdString();
+}
+
+// The spin of docs/model.md's default, 10 deg/s at 0.5 Hz, fits on the nominal map; with the model
+// identified from the misfit bench it is planned for 10 / 0.6 deg/s, which needs more than the
+// travel. The panel says so, with the run's own numbers; Start refuses it as the panel said; the
+// lowest f the panel offers starts; and the nominal model gives the nominal figures back.
+TEST(IdentificationBinding, TheSpinPanelPlansWithTheModelInUseAndStartAgreesWithIt) {
+  Fixture f;
+  MainWindow& w = *f.window;
+  const std::filesystem::path session = f.recordMisfitSession();
+  ASSERT_FALSE(session.empty());
+  ASSERT_TRUE(f.identifyAndWait({QString::fromStdString(session.string())}));
+  ASSERT_NE(w.identification().service().model(), nullptr);
+  const device::IdentifiedModel id = *w.identification().service().model();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.linearMap().has_value(); }, kTimeoutMs));
+
+  widgets::SpinPanel& panel = *w.spinPanel();
+  const auto* note = panel.findChild<QLabel*>(QStringLiteral("identifiedModelNote"));
+  const auto* warning = panel.findChild<QLabel*>(QStringLiteral("spinWarning"));
+  ASSERT_NE(note, nullptr);
+  ASSERT_NE(warning, nullptr);
+  w.setMode(MainWindow::Mode::kSpin);
+  panel.setTarget(10.0, 0.5);
+  ASSERT_TRUE(panel.plan().ok);
+  EXPECT_TRUE(panel.plan().fits);
+  EXPECT_TRUE(note->isHidden());
+  const double nominalPMm = panel.plan().PMm;
+  const QString nominalWarning = warning->text();
+
+  w.menus().actions().useIdentified->trigger();
+  ASSERT_TRUE(w.launcher().identifiedModel());
+  EXPECT_FALSE(note->isHidden());
+  const QLocale l;
+  EXPECT_TRUE(note->text().contains(QStringLiteral("planned for %1 °/s")
+                                        .arg(l.toString(10.0 / id.spinEfficiency, 'f', 1))))
+      << note->text().toStdString();
+  const model::Params params = w.controlDock()->parameters()->params();
+  const device::ResolvedPlan beyond = device::resolvePlan(panel.runPlan(), id, params, 20.0);
+  ASSERT_FALSE(panel.plan().fits) << "P = " << panel.plan().PMm << " mm";
+  ASSERT_FALSE(beyond.ok);
+  ASSERT_TRUE(beyond.travel.has_value()) << beyond.error;
+  EXPECT_DOUBLE_EQ(beyond.travel->PMm, panel.plan().PMm);
+  std::cout << "10 deg/s at 0.5 Hz with the identified model (k " << id.map.k
+            << ", spin efficiency " << id.spinEfficiency << "): planned for "
+            << panel.plan().request.omegaDegPerS << " deg/s, P = " << panel.plan().PMm
+            << " mm (nominal " << nominalPMm << " mm)\n";
+  EXPECT_TRUE(warning->text().contains(QStringLiteral("exceeds the travel"))) << warning->text().toStdString();
+  w.requestStart();
+  EXPECT_FALSE(w.controller().isRunning());
+  EXPECT_TRUE(f.statusMessage().startsWith(QStringLiteral("Cannot start:"))) << f.statusMessage().toStdString();
+
+  // The f the panel offers is one the run takes.
+  ASSERT_FALSE(panel.useSuggestedFButton()->isHidden());
+  panel.useSuggestedFButton()->click();
+  ASSERT_TRUE(panel.plan().fits);
+  EXPECT_FALSE(warning->text().contains(QStringLiteral("exceeds the travel"))) << warning->text().toStdString();
+  const double fHz = panel.runPlan().fHz;
+  const device::RecordedSession run = f.runSpin();
+  ASSERT_TRUE(run.ok) << run.error;
+  EXPECT_EQ(run.manifest.plan->plan.fHz, fHz);
+  EXPECT_EQ(run.manifest.plan->plan.spinDegPerS, 10.0);
+  EXPECT_DOUBLE_EQ(f.plannedSpinDegPerS, panel.plan().request.omegaDegPerS);
+
+  // Back to the nominal model: its figures again.
+  w.menus().actions().useIdentified->trigger();
+  EXPECT_FALSE(w.launcher().identifiedModel());
+  EXPECT_TRUE(note->isHidden());
+  panel.setTarget(10.0, 0.5);
+  EXPECT_TRUE(panel.plan().fits);
+  EXPECT_EQ(panel.plan().PMm, nominalPMm);
+  EXPECT_EQ(warning->text(), nominalWarning);
 }
 
 }  // namespace

@@ -32,12 +32,14 @@
 #include "app/gui/app_settings.h"
 #include "app/gui/control_dock.h"
 #include "app/gui/main_window.h"
+#include "app/gui/run_launcher.h"
 #include "app/gui/translation.h"
 #include "device/hand/simulated_hand.h"
 #include "device/run/run_controller.h"
 #include "model/linear_map.h"
 #include "widgets/common/device_text.h"
 #include "widgets/common/run_summary_text.h"
+#include "widgets/panels/spin_panel.h"
 #include "widgets/panels/sweep_panel.h"
 #include "tests/app/gui/recorded_session_support.h"
 
@@ -196,6 +198,35 @@ TEST_F(JapaneseText, TheMainWindowOnTheSimulatedHandHasNoEnglish) {
     SCOPED_TRACE(static_cast<int>(mode));
     expectNoEnglish(w);
   }
+}
+
+// With an identified model in use the Spin panel says, in Japanese, that it plans with it and what
+// the target becomes, also when the compensated spin needs more than the travel.
+TEST_F(JapaneseText, TheSpinPanelPlanningWithAnIdentifiedModelHasNoEnglish) {
+  GuiOptions options;
+  options.simulated = true;
+  MainWindow& w = open(options);
+  w.setMode(MainWindow::Mode::kSpin);
+  device::IdentifiedModel id;
+  id.map = {0.70, model::idealB()};
+  id.kModel = 0.72;
+  id.spinEfficiency = 0.6;
+  id.lagS = 0.04;
+  id.session = "excite";
+  w.launcher().setIdentifiedModel(id);
+  auto* note = w.spinPanel()->findChild<QLabel*>(QStringLiteral("identifiedModelNote"));
+  ASSERT_NE(note, nullptr);
+  for (double degPerS : {5.0, 10.0}) {
+    w.spinPanel()->setTarget(degPerS, 0.5);
+    QTest::qWait(100);
+    SCOPED_TRACE(degPerS);
+    EXPECT_FALSE(note->isHidden());
+    EXPECT_TRUE(note->text().contains(QStringLiteral("同定モデル"))) << note->text().toStdString();
+    EXPECT_TRUE(note->text().contains(QStringLiteral("スピン効率 0.600"))) << note->text().toStdString();
+    expectNoEnglish(w);
+  }
+  EXPECT_FALSE(w.spinPanel()->plan().fits) << "10 deg/s over 0.6 on k 0.70 needs more than 20 mm";
+  w.launcher().setIdentifiedModel(std::nullopt);
 }
 
 // The run summary of both feedback loops, in each of their states, is all Japanese but for the

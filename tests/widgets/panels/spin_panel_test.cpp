@@ -5,10 +5,12 @@
 #include <QCheckBox>
 #include <QLabel>
 #include <QPushButton>
+#include <QLocale>
 #include <QTest>
 #include <cmath>
 #include <numbers>
 
+#include "device/run/run_plan.h"
 #include "model/equilibrium_solver.h"
 
 namespace ballcloth::widgets {
@@ -21,6 +23,14 @@ double closedFormP(double omegaDegPerS, double fHz, double R, double k) {
   const double w = omegaDegPerS * std::numbers::pi / 180.0 / (2.0 * std::numbers::pi * fHz);
   const double C = R * std::sqrt(w * w + 2.0 * w);
   return 2.0 * C / (std::sqrt(3.0) * k);
+}
+
+// The panel on the geometry p with the map fitted to it.
+void showFittedMap(SpinPanel& panel, const model::Params& p) {
+  const model::LinearFit fit = model::fitLinearMap(p);
+  ASSERT_TRUE(fit.ok);
+  panel.setParams(p);
+  panel.setLinearMap(fit.map, p.R);
 }
 
 TEST(SpinPanel, WaitsForTheFitThenShowsThePlan) {
@@ -54,10 +64,7 @@ TEST(SpinPanel, WarnsWhenPExceedsTheTravelAndOffersTheLowestFThatFits) {
 TEST(SpinPanel, ExactInverseCheckboxPlansThroughTheExactInverse) {
   SpinPanel panel;
   const model::Params p;
-  const model::LinearFit fit = model::fitLinearMap(p);
-  ASSERT_TRUE(fit.ok);
-  panel.setParams(p);
-  panel.setLinearMap(fit.map, p.R);
+  showFittedMap(panel, p);
   panel.setTarget(30.0, 1.1);  // C = 11.9 mm
   EXPECT_EQ(panel.runPlan().inverse, device::InverseKind::kLinear);
   auto* box = panel.findChild<QCheckBox*>(QStringLiteral("exactInverse"));
@@ -87,6 +94,120 @@ TEST(SpinPanel, ExactInverseCheckboxPlansThroughTheExactInverse) {
   box->click();
   EXPECT_FALSE(panel.exactPlan().has_value());
   EXPECT_EQ(panel.runPlan().inverse, device::InverseKind::kLinear);
+}
+
+// An identified model that departs from the fitted map: a smaller k and a ball that spins at 0.6
+// of the plan, with a 40 ms servo lag.
+device::IdentifiedModel identifiedModel() {
+  device::IdentifiedModel m;
+  m.map = {0.70, model::idealB()};
+  m.kModel = 0.72;
+  m.spinEfficiency = 0.6;
+  m.lagS = 0.04;
+  m.session = "excite-session";
+  return m;
+}
+
+const QLabel* label(const SpinPanel& panel, const char* name) {
+  return panel.findChild<QLabel*>(QString::fromLatin1(name));
+}
+
+// With an identified model the panel's figures are the run's: P of the circle for the target over
+// the spin efficiency on the identified k (the closed form), the travel check, the warning and
+// the suggested f agree with device::resolvePlan() on the same model, and switching back restores
+// the fitted map's figures.
+TEST(SpinPanel, AnIdentifiedModelShowsThePlanTheRunWillExecute) {
+  SpinPanel panel;
+  const model::Params p;
+  panel.setParams(p);
+  panel.setLinearMap(model::LinearMap{0.72, model::idealB()}, p.R);
+  panel.setTarget(10.0, 0.5);
+  ASSERT_TRUE(panel.plan().ok);
+  EXPECT_TRUE(panel.plan().fits) << "on the fitted map 10 deg/s at 0.5 Hz fits";
+  EXPECT_TRUE(label(panel, "identifiedModelNote")->isHidden());
+  const QString nominalTable = label(panel, "spinResult")->text();
+  const QString nominalWarning = label(panel, "spinWarning")->text();
+
+  const device::IdentifiedModel id = identifiedModel();
+  panel.setIdentifiedModel(id);
+  ASSERT_TRUE(panel.plan().ok) << panel.plan().error;
+  EXPECT_NEAR(panel.plan().PMm, closedFormP(10.0 / 0.6, 0.5, 30.0, 0.70), 1e-9);
+  EXPECT_GT(panel.plan().PMm, 20.0);
+  EXPECT_FALSE(panel.plan().fits);
+  EXPECT_EQ(panel.runPlan().spinDegPerS, 10.0) << "the run asks for the target";
+  const device::ResolvedPlan refused = device::resolvePlan(panel.runPlan(), id, p, 20.0);
+  EXPECT_FALSE(refused.ok);
+  ASSERT_TRUE(refused.travel.has_value());
+  EXPECT_DOUBLE_EQ(refused.travel->PMm, panel.plan().PMm);
+
+  // What the operator reads: the model, the compensated rate, the lead, the travel warning for the
+  // target and the lowest f that fits.
+  const QLabel* note = label(panel, "identifiedModelNote");
+  EXPECT_FALSE(note->isHidden());
+  const QLocale l;
+  const QString text = note->text();
+  EXPECT_TRUE(text.contains(QStringLiteral("Plans with the identified model (k %1, spin efficiency %2)")
+                                .arg(l.toString(0.70, 'f', 4), l.toString(0.6, 'f', 3))))
+      << text.toStdString();
+  EXPECT_TRUE(text.contains(QStringLiteral("To spin the ball at %1 °/s, the circle is planned for %2 °/s")
+                                .arg(l.toString(10.0, 'f', 1), l.toString(10.0 / 0.6, 'f', 1))))
+      << text.toStdString();
+  const double leadMs = device::lagAdvanceS(0.5, 0.04) * 1e3;
+  EXPECT_TRUE(text.contains(QStringLiteral("%1 ms ahead").arg(l.toString(leadMs, 'f', 0))))
+      << text.toStdString();
+  const QString warning = label(panel, "spinWarning")->text();
+  EXPECT_TRUE(warning.contains(QStringLiteral("P = %1 mm exceeds the travel")
+                                   .arg(l.toString(panel.plan().PMm, 'f', 1))))
+      << warning.toStdString();
+  EXPECT_TRUE(warning.contains(QStringLiteral("for 10 °/s use f")));
+  const QString table = label(panel, "spinResult")->text();
+  EXPECT_NE(table, nominalTable);
+  EXPECT_TRUE(table.contains(QString::number(panel.plan().amplitudeMm[0], 'f', 2)))
+      << table.toStdString();
+  // The ball is expected to turn the target's angle per cycle, 10 deg/s / 0.5 Hz, not the 33.33°
+  // of the planned circle.
+  EXPECT_TRUE(table.contains(QStringLiteral("20.00°"))) << table.toStdString();
+  EXPECT_FALSE(table.contains(QStringLiteral("33.33°"))) << table.toStdString();
+
+  // The suggested f fits the compensated plan, and the run then is not refused.
+  ASSERT_FALSE(panel.useSuggestedFButton()->isHidden());
+  panel.useSuggestedFButton()->click();
+  ASSERT_TRUE(panel.plan().fits);
+  const double f = panel.runPlan().fHz;
+  EXPECT_GT(f, 0.5);
+  EXPECT_LE(closedFormP(10.0 / 0.6, f, 30.0, 0.70), 20.0 + 1e-9);
+  EXPECT_GT(closedFormP(10.0 / 0.6, f - 0.01, 30.0, 0.70), 20.0);
+  const device::ResolvedPlan runs = device::resolvePlan(panel.runPlan(), id, p, 20.0);
+  ASSERT_TRUE(runs.ok) << runs.error;
+  EXPECT_DOUBLE_EQ(runs.reference.amplitudeMm, panel.plan().CMm);
+  EXPECT_TRUE(panel.useSuggestedFButton()->isHidden());
+
+  // Back to the fitted map.
+  panel.setIdentifiedModel(std::nullopt);
+  EXPECT_TRUE(label(panel, "identifiedModelNote")->isHidden());
+  EXPECT_NEAR(panel.plan().PMm, closedFormP(10.0, f, 30.0, 0.72), 1e-9);
+  panel.setTarget(10.0, 0.5);
+  EXPECT_TRUE(panel.plan().fits);
+  EXPECT_EQ(label(panel, "spinResult")->text(), nominalTable);
+  EXPECT_EQ(label(panel, "spinWarning")->text(), nominalWarning);
+}
+
+// The exact inverse, with an identified model, inverts the compensated circle on the identified map
+// (as the run does).
+TEST(SpinPanel, TheExactInverseOfAnIdentifiedModelUsesItsMap) {
+  SpinPanel panel;
+  const model::Params p;
+  showFittedMap(panel, p);
+  panel.setTarget(5.0, 0.5);
+  panel.setIdentifiedModel(identifiedModel());
+  panel.setExactInverse(true);
+  QTRY_VERIFY_WITH_TIMEOUT(panel.exactPlan().has_value(), 20000);
+  ASSERT_TRUE(panel.exactPlan()->ok) << panel.exactPlan()->error;
+  EXPECT_EQ(panel.exactPlan()->plan->map().k, 0.70);
+  EXPECT_NEAR(panel.exactPlan()->plan->orbit().amplitudeMm, panel.plan().CMm, 1e-12);
+  const device::ResolvedPlan run = device::resolvePlan(panel.runPlan(), identifiedModel(), p, 20.0);
+  ASSERT_TRUE(run.ok) << run.error;
+  EXPECT_DOUBLE_EQ(run.reference.amplitudeMm, panel.plan().CMm);
 }
 
 }  // namespace
