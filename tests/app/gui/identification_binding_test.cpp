@@ -5,7 +5,7 @@
 // over the efficiency) and the status bar says so, and switching back restores the nominal model.
 // A session without excitation is refused with the translated reason. The Spin panel plans with
 // the model in use, so a spin it shows as fitting starts and one it shows beyond the travel is the
-// one Start refuses.
+// one Start refuses. The session picker takes several folders at once, and each is identified.
 #include "app/gui/identification_binding.h"
 
 #include <gtest/gtest.h>
@@ -280,6 +280,141 @@ TEST(IdentificationBinding, TheSpinPanelPlansWithTheModelInUseAndStartAgreesWith
   EXPECT_TRUE(panel.plan().fits);
   EXPECT_EQ(panel.plan().PMm, nominalPMm);
   EXPECT_EQ(warning->text(), nominalWarning);
+}
+
+// Once the session picker is open: Ctrl-clicks each of `names` in its folder view, as an operator
+// selects several folders, and clicks its accept button. Rejects the picker, and fails, when a
+// name does not show up.
+void pickInSessionPicker(const QStringList& names) {
+  QTimer::singleShot(0, qApp, [names] {
+    QFileDialog* picker = nullptr;
+    if (!QTest::qWaitFor(
+            [&] {
+              picker = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
+              return picker != nullptr;
+            },
+            kTimeoutMs)) {
+      ADD_FAILURE() << "the session picker did not open";
+      return;
+    }
+    QAbstractItemView* view = picker->findChild<QListView*>(QStringLiteral("listView"));
+    auto* tree = picker->findChild<QTreeView*>(QStringLiteral("treeView"));
+    if (tree != nullptr && tree->isVisible()) view = tree;
+    for (const QString& name : names) {
+      QModelIndex index;
+      // An index that does not show up is reported below.
+      (void)QTest::qWaitFor(
+          [&] {
+            const QModelIndex root = view->rootIndex();
+            for (int r = 0; r < view->model()->rowCount(root); ++r) {
+              const QModelIndex i = view->model()->index(r, 0, root);
+              if (i.data().toString() == name) index = i;
+            }
+            return index.isValid();
+          },
+          kTimeoutMs);
+      if (!index.isValid()) {
+        ADD_FAILURE() << "the picker does not show " << name.toStdString();
+        picker->reject();
+        return;
+      }
+      view->scrollTo(index);
+      QTest::mouseClick(view->viewport(), Qt::LeftButton, Qt::ControlModifier,
+                        view->visualRect(index).center());
+    }
+    auto* buttons = picker->findChild<QDialogButtonBox*>(QStringLiteral("buttonBox"));
+    QPushButton* accept = buttons ? buttons->button(QDialogButtonBox::Open) : nullptr;
+    if (accept == nullptr || !accept->isEnabled()) {
+      ADD_FAILURE() << "the picker's accept button is missing or disabled";
+      picker->reject();
+      return;
+    }
+    QTest::mouseClick(accept, Qt::LeftButton);
+  });
+}
+
+// File > Identify from session…: three folders selected together in the picker are identified in
+// one go. The dialog lists each with its outcome; the identified model is the last that succeeded
+// until another is chosen in the list, and the refused one cannot be used.
+TEST(IdentificationBinding, SeveralFoldersPickedTogetherAreEachIdentified) {
+  Fixture f;
+  MainWindow& w = *f.window;
+  const QString sessions = f.dir.filePath(QStringLiteral("sessions"));
+  const std::filesystem::path first =
+      recordExcitationSession(sessions.toStdString(), 30.0, misfitBench());
+  const std::filesystem::path orbit = recordOrbitSession(sessions.toStdString());
+  device::BenchModel other = misfitBench();
+  other.spinEfficiency = 0.8;
+  const std::filesystem::path second = recordExcitationSession(sessions.toStdString(), 30.0, other);
+  ASSERT_FALSE(first.empty());
+  ASSERT_FALSE(orbit.empty());
+  ASSERT_FALSE(second.empty());
+  const QStringList names = {QString::fromStdString(first.filename().string()),
+                             QString::fromStdString(orbit.filename().string()),
+                             QString::fromStdString(second.filename().string())};
+  ASSERT_EQ(names.size(), 3);
+  ASSERT_NE(names[0], names[2]);
+
+  IdentificationService& service = w.identification().service();
+  pickInSessionPicker(names);
+  w.menus().actions().identify->trigger();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !service.busy(); }, kTimeoutMs));
+  ASSERT_EQ(service.results().size(), 3u) << f.statusMessage().toStdString();
+  QStringList identified;
+  for (const SessionIdentificationResult& r : service.results()) identified << QDir(r.dir).dirName();
+  identified.sort();
+  QStringList expected = names;
+  expected.sort();
+  EXPECT_EQ(identified, expected);
+  const auto resultOf = [&](const std::filesystem::path& dir) -> const SessionIdentificationResult* {
+    for (const SessionIdentificationResult& r : service.results()) {
+      if (QDir(r.dir) == QDir(QString::fromStdString(dir.string()))) return &r;
+    }
+    return nullptr;
+  };
+  ASSERT_NE(resultOf(first), nullptr);
+  ASSERT_NE(resultOf(second), nullptr);
+  ASSERT_NE(resultOf(orbit), nullptr);
+  EXPECT_TRUE(resultOf(first)->identification.ok) << resultOf(first)->identification.error;
+  EXPECT_TRUE(resultOf(second)->identification.ok) << resultOf(second)->identification.error;
+  EXPECT_TRUE(resultOf(orbit)->refused());
+  EXPECT_EQ(f.statusMessage(), QStringLiteral("Identified; 1 of the sessions could not be identified."));
+
+  // The dialog lists all three in the service's order; the last that succeeded is the model.
+  ASSERT_NE(w.identification().dialog(), nullptr);
+  auto* list = w.identification().dialog()->findChild<QListWidget*>(QStringLiteral("identifiedSessions"));
+  ASSERT_NE(list, nullptr);
+  ASSERT_EQ(list->count(), 3);
+  int lastOk = -1;
+  int refused = -1;
+  for (int i = 0; i < 3; ++i) {
+    const SessionIdentificationResult& r = service.results()[static_cast<std::size_t>(i)];
+    EXPECT_TRUE(list->item(i)->text().contains(QDir(r.dir).dirName())) << list->item(i)->text().toStdString();
+    if (r.identification.ok) lastOk = i;
+    if (r.refused()) refused = i;
+  }
+  EXPECT_EQ(service.chosen(), lastOk);
+  EXPECT_EQ(list->currentRow(), lastOk);
+  auto* use = w.identification().dialog()->findChild<QPushButton*>(QStringLiteral("useIdentifiedModel"));
+  ASSERT_NE(use, nullptr);
+  EXPECT_TRUE(use->isEnabled());
+
+  // Choosing the other identified session makes it the model; the refused one cannot be used.
+  int otherOk = -1;
+  for (int i = 0; i < 3; ++i) {
+    if (i != lastOk && service.results()[static_cast<std::size_t>(i)].identification.ok) otherOk = i;
+  }
+  ASSERT_GE(otherOk, 0);
+  list->setCurrentRow(otherOk);
+  EXPECT_EQ(service.chosen(), otherOk);
+  EXPECT_EQ(service.model()->session,
+            service.results()[static_cast<std::size_t>(otherOk)].identification.model.session);
+  EXPECT_TRUE(use->isEnabled());
+  list->setCurrentRow(refused);
+  EXPECT_EQ(service.chosen(), otherOk);
+  EXPECT_FALSE(use->isEnabled());
+  EXPECT_TRUE(w.identification().dialog()->reportText().contains(QStringLiteral("cannot be identified")))
+      << w.identification().dialog()->reportText().toStdString();
 }
 
 }  // namespace
