@@ -137,7 +137,9 @@ double lagAdvanceS(double fHz, double tauS) {
 
 RunPlan compensatedPlan(const RunPlan& plan, const IdentifiedModel& identified) {
   RunPlan planned = plan;
-  if (plan.kind == PlanKind::kSpin) planned.spinDegPerS = plan.spinDegPerS / identified.spinEfficiency;
+  if (plan.kind == PlanKind::kSpin) {
+    planned.spinDegPerS = plan.spinDegPerS / identified.spinEfficiency;
+  }
   return planned;
 }
 

@@ -299,7 +299,9 @@ void SpinPanel::showPlan() {
     if (exactInverse() && w.code == model::SpinWarningCode::kBeyondLinearMap) continue;
     model::SpinWarning shown = w;
     // "for X °/s use f >= fMin": the operator's target, whose compensated circle fMin fits.
-    if (w.code == model::SpinWarningCode::kExceedsTravel) shown.omegaDegPerS = request_.omegaDegPerS;
+    if (w.code == model::SpinWarningCode::kExceedsTravel) {
+      shown.omegaDegPerS = request_.omegaDegPerS;
+    }
     warnings << ModelText::spinWarning(shown);
   }
   if (exactInverse() && exact_) {

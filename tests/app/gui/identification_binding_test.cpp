@@ -13,8 +13,8 @@
 #include <QAbstractItemView>
 #include <QAction>
 #include <QApplication>
-#include <QDir>
 #include <QDialogButtonBox>
+#include <QDir>
 #include <QFileDialog>
 #include <QLabel>
 #include <QListView>
@@ -35,11 +35,11 @@
 #include "app/gui/main_window.h"
 #include "app/gui/run_launcher.h"
 #include "app/gui/translation.h"
-#include "tests/app/gui/translation_support.h"
 #include "device/recording/session_reader.h"
 #include "device/run/run_controller.h"
 #include "device/run/run_plan.h"
 #include "tests/app/gui/recorded_session_support.h"
+#include "tests/app/gui/translation_support.h"
 #include "widgets/panels/parameters_panel.h"
 #include "widgets/panels/spin_panel.h"
 
@@ -242,8 +242,8 @@ TEST(IdentificationBinding, TheSpinPanelPlansWithTheModelInUseAndStartAgreesWith
   ASSERT_TRUE(w.launcher().identifiedModel());
   EXPECT_FALSE(note->isHidden());
   const QLocale l;
-  EXPECT_TRUE(note->text().contains(QStringLiteral("planned for %1 °/s")
-                                        .arg(l.toString(10.0 / id.spinEfficiency, 'f', 1))))
+  EXPECT_TRUE(note->text().contains(
+      QStringLiteral("planned for %1 °/s").arg(l.toString(10.0 / id.spinEfficiency, 'f', 1))))
       << note->text().toStdString();
   const model::Params params = w.controlDock()->parameters()->params();
   const device::ResolvedPlan beyond = device::resolvePlan(panel.runPlan(), id, params, 20.0);
@@ -255,16 +255,19 @@ TEST(IdentificationBinding, TheSpinPanelPlansWithTheModelInUseAndStartAgreesWith
             << ", spin efficiency " << id.spinEfficiency << "): planned for "
             << panel.plan().request.omegaDegPerS << " deg/s, P = " << panel.plan().PMm
             << " mm (nominal " << nominalPMm << " mm)\n";
-  EXPECT_TRUE(warning->text().contains(QStringLiteral("exceeds the travel"))) << warning->text().toStdString();
+  EXPECT_TRUE(warning->text().contains(QStringLiteral("exceeds the travel")))
+      << warning->text().toStdString();
   w.requestStart();
   EXPECT_FALSE(w.controller().isRunning());
-  EXPECT_TRUE(f.statusMessage().startsWith(QStringLiteral("Cannot start:"))) << f.statusMessage().toStdString();
+  EXPECT_TRUE(f.statusMessage().startsWith(QStringLiteral("Cannot start:")))
+      << f.statusMessage().toStdString();
 
   // The f the panel offers is one the run takes.
   ASSERT_FALSE(panel.useSuggestedFButton()->isHidden());
   panel.useSuggestedFButton()->click();
   ASSERT_TRUE(panel.plan().fits);
-  EXPECT_FALSE(warning->text().contains(QStringLiteral("exceeds the travel"))) << warning->text().toStdString();
+  EXPECT_FALSE(warning->text().contains(QStringLiteral("exceeds the travel")))
+      << warning->text().toStdString();
   const double fHz = panel.runPlan().fHz;
   const device::RecordedSession run = f.runSpin();
   ASSERT_TRUE(run.ok) << run.error;
@@ -361,12 +364,14 @@ TEST(IdentificationBinding, SeveralFoldersPickedTogetherAreEachIdentified) {
   ASSERT_TRUE(QTest::qWaitFor([&] { return !service.busy(); }, kTimeoutMs));
   ASSERT_EQ(service.results().size(), 3u) << f.statusMessage().toStdString();
   QStringList identified;
-  for (const SessionIdentificationResult& r : service.results()) identified << QDir(r.dir).dirName();
+  for (const SessionIdentificationResult& r : service.results())
+    identified << QDir(r.dir).dirName();
   identified.sort();
   QStringList expected = names;
   expected.sort();
   EXPECT_EQ(identified, expected);
-  const auto resultOf = [&](const std::filesystem::path& dir) -> const SessionIdentificationResult* {
+  const auto resultOf =
+      [&](const std::filesystem::path& dir) -> const SessionIdentificationResult* {
     for (const SessionIdentificationResult& r : service.results()) {
       if (QDir(r.dir) == QDir(QString::fromStdString(dir.string()))) return &r;
     }
@@ -378,31 +383,36 @@ TEST(IdentificationBinding, SeveralFoldersPickedTogetherAreEachIdentified) {
   EXPECT_TRUE(resultOf(first)->identification.ok) << resultOf(first)->identification.error;
   EXPECT_TRUE(resultOf(second)->identification.ok) << resultOf(second)->identification.error;
   EXPECT_TRUE(resultOf(orbit)->refused());
-  EXPECT_EQ(f.statusMessage(), QStringLiteral("Identified; 1 of the sessions could not be identified."));
+  EXPECT_EQ(f.statusMessage(),
+            QStringLiteral("Identified; 1 of the sessions could not be identified."));
 
   // The dialog lists all three in the service's order; the last that succeeded is the model.
   ASSERT_NE(w.identification().dialog(), nullptr);
-  auto* list = w.identification().dialog()->findChild<QListWidget*>(QStringLiteral("identifiedSessions"));
+  auto* list =
+      w.identification().dialog()->findChild<QListWidget*>(QStringLiteral("identifiedSessions"));
   ASSERT_NE(list, nullptr);
   ASSERT_EQ(list->count(), 3);
   int lastOk = -1;
   int refused = -1;
   for (int i = 0; i < 3; ++i) {
     const SessionIdentificationResult& r = service.results()[static_cast<std::size_t>(i)];
-    EXPECT_TRUE(list->item(i)->text().contains(QDir(r.dir).dirName())) << list->item(i)->text().toStdString();
+    EXPECT_TRUE(list->item(i)->text().contains(QDir(r.dir).dirName()))
+        << list->item(i)->text().toStdString();
     if (r.identification.ok) lastOk = i;
     if (r.refused()) refused = i;
   }
   EXPECT_EQ(service.chosen(), lastOk);
   EXPECT_EQ(list->currentRow(), lastOk);
-  auto* use = w.identification().dialog()->findChild<QPushButton*>(QStringLiteral("useIdentifiedModel"));
+  auto* use =
+      w.identification().dialog()->findChild<QPushButton*>(QStringLiteral("useIdentifiedModel"));
   ASSERT_NE(use, nullptr);
   EXPECT_TRUE(use->isEnabled());
 
   // Choosing the other identified session makes it the model; the refused one cannot be used.
   int otherOk = -1;
   for (int i = 0; i < 3; ++i) {
-    if (i != lastOk && service.results()[static_cast<std::size_t>(i)].identification.ok) otherOk = i;
+    if (i != lastOk && service.results()[static_cast<std::size_t>(i)].identification.ok)
+      otherOk = i;
   }
   ASSERT_GE(otherOk, 0);
   list->setCurrentRow(otherOk);
@@ -413,7 +423,8 @@ TEST(IdentificationBinding, SeveralFoldersPickedTogetherAreEachIdentified) {
   list->setCurrentRow(refused);
   EXPECT_EQ(service.chosen(), otherOk);
   EXPECT_FALSE(use->isEnabled());
-  EXPECT_TRUE(w.identification().dialog()->reportText().contains(QStringLiteral("cannot be identified")))
+  EXPECT_TRUE(
+      w.identification().dialog()->reportText().contains(QStringLiteral("cannot be identified")))
       << w.identification().dialog()->reportText().toStdString();
 }
 

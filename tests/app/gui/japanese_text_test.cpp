@@ -18,11 +18,11 @@
 #include <QMenuBar>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QTabWidget>
 #include <QRegularExpression>
 #include <QSet>
 #include <QStatusBar>
 #include <QTabBar>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextDocumentFragment>
@@ -37,11 +37,11 @@
 #include "device/hand/simulated_hand.h"
 #include "device/run/run_controller.h"
 #include "model/linear_map.h"
+#include "tests/app/gui/recorded_session_support.h"
 #include "widgets/common/device_text.h"
 #include "widgets/common/run_summary_text.h"
 #include "widgets/panels/spin_panel.h"
 #include "widgets/panels/sweep_panel.h"
-#include "tests/app/gui/recorded_session_support.h"
 
 namespace ballcloth::gui {
 namespace {
@@ -222,7 +222,8 @@ TEST_F(JapaneseText, TheSpinPanelPlanningWithAnIdentifiedModelHasNoEnglish) {
     SCOPED_TRACE(degPerS);
     EXPECT_FALSE(note->isHidden());
     EXPECT_TRUE(note->text().contains(QStringLiteral("同定モデル"))) << note->text().toStdString();
-    EXPECT_TRUE(note->text().contains(QStringLiteral("スピン効率 0.600"))) << note->text().toStdString();
+    EXPECT_TRUE(note->text().contains(QStringLiteral("スピン効率 0.600")))
+        << note->text().toStdString();
     expectNoEnglish(w);
   }
   EXPECT_FALSE(w.spinPanel()->plan().fits) << "10 deg/s over 0.6 on k 0.70 needs more than 20 mm";

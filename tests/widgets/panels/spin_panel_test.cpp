@@ -4,8 +4,8 @@
 
 #include <QCheckBox>
 #include <QLabel>
-#include <QPushButton>
 #include <QLocale>
+#include <QPushButton>
 #include <QTest>
 #include <cmath>
 #include <numbers>
@@ -146,18 +146,20 @@ TEST(SpinPanel, AnIdentifiedModelShowsThePlanTheRunWillExecute) {
   EXPECT_FALSE(note->isHidden());
   const QLocale l;
   const QString text = note->text();
-  EXPECT_TRUE(text.contains(QStringLiteral("Plans with the identified model (k %1, spin efficiency %2)")
-                                .arg(l.toString(0.70, 'f', 4), l.toString(0.6, 'f', 3))))
+  EXPECT_TRUE(
+      text.contains(QStringLiteral("Plans with the identified model (k %1, spin efficiency %2)")
+                        .arg(l.toString(0.70, 'f', 4), l.toString(0.6, 'f', 3))))
       << text.toStdString();
-  EXPECT_TRUE(text.contains(QStringLiteral("To spin the ball at %1 °/s, the circle is planned for %2 °/s")
-                                .arg(l.toString(10.0, 'f', 1), l.toString(10.0 / 0.6, 'f', 1))))
+  EXPECT_TRUE(
+      text.contains(QStringLiteral("To spin the ball at %1 °/s, the circle is planned for %2 °/s")
+                        .arg(l.toString(10.0, 'f', 1), l.toString(10.0 / 0.6, 'f', 1))))
       << text.toStdString();
   const double leadMs = device::lagAdvanceS(0.5, 0.04) * 1e3;
   EXPECT_TRUE(text.contains(QStringLiteral("%1 ms ahead").arg(l.toString(leadMs, 'f', 0))))
       << text.toStdString();
   const QString warning = label(panel, "spinWarning")->text();
-  EXPECT_TRUE(warning.contains(QStringLiteral("P = %1 mm exceeds the travel")
-                                   .arg(l.toString(panel.plan().PMm, 'f', 1))))
+  EXPECT_TRUE(warning.contains(
+      QStringLiteral("P = %1 mm exceeds the travel").arg(l.toString(panel.plan().PMm, 'f', 1))))
       << warning.toStdString();
   EXPECT_TRUE(warning.contains(QStringLiteral("for 10 °/s use f")));
   const QString table = label(panel, "spinResult")->text();
