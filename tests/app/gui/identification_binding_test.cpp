@@ -3,28 +3,44 @@
 // identified values as the CLI prints them, "Save identified model…" writes the CLI's file, "Use
 // identified model" makes the next run plan with it (its map in session.json, the spin planned
 // over the efficiency) and the status bar says so, and switching back restores the nominal model.
-// A session without excitation is refused with the translated reason.
+// A session without excitation is refused with the translated reason. The Spin panel plans with
+// the model in use, so a spin it shows as fitting starts and one it shows beyond the travel is the
+// one Start refuses. The session picker takes several folders at once, and each is identified.
 #include "app/gui/identification_binding.h"
 
 #include <gtest/gtest.h>
 
+#include <QAbstractItemView>
 #include <QAction>
+#include <QApplication>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QFileDialog>
 #include <QLabel>
+#include <QListView>
+#include <QListWidget>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <QTranslator>
+#include <QTreeView>
+#include <iostream>
 #include <memory>
 
 #include "app/gui/app_settings.h"
+#include "app/gui/control_dock.h"
 #include "app/gui/identification_dialog.h"
 #include "app/gui/main_window.h"
 #include "app/gui/run_launcher.h"
 #include "app/gui/translation.h"
-#include "tests/app/gui/translation_support.h"
 #include "device/recording/session_reader.h"
 #include "device/run/run_controller.h"
+#include "device/run/run_plan.h"
 #include "tests/app/gui/recorded_session_support.h"
+#include "tests/app/gui/translation_support.h"
+#include "widgets/panels/parameters_panel.h"
 #include "widgets/panels/spin_panel.h"
 
 namespace ballcloth::gui {
@@ -61,6 +77,11 @@ struct Fixture {
   QString planningModel() const {
     return window->findChild<QLabel*>(QStringLiteral("planningModel"))->text();
   }
+  // A 30 s excitation session on the misfit bench, recorded beside the settings.
+  std::filesystem::path recordMisfitSession() const {
+    return recordExcitationSession(dir.filePath(QStringLiteral("recorded")).toStdString(), 30.0,
+                                   misfitBench());
+  }
   bool identifyAndWait(const QStringList& dirs) {
     IdentificationBinding& b = window->identification();
     b.identifySessions(dirs);
@@ -89,9 +110,7 @@ struct Fixture {
 TEST(IdentificationBinding, AnExcitationSessionIsIdentifiedSavedAndPlansTheNextRun) {
   Fixture f;
   MainWindow& w = *f.window;
-  const std::filesystem::path session =
-      recordExcitationSession(f.dir.filePath(QStringLiteral("recorded")).toStdString(), 30.0,
-                              misfitBench());
+  const std::filesystem::path session = f.recordMisfitSession();
   ASSERT_FALSE(session.empty());
   const MainMenus::Actions& a = w.menus().actions();
   EXPECT_FALSE(a.useIdentified->isEnabled()) << "nothing identified yet";
@@ -190,6 +209,223 @@ TEST(IdentificationBinding, ASessionWithoutExcitationIsRefusedWithTheTranslatedR
   EXPECT_TRUE(japanese.contains(QStringLiteral("同定できません"))) << japanese.toStdString();
   EXPECT_TRUE(japanese.contains(QStringLiteral("短すぎます"))) << japanese.toStdString();
   EXPECT_TRUE(planning.contains(QStringLiteral("公称モデル"))) << planning.toStdString();
+}
+
+// The spin of docs/model.md's default, 10 deg/s at 0.5 Hz, fits on the nominal map; with the model
+// identified from the misfit bench it is planned for 10 / 0.6 deg/s, which needs more than the
+// travel. The panel says so, with the run's own numbers; Start refuses it as the panel said; the
+// lowest f the panel offers starts; and the nominal model gives the nominal figures back.
+TEST(IdentificationBinding, TheSpinPanelPlansWithTheModelInUseAndStartAgreesWithIt) {
+  Fixture f;
+  MainWindow& w = *f.window;
+  const std::filesystem::path session = f.recordMisfitSession();
+  ASSERT_FALSE(session.empty());
+  ASSERT_TRUE(f.identifyAndWait({QString::fromStdString(session.string())}));
+  ASSERT_NE(w.identification().service().model(), nullptr);
+  const device::IdentifiedModel id = *w.identification().service().model();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.linearMap().has_value(); }, kTimeoutMs));
+
+  widgets::SpinPanel& panel = *w.spinPanel();
+  const auto* note = panel.findChild<QLabel*>(QStringLiteral("identifiedModelNote"));
+  const auto* warning = panel.findChild<QLabel*>(QStringLiteral("spinWarning"));
+  ASSERT_NE(note, nullptr);
+  ASSERT_NE(warning, nullptr);
+  w.setMode(MainWindow::Mode::kSpin);
+  panel.setTarget(10.0, 0.5);
+  ASSERT_TRUE(panel.plan().ok);
+  EXPECT_TRUE(panel.plan().fits);
+  EXPECT_TRUE(note->isHidden());
+  const double nominalPMm = panel.plan().PMm;
+  const QString nominalWarning = warning->text();
+
+  w.menus().actions().useIdentified->trigger();
+  ASSERT_TRUE(w.launcher().identifiedModel());
+  EXPECT_FALSE(note->isHidden());
+  const QLocale l;
+  EXPECT_TRUE(note->text().contains(
+      QStringLiteral("planned for %1 °/s").arg(l.toString(10.0 / id.spinEfficiency, 'f', 1))))
+      << note->text().toStdString();
+  const model::Params params = w.controlDock()->parameters()->params();
+  const device::ResolvedPlan beyond = device::resolvePlan(panel.runPlan(), id, params, 20.0);
+  ASSERT_FALSE(panel.plan().fits) << "P = " << panel.plan().PMm << " mm";
+  ASSERT_FALSE(beyond.ok);
+  ASSERT_TRUE(beyond.travel.has_value()) << beyond.error;
+  EXPECT_DOUBLE_EQ(beyond.travel->PMm, panel.plan().PMm);
+  std::cout << "10 deg/s at 0.5 Hz with the identified model (k " << id.map.k
+            << ", spin efficiency " << id.spinEfficiency << "): planned for "
+            << panel.plan().request.omegaDegPerS << " deg/s, P = " << panel.plan().PMm
+            << " mm (nominal " << nominalPMm << " mm)\n";
+  EXPECT_TRUE(warning->text().contains(QStringLiteral("exceeds the travel")))
+      << warning->text().toStdString();
+  w.requestStart();
+  EXPECT_FALSE(w.controller().isRunning());
+  EXPECT_TRUE(f.statusMessage().startsWith(QStringLiteral("Cannot start:")))
+      << f.statusMessage().toStdString();
+
+  // The f the panel offers is one the run takes.
+  ASSERT_FALSE(panel.useSuggestedFButton()->isHidden());
+  panel.useSuggestedFButton()->click();
+  ASSERT_TRUE(panel.plan().fits);
+  EXPECT_FALSE(warning->text().contains(QStringLiteral("exceeds the travel")))
+      << warning->text().toStdString();
+  const double fHz = panel.runPlan().fHz;
+  const device::RecordedSession run = f.runSpin();
+  ASSERT_TRUE(run.ok) << run.error;
+  EXPECT_EQ(run.manifest.plan->plan.fHz, fHz);
+  EXPECT_EQ(run.manifest.plan->plan.spinDegPerS, 10.0);
+  EXPECT_DOUBLE_EQ(f.plannedSpinDegPerS, panel.plan().request.omegaDegPerS);
+
+  // Back to the nominal model: its figures again.
+  w.menus().actions().useIdentified->trigger();
+  EXPECT_FALSE(w.launcher().identifiedModel());
+  EXPECT_TRUE(note->isHidden());
+  panel.setTarget(10.0, 0.5);
+  EXPECT_TRUE(panel.plan().fits);
+  EXPECT_EQ(panel.plan().PMm, nominalPMm);
+  EXPECT_EQ(warning->text(), nominalWarning);
+}
+
+// Once the session picker is open: Ctrl-clicks each of `names` in its folder view, as an operator
+// selects several folders, and clicks its accept button. Rejects the picker, and fails, when a
+// name does not show up.
+void pickInSessionPicker(const QStringList& names) {
+  QTimer::singleShot(0, qApp, [names] {
+    QFileDialog* picker = nullptr;
+    if (!QTest::qWaitFor(
+            [&] {
+              picker = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
+              return picker != nullptr;
+            },
+            kTimeoutMs)) {
+      ADD_FAILURE() << "the session picker did not open";
+      return;
+    }
+    QAbstractItemView* view = picker->findChild<QListView*>(QStringLiteral("listView"));
+    auto* tree = picker->findChild<QTreeView*>(QStringLiteral("treeView"));
+    if (tree != nullptr && tree->isVisible()) view = tree;
+    for (const QString& name : names) {
+      QModelIndex index;
+      // An index that does not show up is reported below.
+      (void)QTest::qWaitFor(
+          [&] {
+            const QModelIndex root = view->rootIndex();
+            for (int r = 0; r < view->model()->rowCount(root); ++r) {
+              const QModelIndex i = view->model()->index(r, 0, root);
+              if (i.data().toString() == name) index = i;
+            }
+            return index.isValid();
+          },
+          kTimeoutMs);
+      if (!index.isValid()) {
+        ADD_FAILURE() << "the picker does not show " << name.toStdString();
+        picker->reject();
+        return;
+      }
+      view->scrollTo(index);
+      QTest::mouseClick(view->viewport(), Qt::LeftButton, Qt::ControlModifier,
+                        view->visualRect(index).center());
+    }
+    auto* buttons = picker->findChild<QDialogButtonBox*>(QStringLiteral("buttonBox"));
+    QPushButton* accept = buttons ? buttons->button(QDialogButtonBox::Open) : nullptr;
+    if (accept == nullptr || !accept->isEnabled()) {
+      ADD_FAILURE() << "the picker's accept button is missing or disabled";
+      picker->reject();
+      return;
+    }
+    QTest::mouseClick(accept, Qt::LeftButton);
+  });
+}
+
+// File > Identify from session…: three folders selected together in the picker are identified in
+// one go. The dialog lists each with its outcome; the identified model is the last that succeeded
+// until another is chosen in the list, and the refused one cannot be used.
+TEST(IdentificationBinding, SeveralFoldersPickedTogetherAreEachIdentified) {
+  Fixture f;
+  MainWindow& w = *f.window;
+  const QString sessions = f.dir.filePath(QStringLiteral("sessions"));
+  const std::filesystem::path first =
+      recordExcitationSession(sessions.toStdString(), 30.0, misfitBench());
+  const std::filesystem::path orbit = recordOrbitSession(sessions.toStdString());
+  device::BenchModel other = misfitBench();
+  other.spinEfficiency = 0.8;
+  const std::filesystem::path second = recordExcitationSession(sessions.toStdString(), 30.0, other);
+  ASSERT_FALSE(first.empty());
+  ASSERT_FALSE(orbit.empty());
+  ASSERT_FALSE(second.empty());
+  const QStringList names = {QString::fromStdString(first.filename().string()),
+                             QString::fromStdString(orbit.filename().string()),
+                             QString::fromStdString(second.filename().string())};
+  ASSERT_EQ(names.size(), 3);
+  ASSERT_NE(names[0], names[2]);
+
+  IdentificationService& service = w.identification().service();
+  pickInSessionPicker(names);
+  w.menus().actions().identify->trigger();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !service.busy(); }, kTimeoutMs));
+  ASSERT_EQ(service.results().size(), 3u) << f.statusMessage().toStdString();
+  QStringList identified;
+  for (const SessionIdentificationResult& r : service.results())
+    identified << QDir(r.dir).dirName();
+  identified.sort();
+  QStringList expected = names;
+  expected.sort();
+  EXPECT_EQ(identified, expected);
+  const auto resultOf =
+      [&](const std::filesystem::path& dir) -> const SessionIdentificationResult* {
+    for (const SessionIdentificationResult& r : service.results()) {
+      if (QDir(r.dir) == QDir(QString::fromStdString(dir.string()))) return &r;
+    }
+    return nullptr;
+  };
+  ASSERT_NE(resultOf(first), nullptr);
+  ASSERT_NE(resultOf(second), nullptr);
+  ASSERT_NE(resultOf(orbit), nullptr);
+  EXPECT_TRUE(resultOf(first)->identification.ok) << resultOf(first)->identification.error;
+  EXPECT_TRUE(resultOf(second)->identification.ok) << resultOf(second)->identification.error;
+  EXPECT_TRUE(resultOf(orbit)->refused());
+  EXPECT_EQ(f.statusMessage(),
+            QStringLiteral("Identified; 1 of the sessions could not be identified."));
+
+  // The dialog lists all three in the service's order; the last that succeeded is the model.
+  ASSERT_NE(w.identification().dialog(), nullptr);
+  auto* list =
+      w.identification().dialog()->findChild<QListWidget*>(QStringLiteral("identifiedSessions"));
+  ASSERT_NE(list, nullptr);
+  ASSERT_EQ(list->count(), 3);
+  int lastOk = -1;
+  int refused = -1;
+  for (int i = 0; i < 3; ++i) {
+    const SessionIdentificationResult& r = service.results()[static_cast<std::size_t>(i)];
+    EXPECT_TRUE(list->item(i)->text().contains(QDir(r.dir).dirName()))
+        << list->item(i)->text().toStdString();
+    if (r.identification.ok) lastOk = i;
+    if (r.refused()) refused = i;
+  }
+  EXPECT_EQ(service.chosen(), lastOk);
+  EXPECT_EQ(list->currentRow(), lastOk);
+  auto* use =
+      w.identification().dialog()->findChild<QPushButton*>(QStringLiteral("useIdentifiedModel"));
+  ASSERT_NE(use, nullptr);
+  EXPECT_TRUE(use->isEnabled());
+
+  // Choosing the other identified session makes it the model; the refused one cannot be used.
+  int otherOk = -1;
+  for (int i = 0; i < 3; ++i) {
+    if (i != lastOk && service.results()[static_cast<std::size_t>(i)].identification.ok)
+      otherOk = i;
+  }
+  ASSERT_GE(otherOk, 0);
+  list->setCurrentRow(otherOk);
+  EXPECT_EQ(service.chosen(), otherOk);
+  EXPECT_EQ(service.model()->session,
+            service.results()[static_cast<std::size_t>(otherOk)].identification.model.session);
+  EXPECT_TRUE(use->isEnabled());
+  list->setCurrentRow(refused);
+  EXPECT_EQ(service.chosen(), otherOk);
+  EXPECT_FALSE(use->isEnabled());
+  EXPECT_TRUE(
+      w.identification().dialog()->reportText().contains(QStringLiteral("cannot be identified")))
+      << w.identification().dialog()->reportText().toStdString();
 }
 
 }  // namespace
