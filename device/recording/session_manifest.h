@@ -15,6 +15,12 @@
 //      whose raw readings samples.csv then carries beside the corrected ones
 // A reader accepts 1 to 3; a newer version, a wrong type or a missing required field is refused
 // with a message that names the field.
+//
+// samples.csv's optional column groups (session_row.h) are told by its header line and listed in
+// `columns`; adding one needs no new schema when session.json itself does not change. So the
+// command columns (Xcc_mm, Ycc_mm) of a run with a feedback loop came in schema 3: sessions
+// without them read as before, and a program older than them refuses such a samples.csv at its
+// header line while still reading every session that has none.
 #pragma once
 
 #include <Eigen/Core>

@@ -1,8 +1,11 @@
 #include "device/recording/session_reader.h"
 
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <span>
 #include <sstream>
 
 namespace ballcloth::device {
@@ -42,16 +45,87 @@ SamplesCsv refuse(int line, const std::string& what) {
   return r;
 }
 
-std::string expectedHeader(bool withModel) {
-  std::string h;
-  for (auto c : kSessionColumns) h += (h.empty() ? "" : ",") + std::string(c);
-  if (withModel) {
-    for (auto c : kSessionModelColumns) h += "," + std::string(c);
+std::string joined(std::span<const std::string_view> names) {
+  std::string s;
+  for (std::string_view n : names) {
+    if (!s.empty()) s += ',';
+    s += n;
   }
-  return h;
+  return s;
 }
 
-SessionRow rowFrom(const std::vector<double>& v, bool hasModelXc, bool hasRawImu) {
+struct HeaderLayout {
+  std::string error;  // empty when the header is a ballcloth one
+  bool hasModelXc = false;
+  bool hasRawImu = false;
+  bool hasCommand = false;
+};
+
+// The optional column groups, in the order they follow the base columns (session_row.h).
+struct ColumnGroup {
+  std::span<const std::string_view> names;
+  bool HeaderLayout::*present;
+};
+const std::array<ColumnGroup, 3> kOptionalGroups = {{
+    {kSessionModelColumns, &HeaderLayout::hasModelXc},
+    {kSessionRawImuColumns, &HeaderLayout::hasRawImu},
+    {kSessionCommandColumns, &HeaderLayout::hasCommand},
+}};
+
+std::string groupOrder() {
+  std::string s;
+  for (const ColumnGroup& g : kOptionalGroups) s += (s.empty() ? "" : "; ") + joined(g.names);
+  return s;
+}
+
+// Why header column `at` (0-based), which no group took, cannot be there.
+std::string misplacedColumn(const std::vector<std::string_view>& header, std::size_t at) {
+  const std::string name(header[at]);
+  const std::string where = "column " + std::to_string(at + 1) + " (" + name + ")";
+  for (const ColumnGroup& g : kOptionalGroups) {
+    const auto it = std::find(g.names.begin(), g.names.end(), header[at]);
+    if (it == g.names.end()) continue;
+    if (it != g.names.begin() && header[at - 1] != *(it - 1)) {
+      return where + " comes without " + std::string(*(it - 1)) + " before it: the columns " +
+             joined(g.names) + " come together, in this order";
+    }
+    return where + " is out of place: the optional column groups come whole, once each and in "
+           "this order: " + groupOrder();
+  }
+  return where + " is not a ballcloth samples column; after " +
+         std::string(kSessionColumns.back()) + " come only the optional groups " + groupOrder();
+}
+
+HeaderLayout readHeader(const std::vector<std::string_view>& header) {
+  HeaderLayout layout;
+  bool baseOk = header.size() >= kSessionColumns.size();
+  for (std::size_t i = 0; baseOk && i < kSessionColumns.size(); ++i) {
+    baseOk = header[i] == kSessionColumns[i];
+  }
+  if (!baseOk) {
+    layout.error = "not a ballcloth samples header; expected \"" + joined(kSessionColumns) +
+                   "\", optionally followed by the groups " + groupOrder();
+    return layout;
+  }
+  std::size_t at = kSessionColumns.size();
+  for (const ColumnGroup& g : kOptionalGroups) {
+    if (at >= header.size() || header[at] != g.names.front()) continue;
+    for (std::size_t i = 1; i < g.names.size(); ++i) {
+      if (at + i >= header.size() || header[at + i] != g.names[i]) {
+        layout.error = "column " + std::to_string(at + i) + " (" + std::string(g.names[i - 1]) +
+                       ") is not followed by " + std::string(g.names[i]) + ": the columns " +
+                       joined(g.names) + " come together, in this order";
+        return layout;
+      }
+    }
+    layout.*g.present = true;
+    at += g.names.size();
+  }
+  if (at < header.size()) layout.error = misplacedColumn(header, at);
+  return layout;
+}
+
+SessionRow rowFrom(const std::vector<double>& v, const HeaderLayout& layout) {
   SessionRow row;
   Sample& s = row.sample;
   s.tS = v[0];
@@ -63,15 +137,21 @@ SessionRow rowFrom(const std::vector<double>& v, bool hasModelXc, bool hasRawImu
   s.hasImu = true;
   row.XcrMm = {v[14], v[15]};
   row.XceMm = {v[16], v[17]};
-  if (hasModelXc) {
+  std::size_t at = kSessionColumns.size();
+  if (layout.hasModelXc) {
     s.hasModelXc = true;
-    s.XcModelMm = {v[18], v[19]};
+    s.XcModelMm = {v[at], v[at + 1]};
+    at += kSessionModelColumns.size();
   }
-  if (hasRawImu) {
-    const std::size_t at = hasModelXc ? 20 : 18;
+  if (layout.hasRawImu) {
     s.hasRawImu = true;
     s.gyroRawDps = {v[at], v[at + 1], v[at + 2]};
     s.accRawG = {v[at + 3], v[at + 4], v[at + 5]};
+    at += kSessionRawImuColumns.size();
+  }
+  // nan,nan is a row the loop gave no command (session_row.h).
+  if (layout.hasCommand && !(std::isnan(v[at]) && std::isnan(v[at + 1]))) {
+    row.commandMm = Eigen::Vector2d(v[at], v[at + 1]);
   }
   return row;
 }
@@ -95,31 +175,13 @@ SamplesCsv parseSamplesCsv(std::string_view text) {
   if (lines.empty()) return refuse(1, "the file is empty; expected the header line");
 
   const auto header = splitFields(lines[0]);
-  // The base columns, then the optional groups in their order: model Xc, raw IMU.
-  const auto groupAt = [&](std::size_t at, auto group) {
-    if (header.size() < at + group.size()) return false;
-    for (std::size_t i = 0; i < group.size(); ++i) {
-      if (header[at + i] != group[i]) return false;
-    }
-    return true;
-  };
-  const bool hasModelXc = groupAt(kSessionColumns.size(), kSessionModelColumns);
-  const std::size_t rawAt = kSessionColumns.size() + (hasModelXc ? kSessionModelColumns.size() : 0);
-  const bool hasRawImu = groupAt(rawAt, kSessionRawImuColumns);
-  const std::size_t columns = rawAt + (hasRawImu ? kSessionRawImuColumns.size() : 0);
-  bool headerOk = header.size() == columns;
-  for (std::size_t i = 0; headerOk && i < kSessionColumns.size(); ++i) {
-    headerOk = header[i] == kSessionColumns[i];
-  }
-  if (!headerOk) {
-    return refuse(1, "not a ballcloth samples header; expected \"" + expectedHeader(false) +
-                         "\" (optionally followed by ,Xc_model_mm,Yc_model_mm and then by "
-                         ",gyro_raw_x_dps,...,acc_raw_z_g)");
-  }
+  const HeaderLayout layout = readHeader(header);
+  if (!layout.error.empty()) return refuse(1, layout.error);
 
   SamplesCsv result;
-  result.hasModelXc = hasModelXc;
-  result.hasRawImu = hasRawImu;
+  result.hasModelXc = layout.hasModelXc;
+  result.hasRawImu = layout.hasRawImu;
+  result.hasCommand = layout.hasCommand;
   std::size_t last = lines.size();
   if (!lastTerminated && lines.size() > 1) {
     --last;
@@ -151,7 +213,7 @@ SamplesCsv parseSamplesCsv(std::string_view text) {
       return refuse(lineNo, "t_s does not increase (" + std::string(fields[0]) + " after " +
                                 std::to_string(result.rows.back().sample.tS) + ")");
     }
-    result.rows.push_back(rowFrom(values, hasModelXc, hasRawImu));
+    result.rows.push_back(rowFrom(values, layout));
   }
   result.ok = true;
   return result;

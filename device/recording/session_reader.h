@@ -1,11 +1,14 @@
 // Reads a recorded session folder (session_writer.h) back. The CSV parser is pure (text in, rows or
 // an error out) so it can be fuzzed and tested without files.
 //
-// A damaged file is refused with the 1-based line number and what is wrong there (bad number, wrong
-// field count, unknown header, t_s not finite or not increasing). A last line without its newline is the torn tail of a write cut
-// short by a crash: it is skipped and the result says so (tornLastLine, note). session.json is read
-// as a SessionManifest (session_manifest.h): the sessions of every schema so far load, a damaged or
-// newer one is refused with the field that is wrong.
+// A damaged file is refused with the 1-based line number and what is wrong there (bad number and
+// its column, wrong field count, unknown header, t_s not finite or not increasing); a header with
+// an optional column group cut short, out of order or with a column unknown names that column.
+// Sessions written before a group existed (without its columns) read as they always did. A last
+// line without its newline is the torn tail of a write cut short by a crash: it is skipped and the
+// result says so (tornLastLine, note). session.json is read as a SessionManifest
+// (session_manifest.h): the sessions of every schema so far load, a damaged or newer one is
+// refused with the field that is wrong.
 #pragma once
 
 #include <filesystem>
@@ -25,6 +28,7 @@ struct SamplesCsv {
   std::vector<SessionRow> rows;
   bool hasModelXc = false;
   bool hasRawImu = false;  // the raw IMU columns (the readings were corrected)
+  bool hasCommand = false;  // the command columns (the run had a feedback loop)
   bool tornLastLine = false;
   std::string note;  // e.g. the torn last line that was skipped
 };

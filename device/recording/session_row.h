@@ -7,6 +7,11 @@
 //   [, gyro_raw_x_dps, gyro_raw_y_dps, gyro_raw_z_dps, acc_raw_x_g, acc_raw_y_g, acc_raw_z_g]
 //                                   (only when the hand corrected the IMU's readings: gyro_* and
 //                                   acc_* are then corrected, these are as the IMU sent them)
+//   [, Xcc_mm, Ycc_mm]              (only when the run had a feedback loop: the contact path the
+//                                   loop commanded, the row's `commandMm`)
+//
+// The optional groups come whole and in this order. A row of a session with the command columns
+// but without a command of its own is written nan,nan and reads back without one.
 //
 // Numbers are written in the shortest form that reads back to the same double, so a summary
 // computed from a recording equals the one computed live.
@@ -34,8 +39,8 @@ struct SessionRow {
   // The run's Q (body -> base) after this sample; set by RunEvaluator::add(), empty elsewhere.
   std::optional<Eigen::Quaterniond> orientation;
   // The contact path the run's feedback loop commanded at this row's time (the reference plus its
-  // correction, FeedbackLoop::commandAt()); set by RunController when the run has a loop. Not a
-  // CSV column either: a replay's rows have none.
+  // correction, FeedbackLoop::commandAt()); set by RunController when the run has a loop, and
+  // read back from the Xcc_mm, Ycc_mm columns, so a replay's rows carry it too.
   std::optional<Eigen::Vector2d> commandMm;
 };
 
@@ -47,5 +52,6 @@ inline constexpr std::array<std::string_view, 2> kSessionModelColumns = {"Xc_mod
                                                                          "Yc_model_mm"};
 inline constexpr std::array<std::string_view, 6> kSessionRawImuColumns = {
     "gyro_raw_x_dps", "gyro_raw_y_dps", "gyro_raw_z_dps", "acc_raw_x_g", "acc_raw_y_g", "acc_raw_z_g"};
+inline constexpr std::array<std::string_view, 2> kSessionCommandColumns = {"Xcc_mm", "Ycc_mm"};
 
 }  // namespace ballcloth::device

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <ctime>
 #include <fstream>
+#include <limits>
 #include <system_error>
 
 #include "ballcloth_version.h"
@@ -59,6 +60,7 @@ std::string SessionWriter::open(const std::filesystem::path& dir, const SessionI
   dir_ = dir;
   hasModelXc_ = info.hasModelXc;
   hasRawImu_ = info.imuCorrection.has_value();
+  hasCommand_ = info.hasCommand;
   rows_ = 0;
   durableRows_ = 0;
 
@@ -76,6 +78,9 @@ std::string SessionWriter::open(const std::filesystem::path& dir, const SessionI
   }
   if (hasRawImu_) {
     for (auto c : kSessionRawImuColumns) manifest_.columns.emplace_back(c);
+  }
+  if (hasCommand_) {
+    for (auto c : kSessionCommandColumns) manifest_.columns.emplace_back(c);
   }
   writeManifest();
   if (!error_.empty()) return error_;
@@ -130,6 +135,15 @@ bool SessionWriter::append(const SessionRow& row) {
       line += ',';
       appendNumber(line, v);
     }
+  }
+  if (hasCommand_) {
+    // nan,nan for a row without a command, which the reader takes back as none.
+    const Eigen::Vector2d c =
+        row.commandMm.value_or(Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
+    line += ',';
+    appendNumber(line, c.x());
+    line += ',';
+    appendNumber(line, c.y());
   }
   line += '\n';
   if (std::fwrite(line.data(), 1, line.size(), file_) != line.size()) {

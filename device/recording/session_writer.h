@@ -35,6 +35,9 @@ struct SessionInfo {
   // The correction the hand applied to the IMU's readings; with one, the raw readings are written
   // too (the raw columns of session_row.h).
   std::optional<ImuCorrection> imuCorrection;
+  // The run has a feedback loop: write the command columns (Xcc_mm, Ycc_mm, session_row.h) with
+  // each row's commandMm.
+  bool hasCommand = false;
 };
 
 // A folder name for a session started now: "YYYYMMDD-HHMMSS" (UTC) plus "-N" when it exists.
@@ -74,6 +77,7 @@ class SessionWriter {
   SessionManifest manifest_;
   bool hasModelXc_ = false;
   bool hasRawImu_ = false;
+  bool hasCommand_ = false;
   std::FILE* file_ = nullptr;
   long rows_ = 0;
   long durableRows_ = 0;

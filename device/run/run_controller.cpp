@@ -113,6 +113,7 @@ void RunController::beginRunning(bool hasModelXc) {
   info.calibration = options_.hand.calibration;
   info.imuCorrection = options_.hand.imuCorrection;
   info.hasModelXc = hasModelXc;
+  info.hasCommand = feedback_ != nullptr;  // every row of a loop's run carries its command
   const std::string error = recorder_.open(newSessionDir(options_.recordParent), info);
   if (!error.empty()) fail("recording: " + error, {RunFailureCode::kRecording, 0, 0, 0, error});
 }

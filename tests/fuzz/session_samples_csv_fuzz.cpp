@@ -4,15 +4,18 @@
 //   1. a refusal names a line (errorLine >= 1, the message starts with "line N: "), a success none;
 //   2. accepted rows have finite, strictly increasing t_s and never outnumber the input's lines;
 //   3. round trip: the accepted rows, written again in the shortest exact form (std::to_chars, as
-//      the writer does), parse back to the same rows bit for bit (any NaN reads back as a NaN).
+//      the writer does) with the same optional column groups, parse back to the same rows bit for
+//      bit (any NaN reads back as a NaN; a row without a command, written nan,nan, without one).
 #include <array>
 #include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "device/recording/session_reader.h"
 
@@ -25,27 +28,42 @@ void check(bool property) {
   if (!property) __builtin_trap();
 }
 
-std::array<double, 20> fieldsOf(const SessionRow& r) {
+// The row's fields in the file's columns: the base ones, then each optional group it has.
+std::vector<double> fieldsOf(const SamplesCsv& csv, const SessionRow& r) {
   const auto& s = r.sample;
-  return {s.tS,          s.zCmdMm.x(),    s.zCmdMm.y(),    s.zMm.x(),       s.zMm.y(),
-          s.gyroDps.x(), s.gyroDps.y(),   s.gyroDps.z(),   s.accG.x(),      s.accG.y(),
-          s.accG.z(),    s.anglesDeg.x(), s.anglesDeg.y(), s.anglesDeg.z(), r.XcrMm.x(),
-          r.XcrMm.y(),   r.XceMm.x(),     r.XceMm.y(),     s.XcModelMm.x(), s.XcModelMm.y()};
+  std::vector<double> v = {s.tS,          s.zCmdMm.x(),    s.zCmdMm.y(),    s.zMm.x(),
+                           s.zMm.y(),     s.gyroDps.x(),   s.gyroDps.y(),   s.gyroDps.z(),
+                           s.accG.x(),    s.accG.y(),      s.accG.z(),      s.anglesDeg.x(),
+                           s.anglesDeg.y(), s.anglesDeg.z(), r.XcrMm.x(),   r.XcrMm.y(),
+                           r.XceMm.x(),   r.XceMm.y()};
+  if (csv.hasModelXc) v.insert(v.end(), {s.XcModelMm.x(), s.XcModelMm.y()});
+  if (csv.hasRawImu) {
+    v.insert(v.end(), {s.gyroRawDps.x(), s.gyroRawDps.y(), s.gyroRawDps.z(), s.accRawG.x(),
+                       s.accRawG.y(), s.accRawG.z()});
+  }
+  if (csv.hasCommand) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    v.insert(v.end(), {r.commandMm ? r.commandMm->x() : nan, r.commandMm ? r.commandMm->y() : nan});
+  }
+  return v;
 }
 
 std::string rewrite(const SamplesCsv& csv) {
   std::string text;
-  for (auto c : ballcloth::device::kSessionColumns) {
-    text += (text.empty() ? "" : ",") + std::string(c);
-  }
-  if (csv.hasModelXc) {
-    for (auto c : ballcloth::device::kSessionModelColumns) text += "," + std::string(c);
-  }
+  const auto addColumns = [&text](auto group) {
+    for (auto c : group) {
+      if (!text.empty()) text += ',';
+      text += c;
+    }
+  };
+  addColumns(ballcloth::device::kSessionColumns);
+  if (csv.hasModelXc) addColumns(ballcloth::device::kSessionModelColumns);
+  if (csv.hasRawImu) addColumns(ballcloth::device::kSessionRawImuColumns);
+  if (csv.hasCommand) addColumns(ballcloth::device::kSessionCommandColumns);
   text += '\n';
-  const std::size_t n = csv.hasModelXc ? 20 : 18;
   for (const SessionRow& row : csv.rows) {
-    const auto values = fieldsOf(row);
-    for (std::size_t i = 0; i < n; ++i) {
+    const std::vector<double> values = fieldsOf(csv, row);
+    for (std::size_t i = 0; i < values.size(); ++i) {
       std::array<char, 32> buf{};
       const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), values[i]);
       check(ec == std::errc());
@@ -79,11 +97,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
 
   const SamplesCsv again = ballcloth::device::parseSamplesCsv(rewrite(csv));
-  check(again.ok && !again.tornLastLine && again.hasModelXc == csv.hasModelXc);
+  check(again.ok && !again.tornLastLine && again.hasModelXc == csv.hasModelXc &&
+        again.hasRawImu == csv.hasRawImu && again.hasCommand == csv.hasCommand);
   check(again.rows.size() == csv.rows.size());
   for (std::size_t i = 0; i < csv.rows.size(); ++i) {
-    const auto a = fieldsOf(csv.rows[i]);
-    const auto b = fieldsOf(again.rows[i]);
+    check(again.rows[i].commandMm.has_value() == csv.rows[i].commandMm.has_value());
+    const auto a = fieldsOf(csv, csv.rows[i]);
+    const auto b = fieldsOf(again, again.rows[i]);
+    check(a.size() == b.size());
     for (std::size_t f = 0; f < a.size(); ++f) {
       check((std::isnan(a[f]) && std::isnan(b[f])) ||
             std::memcmp(&a[f], &b[f], sizeof(double)) == 0);

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <thread>
+#include <vector>
 
 #include "device/recording/session_reader.h"
 #include "device/recording/session_writer.h"
@@ -91,6 +92,60 @@ TEST(SessionRecording, KeepsTheRawImuReadingsAndTheCorrection) {
   EXPECT_EQ(*s.manifest.imuCorrection, c);
   EXPECT_EQ(s.manifest.columns.size(),
             kSessionColumns.size() + kSessionModelColumns.size() + kSessionRawImuColumns.size());
+  fs::remove_all(dir);
+}
+
+// A run with a feedback loop records the contact path it commanded after every other group; it
+// reads back exactly, and a row without a command (nan,nan) reads back without one.
+TEST(SessionRecording, KeepsTheCommandedPathAfterTheOtherGroups) {
+  const fs::path dir = freshDir("command");
+  SessionInfo info;
+  info.hasModelXc = true;
+  info.imuCorrection = ImuCorrection{};
+  info.hasCommand = true;
+  SessionWriter w;
+  ASSERT_EQ(w.open(dir, info), "");
+  std::vector<SessionRow> written;
+  for (int i = 0; i < 30; ++i) {
+    SessionRow row = makeRow(i);
+    if (i != 7) row.commandMm = Eigen::Vector2d(row.XcrMm.x() / 3.0, -1e-310 * i);
+    ASSERT_TRUE(w.append(row));
+    written.push_back(row);
+  }
+  w.close(SessionSummary{});
+  const std::string text = slurp(dir / "samples.csv");
+  const std::string header = text.substr(0, text.find('\n'));
+  EXPECT_TRUE(header.ends_with(",acc_raw_z_g,Xcc_mm,Ycc_mm")) << header;
+  const RecordedSession s = readSession(dir);
+  ASSERT_TRUE(s.ok) << s.error;
+  EXPECT_TRUE(s.samples.hasModelXc);
+  EXPECT_TRUE(s.samples.hasRawImu);
+  EXPECT_TRUE(s.samples.hasCommand);
+  ASSERT_EQ(s.samples.rows.size(), written.size());
+  for (std::size_t i = 0; i < written.size(); ++i) {
+    SCOPED_TRACE(i);
+    expectSameRow(s.samples.rows[i], written[i]);
+  }
+  EXPECT_FALSE(s.samples.rows[7].commandMm.has_value());
+  EXPECT_EQ(s.manifest.columns.size(), kSessionColumns.size() + kSessionModelColumns.size() +
+                                           kSessionRawImuColumns.size() +
+                                           kSessionCommandColumns.size());
+  EXPECT_EQ(s.manifest.schemaVersion, kSessionSchemaVersion);
+  fs::remove_all(dir);
+}
+
+// An open-loop run writes no command columns, and its rows read back without a command.
+TEST(SessionRecording, AnOpenLoopRunHasNoCommandColumns) {
+  const fs::path dir = freshDir("no-command");
+  SessionWriter w;
+  ASSERT_EQ(w.open(dir, SessionInfo{}), "");
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(w.append(makeRow(i)));
+  w.close();
+  EXPECT_EQ(slurp(dir / "samples.csv").find("Xcc_mm"), std::string::npos);
+  const RecordedSession s = readSession(dir);
+  ASSERT_TRUE(s.ok) << s.error;
+  EXPECT_FALSE(s.samples.hasCommand);
+  for (const SessionRow& row : s.samples.rows) EXPECT_FALSE(row.commandMm.has_value());
   fs::remove_all(dir);
 }
 
@@ -196,6 +251,111 @@ TEST(SessionRecording, ReaderRefusesADamagedLineWithItsNumber) {
   const SamplesCsv header = parseSamplesCsv("time,x\n1,2\n");
   EXPECT_FALSE(header.ok);
   EXPECT_EQ(header.errorLine, 1);
+}
+
+std::string headerWith(const std::vector<std::string>& extra) {
+  std::string text;
+  for (auto c : kSessionColumns) {
+    if (!text.empty()) text += ',';
+    text += c;
+  }
+  for (const std::string& c : extra) {
+    text += ',';
+    text += c;
+  }
+  text += '\n';
+  return text;
+}
+
+std::string rowWith(double tS, const std::vector<std::string>& extra) {
+  std::string line = std::to_string(tS);
+  for (std::size_t f = 1; f < kSessionColumns.size(); ++f) line += ",0.5";
+  for (const std::string& v : extra) {
+    line += ',';
+    line += v;
+  }
+  line += '\n';
+  return line;
+}
+
+// The command columns come as a pair, after the other optional groups; a header with one of the
+// two, the pair swapped or out of order is refused at line 1 with the column named, and a field
+// in them that is not a number with its line and column, as in every other column.
+TEST(SessionRecording, ReaderNamesTheLineAndColumnOfABrokenCommandPair) {
+  struct Case {
+    std::vector<std::string> columns;
+    std::vector<std::string> words;
+  };
+  const Case cases[] = {
+      {{"Xcc_mm"}, {"column 19 (Xcc_mm)", "not followed by Ycc_mm", "Xcc_mm,Ycc_mm"}},
+      {{"Ycc_mm"}, {"column 19 (Ycc_mm)", "without Xcc_mm before it"}},
+      {{"Ycc_mm", "Xcc_mm"}, {"column 19 (Ycc_mm)", "without Xcc_mm before it"}},
+      {{"Xcc_mm", "Ycc_mm", "Xc_model_mm", "Yc_model_mm"},
+       {"column 21 (Xc_model_mm)", "out of place", "Xc_model_mm,Yc_model_mm; gyro_raw"}},
+      {{"Xcc_mm", "Ycc_mm", "Xcc_mm", "Ycc_mm"}, {"column 21 (Xcc_mm)", "out of place"}},
+      {{"Xc_model_mm", "Yc_model_mm", "Ycc_mm"}, {"column 21 (Ycc_mm)", "without Xcc_mm"}},
+      {{"Xcc_mm", "Ycc_mm", "Zcc_mm"}, {"column 21 (Zcc_mm)", "not a ballcloth samples column"}},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.columns.size() > 1 ? c.columns[0] + "," + c.columns[1] : c.columns[0]);
+    std::vector<std::string> values(c.columns.size(), "1");
+    const SamplesCsv r = parseSamplesCsv(headerWith(c.columns) + rowWith(0.02, values));
+    EXPECT_FALSE(r.ok);
+    EXPECT_EQ(r.errorLine, 1);
+    EXPECT_TRUE(r.rows.empty());
+    EXPECT_EQ(r.error.rfind("line 1: ", 0), 0u) << r.error;
+    for (const std::string& word : c.words) {
+      EXPECT_NE(r.error.find(word), std::string::npos) << word << " in: " << r.error;
+    }
+  }
+
+  const std::string header = headerWith({"Xcc_mm", "Ycc_mm"});
+  const std::string good = rowWith(0.02, {"1.5", "-2"}) + rowWith(0.04, {"1.25", "-2.5"});
+  const SamplesCsv fine = parseSamplesCsv(header + good);
+  ASSERT_TRUE(fine.ok) << fine.error;
+  ASSERT_EQ(fine.rows.size(), 2u);
+  ASSERT_TRUE(fine.rows[1].commandMm.has_value());
+  EXPECT_EQ(*fine.rows[1].commandMm, Eigen::Vector2d(1.25, -2.5));
+  for (const char* bad : {"x", "", "1.5.2", "0x10"}) {
+    SCOPED_TRACE(bad);
+    const SamplesCsv xcc = parseSamplesCsv(header + good + rowWith(0.06, {bad, "1"}));
+    EXPECT_FALSE(xcc.ok);
+    EXPECT_EQ(xcc.errorLine, 4);
+    EXPECT_NE(xcc.error.find("line 4: column Xcc_mm: "), std::string::npos) << xcc.error;
+    const SamplesCsv ycc = parseSamplesCsv(header + good + rowWith(0.06, {"1", bad}));
+    EXPECT_FALSE(ycc.ok);
+    EXPECT_NE(ycc.error.find("line 4: column Ycc_mm: "), std::string::npos) << ycc.error;
+  }
+  // A line short of its command fields is a field count error on that line.
+  const SamplesCsv shortLine = parseSamplesCsv(header + good + rowWith(0.06, {"1"}));
+  EXPECT_FALSE(shortLine.ok);
+  EXPECT_NE(shortLine.error.find("line 4: expected 20 fields, found 19"), std::string::npos)
+      << shortLine.error;
+}
+
+// Sessions recorded before the command columns read as they did: the recorded schema-1 session of
+// the test data and every header of the older groups.
+TEST(SessionRecording, OlderSessionsWithoutTheCommandColumnsStillRead) {
+  const RecordedSession old = readSession(fs::path(BALLCLOTH_SOURCE_DIR) /
+                                          "tests/device/recording/data/schema1-cli-simulated");
+  ASSERT_TRUE(old.ok) << old.error;
+  EXPECT_FALSE(old.samples.hasCommand);
+  EXPECT_FALSE(old.samples.rows.empty());
+  for (const SessionRow& row : old.samples.rows) EXPECT_FALSE(row.commandMm.has_value());
+  std::vector<std::string> model(kSessionModelColumns.begin(), kSessionModelColumns.end());
+  std::vector<std::string> all = model;
+  all.insert(all.end(), kSessionRawImuColumns.begin(), kSessionRawImuColumns.end());
+  for (const auto& columns : {std::vector<std::string>{}, model, all}) {
+    SCOPED_TRACE(columns.size());
+    const std::vector<std::string> values(columns.size(), "0.25");
+    const SamplesCsv r = parseSamplesCsv(headerWith(columns) + rowWith(0.02, values));
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_EQ(r.hasModelXc, !columns.empty());
+    EXPECT_EQ(r.hasRawImu, columns.size() == all.size());
+    EXPECT_FALSE(r.hasCommand);
+    ASSERT_EQ(r.rows.size(), 1u);
+    EXPECT_FALSE(r.rows[0].commandMm.has_value());
+  }
 }
 
 TEST(SessionRecording, ReaderSkipsATornLastLineAndSaysSo) {

@@ -50,6 +50,10 @@ void expectSameRow(const SessionRow& got, const SessionRow& want) {
   EXPECT_EQ(got.sample.XcModelMm, want.sample.XcModelMm);
   EXPECT_EQ(got.XcrMm, want.XcrMm);
   EXPECT_EQ(got.XceMm, want.XceMm);
+  EXPECT_EQ(got.commandMm.has_value(), want.commandMm.has_value());
+  if (got.commandMm && want.commandMm) {
+    EXPECT_EQ(*got.commandMm, *want.commandMm);
+  }
 }
 
 }  // namespace ballcloth::device

@@ -26,7 +26,8 @@ SimulatedHandOptions paperHand() {
 }
 
 FeedbackRun runWithFeedback(const SimulatedHandOptions& handOptions, const RunPlan& plan,
-                            double seconds, const FeedbackOptions& feedback) {
+                            double seconds, const FeedbackOptions& feedback,
+                            const std::filesystem::path& recordParent) {
   static const model::LinearMap map = model::fitLinearMap(model::Params{}).map;
   SimulatedHand hand(handOptions);
   EXPECT_EQ(hand.connect().message, "");
@@ -35,6 +36,7 @@ FeedbackRun runWithFeedback(const SimulatedHandOptions& handOptions, const RunPl
   r.durationS = seconds;
   r.map = map;
   r.feedback = feedback;
+  r.recordParent = recordParent;
   RunController controller(hand, r);
   FeedbackRun out;
   out.error = controller.start();
@@ -59,6 +61,7 @@ FeedbackRun runWithFeedback(const SimulatedHandOptions& handOptions, const RunPl
   out.state = controller.state();
   if (out.error.empty()) out.error = controller.error();
   out.summary = controller.summary();
+  out.session = controller.sessionDir();
   hand.disconnect();
   return out;
 }

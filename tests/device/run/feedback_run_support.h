@@ -2,6 +2,7 @@
 // keeps what the feedback tests look at: the summary, the rows and every completed cycle.
 #pragma once
 
+#include <filesystem>
 #include <vector>
 
 #include "device/hand/simulated_hand_options.h"
@@ -18,6 +19,7 @@ struct FeedbackRun {
   std::vector<SessionController> statuses;  // the loop's status after each cycle
   double maxCommandStepMm = 0.0;            // largest |zCmd(i) - zCmd(i-1)| between rows
   double maxCommandMm = 0.0;                // largest |zCmd|
+  std::filesystem::path session;            // the recorded session folder; empty: not recorded
 };
 
 // The options of a hand that computes as fast as it can, with the given spin efficiency and noise.
@@ -26,8 +28,10 @@ SimulatedHandOptions fastHand(double spinEfficiency, double noiseDps = 0.0);
 // The same on the simulated bench's "paper" preset (a calibrated model, not data).
 SimulatedHandOptions paperHand();
 
+// Records the run under recordParent unless it is empty.
 FeedbackRun runWithFeedback(const SimulatedHandOptions& hand, const RunPlan& plan, double seconds,
-                            const FeedbackOptions& feedback);
+                            const FeedbackOptions& feedback,
+                            const std::filesystem::path& recordParent = {});
 
 RunPlan spinPlan(double degPerS, double fHz);
 RunPlan orbitPlan(model::OrbitType type, double param, double amplitudeMm, double fHz);

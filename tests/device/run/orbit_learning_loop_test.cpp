@@ -4,7 +4,12 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 
+#include "device/hand/replay_hand.h"
+#include "device/recording/session_reader.h"
+#include "tests/device/recording/session_rows_support.h"
 #include "tests/device/run/feedback_run_support.h"
 
 namespace ballcloth::device {
@@ -72,6 +77,47 @@ TEST(OrbitLearningLoop, RowsCarryTheCommandedPath) {
   }
   EXPECT_LT(firstCycleMm, 1e-9);
   EXPECT_GT(lastCycleMm, 0.1);
+}
+
+// A learning run recorded and played back: the replay's rows carry the commands of the live rows
+// bit for bit (samples.csv's Xcc_mm, Ycc_mm; -0 is written 0, as in every column), and the rest of
+// each row as before, so the replay's XY plot draws the dashed path the live run drew.
+TEST(OrbitLearningLoop, AReplayCarriesTheLiveRunsCommandedPathBitForBit) {
+  const std::filesystem::path parent = freshTestDir("learning-replay");
+  const RunPlan plan = orbitPlan(model::OrbitType::kEllipse, 1.0, 10.0, 0.5);
+  const FeedbackRun live = runWithFeedback(fastHand(1.0), plan, 10.0, learning(), parent);
+  ASSERT_EQ(live.state, RunState::kFinished) << live.error;
+  ASSERT_FALSE(live.session.empty());
+  RecordedSession recorded = readSession(live.session);
+  ASSERT_TRUE(recorded.ok) << recorded.error;
+  EXPECT_TRUE(recorded.samples.hasCommand);
+  const std::vector<std::string>& columns = recorded.manifest.columns;
+  ASSERT_GE(columns.size(), 2u);
+  EXPECT_EQ(columns[columns.size() - 2], "Xcc_mm");
+  EXPECT_EQ(columns.back(), "Ycc_mm");
+
+  double nowS = 0.0;
+  ReplayHand replay(std::move(recorded), [&nowS] { return nowS; });
+  ASSERT_EQ(replay.connect().message, "");
+  replay.play();
+  nowS += replay.durationS() + 1.0;
+  std::vector<SessionRow> rows;
+  replay.takeRows(rows);
+  ASSERT_EQ(rows.size(), live.rows.size());
+  double largestCorrectionMm = 0.0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    SCOPED_TRACE(i);
+    ASSERT_TRUE(live.rows[i].commandMm.has_value());
+    ASSERT_TRUE(rows[i].commandMm.has_value());
+    const Eigen::Vector2d want = *live.rows[i].commandMm + Eigen::Vector2d::Zero();  // -0 is 0
+    EXPECT_EQ(std::memcmp(rows[i].commandMm->data(), want.data(), sizeof(double) * 2), 0)
+        << "replayed " << rows[i].commandMm->transpose() << ", live " << want.transpose();
+    expectSameRow(rows[i], live.rows[i]);
+    largestCorrectionMm = std::max(largestCorrectionMm, (want - rows[i].XcrMm).norm());
+  }
+  // The learned correction is in the file, not only the reference the first cycle commands.
+  EXPECT_GT(largestCorrectionMm, 0.1);
+  std::filesystem::remove_all(parent);
 }
 
 // Gyro noise does not build up in the correction: the Q-filter and the limit keep it bounded and

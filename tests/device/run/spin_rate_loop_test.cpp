@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 
 #include "device/hand/simulated_hand.h"
+#include "device/recording/session_reader.h"
+#include "tests/device/recording/session_rows_support.h"
 #include "tests/device/run/feedback_run_support.h"
 
 namespace ballcloth::device {
@@ -42,6 +45,32 @@ TEST(SpinRateLoop, ReachesTenDegPerSecondWithSpinEfficiency07) {
   EXPECT_NEAR(closed.summary.controller->efficiency, 0.7, 0.1);
   EXPECT_FALSE(closed.summary.controller->saturated) << closed.summary.controller->message;
   EXPECT_FALSE(open.summary.controller);
+}
+
+// The spin-rate loop's commanded circle is recorded too: the session read back has the command
+// columns and every row the command the live row carried (the loop changes C from the first
+// update on, so the file holds more than the plan's circle).
+TEST(SpinRateLoop, TheRecordingKeepsTheCommandedCircle) {
+  const std::filesystem::path parent = freshTestDir("spin-rate-record");
+  const FeedbackRun live =
+      runWithFeedback(fastHand(0.7), spinPlan(10.0, 0.5), 8.0, closedLoop(), parent);
+  ASSERT_EQ(live.state, RunState::kFinished) << live.error;
+  const RecordedSession recorded = readSession(live.session);
+  ASSERT_TRUE(recorded.ok) << recorded.error;
+  EXPECT_TRUE(recorded.samples.hasCommand);
+  const std::vector<SessionRow>& rows = recorded.samples.rows;
+  ASSERT_EQ(rows.size(), live.rows.size());
+  double firstRadiusMm = 0.0;
+  double lastRadiusMm = 0.0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    SCOPED_TRACE(i);
+    ASSERT_TRUE(rows[i].commandMm.has_value());
+    expectSameRow(rows[i], live.rows[i]);
+    if (i == 0) firstRadiusMm = rows[i].commandMm->norm();
+    lastRadiusMm = rows[i].commandMm->norm();
+  }
+  EXPECT_GT(lastRadiusMm, firstRadiusMm + 0.1);  // eta 0.7: the loop widened the circle
+  std::filesystem::remove_all(parent);
 }
 
 TEST(SpinRateLoop, ReachesThreeDegPerSecondWithSpinEfficiency07) {
