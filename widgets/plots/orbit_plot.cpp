@@ -94,12 +94,17 @@ AxisRange OrbitPlot::range() const {
 }
 
 QString OrbitPlot::exportCsv(const QString& path) const {
+  // The commanded path's columns only when its curve is in view, as its legend entry.
+  const bool withCommand = visibleCommandCount() > 0;
   std::vector<std::vector<double>> rows;
   const double end = viewEnd();
   for (auto it = firstVisible(); it != samples_.end() && it->tS <= end; ++it) {
     rows.push_back({it->tS, it->XcrMm.x(), it->XcrMm.y(), it->XceMm.x(), it->XceMm.y()});
+    if (withCommand) rows.back().insert(rows.back().end(), {it->XccMm.x(), it->XccMm.y()});
   }
-  return writeCsv(path, {"t_s", "Xcr_mm", "Ycr_mm", "Xce_mm", "Yce_mm"}, rows);
+  QStringList header{"t_s", "Xcr_mm", "Ycr_mm", "Xce_mm", "Yce_mm"};
+  if (withCommand) header << "Xcc_mm" << "Ycc_mm";
+  return writeCsv(path, header, rows);
 }
 
 void OrbitPlot::setPaused(bool paused) {

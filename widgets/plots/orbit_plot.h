@@ -37,7 +37,8 @@ class OrbitPlot : public QWidget {
   std::size_t visibleCommandCount() const;
   AxisRange range() const;  // the square range shown on both axes, mm
 
-  // Visible tail as rows t_s, Xcr_mm, Ycr_mm, Xce_mm, Yce_mm; empty string on success.
+  // Visible tail as rows t_s, Xcr_mm, Ycr_mm, Xce_mm, Yce_mm, and Xcc_mm, Ycc_mm (the commanded
+  // path, empty where a row has none) while that curve is in view; empty string on success.
   QString exportCsv(const QString& path) const;
 
   // Where the title, legend and the square data area go at the current size.

@@ -239,7 +239,9 @@ TEST(RunCommand, ClosedLoopSpinReachesTheTargetAndTheReplayShowsTheController) {
   fs::remove_all(dir);
 }
 
-TEST(RunCommand, LearnedOrbitPrintsTheLearningController) {
+// --learn: the summary names the learning controller; the session keeps the commanded path
+// (samples.csv's Xcc_mm, Ycc_mm) and replays to the same summary.
+TEST(RunCommand, LearnedOrbitPrintsTheLearningControllerAndReplaysWithItsCommand) {
   const fs::path dir = freshDir("learn");
   const CliResult run = runCliCapture({"run", "--simulated", "--orbit", "ellipse", "--param", "1",
                                        "--seconds", "12", "--time-scale", "0", "--learn",
@@ -247,7 +249,28 @@ TEST(RunCommand, LearnedOrbitPrintsTheLearningController) {
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_NE(run.out.find("orbit learning:    gain 0.5"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("final tracking:"), std::string::npos) << run.out;
+  ASSERT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+  const fs::path session = fs::directory_iterator(dir)->path();
+  std::ifstream csv(session / "samples.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_TRUE(header.ends_with(",Xcc_mm,Ycc_mm")) << header;
+  const CliResult text = runCliCapture({"replay", session.string()});
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("orbit learning:    gain 0.5"), std::string::npos) << text.out;
+  const CliResult json = runCliCapture({"replay", session.string(), "--json"});
+  ASSERT_EQ(json.status, 0) << json.err;
+  EXPECT_EQ(nlohmann::json::parse(json.out)["controller"]["kind"], "orbit_learning");
   fs::remove_all(dir);
+}
+
+// A session recorded before the manifest and the command columns (schema 1) still replays.
+TEST(ReplayCommand, ReadsASessionOfTheFirstSchema) {
+  const fs::path session =
+      fs::path(BALLCLOTH_SOURCE_DIR) / "tests/device/recording/data/schema1-cli-simulated";
+  const CliResult replay = runCliCapture({"replay", session.string(), "--json"});
+  ASSERT_EQ(replay.status, 0) << replay.err;
+  EXPECT_GT(nlohmann::json::parse(replay.out)["samples"].get<long>(), 0);
 }
 
 // Every feedback option refuses a bad value or a plan it does not suit, naming itself.

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <numbers>
 
@@ -12,6 +13,7 @@
 #include "device/run/run_controller.h"
 #include "model/linear_map.h"
 #include "model/orientation.h"
+#include "tests/app/gui/recorded_session_support.h"
 
 namespace ballcloth::gui {
 namespace {
@@ -187,6 +189,40 @@ TEST(LiveModel, AReplayedSessionEndsTurnedByTheSummarysNetRotation) {
 
 namespace ballcloth::gui {
 namespace {
+
+// A learning run's XY plot samples, live and replayed: the replayed rows (samples.csv's command
+// columns) give the plot the same commanded point as the live rows at every sample, bit for bit
+// (-0 is written 0), beside the same reference and estimate.
+TEST(LiveModel, AReplayedLearningRunPlotsTheLiveRunsCommandedPath) {
+  namespace fs = std::filesystem;
+  const fs::path parent =
+      fs::temp_directory_path() / ("ballcloth-live-command-" + std::to_string(::getpid()));
+  fs::remove_all(parent);
+  std::vector<device::SessionRow> liveRows;
+  const fs::path dir = recordLearningOrbitSession(parent, &liveRows);
+  ASSERT_FALSE(dir.empty());
+  const device::RecordedSession session = device::readSession(dir);
+  ASSERT_TRUE(session.ok) << session.error;
+  const auto& replayed = session.samples.rows;
+  ASSERT_EQ(replayed.size(), liveRows.size());
+  ASSERT_GT(replayed.size(), 100u);
+
+  LiveModel live;
+  LiveModel replay;
+  const auto shownLive = live.add(liveRows, true);
+  const auto shownReplay = replay.add(replayed, true);
+  ASSERT_EQ(shownReplay.size(), shownLive.size());
+  for (std::size_t i = 0; i < shownLive.size(); ++i) {
+    SCOPED_TRACE(i);
+    ASSERT_TRUE(shownLive[i].XccMm.allFinite()) << "the live run's sample has no command";
+    const Eigen::Vector2d want = shownLive[i].XccMm + Eigen::Vector2d::Zero();  // -0 is 0
+    EXPECT_EQ(std::memcmp(shownReplay[i].XccMm.data(), want.data(), sizeof(double) * 2), 0)
+        << "replay " << shownReplay[i].XccMm.transpose() << ", live " << want.transpose();
+    EXPECT_EQ(shownReplay[i].XcrMm, shownLive[i].XcrMm);
+    EXPECT_EQ(shownReplay[i].XceMm, shownLive[i].XceMm);
+  }
+  fs::remove_all(parent);
+}
 
 // One estimator during a live run: the rows RunController::poll() returns carry its evaluator's
 // Q, and the view side shows that Q and Xce as they are, with its own estimator idle. At every

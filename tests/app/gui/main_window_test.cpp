@@ -7,12 +7,14 @@
 
 #include <QLabel>
 
+#include <QFile>
 #include <QKeyEvent>
 #include <QSlider>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QToolButton>
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 
@@ -239,6 +241,67 @@ TEST(MainWindow, ReplayPlaysFromTheTimelineAndASeekPlaysOnFromThere) {
   ASSERT_TRUE(QTest::qWaitFor([&] { return w.orbitPlot()->visibleMeasuredCount() > 0; }, 5000));
   play->click();
   EXPECT_FALSE(replay->playing());
+}
+
+// A replay of a run with orbit learning draws the loop's commanded path, dashed, as the live run
+// did: every sample in the XY plot's tail has its command, the legend has the third entry, and the
+// plot's export holds the recorded Xcc_mm, Ycc_mm at each of its times.
+TEST(MainWindow, AReplayOfALearningRunDrawsTheCommandedPath) {
+  QTemporaryDir sessions;
+  const std::filesystem::path dir = recordLearningOrbitSession(sessions.path().toStdString());
+  ASSERT_FALSE(dir.empty());
+  const device::RecordedSession recorded = device::readSession(dir);
+  ASSERT_TRUE(recorded.ok) << recorded.error;
+  ASSERT_TRUE(recorded.samples.hasCommand);
+  const auto& rows = recorded.samples.rows;
+  GuiOptions options;
+  options.replayDir = dir.string();
+  Fixture f(options);
+  MainWindow& w = *f.window;
+  device::Playback* replay = w.controller().playback();
+  ASSERT_NE(replay, nullptr);
+  widgets::OrbitPlot* plot = w.orbitPlot();
+  replay->setSpeed(10.0);
+  auto* play = w.timeline()->findChild<QToolButton*>(QStringLiteral("replayPlay"));
+  ASSERT_NE(play, nullptr);
+  play->click();
+  // Played to the end and the last rows shown: the tail ends at the recording's last time.
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] { return !replay->playing() && w.timeline()->timeS() >= replay->durationS() - 1e-6; },
+      20000))
+      << "the timeline stayed at " << w.timeline()->timeS() << " s";
+  ASSERT_TRUE(QTest::qWaitFor([&] { return plot->visibleCount() > 100; }, 5000));
+  EXPECT_EQ(plot->visibleCommandCount(), plot->visibleCount());
+  const std::vector<widgets::LegendEntry> legend = plot->legendEntries();
+  ASSERT_EQ(legend.size(), 3u);
+  EXPECT_EQ(legend[2].style, Qt::DashLine);
+
+  const QString path = sessions.filePath(QStringLiteral("orbit.csv"));
+  ASSERT_EQ(plot->exportCsv(path), "");
+  QFile file(path);
+  ASSERT_TRUE(file.open(QIODevice::ReadOnly | QIODevice::Text));
+  const QStringList header = QString::fromUtf8(file.readLine()).trimmed().split(',');
+  ASSERT_EQ(header, (QStringList{"t_s", "Xcr_mm", "Ycr_mm", "Xce_mm", "Yce_mm", "Xcc_mm",
+                                 "Ycc_mm"}));
+  std::size_t matched = 0;
+  double largestCorrectionMm = 0.0;
+  while (!file.atEnd()) {
+    const QStringList cells = QString::fromUtf8(file.readLine()).trimmed().split(',');
+    ASSERT_EQ(cells.size(), 7);
+    const double tS = cells[0].toDouble();
+    const auto row = std::find_if(rows.begin(), rows.end(), [&](const device::SessionRow& r) {
+      return std::abs(r.sample.tS - tS) < 1e-6;
+    });
+    ASSERT_NE(row, rows.end()) << "no recorded row at " << tS << " s";
+    ASSERT_TRUE(row->commandMm.has_value());
+    // The export keeps 10 significant digits.
+    EXPECT_NEAR(cells[5].toDouble(), row->commandMm->x(), 1e-8) << tS;
+    EXPECT_NEAR(cells[6].toDouble(), row->commandMm->y(), 1e-8) << tS;
+    largestCorrectionMm = std::max(largestCorrectionMm, (*row->commandMm - row->XcrMm).norm());
+    ++matched;
+  }
+  EXPECT_EQ(matched, plot->visibleCount());
+  EXPECT_GT(largestCorrectionMm, 0.1) << "the tail shows the learned path, not only the reference";
 }
 
 // Ctrl+2 looks straight down; the camera is saved on close and the next window starts with it.

@@ -168,5 +168,29 @@ TEST(OrbitPlot, ExportWritesTheVisibleTail) {
   EXPECT_FALSE(plot.exportCsv(dir.filePath("missing/orbit.csv")).isEmpty());
 }
 
+// With the commanded path in view the export carries it too, under the session's names for it.
+TEST(OrbitPlot, ExportHasTheCommandedPathWhileItIsShown) {
+  OrbitPlot plot;
+  plot.setTailSeconds(1.0);
+  std::vector<PlotSample> samples = circle(0.0, 5.0);
+  for (PlotSample& s : samples) {
+    const double w = 2 * M_PI * 0.5 * s.tS;
+    s.XccMm = {11 * std::cos(w + 0.1), -11 * std::sin(w + 0.1)};
+  }
+  plot.appendSamples(samples);
+  QTemporaryDir dir;
+  const QString path = dir.filePath("orbit.csv");
+  ASSERT_EQ(plot.exportCsv(path), "");
+  const auto t = testing::readCsv(path);
+  EXPECT_EQ(t.header,
+            (QStringList{"t_s", "Xcr_mm", "Ycr_mm", "Xce_mm", "Yce_mm", "Xcc_mm", "Ycc_mm"}));
+  ASSERT_NEAR(static_cast<double>(t.rows.size()), 201, 1);
+  for (const auto& r : t.rows) {
+    const double w = 2 * M_PI * 0.5 * r[0];
+    EXPECT_NEAR(r[5], 11 * std::cos(w + 0.1), 1e-7);
+    EXPECT_NEAR(r[6], -11 * std::sin(w + 0.1), 1e-7);
+  }
+}
+
 }  // namespace
 }  // namespace ballcloth::widgets
