@@ -12,6 +12,11 @@ function(ballcloth_target_defaults target)
     target_compile_options(${target} PRIVATE -fsanitize=${BALLCLOTH_SANITIZE} -fno-omit-frame-pointer
       -fno-sanitize-recover=all)
     target_link_options(${target} PRIVATE -fsanitize=${BALLCLOTH_SANITIZE})
+    # GCC 12's -Wmaybe-uninitialized misfires on the sanitizers' instrumented code (in libstdc++'s
+    # std::regex behind gmock's matchers, at -O1); the sanitizers themselves catch the real thing.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+    endif()
   endif()
 endfunction()
 
