@@ -2,10 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
 namespace ballcloth::model {
+
+namespace {
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+}  // namespace
 
 SpinAccumulator::SpinAccumulator(double periodS) : periodS_(periodS), fHz_(1.0 / periodS) {
   if (!std::isfinite(periodS) || periodS <= 0.0) {
@@ -71,6 +76,23 @@ SpinEvaluation SpinAccumulator::evaluate() const {
   e.netAngleRad = net.angleRad;
   finishSpin(e, axisSum, fHz_, cycles);
   return e;
+}
+
+SpinAccumulator::NetSpin SpinAccumulator::net() const {
+  NetSpin n;
+  if (wholeCycles() >= 1) {
+    const SpinEvaluation e = evaluate();
+    n.angleDeg = e.accumulatedAngleRad * kDegPerRad;
+    n.axis = e.accumulatedAxis;
+    n.meanDegPerS = e.meanSpinRateRadPerS * kDegPerRad;
+  } else if (const double span = lastTS_ - firstTS_; span > 0.0) {
+    const AxisAngle rotation = netRotation(firstQ_, lastQ_);
+    const double sign = rotation.axis.z() >= 0.0 ? 1.0 : -1.0;
+    n.angleDeg = sign * rotation.angleRad * kDegPerRad;
+    n.axis = sign * rotation.axis;
+    n.meanDegPerS = n.angleDeg / span;
+  }
+  return n;
 }
 
 }  // namespace ballcloth::model

@@ -40,6 +40,17 @@ class SpinAccumulator {
   // Throws std::logic_error when wholeCycles() is 0.
   SpinEvaluation evaluate() const;
 
+  // The run's net rotation as the summaries report it, in degrees: over the whole cycles
+  // (evaluate()) when there is one, else the rotation from the first to the latest sample, signed
+  // positive counter-clockwise about the vertical, and the mean rate over that span (zero before
+  // two samples).
+  struct NetSpin {
+    double angleDeg = 0.0;
+    Eigen::Vector3d axis{0.0, 0.0, 1.0};
+    double meanDegPerS = 0.0;
+  };
+  NetSpin net() const;
+
  private:
   // The time of cycle boundary k, computed as evaluateSpin computes it.
   double boundaryTS(int k) const { return firstTS_ + k / fHz_; }

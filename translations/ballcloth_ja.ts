@@ -34,6 +34,10 @@
         <source>No equilibrium: %1</source>
         <translation>平衡なし：%1</translation>
     </message>
+    <message>
+        <source>Physics bench: the simulation&apos;s own cloth and ball (a model, not data)</source>
+        <translation>物理ベンチ：シミュレーション自身の布とボール（モデルであり実測ではありません）</translation>
+    </message>
 </context>
 <context>
     <name>ballcloth::widgets::ConnectionPanel</name>
@@ -2114,6 +2118,14 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
     <message>
         <source>Final tracking error: %1 mm</source>
         <translation>最終追従誤差：%1 mm</translation>
+    </message>
+    <message>
+        <source>Simulation truth (a model, not data): final tracking error %1 mm</source>
+        <translation>シミュレーションの真値（モデルであり実測ではありません）：最終追従誤差 %1 mm</translation>
+    </message>
+    <message>
+        <source>Simulation truth (a model, not data): final spin rate %1, final tracking error %2 mm</source>
+        <translation>シミュレーションの真値（モデルであり実測ではありません）：最終回転速度 %1、最終追従誤差 %2 mm</translation>
     </message>
 </context>
 <context>

@@ -152,12 +152,15 @@ void HandController::poll() {
     if (run_->done()) finishRun();
   } else {
     samples_.clear();
-    hand_->takeSamples(samples_);
+    truth_.clear();
+    hand_->takeSamplesWithTruth(samples_, truth_);
     if (!samples_.empty()) {
       rows_.clear();
       rows_.reserve(samples_.size());
-      for (const device::Sample& s : samples_) {
-        rows_.push_back(device::SessionRow{s, {0, 0}, {0, 0}, std::nullopt, std::nullopt});
+      for (std::size_t i = 0; i < samples_.size(); ++i) {
+        device::BenchRow bench;
+        bench.sample = samples_[i];
+        rows_.emplace_back(std::move(bench), std::move(truth_[i]));
       }
       emit rowsArrived(rows_, false);
     }

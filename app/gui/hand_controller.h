@@ -104,6 +104,7 @@ class HandController : public QObject {
   bool recordingReported_ = false;
   device::HandStatus status_;
   std::vector<device::Sample> samples_;
+  std::vector<std::optional<device::PlantTruth>> truth_;
   std::vector<device::SessionRow> rows_;
   // Last: dies first, so a connect finishing during destruction reaches nothing.
   widgets::LatestJob<device::HandOptions, Connection> connectJob_;

@@ -76,8 +76,15 @@ void ViewRouter::onRows(const std::vector<device::SessionRow>& rows, bool hasRef
   views_.orbitPlot->appendSamples(samples);
   views_.timePlots->appendSamples(samples);
   if (followsSlider()) return;
-  views_.view->setEquilibrium(live_.equilibrium());
-  views_.view->setBallOrientation(live_.orientation());
+  // A plant that simulates its cloth (the physics bench) is drawn as it is, ball at its true pose;
+  // otherwise the model's cloth at the measured heights with the estimate's orientation.
+  const device::SessionRow* last = rows.empty() ? nullptr : &rows.back();
+  if (last && last->truth && last->truth->cloth && last->truth->hasPose) {
+    views_.view->setSimulatedCloth(*last->truth->cloth, *last->truth);
+  } else {
+    views_.view->setEquilibrium(live_.equilibrium());
+    views_.view->setBallOrientation(live_.orientation());
+  }
   if (hasReference) views_.view->setReferenceOrbit(live_.referenceTail());
   views_.view->setMeasuredOrbit(live_.measuredTail());
 }

@@ -6,16 +6,18 @@
 // connect() and disconnect() may block (opening ports, pinging servos, joining threads: up to a
 // few seconds on the serial hand). setTorque() and emergencyStop() wait for the serial hand's
 // servos to confirm, up to 200 ms; on the simulated and replay hands they return at once. Every
-// other call (targets, status(), takeSamples(), kind(), describe(), clearEmergencyStop()) takes only
-// a short internal lock and never waits for a device, the disk or another thread's I/O.
+// other call (targets, status(), takeSamples(), kind(), describe(), clearEmergencyStop()) takes
+// only a short internal lock and never waits for a device, the disk or another thread's I/O.
 #pragma once
 
 #include <Eigen/Core>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "device/hand/connect_failure.h"
+#include "device/hand/plant_truth.h"
 #include "device/hand/sample.h"
 
 namespace ballcloth::device {
@@ -31,10 +33,10 @@ struct HandStatus {
   LinkState imuLink = LinkState::kDisconnected;
   bool torqueOn = false;
   bool emergencyStopped = false;
-  double sampleRateHz = 0.0;   // measured over the last second
+  double sampleRateHz = 0.0;  // measured over the last second
   double lastSampleAgeS = 0.0;
-  long droppedFrames = 0;      // IMU frames lost to bad checksums, gaps or overruns
-  std::string message;         // the latest warning or error for a person, empty when all is well
+  long droppedFrames = 0;  // IMU frames lost to bad checksums, gaps or overruns
+  std::string message;     // the latest warning or error for a person, empty when all is well
   // Why the torque is off, empty while it is on: "turned off on request", "emergency stop", or the
   // watchdog or fault that cut it and how long the silence was (e.g. "safety watchdog: no IMU
   // sample for 215 ms (limit 200 ms)"). Stays until the torque is on again, unlike message.
@@ -80,10 +82,20 @@ class Hand {
 
   // Never blocks.
   virtual HandStatus status() const = 0;
-  // Moves every sample received since the last call to the end of out; returns how many. Thread-safe;
-  // never blocks. The queue behind it holds a bounded number of samples; beyond that the oldest go,
-  // counted in HandStatus::droppedFrames.
+  // Moves every sample received since the last call to the end of out; returns how many.
+  // Thread-safe; never blocks. The queue behind it holds a bounded number of samples; beyond that
+  // the oldest go, counted in HandStatus::droppedFrames.
   virtual std::size_t takeSamples(std::vector<Sample>& out) = 0;
+  // takeSamples(), and for each sample taken one entry in truth: what a simulated plant knew of
+  // the ball at that instant (plant_truth.h), or none (a real bench, a replay of a session that
+  // recorded none). For the recorder and the views only; what controls or estimates takes the
+  // Sample alone. Never blocks.
+  virtual std::size_t takeSamplesWithTruth(std::vector<Sample>& out,
+                                           std::vector<std::optional<PlantTruth>>& truth) {
+    const std::size_t n = takeSamples(out);
+    truth.resize(truth.size() + n);
+    return n;
+  }
 };
 
 }  // namespace ballcloth::device

@@ -118,6 +118,17 @@ std::size_t ReplayHand::takeSamples(std::vector<Sample>& out) {
   return last - first;
 }
 
+std::size_t ReplayHand::takeSamplesWithTruth(std::vector<Sample>& out,
+                                             std::vector<std::optional<PlantTruth>>& truth) {
+  std::lock_guard lock(mutex_);
+  const auto [first, last] = takeLocked();
+  for (std::size_t i = first; i < last; ++i) {
+    out.push_back(session_.samples.rows[i].sample);
+    truth.push_back(session_.samples.rows[i].truth);
+  }
+  return last - first;
+}
+
 std::size_t ReplayHand::takeRows(std::vector<SessionRow>& out) {
   std::lock_guard lock(mutex_);
   const auto [first, last] = takeLocked();

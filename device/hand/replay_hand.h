@@ -44,6 +44,9 @@ class ReplayHand : public Hand, public Playback {
   void clearEmergencyStop() override;
   HandStatus status() const override;
   std::size_t takeSamples(std::vector<Sample>& out) override;
+  // The recorded truth of a simulated session (its *_true columns), none for a bench session.
+  std::size_t takeSamplesWithTruth(std::vector<Sample>& out,
+                                   std::vector<std::optional<PlantTruth>>& truth) override;
 
   void play() override;
   void pause() override;

@@ -186,6 +186,17 @@ std::size_t SimulatedHand::takeSamples(std::vector<Sample>& out) {
   return n;
 }
 
+std::size_t SimulatedHand::takeSamplesWithTruth(std::vector<Sample>& out,
+                                                std::vector<std::optional<PlantTruth>>& truth) {
+  std::size_t n = 0;
+  {
+    std::lock_guard lock(mutex_);
+    n = queue_.takeAll(out, truth);
+  }
+  drained_.notify_all();
+  return n;
+}
+
 void SimulatedHand::tick() {
   // A failing target function gives no command this tick: the watchdog turns the torque off if it
   // keeps failing.
@@ -221,9 +232,7 @@ void SimulatedHand::tick() {
   s.accG = imu.accG;
   s.anglesDeg = imu.anglesDeg;
   s.hasImu = true;
-  s.hasModelXc = true;
-  s.XcModelMm = ball_->contactMm();
-  queue_.push(s);
+  queue_.push(s, ball_->truth());
   sampleRate_.note(simS_);
 }
 

@@ -58,6 +58,8 @@ class SimulatedHand : public Hand {
 
   HandStatus status() const override;
   std::size_t takeSamples(std::vector<Sample>& out) override;
+  std::size_t takeSamplesWithTruth(std::vector<Sample>& out,
+                                   std::vector<std::optional<PlantTruth>>& truth) override;
 
   // Fault injection for tests and demos: while silent, the IMU emits nothing (as a pulled plug
   // does); the safety watchdog then turns the torque off within watchdogS.

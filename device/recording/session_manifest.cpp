@@ -232,8 +232,8 @@ SessionController controllerFrom(const Fields& f) {
   SessionController c;
   c.kind = f.text("kind");
   if (c.kind != "spin_rate" && c.kind != "orbit_learning") {
-    Fields::fail(f.path("kind"), "expected \"spin_rate\" or \"orbit_learning\", found \"" + c.kind +
-                                     "\"");
+    Fields::fail(f.path("kind"),
+                 "expected \"spin_rate\" or \"orbit_learning\", found \"" + c.kind + "\"");
   }
   c.CMm = f.number("c_mm", 0.0);
   c.fHz = f.number("f_hz", 0.0);
@@ -244,6 +244,21 @@ SessionController controllerFrom(const Fields& f) {
   c.saturated = f.boolean("saturated", false);
   c.message = f.text("message", "");
   return c;
+}
+
+SessionTruthSummary truthSummaryFrom(const Fields& f) {
+  SessionTruthSummary t;
+  t.trackingErrorMm = f.number("tracking_error_mm", 0.0);
+  t.trackingErrorFinalMm = f.number("tracking_error_final_mm", 0.0);
+  t.hasPose = f.has("net_rotation_deg");
+  if (t.hasPose) {
+    t.netRotationDeg = f.number("net_rotation_deg");
+    const std::vector<double> a = f.numbers("net_axis", 3);
+    t.netAxis = {a[0], a[1], a[2]};
+    t.meanSpinDegPerS = f.number("mean_spin_deg_s", 0.0);
+    t.spinRateFinalDegPerS = f.number("spin_rate_final_deg_s", 0.0);
+  }
+  return t;
 }
 
 SessionSummary summaryFrom(const Fields& f) {
@@ -261,6 +276,7 @@ SessionSummary summaryFrom(const Fields& f) {
   s.spinRateFinalDegPerS = f.number("spin_rate_final_deg_s", 0.0);
   s.trackingErrorFinalMm = f.number("tracking_error_final_mm", 0.0);
   if (f.has("controller")) s.controller = controllerFrom(f.object("controller"));
+  if (f.has("truth")) s.truth = truthSummaryFrom(f.object("truth"));
   s.droppedFrames = f.integer("dropped_frames", 0);
   s.session = f.text("session", "");
   s.error = f.text("error", "");
@@ -367,14 +383,21 @@ bool operator==(const SessionController& a, const SessionController& b) {
          a.saturated == b.saturated && a.message == b.message;
 }
 
+bool operator==(const SessionTruthSummary& a, const SessionTruthSummary& b) {
+  return a.trackingErrorMm == b.trackingErrorMm &&
+         a.trackingErrorFinalMm == b.trackingErrorFinalMm && a.netRotationDeg == b.netRotationDeg &&
+         a.netAxis == b.netAxis && a.meanSpinDegPerS == b.meanSpinDegPerS &&
+         a.spinRateFinalDegPerS == b.spinRateFinalDegPerS && a.hasPose == b.hasPose;
+}
+
 bool operator==(const SessionSummary& a, const SessionSummary& b) {
   return a.samples == b.samples && a.durationS == b.durationS &&
          a.trackingErrorMm == b.trackingErrorMm && a.meanSpinDegPerS == b.meanSpinDegPerS &&
          a.netRotationDeg == b.netRotationDeg && a.netAxis == b.netAxis && a.cycles == b.cycles &&
          a.spinRateFinalDegPerS == b.spinRateFinalDegPerS &&
          a.trackingErrorFinalMm == b.trackingErrorFinalMm && a.controller == b.controller &&
-         a.droppedFrames == b.droppedFrames && a.session == b.session && a.error == b.error &&
-         a.torqueOffCause == b.torqueOffCause;
+         a.truth == b.truth && a.droppedFrames == b.droppedFrames && a.session == b.session &&
+         a.error == b.error && a.torqueOffCause == b.torqueOffCause;
 }
 
 namespace {
@@ -400,9 +423,8 @@ bool operator==(const SessionManifest& a, const SessionManifest& b) {
   return a.schemaVersion == b.schemaVersion && a.programVersion == b.programVersion &&
          a.startTime == b.startTime && a.endTime == b.endTime && a.parameters == b.parameters &&
          a.plan == b.plan && a.ports == b.ports && sameCalibration(a.calibration, b.calibration) &&
-         a.imuCorrection == b.imuCorrection &&
-         a.samplesFile == b.samplesFile && a.columns == b.columns && a.rows == b.rows &&
-         a.summary == b.summary;
+         a.imuCorrection == b.imuCorrection && a.samplesFile == b.samplesFile &&
+         a.columns == b.columns && a.rows == b.rows && a.summary == b.summary;
 }
 
 nlohmann::json toJson(const SessionController& c) {
@@ -420,6 +442,19 @@ nlohmann::json toJson(const SessionController& c) {
   return j;
 }
 
+nlohmann::json toJson(const SessionTruthSummary& t) {
+  nlohmann::json j = {{"simulation_only", true},
+                      {"tracking_error_mm", t.trackingErrorMm},
+                      {"tracking_error_final_mm", t.trackingErrorFinalMm}};
+  if (t.hasPose) {
+    j["net_rotation_deg"] = t.netRotationDeg;
+    j["net_axis"] = {t.netAxis.x(), t.netAxis.y(), t.netAxis.z()};
+    j["mean_spin_deg_s"] = t.meanSpinDegPerS;
+    j["spin_rate_final_deg_s"] = t.spinRateFinalDegPerS;
+  }
+  return j;
+}
+
 nlohmann::json toJson(const SessionSummary& s) {
   nlohmann::json j = {{"samples", s.samples},
                       {"duration_s", s.durationS},
@@ -433,6 +468,7 @@ nlohmann::json toJson(const SessionSummary& s) {
                       {"dropped_frames", s.droppedFrames},
                       {"session", s.session}};
   if (s.controller) j["controller"] = toJson(*s.controller);
+  if (s.truth) j["truth"] = toJson(*s.truth);
   if (!s.error.empty()) j["error"] = s.error;
   if (!s.torqueOffCause.empty()) j["torque_off_cause"] = s.torqueOffCause;
   return j;

@@ -82,15 +82,29 @@ struct SessionPorts {
 // loop's circle and frequency and its estimate of the spin efficiency, or the orbit learning's
 // gain and largest correction; whether it was held at a limit, and what it said in plain words.
 struct SessionController {
-  std::string kind;  // "spin_rate" | "orbit_learning"
-  double CMm = 0.0;          // spin_rate: the circle radius
-  double fHz = 0.0;          // the contact point's frequency
-  double efficiency = 0.0;   // spin_rate: measured rotation / the model's, filtered
-  double gain = 0.0;         // orbit_learning: the learning gain
-  double correctionMm = 0.0; // orbit_learning: the largest |correction| of the commanded path
-  int updates = 0;           // cycles the loop learned from
+  std::string kind;           // "spin_rate" | "orbit_learning"
+  double CMm = 0.0;           // spin_rate: the circle radius
+  double fHz = 0.0;           // the contact point's frequency
+  double efficiency = 0.0;    // spin_rate: measured rotation / the model's, filtered
+  double gain = 0.0;          // orbit_learning: the learning gain
+  double correctionMm = 0.0;  // orbit_learning: the largest |correction| of the commanded path
+  int updates = 0;            // cycles the loop learned from
   bool saturated = false;
   std::string message;
+};
+
+// How the run went for the ball itself, by a simulated plant's truth (the *_true columns; the run
+// control's truth_figures.h): what a report or a test judges a controller by. Simulation only; a
+// bench session has none.
+struct SessionTruthSummary {
+  double trackingErrorMm = 0.0;       // mean |Xcr - Xc_true| over the samples
+  double trackingErrorFinalMm = 0.0;  // the same over the last 5 completed cycles
+  // The true ball's rotation (needs the plant's pose; 0 for a truth without one).
+  double netRotationDeg = 0.0;
+  Eigen::Vector3d netAxis{0, 0, 1};
+  double meanSpinDegPerS = 0.0;
+  double spinRateFinalDegPerS = 0.0;  // over the last 5 completed cycles
+  bool hasPose = true;
 };
 
 // The run's figures at close (device/run/run_evaluator.h), and why it failed if it did.
@@ -106,6 +120,7 @@ struct SessionSummary {
   double spinRateFinalDegPerS = 0.0;
   double trackingErrorFinalMm = 0.0;
   std::optional<SessionController> controller;  // feedback runs only
+  std::optional<SessionTruthSummary> truth;     // simulated plants only
   long droppedFrames = 0;
   std::string session;  // the session folder as the run knew it
   std::string error;    // empty: the run finished
@@ -135,12 +150,14 @@ bool operator==(const SessionPlan& a, const SessionPlan& b);
 bool operator==(const SimulatedHandRecord& a, const SimulatedHandRecord& b);
 bool operator==(const SessionPorts& a, const SessionPorts& b);
 bool operator==(const SessionController& a, const SessionController& b);
+bool operator==(const SessionTruthSummary& a, const SessionTruthSummary& b);
 bool operator==(const SessionSummary& a, const SessionSummary& b);
 bool operator==(const SessionManifest& a, const SessionManifest& b);
 
 std::string_view toString(HandKind k);  // "serial", "simulated", "replay"
 
 nlohmann::json toJson(const SessionController& c);
+nlohmann::json toJson(const SessionTruthSummary& t);
 nlohmann::json toJson(const SessionSummary& s);
 nlohmann::json toJson(const SessionManifest& m);
 

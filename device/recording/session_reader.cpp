@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <span>
 #include <sstream>
 
@@ -57,6 +58,7 @@ std::string joined(std::span<const std::string_view> names) {
 struct HeaderLayout {
   std::string error;  // empty when the header is a ballcloth one
   bool hasModelXc = false;
+  bool hasTruth = false;
   bool hasRawImu = false;
   bool hasCommand = false;
 };
@@ -66,8 +68,9 @@ struct ColumnGroup {
   std::span<const std::string_view> names;
   bool HeaderLayout::*present;
 };
-const std::array<ColumnGroup, 3> kOptionalGroups = {{
+const std::array<ColumnGroup, 4> kOptionalGroups = {{
     {kSessionModelColumns, &HeaderLayout::hasModelXc},
+    {kSessionTruthColumns, &HeaderLayout::hasTruth},
     {kSessionRawImuColumns, &HeaderLayout::hasRawImu},
     {kSessionCommandColumns, &HeaderLayout::hasCommand},
 }};
@@ -89,8 +92,10 @@ std::string misplacedColumn(const std::vector<std::string_view>& header, std::si
       return where + " comes without " + std::string(*(it - 1)) + " before it: the columns " +
              joined(g.names) + " come together, in this order";
     }
-    return where + " is out of place: the optional column groups come whole, once each and in "
-           "this order: " + groupOrder();
+    return where +
+           " is out of place: the optional column groups come whole, once each and in "
+           "this order: " +
+           groupOrder();
   }
   return where + " is not a ballcloth samples column; after " +
          std::string(kSessionColumns.back()) + " come only the optional groups " + groupOrder();
@@ -121,7 +126,13 @@ HeaderLayout readHeader(const std::vector<std::string_view>& header) {
     layout.*g.present = true;
     at += g.names.size();
   }
-  if (at < header.size()) layout.error = misplacedColumn(header, at);
+  if (at < header.size()) {
+    layout.error = misplacedColumn(header, at);
+  } else if (layout.hasModelXc && layout.hasTruth) {
+    layout.error = "the columns " + joined(kSessionModelColumns) + " (older sessions) and " +
+                   joined(kSessionTruthColumns) +
+                   " both give the plant's truth; a session has one of the two";
+  }
   return layout;
 }
 
@@ -139,9 +150,26 @@ SessionRow rowFrom(const std::vector<double>& v, const HeaderLayout& layout) {
   row.XceMm = {v[16], v[17]};
   std::size_t at = kSessionColumns.size();
   if (layout.hasModelXc) {
-    s.hasModelXc = true;
-    s.XcModelMm = {v[at], v[at + 1]};
+    // The older sessions' model contact point: the plant's truth, without the ball's pose.
+    PlantTruth t;
+    t.XcMm = {v[at], v[at + 1]};
+    t.hasPose = false;
+    t.xGMm.setConstant(std::numeric_limits<double>::quiet_NaN());
+    t.Q.coeffs().setConstant(std::numeric_limits<double>::quiet_NaN());
+    row.truth = t;
     at += kSessionModelColumns.size();
+  }
+  if (layout.hasTruth) {
+    // A row written without a truth has nan there (session_writer.cpp).
+    if (!(std::isnan(v[at]) && std::isnan(v[at + 1]))) {
+      PlantTruth t;
+      t.XcMm = {v[at], v[at + 1]};
+      t.xGMm = {v[at + 2], v[at + 3], v[at + 4]};
+      t.Q = Eigen::Quaterniond(v[at + 5], v[at + 6], v[at + 7], v[at + 8]);
+      t.hasPose = t.xGMm.allFinite() && t.Q.coeffs().allFinite();
+      row.truth = t;
+    }
+    at += kSessionTruthColumns.size();
   }
   if (layout.hasRawImu) {
     s.hasRawImu = true;
@@ -179,7 +207,8 @@ SamplesCsv parseSamplesCsv(std::string_view text) {
   if (!layout.error.empty()) return refuse(1, layout.error);
 
   SamplesCsv result;
-  result.hasModelXc = layout.hasModelXc;
+  result.hasTruth = layout.hasModelXc || layout.hasTruth;
+  result.legacyTruth = layout.hasModelXc;
   result.hasRawImu = layout.hasRawImu;
   result.hasCommand = layout.hasCommand;
   std::size_t last = lines.size();

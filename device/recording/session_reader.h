@@ -26,8 +26,11 @@ struct SamplesCsv {
   std::string error;  // for a person, includes the line number
   int errorLine = 0;  // 1-based; 0 when ok
   std::vector<SessionRow> rows;
-  bool hasModelXc = false;
-  bool hasRawImu = false;  // the raw IMU columns (the readings were corrected)
+  // The rows carry a simulated plant's truth: the *_true columns, or the contact point alone from
+  // a session that has the older Xc_model columns (legacyTruth).
+  bool hasTruth = false;
+  bool legacyTruth = false;
+  bool hasRawImu = false;   // the raw IMU columns (the readings were corrected)
   bool hasCommand = false;  // the command columns (the run had a feedback loop)
   bool tornLastLine = false;
   std::string note;  // e.g. the torn last line that was skipped

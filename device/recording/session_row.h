@@ -1,9 +1,16 @@
-// One row of a recorded session's samples.csv: one IMU sample of a run with the reference and the
-// dead-reckoned contact point. The CSV columns, in this order, with their units in the names:
+// One row of a recorded session's samples.csv: what the bench knew of one IMU sample of a run
+// (BenchRow: the sample, the reference, the run's estimates) and, on a simulated plant, the plant's
+// truth at that instant. The CSV columns, in this order, with their units in the names:
 //
 //   t_s, z1_cmd_mm, z2_cmd_mm, z1_mm, z2_mm, gyro_x_dps, gyro_y_dps, gyro_z_dps,
 //   acc_x_g, acc_y_g, acc_z_g, roll_deg, pitch_deg, yaw_deg, Xcr_mm, Ycr_mm, Xce_mm, Yce_mm
-//   [, Xc_model_mm, Yc_model_mm]    (only when the hand knows the model's Xc, e.g. simulated)
+//   [, Xc_model_mm, Yc_model_mm]    (read only: sessions of simulated hands before the truth
+//                                   columns; read as a truth without pose)
+//   [, Xc_true_mm, Yc_true_mm, xG_true_mm, yG_true_mm, zG_true_mm,
+//      q_true_w, q_true_x, q_true_y, q_true_z]
+//                                   (only from a simulated plant: its truth, plant_truth.h; the
+//                                   contact point in the flat-cloth frame, the ball's centre in
+//                                   the base frame, its orientation body -> base)
 //   [, gyro_raw_x_dps, gyro_raw_y_dps, gyro_raw_z_dps, acc_raw_x_g, acc_raw_y_g, acc_raw_z_g]
 //                                   (only when the hand corrected the IMU's readings: gyro_* and
 //                                   acc_* are then corrected, these are as the IMU sent them)
@@ -27,21 +34,19 @@
 #include <array>
 #include <optional>
 #include <string_view>
+#include <utility>
 
-#include "device/hand/sample.h"
+#include "device/hand/plant_truth.h"
+#include "device/recording/bench_row.h"
 
 namespace ballcloth::device {
 
-struct SessionRow {
-  Sample sample;                // tS is the run's time (0 at the start of the plan)
-  Eigen::Vector2d XcrMm{0, 0};  // reference contact point
-  Eigen::Vector2d XceMm{0, 0};  // dead-reckoned contact point from the gyro
-  // The run's Q (body -> base) after this sample; set by RunEvaluator::add(), empty elsewhere.
-  std::optional<Eigen::Quaterniond> orientation;
-  // The contact path the run's feedback loop commanded at this row's time (the reference plus its
-  // correction, FeedbackLoop::commandAt()); set by RunController when the run has a loop, and
-  // read back from the Xcc_mm, Ycc_mm columns, so a replay's rows carry it too.
-  std::optional<Eigen::Vector2d> commandMm;
+// A BenchRow is what the controllers see; the truth goes only to the recorder and the views.
+struct SessionRow : BenchRow {
+  SessionRow() = default;
+  explicit SessionRow(BenchRow bench, std::optional<PlantTruth> t = std::nullopt)
+      : BenchRow(std::move(bench)), truth(std::move(t)) {}
+  std::optional<PlantTruth> truth;
 };
 
 inline constexpr std::array<std::string_view, 18> kSessionColumns = {
@@ -50,8 +55,12 @@ inline constexpr std::array<std::string_view, 18> kSessionColumns = {
     "pitch_deg",  "yaw_deg",    "Xcr_mm",    "Ycr_mm",  "Xce_mm",  "Yce_mm"};
 inline constexpr std::array<std::string_view, 2> kSessionModelColumns = {"Xc_model_mm",
                                                                          "Yc_model_mm"};
+inline constexpr std::array<std::string_view, 9> kSessionTruthColumns = {
+    "Xc_true_mm", "Yc_true_mm", "xG_true_mm", "yG_true_mm", "zG_true_mm",
+    "q_true_w",   "q_true_x",   "q_true_y",   "q_true_z"};
 inline constexpr std::array<std::string_view, 6> kSessionRawImuColumns = {
-    "gyro_raw_x_dps", "gyro_raw_y_dps", "gyro_raw_z_dps", "acc_raw_x_g", "acc_raw_y_g", "acc_raw_z_g"};
+    "gyro_raw_x_dps", "gyro_raw_y_dps", "gyro_raw_z_dps",
+    "acc_raw_x_g",    "acc_raw_y_g",    "acc_raw_z_g"};
 inline constexpr std::array<std::string_view, 2> kSessionCommandColumns = {"Xcc_mm", "Ycc_mm"};
 
 }  // namespace ballcloth::device

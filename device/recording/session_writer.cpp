@@ -58,7 +58,7 @@ std::string SessionWriter::open(const std::filesystem::path& dir, const SessionI
     return "the folder " + dir.string() + " already holds a recording; choose another";
   }
   dir_ = dir;
-  hasModelXc_ = info.hasModelXc;
+  hasTruth_ = info.hasTruth;
   hasRawImu_ = info.imuCorrection.has_value();
   hasCommand_ = info.hasCommand;
   rows_ = 0;
@@ -73,8 +73,8 @@ std::string SessionWriter::open(const std::filesystem::path& dir, const SessionI
   manifest_.calibration = info.calibration;
   manifest_.imuCorrection = info.imuCorrection;
   for (auto c : kSessionColumns) manifest_.columns.emplace_back(c);
-  if (hasModelXc_) {
-    for (auto c : kSessionModelColumns) manifest_.columns.emplace_back(c);
+  if (hasTruth_) {
+    for (auto c : kSessionTruthColumns) manifest_.columns.emplace_back(c);
   }
   if (hasRawImu_) {
     for (auto c : kSessionRawImuColumns) manifest_.columns.emplace_back(c);
@@ -121,11 +121,19 @@ bool SessionWriter::append(const SessionRow& row) {
     if (i > 0) line += ',';
     appendNumber(line, values[i]);
   }
-  if (hasModelXc_) {
-    line += ',';
-    appendNumber(line, s.XcModelMm.x());
-    line += ',';
-    appendNumber(line, s.XcModelMm.y());
+  if (hasTruth_) {
+    // nan for a row without a truth, or for the pose of a truth that has none.
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    PlantTruth none;
+    none.XcMm.setConstant(nan);
+    const PlantTruth& t = row.truth ? *row.truth : none;
+    const bool pose = row.truth && t.hasPose;
+    for (double v : {t.XcMm.x(), t.XcMm.y(), pose ? t.xGMm.x() : nan, pose ? t.xGMm.y() : nan,
+                     pose ? t.xGMm.z() : nan, pose ? t.Q.w() : nan, pose ? t.Q.x() : nan,
+                     pose ? t.Q.y() : nan, pose ? t.Q.z() : nan}) {
+      line += ',';
+      appendNumber(line, v);
+    }
   }
   if (hasRawImu_) {
     // A sample the hand did not correct has raw = what it carries.

@@ -7,8 +7,8 @@
 //                      CSV with numbers only, so pandas.read_csv and PlotJuggler load it as it is
 //
 // Rows are buffered and flushed to the disk (fflush + fsync) whenever the last flush is older than
-// flushIntervalS of wall time (default 0.5 s), on flushIfDue(), flush() and on close(): a crash or a
-// power cut loses at most the last second. An fsync can take tens of milliseconds, so a thread
+// flushIntervalS of wall time (default 0.5 s), on flushIfDue(), flush() and on close(): a crash or
+// a power cut loses at most the last second. An fsync can take tens of milliseconds, so a thread
 // that must not stall (the GUI's) records through SessionRecorder (session_recorder.h), which runs
 // this writer on a thread of its own. Not thread-safe; one writer per session.
 #pragma once
@@ -31,7 +31,9 @@ struct SessionInfo {
   std::optional<SessionPlan> plan;              // the plan and its resolved period
   std::optional<SessionPorts> ports;            // which hand, on which ports or options
   std::optional<dxl::FingertipCalibration> calibration;  // the serial hand's, when it has one
-  bool hasModelXc = false;                                // write the Xc_model columns
+  // The hand is a simulated plant: write its truth (the *_true columns, session_row.h) with each
+  // row's SessionRow::truth.
+  bool hasTruth = false;
   // The correction the hand applied to the IMU's readings; with one, the raw readings are written
   // too (the raw columns of session_row.h).
   std::optional<ImuCorrection> imuCorrection;
@@ -64,7 +66,7 @@ class SessionWriter {
   void close(const std::optional<SessionSummary>& summary = std::nullopt);
 
   const std::filesystem::path& dir() const { return dir_; }
-  long rowsWritten() const { return rows_; }  // appended (handed to the C library)
+  long rowsWritten() const { return rows_; }         // appended (handed to the C library)
   long rowsDurable() const { return durableRows_; }  // on the disk at the last good flush
   const std::string& error() const { return error_; }
   const SessionManifest& manifest() const { return manifest_; }
@@ -75,7 +77,7 @@ class SessionWriter {
 
   std::filesystem::path dir_;
   SessionManifest manifest_;
-  bool hasModelXc_ = false;
+  bool hasTruth_ = false;
   bool hasRawImu_ = false;
   bool hasCommand_ = false;
   std::FILE* file_ = nullptr;

@@ -14,8 +14,8 @@
 #include <memory>
 #include <string>
 
+#include "device/recording/bench_row.h"
 #include "device/recording/session_manifest.h"
-#include "device/recording/session_row.h"
 #include "device/run/cycle_figures.h"
 #include "device/run/feedback_options.h"
 #include "device/run/run_plan.h"
@@ -39,7 +39,7 @@ class FeedbackLoop {
   // Which cycle t falls in (the loop may change the cycle's length).
   virtual CyclePosition positionAt(double tS) const = 0;
   // Every row of the run, in order.
-  virtual void add(const SessionRow& row) = 0;
+  virtual void add(const BenchRow& row) = 0;
   // A cycle completed: the loop learns from it and schedules its next input.
   virtual void cycleCompleted(const CycleFigure& cycle) = 0;
   // Where it stands, for the summary and the operator.

@@ -65,7 +65,7 @@ PlanInput OrbitLearningLoop::input() const {
   return [schedule = schedule_](double tS) { return schedule->inputAt(tS); };
 }
 
-void OrbitLearningLoop::add(const SessionRow& row) {
+void OrbitLearningLoop::add(const BenchRow& row) {
   const double t = row.sample.tS;
   const CyclePosition p = schedule_->positionAt(t);
   if (p.index != binnedCycle_) {

@@ -23,7 +23,7 @@ class OrbitLearningLoop final : public FeedbackLoop {
   Eigen::Vector2d referenceAt(double tS) const override { return schedule_->referenceAt(tS); }
   Eigen::Vector2d commandAt(double tS) const override { return schedule_->commandAt(tS); }
   CyclePosition positionAt(double tS) const override { return schedule_->positionAt(tS); }
-  void add(const SessionRow& row) override;
+  void add(const BenchRow& row) override;
   void cycleCompleted(const CycleFigure& cycle) override;
   SessionController status() const override;
 

@@ -54,18 +54,18 @@ std::string RunController::start() {
     }
     map_ = fit.map;
   }
-  resolved_ = options_.identified
-                  ? resolvePlan(options_.plan, *options_.identified, options_.params,
-                                options_.zLimitMm)
-                  : resolvePlan(options_.plan, map_, options_.params, options_.zLimitMm);
+  resolved_ =
+      options_.identified
+          ? resolvePlan(options_.plan, *options_.identified, options_.params, options_.zLimitMm)
+          : resolvePlan(options_.plan, map_, options_.params, options_.zLimitMm);
   if (!resolved_.ok) {
     RunFailure why{RunFailureCode::kNoPlan, 0, 0, 0, resolved_.error};
     why.travel = resolved_.travel;
     fail(resolved_.error, std::move(why));
     return error_;
   }
-  FeedbackLoopCreation loop = makeFeedbackLoop(options_.feedback, resolved_, map_,
-                                               options_.params, options_.zLimitMm);
+  FeedbackLoopCreation loop =
+      makeFeedbackLoop(options_.feedback, resolved_, map_, options_.params, options_.zLimitMm);
   if (!loop.error.empty()) {
     fail(loop.error, RunFailure{RunFailureCode::kNoPlan, 0, 0, 0, loop.error});
     return error_;
@@ -73,6 +73,7 @@ std::string RunController::start() {
   feedback_ = std::move(loop.loop);
   startInputMm_ = feedback_ ? feedback_->input()(0.0) : resolved_.inputAt(0.0);
   evaluator_ = std::make_unique<RunEvaluator>(options_.params.R, resolved_.periodS);
+  truth_ = std::make_unique<TruthFigures>(resolved_.periodS);
   droppedAtStart_ = hand_.status().droppedFrames;
   // Samples from before the run say nothing about it (and would start the positioning clock early).
   buffer_.clear();
@@ -85,17 +86,16 @@ std::string RunController::start() {
   return {};
 }
 
-void RunController::beginRunning(bool hasModelXc) {
+void RunController::beginRunning(bool hasTruth) {
   // The plan's clock starts when the hand first evaluates the function: a hand may be ahead of the
   // samples we have seen (a fast simulation) or behind (a serial bus), and either way the input
   // starts at u(0) without a jump. Samples from before that instant are not part of the run.
   planStart_ = std::make_shared<std::atomic<double>>(std::nan(""));
   // A feedback loop's input shares only the loop's thread-safe schedule with this thread; a plan's
   // input is a copy of the resolved plan.
-  const PlanInput input = feedback_ ? feedback_->input()
-                                    : PlanInput([plan = resolved_](double tS) {
-                                        return plan.inputAt(tS);
-                                      });
+  const PlanInput input =
+      feedback_ ? feedback_->input()
+                : PlanInput([plan = resolved_](double tS) { return plan.inputAt(tS); });
   hand_.setTargetFunction([input, start = planStart_](double tS) {
     double t0 = start->load();
     if (std::isnan(t0)) {
@@ -112,7 +112,7 @@ void RunController::beginRunning(bool hasModelXc) {
   info.ports = options_.hand.ports;
   info.calibration = options_.hand.calibration;
   info.imuCorrection = options_.hand.imuCorrection;
-  info.hasModelXc = hasModelXc;
+  info.hasTruth = hasTruth;
   info.hasCommand = feedback_ != nullptr;  // every row of a loop's run carries its command
   const std::string error = recorder_.open(newSessionDir(options_.recordParent), info);
   if (!error.empty()) fail("recording: " + error, {RunFailureCode::kRecording, 0, 0, 0, error});
@@ -122,15 +122,17 @@ std::vector<SessionRow> RunController::poll() {
   std::vector<SessionRow> rows;
   if (state_ != RunState::kPositioning && state_ != RunState::kRunning) return rows;
   buffer_.clear();
-  hand_.takeSamples(buffer_);
-  for (const Sample& s : buffer_) {
+  truthBuffer_.clear();
+  hand_.takeSamplesWithTruth(buffer_, truthBuffer_);
+  for (std::size_t i = 0; i < buffer_.size(); ++i) {
+    const Sample& s = buffer_[i];
     if (!s.hasImu) continue;
     if (state_ == RunState::kPositioning) {
       if (positioningSinceS_ < 0.0) positioningSinceS_ = s.tS;
       const Eigen::Vector2d& u0 = startInputMm_;
       if ((s.zMm - u0).cwiseAbs().maxCoeff() <= options_.positionToleranceMm &&
           (s.zCmdMm - u0).cwiseAbs().maxCoeff() <= 1e-9) {
-        beginRunning(s.hasModelXc);
+        beginRunning(truthBuffer_[i].has_value());
       } else if (s.tS - positioningSinceS_ > options_.positionTimeoutS) {
         fail("the fingertips did not reach the start position (" + std::to_string(u0.x()) + ", " +
                  std::to_string(u0.y()) + ") mm within " +
@@ -156,18 +158,24 @@ std::vector<SessionRow> RunController::poll() {
     const Eigen::Vector2d Xce0 = options_.plan.inverse == InverseKind::kExact
                                      ? resolved_.referenceAt(t)
                                      : map_.forward(s.zMm);
-    SessionRow row;
+    BenchRow bench;
+    CyclePosition cycle;
     if (feedback_) {
       const long completed = evaluator_->cycles().completed();
-      row = evaluator_->add(runSample, feedback_->referenceAt(t), Xce0, feedback_->positionAt(t));
+      cycle = feedback_->positionAt(t);
+      bench = evaluator_->add(runSample, feedback_->referenceAt(t), Xce0, cycle);
       if (evaluator_->cycles().completed() > completed) {
         feedback_->cycleCompleted(evaluator_->cycles().last());
       }
-      feedback_->add(row);
-      row.commandMm = feedback_->commandAt(t);
+      feedback_->add(bench);
+      bench.commandMm = feedback_->commandAt(t);
     } else {
-      row = evaluator_->add(runSample, resolved_.referenceAt(t), Xce0);
+      cycle = fixedCyclePosition(t, resolved_.periodS);
+      bench = evaluator_->add(runSample, resolved_.referenceAt(t), Xce0, cycle);
     }
+    // The plant's truth joins the row only here, after everything that controls has had it.
+    SessionRow row(std::move(bench), std::move(truthBuffer_[i]));
+    if (row.truth) truth_->add(t, cycle, row.XcrMm, *row.truth);
     lastCommandMm_ = s.zCmdMm;
     recorder_.append(row);
     rows.push_back(row);
@@ -202,6 +210,7 @@ RunSummary RunController::summary() const {
     s.cycles = static_cast<int>(evaluator_->cycles().completed());
     s.controller = feedback_->status();
   }
+  if (truth_) s.truth = truth_->summary();
   return s;
 }
 
@@ -217,8 +226,8 @@ void RunController::finish() {
   // A write error the recorder met since the last poll means the run did not record: say so in
   // session.json too.
   std::string error = recorder_.error();
-  const std::string closeError =
-      recorder_.close(toSessionSummary(this->summary(), error.empty() ? "" : "recording: " + error));
+  const std::string closeError = recorder_.close(
+      toSessionSummary(this->summary(), error.empty() ? "" : "recording: " + error));
   if (error.empty()) error = closeError;
   if (!error.empty()) {
     error_ = "recording: " + error;
@@ -272,9 +281,17 @@ RunSummary summarizeSession(const RecordedSession& session) {
     throw std::invalid_argument("session.json lacks the parameters or the plan of the run");
   }
   RunEvaluator evaluator(m.parameters->params.R, m.plan->periodS);
+  TruthFigures truth(m.plan->periodS);
   const auto& rows = session.samples.rows;
-  for (const SessionRow& row : rows) evaluator.add(row.sample, row.XcrMm, rows.front().XceMm);
+  for (const SessionRow& row : rows) {
+    evaluator.add(row.sample, row.XcrMm, rows.front().XceMm);
+    if (row.truth) {
+      truth.add(row.sample.tS, fixedCyclePosition(row.sample.tS, m.plan->periodS), row.XcrMm,
+                *row.truth);
+    }
+  }
   RunSummary s = evaluator.summary();
+  s.truth = truth.summary();
   s.session = session.dir.string();
   if (m.summary && m.summary->controller) {
     // A feedback loop set the cycles' boundaries (its f may have changed), which the rows do not
@@ -283,6 +300,7 @@ RunSummary summarizeSession(const RecordedSession& session) {
     s.spinRateFinalDegPerS = m.summary->spinRateFinalDegPerS;
     s.trackingErrorFinalMm = m.summary->trackingErrorFinalMm;
     s.controller = m.summary->controller;
+    s.truth = m.summary->truth;
   }
   if (m.summary) {
     s.droppedFrames = m.summary->droppedFrames;

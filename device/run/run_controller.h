@@ -38,8 +38,9 @@
 #include "device/run/identified_model.h"
 #include "device/run/run_evaluator.h"
 #include "device/run/run_failure.h"
-#include "device/run/run_summary_record.h"
 #include "device/run/run_plan.h"
+#include "device/run/run_summary_record.h"
+#include "device/run/truth_figures.h"
 #include "model/linear_map.h"
 #include "model/params.h"
 
@@ -54,8 +55,8 @@ struct RunOptions {
   // A model identified from a recorded run: the plan is pre-compensated with it (its map replaces
   // `map`; run_plan.h), and feedback starts from it.
   std::optional<IdentifiedModel> identified;
-  std::filesystem::path recordParent;   // sessions go to recordParent/<timestamp>; empty: none
-  HandRecord hand;                      // the hand's ports and calibration, for session.json
+  std::filesystem::path recordParent;  // sessions go to recordParent/<timestamp>; empty: none
+  HandRecord hand;                     // the hand's ports and calibration, for session.json
   double positionToleranceMm = 0.2;
   double positionTimeoutS = 5.0;  // hand time allowed for positioning
   double stallTimeoutS = 2.0;     // runFor(): wall time without samples before it fails
@@ -73,7 +74,9 @@ class RunController {
   // Fits the map if needed, resolves the plan, opens the session, starts positioning. Returns an
   // error message (state kFailed), empty on success.
   std::string start();
-  // Drains the hand; returns the rows added since the last call.
+  // Drains the hand; returns the rows added since the last call, each with the simulated plant's
+  // truth where the hand has one. The evaluator and the feedback loop see only the bench's part of
+  // each row (BenchRow); the truth goes to the recorder, to the caller and to truthFigures().
   std::vector<SessionRow> poll();
   // Ends the run early (same as reaching durationS).
   void stop();
@@ -99,7 +102,7 @@ class RunController {
  private:
   void fail(const std::string& message, RunFailure why);
   void finish();
-  void beginRunning(bool hasModelXc);
+  void beginRunning(bool hasTruth);
 
   Hand& hand_;
   RunOptions options_;
@@ -111,9 +114,11 @@ class RunController {
   ResolvedPlan resolved_;
   std::unique_ptr<RunEvaluator> evaluator_;
   std::unique_ptr<FeedbackLoop> feedback_;
-  Eigen::Vector2d startInputMm_{0, 0};  // u(0): where positioning takes the fingertips
+  std::unique_ptr<TruthFigures> truth_;  // judges by the plant's truth; never read back
+  Eigen::Vector2d startInputMm_{0, 0};   // u(0): where positioning takes the fingertips
   SessionRecorder recorder_;
   std::vector<Sample> buffer_;
+  std::vector<std::optional<PlantTruth>> truthBuffer_;
   std::shared_ptr<std::atomic<double>> planStart_;  // hand time of t = 0; NaN until it starts
   double firstRowS_ = -1.0;
   double positioningSinceS_ = -1.0;

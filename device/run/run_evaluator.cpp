@@ -1,15 +1,10 @@
 #include "device/run/run_evaluator.h"
 
 #include <cmath>
-#include <numbers>
 
 #include "device/run/run_summary_record.h"
 
 namespace ballcloth::device {
-
-namespace {
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
-}  // namespace
 
 
 nlohmann::json toJson(const RunSummary& s) { return toJson(toSessionSummary(s)); }
@@ -17,15 +12,15 @@ nlohmann::json toJson(const RunSummary& s) { return toJson(toSessionSummary(s));
 RunEvaluator::RunEvaluator(double R, double periodS)
     : estimate_(R), spin_(periodS), periodS_(periodS) {}
 
-SessionRow RunEvaluator::add(const Sample& s, const Eigen::Vector2d& XcrMm,
-                             const Eigen::Vector2d& Xce0Mm) {
+BenchRow RunEvaluator::add(const Sample& s, const Eigen::Vector2d& XcrMm,
+                           const Eigen::Vector2d& Xce0Mm) {
   return add(s, XcrMm, Xce0Mm, fixedCyclePosition(s.tS, periodS_));
 }
 
-SessionRow RunEvaluator::add(const Sample& s, const Eigen::Vector2d& XcrMm,
-                             const Eigen::Vector2d& Xce0Mm, const CyclePosition& cycle) {
+BenchRow RunEvaluator::add(const Sample& s, const Eigen::Vector2d& XcrMm,
+                           const Eigen::Vector2d& Xce0Mm, const CyclePosition& cycle) {
   estimate_.add(s, Xce0Mm);
-  SessionRow row{s, XcrMm, estimate_.contactEstimate(), estimate_.orientation(), std::nullopt};
+  BenchRow row{s, XcrMm, estimate_.contactEstimate(), estimate_.orientation(), std::nullopt};
   spin_.add(s.tS, estimate_.orientation());
   ++samples_;
   const double error = (row.XcrMm - row.XceMm).norm();
@@ -44,19 +39,11 @@ RunSummary RunEvaluator::summary() const {
   r.trackingErrorMm = errorSumMm_ / static_cast<double>(r.samples);
   r.spinRateFinalDegPerS = cycles_.finalSpinDegPerS();
   r.trackingErrorFinalMm = cycles_.finalTrackingErrorMm();
-  if (const int cycles = spin_.wholeCycles(); cycles >= 1) {
-    const model::SpinEvaluation e = spin_.evaluate();
-    r.cycles = cycles;
-    r.netRotationDeg = e.accumulatedAngleRad * kDegPerRad;
-    r.netAxis = e.accumulatedAxis;
-    r.meanSpinDegPerS = e.meanSpinRateRadPerS * kDegPerRad;
-  } else if (span > 0.0) {
-    const model::AxisAngle net = model::netRotation(spin_.firstQ(), spin_.lastQ());
-    const double sign = net.axis.z() >= 0.0 ? 1.0 : -1.0;
-    r.netRotationDeg = sign * net.angleRad * kDegPerRad;
-    r.netAxis = sign * net.axis;
-    r.meanSpinDegPerS = r.netRotationDeg / span;
-  }
+  r.cycles = spin_.wholeCycles();
+  const model::SpinAccumulator::NetSpin net = spin_.net();
+  r.netRotationDeg = net.angleDeg;
+  r.netAxis = net.axis;
+  r.meanSpinDegPerS = net.meanDegPerS;
   return r;
 }
 

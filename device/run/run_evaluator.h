@@ -19,7 +19,7 @@
 #include <optional>
 #include <string>
 
-#include "device/recording/session_row.h"
+#include "device/recording/bench_row.h"
 #include "device/recording/session_manifest.h"
 #include "device/run/ball_estimator.h"
 #include "device/run/cycle_figures.h"
@@ -39,13 +39,15 @@ struct RunSummary {
   double spinRateFinalDegPerS = 0.0;
   double trackingErrorFinalMm = 0.0;
   std::optional<SessionController> controller;  // where a feedback loop ended (feedback_loop.h)
+  // How the run went by the simulated plant's truth (truth_figures.h); none on a real bench.
+  std::optional<SessionTruthSummary> truth;
   long droppedFrames = 0;
   std::string session;  // the session folder, empty when not recorded
 };
 
 // The CLI's contract: samples, duration_s, tracking_error_mm, mean_spin_deg_s, net_rotation_deg,
-// dropped_frames, session (plus cycles, net_axis, spin_rate_final_deg_s, tracking_error_final_mm
-// and, for a feedback run, controller).
+// dropped_frames, session (plus cycles, net_axis, spin_rate_final_deg_s, tracking_error_final_mm,
+// for a feedback run controller, and on a simulated plant truth).
 nlohmann::json toJson(const RunSummary& s);
 
 class RunEvaluator {
@@ -57,10 +59,10 @@ class RunEvaluator {
   // the figures. Live runs and replays call this with the same numbers, so they agree exactly.
   // Returns the complete row, with the estimate's orientation after the sample.
   // The cycle figures count cycles of the fixed period.
-  SessionRow add(const Sample& s, const Eigen::Vector2d& XcrMm, const Eigen::Vector2d& Xce0Mm);
+  BenchRow add(const Sample& s, const Eigen::Vector2d& XcrMm, const Eigen::Vector2d& Xce0Mm);
   // The same, with the cycle the sample falls in given by the caller (a feedback loop's schedule).
-  SessionRow add(const Sample& s, const Eigen::Vector2d& XcrMm, const Eigen::Vector2d& Xce0Mm,
-                 const CyclePosition& cycle);
+  BenchRow add(const Sample& s, const Eigen::Vector2d& XcrMm, const Eigen::Vector2d& Xce0Mm,
+               const CyclePosition& cycle);
 
   const BallEstimator& estimate() const { return estimate_; }
   const CycleFigures& cycles() const { return cycles_; }

@@ -14,6 +14,7 @@ SessionSummary toSessionSummary(const RunSummary& s, const std::string& error) {
   r.spinRateFinalDegPerS = s.spinRateFinalDegPerS;
   r.trackingErrorFinalMm = s.trackingErrorFinalMm;
   r.controller = s.controller;
+  r.truth = s.truth;
   r.droppedFrames = s.droppedFrames;
   r.session = s.session;
   r.error = error;

@@ -19,7 +19,7 @@ class SpinRateLoop final : public FeedbackLoop {
   Eigen::Vector2d referenceAt(double tS) const override { return schedule_->referenceAt(tS); }
   Eigen::Vector2d commandAt(double tS) const override { return schedule_->referenceAt(tS); }
   CyclePosition positionAt(double tS) const override { return schedule_->positionAt(tS); }
-  void add(const SessionRow&) override {}
+  void add(const BenchRow&) override {}
   void cycleCompleted(const CycleFigure& cycle) override;
   SessionController status() const override;
 

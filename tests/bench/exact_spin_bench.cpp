@@ -38,7 +38,8 @@ const model::LinearMap& benchMap() {
   return map;
 }
 
-// Against BM_FitLinearMap121 (equilibrium_bench.cpp, no callback). The GUI's callback: two relaxed atomic stores and a load per input.
+// Against BM_FitLinearMap121 (equilibrium_bench.cpp, no callback). The GUI's callback: two relaxed
+// atomic stores and a load per input.
 void BM_FitLinearMap121WithProgress(benchmark::State& state) {
   std::atomic<int> done{0};
   std::atomic<int> total{0};
@@ -57,9 +58,8 @@ BENCHMARK(BM_FitLinearMap121WithProgress)->Unit(benchmark::kMillisecond);
 // Planning that spin through the exact inverse: N exact inverses, N midpoint checks and N
 // linear comparisons.
 void BM_PlanExactSpin(benchmark::State& state) {
-  const model::Orbit circle = resolvePlan(spinPlan(InverseKind::kLinear), benchMap(),
-                                          model::Params{}, 100.0)
-                                  .reference;
+  const model::Orbit circle =
+      resolvePlan(spinPlan(InverseKind::kLinear), benchMap(), model::Params{}, 100.0).reference;
   model::ExactPlanOptions options;
   options.points = static_cast<int>(state.range(0));
   model::ExactPlanReport report;
@@ -103,6 +103,7 @@ RunFigures runOnSimulatedHand(const ResolvedPlan& plan, double seconds, double m
   const Eigen::Vector2d u0 = plan.inputAt(0.0);
   hand.setTargets(u0);
   std::vector<Sample> samples;
+  std::vector<std::optional<PlantTruth>> truth;
   for (bool positioned = false; !positioned;) {
     samples.clear();
     hand.takeSamples(samples);
@@ -125,8 +126,10 @@ RunFigures runOnSimulatedHand(const ResolvedPlan& plan, double seconds, double m
   long rows = 0;
   for (double t = 0.0; t <= seconds;) {
     samples.clear();
-    hand.takeSamples(samples);
-    for (const Sample& s : samples) {
+    truth.clear();
+    hand.takeSamplesWithTruth(samples, truth);
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const Sample& s = samples[i];
       const double t0 = start->load();
       if (std::isnan(t0) || s.tS < t0 || !s.hasImu) continue;
       t = s.tS - t0;
@@ -135,8 +138,9 @@ RunFigures runOnSimulatedHand(const ResolvedPlan& plan, double seconds, double m
       row.tS = t;
       // The dead reckoning starts where the model puts the contact point (what the exact plan
       // aims at, and better than the linear map's guess for either plan).
-      evaluator.add(row, plan.referenceAt(t), s.XcModelMm);
-      contactSum += (s.XcModelMm - plan.referenceAt(t)).norm();
+      const Eigen::Vector2d Xc = truth[i].value().XcMm;
+      evaluator.add(row, plan.referenceAt(t), Xc);
+      contactSum += (Xc - plan.referenceAt(t)).norm();
       f.peakMm = std::max(f.peakMm, s.zMm.cwiseAbs().maxCoeff());
       ++rows;
     }

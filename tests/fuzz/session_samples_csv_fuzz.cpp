@@ -31,18 +31,28 @@ void check(bool property) {
 // The row's fields in the file's columns: the base ones, then each optional group it has.
 std::vector<double> fieldsOf(const SamplesCsv& csv, const SessionRow& r) {
   const auto& s = r.sample;
-  std::vector<double> v = {s.tS,          s.zCmdMm.x(),    s.zCmdMm.y(),    s.zMm.x(),
-                           s.zMm.y(),     s.gyroDps.x(),   s.gyroDps.y(),   s.gyroDps.z(),
-                           s.accG.x(),    s.accG.y(),      s.accG.z(),      s.anglesDeg.x(),
-                           s.anglesDeg.y(), s.anglesDeg.z(), r.XcrMm.x(),   r.XcrMm.y(),
-                           r.XceMm.x(),   r.XceMm.y()};
-  if (csv.hasModelXc) v.insert(v.end(), {s.XcModelMm.x(), s.XcModelMm.y()});
+  std::vector<double> v = {
+      s.tS,          s.zCmdMm.x(),    s.zCmdMm.y(),    s.zMm.x(),       s.zMm.y(),
+      s.gyroDps.x(), s.gyroDps.y(),   s.gyroDps.z(),   s.accG.x(),      s.accG.y(),
+      s.accG.z(),    s.anglesDeg.x(), s.anglesDeg.y(), s.anglesDeg.z(), r.XcrMm.x(),
+      r.XcrMm.y(),   r.XceMm.x(),     r.XceMm.y()};
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (csv.legacyTruth) v.insert(v.end(), {r.truth->XcMm.x(), r.truth->XcMm.y()});
+  if (csv.hasTruth && !csv.legacyTruth) {
+    if (!r.truth) {
+      v.insert(v.end(), 9, nan);
+    } else {
+      const auto& t = *r.truth;
+      // A pose with a nan in it reads back as none (hasPose false) but keeps what the file held.
+      v.insert(v.end(), {t.XcMm.x(), t.XcMm.y(), t.xGMm.x(), t.xGMm.y(), t.xGMm.z(), t.Q.w(),
+                         t.Q.x(), t.Q.y(), t.Q.z()});
+    }
+  }
   if (csv.hasRawImu) {
     v.insert(v.end(), {s.gyroRawDps.x(), s.gyroRawDps.y(), s.gyroRawDps.z(), s.accRawG.x(),
                        s.accRawG.y(), s.accRawG.z()});
   }
   if (csv.hasCommand) {
-    const double nan = std::numeric_limits<double>::quiet_NaN();
     v.insert(v.end(), {r.commandMm ? r.commandMm->x() : nan, r.commandMm ? r.commandMm->y() : nan});
   }
   return v;
@@ -57,7 +67,8 @@ std::string rewrite(const SamplesCsv& csv) {
     }
   };
   addColumns(ballcloth::device::kSessionColumns);
-  if (csv.hasModelXc) addColumns(ballcloth::device::kSessionModelColumns);
+  if (csv.legacyTruth) addColumns(ballcloth::device::kSessionModelColumns);
+  if (csv.hasTruth && !csv.legacyTruth) addColumns(ballcloth::device::kSessionTruthColumns);
   if (csv.hasRawImu) addColumns(ballcloth::device::kSessionRawImuColumns);
   if (csv.hasCommand) addColumns(ballcloth::device::kSessionCommandColumns);
   text += '\n';
@@ -97,8 +108,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
 
   const SamplesCsv again = ballcloth::device::parseSamplesCsv(rewrite(csv));
-  check(again.ok && !again.tornLastLine && again.hasModelXc == csv.hasModelXc &&
-        again.hasRawImu == csv.hasRawImu && again.hasCommand == csv.hasCommand);
+  check(again.ok && !again.tornLastLine && again.hasTruth == csv.hasTruth &&
+        again.legacyTruth == csv.legacyTruth && again.hasRawImu == csv.hasRawImu &&
+        again.hasCommand == csv.hasCommand);
   check(again.rows.size() == csv.rows.size());
   for (std::size_t i = 0; i < csv.rows.size(); ++i) {
     check(again.rows[i].commandMm.has_value() == csv.rows[i].commandMm.has_value());

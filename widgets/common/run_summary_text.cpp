@@ -49,6 +49,15 @@ QString RunSummaryText::controller(const device::SessionController& c) {
   return {};
 }
 
+QString RunSummaryText::truth(const device::SessionTruthSummary& t, double targetDegPerS) {
+  const QString tracking = ModelText::number(std::round(t.trackingErrorFinalMm * 100.0) / 100.0);
+  if (!t.hasPose) {
+    return tr("Simulation truth (a model, not data): final tracking error %1 mm").arg(tracking);
+  }
+  return tr("Simulation truth (a model, not data): final spin rate %1, final tracking error %2 mm")
+      .arg(spinAgainstTarget(t.spinRateFinalDegPerS, targetDegPerS), tracking);
+}
+
 QString RunSummaryText::describe(const device::SessionSummary& s, const device::RunPlan& plan) {
   QStringList lines;
   lines << tr("Cycles: %1").arg(s.cycles);
@@ -57,6 +66,7 @@ QString RunSummaryText::describe(const device::SessionSummary& s, const device::
   lines << tr("Final tracking error: %1 mm")
                .arg(ModelText::number(std::round(s.trackingErrorFinalMm * 100.0) / 100.0));
   if (s.controller) lines << controller(*s.controller);
+  if (s.truth) lines << truth(*s.truth, target);
   return lines.join(QStringLiteral("\n"));
 }
 

@@ -19,10 +19,14 @@ class RunSummaryText {
 
  public:
   // One line per figure: cycles, the final spin rate (against the target of a spin plan), the
-  // final tracking error, and for a feedback run the loop's final state.
+  // final tracking error, for a feedback run the loop's final state, and on a simulated plant the
+  // same figures by its truth.
   static QString describe(const device::SessionSummary& summary, const device::RunPlan& plan);
   // The final spin rate against the target, e.g. "9.8 °/s, 2 % below the target of 10 °/s".
   static QString spinAgainstTarget(double finalDegPerS, double targetDegPerS);
+  // How the run went for the simulated plant's true ball (SessionTruthSummary), said to be a
+  // simulation's; only a simulated plant has it.
+  static QString truth(const device::SessionTruthSummary& t, double targetDegPerS);
   // The feedback loop's final state; empty for an open-loop run.
   static QString controller(const device::SessionController& c);
 };

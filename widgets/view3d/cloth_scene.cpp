@@ -1,7 +1,5 @@
 #include "widgets/view3d/cloth_scene.h"
 
-#include "widgets/view3d/cloth_surface.h"
-
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
@@ -24,6 +22,8 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include "widgets/view3d/cloth_surface.h"
 
 namespace ballcloth::widgets {
 
@@ -115,7 +115,8 @@ ClothScene::ClothScene()
       referencePoly_(vtkSmartPointer<vtkPolyData>::New()),
       measuredPoly_(vtkSmartPointer<vtkPolyData>::New()),
       edgePoly_(vtkSmartPointer<vtkPolyData>::New()),
-      message_(vtkSmartPointer<vtkTextActor>::New()) {
+      message_(vtkSmartPointer<vtkTextActor>::New()),
+      caption_(vtkSmartPointer<vtkTextActor>::New()) {
   renderer_->GradientBackgroundOn();
   renderer_->SetBackground(SceneColors::kBackgroundBottom[0], SceneColors::kBackgroundBottom[1],
                            SceneColors::kBackgroundBottom[2]);
@@ -176,10 +177,17 @@ ClothScene::ClothScene()
   message_->SetDisplayPosition(12, 12);
   message_->VisibilityOff();
   renderer_->AddActor2D(message_);
+  caption_->GetTextProperty()->SetFontSize(14);
+  caption_->GetTextProperty()->SetColor(0.80, 0.84, 0.90);
+  caption_->GetTextProperty()->SetJustificationToRight();
+  caption_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  caption_->GetPositionCoordinate()->SetValue(0.985, 0.02);
+  caption_->VisibilityOff();
+  renderer_->AddActor2D(caption_);
 
-  for (auto* a : {cloth_.GetPointer(), clothEdge_.GetPointer(), ball_.GetPointer(),
-                  lowest_.GetPointer(), referenceOrbit_.GetPointer(),
-                  measuredOrbit_.GetPointer()}) {
+  for (auto* a :
+       {cloth_.GetPointer(), clothEdge_.GetPointer(), ball_.GetPointer(), lowest_.GetPointer(),
+        referenceOrbit_.GetPointer(), measuredOrbit_.GetPointer()}) {
     a->VisibilityOff();
   }
   for (int i = 0; i < 3; ++i) {
@@ -200,7 +208,7 @@ void ClothScene::setBallRadius(double radiusMm) {
   if (!(radiusMm > 0) || radiusMm == radiusMm_) return;
   radiusMm_ = radiusMm;
   vtkPolyDataMapper::SafeDownCast(ball_->GetMapper())->SetInputData(markedBall(radiusMm_));
-  if (hasShape_) setEquilibrium(eq_);
+  if (hasShape_ && !simulated_) setEquilibrium(eq_);
 }
 
 void ClothScene::setEquilibrium(const model::Equilibrium& eq) {
@@ -210,27 +218,76 @@ void ClothScene::setEquilibrium(const model::Equilibrium& eq) {
   if (!eq.ok()) return;  // keep the last good shape, dimmed
   eq_ = eq;
   hasShape_ = true;
+  simulated_ = false;
+  caption_->VisibilityOff();
+  ballCentre_ = eq.xG;
+  contactXc_ = eq.Xc;
 
   auto surface = buildClothSurface(eq, radiusMm_);
+  showClothSurface(surface);
+
+  placeShape({eq.curves[0].back(), eq.curves[1].back(), eq.curves[2].back()});
+}
+
+void ClothScene::showClothSurface(vtkPolyData* surface) {
   auto normals = vtkSmartPointer<vtkPolyDataNormals>::New();
   normals->SetInputData(surface);
   normals->SplittingOff();
   normals->ConsistencyOn();
   normals->Update();
   vtkPolyDataMapper::SafeDownCast(cloth_->GetMapper())->SetInputData(normals->GetOutput());
+}
 
-  std::vector<Eigen::Vector3d> anchors;
+void ClothScene::setSimulatedCloth(const SimulatedCloth& c, const std::string& caption) {
+  const auto nodes = static_cast<int>(c.nodesMm.size());
+  if (nodes == 0 || c.triangles.empty()) return;
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetNumberOfPoints(nodes);
+  for (int i = 0; i < nodes; ++i) {
+    const Eigen::Vector3f& x = c.nodesMm[static_cast<std::size_t>(i)];
+    points->SetPoint(i, x.x(), x.y(), x.z());
+  }
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  for (const auto& t : c.triangles) {
+    if (std::min({t[0], t[1], t[2]}) < 0 || std::max({t[0], t[1], t[2]}) >= nodes) continue;
+    const vtkIdType ids[3] = {t[0], t[1], t[2]};
+    cells->InsertNextCell(3, ids);
+  }
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
+  surface->SetPoints(points);
+  surface->SetPolys(cells);
+  showClothSurface(surface);
+  cloth_->GetProperty()->SetOpacity(1.0);
+  ball_->GetProperty()->SetOpacity(1.0);
+
+  hasShape_ = true;
+  simulated_ = true;
+  ballCentre_ = c.ballCentreMm;
+  contactXc_ = c.contactXcMm;
+  orientation_ = c.ballQ.normalized();
+  caption_->SetInput(caption.c_str());
+  caption_->SetVisibility(!caption.empty());
+  std::array<Eigen::Vector3d, 3> anchors;
   for (int i = 0; i < 3; ++i) {
-    const Eigen::Vector3d& x = eq.curves[i].back();
-    anchors.push_back(x);
+    const int n = std::clamp(c.corners[static_cast<std::size_t>(i)], 0, nodes - 1);
+    anchors[static_cast<std::size_t>(i)] = c.nodesMm[static_cast<std::size_t>(n)].cast<double>();
+  }
+  placeShape(anchors);
+}
+
+void ClothScene::placeShape(const std::array<Eigen::Vector3d, 3>& anchorPoints) {
+  anchors_ = anchorPoints;
+  std::vector<Eigen::Vector3d> anchors(anchorPoints.begin(), anchorPoints.end());
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3d& x = anchors[static_cast<std::size_t>(i)];
     fingertips_[i]->SetPosition(x.x(), x.y(), x.z());
     fingers_[i]->SetPosition(x.x(), x.y(), x.z());
   }
   edgePoly_->ShallowCopy(polyline(anchors, true));
 
-  lowest_->SetPosition(eq.xG.x(), eq.xG.y(), eq.xG.z() - radiusMm_);
-  for (auto* a : {cloth_.GetPointer(), clothEdge_.GetPointer(), ball_.GetPointer(),
-                  lowest_.GetPointer()}) {
+  lowest_->SetPosition(ballCentre_.x(), ballCentre_.y(), ballCentre_.z() - radiusMm_);
+  for (auto* a :
+       {cloth_.GetPointer(), clothEdge_.GetPointer(), ball_.GetPointer(), lowest_.GetPointer()}) {
     a->VisibilityOn();
   }
   for (int i = 0; i < 3; ++i) {
@@ -252,7 +309,7 @@ void ClothScene::updateBallTransform() {
   auto m = vtkSmartPointer<vtkMatrix4x4>::New();
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) m->SetElement(r, c, rot(r, c));
-    m->SetElement(r, 3, eq_.xG[r]);
+    m->SetElement(r, 3, ballCentre_[r]);
   }
   ball_->SetUserMatrix(m);
 }
@@ -275,12 +332,12 @@ void ClothScene::updateOrbits() {
 }
 
 void ClothScene::updateOrbit(vtkPolyData* poly, const std::vector<Eigen::Vector2d>& pts) {
-  const Eigen::Vector3d low(eq_.xG.x(), eq_.xG.y(), eq_.xG.z() - radiusMm_);
+  const Eigen::Vector3d low(ballCentre_.x(), ballCentre_.y(), ballCentre_.z() - radiusMm_);
   std::vector<Eigen::Vector3d> base;
   base.reserve(pts.size());
   for (const auto& X : pts) {
     if (!X.allFinite()) continue;
-    const Eigen::Vector2d d = X - eq_.Xc;
+    const Eigen::Vector2d d = X - contactXc_;
     base.emplace_back(low.x() + d.x(), low.y() + d.y(), low.z());
   }
   poly->ShallowCopy(polyline(base, false));
@@ -368,8 +425,8 @@ void ClothScene::framePreset() {
 }
 
 void ClothScene::seeCurrentShape() {
-  seen_[0].extend(eq_.xG);
-  for (int i = 0; i < 3; ++i) seen_[i + 1].extend(eq_.curves[i].back());
+  seen_[0].extend(ballCentre_);
+  for (int i = 0; i < 3; ++i) seen_[i + 1].extend(anchors_[static_cast<std::size_t>(i)]);
 }
 
 std::vector<ViewSphere> ClothScene::seenSpheres() const {
@@ -390,9 +447,8 @@ std::vector<ViewSphere> ClothScene::seenSpheres() const {
 double ClothScene::viewAspect() const {
   // The renderer's size in its window; 1 before it has a window (a scene rendered nowhere yet).
   const int* size = renderer_->GetVTKWindow() != nullptr ? renderer_->GetSize() : nullptr;
-  return size != nullptr && size[0] > 0 && size[1] > 0
-             ? static_cast<double>(size[0]) / size[1]
-             : 1.0;
+  return size != nullptr && size[0] > 0 && size[1] > 0 ? static_cast<double>(size[0]) / size[1]
+                                                       : 1.0;
 }
 
 CameraPose ClothScene::cameraPose() const {

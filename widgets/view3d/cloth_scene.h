@@ -1,8 +1,10 @@
-// The VTK scene of the bench (docs/model.md sections 1, 2 and 5): the cloth surface through the three
-// model curves, the ball with rotation markings, the fingertips, the lowest point and the reference
-// and measured orbits. Pure VTK: no Qt here, so the scene can be rendered by any render window
-// (the threaded ClothView, an offscreen window in a test).
+// The VTK scene of the bench (docs/model.md sections 1, 2 and 5): the cloth surface through the
+// three model curves, the ball with rotation markings, the fingertips, the lowest point and the
+// reference and measured orbits. Pure VTK: no Qt here, so the scene can be rendered by any render
+// window (the threaded ClothView, an offscreen window in a test).
 #pragma once
+
+#include <vtkSmartPointer.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -10,7 +12,6 @@
 #include <optional>
 #include <string>
 #include <vector>
-#include <vtkSmartPointer.h>
 
 #include "model/equilibrium.h"
 #include "widgets/view3d/camera_framing.h"
@@ -23,6 +24,17 @@ class vtkRenderer;
 class vtkTextActor;
 
 namespace ballcloth::widgets {
+
+// A simulated plant's own cloth and ball at one instant (the physics bench's lattice, the ball's
+// true pose): drawn as they are, in place of the model's cloth. Base frame, mm.
+struct SimulatedCloth {
+  std::vector<Eigen::Vector3f> nodesMm;
+  std::vector<std::array<int, 3>> triangles;
+  std::array<int, 3> corners{0, 0, 0};  // the nodes the fingertips 1, 2, 3 carry
+  Eigen::Vector3d ballCentreMm{0, 0, 0};
+  Eigen::Quaterniond ballQ = Eigen::Quaterniond::Identity();
+  Eigen::Vector2d contactXcMm{0, 0};  // the cloth point under the ball, flat-cloth frame
+};
 
 // Colours of the scene, RGB in 0..1. Public so tests can tell the ball from the cloth in pixels.
 struct SceneColors {
@@ -63,6 +75,11 @@ class ClothScene : public RenderScene {
   void setEquilibrium(const model::Equilibrium& eq);
   const model::Equilibrium& equilibrium() const { return eq_; }
   bool hasEquilibrium() const { return hasShape_; }
+  // Draws a simulated plant's cloth and ball as they are (SimulatedCloth) instead of the model's
+  // shape, until the next setEquilibrium(); the caption says what is shown. An empty mesh changes
+  // nothing.
+  void setSimulatedCloth(const SimulatedCloth& cloth, const std::string& caption);
+  bool showsSimulatedCloth() const { return simulated_; }
   // Orientation of the ball body frame in the base frame (rotates the markings).
   void setBallOrientation(const Eigen::Quaterniond& q);
   // Orbits as contact points in cloth coordinates (mm). They are drawn on the contact patch, which
@@ -92,6 +109,8 @@ class ClothScene : public RenderScene {
   Eigen::Vector2d worldToDisplay(const Eigen::Vector3d& xMm) const;
 
  private:
+  void showClothSurface(vtkPolyData* surface);  // with smoothed normals
+  void placeShape(const std::array<Eigen::Vector3d, 3>& anchors);
   void updateOrbit(vtkPolyData* poly, const std::vector<Eigen::Vector2d>& pts);
   void updateOrbits();
   void updateBallTransform();
@@ -114,9 +133,15 @@ class ClothScene : public RenderScene {
   vtkSmartPointer<vtkPolyData> measuredPoly_;
   vtkSmartPointer<vtkPolyData> edgePoly_;
   vtkSmartPointer<vtkTextActor> message_;
+  vtkSmartPointer<vtkTextActor> caption_;
 
   model::Equilibrium eq_;
   bool hasShape_ = false;
+  // What the ball and the orbits are placed by: the equilibrium's, or the simulated cloth's.
+  bool simulated_ = false;
+  Eigen::Vector3d ballCentre_{0, 0, 0};
+  Eigen::Vector2d contactXc_{0, 0};
+  std::array<Eigen::Vector3d, 3> anchors_{};
   double radiusMm_ = 30.0;
   Eigen::Quaterniond orientation_ = Eigen::Quaterniond::Identity();
   std::vector<Eigen::Vector2d> referencePts_;

@@ -1,12 +1,13 @@
 #include "widgets/view3d/cloth_view.h"
 
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
 #include <QImage>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <optional>
-#include <vtkCamera.h>
-#include <vtkRenderer.h>
 
 #include "widgets/common/model_text.h"
 #include "widgets/view3d/cloth_scene.h"
@@ -43,6 +44,22 @@ void ClothView::setEquilibrium(const model::Equilibrium& eq) {
         scene->setMessage(message);
       },
       "equilibrium");
+}
+
+void ClothView::setSimulatedCloth(const device::ClothMesh& mesh, const device::PlantTruth& truth) {
+  if (mesh.nodesMm.empty() || !truth.hasPose) return;
+  SimulatedCloth c;
+  c.nodesMm = mesh.nodesMm;
+  c.triangles = mesh.triangles;
+  c.corners = mesh.corners;
+  c.ballCentreMm = truth.xGMm;
+  c.ballQ = truth.Q;
+  c.contactXcMm = truth.XcMm;
+  const std::string caption =
+      tr("Physics bench: the simulation's own cloth and ball (a model, not data)").toStdString();
+  // The same key as a new equilibrium: whichever shape came last is the one drawn.
+  post([scene = scene_, c = std::move(c), caption] { scene->setSimulatedCloth(c, caption); },
+       "equilibrium");
 }
 
 void ClothView::setBallOrientation(const Eigen::Quaterniond& q) {

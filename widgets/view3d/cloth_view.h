@@ -11,6 +11,7 @@
 #include <QString>
 #include <vector>
 
+#include "device/hand/plant_truth.h"
 #include "model/equilibrium.h"
 #include "widgets/view3d/camera_pose.h"
 #include "widgets/view3d/vtk_thread_host.h"
@@ -33,6 +34,10 @@ class ClothView : public VtkThreadHost {
   // Redraws the cloth, ball and fingertips. A failed equilibrium keeps the last good shape, dimmed,
   // and shows "No equilibrium: <reason>".
   void setEquilibrium(const model::Equilibrium& eq);
+  // A simulated plant's own cloth and the ball's true pose (plant_truth.h), drawn as they are in
+  // place of the model's shape until the next setEquilibrium(); the view says that it shows a
+  // simulation's truth. corners: the mesh nodes the fingertips carry.
+  void setSimulatedCloth(const device::ClothMesh& mesh, const device::PlantTruth& truth);
   // Orientation of the ball's body frame in the base frame.
   void setBallOrientation(const Eigen::Quaterniond& q);
   // Reference Xcr and measured Xce contact points in cloth coordinates, mm, oldest first.
@@ -53,8 +58,8 @@ class ClothView : public VtkThreadHost {
   void setCameraPose(const CameraPose& pose);
 
   // Pixel position in the widget (origin top-left, logical pixels) of a base-frame point, with the
-  // camera of the newest frame; waits for the render thread (for tests and overlays, not per frame).
-  // NaN if the render thread does not answer.
+  // camera of the newest frame; waits for the render thread (for tests and overlays, not per
+  // frame). NaN if the render thread does not answer.
   QPointF project(const Eigen::Vector3d& xMm);
   // The same for many points in one wait (each wait costs the render thread a frame).
   std::vector<QPointF> project(const std::vector<Eigen::Vector3d>& xMm);

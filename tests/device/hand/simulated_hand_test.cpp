@@ -22,6 +22,23 @@ std::vector<Sample> collectUntil(Hand& hand, double tS) {
   return all;
 }
 
+// The same, with each sample's plant truth beside it.
+struct WithTruth {
+  std::vector<Sample> samples;
+  std::vector<std::optional<PlantTruth>> truth;
+};
+WithTruth collectWithTruthUntil(Hand& hand, double tS) {
+  WithTruth all;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while ((all.samples.empty() || all.samples.back().tS < tS) &&
+         std::chrono::steady_clock::now() < deadline) {
+    if (hand.takeSamplesWithTruth(all.samples, all.truth) == 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  }
+  return all;
+}
+
 SimulatedHandOptions fast(double imuRateHz = 50.0) {
   SimulatedHandOptions o;
   o.timeScale = 0.0;
@@ -35,12 +52,13 @@ TEST(SimulatedHand, EmitsOneSamplePerImuPeriodInSimulatedTime) {
   o.fastModeLeadSamples = 256;  // lets the hand run ahead: still nothing is dropped
   SimulatedHand hand(o);
   ASSERT_EQ(hand.connect().message, "");
-  const auto samples = collectUntil(hand, 2.0);
+  const auto [samples, truth] = collectWithTruthUntil(hand, 2.0);
   ASSERT_GE(samples.size(), 400u);
+  ASSERT_EQ(truth.size(), samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
     ASSERT_NEAR(samples[i].tS, 0.005 * static_cast<double>(i + 1), 1e-9) << i;
     ASSERT_TRUE(samples[i].hasImu);
-    ASSERT_TRUE(samples[i].hasModelXc);
+    ASSERT_TRUE(truth[i].has_value()) << "every sample of a simulated plant has its truth";
   }
   const HandStatus s = hand.status();
   EXPECT_EQ(s.droppedFrames, 0) << "fast mode waits for the consumer instead of dropping";
@@ -52,7 +70,7 @@ TEST(SimulatedHand, FollowsTargetsWithinTheSafetyLimits) {
   SimulatedHand hand(fast());
   ASSERT_EQ(hand.connect().message, "");
   hand.setTargets(Eigen::Vector2d(35.0, -8.0));  // z1 beyond the 20 mm travel
-  const auto samples = collectUntil(hand, 1.5);
+  const auto [samples, truth] = collectWithTruthUntil(hand, 1.5);
   double fastest = 0.0;
   for (std::size_t i = 1; i < samples.size(); ++i) {
     const double dz = (samples[i].zCmdMm - samples[i - 1].zCmdMm).cwiseAbs().maxCoeff();
@@ -64,7 +82,8 @@ TEST(SimulatedHand, FollowsTargetsWithinTheSafetyLimits) {
   EXPECT_NEAR(samples.back().zMm.x(), 20.0, 1e-6);
   EXPECT_NEAR(samples.back().zMm.y(), -8.0, 1e-6);
   // The ball moved away from finger 1 (docs/model.md section 3.7: towards +x, +y for z1 up).
-  EXPECT_GT(samples.back().XcModelMm.y(), 0.5);
+  ASSERT_TRUE(truth.back().has_value());
+  EXPECT_GT(truth.back()->XcMm.y(), 0.5);
 }
 
 TEST(SimulatedHand, EmergencyStopHoldsTheFingersUntilClearedAndReenabled) {
@@ -220,13 +239,14 @@ TEST(SimulatedHand, TheBallLiesOnTheBenchsGeometryBehindTheBacklash) {
       << hand.describe();
   ASSERT_EQ(hand.connect().message, "");
   hand.setTargets(Eigen::Vector2d(5.0, 0.0));
-  const auto samples = collectUntil(hand, 1.0);
+  const auto [samples, truth] = collectWithTruthUntil(hand, 1.0);
   ASSERT_FALSE(samples.empty());
+  ASSERT_TRUE(truth.back().has_value());
   EXPECT_NEAR(samples.back().zMm.x(), 5.0, 1e-9);  // the horn reaches the command
   model::EquilibriumSolver benchBall(benchParams(o.params, bench));
   model::EquilibriumSolver plannerBall(o.params);
   const Eigen::Vector2d want = benchBall.solve(Eigen::Vector2d(4.5, 0.0)).Xc;
-  EXPECT_NEAR((samples.back().XcModelMm - want).norm(), 0.0, 1e-5);
+  EXPECT_NEAR((truth.back()->XcMm - want).norm(), 0.0, 1e-5);
   EXPECT_GT((plannerBall.solve(Eigen::Vector2d(4.5, 0.0)).Xc - want).norm(), 1e-3);
 }
 

@@ -36,7 +36,7 @@ SessionSummary summaryOf(long samples, const std::string& error = {}) {
 
 SessionInfo modelInfo() {
   SessionInfo info;
-  info.hasModelXc = true;
+  info.hasTruth = true;
   info.plan = SessionPlan{};
   return info;
 }

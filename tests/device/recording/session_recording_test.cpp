@@ -25,7 +25,7 @@ TEST(SessionRecording, WriteReadRoundTripIsExact) {
   info.parameters->params.R = 25.0;
   info.plan = SessionPlan{};
   info.plan->plan.kind = PlanKind::kOrbit;
-  info.hasModelXc = true;
+  info.hasTruth = true;
   SessionWriter w;
   ASSERT_EQ(w.open(dir, info), "");
   for (int i = 0; i < 500; ++i) ASSERT_TRUE(w.append(makeRow(i)));
@@ -36,7 +36,7 @@ TEST(SessionRecording, WriteReadRoundTripIsExact) {
   const RecordedSession s = readSession(dir);
   ASSERT_TRUE(s.ok) << s.error;
   EXPECT_FALSE(s.samples.tornLastLine);
-  EXPECT_TRUE(s.samples.hasModelXc);
+  EXPECT_TRUE(s.samples.hasTruth);
   ASSERT_EQ(s.samples.rows.size(), 500u);
   for (int i = 0; i < 500; ++i) {
     SCOPED_TRACE(i);
@@ -52,16 +52,16 @@ TEST(SessionRecording, WriteReadRoundTripIsExact) {
   EXPECT_FALSE(m.programVersion.empty());
   EXPECT_FALSE(m.startTime.empty());
   EXPECT_TRUE(m.endTime.has_value());
-  EXPECT_EQ(m.columns.size(), kSessionColumns.size() + kSessionModelColumns.size());
+  EXPECT_EQ(m.columns.size(), kSessionColumns.size() + kSessionTruthColumns.size());
   fs::remove_all(dir);
 }
 
 // A hand that corrected its IMU records the raw readings beside the corrected ones and the
-// correction in session.json; both read back exactly, after the model columns.
+// correction in session.json; both read back exactly, after the truth columns.
 TEST(SessionRecording, KeepsTheRawImuReadingsAndTheCorrection) {
   const fs::path dir = freshDir("raw");
   SessionInfo info;
-  info.hasModelXc = true;
+  info.hasTruth = true;
   ImuCorrection c;
   c.gyroBiasDps = {0.5, -0.3, 0.2};
   c.mountRollDeg = 3.0;
@@ -76,7 +76,7 @@ TEST(SessionRecording, KeepsTheRawImuReadingsAndTheCorrection) {
   w.close(SessionSummary{});
   const RecordedSession s = readSession(dir);
   ASSERT_TRUE(s.ok) << s.error;
-  EXPECT_TRUE(s.samples.hasModelXc);
+  EXPECT_TRUE(s.samples.hasTruth);
   EXPECT_TRUE(s.samples.hasRawImu);
   ASSERT_EQ(s.samples.rows.size(), 20u);
   for (int i = 0; i < 20; ++i) {
@@ -86,12 +86,12 @@ TEST(SessionRecording, KeepsTheRawImuReadingsAndTheCorrection) {
     EXPECT_EQ(got.gyroDps, want.sample.gyroDps) << i;
     EXPECT_EQ(got.gyroRawDps, makeRow(i).sample.gyroDps) << i;
     EXPECT_EQ(got.accRawG, makeRow(i).sample.accG) << i;
-    EXPECT_EQ(got.XcModelMm, want.sample.XcModelMm) << i;
+    EXPECT_EQ(s.samples.rows[i].truth->XcMm, want.truth->XcMm) << i;
   }
   ASSERT_TRUE(s.manifest.imuCorrection);
   EXPECT_EQ(*s.manifest.imuCorrection, c);
   EXPECT_EQ(s.manifest.columns.size(),
-            kSessionColumns.size() + kSessionModelColumns.size() + kSessionRawImuColumns.size());
+            kSessionColumns.size() + kSessionTruthColumns.size() + kSessionRawImuColumns.size());
   fs::remove_all(dir);
 }
 
@@ -100,7 +100,7 @@ TEST(SessionRecording, KeepsTheRawImuReadingsAndTheCorrection) {
 TEST(SessionRecording, KeepsTheCommandedPathAfterTheOtherGroups) {
   const fs::path dir = freshDir("command");
   SessionInfo info;
-  info.hasModelXc = true;
+  info.hasTruth = true;
   info.imuCorrection = ImuCorrection{};
   info.hasCommand = true;
   SessionWriter w;
@@ -118,7 +118,7 @@ TEST(SessionRecording, KeepsTheCommandedPathAfterTheOtherGroups) {
   EXPECT_TRUE(header.ends_with(",acc_raw_z_g,Xcc_mm,Ycc_mm")) << header;
   const RecordedSession s = readSession(dir);
   ASSERT_TRUE(s.ok) << s.error;
-  EXPECT_TRUE(s.samples.hasModelXc);
+  EXPECT_TRUE(s.samples.hasTruth);
   EXPECT_TRUE(s.samples.hasRawImu);
   EXPECT_TRUE(s.samples.hasCommand);
   ASSERT_EQ(s.samples.rows.size(), written.size());
@@ -127,7 +127,7 @@ TEST(SessionRecording, KeepsTheCommandedPathAfterTheOtherGroups) {
     expectSameRow(s.samples.rows[i], written[i]);
   }
   EXPECT_FALSE(s.samples.rows[7].commandMm.has_value());
-  EXPECT_EQ(s.manifest.columns.size(), kSessionColumns.size() + kSessionModelColumns.size() +
+  EXPECT_EQ(s.manifest.columns.size(), kSessionColumns.size() + kSessionTruthColumns.size() +
                                            kSessionRawImuColumns.size() +
                                            kSessionCommandColumns.size());
   EXPECT_EQ(s.manifest.schemaVersion, kSessionSchemaVersion);
@@ -291,7 +291,7 @@ TEST(SessionRecording, ReaderNamesTheLineAndColumnOfABrokenCommandPair) {
       {{"Ycc_mm"}, {"column 19 (Ycc_mm)", "without Xcc_mm before it"}},
       {{"Ycc_mm", "Xcc_mm"}, {"column 19 (Ycc_mm)", "without Xcc_mm before it"}},
       {{"Xcc_mm", "Ycc_mm", "Xc_model_mm", "Yc_model_mm"},
-       {"column 21 (Xc_model_mm)", "out of place", "Xc_model_mm,Yc_model_mm; gyro_raw"}},
+       {"column 21 (Xc_model_mm)", "out of place", "Xc_model_mm,Yc_model_mm; Xc_true_mm"}},
       {{"Xcc_mm", "Ycc_mm", "Xcc_mm", "Ycc_mm"}, {"column 21 (Xcc_mm)", "out of place"}},
       {{"Xc_model_mm", "Yc_model_mm", "Ycc_mm"}, {"column 21 (Ycc_mm)", "without Xcc_mm"}},
       {{"Xcc_mm", "Ycc_mm", "Zcc_mm"}, {"column 21 (Zcc_mm)", "not a ballcloth samples column"}},
@@ -350,12 +350,60 @@ TEST(SessionRecording, OlderSessionsWithoutTheCommandColumnsStillRead) {
     const std::vector<std::string> values(columns.size(), "0.25");
     const SamplesCsv r = parseSamplesCsv(headerWith(columns) + rowWith(0.02, values));
     ASSERT_TRUE(r.ok) << r.error;
-    EXPECT_EQ(r.hasModelXc, !columns.empty());
+    EXPECT_EQ(r.hasTruth, !columns.empty());
+    EXPECT_EQ(r.legacyTruth, !columns.empty());
     EXPECT_EQ(r.hasRawImu, columns.size() == all.size());
     EXPECT_FALSE(r.hasCommand);
     ASSERT_EQ(r.rows.size(), 1u);
     EXPECT_FALSE(r.rows[0].commandMm.has_value());
+    // The model's contact point of an older simulated session is its truth, without a pose.
+    ASSERT_EQ(r.rows[0].truth.has_value(), !columns.empty());
+    if (r.rows[0].truth) {
+      EXPECT_EQ(r.rows[0].truth->XcMm, Eigen::Vector2d(0.25, 0.25));
+      EXPECT_FALSE(r.rows[0].truth->hasPose);
+    }
   }
+}
+
+// A simulated plant's truth: nine columns after the base ones, written and read back to the bit;
+// a row that had no truth is written as nan and reads back without one, and a truth without the
+// ball's pose (from an older session) keeps its contact point and writes nan for the pose.
+TEST(SessionRecording, TheTruthColumnsRoundTripAndARowWithoutATruthReadsBackWithout) {
+  const fs::path dir = freshDir("truth");
+  SessionInfo info;
+  info.hasTruth = true;
+  SessionWriter w;
+  ASSERT_EQ(w.open(dir, info), "");
+  std::vector<SessionRow> written;
+  for (int i = 0; i < 12; ++i) {
+    SessionRow row = makeRow(i);
+    if (i == 4) row.truth.reset();
+    if (i == 5) row.truth->hasPose = false;
+    ASSERT_TRUE(w.append(row));
+    written.push_back(row);
+  }
+  w.close(SessionSummary{});
+  const std::string text = slurp(dir / "samples.csv");
+  const std::string header = text.substr(0, text.find('\n'));
+  EXPECT_TRUE(header.ends_with(
+      ",Yce_mm,Xc_true_mm,Yc_true_mm,xG_true_mm,yG_true_mm,zG_true_mm,q_true_w,q_true_x,q_true_y,"
+      "q_true_z"))
+      << header;
+  const RecordedSession s = readSession(dir);
+  ASSERT_TRUE(s.ok) << s.error;
+  ASSERT_TRUE(s.samples.hasTruth);
+  EXPECT_FALSE(s.samples.legacyTruth);
+  ASSERT_EQ(s.samples.rows.size(), written.size());
+  for (std::size_t i = 0; i < written.size(); ++i) {
+    SCOPED_TRACE(i);
+    if (i == 5) continue;
+    expectSameRow(s.samples.rows[i], written[i]);
+  }
+  EXPECT_FALSE(s.samples.rows[4].truth.has_value());
+  ASSERT_TRUE(s.samples.rows[5].truth.has_value());
+  EXPECT_EQ(s.samples.rows[5].truth->XcMm, written[5].truth->XcMm);
+  EXPECT_FALSE(s.samples.rows[5].truth->hasPose);
+  fs::remove_all(dir);
 }
 
 TEST(SessionRecording, ReaderSkipsATornLastLineAndSaysSo) {

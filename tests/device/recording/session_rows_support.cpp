@@ -19,8 +19,11 @@ SessionRow makeTestRow(int i) {
   s.accG = {0.01, -0.02, 0.999};
   s.anglesDeg = {1.5, -2.25, 179.999};
   s.hasImu = true;
-  s.hasModelXc = true;
-  s.XcModelMm = {0.1 * i, -0.2 * i};
+  PlantTruth t;
+  t.XcMm = {0.1 * i, -0.2 * i};
+  t.xGMm = {0.3 * i, 1.0 / 7.0 * i, -37.25 + 1e-9 * i};
+  t.Q = Eigen::Quaterniond(Eigen::AngleAxisd(0.01 * i, Eigen::Vector3d(1, 2, 3).normalized()));
+  r.truth = t;
   r.XcrMm = {10.0 * std::cos(0.3 * i), -10.0 * std::sin(0.3 * i)};
   r.XceMm = {r.XcrMm.x() + 0.01, r.XcrMm.y() - 0.02};
   return r;
@@ -47,7 +50,13 @@ void expectSameRow(const SessionRow& got, const SessionRow& want) {
   EXPECT_EQ(got.sample.gyroDps, want.sample.gyroDps);
   EXPECT_EQ(got.sample.accG, want.sample.accG);
   EXPECT_EQ(got.sample.anglesDeg, want.sample.anglesDeg);
-  EXPECT_EQ(got.sample.XcModelMm, want.sample.XcModelMm);
+  EXPECT_EQ(got.truth.has_value(), want.truth.has_value());
+  if (got.truth && want.truth) {
+    EXPECT_EQ(got.truth->XcMm, want.truth->XcMm);
+    EXPECT_EQ(got.truth->hasPose, want.truth->hasPose);
+    EXPECT_EQ(got.truth->xGMm, want.truth->xGMm);
+    EXPECT_EQ(got.truth->Q.coeffs(), want.truth->Q.coeffs());
+  }
   EXPECT_EQ(got.XcrMm, want.XcrMm);
   EXPECT_EQ(got.XceMm, want.XceMm);
   EXPECT_EQ(got.commandMm.has_value(), want.commandMm.has_value());

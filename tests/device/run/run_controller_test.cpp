@@ -61,7 +61,7 @@ RunPlan spin(double degPerS, double fHz) {
 // Mean distance of the simulated ball's model contact point from the reference, mm.
 double meanModelTrackingMm(const SpinRun& run) {
   double sum = 0.0;
-  for (const SessionRow& row : run.rows) sum += (row.sample.XcModelMm - row.XcrMm).norm();
+  for (const SessionRow& row : run.rows) sum += (row.truth.value().XcMm - row.XcrMm).norm();
   return sum / static_cast<double>(run.rows.size());
 }
 
@@ -86,11 +86,12 @@ TEST(RunController, AnExactInversePlanRunsAndStartsTheEstimateOnTheReference) {
 TEST(RunController, DeadReckoningTracksTheModelContactPoint) {
   const SpinRun run = runSimulated(spin(20.0, 1.0), 4.0, 1.0);
   ASSERT_EQ(run.rows.size(), 201u);  // t = 0, 0.02, ..., 4
-  const Eigen::Vector2d offset0 = run.rows.front().XceMm - run.rows.front().sample.XcModelMm;
+  ASSERT_TRUE(run.rows.front().truth);
+  const Eigen::Vector2d offset0 = run.rows.front().XceMm - run.rows.front().truth->XcMm;
   double worst = 0.0;
   for (const SessionRow& row : run.rows) {
-    ASSERT_TRUE(row.sample.hasModelXc);
-    worst = std::max(worst, (row.XceMm - row.sample.XcModelMm - offset0).norm());
+    ASSERT_TRUE(row.truth);
+    worst = std::max(worst, (row.XceMm - row.truth->XcMm - offset0).norm());
   }
   EXPECT_LT(offset0.norm(), 0.5) << "start point from the linear map";
   EXPECT_LT(worst, 0.3) << "drift of the dead-reckoned contact point over 4 s, mm";

@@ -144,6 +144,27 @@ TEST(RunEvaluator, SummaryEqualsTheFullHistoryComputationOnARecordedRun) {
     EXPECT_NEAR(replayed.trackingErrorFinalMm, full.trackingErrorFinalMm, 1e-12);
     full.spinRateFinalDegPerS = replayed.spinRateFinalDegPerS;
     full.trackingErrorFinalMm = replayed.trackingErrorFinalMm;
+    // The simulated plant's truth, from its recorded columns: the same figures of the true ball,
+    // by the same full-history computation on the true orientations.
+    ASSERT_TRUE(replayed.truth);
+    double truthError = 0.0;
+    model::OrientationSeries truthSeries;
+    for (const SessionRow& row : session.samples.rows) {
+      ASSERT_TRUE(row.truth && row.truth->hasPose);
+      truthError += (row.XcrMm - row.truth->XcMm).norm();
+      truthSeries.tS.push_back(row.sample.tS);
+      truthSeries.Q.push_back(row.truth->Q);
+    }
+    EXPECT_EQ(replayed.truth->trackingErrorMm,
+              truthError / static_cast<double>(session.samples.rows.size()));
+    if (full.cycles >= 1) {
+      const model::SpinEvaluation e =
+          model::evaluateSpin(truthSeries, 1.0, full.cycles, truthSeries.tS.front());
+      EXPECT_NEAR(replayed.truth->netRotationDeg, e.accumulatedAngleRad * kDegPerRad, 1e-9);
+    }
+    // The estimate is not the truth: the linear map's start point and the 50 Hz integration.
+    EXPECT_GT(std::abs(replayed.truth->trackingErrorMm - replayed.trackingErrorMm), 1e-3);
+    full.truth = replayed.truth;
     EXPECT_EQ(toJson(replayed), toJson(full));
   }
   fs::remove_all(parent);
@@ -173,7 +194,8 @@ long heapInUseBytes() {
 // leave the heap exactly where the first minute left it. The same probe sees the growth of what the
 // evaluator used to keep (a time and an orientation per sample), so it would see a history.
 TEST(RunEvaluator, MemoryStaysFlatOverTenMinutesAt200Hz) {
-  if (heapInUseBytes() < 0) GTEST_SKIP() << "needs glibc's allocator and mallinfo2 (not under ASan)";
+  if (heapInUseBytes() < 0)
+    GTEST_SKIP() << "needs glibc's allocator and mallinfo2 (not under ASan)";
   constexpr double kRateHz = 200.0;
   constexpr int kMinute = 60 * 200;
   RunEvaluator evaluator(30.0, 2.0);

@@ -31,11 +31,14 @@ TEST(BallSimulator, AtRestTheImuReadsGravityAndNoRate) {
 // the orientation, and the accelerometer is "up" in the body frame.
 TEST(BallSimulator, GyroIntegratesBackToTheOrientation) {
   BallSimulator ball(model::Params{});
+  QuasiStaticBall plant(model::Params{});
   Eigen::Quaterniond Q = Eigen::Quaterniond::Identity();
   const double dt = 0.001;
   for (int i = 1; i <= 2000; ++i) {
     const double t = i * dt;
-    ASSERT_TRUE(ball.step(dt, Eigen::Vector2d(8.0 * std::sin(2.0 * t), 6.0 * std::sin(3.0 * t))));
+    const Eigen::Vector2d z(8.0 * std::sin(2.0 * t), 6.0 * std::sin(3.0 * t));
+    ASSERT_TRUE(ball.step(dt, z));
+    ASSERT_TRUE(plant.step(dt, z));
     if (i % 20 == 0) {
       const ImuReading r = ball.readImu();
       Q = model::stepWithBodyOmega(Q, r.gyroDps * kRadPerDeg, 0.02);
@@ -45,8 +48,9 @@ TEST(BallSimulator, GyroIntegratesBackToTheOrientation) {
   }
   EXPECT_LT(Q.angularDistance(ball.orientation()), 1e-9);
   EXPECT_GT(ball.orientation().angularDistance(Eigen::Quaterniond::Identity()), 0.1);
-  // With efficiency 1 the simulated ball is the model ball.
-  EXPECT_LT(ball.orientation().angularDistance(ball.modelOrientation()), 1e-9);
+  // The IMU reports its plant's ball, and with efficiency 1 that ball is the model ball.
+  EXPECT_EQ(ball.orientation().coeffs(), plant.orientation().coeffs());
+  EXPECT_LT(plant.orientation().angularDistance(plant.modelOrientation()), 1e-9);
 }
 
 // Rolls the contact point round the planned spin circle for whole cycles and returns the
@@ -108,10 +112,8 @@ TEST(BallSimulator, EfficiencyKeepsTheRollingAboutTheHorizontal) {
 // Micro-slip: the contact path dead-reckoned from the ball's horizontal rotation, dXce = R (w_y,
 // -w_x) dt, is rho times the contact point's real path, step by step.
 TEST(BallSimulator, RollEfficiencyShrinksTheDeadReckonedPathByItsFactor) {
-  ImuModel imu;
-  imu.rollEfficiency = 0.9;
   const model::Params p;
-  BallSimulator ball(p, imu);
+  QuasiStaticBall ball(p, 0.9);
   const Eigen::Vector2d start = ball.contactMm();
   Eigen::Vector2d reckoned = start;
   double pathLength = 0.0;
