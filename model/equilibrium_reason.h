@@ -1,7 +1,7 @@
 // Why a solve found no equilibrium, as data (a code and the numbers it speaks of) so that each
 // front end words it in its own language: describe() gives the English text that
 // Equilibrium::reason and the CLI carry, the GUI formats the same fields with tr()
-// (widgets/model_text.h). The codes follow the checks of EquilibriumSolver (docs/model.md
+// (widgets/common/model_text.h). The codes follow the checks of EquilibriumSolver (docs/model.md
 // sections 2 and 3).
 #pragma once
 

@@ -1,8 +1,8 @@
 // The model's messages in the operator's language. The model returns its reasons and caveats as
 // codes with numbers (model/equilibrium_reason.h, model::SpinWarning, model::FitStatus) plus an
 // English text for the CLI; these functions word the same data through tr(), so a translated UI
-// (--lang ja) shows no English. Every code has a text here; tests/widgets/model_text_test.cpp
-// checks that each one goes through the translator.
+// (--lang ja) shows no English. Every code has a text here;
+// tests/widgets/common/model_text_test.cpp checks that each one goes through the translator.
 #pragma once
 
 #include <QCoreApplication>

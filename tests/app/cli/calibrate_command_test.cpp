@@ -1,7 +1,7 @@
 // ballcloth-cli calibrate against ballcloth-sim's servo bus served in-process on its pty
-// (bench_thread_support.h): jog by a distance and the ticks it lands on, zero written and merged
-// into an existing file, the direction check with and without the operator's answers, and the
-// refusals (bad answers, a damaged file).
+// (tests/support/bench_thread.h): jog by a distance and the ticks it lands on, zero written and
+// merged into an existing file, the direction check with and without the operator's answers, and
+// the refusals (bad answers, a damaged file).
 #include <gtest/gtest.h>
 
 #include <cmath>

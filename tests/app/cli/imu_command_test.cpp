@@ -1,8 +1,8 @@
 // ballcloth-cli imu against ballcloth-sim's bench served in-process on its pseudo-terminals
-// (bench_thread_support.h): info, set-rate, set-baud, bias and level as a user runs them, with the
-// simulator's bias and mounting tilt chosen here (a calibrated model, not data) and given back by
-// the measurements, and the refusals: an unsupported rate, a ball moved through the servo bus, an
-// IMU that goes away mid-measurement.
+// (tests/support/bench_thread.h): info, set-rate, set-baud, bias and level as a user runs them,
+// with the simulator's bias and mounting tilt chosen here (a calibrated model, not data) and given
+// back by the measurements, and the refusals: an unsupported rate, a ball moved through the servo
+// bus, an IMU that goes away mid-measurement.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -110,7 +110,8 @@ TEST(ImuCommand, LevelGivesBackTheMountingTilt) {
 TEST(ImuCommand, BiasIsRefusedWhenAFingertipMovesTheBall) {
   testing::BenchThread bench("imu-moved");
   ASSERT_TRUE(bench.ok()) << bench.error();
-  const testing::LaterFingertipMove move(bench.servoLink(), std::chrono::milliseconds(500), {4.0, 0.0});
+  const testing::LaterFingertipMove move(bench.servoLink(), std::chrono::milliseconds(500),
+                                         {4.0, 0.0});
   ASSERT_EQ(move.error(), "");
   const CliResult r =
       runCliCapture({"imu", "--imu-port", bench.imuLink(), "bias", "--seconds", "2"});
