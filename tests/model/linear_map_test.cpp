@@ -113,8 +113,8 @@ TEST(FitLinearMap, MatchesABruteForceFitOfColdSolves) {
 }
 
 // docs/model.md 4.1: B is the same for every a and R; k grows with a and falls with R. (Where the
-// anchors stand inside the ball's silhouette, a/sqrt(3) < R, k is not monotone: a = 35..55 with
-// R = 30 are left out of the trend on purpose.)
+// anchors stand inside the ball's silhouette, a/sqrt(3) < R, k falls as a grows: with R = 30 it is
+// least near a = sqrt(3) R = 52, so a below 75 is left out of the trend on purpose.)
 TEST(FitLinearMap, BIsUniversalKGrowsWithAAndFallsWithR) {
   Eigen::Matrix2d expected;
   expected << std::sqrt(3.0) / 2, -std::sqrt(3.0) / 2, 0.5, 0.5;

@@ -87,7 +87,8 @@ TEST(PaperBench, TheSpinCirclesComeOutSmallerThanPlanned) {
   }
 }
 
-// Paper: 2.62 mm tracking error on the ellipse eta = 1, 10 mm, 0.5 Hz.
+// Paper: 2.62 mm tracking error, the mean over all its orbit experiments (10 mm, 0.5 Hz); the
+// ellipse eta = 1 stands in for them here.
 TEST(PaperBench, TheEllipseTracksAsBadlyAsThePaperMeasured) {
   const PaperRun r = runOnPaperBench(
       "ellipse", {"--orbit", "ellipse", "--param", "1", "--amplitude", "10"});
