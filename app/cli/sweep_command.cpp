@@ -287,22 +287,28 @@ void addSweepCommand(CLI::App& app, Action& action) {
   }
   sub->add_option("--spin-deg-s", opts->targetsDegPerS,
                   "target spin rates, deg/s, comma-separated (e.g. 0.06,1,5,10); the default is "
-                  "the paper's 12 targets from 0.06 to 15 deg/s")
+                  "12 targets evenly spaced on a log scale over the paper's range, 0.06 to 15 "
+                  "deg/s (the range is the paper's, the 12 and the spacing are ours; "
+                  "docs/model.md section 13)")
       ->default_str(paperTargets)
       ->delimiter(',');
-  sub->add_option("--repeats", opts->repeats, "runs per target")->capture_default_str();
+  sub->add_option("--repeats", opts->repeats, "runs per target (the paper ran each target 5 times)")
+      ->capture_default_str();
+  // The bare flag takes default_str ("on"); the help shows what a sweep without the flag runs.
   sub->add_option("--closed-loop", opts->closedLoop,
-                  "feedback: off, on (the bare flag) or both (each target open and closed loop). "
-                  "A sweep into a DIR that has a sweep.csv merges into it: its series (target, "
-                  "loop) replace the old ones, the others stay")
+                  "feedback: off (without the flag), on (the bare flag) or both (each target open "
+                  "and closed loop). A sweep into a DIR that has a sweep.csv merges into it: its "
+                  "series (target, loop) replace the old ones, the others stay")
       ->expected(0, 1)
       ->default_str("on")
+      ->option_text("TEXT:{off,on,both}=off")
       ->check(CLI::IsMember({"off", "on", "both"}));
   sub->add_option("--f", opts->fHz,
-                  "f of the contact point's circle, Hz; a target that needs more finger travel "
-                  "than the hand has at this f runs at the lowest f that fits")
+                  "f of the contact point's circle, Hz (the default is ours); a target that needs "
+                  "more finger travel than the hand has at this f runs at the lowest f that fits")
       ->capture_default_str();
-  sub->add_option("--cycles", opts->cycles, "whole cycles per run")->capture_default_str();
+  sub->add_option("--cycles", opts->cycles, "whole cycles per run (the default is ours)")
+      ->capture_default_str();
   sub->add_flag("--simulated", opts->simulated,
                 "use the simulated hand (runs in parallel, one process per core)");
   sub->add_option("--servo-port", opts->servoPort, "Dynamixel bus port of the bench hand");

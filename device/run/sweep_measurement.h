@@ -1,9 +1,9 @@
-// What one run of a sweep (sweep_plan.h) measured, from its recorded session, so that the CLI's
-// child processes and the GUI's in-process runs are scored by the same code:
+// What one run of a sweep (sweep_plan.h) measured, from its recorded session, so that every run is
+// scored from what it recorded, by the same code whoever ran it (docs/model.md section 13):
 //
-//   radius_mm   the contact point's circle as the paper reads it: the mean distance of the
-//               dead-reckoned Xce from its centre (the mean Xce), over the rows of the whole
-//               cycles the run's summary evaluates (0 <= t <= N / f);
+//   radius_mm   the radius of the contact point's circle: the mean distance of the dead-reckoned
+//               Xce from its centre (the mean Xce), over the rows of the whole cycles the run's
+//               summary evaluates (0 <= t <= N / f);
 //   spin_deg_s  |mean spin| of the run's summary (summarizeSession, the same figure the run
 //               printed): the net rotation over those whole cycles divided by their time.
 #pragma once

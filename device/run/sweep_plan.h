@@ -1,9 +1,11 @@
-// The spin-rate sweep (docs/model.md section 6, the paper's Fig. 12): spin targets from a fraction
-// of a degree to tens of degrees per second, each run a few times, each run a normal recorded spin
-// session. This file holds what a sweep asks for and what the planner predicts for each target:
+// The spin-rate sweep (docs/model.md section 13, after the paper's Fig. 12): spin targets from a
+// fraction of a degree to tens of degrees per second, each run a few times, each run a normal
+// recorded spin session. This file holds what a sweep asks for and what the planner predicts for
+// each target:
 //
-//   f        the requested f (0.5 Hz by default, as in the paper), or for a target whose finger
-//            amplitude exceeds the travel at that f the lowest f that fits (SpinPlan::fMinHz);
+//   f        the requested f (0.5 Hz by default, our choice), or for a target whose finger
+//            amplitude exceeds the travel at that f the lowest f that fits (SpinPlan::fMinHz),
+//            rounded up to 1 mHz;
 //   seconds  (cycles + 1/4) / f: a quarter cycle beyond the last whole one, so that the samples
 //            reach its end whatever the IMU rate (above 4 f) and the run's summary evaluates
 //            exactly `cycles` whole cycles;
@@ -27,13 +29,16 @@ struct SweepRequest {
   std::vector<double> targetsDegPerS;  // > 0 each
   int repeats = 1;                     // >= 1
   SweepLoops loops = SweepLoops::kOpen;
-  double fHz = 0.5;  // the paper's f
-  int cycles = 4;    // whole cycles per run, >= 1
+  // Our choices for the sweep, taken from the paper's worked example (10 deg/s at 0.5 Hz for four
+  // cycles, the default spin) and its orbit experiments (0.5 Hz).
+  double fHz = 0.5;
+  int cycles = 4;  // whole cycles per run, >= 1
 };
 
-// The paper's targets (Fig. 12): 12 rates from 0.06 to 15 deg/s, evenly spaced on a log scale and
-// rounded to two significant digits (0.06, 0.099, ..., 9.1, 15). The default of ballcloth-cli sweep
-// and of the GUI's Experiments tab.
+// The default targets: 12 rates evenly spaced on a log scale over the range of the paper's sweep
+// (Fig. 12), 0.06 to 15 deg/s, rounded to two significant digits (0.06, 0.099, ..., 9.1, 15). The
+// range is the paper's; the count and the spacing are ours. The default of ballcloth-cli sweep and
+// of the GUI's Experiments tab.
 std::vector<double> paperSweepTargets();
 
 // A message naming the option (--spin-deg-s, --repeats, --f, --cycles) and the bad value, or

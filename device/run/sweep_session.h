@@ -1,7 +1,7 @@
 // One run of a spin-rate sweep (sweep_plan.h) in this process: a hand made from the options, the
 // job's spin plan run and recorded by RunController under recordParent, and the recorded session
-// scored by measureSweepRun. The GUI's Experiments tab runs its sweeps this way on a background
-// thread; ballcloth-cli runs the same plan through `run` in child processes.
+// scored by measureSweepRun. No program runs a sweep this way today: ballcloth-cli runs each job
+// through `run` in a child process, and the GUI's Experiments tab runs ballcloth-cli sweep.
 #pragma once
 
 #include <filesystem>

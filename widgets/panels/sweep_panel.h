@@ -1,8 +1,8 @@
-// The Experiments tab: the spin-rate sweep of the paper's Fig. 12 (device/run/sweep_plan.h), as
-// ballcloth-cli sweep runs it, on the simulated bench. The operator gives the target rates (the
-// paper's 12 by default), repeats, f, cycles, the closed loop (off, on, both) and the bench preset;
-// Start asks for the sweep (startRequested), Cancel asks to stop it (cancelRequested). The panel
-// shows what it is told: the progress ("run k of n"), a status line, the output folder (with
+// The Experiments tab: the spin-rate sweep after the paper's Fig. 12 (device/run/sweep_plan.h), as
+// ballcloth-cli sweep runs it, on the simulated bench. The operator gives the target rates (12 over
+// the paper's range by default), repeats, f, cycles, the closed loop (off, on, both) and the bench
+// preset; Start asks for the sweep (startRequested), Cancel asks to stop it (cancelRequested). The
+// panel shows what it is told: the progress ("run k of n"), a status line, the output folder (with
 // Open folder) and the two figures (radius and spin) drawn by device/run/sweep_plot.h, each scaled
 // to the panel's width. The runs themselves are the app's (app/gui/sweep_service.h).
 #pragma once

@@ -163,6 +163,19 @@ TEST(SweepCommand, BadOptionsAreRefusedNamingTheOption) {
   fs::remove_all(dir);
 }
 
+// The help shows the defaults a sweep runs with: without --closed-loop it runs open loop (the bare
+// flag means "on", which the help must not show as the default), and it says which of the
+// defaults are the paper's.
+TEST(SweepCommand, HelpShowsTheDefaultsASweepRunsWith) {
+  const CliResult help = runCliCapture({"sweep", "--help"});
+  EXPECT_EQ(help.status, 0);
+  EXPECT_NE(help.out.find("--closed-loop TEXT:{off,on,both}=off"), std::string::npos) << help.out;
+  EXPECT_EQ(help.out.find("{off,on,both}=on"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("--repeats INT=3"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("the paper ran each target 5 times"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("the 12 and the spacing are ours"), std::string::npos) << help.out;
+}
+
 // The bench flags reach every run: on the "paper" bench (a calibrated model, not data) the spin
 // falls well short of the plan, as it does not on the ideal bench (measured 0.44 of it at 1 deg/s).
 TEST(SweepCommand, TheBenchModelIsForwardedToTheRuns) {
