@@ -78,6 +78,9 @@ if(BALLCLOTH_BUILD_TESTS)
   find_package(GTest REQUIRED)
   ballcloth_add_test_suite(model model unit 60 ballcloth::model Ceres::ceres)
   ballcloth_add_test_suite(support support unit 60 ballcloth::test_support)
+  # The paths and sections the docs and comments name, against the source tree. It tests no library;
+  # Eigen only for the suites' shared precompiled header.
+  ballcloth_add_test_suite(docs docs unit 60 Eigen3::Eigen)
   ballcloth_add_test_suite(device device unit 60
     ballcloth::run ballcloth::emulators ballcloth::device ballcloth::test_support)
   ballcloth_add_test_suite(app_common app/common unit 60 ballcloth::app_common)
