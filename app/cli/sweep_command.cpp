@@ -5,11 +5,11 @@
 // Cancel) stops the runs still going and keeps the finished ones: their rows go into the table and
 // the figures, and the exit status is kExitStopped.
 #include <algorithm>
-#include <stdexcept>
 #include <chrono>
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -106,15 +106,15 @@ std::vector<std::string> childArguments(const SweepCommandOptions& o,
   if (o.simulated) {
     // Each run draws its own noise, so repeats differ as runs on a bench do.
     const std::uint64_t seed = o.bench.seed + index;
-    for (const std::string& s : {std::string("--simulated"), std::string("--time-scale"),
-                                 roundTripText(o.bench.timeScale), std::string("--seed"),
-                                 std::to_string(seed)}) {
+    for (const std::string& s :
+         {std::string("--simulated"), std::string("--time-scale"), roundTripText(o.bench.timeScale),
+          std::string("--seed"), std::to_string(seed)}) {
       a.push_back(s);
     }
     for (std::string& s : app::benchModelArguments(bench)) a.push_back(std::move(s));
   } else {
-    for (const std::string& s : {std::string("--servo-port"), o.servoPort,
-                                 std::string("--imu-port"), o.imuPort}) {
+    for (const std::string& s :
+         {std::string("--servo-port"), o.servoPort, std::string("--imu-port"), o.imuPort}) {
       a.push_back(s);
     }
   }
@@ -130,10 +130,17 @@ std::string lastLine(const std::string& text) {
 }
 
 nlohmann::json toJson(const device::SweepRow& r) {
-  return {{"target_deg_s", r.targetDegPerS},       {"repeat", r.repeat},
-          {"closed_loop", r.closedLoop},           {"f_hz", r.fHz},
-          {"radius_mm", r.radiusMm},               {"radius_planned_mm", r.radiusPlannedMm},
-          {"spin_deg_s", r.spinDegPerS},           {"spin_planned_deg_s", r.spinPlannedDegPerS},
+  return {{"target_deg_s", r.targetDegPerS},
+          {"repeat", r.repeat},
+          {"closed_loop", r.closedLoop},
+          {"f_hz", r.fHz},
+          {"radius_mm", r.radiusMm},
+          {"radius_planned_mm", r.radiusPlannedMm},
+          {"spin_deg_s", r.spinDegPerS},
+          {"spin_planned_deg_s", r.spinPlannedDegPerS},
+          {"radius_true_mm", r.radiusTrueMm ? nlohmann::json(*r.radiusTrueMm) : nlohmann::json()},
+          {"spin_true_deg_s",
+           r.spinTrueDegPerS ? nlohmann::json(*r.spinTrueDegPerS) : nlohmann::json()},
           {"session", r.session}};
 }
 
@@ -166,7 +173,8 @@ int runSweep(const SweepCommandOptions& o, Io& io) {
   const model::LinearFit fit = model::fitLinearMap(o.params);
   if (!fit.ok) return fail("fitting the linear map failed: " + fit.error, kExitFailure);
   const double zLimitMm = device::RunOptions{}.zLimitMm;
-  const device::SweepSchedule schedule = device::scheduleSweep(request, fit.map, o.params, zLimitMm);
+  const device::SweepSchedule schedule =
+      device::scheduleSweep(request, fit.map, o.params, zLimitMm);
   if (!schedule.ok) return fail("--spin-deg-s: " + schedule.error, kExitUsage);
 
   const fs::path out = fs::absolute(o.outDir);
@@ -194,11 +202,11 @@ int runSweep(const SweepCommandOptions& o, Io& io) {
     // Ctrl-C reaches the children too: a run that a stop ended is not a failure.
     if (!result.succeeded() && stopSignals.stopRequested()) return false;
     if (!result.succeeded()) {
-      failure = jobLabel(job) + ": " +
-                (result.spawned ? "the run exited with status " +
-                                      std::to_string(result.exitStatus) + ": " +
-                                      lastLine(result.err)
-                                : result.err);
+      failure =
+          jobLabel(job) + ": " +
+          (result.spawned ? "the run exited with status " + std::to_string(result.exitStatus) +
+                                ": " + lastLine(result.err)
+                          : result.err);
       return false;
     }
     std::string session;
@@ -315,9 +323,10 @@ void addSweepCommand(CLI::App& app, Action& action) {
   sub->add_option("--imu-port", opts->imuPort, "IMU port of the bench hand");
   sub->add_option("--out", opts->outDir, "folder for sweep.csv, the plots and the runs' sessions")
       ->required();
-  sub->add_flag("--json", opts->json,
-                "print {rows, csv, plots, seconds} as JSON (with stopped and runs_planned when "
-                "SIGINT or SIGTERM stopped the sweep: the finished runs are kept, exit status 130)");
+  sub->add_flag(
+      "--json", opts->json,
+      "print {rows, csv, plots, seconds} as JSON (with stopped and runs_planned when "
+      "SIGINT or SIGTERM stopped the sweep: the finished runs are kept, exit status 130)");
   sub->add_option("--parallel", opts->parallel,
                   "simulated hand: processes at a time (default: one per core)")
       ->check(CLI::NonNegativeNumber);

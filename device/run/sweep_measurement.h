@@ -5,7 +5,10 @@
 //               Xce from its centre (the mean Xce), over the rows of the whole cycles the run's
 //               summary evaluates (0 <= t <= N / f);
 //   spin_deg_s  |mean spin| of the run's summary (summarizeSession, the same figure the run
-//               printed): the net rotation over those whole cycles divided by their time.
+//               printed): the net rotation over those whole cycles divided by their time;
+//   radius_true_mm, spin_true_deg_s  the same two by a simulated plant's truth (the recorded
+//               *_true columns and the summary's truth), for judging the measured ones; none
+//               when the session has no truth (a real bench).
 #pragma once
 
 #include "device/recording/session_reader.h"

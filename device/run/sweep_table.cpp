@@ -13,10 +13,14 @@
 namespace ballcloth::device {
 namespace {
 
-constexpr std::size_t kColumns = 9;
-constexpr std::string_view kColumnNames[kColumns] = {
-    "target_deg_s", "repeat",           "closed_loop",        "f_hz",   "radius_mm",
-    "radius_planned_mm", "spin_deg_s", "spin_planned_deg_s", "session"};
+constexpr std::size_t kColumns = 11;
+constexpr std::string_view kColumnNames[kColumns] = {"target_deg_s",   "repeat",
+                                                     "closed_loop",    "f_hz",
+                                                     "radius_mm",      "radius_planned_mm",
+                                                     "spin_deg_s",     "spin_planned_deg_s",
+                                                     "radius_true_mm", "spin_true_deg_s",
+                                                     "session"};
+constexpr std::size_t kColumnsWithoutTruth = 9;
 
 std::vector<std::string_view> splitFields(std::string_view line) {
   std::vector<std::string_view> fields;
@@ -57,6 +61,10 @@ std::string formatSweepCsv(const std::vector<SweepRow>& rows) {
       text += roundTripText(v);
       text += ',';
     }
+    for (const std::optional<double>& v : {r.radiusTrueMm, r.spinTrueDegPerS}) {
+      if (v) text += roundTripText(*v);
+      text += ',';
+    }
     text += r.session;
     text += '\n';
   }
@@ -71,6 +79,7 @@ SweepCsv parseSweepCsv(std::string_view text) {
     out.rows.clear();
     return out;
   };
+  std::size_t columns = kColumns;
   std::size_t pos = 0;
   while (pos < text.size()) {
     std::size_t end = text.find('\n', pos);
@@ -80,24 +89,28 @@ SweepCsv parseSweepCsv(std::string_view text) {
     ++lineNumber;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (lineNumber == 1) {
-      if (line != kSweepCsvHeader) return failAt("the header is not " + std::string(kSweepCsvHeader));
+      if (line == kSweepCsvHeaderWithoutTruth) {
+        columns = kColumnsWithoutTruth;
+      } else if (line != kSweepCsvHeader) {
+        return failAt("the header is not " + std::string(kSweepCsvHeader));
+      }
       continue;
     }
     if (line.empty()) continue;
     const std::vector<std::string_view> f = splitFields(line);
-    if (f.size() != kColumns) {
-      return failAt("expected " + std::to_string(kColumns) + " fields, got " +
+    if (f.size() != columns) {
+      return failAt("expected " + std::to_string(columns) + " fields, got " +
                     std::to_string(f.size()));
     }
     SweepRow r;
     int closed = 0;
-    double* numbers[] = {&r.targetDegPerS, &r.fHz, &r.radiusMm, &r.radiusPlannedMm,
-                         &r.spinDegPerS, &r.spinPlannedDegPerS};
+    double* numbers[] = {&r.targetDegPerS,   &r.fHz,         &r.radiusMm,
+                         &r.radiusPlannedMm, &r.spinDegPerS, &r.spinPlannedDegPerS};
     const std::size_t numberColumns[] = {0, 3, 4, 5, 6, 7};
     for (std::size_t i = 0; i < std::size(numberColumns); ++i) {
       if (!parseNumber(f[numberColumns[i]], *numbers[i])) {
-        return failAt(std::string(kColumnNames[numberColumns[i]]) + " is not a finite number: " +
-                      std::string(f[numberColumns[i]]));
+        return failAt(std::string(kColumnNames[numberColumns[i]]) +
+                      " is not a finite number: " + std::string(f[numberColumns[i]]));
       }
     }
     if (!parseInt(f[1], r.repeat) || r.repeat < 1) {
@@ -107,7 +120,20 @@ SweepCsv parseSweepCsv(std::string_view text) {
       return failAt("closed_loop is not 0 or 1: " + std::string(f[2]));
     }
     r.closedLoop = closed == 1;
-    r.session = std::string(f[8]);
+    if (columns == kColumns) {
+      // An empty truth field: a run on the bench.
+      std::optional<double>* truth[] = {&r.radiusTrueMm, &r.spinTrueDegPerS};
+      for (std::size_t i = 0; i < 2; ++i) {
+        if (f[8 + i].empty()) continue;
+        double v = 0.0;
+        if (!parseNumber(f[8 + i], v)) {
+          return failAt(std::string(kColumnNames[8 + i]) +
+                        " is not a finite number: " + std::string(f[8 + i]));
+        }
+        *truth[i] = v;
+      }
+    }
+    r.session = std::string(f[columns - 1]);
     out.rows.push_back(std::move(r));
   }
   if (lineNumber == 0) {

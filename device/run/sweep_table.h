@@ -1,10 +1,12 @@
 // DIR/sweep.csv of a spin-rate sweep (sweep_plan.h): one line per run, the header
 //
 //   target_deg_s,repeat,closed_loop,f_hz,radius_mm,radius_planned_mm,spin_deg_s,
-//   spin_planned_deg_s,session
+//   spin_planned_deg_s,radius_true_mm,spin_true_deg_s,session
 //
 // closed_loop is 0 or 1; numbers are written so that they read back exactly; session is the
-// session folder of the run (no commas: the sweep names the folders itself).
+// session folder of the run (no commas: the sweep names the folders itself). radius_true_mm and
+// spin_true_deg_s are the same figures by a simulated plant's truth (simulation only; empty for a
+// run on the bench). A sweep.csv written before them (the header without the two) still reads.
 //
 // A sweep into a folder that already holds a sweep.csv merges into it: the new runs replace the
 // old rows of the same target and loop (a re-run of that series), and every other row stays, so an
@@ -12,6 +14,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,10 +30,18 @@ struct SweepRow {
   double radiusPlannedMm = 0.0;  // the plan's C
   double spinDegPerS = 0.0;      // net rotation over the whole cycles / their time, |omega_G|
   double spinPlannedDegPerS = 0.0;
+  // By the simulated plant's truth: the radius of the true contact point's circle and the true
+  // ball's spin; none on a real bench.
+  std::optional<double> radiusTrueMm;
+  std::optional<double> spinTrueDegPerS;
   std::string session;
 };
 
 inline constexpr std::string_view kSweepCsvHeader =
+    "target_deg_s,repeat,closed_loop,f_hz,radius_mm,radius_planned_mm,spin_deg_s,"
+    "spin_planned_deg_s,radius_true_mm,spin_true_deg_s,session";
+// The header of the tables written before the truth columns.
+inline constexpr std::string_view kSweepCsvHeaderWithoutTruth =
     "target_deg_s,repeat,closed_loop,f_hz,radius_mm,radius_planned_mm,spin_deg_s,"
     "spin_planned_deg_s,session";
 

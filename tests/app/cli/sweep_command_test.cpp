@@ -49,8 +49,8 @@ std::string fileText(const fs::path& p) {
 TEST(SweepCommand, SimulatedSweepWritesTheTableThePlotsAndTheJson) {
   const fs::path dir = freshDir("ideal");
   const ChildResult r =
-      runProgram({"sweep", "--simulated", "--spin-deg-s", "0.06,1,10", "--repeats", "2",
-                  "--cycles", "2", "--out", dir.string(), "--json"});
+      runProgram({"sweep", "--simulated", "--spin-deg-s", "0.06,1,10", "--repeats", "2", "--cycles",
+                  "2", "--out", dir.string(), "--json"});
   ASSERT_TRUE(r.succeeded()) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_TRUE(j.contains("rows") && j.contains("csv") && j.contains("plots") &&
@@ -62,15 +62,15 @@ TEST(SweepCommand, SimulatedSweepWritesTheTableThePlotsAndTheJson) {
   EXPECT_GT(j["seconds"].get<double>(), 0.0);
   ASSERT_EQ(j["plots"].size(), 4U);
   for (const auto& p : j["plots"]) EXPECT_TRUE(fs::exists(p.get<std::string>())) << p;
-  for (const char* name : {"sweep_radius.png", "sweep_spin.png", "sweep_radius.svg",
-                           "sweep_spin.svg"}) {
+  for (const char* name :
+       {"sweep_radius.png", "sweep_spin.png", "sweep_radius.svg", "sweep_spin.svg"}) {
     EXPECT_TRUE(fs::exists(dir / name)) << name;
   }
 
   const std::string csvText = fileText(dir / "sweep.csv");
   EXPECT_EQ(csvText.substr(0, csvText.find('\n')),
             "target_deg_s,repeat,closed_loop,f_hz,radius_mm,radius_planned_mm,spin_deg_s,"
-            "spin_planned_deg_s,session");
+            "spin_planned_deg_s,radius_true_mm,spin_true_deg_s,session");
   const device::SweepCsv csv = device::parseSweepCsv(csvText);
   ASSERT_TRUE(csv.ok) << csv.error;
   ASSERT_EQ(csv.rows.size(), 6U);
@@ -81,6 +81,10 @@ TEST(SweepCommand, SimulatedSweepWritesTheTableThePlotsAndTheJson) {
     EXPECT_NEAR(row.radiusMm / row.radiusPlannedMm, 1.0, 0.03);
     EXPECT_NEAR(row.spinDegPerS / row.spinPlannedDegPerS, 1.0, 0.03);
     EXPECT_NEAR(row.spinPlannedDegPerS, row.targetDegPerS, 1e-9);
+    // The simulated hand's truth: the ideal bench's ball does what the gyro says it does.
+    ASSERT_TRUE(row.radiusTrueMm && row.spinTrueDegPerS);
+    EXPECT_NEAR(*row.radiusTrueMm / row.radiusMm, 1.0, 0.03);
+    EXPECT_NEAR(*row.spinTrueDegPerS / row.spinDegPerS, 1.0, 0.02);
     EXPECT_TRUE(fs::exists(fs::path(row.session) / "samples.csv")) << row.session;
   }
   EXPECT_EQ(csv.rows[0].repeat, 1);
@@ -121,9 +125,8 @@ TEST(SweepCommand, AFailingRunIsNamedAndTheFinishedRowsAreKept) {
   // The record folder of the second repeat of 1 deg/s is a file, so that run cannot record.
   fs::create_directories(dir / "runs");
   std::ofstream(dir / "runs" / "w1-open-2") << "not a folder\n";
-  const ChildResult r =
-      runProgram({"sweep", "--simulated", "--spin-deg-s", "1", "--repeats", "2", "--cycles", "1",
-                  "--parallel", "1", "--out", dir.string()});
+  const ChildResult r = runProgram({"sweep", "--simulated", "--spin-deg-s", "1", "--repeats", "2",
+                                    "--cycles", "1", "--parallel", "1", "--out", dir.string()});
   EXPECT_EQ(r.exitStatus, 1);
   EXPECT_NE(r.err.find("target 1 deg/s, repeat 2 (open loop): the run exited with status 1"),
             std::string::npos)

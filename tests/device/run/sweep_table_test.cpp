@@ -24,8 +24,10 @@ SweepRow row(double target, int repeat, bool closed, double radius) {
 }
 
 TEST(SweepTable, RoundTripsEveryColumnExactly) {
-  const std::vector<SweepRow> rows = {row(0.06, 1, false, 0.123456789012345),
-                                      row(15.0, 2, true, 1.0 / 3.0)};
+  std::vector<SweepRow> rows = {row(0.06, 1, false, 0.123456789012345),
+                                row(15.0, 2, true, 1.0 / 3.0)};
+  rows[1].radiusTrueMm = 1.0 / 7.0;  // a simulated run; the first is a bench's, without truth
+  rows[1].spinTrueDegPerS = 14.2;
   const std::string text = formatSweepCsv(rows);
   EXPECT_EQ(text.substr(0, text.find('\n')), kSweepCsvHeader);
   const SweepCsv back = parseSweepCsv(text);
@@ -40,26 +42,51 @@ TEST(SweepTable, RoundTripsEveryColumnExactly) {
     EXPECT_EQ(back.rows[i].radiusPlannedMm, rows[i].radiusPlannedMm);
     EXPECT_EQ(back.rows[i].spinDegPerS, rows[i].spinDegPerS);
     EXPECT_EQ(back.rows[i].spinPlannedDegPerS, rows[i].spinPlannedDegPerS);
+    EXPECT_EQ(back.rows[i].radiusTrueMm, rows[i].radiusTrueMm);
+    EXPECT_EQ(back.rows[i].spinTrueDegPerS, rows[i].spinTrueDegPerS);
     EXPECT_EQ(back.rows[i].session, rows[i].session);
   }
+  EXPECT_NE(text.find(",14.2,/tmp/runs"), std::string::npos) << text;
+  EXPECT_NE(text.find(",0.06,,,/tmp/runs"), std::string::npos) << text;
+}
+
+// A table written before the truth columns reads, its rows without a truth.
+TEST(SweepTable, ATableWithoutTheTruthColumnsStillReads) {
+  std::string text(kSweepCsvHeaderWithoutTruth);
+  text += "\n1,1,0,0.5,2.5,2.75,0.9,1,/tmp/s\n";
+  const SweepCsv old = parseSweepCsv(text);
+  ASSERT_TRUE(old.ok) << old.error;
+  ASSERT_EQ(old.rows.size(), 1U);
+  EXPECT_EQ(old.rows[0].radiusMm, 2.5);
+  EXPECT_FALSE(old.rows[0].radiusTrueMm.has_value());
+  EXPECT_EQ(old.rows[0].session, "/tmp/s");
+  std::string mixedText(kSweepCsvHeaderWithoutTruth);
+  mixedText += "\n1,1,0,0.5,2.5,2.75,0.9,1,2,1,/tmp/s\n";
+  const SweepCsv mixed = parseSweepCsv(mixedText);
+  EXPECT_FALSE(mixed.ok);
+  EXPECT_EQ(mixed.error, "line 2: expected 9 fields, got 11");
 }
 
 TEST(SweepTable, DamagedLinesAreRefusedNamingTheLineAndColumn) {
   std::string header(kSweepCsvHeader);
   header += "\n";
   std::string badNumber = header;
-  badNumber += "1,1,0,0.5,abc,1,1,1,s\n";
+  badNumber += "1,1,0,0.5,abc,1,1,1,,,s\n";
   SweepCsv r = parseSweepCsv(badNumber);
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.error, "line 2: radius_mm is not a finite number: abc");
   std::string badLoop = header;
-  badLoop += "1,1,2,0.5,1,1,1,1,s\n";
+  badLoop += "1,1,2,0.5,1,1,1,1,,,s\n";
   r = parseSweepCsv(badLoop);
   EXPECT_EQ(r.error, "line 2: closed_loop is not 0 or 1: 2");
   std::string shortLine = header;
   shortLine += "1,1,0\n";
   r = parseSweepCsv(shortLine);
-  EXPECT_EQ(r.error, "line 2: expected 9 fields, got 3");
+  EXPECT_EQ(r.error, "line 2: expected 11 fields, got 3");
+  std::string badTruth = header;
+  badTruth += "1,1,0,0.5,1,1,1,1,nan,,s\n";
+  r = parseSweepCsv(badTruth);
+  EXPECT_EQ(r.error, "line 2: radius_true_mm is not a finite number: nan");
   r = parseSweepCsv("target,repeat\n");
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.error.rfind("line 1: the header", 0), 0U) << r.error;
@@ -94,9 +121,7 @@ TEST(SweepTable, WritesAndReadsAFileAndAnAbsentFileIsAnEmptyTable) {
   const SweepCsv back = readSweepCsv(file);
   ASSERT_TRUE(back.ok) << back.error;
   ASSERT_EQ(back.rows.size(), 1U);
-  {
-    std::ofstream(file, std::ios::app) << "x\n";
-  }
+  { std::ofstream(file, std::ios::app) << "x\n"; }
   const SweepCsv damaged = readSweepCsv(file);
   EXPECT_FALSE(damaged.ok);
   EXPECT_EQ(damaged.error.rfind(file.string() + ", line 3", 0), 0U) << damaged.error;
