@@ -1,5 +1,13 @@
 #include "widgets/view3d/vtk_thread_host.h"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
+
 #include <QMouseEvent>
 #include <QPainter>
 #include <QWheelEvent>
@@ -9,15 +17,9 @@
 #include <deque>
 #include <mutex>
 #include <stdexcept>
-#include <sys/resource.h>
-#include <sys/syscall.h>
 #include <thread>
-#include <unistd.h>
-#include <vtkRenderWindow.h>
-#include <vtkRenderer.h>
-#include <vtkSmartPointer.h>
-#include <vtkUnsignedCharArray.h>
 
+#include "widgets/view3d/opengl_probe.h"
 #include "widgets/view3d/render_scene.h"
 #include "widgets/view3d/vtk_mouse_bridge.h"
 
@@ -106,9 +108,48 @@ void VtkThreadHost::adopt(std::unique_ptr<RenderScene> scene) {
   scene_ = std::move(scene);
 }
 
+QString VtkThreadHost::noOpenGlText(const OpenGlProbe& probe) {
+  const QString display = QString::fromStdString(probe.display);
+  switch (probe.problem) {
+    case OpenGlProblem::kNone:
+      break;
+    case OpenGlProblem::kNoDisplay:
+      return display.isEmpty()
+                 ? tr("No 3-D view: it needs OpenGL, and without an X display (DISPLAY is not "
+                      "set) there is none. Everything else works.")
+                 : tr("No 3-D view: it needs OpenGL, and the X display %1 does not answer. "
+                      "Everything else works.")
+                       .arg(display);
+    case OpenGlProblem::kNoGlx:
+      return tr("No 3-D view: the X display %1 offers no OpenGL (GLX). Everything else works.")
+          .arg(display);
+    case OpenGlProblem::kNoGlConfig:
+      return tr("No 3-D view: the X display %1 has no OpenGL configuration the view can draw "
+                "with. Everything else works.")
+          .arg(display);
+  }
+  return {};
+}
+
 void VtkThreadHost::renderLoop() {
   Shared& d = *d_;
   lowerThisThreadsPriority();
+  // VTK's X render window aborts the process where it cannot get a context: ask first, and
+  // without OpenGL stop here, leaving the message in the view's place.
+  if (const OpenGlProbe probe = probeOpenGl(); probe.problem != OpenGlProblem::kNone) {
+    std::deque<Task> dropped;
+    {
+      std::lock_guard lock(d.mutex);
+      d.error = noOpenGlText(probe);
+      d.stopped = true;
+      dropped.swap(d.tasks);
+    }
+    d.rendered.notify_all();
+    dropped.clear();
+    QMetaObject::invokeMethod(
+        this, [this] { update(); }, Qt::QueuedConnection);
+    return;
+  }
   d.window = vtkSmartPointer<vtkRenderWindow>::New();
   d.window->SetOffScreenRendering(1);
   d.window->SetMultiSamples(0);
@@ -194,7 +235,7 @@ void VtkThreadHost::renderFrame() {
 void VtkThreadHost::post(std::function<void()> fn, const std::string& key) {
   {
     std::lock_guard lock(d_->mutex);
-    if (d_->stopping) return;
+    if (d_->stopping || d_->stopped) return;  // nothing would ever run it
     ++d_->postedSeq;
     auto same = key.empty() ? d_->tasks.end()
                             : std::find_if(d_->tasks.begin(), d_->tasks.end(),
@@ -315,6 +356,12 @@ void VtkThreadHost::paintEvent(QPaintEvent*) {
   QPainter p(this);
   if (image.isNull()) {
     p.fillRect(rect(), QColor(0x14, 0x16, 0x1a));
+    const QString error = renderError();
+    if (!error.isEmpty()) {
+      // Why there is no picture, where the picture would be.
+      p.setPen(QColor(0xd0, 0xd4, 0xda));
+      p.drawText(rect().adjusted(24, 24, -24, -24), Qt::AlignCenter | Qt::TextWordWrap, error);
+    }
     return;
   }
   p.setRenderHint(QPainter::SmoothPixmapTransform, image.size() != size() * devicePixelRatioF());

@@ -12,6 +12,11 @@
 // While the widget is hidden (another tab, a minimised window) changes are applied but nothing is
 // rendered; showing it renders the newest state.
 //
+// Without OpenGL (no X display, as on Qt's offscreen platform without DISPLAY, or no GLX: see
+// opengl_probe.h) the render thread stops before VTK would abort the process: the widget paints
+// renderError(), which says why, in place of the picture, posted changes are dropped, runSync()
+// answers empty and grabFramebuffer() returns a null image at once. The rest of a window works.
+//
 // Threading contract: the host owns the scene a subclass hands it (adoptScene) and everything in it
 // belongs to the render thread from then on. Change it only inside functions given to post() or
 // runSync(), which run on the render thread, in the order posted, before the next frame. Those
@@ -38,6 +43,7 @@
 namespace ballcloth::widgets {
 
 class RenderScene;
+struct OpenGlProbe;
 struct PointerInput;
 
 class VtkThreadHost : public QWidget {
@@ -72,7 +78,7 @@ class VtkThreadHost : public QWidget {
   // Waits until a frame shows every change posted so far, and returns it at the widget's size in
   // device pixels. Null if the render thread cannot render (no OpenGL) within the answer timeout.
   QImage grabFramebuffer();
-  // Why rendering failed, empty while it works.
+  // Why rendering failed (no OpenGL here, a read-back that failed), empty while it works.
   QString renderError() const;
 
  signals:
@@ -118,6 +124,8 @@ class VtkThreadHost : public QWidget {
  private:
   struct Shared;
 
+  // What renderError() says when probe found no OpenGL.
+  static QString noOpenGlText(const OpenGlProbe& probe);
   void adopt(std::unique_ptr<RenderScene> scene);
   // Posts task and waits until it has run; false on timeout or when the render thread stopped.
   bool runAndWait(std::function<void()> task);
