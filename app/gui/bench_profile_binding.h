@@ -18,8 +18,8 @@ namespace ballcloth::gui {
 struct OpenedProfile {
   QString path;
   device::BenchProfile profile;
-  // base with the profile's ports and bauds (kind unchanged), the calibration and IMU correction
-  // the serial hand takes, and the geometry when the profile has one.
+  // base with the profile's ports and bauds as the rule says (kind unchanged), the calibration and
+  // IMU correction the serial hand takes, and the geometry when the profile has one.
   widgets::ConnectionChoice choice;
   device::HandOptions hand;
   QString note;  // set when the file was read in an older form
@@ -27,7 +27,15 @@ struct OpenedProfile {
 
 struct ProfileOpen {
   std::optional<OpenedProfile> opened;
-  QString error;  // set when opened is empty; names the file and the field
+  QString error;         // set when opened is empty; names the file, the field and the value
+  bool missing = false;  // the file is not there (a remembered profile deleted since)
+};
+
+// What a profile's ports (found again by USB serial number) do to the connection's.
+enum class ProfilePorts {
+  kKeep,       // the connection's stay (ports given on the command line)
+  kFillEmpty,  // only the ports the connection lacks are taken
+  kReplace,    // the profile's replace the connection's (a profile opened to connect with)
 };
 
 class BenchProfileText {
@@ -37,8 +45,10 @@ class BenchProfileText {
   static QString cannotOpen(const QString& path, const QString& why);
 };
 
-// Reads the profile at path (a small file: read on the calling thread).
+// Reads the profile at path and words what is wrong in the UI's language. It reads a file: call it
+// off the UI thread (ProfileController does).
 ProfileOpen openBenchProfile(const QString& path, const widgets::ConnectionChoice& base,
-                             const std::vector<device::PortInfo>& ports);
+                             const std::vector<device::PortInfo>& ports,
+                             ProfilePorts portsRule = ProfilePorts::kReplace);
 
 }  // namespace ballcloth::gui

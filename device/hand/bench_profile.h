@@ -56,10 +56,51 @@ struct BenchProfile {
   nlohmann::json benchModel;              // null or an object, kept as read
 };
 
+// Why a profile was refused, as data, for a front end to word (the GUI in its language); the
+// English of describe() is what ProfileLoad::error says.
+enum class ProfileProblemCode {
+  kNone,
+  kUnreadable,       // the file is missing or not readable
+  kNotJson,          // not valid JSON (damaged or truncated)
+  kNotObject,        // the top level is not a JSON object
+  kNotProfile,       // "format" names neither a bench profile nor a fingertip calibration
+  kBadVersion,       // "version" is not a whole number from 1
+  kNewerVersion,     // "version" (value) is newer than kBenchProfileVersion
+  kUnknownField,     // field is not one a profile has
+  kNotAnObject,      // field must be a JSON object
+  kNotObjectOrNull,  // field must be a JSON object or null
+  kNotText,          // field must be text
+  kNotNumber,        // field must be a (finite) number
+  kNotWholeNumber,   // field must be a whole number lo..hi
+  kNotThreeNumbers,  // field must be 3 numbers [x, y, z]
+  kOutOfRange,       // field must lie within lo..hi (each axis of a vector)
+  kBadGeometry,      // the geometry (geometry, with the file's a, A, R) is not a usable one
+  kBadCalibration,   // the calibration section: calibration says what
+  kUnexpected,       // content the checks above did not foresee; detail: the JSON library's words
+};
+
+struct ProfileProblem {
+  ProfileProblemCode code = ProfileProblemCode::kNone;
+  std::string path;   // the file, when the profile was loaded from one
+  std::string field;  // the JSON path, e.g. "imu.baud", "geometry", "servo.speed"
+  std::string value;  // the offending value as JSON text (shortened), empty when there is none
+  double lo = 0.0;    // kNotWholeNumber, kOutOfRange: the range
+  double hi = 0.0;
+  model::Params geometry;               // kBadGeometry: the params the file's a, A, R make
+  dxl::CalibrationProblem calibration;  // kBadCalibration
+  std::string detail;                   // kUnexpected, kBadGeometry: the English reason
+};
+
+// The English text of a problem without the file, e.g. "imu.baud: expected a whole number
+// 0..4000000, got \"fast\"".
+std::string describe(const ProfileProblem& p);
+
 struct ProfileLoad {
   std::optional<BenchProfile> profile;
-  std::string error;  // set when profile is empty
-  std::string note;   // set when the file was read in an older form (what was migrated)
+  std::string error;       // set when profile is empty (English, naming the file when loaded)
+  ProfileProblem problem;  // the same as data
+  std::string note;        // set when the file was read in an older form (what was migrated)
+  bool fromCalibrationFile = false;  // that older form: a fingertip calibration file
 };
 
 nlohmann::json toJson(const BenchProfile& p);

@@ -58,8 +58,8 @@ SimulatedHand::~SimulatedHand() { disconnect(); }
 std::string SimulatedHand::describe() const {
   std::ostringstream s;
   s << "simulated hand (a " << options_.params.a << " mm, A " << options_.params.A << " mm, R "
-    << options_.params.R << " mm; IMU " << options_.imuRateHz << " Hz, rolling efficiency "
-    << options_.imu.rollingEfficiency;
+    << options_.params.R << " mm; IMU " << options_.imuRateHz << " Hz, roll efficiency "
+    << options_.imu.rollEfficiency << ", spin efficiency " << options_.imu.rollingEfficiency;
   if (options_.bench.preset != "ideal") s << "; bench model " << options_.bench.preset;
   if (options_.bench.preset.rfind("paper", 0) == 0) s << ", a calibrated model, not data";
   s << ")";

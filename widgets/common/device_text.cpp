@@ -11,9 +11,11 @@ QString DeviceText::handDescription(const device::HandOptions& o,
                                     std::optional<long> replaySamples) {
   switch (o.kind) {
     case device::HandKind::kSimulated:
-      return tr("simulated hand (a %1 mm, A %2 mm, R %3 mm; IMU %4 Hz, rolling efficiency %5)")
+      return tr("simulated hand (a %1 mm, A %2 mm, R %3 mm; IMU %4 Hz, roll efficiency %5, spin "
+                "efficiency %6)")
           .arg(ModelText::number(o.params.a), ModelText::number(o.params.A),
                ModelText::number(o.params.R), ModelText::number(o.simulated.imuRateHz),
+               ModelText::number(o.simulated.imu.rollEfficiency),
                ModelText::number(o.simulated.imu.rollingEfficiency));
     case device::HandKind::kSerial:
       return tr("serial hand: servos on %1, IMU on %2")
@@ -131,6 +133,73 @@ QString DeviceText::calibrationProblem(const device::dxl::CalibrationProblem& p)
       return tr("the file could not be written: %1").arg(QString::fromStdString(p.detail));
   }
   return {};
+}
+
+QString DeviceText::benchProfileProblem(const device::ProfileProblem& p) {
+  using Code = device::ProfileProblemCode;
+  const QString field = QString::fromStdString(p.field);
+  const QString value = QString::fromStdString(p.value);
+  const QString range =
+      QStringLiteral("%1..%2").arg(ModelText::number(p.lo), ModelText::number(p.hi));
+  // "…, got X" when the file had a value there.
+  const auto got = [&value](const QString& text) {
+    return value.isEmpty() ? text : tr("%1, got %2").arg(text, value);
+  };
+  // A file that cannot be read as JSON at all is worded as a calibration file's is.
+  using FileCode = device::dxl::CalibrationProblemCode;
+  const auto file = [](FileCode code) { return calibrationProblem({code}); };
+  switch (p.code) {
+    case Code::kNone:
+      return {};
+    case Code::kUnreadable:
+      return file(FileCode::kUnreadable);
+    case Code::kNotJson:
+      return file(FileCode::kNotJson);
+    case Code::kNotObject:
+      return file(FileCode::kNotObject);
+    case Code::kNotProfile:
+      return got(
+          tr("not a bench profile (\"format\" must be \"%1\", or the file a fingertip "
+             "calibration)")
+              .arg(QString::fromUtf8(device::kBenchProfileFormat.data(),
+                                     static_cast<qsizetype>(device::kBenchProfileFormat.size()))));
+    case Code::kBadVersion:
+      return got(tr("\"version\" must be a whole number from 1"));
+    case Code::kNewerVersion:
+      return tr("version %1 is newer than this program reads (up to %2): use a newer ballcloth")
+          .arg(value)
+          .arg(device::kBenchProfileVersion);
+    case Code::kUnknownField:
+      return tr("%1 is not a field of a bench profile").arg(field);
+    case Code::kNotAnObject:
+      return got(tr("%1 must be a JSON object").arg(field));
+    case Code::kNotObjectOrNull:
+      return got(tr("%1 must be a JSON object or null").arg(field));
+    case Code::kNotText:
+      return got(tr("%1 must be text").arg(field));
+    case Code::kNotNumber:
+      return got(tr("%1 must be a number").arg(field));
+    case Code::kNotWholeNumber:
+      return got(tr("%1 must be a whole number %2").arg(field, range));
+    case Code::kNotThreeNumbers:
+      return got(tr("%1 must be 3 numbers [x, y, z]").arg(field));
+    case Code::kOutOfRange:
+      return got(tr("%1 must be within %2").arg(field, range));
+    case Code::kBadGeometry:
+      return tr("geometry: %1").arg(ModelText::params(p.geometry));
+    case Code::kBadCalibration:
+      return p.field.empty() ? calibrationProblem(p.calibration)
+                             : tr("%1: %2").arg(field, calibrationProblem(p.calibration));
+    case Code::kUnexpected:
+      return tr("unexpected content: %1").arg(QString::fromStdString(p.detail));
+  }
+  return {};
+}
+
+QString DeviceText::profileFromCalibrationNote() {
+  return tr(
+      "a fingertip calibration file: read as a bench profile with only the calibration (no "
+      "ports, IMU bias or geometry); save the profile to keep the rest");
 }
 
 QString DeviceText::connectFailure(const device::ConnectFailure& f) {

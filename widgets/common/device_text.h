@@ -12,6 +12,7 @@
 #include <string>
 
 #include "device/dynamixel/fingertip_calibration.h"
+#include "device/hand/bench_profile.h"
 #include "device/hand/connect_failure.h"
 #include "device/hand/hand_factory.h"
 #include "device/run/run_failure.h"
@@ -37,6 +38,12 @@ class DeviceText {
   static QString connectFailure(const device::ConnectFailure& failure);
   // What is wrong with a fingertip calibration or its file, naming the finger and the field.
   static QString calibrationProblem(const device::dxl::CalibrationProblem& problem);
+  // What is wrong with a bench profile file (device/hand/bench_profile.h), naming the field and
+  // the value found; the file itself is the caller's to name.
+  static QString benchProfileProblem(const device::ProfileProblem& problem);
+  // The note for a profile read from a fingertip calibration file
+  // (ProfileLoad::fromCalibrationFile).
+  static QString profileFromCalibrationNote();
   // Why a port did not open or went away, and what to do, e.g. "/dev/ttyUSB0 is busy: ...".
   static QString transportError(device::TransportError error, const QString& port);
 };
