@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <utility>
 
+#include "app/gui/hand_controller.h"
 #include "app/gui/main_window.h"
 #include "widgets/view3d/cloth_view.h"
 
@@ -15,6 +16,20 @@ DemoDriver::DemoDriver(GuiOptions options, MainWindow& window, QObject* parent)
 void DemoDriver::start() {
   if (options_.bench) {
     meter_.attach(window_.clothView());
+    HandController& c = window_.controller();
+    const auto phase = [this, &c] {
+      using Phase = UiStallMeter::Phase;
+      if (closing_ || c.stopPending() || c.isDisconnecting() ||
+          c.runPhase() == HandController::RunPhase::kStopping) {
+        meter_.setPhase(Phase::kStopping);
+      } else if (c.isRunning()) {
+        meter_.setPhase(Phase::kRunning);
+      } else if (c.isConnected()) {
+        meter_.setPhase(Phase::kConnected);
+      }  // else: still starting up, or between hands
+    };
+    connect(&c, &HandController::requestsChanged, this, phase);
+    connect(&c, &HandController::connected, this, phase);
     meter_.start();
   }
   if (options_.quitAfterS) {
@@ -31,11 +46,14 @@ void DemoDriver::finish() {
       std::fprintf(stderr, "ballcloth: %s\n", qPrintable(screenshotError_));
     }
   }
-  if (options_.bench) {
-    std::printf("%s\n", qPrintable(meter_.report()));
-  }
+  closing_ = true;
+  if (options_.bench) meter_.setPhase(UiStallMeter::Phase::kStopping);
+  // The window closes once its hand is disconnected; the meter goes on measuring until then.
+  connect(&window_, &MainWindow::closed, this, [this] {
+    if (options_.bench) std::printf("%s\n", qPrintable(meter_.report()));
+    emit finished();
+  });
   window_.close();
-  emit finished();
 }
 
 }  // namespace ballcloth::gui

@@ -1,6 +1,7 @@
 // What --quit-after, --screenshot and --bench do around the main window, for demos, the README's
 // screenshot and the frame-time figures: after quitAfterS seconds it saves the whole window as PNG,
-// prints the UI-stall and frame-time report, closes the window and emits finished() (main() quits
+// closes the window, and once it has closed (its hand disconnected) prints the UI-stall and
+// frame-time report, with the largest lateness of each phase, and emits finished() (main() quits
 // the application on it). Without --quit-after it only measures, when --bench asks for it.
 #pragma once
 
@@ -38,6 +39,7 @@ class DemoDriver : public QObject {
   MainWindow& window_;
   UiStallMeter meter_;
   QString screenshotError_;
+  bool closing_ = false;
 };
 
 }  // namespace ballcloth::gui

@@ -1,73 +1,50 @@
 #include "app/gui/hand_controller.h"
 
+#include <utility>
+
 #include "widgets/common/device_text.h"
-#include "widgets/common/model_text.h"
 
 namespace ballcloth::gui {
 
 HandController::HandController(QObject* parent)
     : QObject(parent),
-      connectJob_(
-          [](const device::HandOptions& options, widgets::TaskProgress&) {
-            Connection c;
-            device::HandCreation created = device::createHand(options);
-            if (!created.hand) {
-              c.failure = std::move(created.failure);
-              return c;
-            }
-            c.failure = created.hand->connect();
-            if (c.failure.ok()) c.hand = std::move(created.hand);
-            return c;
-          },
-          [this](const device::HandOptions& options, Connection c) {
-            onConnected(options, std::move(c));
-          }) {
-  timer_.setTimerType(Qt::PreciseTimer);
-  timer_.setInterval(kDefaultPollMs);
-  connect(&timer_, &QTimer::timeout, this, &HandController::poll);
-}
+      lane_([this](std::optional<device::HandStatus> status) {
+        // The lane's thread: hand the answer to the UI thread, which may be busy.
+        QMetaObject::invokeMethod(
+            this,
+            [this, status = std::move(status)] {
+              if (!status) {
+                stopPending_ = false;  // there was no hand to stop
+                emit requestsChanged();
+              } else if (hand_ != nullptr) {
+                takeStatus(*status);
+              }
+            },
+            Qt::QueuedConnection);
+      }),
+      worker_(lane_, [this] {
+        QMetaObject::invokeMethod(
+            this, [this] { drain(); }, Qt::QueuedConnection);
+      }) {}
 
-HandController::~HandController() {
-  run_.reset();  // holds the hand and closes the session while the hand still exists
-  if (hand_) hand_->disconnect();
-}
+HandController::~HandController() = default;
 
 void HandController::connectHand(const device::HandOptions& options) {
   disconnectHand();
   connecting_ = true;
-  connectJob_.request(options);
-}
-
-void HandController::onConnected(const device::HandOptions& options, Connection c) {
-  connecting_ = false;
-  if (!c.hand) {
-    emit connectFailed(widgets::DeviceText::connectFailure(c.failure));
-    return;
-  }
-  hand_ = std::move(c.hand);
-  handOptions_ = options;
-  replayGeneration_ = -1;
-  status_ = hand_->status();
-  timer_.start();
-  // The GUI's own words for the hand (translated), not the hand's English describe().
-  const device::Playback* playback = hand_->playback();
-  emit connected(widgets::DeviceText::handDescription(
-      handOptions_, playback ? std::optional<long>(playback->sampleCount()) : std::nullopt));
-  emit statusChanged(status_);
+  worker_.connect(++generation_, options);
+  emit requestsChanged();
 }
 
 void HandController::disconnectHand() {
-  connectJob_.discard();  // a connect under way is for a hand nobody wants any more
+  // A connect under way is for a hand nobody wants any more: the worker drops it.
+  worker_.supersede(++generation_);
   connecting_ = false;
-  if (!hand_) return;
-  if (run_) finishRun();
-  run_.reset();
-  timer_.stop();
-  hand_->disconnect();
-  hand_.reset();
-  status_ = device::HandStatus{};
-  emit disconnected();
-  emit statusChanged(status_);
+  hand_ = nullptr;
+  if (runPhase_ != RunPhase::kNone) runPhase_ = RunPhase::kStopping;
+  ++disconnecting_;
+  worker_.disconnect();
+  emit requestsChanged();
 }
 
 bool HandController::remakeForGeometry(const model::Params& p) {
@@ -82,99 +59,151 @@ bool HandController::remakeForGeometry(const model::Params& p) {
 
 void HandController::setManualTargets(const Eigen::Vector2d& zMm) {
   if (!hand_ || isRunning() || playback()) return;
-  hand_->setTargets(zMm);
+  hand_->setTargets(zMm);  // never blocks (hand.h)
 }
 
 QString HandController::startRun(const device::RunOptions& options) {
   if (!hand_) return tr("Connect a hand first.");
   if (playback()) return tr("A replay cannot run a plan; connect a hand.");
   if (isRunning()) return tr("A run is already going.");
+  runPhase_ = RunPhase::kStarting;
   run_.reset();
-  run_ = std::make_unique<device::RunController>(*hand_, options);
-  const std::string error = run_->start();
-  if (!error.empty()) {
-    // The failure comes as data too (a spin beyond the travel among it): word it in the UI's
-    // language.
-    const QString text = widgets::DeviceText::runFailure(run_->failure());
-    run_.reset();
-    return text.isEmpty() ? QString::fromStdString(error) : text;
-  }
-  recordingReported_ = false;
-  emit runStarted(QString::fromStdString(run_->sessionDir().string()));
+  worker_.startRun(options);
+  emit requestsChanged();
   return {};
 }
 
 void HandController::stopRun() {
-  if (!isRunning()) return;
-  run_->stop();
-  finishRun();  // reports the end at once: poll() polls only a run that is still going
-}
-
-void HandController::finishRun() {
-  const bool failed = run_->state() == device::RunState::kFailed;
-  emit runEnded(failed, failed ? widgets::DeviceText::runFailure(run_->failure()) : QString(),
-                QString::fromStdString(run_->sessionDir().string()));
+  if (runPhase_ != RunPhase::kStarting && runPhase_ != RunPhase::kRunning) return;
+  runPhase_ = RunPhase::kStopping;
+  worker_.stopRun();  // a start still queued runs first and is stopped at once
+  emit requestsChanged();
 }
 
 void HandController::emergencyStop() {
-  if (!hand_) return;
-  hand_->emergencyStop();  // first: torque off before anything else happens
-  if (isRunning()) {
-    run_->stop();
-    finishRun();
+  lane_.trigger();  // first: the torque goes off before anything else happens
+  stopPending_ = true;
+  if (runPhase_ == RunPhase::kStarting || runPhase_ == RunPhase::kRunning) {
+    runPhase_ = RunPhase::kStopping;
+    worker_.stopRun();
   }
-  poll();
+  emit requestsChanged();
 }
 
 void HandController::clearEmergencyStop() {
   if (!hand_) return;
-  hand_->clearEmergencyStop();
-  poll();
+  worker_.clearEmergencyStop();
 }
 
 void HandController::setTorque(bool on) {
   if (!hand_) return;
-  hand_->setTorque(on);
-  poll();
+  torquePending_ = on;
+  worker_.setTorque(on);
+  emit requestsChanged();
 }
 
-void HandController::poll() {
-  if (!hand_) return;
-  if (device::Playback* p = playback()) {
-    pollPlayback(*p);
-  } else if (run_ && !run_->done()) {
-    std::vector<device::SessionRow> rows = run_->poll();
-    if (!rows.empty()) emit rowsArrived(rows, true);
-    if (!recordingReported_ && !run_->sessionDir().empty()) {
-      recordingReported_ = true;
-      emit recordingStarted(QString::fromStdString(run_->sessionDir().string()));
-    }
-    if (run_->done()) finishRun();
-  } else {
-    samples_.clear();
-    hand_->takeSamples(samples_);
-    if (!samples_.empty()) {
-      rows_.clear();
-      rows_.reserve(samples_.size());
-      for (const device::Sample& s : samples_) {
-        rows_.push_back(device::SessionRow{s, {0, 0}, {0, 0}, std::nullopt, std::nullopt});
-      }
-      emit rowsArrived(rows_, false);
-    }
+void HandController::takeStatus(const device::HandStatus& status) {
+  status_ = status;
+  // The servos have confirmed the stop (or the hand was stopped already).
+  if (stopPending_ && status.emergencyStopped && !status.torqueOn) {
+    stopPending_ = false;
+    emit requestsChanged();
   }
-  status_ = hand_->status();
   emit statusChanged(status_);
 }
 
-void HandController::pollPlayback(device::Playback& playback) {
-  const long generation = playback.generation();
-  rows_.clear();
-  playback.takeRows(rows_);  // the recorded rows, with the Xcr and Xce of the recording
-  if (generation != replayGeneration_ || playback.generation() != generation) {
-    replayGeneration_ = playback.generation();
-    emit replayRestarted();
+void HandController::drain() {
+  HandReport report = worker_.take();
+  for (HandEvent& event : report.events) {
+    std::visit([this](auto& e) { handle(e); }, event);
   }
-  if (!rows_.empty()) emit rowsArrived(rows_, true);
+  if (report.loop && run_ && runPhase_ != RunPhase::kNone) run_->loop = std::move(report.loop);
+  if (report.status && hand_ != nullptr) takeStatus(*report.status);
+}
+
+void HandController::handle(hand_event::Connected& e) {
+  if (e.generation != generation_) return;  // superseded: the worker drops it on a later request
+  connecting_ = false;
+  hand_ = e.hand;
+  handGeneration_ = e.generation;
+  handOptions_ = std::move(e.options);
+  status_ = hand_->status();
+  // The GUI's own words for the hand (translated), not the hand's English describe().
+  const device::Playback* playback = hand_->playback();
+  emit connected(widgets::DeviceText::handDescription(
+      handOptions_, playback ? std::optional<long>(playback->sampleCount()) : std::nullopt));
+  emit requestsChanged();
+  emit statusChanged(status_);
+}
+
+void HandController::handle(hand_event::ConnectFailed& e) {
+  if (e.generation != generation_) return;
+  connecting_ = false;
+  emit connectFailed(widgets::DeviceText::connectFailure(e.failure));
+  emit requestsChanged();
+}
+
+void HandController::handle(hand_event::Disconnected& e) {
+  if (e.requested && disconnecting_ > 0) --disconnecting_;
+  if (e.generation != 0 && e.generation == handGeneration_) {
+    handGeneration_ = 0;
+    status_ = device::HandStatus{};
+    stopPending_ = false;
+    torquePending_.reset();
+    emit disconnected();
+    emit statusChanged(status_);
+  }
+  emit requestsChanged();
+}
+
+void HandController::handle(hand_event::TorqueSet&) {
+  torquePending_.reset();
+  emit requestsChanged();
+}
+
+void HandController::handle(hand_event::StopCleared&) { emit requestsChanged(); }
+
+void HandController::handle(hand_event::Rows& e) {
+  if (hand_ != nullptr) emit rowsArrived(e.rows, e.hasReference);
+}
+
+void HandController::handle(hand_event::ReplayRestarted&) {
+  if (hand_ != nullptr) emit replayRestarted();
+}
+
+void HandController::handle(hand_event::RunStarted& e) {
+  run_ = RunInfo{std::move(e.plan), {}, std::nullopt, std::nullopt, false};
+  // A stop asked for while it started is already on its way.
+  if (runPhase_ == RunPhase::kStarting) runPhase_ = RunPhase::kRunning;
+  emit runStarted(QString());
+  emit requestsChanged();
+}
+
+void HandController::handle(hand_event::RunStartFailed& e) {
+  runPhase_ = RunPhase::kNone;
+  run_.reset();
+  // The failure comes as data too (a spin beyond the travel among it): word it in the UI's
+  // language.
+  const QString text = widgets::DeviceText::runFailure(e.failure);
+  emit startFailed(text.isEmpty() ? QString::fromStdString(e.error) : text);
+  emit requestsChanged();
+}
+
+void HandController::handle(hand_event::RecordingStarted& e) {
+  if (run_) run_->sessionDir = e.dir;
+  emit recordingStarted(QString::fromStdString(e.dir.string()));
+}
+
+void HandController::handle(hand_event::RunEnded& e) {
+  runPhase_ = RunPhase::kNone;
+  if (run_) {
+    run_->summary = std::move(e.summary);
+    run_->failed = e.failed;
+    if (run_->sessionDir.empty()) run_->sessionDir = e.dir;
+  }
+  emit runEnded(e.failed, e.failed ? widgets::DeviceText::runFailure(e.failure) : QString(),
+                QString::fromStdString(e.dir.string()));
+  emit requestsChanged();
 }
 
 }  // namespace ballcloth::gui

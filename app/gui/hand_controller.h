@@ -1,28 +1,39 @@
-// The app's one owner of the hand: it holds the std::unique_ptr<device::Hand> (serial, simulated or
-// replay; it does not care which) and the device::RunController of the current run, and polls them
-// from a QTimer on the UI thread. Polling only drains queues the hand's own threads fill, so it
-// never blocks; creating and connecting a hand (opening ports, IMU baud detection, reading a
-// recorded session) runs on a background thread, the newest request winning (LatestJob): a connect
-// asked for while another is under way waits for it, and the older hand is dropped (and so
-// disconnected) unseen.
+// The app's one owner of the hand, as the UI thread sees it. The hand itself (serial, simulated or
+// replay; it does not care which) and the RunController of the current run live on the device
+// thread (HandWorker), which makes every call that may wait; the emergency stop has a lane of its
+// own (EmergencyStopLane). Nothing here waits: each request is handed on and returns, and what
+// the device thread reports arrives as signals, in the order it happened, whenever the UI thread
+// is free to take it.
 //
-// What comes out: rowsArrived() with every sample as a session row (reference Xcr and dead-reckoned
-// Xce filled in during a run or a replay, NaN-free zeros otherwise: see hasReference) and
-// statusChanged() with the link health.
+// Requests and what follows them:
+//   connectHand()    connected() or connectFailed(); the newest request wins: a connect asked for
+//                    while another runs waits for it, and the older hand is dropped unseen
+//   disconnectHand() disconnected() once the hand's threads are joined (isConnected() is false at
+//                    once: nothing more is asked of it)
+//   startRun()       runStarted() or, for a run that could not start, startFailed()
+//   stopRun()        runEnded() once the session is closed
+//   emergencyStop()  the stop reaches the hand at once; stopPending() until the hand confirms the
+//                    torque is off (statusChanged()), and the run ends (runEnded())
+//   setTorque(), clearEmergencyStop()  statusChanged() when the hand has done it
+//
+// What comes out besides: rowsArrived() with every sample as a session row (reference Xcr and
+// dead-reckoned Xce filled in during a run or a replay, NaN-free zeros otherwise: see
+// hasReference) and statusChanged() with the link health.
 #pragma once
 
 #include <QObject>
 #include <QString>
-#include <QTimer>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <vector>
 
+#include "app/gui/emergency_stop_lane.h"
+#include "app/gui/hand_worker.h"
 #include "device/hand/hand.h"
 #include "device/hand/hand_factory.h"
 #include "device/hand/playback.h"
 #include "device/run/run_controller.h"
-#include "widgets/common/latest_job.h"
 
 namespace ballcloth::gui {
 
@@ -30,18 +41,38 @@ class HandController : public QObject {
   Q_OBJECT
 
  public:
-  static constexpr int kDefaultPollMs = 20;
+  // Where the current (or last) run is, as far as the UI thread knows.
+  enum class RunPhase {
+    kNone,      // no run
+    kStarting,  // asked for; the device thread plans it and turns the torque on
+    kRunning,   // positioning or running
+    kStopping,  // a stop (or an emergency stop) asked for; the session is being closed
+  };
+
+  // What the UI thread knows of the current or the last run.
+  struct RunInfo {
+    device::ResolvedPlan plan;
+    std::filesystem::path sessionDir;               // empty until the recording opens
+    std::optional<device::SessionController> loop;  // the feedback loop's newest status
+    std::optional<device::SessionSummary> summary;  // once it has ended
+    bool failed = false;
+  };
 
   explicit HandController(QObject* parent = nullptr);
+  // Ends a run, disconnects the hand and joins the device thread: this waits, so a window
+  // disconnects first (and waits for disconnected()) before it goes.
   ~HandController() override;
 
-  // Replaces the current hand: creates and connects the new one in the background, then emits
-  // connected() or connectFailed().
   void connectHand(const device::HandOptions& options);
   void disconnectHand();
   bool isConnected() const { return hand_ != nullptr; }
   bool isConnecting() const { return connecting_; }
-  device::Hand* hand() const { return hand_.get(); }
+  // A disconnect asked for and not yet done.
+  bool isDisconnecting() const { return disconnecting_ > 0; }
+  // The connected hand, for the calls hand.h marks as never waiting (targets, status, playback,
+  // describe). Null while none is connected; it stays valid until disconnectHand() or the next
+  // connectHand().
+  device::Hand* hand() const { return hand_; }
   // The options the connected hand was made from (valid while isConnected()).
   const device::HandOptions& handOptions() const { return handOptions_; }
   // A new bench geometry. A simulated hand models it, so unless it runs it is made again from its
@@ -54,21 +85,25 @@ class HandController : public QObject {
   // Manual mode: fixed fingertip targets (ignored during a run and by a replay).
   void setManualTargets(const Eigen::Vector2d& zMm);
 
-  // Starts a run on the connected hand. options.map should hold the fit (else the run fits on this
-  // thread). Returns an error message, empty on success.
+  // Asks the device thread to start a run on the connected hand. options.map should hold the fit
+  // (else the run fits on the device thread). Returns why it cannot even be asked for (no hand, a
+  // replay, a run going), empty when it was.
   QString startRun(const device::RunOptions& options);
   void stopRun();
-  bool isRunning() const { return run_ && !run_->done(); }
-  const device::RunController* run() const { return run_.get(); }
+  // A run asked for, going or stopping.
+  bool isRunning() const { return runPhase_ != RunPhase::kNone; }
+  RunPhase runPhase() const { return runPhase_; }
+  // The current run, or the last one after it ended; null before the first.
+  const RunInfo* run() const { return run_ ? &*run_ : nullptr; }
 
   void emergencyStop();
+  // An emergency stop was asked for and the hand has not yet said that its torque is off.
+  bool stopPending() const { return stopPending_; }
   void clearEmergencyStop();
   void setTorque(bool on);
+  // A torque request is with the device thread: the torque it asked for (until status() shows it).
+  std::optional<bool> torquePending() const { return torquePending_; }
   const device::HandStatus& status() const { return status_; }
-
-  void setPollIntervalMs(int ms) { timer_.setInterval(ms); }
-  // One poll now (the timer calls this); tests use it to avoid waiting for the timer.
-  void poll();
 
  signals:
   void connected(const QString& description);
@@ -78,35 +113,45 @@ class HandController : public QObject {
   void rowsArrived(const std::vector<ballcloth::device::SessionRow>& rows, bool hasReference);
   void statusChanged(const ballcloth::device::HandStatus& status);
   void runStarted(const QString& sessionDir);
+  void startFailed(const QString& error);
   void runEnded(bool failed, const QString& error, const QString& sessionDir);
   // The run's session folder once it is open (the run opens it when positioning ends).
   void recordingStarted(const QString& sessionDir);
   // A replay seek or restart: views should drop what they show and follow from here.
   void replayRestarted();
+  // A request's state changed (runPhase(), stopPending(), torquePending(), isDisconnecting()).
+  void requestsChanged();
 
  private:
-  // What a connect job returns; a dropped one disconnects its hand as it is destroyed.
-  struct Connection {
-    std::unique_ptr<device::Hand> hand;
-    device::ConnectFailure failure;
-  };
+  void drain();
+  void handle(hand_event::Connected& e);
+  void handle(hand_event::ConnectFailed& e);
+  void handle(hand_event::Disconnected& e);
+  void handle(hand_event::TorqueSet& e);
+  void handle(hand_event::StopCleared& e);
+  void handle(hand_event::Rows& e);
+  void handle(hand_event::ReplayRestarted& e);
+  void handle(hand_event::RunStarted& e);
+  void handle(hand_event::RunStartFailed& e);
+  void handle(hand_event::RecordingStarted& e);
+  void handle(hand_event::RunEnded& e);
+  void takeStatus(const device::HandStatus& status);
 
-  void onConnected(const device::HandOptions& options, Connection c);
-  void pollPlayback(device::Playback& playback);
-  void finishRun();
-
-  std::unique_ptr<device::Hand> hand_;
+  device::Hand* hand_ = nullptr;  // owned by the worker
+  long handGeneration_ = 0;
   device::HandOptions handOptions_;
-  std::unique_ptr<device::RunController> run_;
-  QTimer timer_;
+  long generation_ = 0;  // of the newest connect request
   bool connecting_ = false;
-  long replayGeneration_ = -1;
-  bool recordingReported_ = false;
+  int disconnecting_ = 0;  // disconnects asked for and not yet answered
+  RunPhase runPhase_ = RunPhase::kNone;
+  std::optional<RunInfo> run_;
+  bool stopPending_ = false;
+  std::optional<bool> torquePending_;
   device::HandStatus status_;
-  std::vector<device::Sample> samples_;
-  std::vector<device::SessionRow> rows_;
-  // Last: dies first, so a connect finishing during destruction reaches nothing.
-  widgets::LatestJob<device::HandOptions, Connection> connectJob_;
+  // Declared last, in this order: the worker (which sets the lane's hand) dies before the lane, and
+  // both before the state their reports are drained into.
+  EmergencyStopLane lane_;
+  HandWorker worker_;
 };
 
 }  // namespace ballcloth::gui

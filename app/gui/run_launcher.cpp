@@ -22,7 +22,11 @@ RunLauncher::RunLauncher(HandController& controller, AppSettings& settings, Pane
       controller_(controller),
       settings_(settings),
       panels_(panels),
-      recordDir_(std::move(recordDir)) {}
+      recordDir_(std::move(recordDir)) {
+  // A run the device thread could not start (a spin beyond the travel, a bad plan) says so here
+  // too, as one that could not even be asked for does.
+  connect(&controller_, &HandController::startFailed, this, &RunLauncher::startFailed);
+}
 
 void RunLauncher::request(RunMode mode, bool demo) {
   if (mode == RunMode::kManual) {

@@ -60,6 +60,8 @@ class RunLauncher : public QObject {
   bool runningSpin() const { return runningSpin_; }
 
  signals:
+  // The run could not start: refused at once, or by the device thread
+  // (HandController::startFailed).
   void startFailed(const QString& error);
 
  private:

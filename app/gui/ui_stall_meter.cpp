@@ -43,6 +43,10 @@ void UiStallMeter::tick() {
   const double lateMs = static_cast<double>(now - lastTickNs_) / 1e6 - kTickMs;
   lastTickNs_ = now;
   stallMs_.push_back(std::max(0.0, lateMs));
+  // A late tick was held up by what ran since the one before, in the phase that was on then.
+  double& phaseMax = phaseMaxMs_[static_cast<int>(tickPhase_)];
+  phaseMax = std::max(phaseMax, lateMs);
+  tickPhase_ = phase_;
   if (lateMs > kStallLimitMs) ++stallsOverLimit_;
   if (lateMs > maxStallMs_) {
     maxStallMs_ = lateMs;
@@ -61,18 +65,25 @@ QString UiStallMeter::report() const {
   return QStringLiteral(
              "bench: frames %1, fps %2, 3-D frame ms p50 %3 p95 %4 p99 %5 max %6; "
              "UI-thread timer lateness ms p50 %7 p99 %8 max %9 (at %10 s), %11 over %12 ms")
-      .arg(frames())
-      .arg(fps(), 0, 'f', 1)
-      .arg(frameMsPercentile(50), 0, 'f', 1)
-      .arg(frameMsPercentile(95), 0, 'f', 1)
-      .arg(frameMsPercentile(99), 0, 'f', 1)
-      .arg(frameMsPercentile(100), 0, 'f', 1)
-      .arg(percentile(stallMs_, 50), 0, 'f', 1)
-      .arg(percentile(stallMs_, 99), 0, 'f', 1)
-      .arg(maxStallMs_, 0, 'f', 1)
-      .arg(maxStallAtS_, 0, 'f', 2)
-      .arg(stallsOverLimit_)
-      .arg(kStallLimitMs, 0, 'f', 0);
+             .arg(frames())
+             .arg(fps(), 0, 'f', 1)
+             .arg(frameMsPercentile(50), 0, 'f', 1)
+             .arg(frameMsPercentile(95), 0, 'f', 1)
+             .arg(frameMsPercentile(99), 0, 'f', 1)
+             .arg(frameMsPercentile(100), 0, 'f', 1)
+             .arg(percentile(stallMs_, 50), 0, 'f', 1)
+             .arg(percentile(stallMs_, 99), 0, 'f', 1)
+             .arg(maxStallMs_, 0, 'f', 1)
+             .arg(maxStallAtS_, 0, 'f', 2)
+             .arg(stallsOverLimit_)
+             .arg(kStallLimitMs, 0, 'f', 0) +
+         QStringLiteral(
+             "; largest lateness ms by phase: start-up %1, connected %2, running %3, "
+             "stopping %4")
+             .arg(maxStallMs(Phase::kStartUp), 0, 'f', 1)
+             .arg(maxStallMs(Phase::kConnected), 0, 'f', 1)
+             .arg(maxStallMs(Phase::kRunning), 0, 'f', 1)
+             .arg(maxStallMs(Phase::kStopping), 0, 'f', 1);
 }
 
 }  // namespace ballcloth::gui

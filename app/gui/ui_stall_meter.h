@@ -8,6 +8,7 @@
 #include <QObject>
 #include <QString>
 #include <QTimer>
+#include <array>
 #include <vector>
 
 
@@ -22,6 +23,15 @@ class UiStallMeter : public QObject {
 
  public:
   static constexpr int kTickMs = 5;
+
+  // What the program is doing, for the largest lateness of each: starting up (until the first
+  // hand is connected), connected with no run, running (a run starting or going), stopping (a run
+  // or the emergency stop ending, a disconnect, the window closing).
+  enum class Phase { kStartUp, kConnected, kRunning, kStopping };
+  static constexpr int kPhases = 4;
+  void setPhase(Phase phase) { phase_ = phase; }
+  // The largest lateness seen in phase (0 when it was never entered).
+  double maxStallMs(Phase phase) const { return phaseMaxMs_[static_cast<int>(phase)]; }
 
   explicit UiStallMeter(QObject* parent = nullptr);
 
@@ -51,6 +61,9 @@ class UiStallMeter : public QObject {
   double maxStallAtS_ = 0.0;
   int stallsOverLimit_ = 0;
   std::vector<double> stallMs_;
+  Phase phase_ = Phase::kStartUp;
+  Phase tickPhase_ = Phase::kStartUp;  // the phase at the last tick
+  std::array<double, kPhases> phaseMaxMs_{};
   std::vector<double> frameMs_;
   qint64 firstFrameNs_ = -1;
   qint64 lastFrameNs_ = -1;

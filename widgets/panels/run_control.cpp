@@ -55,51 +55,54 @@ RunControl::RunControl(QWidget* parent) : QWidget(parent) {
   layout->addLayout(state);
 
   retranslate();
-  setState(false, false, false, false);
+  setState(State{});
 }
 
-void RunControl::setState(bool connected, bool running, bool torqueOn, bool emergencyStopped,
-                          bool replay) {
-  const bool same = connected == connected_ && running == running_ && torqueOn == torqueOn_ &&
-                    emergencyStopped == stopped_ && replay == replay_;
-  if (same && initialized_) return;  // called at the poll rate: restyling costs a re-polish
+void RunControl::setState(const State& state) {
+  if (state == state_ && initialized_)
+    return;  // called at the poll rate: restyling costs a re-polish
   initialized_ = true;
-  connected_ = connected;
-  running_ = running;
-  torqueOn_ = torqueOn;
-  stopped_ = emergencyStopped;
-  replay_ = replay;
-  start_->setEnabled(connected && !running && !emergencyStopped);
-  stop_->setEnabled(connected && running);
-  torque_->setEnabled(connected && !emergencyStopped);
-  torque_->setChecked(torqueOn);
-  clear_->setVisible(emergencyStopped);
+  state_ = state;
+  const bool halted = state.emergencyStopped || state.stopPending;
+  start_->setEnabled(state.connected && !state.running && !halted);
+  stop_->setEnabled(state.connected && state.running && !state.runStopping);
+  torque_->setEnabled(state.connected && !halted && !state.torqueRequested);
+  torque_->setChecked(state.torqueRequested.value_or(state.torqueOn));
+  clear_->setVisible(state.emergencyStopped && !state.stopPending);
   estop_->setEnabled(true);  // never greyed out: pressing it when idle is harmless
   retranslate();
 }
 
+QString RunControl::torqueText() const { return torqueLabel_->text(); }
+
 void RunControl::retranslate() {
   start_->setText(tr("Start"));
   start_->setToolTip(tr("Start the selected mode (F5)"));
-  stop_->setText(tr("Stop"));
+  stop_->setText(state_.runStopping ? tr("Stopping…") : tr("Stop"));
   stop_->setToolTip(tr("Stop the run and hold the fingertips where they are (Shift+F5)"));
-  torque_->setText(torqueOn_ ? tr("Torque off") : tr("Torque on"));
+  torque_->setText(state_.torqueRequested.value_or(state_.torqueOn) ? tr("Torque off")
+                                                                    : tr("Torque on"));
   estop_->setText(tr("EMERGENCY STOP (Esc)"));
   estop_->setToolTip(tr("Torque off at once. The hand stays stopped until you reset."));
   clear_->setText(tr("Reset stop"));
-  QString state;
-  if (stopped_) {
-    state = tr("Emergency stop: torque OFF");
-  } else if (replay_) {
-    state = tr("Replay: no torque to drive");
-  } else if (!connected_) {
-    state = tr("Not connected");
+  QString text;
+  const bool alarm = state_.stopPending || state_.emergencyStopped;
+  if (state_.stopPending) {
+    text = tr("Emergency stop: turning the torque off…");
+  } else if (state_.emergencyStopped) {
+    text = tr("Emergency stop: torque OFF");
+  } else if (state_.replay) {
+    text = tr("Replay: no torque to drive");
+  } else if (!state_.connected) {
+    text = tr("Not connected");
+  } else if (state_.torqueRequested) {
+    text = *state_.torqueRequested ? tr("Turning the torque on…") : tr("Turning the torque off…");
   } else {
-    state = torqueOn_ ? tr("Torque ON") : tr("Torque off");
+    text = state_.torqueOn ? tr("Torque ON") : tr("Torque off");
   }
-  torqueLabel_->setText(state);
-  torqueLabel_->setStyleSheet(stopped_ ? QStringLiteral("color: #c62828; font-weight: bold;")
-                                       : QString());
+  torqueLabel_->setText(text);
+  torqueLabel_->setStyleSheet(alarm ? QStringLiteral("color: #c62828; font-weight: bold;")
+                                    : QString());
 }
 
 void RunControl::changeEvent(QEvent* event) {

@@ -1,9 +1,13 @@
 // Run control: Start and Stop of the selected mode, the emergency stop and the torque state. The
 // emergency stop is always enabled and bound to Esc for the whole application (the shortcut works
 // whichever window or dock has focus); it only emits a request: the owner of the hand acts on it.
+// A request the hand has not yet confirmed shows as under way (the emergency stop until the
+// servos report the torque off, a torque change, a run that is stopping), so the operator sees
+// that it was taken even while the hand is still at it.
 #pragma once
 
 #include <QWidget>
+#include <optional>
 
 class QLabel;
 class QPushButton;
@@ -17,11 +21,24 @@ class RunControl : public QWidget {
  public:
   explicit RunControl(QWidget* parent = nullptr);
 
-  // What the hand reports; drives the labels and which buttons are enabled.
-  // replay: the hand plays a recording (connected is false then: nothing can be driven); the
-  // torque label says so instead of "Not connected".
-  void setState(bool connected, bool running, bool torqueOn, bool emergencyStopped,
-                bool replay = false);
+  // What the hand reports and what is under way; drives the labels and which buttons are enabled.
+  struct State {
+    bool connected = false;  // a live hand that can be driven
+    // The hand plays a recording (connected is false then: nothing can be driven); the torque
+    // label says so instead of "Not connected".
+    bool replay = false;
+    bool running = false;      // a run asked for, going or stopping
+    bool runStopping = false;  // Stop asked for; the run's session is being closed
+    bool torqueOn = false;
+    bool emergencyStopped = false;
+    bool stopPending = false;             // the emergency stop is on its way to the servos
+    std::optional<bool> torqueRequested;  // torque on (true) or off asked for, not yet done
+    bool operator==(const State&) const = default;
+  };
+  void setState(const State& state);
+  const State& state() const { return state_; }
+  // The torque line under the buttons (for tests).
+  QString torqueText() const;
 
   QPushButton* startButton() const { return start_; }
   QPushButton* stopButton() const { return stop_; }
@@ -47,11 +64,7 @@ class RunControl : public QWidget {
   QPushButton* torque_ = nullptr;
   QLabel* torqueLabel_ = nullptr;
   QShortcut* escape_ = nullptr;
-  bool connected_ = false;
-  bool running_ = false;
-  bool torqueOn_ = false;
-  bool stopped_ = false;
-  bool replay_ = false;
+  State state_;
   bool initialized_ = false;
 };
 

@@ -93,13 +93,14 @@ struct Fixture {
     window->requestStart();
     EXPECT_TRUE(QTest::qWaitFor(
         [&] {
-          return window->controller().isRunning() && !window->controller().run()->sessionDir().empty();
+          const HandController::RunInfo* run = window->controller().run();
+          return window->controller().isRunning() && run != nullptr && !run->sessionDir.empty();
         },
         kTimeoutMs))
         << statusMessage().toStdString();
     if (!window->controller().isRunning()) return {};
-    plannedSpinDegPerS = window->controller().run()->plan().plannedSpinDegPerS;
-    const std::filesystem::path session = window->controller().run()->sessionDir();
+    plannedSpinDegPerS = window->controller().run()->plan.plannedSpinDegPerS;
+    const std::filesystem::path session = window->controller().run()->sessionDir;
     window->controller().stopRun();
     EXPECT_TRUE(QTest::qWaitFor([&] { return !window->controller().isRunning(); }, kTimeoutMs));
     return device::readSession(session);

@@ -40,7 +40,14 @@ class RunLauncherTest : public ::testing::Test {
     controller_.connectHand(o);
     ASSERT_TRUE(QTest::qWaitFor([&] { return controller_.isConnected(); }, 10000));
   }
-  const device::RunPlan& runningPlan() const { return controller_.run()->plan().plan; }
+  const device::RunPlan& runningPlan() const { return controller_.run()->plan.plan; }
+  // The device thread has planned the run asked for and started it (or refused it).
+  bool started() {
+    return QTest::qWaitFor(
+               [&] { return controller_.runPhase() != HandController::RunPhase::kStarting; },
+               10000) &&
+           controller_.runPhase() == HandController::RunPhase::kRunning;
+  }
 
   QTemporaryDir dir_;
   AppSettings settings_;
@@ -62,7 +69,8 @@ TEST_F(RunLauncherTest, ARequestWaitsForTheHandAndTheFitThenRunsTheSpinPanelsPla
   EXPECT_FALSE(controller_.isRunning());
   launcher_.setLinearMap(kMap);
   EXPECT_FALSE(launcher_.pending());
-  ASSERT_TRUE(controller_.isRunning());
+  EXPECT_TRUE(controller_.isRunning());
+  ASSERT_TRUE(started());
   EXPECT_TRUE(launcher_.runningSpin());
   EXPECT_EQ(runningPlan().kind, device::PlanKind::kSpin);
   EXPECT_DOUBLE_EQ(runningPlan().spinDegPerS, 20.0);
@@ -71,8 +79,10 @@ TEST_F(RunLauncherTest, ARequestWaitsForTheHandAndTheFitThenRunsTheSpinPanelsPla
   EXPECT_DOUBLE_EQ(settings_.spinDegPerS(), 20.0);
   EXPECT_DOUBLE_EQ(settings_.spinFHz(), 0.8);
   // The session folder appears with the first rows.
-  ASSERT_TRUE(QTest::qWaitFor([&] { return !controller_.run()->sessionDir().empty(); }, 10000));
-  EXPECT_TRUE(controller_.run()->sessionDir().string().starts_with(
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] { return controller_.run() != nullptr && !controller_.run()->sessionDir.empty(); },
+      10000));
+  EXPECT_TRUE(controller_.run()->sessionDir.string().starts_with(
       dir_.filePath(QStringLiteral("sessions")).toStdString()));
 }
 
@@ -84,8 +94,9 @@ TEST_F(RunLauncherTest, TheExactInverseChosenInThePanelReachesTheRun) {
   launcher_.setLinearMap(kMap);
   QSignalSpy failed(&launcher_, &RunLauncher::startFailed);
   launcher_.request(RunMode::kSpin);
+  const bool running = started();
   const QString error = failed.isEmpty() ? QString() : failed.at(0).at(0).toString();
-  ASSERT_TRUE(controller_.isRunning()) << error.toStdString();
+  ASSERT_TRUE(running) << error.toStdString();
   EXPECT_EQ(runningPlan().inverse, device::InverseKind::kExact);
 }
 
@@ -96,7 +107,7 @@ TEST_F(RunLauncherTest, AnOrbitRequestRunsTheOrbitPanelsOrbitAndManualRunsNothin
   EXPECT_FALSE(launcher_.pending());
   EXPECT_FALSE(controller_.isRunning());
   launcher_.request(RunMode::kOrbit);
-  ASSERT_TRUE(controller_.isRunning());
+  ASSERT_TRUE(started());
   EXPECT_FALSE(launcher_.runningSpin());
   EXPECT_EQ(runningPlan().kind, device::PlanKind::kOrbit);
   EXPECT_EQ(runningPlan().orbit.type, orbit_.orbit().type);
@@ -111,16 +122,18 @@ TEST_F(RunLauncherTest, ADemoSpinBeyondTheTravelRunsAtTheLowestFittingF) {
   connectSimulated();
   launcher_.setLinearMap(kMap);
   launcher_.request(RunMode::kSpin, /*demo=*/true);
-  ASSERT_TRUE(controller_.isRunning());
+  ASSERT_TRUE(started());
   EXPECT_TRUE(spin_.plan().fits);
   EXPECT_GE(runningPlan().fHz, spin_.plan().fMinHz - 1e-9);
   EXPECT_LT(runningPlan().fHz, spin_.plan().fMinHz + 0.02);  // the spin box's resolution
 
   // Not a demo: the same request is refused by the travel check instead.
   controller_.stopRun();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !controller_.isRunning(); }, 10000));
   spin_.setTarget(30.0, 0.3);
   QSignalSpy failed(&launcher_, &RunLauncher::startFailed);
   launcher_.request(RunMode::kSpin);
+  EXPECT_FALSE(started());
   EXPECT_FALSE(controller_.isRunning());
   ASSERT_EQ(failed.count(), 1);
   const QString why = failed.at(0).at(0).toString();
@@ -136,7 +149,7 @@ TEST_F(RunLauncherTest, ADemoSpinWithTheDefaultsRunsThemUnchanged) {
   connectSimulated();
   launcher_.setLinearMap(kMap);
   launcher_.request(RunMode::kSpin, /*demo=*/true);
-  ASSERT_TRUE(controller_.isRunning());
+  ASSERT_TRUE(started());
   EXPECT_DOUBLE_EQ(runningPlan().spinDegPerS, 10.0);
   EXPECT_DOUBLE_EQ(runningPlan().fHz, 0.5);
   EXPECT_DOUBLE_EQ(settings_.spinFHz(), 0.5);

@@ -88,9 +88,12 @@ TEST(SimulatedBenchSettings, TheEditedBenchReachesTheSimulatedHandAndItsSessionJ
   w.setMode(MainWindow::Mode::kSpin);
   w.requestStart();
   ASSERT_TRUE(QTest::qWaitFor(
-      [&] { return w.controller().isRunning() && !w.controller().run()->sessionDir().empty(); },
+      [&] {
+        const HandController::RunInfo* run = w.controller().run();
+        return w.controller().isRunning() && run != nullptr && !run->sessionDir.empty();
+      },
       kTimeoutMs));
-  const std::filesystem::path session = w.controller().run()->sessionDir();
+  const std::filesystem::path session = w.controller().run()->sessionDir;
   w.controller().stopRun();
   ASSERT_TRUE(QTest::qWaitFor([&] { return !w.controller().isRunning(); }, kTimeoutMs));
   const device::RecordedSession recorded = device::readSession(session);
