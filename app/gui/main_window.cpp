@@ -6,29 +6,27 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
-#include <QFileInfo>
 #include <QLabel>
 #include <QMenuBar>
 #include <QScreen>
 #include <QShowEvent>
-#include <QStandardPaths>
 #include <QSplitter>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTimer>
 
 #include "app/gui/about_dialog.h"
 #include "app/gui/app_settings.h"
 #include "app/gui/bench_profile_binding.h"
+#include "app/gui/hand_binding.h"
 #include "app/gui/identification_binding.h"
 #include "app/gui/link_status.h"
 #include "app/gui/main_menus.h"
 #include "app/gui/run_launcher.h"
 #include "app/gui/screen_fit.h"
+#include "app/gui/startup_choice.h"
 #include "app/gui/timeline_binding.h"
 #include "app/gui/view_router.h"
-#include "device/run/run_summary_record.h"
-#include "widgets/common/run_summary_text.h"
-#include "widgets/common/device_text.h"
 #include "widgets/common/model_text.h"
 #include "widgets/panels/connection_panel.h"
 #include "widgets/panels/manual_panel.h"
@@ -42,7 +40,6 @@
 #include "widgets/plots/orbit_plot.h"
 #include "widgets/plots/time_plots.h"
 #include "widgets/setup/bench_setup_wizard.h"
-#include "widgets/setup/setup_profile.h"
 #include "widgets/view3d/cloth_view.h"
 
 namespace ballcloth::gui {
@@ -58,12 +55,15 @@ MainWindow::MainWindow(const GuiOptions& options, AppSettings& settings, QWidget
     : QMainWindow(parent), options_(options), settings_(settings) {
   setObjectName(QStringLiteral("MainWindow"));
   buildPanels();
+  profiles_ = std::make_unique<ProfileController>(
+      settings_,
+      ProfileController::Panels{controlsDock_->connection(), controlsDock_->parameters()});
   launcher_ = std::make_unique<RunLauncher>(
       controller_, settings_,
       RunLauncher::Panels{controlsDock_->spin(), controlsDock_->orbit(),
                           controlsDock_->parameters()},
       QString::fromStdString(options_.recordDir));
-  // Before wireHand(): the views are reset on connect before a waiting run starts.
+  // Before the HandBinding: the views are reset on connect before a waiting run starts.
   router_ = std::make_unique<ViewRouter>(controller_, *controlsDock_, *launcher_,
                                          ViewRouter::Views{view_, orbitPlot_, timePlots_},
                                          settings_.params());
@@ -71,9 +71,24 @@ MainWindow::MainWindow(const GuiOptions& options, AppSettings& settings, QWidget
       *timeline_, controller_, [router = router_.get()] { return router->shownTimeS(); });
   connect(launcher_.get(), &RunLauncher::startFailed, this,
           [this](const QString& error) { message_->setText(tr("Cannot start: %1").arg(error)); });
+  connect(profiles_.get(), &ProfileController::message, message_, &QLabel::setText);
+  connect(profiles_.get(), &ProfileController::done, &wiring_,
+          [this](const widgets::ConnectionChoice& c, ProfileController::Then then, bool opened) {
+            onProfileDone(c, then, opened);
+          });
   wirePanels();
   buildMenus();
-  wireHand();
+  hand_ = std::make_unique<HandBinding>(
+      controller_, *launcher_,
+      HandBinding::Parts{controlsDock_, linkStatus_, message_, timelineDock_, timeline_,
+                         &menus_->actions()});
+  // A close waits for the hand to go (closeEvent()); then the window closes for real.
+  connect(&controller_, &HandController::requestsChanged, &wiring_, [this] {
+    if (closing_ && !controller_.isConnected() && !controller_.isConnecting() &&
+        !controller_.isDisconnecting()) {
+      QTimer::singleShot(0, this, &MainWindow::close);
+    }
+  });
   retranslate();
 
   // Restore what the operator had; the command line wins over the settings.
@@ -81,27 +96,6 @@ MainWindow::MainWindow(const GuiOptions& options, AppSettings& settings, QWidget
   controlsDock_->spin()->setTarget(options_.spinDegPerS.value_or(settings_.spinDegPerS()),
                                    settings_.spinFHz());
   controlsDock_->orbit()->setOrbit(settings_.orbit());
-  widgets::ConnectionChoice choice = settings_.connection();
-  if (!options_.servoPort.empty()) {
-    choice.kind = device::HandKind::kSerial;
-    choice.serial.servoPort = options_.servoPort;
-    choice.serial.imuPort = options_.imuPort;
-  } else if (options_.simulated || choice.serial.servoPort.empty()) {
-    choice.kind = device::HandKind::kSimulated;  // nothing configured: the simulated hand
-  }
-  controlsDock_->connection()->setChoice(choice);
-  // The bench profile: the one asked for connects the bench hand; the last one used only fills
-  // in the bench's settings (the hand chosen above stays).
-  const bool profileAsked = !options_.profileFile.empty();
-  const QString profile =
-      profileAsked ? QString::fromStdString(options_.profileFile) : settings_.benchProfilePath();
-  if (!profile.isEmpty() && (profileAsked || QFileInfo::exists(profile))) {
-    openProfile(profile, false);
-    if (profileAsked && options_.replayDir.empty()) {
-      choice = controlsDock_->connection()->choice();
-      choice.kind = device::HandKind::kSerial;
-    }
-  }
   resize(1280, 800);
   restoreGeometry(settings_.windowGeometry());
   // Neither the default size nor a layout saved on a bigger monitor may leave the window larger
@@ -116,15 +110,42 @@ MainWindow::MainWindow(const GuiOptions& options, AppSettings& settings, QWidget
   if (options_.demo == Demo::kOrbit) setMode(Mode::kOrbit);
   if (options_.demo != Demo::kNone) launcher_->request(mode(), true);
   controlsDock_->parameters()->fitNow();
-  if (!options_.replayDir.empty()) {
-    openSession(QString::fromStdString(options_.replayDir));
-  } else {
-    connectChoice(choice);
-  }
+  start();
   controlsDock_->connection()->refreshPorts();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  // The set-up pages read the profile controller's context: they go first.
+  delete benchWizard_;
+}
+
+void MainWindow::start() {
+  const StartupChoice choice = chooseStartup(
+      options_,
+      StartupSettings{settings_.connection(), settings_.benchProfilePath().toStdString()});
+  controlsDock_->connection()->setChoice(choice.connection);
+  using Start = StartupChoice::Start;
+  if (choice.start == Start::kReplay) openSession(QString::fromStdString(choice.replayDir));
+  if (choice.profilePath.empty()) {
+    if (choice.start == Start::kConnect) connectChoice(choice.connection);
+    return;
+  }
+  // The hand connects once the profile is in use: its calibration, IMU correction and geometry
+  // go with it.
+  ProfileController::Then then = ProfileController::Then::kNothing;
+  if (choice.start == Start::kConnect) then = ProfileController::Then::kConnect;
+  if (choice.start == Start::kConnectBench) then = ProfileController::Then::kConnectBench;
+  profiles_->open(QString::fromStdString(choice.profilePath), choice.profilePorts, then,
+                  !choice.profileAsked);
+}
+
+void MainWindow::onProfileDone(const widgets::ConnectionChoice& choice,
+                               ProfileController::Then then, bool opened) {
+  using Then = ProfileController::Then;
+  // A bench hand asked for with a profile that did not open would run on the wrong calibration:
+  // the message says why and nothing connects.
+  if (then == Then::kConnect || (then == Then::kConnectBench && opened)) connectChoice(choice);
+}
 
 void MainWindow::buildPanels() {
   view_ = new widgets::ClothView;
@@ -248,132 +269,46 @@ void MainWindow::buildMenus() {
           [this] { openBenchSetup(BenchSetupWizard::kSaveProfilePage); });
   connect(a.benchOpenProfile, &QAction::triggered, this, [this] {
     const QString path = QFileDialog::getOpenFileName(
-        this, tr("Open bench profile"), profilePath_, tr("Bench profiles (*.json)"));
-    if (!path.isEmpty()) openProfile(path, true);
+        this, tr("Open bench profile"), profiles_->path(), tr("Bench profiles (*.json)"));
+    if (!path.isEmpty()) {
+      profiles_->open(path, ProfilePorts::kReplace, ProfileController::Then::kConnectBench);
+    }
   });
 }
 
 void MainWindow::openBenchSetup(int pageId) {
   if (benchWizard_ == nullptr) {
-    const QString path =
-        profilePath_.isEmpty() ? widgets::BenchSetupWizard::defaultProfilePath() : profilePath_;
-    benchWizard_ = new widgets::BenchSetupWizard(benchContext_, path, this);
+    const QString path = profiles_->path().isEmpty()
+                             ? widgets::BenchSetupWizard::defaultProfilePath()
+                             : profiles_->path();
+    benchWizard_ = new widgets::BenchSetupWizard(profiles_->benchContext(), path, this);
     // A saved profile is the one in use from then on, and the one opened at the next start.
-    connect(benchWizard_, &widgets::BenchSetupWizard::profileSaved, this,
-            [this](const QString& saved) { openProfile(saved, false); });
+    connect(benchWizard_, &widgets::BenchSetupWizard::profileSaved, &wiring_,
+            [this](const QString& saved) {
+              profiles_->open(saved, ProfilePorts::kReplace, ProfileController::Then::kNothing);
+            });
+    connect(benchWizard_, &widgets::BenchSetupWizard::portsReleased, &wiring_, [this] {
+      if (!connectAfterSetup_) return;
+      const widgets::ConnectionChoice choice = *connectAfterSetup_;
+      connectAfterSetup_.reset();
+      connectChoice(choice);
+    });
   }
   benchWizard_->openAt(pageId);
 }
 
-void MainWindow::openProfile(const QString& path, bool connectBench) {
-  widgets::ConnectionChoice base = controlsDock_->connection()->choice();
-  ProfileOpen open = openBenchProfile(path, base, device::listPorts());
-  if (!open.opened) {
-    message_->setText(open.error);
-    return;
-  }
-  const OpenedProfile& p = *open.opened;
-  profilePath_ = p.path;
-  settings_.setBenchProfilePath(p.path);
-  benchContext_ = widgets::contextFromProfile(p.profile);
-  if (p.profile.imu) imuCorrection_ = p.profile.imu->correction;
-  widgets::ParametersPanel* parameters = controlsDock_->parameters();
-  if (p.profile.calibration) parameters->setCalibration(*p.profile.calibration);
-  if (p.profile.geometry) {
-    model::Params geometry = parameters->params();
-    geometry.a = p.hand.params.a;
-    geometry.A = p.hand.params.A;
-    geometry.R = p.hand.params.R;
-    parameters->setParams(geometry);
-  }
-  widgets::ConnectionChoice choice = p.choice;
-  if (connectBench) choice.kind = device::HandKind::kSerial;
-  controlsDock_->connection()->setChoice(choice);
-  QString text = tr("Bench profile: %1").arg(p.path);
-  if (!p.note.isEmpty()) text += QStringLiteral(" (") + p.note + QStringLiteral(")");
-  message_->setText(text);
-  if (connectBench) connectChoice(choice);
-}
-
-void MainWindow::wireHand() {
-  widgets::RunControl* run = controlsDock_->runControl();
-  connect(run, &widgets::RunControl::startRequested, &wiring_, [this] { requestStart(); });
-  connect(run, &widgets::RunControl::stopRequested, &controller_, &HandController::stopRun);
-  connect(run, &widgets::RunControl::emergencyStopRequested, &controller_,
-          &HandController::emergencyStop);
-  connect(run, &widgets::RunControl::clearEmergencyStopRequested, &controller_,
-          &HandController::clearEmergencyStop);
-  connect(run, &widgets::RunControl::torqueRequested, &controller_, &HandController::setTorque);
-
-  connect(&controller_, &HandController::connected, this, [this](const QString& description) {
-    controlsDock_->connection()->setConnected(true, description);
-    message_->setText(tr("Connected: %1").arg(description));
-    device::Playback* playback = controller_.playback();
-    timelineDock_->setVisible(playback != nullptr);
-    controlsDock_->manual()->setEnabled(playback == nullptr);
-    // A replayed session shows the figures its run ended with, as a run that just ended does.
-    const device::SessionManifest* recorded = playback ? &playback->manifest() : nullptr;
-    controlsDock_->showRunSummary(
-        recorded && recorded->summary && recorded->plan && recorded->summary->error.empty()
-            ? widgets::RunSummaryText::describe(*recorded->summary, recorded->plan->plan)
-            : QString());
-    if (playback != nullptr) {
-      timeline_->setDurationS(playback->durationS());
-      timeline_->setTimeS(0.0);
-    } else {
-      controller_.setManualTargets(controlsDock_->manual()->input());
-    }
-    launcher_->tryStart();
-  });
-  connect(&controller_, &HandController::connectFailed, this, [this](const QString& error) {
-    controlsDock_->connection()->setConnected(false, QString());
-    message_->setText(tr("Could not connect: %1").arg(error));
-  });
-  connect(&controller_, &HandController::disconnected, this, [this] {
-    controlsDock_->connection()->setConnected(false, QString());
-    timelineDock_->hide();
-    controlsDock_->manual()->setEnabled(true);
-  });
-  connect(&controller_, &HandController::statusChanged, this, [this](const device::HandStatus& s) {
-    linkStatus_->setStatus(s, controller_.isConnected());
-    updateRunControl();
-    const QString message = widgets::DeviceText::handMessage(s.message);
-    if (!message.isEmpty() && message != lastHandMessage_) message_->setText(message);
-    lastHandMessage_ = message;
-  });
-  connect(&controller_, &HandController::runStarted, this, [this](const QString& dir) {
-    controlsDock_->spin()->showLoopStatus(std::nullopt);
-    controlsDock_->showRunSummary(QString());
-    linkStatus_->setRecording(!dir.isEmpty(), dir);
-    message_->setText(dir.isEmpty() ? tr("Running") : tr("Running, recording to %1").arg(dir));
-    updateRunControl();
-  });
-  // The spin-rate loop's C, f and efficiency as they adapt, shown by the Spin panel.
-  connect(&controller_, &HandController::rowsArrived, this, [this] {
-    const device::RunController* run = controller_.run();
-    const device::FeedbackLoop* loop = run ? run->feedback() : nullptr;
-    if (loop) controlsDock_->spin()->showLoopStatus(loop->status());
-  });
-  connect(&controller_, &HandController::recordingStarted, this, [this](const QString& dir) {
-    linkStatus_->setRecording(true, dir);
-    message_->setText(tr("Running, recording to %1").arg(dir));
-  });
-  connect(&controller_, &HandController::runEnded, this,
-          [this](bool failed, const QString& error, const QString& dir) {
-            linkStatus_->setRecording(false, dir);
-            message_->setText(failed ? tr("Run failed: %1").arg(error)
-                                     : tr("Run finished; recorded in %1").arg(dir));
-            // The figures ballcloth-cli run --json reports, for the run that just ended.
-            if (const device::RunController* run = controller_.run(); run != nullptr && !failed) {
-              controlsDock_->showRunSummary(widgets::RunSummaryText::describe(
-                  device::toSessionSummary(run->summary()), run->plan().plan));
-            }
-            updateRunControl();
-          });
-}
-
 void MainWindow::connectChoice(const widgets::ConnectionChoice& choice) {
   settings_.setConnection(choice);
+  // The bench's ports may still be open in a set-up page (or a page's step): they are freed first,
+  // and the hand connects once they are.
+  if (choice.kind == device::HandKind::kSerial && benchWizard_ != nullptr &&
+      benchWizard_->holdsPorts()) {
+    connectAfterSetup_ = choice;
+    message_->setText(tr("Waiting for the Bench set-up to free the ports…"));
+    benchWizard_->releasePorts();
+    return;
+  }
+  connectAfterSetup_.reset();
   message_->setText(tr("Connecting…"));
   controller_.connectHand(handOptions(choice));
 }
@@ -402,7 +337,7 @@ device::HandOptions MainWindow::handOptions(const widgets::ConnectionChoice& cho
   o.kind = choice.kind;
   o.serial = choice.serial;
   o.calibration = controlsDock_->parameters()->calibration();
-  o.imuCorrection = imuCorrection_;
+  o.imuCorrection = profiles_->imuCorrection();
   o.params = controlsDock_->parameters()->params();
   o.simulated.params = o.params;
   // The simulated bench from the connection panel; --bench measures the GUI at its own IMU rate.
@@ -416,31 +351,13 @@ const std::optional<model::LinearMap>& MainWindow::linearMap() const {
   return launcher_->linearMap();
 }
 
+QString MainWindow::statusMessage() const { return message_->text(); }
+
 MainWindow::Mode MainWindow::mode() const { return controlsDock_->mode(); }
 
 void MainWindow::setMode(Mode m) { controlsDock_->setMode(m); }
 
-void MainWindow::requestStart() {
-  if (mode() == Mode::kManual) {
-    message_->setText(tr("Choose Spin or Orbit to start a run; Manual follows the sliders."));
-    return;
-  }
-  launcher_->request(mode());
-  if (launcher_->pending())
-    message_->setText(tr("Starting as soon as the hand and the fit are ready…"));
-}
-
-void MainWindow::updateRunControl() {
-  const device::HandStatus& s = controller_.status();
-  const bool live = controller_.isConnected() && !controller_.playback();
-  // In manual mode Start explains that it needs Spin or Orbit; the torque state shows in every
-  // mode.
-  controlsDock_->runControl()->setState(live, controller_.isRunning(), s.torqueOn,
-                                        s.emergencyStopped, controller_.playback() != nullptr);
-  menus_->actions().start->setEnabled(live && !controller_.isRunning());
-  menus_->actions().stop->setEnabled(controller_.isRunning());
-  menus_->actions().playPause->setEnabled(controller_.playback() != nullptr);
-}
+void MainWindow::requestStart() { hand_->requestStart(); }
 
 void MainWindow::onParamsChanged(const model::Params& p) {
   settings_.setParams(p);
@@ -493,14 +410,27 @@ void MainWindow::showEvent(QShowEvent* event) {
 
 void MainWindow::saveLayout() {
   settings_.setWindowLayout(saveGeometry(), saveState());
-  settings_.setCameraPose(view_->cameraPose());
+  // A view without OpenGL has no camera to keep: the saved one stays for the next start.
+  if (view_->renderError().isEmpty()) settings_.setCameraPose(view_->cameraPose());
   settings_.sync();
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  saveLayout();
-  controller_.disconnectHand();  // closes a recording cleanly
+  if (!closing_) {
+    closing_ = true;
+    saveLayout();
+    if (benchWizard_ != nullptr) benchWizard_->close();  // frees its ports
+  }
+  if (controller_.isConnected() || controller_.isConnecting() || controller_.isDisconnecting()) {
+    // The run ends (its recording closes cleanly) and the hand disconnects on the device thread;
+    // the window, with its emergency stop, stays until then.
+    if (controller_.isConnected() || controller_.isConnecting()) controller_.disconnectHand();
+    message_->setText(tr("Closing: ending the run and letting the hand go…"));
+    event->ignore();
+    return;
+  }
   event->accept();
+  emit closed();
 }
 
 void MainWindow::retranslate() {

@@ -1,7 +1,13 @@
 // The operator's main window: the 3-D view and the live plots in the middle, the control panels in
 // a dock, the replay timeline in a bottom dock, link health in the status bar. It creates the
 // HandController, the FitService, the CalibrationStore, the RunLauncher, the ViewRouter (which
-// decides what the views show) and the IdentificationBinding and connects them to the panels; it computes nothing itself.
+// decides what the views show), the HandBinding (the hand's events to the panels), the
+// ProfileController (the bench profile in use) and the IdentificationBinding, connects them to the
+// panels and carries out the start-up choice (startup_choice.h); it computes nothing itself.
+//
+// Closing waits for the hand: the first close asks the device thread to end a run and disconnect,
+// keeps the window (and its emergency stop) up meanwhile, and closes once the hand is gone;
+// closed() then says so.
 //
 // Lifetimes: the widgets are children of the window, deleted by QWidget after every member. The
 // members that route signals die before them (the last declared first), and every handler on a
@@ -18,10 +24,11 @@
 #include "app/gui/fit_service.h"
 #include "app/gui/gui_options.h"
 #include "app/gui/hand_controller.h"
+#include "app/gui/profile_controller.h"
 #include "app/gui/sweep_service.h"
-#include "widgets/setup/bench_setup_context.h"
 #include "model/linear_map.h"
 #include "widgets/panels/connection_panel.h"
+#include "widgets/setup/bench_setup_context.h"
 
 class QAction;
 class QDockWidget;
@@ -44,6 +51,7 @@ class TimePlots;
 namespace ballcloth::gui {
 
 class AppSettings;
+class HandBinding;
 class IdentificationBinding;
 class MainMenus;
 class RunLauncher;
@@ -59,7 +67,7 @@ class MainWindow : public QMainWindow {
 
   // settings must outlive the window. Connects the hand the options (or the settings) name.
   MainWindow(const GuiOptions& options, AppSettings& settings, QWidget* parent = nullptr);
-  ~MainWindow() override;  // out of line: the routing objects are incomplete here
+  ~MainWindow() override;  // deletes the Bench set-up flow before what it reads
 
   Mode mode() const;
   void setMode(Mode m);
@@ -77,6 +85,9 @@ class MainWindow : public QMainWindow {
   widgets::OrbitPanel* orbitPanel() const { return controlsDock_->orbit(); }
   widgets::RunControl* runControl() const { return controlsDock_->runControl(); }
   widgets::ParametersPanel* parametersPanel() const { return controlsDock_->parameters(); }
+  widgets::ConnectionPanel* connectionPanel() const { return controlsDock_->connection(); }
+  // The status bar's message.
+  QString statusMessage() const;
   widgets::ReplayTimeline* timeline() const { return timeline_; }
   ControlDock* controlDock() const { return controlsDock_; }
   LinkStatus* linkStatus() const { return linkStatus_; }
@@ -85,9 +96,18 @@ class MainWindow : public QMainWindow {
   const MainMenus& menus() const { return *menus_; }
   const std::optional<model::LinearMap>& linearMap() const;
   // The bench profile in use (empty: none), and what the serial hand takes from it.
-  const QString& profilePath() const { return profilePath_; }
-  const device::ImuCorrection& imuCorrection() const { return imuCorrection_; }
-  const widgets::BenchSetupContext& benchContext() const { return benchContext_; }
+  const QString& profilePath() const { return profiles_->path(); }
+  const device::ImuCorrection& imuCorrection() const { return profiles_->imuCorrection(); }
+  const widgets::BenchSetupContext& benchContext() const { return profiles_->benchContext(); }
+  ProfileController& profiles() { return *profiles_; }
+  // The Bench set-up flow, once opened (null before).
+  widgets::BenchSetupWizard* benchSetup() const { return benchWizard_; }
+  // Opens the Bench set-up flow (non-modal, made on first use) at the page with id.
+  void openBenchSetup(int pageId);
+
+ signals:
+  // The window has closed, after its hand was disconnected.
+  void closed();
 
  public slots:
   void openSession(const QString& dir);
@@ -102,20 +122,18 @@ class MainWindow : public QMainWindow {
   void buildPanels();
   void wirePanels();
   void buildMenus();
-  void wireHand();
+  // Carries out the start-up choice: the profile to open, the hand to connect or the replay.
+  void start();
+  // Connects choice; a bench hand waits until the Bench set-up pages have freed the ports.
   void connectChoice(const widgets::ConnectionChoice& choice);
+  void onProfileDone(const widgets::ConnectionChoice& choice, ProfileController::Then then,
+                     bool opened);
   device::HandOptions handOptions(const widgets::ConnectionChoice& choice) const;
-  void updateRunControl();
   void onParamsChanged(const model::Params& p);
   void onFitted(const model::LinearFit& fit, const model::Params& p);
   void fitToScreen();
   void saveLayout();
   void retranslate();
-  // Opens the Bench set-up flow (non-modal, made on first use) at the page with id.
-  void openBenchSetup(int pageId);
-  // Opens the bench profile at path and uses it (ports, calibration, IMU correction, geometry,
-  // the set-up pages' values); connectBench: also connect the bench hand with it.
-  void openProfile(const QString& path, bool connectBench);
 
   GuiOptions options_;
   AppSettings& settings_;
@@ -136,18 +154,20 @@ class MainWindow : public QMainWindow {
   QLabel* planningModel_ = nullptr;  // which model the next runs plan with
 
   MainMenus* menus_ = nullptr;
-  // What the Bench set-up pages share; outlives the wizard, a child of this window.
-  widgets::BenchSetupContext benchContext_;
-  QString profilePath_;  // the bench profile in use; empty: none
-  device::ImuCorrection imuCorrection_;  // from the profile, for the serial hand
   widgets::BenchSetupWizard* benchWizard_ = nullptr;
+  // A bench hand to connect once the Bench set-up pages have freed the ports.
+  std::optional<widgets::ConnectionChoice> connectAfterSetup_;
 
   bool fittedOnShow_ = false;
-  QString lastHandMessage_;
+  bool closing_ = false;  // a close was asked for; the window goes once the hand has
 
+  // The bench profile in use, with what the set-up pages share (the wizard reads it, and the
+  // destructor deletes the wizard first).
+  std::unique_ptr<ProfileController> profiles_;
   std::unique_ptr<RunLauncher> launcher_;
   std::unique_ptr<ViewRouter> router_;
   std::unique_ptr<TimelineBinding> timelineBinding_;
+  std::unique_ptr<HandBinding> hand_;
   std::unique_ptr<IdentificationBinding> identification_;
   // Context of the window's own handlers on widget signals: declared last, it dies first of the
   // members and so cuts those connections before anything they touch is gone.

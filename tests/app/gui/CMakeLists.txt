@@ -9,7 +9,8 @@ endif()
 file(GLOB BALLCLOTH_GUI_TEST_SUPPORT CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*_support.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*_support.h)
 add_executable(ballcloth_gui_tests ${BALLCLOTH_GUI_TEST_SOURCES} ${BALLCLOTH_GUI_TEST_SUPPORT})
-target_link_libraries(ballcloth_gui_tests PRIVATE ballcloth::gui ballcloth::gui_test_support Qt6::Test GTest::gmock)
+target_link_libraries(ballcloth_gui_tests PRIVATE ballcloth::gui ballcloth::gui_test_support
+  ballcloth::test_support Qt6::Test GTest::gmock)
 target_include_directories(ballcloth_gui_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(ballcloth_gui_tests PRIVATE BALLCLOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(ballcloth_gui_tests PROPERTIES AUTOMOC ON)
@@ -32,4 +33,11 @@ if(TARGET ballcloth-cli)
   target_compile_definitions(ballcloth_gui_tests PRIVATE
     BALLCLOTH_CLI_PATH="$<TARGET_FILE:ballcloth-cli>")
   add_dependencies(ballcloth_gui_tests ballcloth-cli)
+endif()
+
+# main_test.cpp runs the built ballcloth without a display, on Qt's offscreen platform.
+if(TARGET ballcloth)
+  target_compile_definitions(ballcloth_gui_tests PRIVATE
+    BALLCLOTH_GUI_PATH="$<TARGET_FILE:ballcloth>")
+  add_dependencies(ballcloth_gui_tests ballcloth)
 endif()

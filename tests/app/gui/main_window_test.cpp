@@ -5,10 +5,10 @@
 
 #include <gtest/gtest.h>
 
-#include <QLabel>
-
 #include <QFile>
 #include <QKeyEvent>
+#include <QLabel>
+#include <QPushButton>
 #include <QSlider>
 #include <QTemporaryDir>
 #include <QTest>
@@ -24,12 +24,17 @@
 #include "device/recording/session_reader.h"
 #include "device/run/run_controller.h"
 #include "tests/app/gui/recorded_session_support.h"
-#include "widgets/view3d/cloth_scene.h"
-#include "widgets/view3d/cloth_view.h"
+#include "tests/support/bench_thread.h"
+#include "widgets/panels/connection_panel.h"
 #include "widgets/panels/manual_panel.h"
-#include "widgets/plots/orbit_plot.h"
 #include "widgets/panels/parameters_panel.h"
 #include "widgets/panels/replay_timeline.h"
+#include "widgets/panels/run_control.h"
+#include "widgets/plots/orbit_plot.h"
+#include "widgets/setup/bench_setup_wizard.h"
+#include "widgets/setup/fingertip_zero_page.h"
+#include "widgets/view3d/cloth_scene.h"
+#include "widgets/view3d/cloth_view.h"
 
 namespace ballcloth::gui {
 namespace {
@@ -129,10 +134,12 @@ TEST(MainWindow, SpinDemoRecordsSamplesAndTheXyPlotHoldsBothCurves) {
       << "reference " << plot->visibleReferenceCount() << ", measured " << plot->visibleMeasuredCount();
   EXPECT_TRUE(w.controller().isRunning());
   EXPECT_TRUE(w.linkStatus()->recordingShown());
-  const std::filesystem::path session = w.controller().run()->sessionDir();
+  const std::filesystem::path session = w.controller().run()->sessionDir;
   ASSERT_FALSE(session.empty());
   w.controller().stopRun();
-  ASSERT_FALSE(w.controller().isRunning());
+  // The session closes on the device thread; Stop says so until it has.
+  EXPECT_EQ(w.controller().runPhase(), HandController::RunPhase::kStopping);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !w.controller().isRunning(); }, 10000));
   // The run's figures, those ballcloth-cli run --json reports, show once it has ended.
   auto* summary = w.findChild<QLabel*>(QStringLiteral("runSummary"));
   ASSERT_NE(summary, nullptr);
@@ -161,11 +168,19 @@ TEST(MainWindow, EscapeIsTheEmergencyStopAndTurnsTheTorqueOff) {
   w.activateWindow();
   ASSERT_TRUE(QTest::qWaitForWindowActive(&w));
   QTest::keyClick(w.manualPanel()->slider(1), Qt::Key_Escape);  // from whatever has focus
-  ASSERT_TRUE(QTest::qWaitFor([&] { return w.controller().status().emergencyStopped; }, 5000));
+  // The stop is on its way to the hand (on its own thread): the run control says so at once,
+  // before the UI thread has heard back.
+  EXPECT_TRUE(w.controller().stopPending());
+  EXPECT_EQ(w.runControl()->torqueText(),
+            QStringLiteral("Emergency stop: turning the torque off…"));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !w.controller().stopPending(); }, 5000));
+  EXPECT_TRUE(w.controller().status().emergencyStopped);
   EXPECT_FALSE(w.controller().status().torqueOn);
   EXPECT_FALSE(w.controller().hand()->status().torqueOn);  // the hand itself, not only the label
+  EXPECT_EQ(w.runControl()->torqueText(), QStringLiteral("Emergency stop: torque OFF"));
   // Torque stays off until the stop is reset.
   w.controller().setTorque(true);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !w.controller().torquePending(); }, 5000));
   EXPECT_FALSE(w.controller().hand()->status().torqueOn);
 }
 
@@ -387,6 +402,66 @@ TEST(MainWindow, AProfileAskedForConnectsTheBenchHandAndSaysWhichPortIsMissing) 
       << failure.toStdString();
   EXPECT_EQ(settings.benchProfilePath(), profile);
   w.close();
+}
+
+// The Bench set-up flow and the main window share the bench's servo bus: the zero page holds it
+// (locked, torque on) between its steps, and the main window's connect of the bench hand on the
+// pty bench gets it, both while the page is open (the page lets it go first) and after the flow
+// was closed (which let it go already).
+TEST(MainWindow, TheBenchHandConnectsAfterTheSetUpPagesLetThePortGo) {
+  testing::BenchThread bench("gui-setup-connect");
+  ASSERT_TRUE(bench.ok()) << bench.error();
+  GuiOptions options;
+  options.simulated = true;
+  Fixture f(options);
+  MainWindow& w = *f.window;
+  widgets::BenchSetupContext& context = w.profiles().benchContext();
+  context.servoPort = bench.servoLink();
+  context.imuPort = bench.imuLink();
+  w.openBenchSetup(widgets::BenchSetupWizard::kZeroPage);
+  widgets::BenchSetupWizard* wizard = w.benchSetup();
+  ASSERT_NE(wizard, nullptr);
+  auto* zero =
+      qobject_cast<widgets::FingertipZeroPage*>(wizard->page(widgets::BenchSetupWizard::kZeroPage));
+  ASSERT_NE(zero, nullptr);
+  const auto jog = [&] {
+    zero->jogButton(0, 1.0)->click();
+    EXPECT_TRUE(QTest::qWaitFor([&] { return !zero->busy(); }, 10000));
+    EXPECT_TRUE(zero->statusText().startsWith(QStringLiteral("Finger 1 moved")))
+        << zero->statusText().toStdString();
+    EXPECT_TRUE(zero->holdsPort());
+  };
+  const auto connectBench = [&] {
+    widgets::ConnectionChoice c;
+    c.kind = device::HandKind::kSerial;
+    c.serial.servoPort = bench.servoLink();
+    c.serial.imuPort = bench.imuLink();
+    w.connectionPanel()->setChoice(c);
+    w.connectionPanel()->findChild<QPushButton*>(QStringLiteral("connectButton"))->click();
+    EXPECT_TRUE(QTest::qWaitFor(
+        [&] {
+          return w.controller().isConnected() &&
+                 w.controller().handOptions().kind == device::HandKind::kSerial;
+        },
+        30000))
+        << w.statusMessage().toStdString();
+    EXPECT_EQ(w.controller().status().servoLink, device::LinkState::kUp);
+  };
+
+  // The page is open and holds the bus: the connect waits for it to let go, then gets it.
+  jog();
+  connectBench();
+  EXPECT_FALSE(zero->holdsPort());
+  EXPECT_TRUE(zero->statusText().contains(QStringLiteral("is free for the hand")))
+      << zero->statusText().toStdString();
+
+  // The flow closed after a step: the port is free by the time the hand connects.
+  w.controller().disconnectHand();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !w.controller().isDisconnecting(); }, 10000));
+  jog();
+  wizard->close();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !zero->holdsPort(); }, 10000));
+  connectBench();
 }
 
 }  // namespace
