@@ -1,6 +1,8 @@
 #include "widgets/setup/bench_setup_wizard.h"
 
+#include <QHideEvent>
 #include <QStandardPaths>
+#include <QTimer>
 
 #include "widgets/setup/fingertip_zero_page.h"
 #include "widgets/setup/imu_setup_page.h"
@@ -33,6 +35,44 @@ BenchSetupWizard::BenchSetupWizard(BenchSetupContext& context, const QString& pr
   auto* save = new SaveProfilePage(context_, profilePath);
   connect(save, &SaveProfilePage::saved, this, &BenchSetupWizard::profileSaved);
   addSetupPage(save);
+
+  auto* zero = static_cast<FingertipZeroPage*>(page(kZeroPage));
+  // Leaving the zero page lets the fingertips and the servo bus go.
+  connect(this, &QWizard::currentIdChanged, this, [this, zero](int id) {
+    if (lastId_ == kZeroPage && id != kZeroPage) zero->releasePort();
+    lastId_ = id;
+  });
+  connect(zero, &FingertipZeroPage::stepFinished, this, &BenchSetupWizard::checkReleased);
+  connect(zero, &FingertipZeroPage::portReleased, this, &BenchSetupWizard::checkReleased);
+  connect(static_cast<ServosPage*>(page(kServosPage)), &ServosPage::jobFinished, this,
+          &BenchSetupWizard::checkReleased);
+  connect(static_cast<ImuSetupPage*>(page(kImuPage)), &ImuSetupPage::stepFinished, this,
+          &BenchSetupWizard::checkReleased);
+}
+
+bool BenchSetupWizard::holdsPorts() const {
+  return static_cast<const FingertipZeroPage*>(page(kZeroPage))->holdsPort() ||
+         static_cast<const ServosPage*>(page(kServosPage))->busy() ||
+         static_cast<const ImuSetupPage*>(page(kImuPage))->busy();
+}
+
+void BenchSetupWizard::releasePorts() {
+  releasing_ = true;
+  static_cast<FingertipZeroPage*>(page(kZeroPage))->releasePort();
+  // Queued: the caller hears of it after it has returned, as when a step must finish first.
+  QTimer::singleShot(0, this, &BenchSetupWizard::checkReleased);
+}
+
+void BenchSetupWizard::checkReleased() {
+  if (!releasing_ || holdsPorts()) return;
+  releasing_ = false;
+  emit portsReleased();
+}
+
+void BenchSetupWizard::hideEvent(QHideEvent* event) {
+  QWizard::hideEvent(event);
+  // Closed (not minimised): nothing of the wizard needs a port until it is opened again.
+  if (!event->spontaneous()) static_cast<FingertipZeroPage*>(page(kZeroPage))->releasePort();
 }
 
 int BenchSetupWizard::addSetupPage(QWizardPage* page) {

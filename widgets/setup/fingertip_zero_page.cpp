@@ -16,6 +16,7 @@
 #include <utility>
 
 #include "device/dynamixel/fingertip_zeroing.h"
+#include "widgets/common/device_text.h"
 #include "widgets/setup/servo_session.h"
 
 namespace ballcloth::widgets {
@@ -31,7 +32,8 @@ FingertipZeroPage::FingertipZeroPage(BenchSetupContext& context, QWidget* parent
   setTitle(tr("Fingertip zero and direction"));
   setSubTitle(
       tr("With torque on, jog each fingertip until the cloth is level, then set the zero. "
-         "Then check that each fingertip rises when asked to."));
+         "Then check that each fingertip rises when asked to. Leaving this page turns the torque "
+         "off and frees the servo bus."));
   auto* layout = new QVBoxLayout(this);
 
   auto* jogBox = new QGroupBox(tr("Level the cloth"), this);
@@ -150,35 +152,93 @@ void FingertipZeroPage::jog(int finger, double mm) {
 }
 
 // Runs step(FingertipZeroing&) on the bus in the background with the page busy, then
-// shown(error, result) on the UI thread (error: the bus could not be opened, or the step's own
-// failure as failure(result) gives it), then the next pending jog.
+// shown(error, result) on the UI thread (error: the step's own failure as failure(result) gives
+// it), then the next pending jog. A bus that cannot be opened is said here, for every step alike.
 template <class Step, class Failure, class Shown>
 void FingertipZeroPage::runStep(Step step, Failure failure, Shown shown) {
+  if (context_.servoPort.empty()) {
+    showPortFailure({});
+    return;
+  }
   busy_ = true;
   using Result = decltype(step(std::declval<device::dxl::FingertipZeroing&>()));
   struct Outcome {
+    device::TransportStatus port;  // the bus could not be opened
     std::string error;
     Result result;
+    bool open = false;
   };
   tasks_.run(
       [session = session_, port = context_.servoPort, baud = context_.servoBaud,
        calibration = context_.calibration, step, failure] {
         Outcome o;
-        o.result = session->with(port, baud, calibration, &o.error, step);
-        if (o.error.empty()) o.error = failure(o.result);
+        o.result = session->with(port, baud, calibration, &o.port, step);
+        if (o.port.ok()) o.error = failure(o.result);
+        o.open = session->isOpen();
         return o;
       },
       [this, shown](Outcome o) {
         busy_ = false;
-        shown(QString::fromStdString(o.error), o.result);
+        portOpen_ = o.open;
+        if (!o.port.ok()) {
+          showPortFailure(o.port);
+        } else {
+          shown(QString::fromStdString(o.error), o.result);
+        }
         emit stepFinished();
-        pump();
+        if (releaseWanted_) {
+          releasePort();
+        } else {
+          pump();
+        }
+      });
+}
+
+// Outside the template, where lupdate files the texts under this class.
+void FingertipZeroPage::showPortFailure(const device::TransportStatus& failure) {
+  pendingMm_ = {0.0, 0.0};
+  if (context_.servoPort.empty()) {
+    setStatus(tr("No servo bus port chosen: pick it on the Ports page."), true);
+    return;
+  }
+  setStatus(tr("The servo bus could not be opened: %1")
+                .arg(DeviceText::transportError(failure.error,
+                                                QString::fromStdString(context_.servoPort))),
+            true);
+}
+
+void FingertipZeroPage::releasePort() {
+  pendingMm_ = {0.0, 0.0};
+  if (busy_) {
+    releaseWanted_ = true;  // once the step has ended
+    return;
+  }
+  releaseWanted_ = false;
+  if (releasing_) return;
+  if (!portOpen_) {
+    emit portReleased();
+    return;
+  }
+  releasing_ = true;
+  tasks_.run(
+      [session = session_] {
+        session->close();
+        return true;
+      },
+      [this, port = QString::fromStdString(context_.servoPort)](bool) {
+        releasing_ = false;
+        portOpen_ = false;
+        for (auto& row : answerButtons_) {
+          for (QPushButton* b : row) b->setEnabled(false);
+        }
+        setStatus(tr("Torque off; %1 is free for the hand.").arg(port), false);
+        emit portReleased();
       });
 }
 
 // Sends the distance added up for one finger, if no step is running.
 void FingertipZeroPage::pump() {
-  if (busy_) return;
+  if (busy_ || releasing_) return;
   int finger = -1;
   for (int f = 0; f < 2; ++f) {
     if (std::abs(pendingMm_[static_cast<std::size_t>(f)]) > 1e-9) finger = f;
@@ -200,7 +260,7 @@ void FingertipZeroPage::pump() {
 }
 
 void FingertipZeroPage::setZero() {
-  if (busy_) return;
+  if (busy_ || releasing_) return;
   using Present = device::dxl::BusResult<std::array<std::int32_t, 2>>;
   runStep([](device::dxl::FingertipZeroing& z) { return z.presentTicks(); },
           [](const Present& p) { return p.ok() ? std::string() : p.status.message; },
@@ -219,7 +279,7 @@ void FingertipZeroPage::setZero() {
 }
 
 void FingertipZeroPage::checkDirection() {
-  if (busy_) return;
+  if (busy_ || releasing_) return;
   setStatus(tr("Watch the fingertips: each moves up 2 mm and back."), false);
   using Moves = std::array<device::dxl::FingerMove, 2>;
   runStep(
@@ -232,11 +292,7 @@ void FingertipZeroPage::checkDirection() {
         return m;
       },
       [](const Moves&) { return std::string(); },
-      [this](const QString& error, const Moves& m) {
-        if (!error.isEmpty()) {
-          setStatus(tr("Finger %1 could not be checked: %2").arg(1).arg(error), true);
-          return;
-        }
+      [this](const QString&, const Moves& m) {
         QStringList lines;
         bool failed = false;
         for (int f = 0; f < 2; ++f) {

@@ -4,13 +4,16 @@
 // present ticks as the zero, "Check direction" moves each fingertip up 2 mm and back and asks
 // whether it rose (the sign), and the pinion radius gives the mm per tick. Every bus step runs in
 // the background (ServoSession); steps asked for while one runs are added up and sent next, so a
-// held key never queues a backlog. Results go into the shared BenchSetupContext.
+// held key never queues a backlog. Results go into the shared BenchSetupContext. The servo bus
+// stays open, with the torque on, from the first step until releasePort() (the wizard calls it
+// when the page is left or closed): then the torque goes off and the port is free for the hand.
 #pragma once
 
 #include <QWizardPage>
 #include <array>
 #include <memory>
 
+#include "device/transport/transport.h"
 #include "widgets/common/background_tasks.h"
 #include "widgets/setup/bench_setup_context.h"
 
@@ -40,8 +43,15 @@ class FingertipZeroPage : public QWizardPage {
   QPushButton* answerButton(int finger, bool rose) const;
   QDoubleSpinBox* pinionRadius() const { return pinionRadius_; }
 
+  // The servo bus is open (or a step or the release is running).
+  bool holdsPort() const { return busy_ || releasing_ || portOpen_; }
+  // Turns the torque off and closes the servo bus, after a step under way; jogs still waiting are
+  // dropped. portReleased() follows (at once when the port was not open).
+  void releasePort();
+
  signals:
   void stepFinished();
+  void portReleased();
 
  protected:
   void keyPressEvent(QKeyEvent* event) override;
@@ -55,6 +65,8 @@ class FingertipZeroPage : public QWizardPage {
   void checkDirection();
   void answer(int finger, bool rose);
   void setStatus(const QString& text, bool failure);
+  // The servo bus did not open (or no port is chosen): says so for every step alike.
+  void showPortFailure(const device::TransportStatus& failure);
   void showFinger(int finger, int ticks);
 
   BenchSetupContext& context_;
@@ -62,6 +74,9 @@ class FingertipZeroPage : public QWizardPage {
   BackgroundTasks tasks_;
   std::array<double, 2> pendingMm_{0.0, 0.0};
   bool busy_ = false;
+  bool portOpen_ = false;       // the session holds the bus after the last step
+  bool releaseWanted_ = false;  // releasePort() asked while a step ran
+  bool releasing_ = false;
   std::array<QLabel*, 2> fingerLabels_{};
   std::array<std::array<QPushButton*, 4>, 2> jogButtons_{};
   std::array<std::array<QPushButton*, 2>, 2> answerButtons_{};

@@ -12,7 +12,10 @@
 #include <QTest>
 #include <cmath>
 
+#include "device/dynamixel/bus_client.h"
+#include "device/dynamixel/fingertip_servos.h"
 #include "device/dynamixel/fingertip_zeroing.h"
+#include "device/transport/open_transport.h"
 #include "tests/support/bench_thread.h"
 
 namespace ballcloth::widgets {
@@ -81,19 +84,55 @@ TEST(FingertipZeroPage, JogsSetsTheZeroAndConfirmsTheDirections) {
                    device::dxl::mmPerTickForPinionRadius(12.0));
 }
 
+// A bus that does not open is said the same way for every step, naming the port and what to do
+// (not a finger: no finger was asked anything).
 TEST(FingertipZeroPage, SaysWhenTheServoBusIsNotThere) {
   BenchSetupContext context;
   context.servoPort = "/nonexistent/servo";
   FingertipZeroPage page(context);
+  const QString notThere = QStringLiteral(
+      "The servo bus could not be opened: /nonexistent/servo does not exist: check that the "
+      "device is plugged in");
   page.jogButton(1, 0.1)->click();
   ASSERT_TRUE(waitIdle(page));
-  EXPECT_TRUE(page.statusText().startsWith(QStringLiteral("Finger 2 did not move:")))
-      << page.statusText().toStdString();
-  EXPECT_TRUE(page.statusText().contains(QStringLiteral("/nonexistent/servo")));
+  EXPECT_TRUE(page.statusText().startsWith(notThere)) << page.statusText().toStdString();
   page.zeroButton()->click();
   ASSERT_TRUE(waitIdle(page));
-  EXPECT_TRUE(page.statusText().startsWith(QStringLiteral("The zero was not set")));
+  EXPECT_TRUE(page.statusText().startsWith(notThere)) << page.statusText().toStdString();
+  page.checkButton()->click();
+  ASSERT_TRUE(waitIdle(page));
+  EXPECT_TRUE(page.statusText().startsWith(notThere)) << page.statusText().toStdString();
+  EXPECT_FALSE(page.statusText().contains(QStringLiteral("Finger")));
   EXPECT_EQ(context.calibration.fingers[0].zeroTicks, 2048) << "nothing changed";
+  EXPECT_FALSE(page.holdsPort());
+}
+
+// The page holds the bus (torque on) from its first step until it lets it go: then the torque is
+// off and another client can open the port.
+TEST(FingertipZeroPage, ReleasingThePortTurnsTheTorqueOffAndFreesTheBus) {
+  testing::BenchThread bench("page-zero-release");
+  ASSERT_TRUE(bench.ok()) << bench.error();
+  BenchSetupContext context;
+  context.servoPort = bench.servoLink();
+  FingertipZeroPage page(context);
+  EXPECT_FALSE(page.holdsPort());
+  page.jogButton(0, 1.0)->click();
+  ASSERT_TRUE(waitIdle(page));
+  EXPECT_TRUE(page.holdsPort());
+  QSignalSpy released(&page, &FingertipZeroPage::portReleased);
+  page.releasePort();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return released.count() == 1; }, 10000));
+  EXPECT_FALSE(page.holdsPort());
+  EXPECT_TRUE(page.statusText().startsWith(QStringLiteral("Torque off; ")))
+      << page.statusText().toStdString();
+  // The port is free: a second client opens it and finds both servos limp.
+  auto transport = device::makeTransport(bench.servoLink());
+  ASSERT_TRUE(transport->open(context.servoBaud).ok());
+  device::dxl::BusClient bus(std::move(transport));
+  device::dxl::FingertipServos servos(bus, context.calibration);
+  const auto torque = servos.torqueEnabled();
+  ASSERT_TRUE(torque.ok()) << torque.status.message;
+  EXPECT_FALSE(torque.value);
 }
 
 }  // namespace
