@@ -35,7 +35,7 @@ void OrbitPlot::appendSamples(std::span<const PlotSample> samples) {
     const double keepFrom = samples_.back().tS - tailS_;
     while (!samples_.empty() && samples_.front().tS < keepFrom) samples_.pop_front();
   }
-  if (!paused_) update();
+  if (!paused_) repaints_.request();
 }
 
 void OrbitPlot::clear() {
@@ -145,6 +145,7 @@ QSize OrbitPlot::minimumSizeHint() const {
 }
 
 void OrbitPlot::paintEvent(QPaintEvent*) {
+  repaints_.painted();
   QPainter p(this);
   p.fillRect(rect(), palette().window());
   const std::vector<LegendEntry> legend = legendEntries();

@@ -12,6 +12,7 @@
 
 #include "widgets/plots/plot_axes.h"
 #include "widgets/plots/plot_sample.h"
+#include "widgets/plots/repaint_limiter.h"
 
 namespace ballcloth::widgets {
 
@@ -70,6 +71,7 @@ class OrbitPlot : public QWidget {
   std::deque<PlotSample> samples_;
   double tailS_ = 3.0;
   bool paused_ = false;
+  RepaintLimiter repaints_{*this};
   double pausedEndS_ = 0.0;
   double zoom_ = 1.0;
 };

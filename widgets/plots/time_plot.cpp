@@ -41,7 +41,7 @@ void TimePlot::appendSamples(std::span<const double> tS, std::span<const double>
     for (std::size_t c = 0; c < n; ++c) v_[c].push_back(values[r * n + c]);
   }
   trimHistory();
-  if (!paused_) update();
+  if (!paused_) repaints_.request();
 }
 
 void TimePlot::clear() {
@@ -177,6 +177,7 @@ QSize TimePlot::minimumSizeHint() const {
 }
 
 void TimePlot::paintEvent(QPaintEvent*) {
+  repaints_.painted();
   QPainter p(this);
   p.fillRect(rect(), palette().window());
   const std::vector<LegendEntry> legend = legendEntries();
@@ -245,7 +246,13 @@ void TimePlot::paintEvent(QPaintEvent*) {
       colLast = v;
     }
     flush();
-    p.setPen(QPen(channels_[c].color, 1.6, channels_[c].style));
+    // A one-pixel cosmetic pen: the raster engine draws it with its fast line stroker, where a
+    // wider pen is stroked into a polygon and filled, several times the UI thread's time at 25
+    // repaints a second. The dashes keep the length the legend shows (plot_axes.cpp).
+    QPen pen(channels_[c].color, 1.0, channels_[c].style);
+    pen.setCosmetic(true);
+    if (channels_[c].style == Qt::DashLine) pen.setDashPattern({6.0, 3.0});
+    p.setPen(pen);
     p.drawPath(path);
   }
 }

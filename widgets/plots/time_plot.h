@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "widgets/plots/plot_axes.h"
+#include "widgets/plots/repaint_limiter.h"
 
 namespace ballcloth::widgets {
 
@@ -104,6 +105,7 @@ class TimePlot : public QWidget {
   double windowS_ = 10.0;
   double historyS_ = 300.0;
   bool paused_ = false;
+  RepaintLimiter repaints_{*this};
   double pausedEndS_ = 0.0;
   double dragStartX_ = 0.0;
   double dragStartEndS_ = 0.0;
