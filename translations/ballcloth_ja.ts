@@ -149,10 +149,6 @@ serial number: %2</source>
 <context>
     <name>ballcloth::widgets::DeviceText</name>
     <message>
-        <source>simulated hand (a %1 mm, A %2 mm, R %3 mm; IMU %4 Hz, rolling efficiency %5)</source>
-        <translation>シミュレーションのハンド（a %1 mm、A %2 mm、R %3 mm；IMU %4 Hz、転がり効率 %5）</translation>
-    </message>
-    <message>
         <source>serial hand: servos on %1, IMU on %2</source>
         <translation>シリアル接続のハンド：サーボ %1、IMU %2</translation>
     </message>
@@ -365,6 +361,66 @@ serial number: %2</source>
     <message>
         <source>the file could not be written: %1</source>
         <translation>ファイルを書き込めませんでした：%1</translation>
+    </message>
+    <message>
+        <source>simulated hand (a %1 mm, A %2 mm, R %3 mm; IMU %4 Hz, roll efficiency %5, spin efficiency %6)</source>
+        <translation>シミュレーションのハンド（a %1 mm、A %2 mm、R %3 mm；IMU %4 Hz、転がり効率 %5、スピン効率 %6）</translation>
+    </message>
+    <message>
+        <source>%1, got %2</source>
+        <translation>%1（値：%2）</translation>
+    </message>
+    <message>
+        <source>not a bench profile (&quot;format&quot; must be &quot;%1&quot;, or the file a fingertip calibration)</source>
+        <translation>ベンチプロファイルではありません（&quot;format&quot; は &quot;%1&quot; であるか、ファイルが指先キャリブレーションである必要があります）</translation>
+    </message>
+    <message>
+        <source>&quot;version&quot; must be a whole number from 1</source>
+        <translation>&quot;version&quot; は 1 以上の整数でなければなりません</translation>
+    </message>
+    <message>
+        <source>version %1 is newer than this program reads (up to %2): use a newer ballcloth</source>
+        <translation>バージョン %1 はこのプログラムが読めるもの（%2 まで）より新しいです：新しい ballcloth を使ってください</translation>
+    </message>
+    <message>
+        <source>%1 is not a field of a bench profile</source>
+        <translation>%1 はベンチプロファイルの項目ではありません</translation>
+    </message>
+    <message>
+        <source>%1 must be a JSON object</source>
+        <translation>%1 は JSON オブジェクトでなければなりません</translation>
+    </message>
+    <message>
+        <source>%1 must be a JSON object or null</source>
+        <translation>%1 は JSON オブジェクトか null でなければなりません</translation>
+    </message>
+    <message>
+        <source>%1 must be text</source>
+        <translation>%1 は文字列でなければなりません</translation>
+    </message>
+    <message>
+        <source>%1 must be a whole number %2</source>
+        <translation>%1 は %2 の整数でなければなりません</translation>
+    </message>
+    <message>
+        <source>%1 must be 3 numbers [x, y, z]</source>
+        <translation>%1 は 3 つの数値 [x, y, z] でなければなりません</translation>
+    </message>
+    <message>
+        <source>%1 must be within %2</source>
+        <translation>%1 は %2 の範囲になければなりません</translation>
+    </message>
+    <message>
+        <source>geometry: %1</source>
+        <translation>形状：%1</translation>
+    </message>
+    <message>
+        <source>unexpected content: %1</source>
+        <translation>想定外の内容：%1</translation>
+    </message>
+    <message>
+        <source>a fingertip calibration file: read as a bench profile with only the calibration (no ports, IMU bias or geometry); save the profile to keep the rest</source>
+        <translation>指先キャリブレーションのファイルです：キャリブレーションだけのベンチプロファイルとして読みました（ポート、IMU のバイアス、形状はありません）。残りも保持するにはプロファイルを保存してください</translation>
     </message>
 </context>
 <context>
@@ -595,40 +651,12 @@ serial number: %2</source>
         <translation>%1 に書き込めませんでした</translation>
     </message>
     <message>
-        <source>Connected: %1</source>
-        <translation>接続中：%1</translation>
-    </message>
-    <message>
-        <source>Could not connect: %1</source>
-        <translation>接続できませんでした：%1</translation>
-    </message>
-    <message>
-        <source>Running, recording to %1</source>
-        <translation>実行中、%1 に記録しています</translation>
-    </message>
-    <message>
-        <source>Run failed: %1</source>
-        <translation>実行に失敗しました：%1</translation>
-    </message>
-    <message>
-        <source>Run finished; recorded in %1</source>
-        <translation>実行が終了しました。%1 に記録しました</translation>
-    </message>
-    <message>
         <source>Connecting…</source>
         <translation>接続しています…</translation>
     </message>
     <message>
         <source>Opening %1…</source>
         <translation>%1 を開いています…</translation>
-    </message>
-    <message>
-        <source>Choose Spin or Orbit to start a run; Manual follows the sliders.</source>
-        <translation>実行を開始するには「回転」か「軌道」を選んでください。「手動」はスライダーに従います。</translation>
-    </message>
-    <message>
-        <source>Starting as soon as the hand and the fit are ready…</source>
-        <translation>ハンドとフィットの準備ができしだい開始します…</translation>
     </message>
     <message>
         <source>Cannot start: %1</source>
@@ -643,10 +671,6 @@ serial number: %2</source>
         <translation>再生</translation>
     </message>
     <message>
-        <source>Running</source>
-        <translation>実行中</translation>
-    </message>
-    <message>
         <source>Open bench profile</source>
         <translation>ベンチプロファイルを開く</translation>
     </message>
@@ -655,8 +679,12 @@ serial number: %2</source>
         <translation>ベンチプロファイル (*.json)</translation>
     </message>
     <message>
-        <source>Bench profile: %1</source>
-        <translation>ベンチプロファイル：%1</translation>
+        <source>Waiting for the Bench set-up to free the ports…</source>
+        <translation>ベンチのセットアップがポートを解放するのを待っています…</translation>
+    </message>
+    <message>
+        <source>Closing: ending the run and letting the hand go…</source>
+        <translation>終了中：実行を終えてハンドを解放しています…</translation>
     </message>
 </context>
 <context>
@@ -1285,6 +1313,22 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
         <source>Replay: no torque to drive</source>
         <translation>再生中：駆動するトルクなし</translation>
     </message>
+    <message>
+        <source>Stopping…</source>
+        <translation>停止中…</translation>
+    </message>
+    <message>
+        <source>Emergency stop: turning the torque off…</source>
+        <translation>非常停止：トルクをオフにしています…</translation>
+    </message>
+    <message>
+        <source>Turning the torque on…</source>
+        <translation>トルクをオンにしています…</translation>
+    </message>
+    <message>
+        <source>Turning the torque off…</source>
+        <translation>トルクをオフにしています…</translation>
+    </message>
 </context>
 <context>
     <name>ballcloth::widgets::SpinPanel</name>
@@ -1533,16 +1577,28 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
         <source>The 3-D view did not render within %1 ms.</source>
         <translation>3D ビューが %1 ミリ秒以内に描画されませんでした。</translation>
     </message>
+    <message>
+        <source>No 3-D view: it needs OpenGL, and without an X display (DISPLAY is not set) there is none. Everything else works.</source>
+        <translation>3D ビューはありません：OpenGL が必要ですが、X ディスプレイがない（DISPLAY が設定されていない）ため使えません。ほかはすべて動作します。</translation>
+    </message>
+    <message>
+        <source>No 3-D view: it needs OpenGL, and the X display %1 does not answer. Everything else works.</source>
+        <translation>3D ビューはありません：OpenGL が必要ですが、X ディスプレイ %1 が応答しません。ほかはすべて動作します。</translation>
+    </message>
+    <message>
+        <source>No 3-D view: the X display %1 offers no OpenGL (GLX). Everything else works.</source>
+        <translation>3D ビューはありません：X ディスプレイ %1 には OpenGL（GLX）がありません。ほかはすべて動作します。</translation>
+    </message>
+    <message>
+        <source>No 3-D view: the X display %1 has no OpenGL configuration the view can draw with. Everything else works.</source>
+        <translation>3D ビューはありません：X ディスプレイ %1 には、ビューが描画に使える OpenGL の設定がありません。ほかはすべて動作します。</translation>
+    </message>
 </context>
 <context>
     <name>ballcloth::widgets::FingertipZeroPage</name>
     <message>
         <source>Fingertip zero and direction</source>
         <translation>指先のゼロ点と向き</translation>
-    </message>
-    <message>
-        <source>With torque on, jog each fingertip until the cloth is level, then set the zero. Then check that each fingertip rises when asked to.</source>
-        <translation>トルクをオンにして布が水平になるまで各指先を寸動し、ゼロ点を設定します。次に、各指先が指示どおりに上がることを確認します。</translation>
     </message>
     <message>
         <source>Level the cloth</source>
@@ -1639,6 +1695,22 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
     <message>
         <source>Finger %1: sign %2.</source>
         <translation>指 %1: 符号 %2。</translation>
+    </message>
+    <message>
+        <source>With torque on, jog each fingertip until the cloth is level, then set the zero. Then check that each fingertip rises when asked to. Leaving this page turns the torque off and frees the servo bus.</source>
+        <translation>トルクをオンにして布が水平になるまで各指先を寸動し、ゼロ点を設定します。次に、各指先が指示どおりに上がることを確認します。このページを離れるとトルクをオフにし、サーボバスを解放します。</translation>
+    </message>
+    <message>
+        <source>No servo bus port chosen: pick it on the Ports page.</source>
+        <translation>サーボバスのポートが選ばれていません：ポートのページで選んでください。</translation>
+    </message>
+    <message>
+        <source>The servo bus could not be opened: %1</source>
+        <translation>サーボバスを開けませんでした：%1</translation>
+    </message>
+    <message>
+        <source>Torque off; %1 is free for the hand.</source>
+        <translation>トルクをオフにしました。%1 はハンドが使えます。</translation>
     </message>
 </context>
 <context>
@@ -2563,6 +2635,48 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
     <message>
         <source>ballcloth-cli ended with status %1</source>
         <translation>ballcloth-cli が終了コード %1 で終了しました</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::gui::HandBinding</name>
+    <message>
+        <source>Could not connect: %1</source>
+        <translation>接続できませんでした：%1</translation>
+    </message>
+    <message>
+        <source>Running</source>
+        <translation>実行中</translation>
+    </message>
+    <message>
+        <source>Running, recording to %1</source>
+        <translation>実行中、%1 に記録しています</translation>
+    </message>
+    <message>
+        <source>Run failed: %1</source>
+        <translation>実行に失敗しました：%1</translation>
+    </message>
+    <message>
+        <source>Run finished; recorded in %1</source>
+        <translation>実行が終了しました。%1 に記録しました</translation>
+    </message>
+    <message>
+        <source>Connected: %1</source>
+        <translation>接続中：%1</translation>
+    </message>
+    <message>
+        <source>Choose Spin or Orbit to start a run; Manual follows the sliders.</source>
+        <translation>実行を開始するには「回転」か「軌道」を選んでください。「手動」はスライダーに従います。</translation>
+    </message>
+    <message>
+        <source>Starting as soon as the hand and the fit are ready…</source>
+        <translation>ハンドとフィットの準備ができしだい開始します…</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::gui::ProfileController</name>
+    <message>
+        <source>Bench profile: %1</source>
+        <translation>ベンチプロファイル：%1</translation>
     </message>
 </context>
 </TS>
