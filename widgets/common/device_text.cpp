@@ -147,7 +147,11 @@ QString DeviceText::benchProfileProblem(const device::ProfileProblem& p) {
   };
   // A file that cannot be read as JSON at all is worded as a calibration file's is.
   using FileCode = device::dxl::CalibrationProblemCode;
-  const auto file = [](FileCode code) { return calibrationProblem({code}); };
+  const auto file = [](FileCode code) {
+    device::dxl::CalibrationProblem problem;
+    problem.code = code;
+    return calibrationProblem(problem);
+  };
   switch (p.code) {
     case Code::kNone:
       return {};
