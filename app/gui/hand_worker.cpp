@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "app/gui/emergency_stop_lane.h"
+#include "app/gui/ui_thread_priority.h"
 #include "device/hand/playback.h"
 #include "device/run/run_summary_record.h"
 
@@ -130,6 +131,9 @@ long HandWorker::dropHand() {
 }
 
 void HandWorker::loop() {
+  // Started by the UI thread, which may run ahead of ordinary work: this one, and the hand's and
+  // the recorder's threads it starts, are ordinary work (the serial hand raises its own).
+  useOrdinaryThreadPriority();
   using Clock = std::chrono::steady_clock;
   Clock::time_point nextPoll = Clock::now() + poll_;
   std::unique_lock lock(mutex_);

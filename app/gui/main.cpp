@@ -11,6 +11,7 @@
 #include "app/gui/gui_options.h"
 #include "app/gui/main_window.h"
 #include "app/gui/translation.h"
+#include "app/gui/ui_thread_priority.h"
 #include "ballcloth_version.h"
 
 int main(int argc, char** argv) {
@@ -32,14 +33,25 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (!gui::hasDisplay(args)) {
-    std::fprintf(stderr,
-                 "ballcloth: no display (DISPLAY and WAYLAND_DISPLAY are unset), so the GUI cannot "
-                 "open a window.\n"
-                 "  On a desktop, start it there; over ssh use 'ssh -X'; without a screen use\n"
-                 "    xvfb-run -a ballcloth --simulated --quit-after 5 --screenshot shot.png\n"
-                 "  or the headless program:\n"
-                 "    ballcloth-cli run --simulated --spin-deg-s 10 --f 0.5 --seconds 8\n");
+    std::fprintf(
+        stderr,
+        "ballcloth: no display (DISPLAY and WAYLAND_DISPLAY are unset), so the GUI cannot "
+        "open a window.\n"
+        "  On a desktop, start it there; over ssh use 'ssh -X'; without a screen use\n"
+        "    xvfb-run -a ballcloth --simulated --quit-after 5 --screenshot shot.png\n"
+        "  (or, without the 3-D view, which needs OpenGL:\n"
+        "    ballcloth -platform offscreen --simulated --quit-after 5 --screenshot shot.png)\n"
+        "  or the headless program:\n"
+        "    ballcloth-cli run --simulated --spin-deg-s 10 --f 0.5 --seconds 8\n");
     return 1;
+  }
+
+  // Before Qt starts a thread: those it starts for painting inherit this priority.
+  const bool uiFirst = gui::raiseUiThreadPriority();
+  if (options.bench) {
+    std::printf(
+        "bench: UI thread at niceness %s\n",
+        uiFirst ? "-10" : "0 (a lower one was not granted: see README, Operating the bench)");
   }
 
   QApplication app(argc, argv);
