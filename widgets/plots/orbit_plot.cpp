@@ -169,15 +169,20 @@ void OrbitPlot::paintEvent(QPaintEvent*) {
   // caps and bevel joins), and points closer than half a pixel to the last one drawn are merged:
   // a stroke per 200 Hz segment with round caps cost most of the UI thread's time.
   constexpr int kFadeSteps = 12;
-  auto drawTail = [&](const QColor& base, Eigen::Vector2d PlotSample::*field, double width,
-                      Qt::PenStyle style) {
+  auto drawTail = [&](const QColor& base, Eigen::Vector2d PlotSample::*field, Qt::PenStyle style) {
     QPolygonF run;
     int runLevel = -1;
     auto flushRun = [&] {
       if (run.size() >= 2) {
         QColor c = base;
         c.setAlphaF(std::clamp((runLevel + 1.0) / kFadeSteps, 0.05, 1.0));
-        p.setPen(QPen(c, width, style, Qt::FlatCap, Qt::BevelJoin));
+        // One-pixel cosmetic pens: the raster engine's fast line path. A wider pen is stroked into
+        // a polygon and filled, and Qt fills large polygons on its own thread pool, which the UI
+        // thread then waits for: on a busy PC that wait was the longest the UI thread was held.
+        QPen pen(c, 1.0, style, Qt::FlatCap, Qt::BevelJoin);
+        pen.setCosmetic(true);
+        if (style == Qt::DashLine) pen.setDashPattern({6.0, 3.0});
+        p.setPen(pen);
         p.drawPolyline(run);
       }
       run.clear();
@@ -212,9 +217,9 @@ void OrbitPlot::paintEvent(QPaintEvent*) {
     }
   };
   // The command first, dashed, so the reference and the measured orbit stay on top of it.
-  drawTail(kCommand, &PlotSample::XccMm, 1.5, Qt::DashLine);
-  drawTail(kReference, &PlotSample::XcrMm, 2.0, Qt::SolidLine);
-  drawTail(kMeasured, &PlotSample::XceMm, 2.0, Qt::SolidLine);
+  drawTail(kCommand, &PlotSample::XccMm, Qt::DashLine);
+  drawTail(kReference, &PlotSample::XcrMm, Qt::SolidLine);
+  drawTail(kMeasured, &PlotSample::XceMm, Qt::SolidLine);
 }
 
 void OrbitPlot::wheelEvent(QWheelEvent* event) {
