@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <utility>
 
+#include "app/gui/bench_actions.h"
 #include "app/gui/hand_controller.h"
 #include "app/gui/main_window.h"
 #include "widgets/view3d/cloth_view.h"
@@ -38,6 +39,16 @@ void DemoDriver::start() {
 }
 
 void DemoDriver::finish() {
+  if (options_.bench && !actionsDone_) {
+    // The operator's actions first, then the quit.
+    actions_ = std::make_unique<BenchActions>(window_, meter_);
+    connect(actions_.get(), &BenchActions::finished, this, [this] {
+      actionsDone_ = true;
+      finish();
+    });
+    actions_->start();
+    return;
+  }
   if (!options_.screenshotPath.empty()) {
     const QString path = QString::fromStdString(options_.screenshotPath);
     // The whole window as it is on screen, just before it closes.
@@ -47,7 +58,10 @@ void DemoDriver::finish() {
     }
   }
   closing_ = true;
-  if (options_.bench) meter_.setPhase(UiStallMeter::Phase::kStopping);
+  if (options_.bench) {
+    meter_.setPhase(UiStallMeter::Phase::kStopping);
+    meter_.setAction(QStringLiteral("quit"));
+  }
   // The window closes once its hand is disconnected; the meter goes on measuring until then.
   connect(&window_, &MainWindow::closed, this, [this] {
     if (options_.bench) std::printf("%s\n", qPrintable(meter_.report()));

@@ -1,13 +1,16 @@
 // What --quit-after, --screenshot and --bench do around the main window, for demos, the README's
 // screenshot and the frame-time figures: after quitAfterS seconds it saves the whole window as PNG,
-// closes the window, and once it has closed (its hand disconnected) prints the UI-stall and
+// closes the window (with --bench, after the operator's actions of BenchActions), and once it has
+// closed (its hand disconnected) prints the UI-stall and
 // frame-time report, with the largest lateness of each phase, and emits finished() (main() quits
 // the application on it). Without --quit-after it only measures, when --bench asks for it.
 #pragma once
 
 #include <QObject>
 #include <QString>
+#include <memory>
 
+#include "app/gui/bench_actions.h"
 #include "app/gui/gui_options.h"
 #include "app/gui/ui_stall_meter.h"
 
@@ -40,6 +43,8 @@ class DemoDriver : public QObject {
   UiStallMeter meter_;
   QString screenshotError_;
   bool closing_ = false;
+  bool actionsDone_ = false;
+  std::unique_ptr<BenchActions> actions_;
 };
 
 }  // namespace ballcloth::gui

@@ -47,6 +47,13 @@ void UiStallMeter::tick() {
   double& phaseMax = phaseMaxMs_[static_cast<int>(tickPhase_)];
   phaseMax = std::max(phaseMax, lateMs);
   tickPhase_ = phase_;
+  if (!tickAction_.isEmpty()) {
+    auto it = std::find_if(actionMaxMs_.begin(), actionMaxMs_.end(),
+                           [&](const auto& a) { return a.first == tickAction_; });
+    if (it == actionMaxMs_.end()) it = actionMaxMs_.insert(actionMaxMs_.end(), {tickAction_, 0.0});
+    it->second = std::max(it->second, lateMs);
+  }
+  tickAction_ = action_;
   if (lateMs > kStallLimitMs) ++stallsOverLimit_;
   if (lateMs > maxStallMs_) {
     maxStallMs_ = lateMs;
@@ -83,7 +90,16 @@ QString UiStallMeter::report() const {
              .arg(maxStallMs(Phase::kStartUp), 0, 'f', 1)
              .arg(maxStallMs(Phase::kConnected), 0, 'f', 1)
              .arg(maxStallMs(Phase::kRunning), 0, 'f', 1)
-             .arg(maxStallMs(Phase::kStopping), 0, 'f', 1);
+             .arg(maxStallMs(Phase::kStopping), 0, 'f', 1) +
+         [this] {
+           QString actions;
+           for (const auto& [name, ms] : actionMaxMs_) {
+             actions +=
+                 (actions.isEmpty() ? QStringLiteral("; by action: ") : QStringLiteral(", ")) +
+                 QStringLiteral("%1 %2").arg(name).arg(ms, 0, 'f', 1);
+           }
+           return actions;
+         }();
 }
 
 }  // namespace ballcloth::gui

@@ -9,6 +9,7 @@
 #include <QString>
 #include <QTimer>
 #include <array>
+#include <utility>
 #include <vector>
 
 
@@ -30,6 +31,9 @@ class UiStallMeter : public QObject {
   enum class Phase { kStartUp, kConnected, kRunning, kStopping };
   static constexpr int kPhases = 4;
   void setPhase(Phase phase) { phase_ = phase; }
+  // The operator's action under way (BenchActions), empty for none: its largest lateness is
+  // reported too.
+  void setAction(const QString& name) { action_ = name; }
   // The largest lateness seen in phase (0 when it was never entered).
   double maxStallMs(Phase phase) const { return phaseMaxMs_[static_cast<int>(phase)]; }
 
@@ -63,6 +67,9 @@ class UiStallMeter : public QObject {
   std::vector<double> stallMs_;
   Phase phase_ = Phase::kStartUp;
   Phase tickPhase_ = Phase::kStartUp;  // the phase at the last tick
+  QString action_;
+  QString tickAction_;
+  std::vector<std::pair<QString, double>> actionMaxMs_;  // in the order first seen
   std::array<double, kPhases> phaseMaxMs_{};
   std::vector<double> frameMs_;
   qint64 firstFrameNs_ = -1;
