@@ -6,7 +6,7 @@
 // The rules: the command line wins over the settings. --servo-port/--imu-port choose the bench
 // hand on those ports; --simulated, or no bench configured, the simulated hand; else the last
 // connection. --profile opens that profile and connects the bench hand with its ports (unless
-// --simulated or --replay say otherwise; ports on the command line stay); without --profile the
+// --replay says otherwise; ports on the command line stay); without --profile the
 // profile used last fills in the bench's settings (calibration, IMU correction, geometry) and
 // only the ports the last connection lacks, and a file that has gone since is passed over
 // quietly. --replay opens the session instead of connecting a hand.

@@ -259,7 +259,8 @@ TEST(IdentificationBinding, TheSpinPanelPlansWithTheModelInUseAndStartAgreesWith
   EXPECT_TRUE(warning->text().contains(QStringLiteral("exceeds the travel")))
       << warning->text().toStdString();
   w.requestStart();
-  EXPECT_FALSE(w.controller().isRunning());
+  // The device thread plans the run and refuses it.
+  EXPECT_TRUE(QTest::qWaitFor([&] { return !w.controller().isRunning(); }, kTimeoutMs));
   EXPECT_TRUE(f.statusMessage().startsWith(QStringLiteral("Cannot start:")))
       << f.statusMessage().toStdString();
 

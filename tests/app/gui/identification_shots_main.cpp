@@ -59,7 +59,10 @@ int main(int argc, char** argv) {
   if (!QTest::qWaitFor([&] { return w.controller().isConnected(); }, 20000)) return 1;
   // The editor takes edits while no hand is connected.
   w.controller().disconnectHand();
-  if (!QTest::qWaitFor([&] { return !w.controller().isConnected(); }, 20000)) return 1;
+  if (!QTest::qWaitFor(
+          [&] { return !w.controller().isConnected() && !w.controller().isDisconnecting(); },
+          20000))
+    return 1;
   w.controlDock()->showPage(gui::ControlDock::Page::kSetup);
   bool ok = save(w, out.filePath(QStringLiteral("bench_editor.png")));
 

@@ -431,6 +431,10 @@ TEST(MainWindow, TheBenchHandConnectsAfterTheSetUpPagesLetThePortGo) {
         << zero->statusText().toStdString();
     EXPECT_TRUE(zero->holdsPort());
   };
+  const auto disconnect = [&] {
+    w.controller().disconnectHand();
+    EXPECT_TRUE(QTest::qWaitFor([&] { return !w.controller().isDisconnecting(); }, 10000));
+  };
   const auto connectBench = [&] {
     widgets::ConnectionChoice c;
     c.kind = device::HandKind::kSerial;
@@ -449,6 +453,7 @@ TEST(MainWindow, TheBenchHandConnectsAfterTheSetUpPagesLetThePortGo) {
   };
 
   // The page is open and holds the bus: the connect waits for it to let go, then gets it.
+  disconnect();  // the simulated hand the window started on
   jog();
   connectBench();
   EXPECT_FALSE(zero->holdsPort());
@@ -456,12 +461,12 @@ TEST(MainWindow, TheBenchHandConnectsAfterTheSetUpPagesLetThePortGo) {
       << zero->statusText().toStdString();
 
   // The flow closed after a step: the port is free by the time the hand connects.
-  w.controller().disconnectHand();
-  ASSERT_TRUE(QTest::qWaitFor([&] { return !w.controller().isDisconnecting(); }, 10000));
+  disconnect();
   jog();
   wizard->close();
   ASSERT_TRUE(QTest::qWaitFor([&] { return !zero->holdsPort(); }, 10000));
   connectBench();
+  disconnect();
 }
 
 }  // namespace

@@ -112,7 +112,9 @@ TEST(SimulatedBenchSettings, ConnectingSavesTheEditedBench) {
   w.show();
   ASSERT_TRUE(QTest::qWaitFor([&] { return w.controller().isConnected(); }, kTimeoutMs));
   w.controller().disconnectHand();
-  ASSERT_TRUE(QTest::qWaitFor([&] { return !w.controller().isConnected(); }, kTimeoutMs));
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] { return !w.controller().isConnected() && !w.controller().isDisconnecting(); },
+      kTimeoutMs));
   widgets::ConnectionPanel* panel = w.controlDock()->connection();
   auto* lag = panel->benchEditor()->findChild<QLineEdit*>(QStringLiteral("benchServoLag"));
   ASSERT_NE(lag, nullptr);

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,14 @@ namespace {
 
 using Start = StartupChoice::Start;
 using device::HandKind;
+
+// --profile names a file that must exist (the parser checks).
+const std::string kProfile = [] {
+  const std::filesystem::path p =
+      std::filesystem::temp_directory_path() / "ballcloth-startup-choice-profile.json";
+  std::ofstream(p) << "{}";
+  return p.string();
+}();
 
 GuiOptions options(std::vector<std::string> args) {
   args.insert(args.begin(), "ballcloth");
@@ -96,38 +106,38 @@ TEST(StartupChoice, TheTable) {
        false,
        ProfilePorts::kKeep},
       // --profile: the bench hand on the profile's ports, once it is open.
-      {{"--profile", "/tmp/p.json"},
+      {{"--profile", kProfile},
        StartupSettings{},
        Start::kConnectBench,
        HandKind::kSerial,
        "",
-       "/tmp/p.json",
+       kProfile,
        true,
        ProfilePorts::kReplace},
-      {{"--profile", "/tmp/p.json"},
+      {{"--profile", kProfile},
        remembered,
        Start::kConnectBench,
        HandKind::kSerial,
        "/dev/ttyUSB0",
-       "/tmp/p.json",
+       kProfile,
        true,
        ProfilePorts::kReplace},
       // --profile with ports: those ports, with the profile's calibration.
-      {{"--profile", "/tmp/p.json", "--servo-port", "/tmp/sim/servo", "--imu-port", "/tmp/sim/imu"},
+      {{"--profile", kProfile, "--servo-port", "/tmp/sim/servo", "--imu-port", "/tmp/sim/imu"},
        remembered,
        Start::kConnectBench,
        HandKind::kSerial,
        "/tmp/sim/servo",
-       "/tmp/p.json",
+       kProfile,
        true,
        ProfilePorts::kKeep},
       // --profile with --simulated: the profile fills in the settings, the simulated hand runs.
-      {{"--profile", "/tmp/p.json", "--simulated"},
+      {{"--profile", kProfile, "--simulated"},
        remembered,
        Start::kConnect,
        HandKind::kSimulated,
        "/dev/ttyUSB0",
-       "/tmp/p.json",
+       kProfile,
        true,
        ProfilePorts::kReplace},
       // --replay: the session instead of a hand, with the profile opened alongside.
@@ -139,12 +149,12 @@ TEST(StartupChoice, TheTable) {
        rememberedProfile,
        false,
        ProfilePorts::kFillEmpty},
-      {{"--replay", "/tmp/session", "--profile", "/tmp/p.json"},
+      {{"--replay", "/tmp/session", "--profile", kProfile},
        remembered,
        Start::kReplay,
        HandKind::kSerial,
        "/dev/ttyUSB0",
-       "/tmp/p.json",
+       kProfile,
        true,
        ProfilePorts::kReplace},
   };
