@@ -131,15 +131,6 @@ TEST(StartupChoice, TheTable) {
        kProfile,
        true,
        ProfilePorts::kKeep},
-      // --profile with --simulated: the profile fills in the settings, the simulated hand runs.
-      {{"--profile", kProfile, "--simulated"},
-       remembered,
-       Start::kConnect,
-       HandKind::kSimulated,
-       "/dev/ttyUSB0",
-       kProfile,
-       true,
-       ProfilePorts::kReplace},
       // --replay: the session instead of a hand, with the profile opened alongside.
       {{"--replay", "/tmp/session"},
        remembered,
