@@ -2,12 +2,18 @@
 // is (serial bench hand, simulated hand, replay of a recorded session). Safety limits are enforced
 // behind this interface, so no caller can bypass them.
 //
-// Blocking: a GUI calls these from its UI thread, so each call says how long it may take.
-// connect() and disconnect() may block (opening ports, pinging servos, joining threads: up to a
-// few seconds on the serial hand). setTorque() and emergencyStop() wait for the serial hand's
-// servos to confirm, up to 200 ms; on the simulated and replay hands they return at once. Every
-// other call (targets, status(), takeSamples(), kind(), describe(), clearEmergencyStop()) takes only
-// a short internal lock and never waits for a device, the disk or another thread's I/O.
+// Blocking and threads: each call says how long it may take, and so on which thread it belongs.
+//   - connect() and disconnect() may block for seconds on the serial hand (opening ports, IMU
+//     baud detection, talking to the servos, joining threads): never on a UI thread; a GUI makes
+//     them on a device thread of its own.
+//   - setTorque() and emergencyStop() wait for the serial hand's servos to confirm, up to 200 ms
+//     (at once on the simulated and replay hands): not on a UI thread either. emergencyStop() may
+//     run on a thread of its own while another thread is inside any other call, so that a stop is
+//     never queued behind a slower call.
+//   - Every other call (setTargets(), setTargetFunction(), clearEmergencyStop(), status(),
+//     takeSamples(), kind(), describe(), playback()) takes only a short internal lock and never
+//     waits for a device, the disk or another thread's I/O: any thread, a UI thread included.
+// Every call is thread-safe; the hand must outlive every thread that is inside one.
 #pragma once
 
 #include <Eigen/Core>
