@@ -246,13 +246,8 @@ void TimePlot::paintEvent(QPaintEvent*) {
       colLast = v;
     }
     flush();
-    // A one-pixel cosmetic pen: the raster engine draws it with its fast line stroker, where a
-    // wider pen is stroked into a polygon and filled, several times the UI thread's time at 25
-    // repaints a second. The dashes keep the length the legend shows (plot_axes.cpp).
-    QPen pen(channels_[c].color, 1.0, channels_[c].style);
-    pen.setCosmetic(true);
-    if (channels_[c].style == Qt::DashLine) pen.setDashPattern({6.0, 3.0});
-    p.setPen(pen);
+    // 1.6 px: a one-pixel line splits a step between two columns into two faint half-columns.
+    p.setPen(QPen(channels_[c].color, 1.6, channels_[c].style));
     p.drawPath(path);
   }
 }

@@ -39,8 +39,9 @@ TEST(RepaintLimiter, RequestsFasterThanTheIntervalMergeAndTheLastIsPainted) {
   }
   const qint64 elapsedMs = clock.elapsed();
   const int during = w.paints - before;
-  // One paint per started 40 ms at most, however the machine kept up.
-  EXPECT_LE(during, elapsedMs / 40 + 2) << "over " << elapsedMs << " ms";
+  // One paint per started 40 ms at most, however the machine kept up, beside the few the window
+  // system asks for on its own (activation, exposure); unlimited, each of the 200 requests paints.
+  EXPECT_LE(during, elapsedMs / 40 + 10) << "over " << elapsedMs << " ms";
   EXPECT_GE(during, 1);
   // The last request is not lost: it is painted once the interval has passed.
   const int painted = w.paints;
