@@ -99,6 +99,81 @@ GridSolution solveGrid(const EquilibriumSolver& solver, const std::vector<double
   return out;
 }
 
+// Fits k and B to the points by Levenberg-Marquardt into fit (whose inputs, solved and timing the
+// caller keeps); progress as fitLinearMap's, at the stage kFittingMap with solved = total = inputs.
+void fitPoints(const std::vector<Eigen::Vector2d>& u, const std::vector<Eigen::Vector2d>& Xc,
+               const FitProgressCallback& progress, LinearFit& fit) {
+  const auto cancelled = [&]() {
+    fit.status = FitStatus::kCancelled;
+    fit.error = "cancelled after " + std::to_string(fit.inputs) + " of " +
+                std::to_string(fit.inputs) + " grid inputs";
+  };
+  if (progress && !progress({FitStage::kFittingMap, fit.inputs, fit.inputs})) return cancelled();
+
+  // Start Levenberg-Marquardt at the unconstrained least-squares map M = sum Xc u^T (sum u u^T)^-1,
+  // split into a common column norm and the two column angles.
+  Eigen::Matrix2d uu = Eigen::Matrix2d::Zero();
+  Eigen::Matrix2d xu = Eigen::Matrix2d::Zero();
+  for (std::size_t k = 0; k < u.size(); ++k) {
+    uu += u[k] * u[k].transpose();
+    xu += Xc[k] * u[k].transpose();
+  }
+  if (std::abs(uu.determinant()) < 1e-12 * std::max(1.0, uu.squaredNorm())) {
+    fit.status = FitStatus::kTooFewSolved;
+    fit.error = "only " + std::to_string(fit.solved) + " of " + std::to_string(fit.inputs) +
+                " grid inputs have an equilibrium: too few to fit k and B";
+    return;
+  }
+  const Eigen::Matrix2d M = xu * uu.inverse();
+  double k = 0.5 * (M.col(0).norm() + M.col(1).norm());
+  double theta1 = std::atan2(M(1, 0), M(0, 0));
+  double theta2 = std::atan2(M(1, 1), M(0, 1));
+
+  ceres::Problem problem;
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    problem.AddResidualBlock(LinearMapResidual::Create(u[i], Xc[i]), nullptr, &k, &theta1, &theta2);
+  }
+  ceres::Solver::Options options;
+  options.minimizer_type = ceres::TRUST_REGION;
+  options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.logging_type = ceres::SILENT;
+  options.function_tolerance = 1e-14;
+  options.gradient_tolerance = 1e-14;
+  options.parameter_tolerance = 1e-12;
+  options.max_num_iterations = 100;
+  bool lmCancelled = false;
+  ProgressIterationCallback iterationCallback(progress, fit.inputs, lmCancelled);
+  if (progress) options.callbacks.push_back(&iterationCallback);
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+  if (lmCancelled) return cancelled();
+  if (!summary.IsSolutionUsable()) {
+    fit.status = FitStatus::kSolverFailed;
+    fit.error = "Levenberg-Marquardt failed: " + summary.message;
+    return;
+  }
+  // (k, B) and (-k, -B) are the same map; report k > 0.
+  if (k < 0.0) {
+    k = -k;
+    theta1 += std::numbers::pi;
+    theta2 += std::numbers::pi;
+  }
+  fit.map.k = k;
+  fit.map.B << std::cos(theta1), std::cos(theta2), std::sin(theta1), std::sin(theta2);
+  double sumSquares = 0.0;
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    sumSquares += (Xc[i] - fit.map.forward(u[i])).squaredNorm();
+  }
+  fit.rmseMm = std::sqrt(sumSquares / static_cast<double>(u.size()));
+  fit.ok = true;
+  fit.status = FitStatus::kOk;
+}
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 }  // namespace
 
 LinearFit fitLinearMap(const Params& p, const Grid& g, const FitProgressCallback& progress) {
@@ -106,7 +181,7 @@ LinearFit fitLinearMap(const Params& p, const Grid& g, const FitProgressCallback
   LinearFit fit;
   // Every return, failed or not, says how long it took.
   const auto done = [&]() -> const LinearFit& {
-    fit.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    fit.seconds = secondsSince(t0);
     return fit;
   };
   if (auto e = validate(p)) {
@@ -123,79 +198,39 @@ LinearFit fitLinearMap(const Params& p, const Grid& g, const FitProgressCallback
   const GridSolution grid = solveGrid(solver, gridValues(g), progress);
   fit.inputs = static_cast<int>(grid.u.size());
   fit.solved = grid.solved;
-  const auto cancelled = [&](int inputsDone) -> const LinearFit& {
+  if (grid.cancelled) {
     fit.status = FitStatus::kCancelled;
-    fit.error = "cancelled after " + std::to_string(inputsDone) + " of " +
+    fit.error = "cancelled after " + std::to_string(grid.done) + " of " +
                 std::to_string(fit.inputs) + " grid inputs";
     return done();
-  };
-  if (grid.cancelled) return cancelled(grid.done);
-  if (progress && !progress({FitStage::kFittingMap, fit.inputs, fit.inputs})) {
-    return cancelled(fit.inputs);
   }
-
-  // Start Levenberg-Marquardt at the unconstrained least-squares map M = sum Xc u^T (sum u u^T)^-1,
-  // split into a common column norm and the two column angles.
-  Eigen::Matrix2d uu = Eigen::Matrix2d::Zero();
-  Eigen::Matrix2d xu = Eigen::Matrix2d::Zero();
+  std::vector<Eigen::Vector2d> u;
+  std::vector<Eigen::Vector2d> Xc;
   for (std::size_t k = 0; k < grid.u.size(); ++k) {
     if (!grid.eq[k].ok()) continue;
-    uu += grid.u[k] * grid.u[k].transpose();
-    xu += grid.eq[k].Xc * grid.u[k].transpose();
+    u.push_back(grid.u[k]);
+    Xc.push_back(grid.eq[k].Xc);
   }
-  if (std::abs(uu.determinant()) < 1e-12 * std::max(1.0, uu.squaredNorm())) {
-    fit.status = FitStatus::kTooFewSolved;
-    fit.error = "only " + std::to_string(fit.solved) + " of " + std::to_string(fit.inputs) +
-                " grid inputs have an equilibrium: too few to fit k and B";
-    return done();
-  }
-  const Eigen::Matrix2d M = xu * uu.inverse();
-  double k = 0.5 * (M.col(0).norm() + M.col(1).norm());
-  double theta1 = std::atan2(M(1, 0), M(0, 0));
-  double theta2 = std::atan2(M(1, 1), M(0, 1));
-
-  ceres::Problem problem;
-  for (std::size_t i = 0; i < grid.u.size(); ++i) {
-    if (!grid.eq[i].ok()) continue;
-    problem.AddResidualBlock(LinearMapResidual::Create(grid.u[i], grid.eq[i].Xc), nullptr, &k,
-                             &theta1, &theta2);
-  }
-  ceres::Solver::Options options;
-  options.minimizer_type = ceres::TRUST_REGION;
-  options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  options.linear_solver_type = ceres::DENSE_QR;
-  options.logging_type = ceres::SILENT;
-  options.function_tolerance = 1e-14;
-  options.gradient_tolerance = 1e-14;
-  options.parameter_tolerance = 1e-12;
-  options.max_num_iterations = 100;
-  bool lmCancelled = false;
-  ProgressIterationCallback iterationCallback(progress, fit.inputs, lmCancelled);
-  if (progress) options.callbacks.push_back(&iterationCallback);
-  ceres::Solver::Summary summary;
-  ceres::Solve(options, &problem, &summary);
-  if (lmCancelled) return cancelled(fit.inputs);
-  if (!summary.IsSolutionUsable()) {
-    fit.status = FitStatus::kSolverFailed;
-    fit.error = "Levenberg-Marquardt failed: " + summary.message;
-    return done();
-  }
-  // (k, B) and (-k, -B) are the same map; report k > 0.
-  if (k < 0.0) {
-    k = -k;
-    theta1 += std::numbers::pi;
-    theta2 += std::numbers::pi;
-  }
-  fit.map.k = k;
-  fit.map.B << std::cos(theta1), std::cos(theta2), std::sin(theta1), std::sin(theta2);
-  double sumSquares = 0.0;
-  for (std::size_t i = 0; i < grid.u.size(); ++i) {
-    if (grid.eq[i].ok()) sumSquares += (grid.eq[i].Xc - fit.map.forward(grid.u[i])).squaredNorm();
-  }
-  fit.rmseMm = std::sqrt(sumSquares / fit.solved);
-  fit.ok = true;
-  fit.status = FitStatus::kOk;
+  fitPoints(u, Xc, progress, fit);
   return done();
+}
+
+LinearFit fitLinearMapToPoints(const std::vector<Eigen::Vector2d>& u,
+                               const std::vector<Eigen::Vector2d>& Xc, int inputs,
+                               const FitProgressCallback& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  LinearFit fit;
+  fit.inputs = std::max(inputs, static_cast<int>(u.size()));
+  fit.solved = static_cast<int>(u.size());
+  if (u.size() != Xc.size()) {
+    fit.status = FitStatus::kInvalidGrid;
+    fit.error = "the fit needs one contact point per input (got " + std::to_string(u.size()) +
+                " inputs and " + std::to_string(Xc.size()) + " contact points)";
+  } else {
+    fitPoints(u, Xc, progress, fit);
+  }
+  fit.seconds = secondsSince(t0);
+  return fit;
 }
 
 }  // namespace ballcloth::model

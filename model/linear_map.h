@@ -5,6 +5,7 @@
 #include <Eigen/LU>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "model/params.h"
 
@@ -58,5 +59,14 @@ using FitProgressCallback = std::function<bool(const FitProgress&)>;
 // (Ceres). The callback is optional; it costs one call per input (~20 us of solving each).
 LinearFit fitLinearMap(const Params& p, const Grid& g = {},
                        const FitProgressCallback& progress = {});
+
+// Fits k, B by the same Levenberg-Marquardt to contact points found elsewhere (a physics bench's
+// settled points): Xc[i] at input u[i]. inputs is the grid size they came from (solved =
+// u.size(), the points that have one); the progress callback sees the kFittingMap stage only. A
+// fit of mismatched lists fails with kInvalidGrid, of too few or collinear inputs with
+// kTooFewSolved.
+LinearFit fitLinearMapToPoints(const std::vector<Eigen::Vector2d>& u,
+                               const std::vector<Eigen::Vector2d>& Xc, int inputs,
+                               const FitProgressCallback& progress = {});
 
 }  // namespace ballcloth::model

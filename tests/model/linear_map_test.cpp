@@ -229,3 +229,80 @@ TEST(FitLinearMap, StatusNamesTheFailure) {
 
 }  // namespace
 }  // namespace ballcloth::model
+
+namespace ballcloth::model {
+namespace {
+
+TEST(FitLinearMapToPoints, RecoversAKnownMapAndMatchesTheGridFit) {
+  // Points of an exact map k B u are fitted back to it with no residual.
+  LinearMap truth;
+  truth.k = 0.8;
+  truth.B << std::cos(0.4), std::cos(2.7), std::sin(0.4), std::sin(2.7);
+  std::vector<Eigen::Vector2d> u;
+  std::vector<Eigen::Vector2d> Xc;
+  for (double z1 : {-10.0, 0.0, 10.0}) {
+    for (double z2 : {-10.0, 5.0, 10.0}) {
+      u.emplace_back(z1, z2);
+      Xc.push_back(truth.forward(u.back()));
+    }
+  }
+  const LinearFit exact = fitLinearMapToPoints(u, Xc, 12);
+  ASSERT_TRUE(exact.ok) << exact.error;
+  EXPECT_NEAR(exact.map.k, 0.8, 1e-9);
+  EXPECT_NEAR((exact.map.B - truth.B).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(exact.rmseMm, 0.0, 1e-9);
+  EXPECT_EQ(exact.inputs, 12);
+  EXPECT_EQ(exact.solved, 9);
+
+  // The model's own grid points give the grid fit's map.
+  const Params p;
+  const EquilibriumSolver solver(p);
+  const LinearFit grid = fitLinearMap(p);
+  u.clear();
+  Xc.clear();
+  for (double z1 : gridValues(Grid{})) {
+    for (double z2 : gridValues(Grid{})) {
+      const Equilibrium eq = solver.solve({z1, z2});
+      ASSERT_TRUE(eq.ok());
+      u.emplace_back(z1, z2);
+      Xc.push_back(eq.Xc);
+    }
+  }
+  const LinearFit points = fitLinearMapToPoints(u, Xc, 121);
+  ASSERT_TRUE(points.ok) << points.error;
+  EXPECT_NEAR(points.map.k, grid.map.k, 1e-6);
+  EXPECT_NEAR((points.map.B - grid.map.B).norm(), 0.0, 1e-6);
+  EXPECT_NEAR(points.rmseMm, grid.rmseMm, 1e-6);
+}
+
+TEST(FitLinearMapToPoints, RefusesMismatchedOrTooFewPoints) {
+  const LinearFit mismatched = fitLinearMapToPoints({{1, 0}, {0, 1}}, {{1, 0}}, 2);
+  EXPECT_FALSE(mismatched.ok);
+  EXPECT_EQ(mismatched.status, FitStatus::kInvalidGrid);
+  const LinearFit collinear = fitLinearMapToPoints({{1, 1}, {2, 2}}, {{1, 0}, {2, 0}}, 2);
+  EXPECT_FALSE(collinear.ok);
+  EXPECT_EQ(collinear.status, FitStatus::kTooFewSolved);
+  const LinearFit none = fitLinearMapToPoints({}, {}, 121);
+  EXPECT_EQ(none.status, FitStatus::kTooFewSolved);
+  EXPECT_NE(none.error.find("only 0 of 121"), std::string::npos) << none.error;
+}
+
+TEST(FitLinearMapToPoints, ReportsTheFittingStageAndCancels) {
+  const std::vector<Eigen::Vector2d> u = {{1, 0}, {0, 1}, {1, 1}};
+  const std::vector<Eigen::Vector2d> Xc = {{0.6, 0.3}, {-0.6, 0.35}, {0.0, 0.7}};
+  int calls = 0;
+  const LinearFit fit = fitLinearMapToPoints(u, Xc, 3, [&](const FitProgress& p) {
+    EXPECT_EQ(p.stage, FitStage::kFittingMap);
+    EXPECT_EQ(p.total, 3);
+    ++calls;
+    return true;
+  });
+  EXPECT_TRUE(fit.ok) << fit.error;
+  EXPECT_GT(calls, 0);
+  const LinearFit cancelled =
+      fitLinearMapToPoints(u, Xc, 3, [](const FitProgress&) { return false; });
+  EXPECT_EQ(cancelled.status, FitStatus::kCancelled);
+}
+
+}  // namespace
+}  // namespace ballcloth::model
