@@ -20,6 +20,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+# The physics bench (device/simulation/physics_*): Debian 12's libmujoco-dev, MuJoCo 2.2.2.
+find_package(mujoco REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBSERIALPORT REQUIRED IMPORTED_TARGET libserialport)
 # The sweep's figures (device/run/sweep_plot.*): PNG through the pngcairo driver

@@ -13,7 +13,7 @@ endforeach()
 ballcloth_add_layer(device
   SOURCES ${BALLCLOTH_DEVICE_SOURCES}
   PUBLIC_DEPS ballcloth::model Threads::Threads nlohmann_json::nlohmann_json
-  PRIVATE_DEPS PkgConfig::LIBSERIALPORT
+  PRIVATE_DEPS PkgConfig::LIBSERIALPORT mujoco::mujoco
   PRECOMPILE <Eigen/Dense> <nlohmann/json.hpp>)
 
 file(GLOB BALLCLOTH_RUN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/run/*.cpp)

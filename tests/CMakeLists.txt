@@ -78,8 +78,9 @@ if(BALLCLOTH_BUILD_TESTS)
   find_package(GTest REQUIRED)
   ballcloth_add_test_suite(model model unit 60 ballcloth::model Ceres::ceres)
   ballcloth_add_test_suite(support support unit 60 ballcloth::test_support)
+  # mujoco::mujoco: the MuJoCo guard's test raises MuJoCo errors itself.
   ballcloth_add_test_suite(device device unit 60
-    ballcloth::run ballcloth::emulators ballcloth::device ballcloth::test_support)
+    ballcloth::run ballcloth::emulators ballcloth::device ballcloth::test_support mujoco::mujoco)
   ballcloth_add_test_suite(app_common app/common unit 60 ballcloth::app_common)
   ballcloth_add_test_suite(cli app/cli integration 120 ballcloth::cli ballcloth::emulators
     ballcloth::test_support)
