@@ -81,8 +81,9 @@ if(BALLCLOTH_BUILD_TESTS)
   # The paths and sections the docs and comments name, against the source tree. It tests no library;
   # Eigen only for the suites' shared precompiled header.
   ballcloth_add_test_suite(docs docs unit 60 Eigen3::Eigen)
+  # mujoco::mujoco: the MuJoCo guard's test raises MuJoCo errors itself.
   ballcloth_add_test_suite(device device unit 60
-    ballcloth::run ballcloth::emulators ballcloth::device ballcloth::test_support)
+    ballcloth::run ballcloth::emulators ballcloth::device ballcloth::test_support mujoco::mujoco)
   ballcloth_add_test_suite(app_common app/common unit 60 ballcloth::app_common)
   ballcloth_add_test_suite(cli app/cli integration 120 ballcloth::cli ballcloth::emulators
     ballcloth::test_support)
