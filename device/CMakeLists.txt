@@ -6,7 +6,7 @@
 #  - ballcloth_emulators (emulators/): the Dynamixel and WitMotion device emulators on
 #    pseudo-terminals that ballcloth-sim and the tests use; nothing that ships as a hand needs them.
 set(BALLCLOTH_DEVICE_SOURCES)
-foreach(dir transport dynamixel witmotion hand recording simulation)
+foreach(dir common transport dynamixel witmotion hand recording simulation)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   list(APPEND BALLCLOTH_DEVICE_SOURCES ${srcs})
 endforeach()

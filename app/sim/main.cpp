@@ -10,9 +10,9 @@
 
 #include "app/common/bench_model_options.h"
 #include "ballcloth_version.h"
+#include "device/common/thread_priority.h"
 #include "device/dynamixel/x_series_bauds.h"
 #include "device/emulators/bench_server.h"
-#include "device/hand/thread_priority.h"
 
 namespace {
 
@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
             << (options.bench.preset.rfind("paper", 0) == 0 ? " (a calibrated model, not data)" : "")
             << std::endl;
   // The bench loop answers the servos and paces the IMU: ahead of ordinary work when allowed, so a
-  // busy PC does not make the emulated bench late (device/hand/thread_priority.h).
+  // busy PC does not make the emulated bench late (device/common/thread_priority.h).
   if (!ballcloth::device::raiseToRealtimePriority(10)) {
     std::cout << "ballcloth-sim: running at normal priority (no permission for real-time); a busy "
                  "machine can delay the bench"

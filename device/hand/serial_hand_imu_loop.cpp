@@ -7,9 +7,9 @@
 #include <span>
 #include <vector>
 
+#include "device/common/thread_priority.h"
 #include "device/hand/serial_hand.h"
 #include "device/hand/serial_imu_link.h"
-#include "device/hand/thread_priority.h"
 
 namespace ballcloth::device {
 namespace {

@@ -2,9 +2,9 @@
 #include <algorithm>
 #include <string>
 
+#include "device/common/thread_priority.h"
 #include "device/hand/serial_hand.h"
 #include "device/hand/serial_servo_link.h"
-#include "device/hand/thread_priority.h"
 
 namespace ballcloth::device {
 

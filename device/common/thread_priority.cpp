@@ -1,4 +1,4 @@
-#include "device/hand/thread_priority.h"
+#include "device/common/thread_priority.h"
 
 #include <pthread.h>
 #include <sched.h>
