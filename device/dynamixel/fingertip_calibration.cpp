@@ -6,9 +6,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "device/common/atomic_file.h"
 #include "device/dynamixel/control_table.h"
 #include "device/dynamixel/packet.h"
-#include "device/recording/atomic_file.h"
 
 namespace ballcloth::device::dxl {
 namespace {

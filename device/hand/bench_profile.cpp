@@ -1,11 +1,11 @@
 #include "device/hand/bench_profile.h"
 
-#include "device/recording/atomic_file.h"
-
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "device/common/atomic_file.h"
 
 namespace ballcloth::device {
 namespace {

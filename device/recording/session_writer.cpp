@@ -12,7 +12,7 @@
 #include <system_error>
 
 #include "ballcloth_version.h"
-#include "device/recording/atomic_file.h"
+#include "device/common/atomic_file.h"
 
 namespace ballcloth::device {
 

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "device/recording/atomic_file.h"
+#include "device/common/atomic_file.h"
 #include "model/number_text.h"
 
 namespace ballcloth::device {

@@ -16,7 +16,7 @@ add_library(ballcloth_fuzz_protocols STATIC
   ${device_dir}/dynamixel/packet_parser.cpp
   ${device_dir}/dynamixel/control_table.cpp
   ${device_dir}/dynamixel/fingertip_calibration.cpp
-  ${device_dir}/recording/atomic_file.cpp
+  ${device_dir}/common/atomic_file.cpp
   ${device_dir}/witmotion/frame.cpp
   ${device_dir}/witmotion/frame_encoder.cpp
   ${device_dir}/witmotion/frame_parser.cpp

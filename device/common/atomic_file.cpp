@@ -1,4 +1,4 @@
-#include "device/recording/atomic_file.h"
+#include "device/common/atomic_file.h"
 
 #include <filesystem>
 #include <fstream>
