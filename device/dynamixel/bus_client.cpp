@@ -39,7 +39,7 @@ const char* toString(BusError error) {
 }
 
 BusClient::BusClient(std::unique_ptr<Transport> transport, BusOptions options,
-                     std::shared_ptr<HandClock> clock)
+                     std::shared_ptr<Clock> clock)
     : transport_(std::move(transport)), options_(options), clock_(std::move(clock)) {}
 
 BusStatus BusClient::transportFailure(std::uint8_t id, TransportError error, const char* doing) {

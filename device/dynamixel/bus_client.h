@@ -3,8 +3,8 @@
 // retrying on timeout, CRC or stuffing errors and transport hiccups; a servo's own error answer
 // (ERR bits 0..6) is final and not retried. Broadcast READ/WRITE, SYNC WRITE and a broadcast REBOOT
 // get no reply (docs/hardware.md 3), so nothing is awaited for them. Not thread-safe: one bus, one
-// caller at a time (the serial hand's servo thread). The reply timeouts run on the HandClock given
-// (device/hand/hand_clock.h; the steady clock by default), the serial hand's own, so a test that
+// caller at a time (the serial hand's servo thread). The reply timeouts run on the Clock given
+// (device/common/clock.h; the steady clock by default), the serial hand's own, so a test that
 // drives the hand's time decides when a silent servo has timed out.
 #pragma once
 
@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
+#include "device/common/clock.h"
 #include "device/dynamixel/control_table.h"
 #include "device/dynamixel/packet.h"
 #include "device/dynamixel/packet_parser.h"
-#include "device/hand/hand_clock.h"
 #include "device/transport/transport.h"
 
 namespace ballcloth::device::dxl {
@@ -79,7 +79,7 @@ struct BusStats {
 class BusClient {
  public:
   explicit BusClient(std::unique_ptr<Transport> transport, BusOptions options = {},
-                     std::shared_ptr<HandClock> clock = steadyHandClock());
+                     std::shared_ptr<Clock> clock = steadyClock());
 
   Transport& transport() { return *transport_; }
   const BusOptions& options() const { return options_; }
@@ -115,7 +115,7 @@ class BusClient {
 
   std::unique_ptr<Transport> transport_;
   BusOptions options_;
-  std::shared_ptr<HandClock> clock_;
+  std::shared_ptr<Clock> clock_;
   PacketParser parser_{PacketParser::Direction::kStatus};
   BusStats stats_;
 };

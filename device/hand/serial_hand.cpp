@@ -23,7 +23,7 @@ SafetyConfig withoutImuWatchdog(SafetyConfig c) {
 
 SerialHandOptions checked(SerialHandOptions o) {
   if (!o.transportFactory) o.transportFactory = makeTransport;
-  if (!o.clock) o.clock = steadyHandClock();
+  if (!o.clock) o.clock = steadyClock();
   if (auto e = validate(o)) throw std::invalid_argument(*e);
   return o;
 }

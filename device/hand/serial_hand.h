@@ -35,7 +35,7 @@
 //
 // Time: hand time, the pacing of both threads, the bus client's reply timeouts and both link
 // watches run on SerialHandOptions::clock (the steady clock unless a test injects a
-// ManualHandClock). Every wait of the two threads goes through it (a transport read waits on it
+// ManualClock). Every wait of the two threads goes through it (a transport read waits on it
 // too when the transport is a test's in-memory one), and nothing but the caller's own requests
 // wakes them early, so a test that owns the clock decides what each thread sees. Only the 200 ms
 // a torque request waits for the servo thread is the caller's wall-clock bound.
@@ -49,9 +49,9 @@
 #include <mutex>
 #include <thread>
 
+#include "device/common/clock.h"
 #include "device/dynamixel/fingertip_calibration.h"
 #include "device/hand/hand.h"
-#include "device/hand/hand_clock.h"
 #include "device/hand/hand_factory.h"
 #include "device/hand/hand_targets.h"
 #include "device/hand/imu_correction.h"
@@ -97,8 +97,8 @@ struct SerialHandOptions {
   // leaves them ordinary threads.
   int realtimePriority = 10;
   bool torqueOnConnect = true;
-  // The time the hand runs on; steadyHandClock() when null.
-  std::shared_ptr<HandClock> clock;
+  // The time the hand runs on; steadyClock() when null.
+  std::shared_ptr<Clock> clock;
   // Makes the transport for a port path; makeTransport() (pty or libserialport) by default. Tests
   // substitute fakes.
   std::function<std::unique_ptr<Transport>(const std::string& path)> transportFactory;

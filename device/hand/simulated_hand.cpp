@@ -41,9 +41,9 @@ const SimulatedHandOptions& checked(const SimulatedHandOptions& o) {
 ServoDrive servoDrive(const BenchModel& b) { return ServoDrive{b.servoLagS, b.backlashMm}; }
 }  // namespace
 
-SimulatedHand::SimulatedHand(const SimulatedHandOptions& options, std::shared_ptr<HandClock> clock)
+SimulatedHand::SimulatedHand(const SimulatedHandOptions& options, std::shared_ptr<Clock> clock)
     : options_(checked(options)),
-      clock_(clock ? std::move(clock) : steadyHandClock()),
+      clock_(clock ? std::move(clock) : steadyClock()),
       servo1_(options.servo, 0.0, servoDrive(options.bench)),
       servo2_(options.servo, 0.0, servoDrive(options.bench)),
       safety_(options.safety),

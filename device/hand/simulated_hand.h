@@ -11,7 +11,7 @@
 // dropped. In paced modes a consumer that stops draining loses the oldest samples beyond
 // maxQueuedSamples (counted in droppedFrames). Samples always carry simulated time.
 //
-// The paced modes follow a HandClock (hand_clock.h), the steady clock unless the constructor is
+// The paced modes follow a Clock (clock.h), the steady clock unless the constructor is
 // given another: tests pass a clock they advance by hand, so pacing and watchdog timing are checked
 // in exact simulated time whatever the machine's speed.
 #pragma once
@@ -22,8 +22,8 @@
 #include <mutex>
 #include <thread>
 
+#include "device/common/clock.h"
 #include "device/hand/hand.h"
-#include "device/hand/hand_clock.h"
 #include "device/hand/hand_targets.h"
 #include "device/hand/rate_meter.h"
 #include "device/hand/safety_limits.h"
@@ -38,7 +38,7 @@ class SimulatedHand : public Hand {
  public:
   // Throws std::invalid_argument when the options do not validate.
   explicit SimulatedHand(const SimulatedHandOptions& options = {},
-                         std::shared_ptr<HandClock> clock = nullptr);
+                         std::shared_ptr<Clock> clock = nullptr);
   ~SimulatedHand() override;
 
   SimulatedHand(const SimulatedHand&) = delete;
@@ -73,7 +73,7 @@ class SimulatedHand : public Hand {
   void tick();  // one control step; mutex_ held
 
   SimulatedHandOptions options_;
-  std::shared_ptr<HandClock> clock_;
+  std::shared_ptr<Clock> clock_;
   int ticksPerSample_ = 1;
   double dtS_ = 0.0;
 

@@ -12,7 +12,7 @@ constexpr double kMaxCatchUpS = 1.0;
 }  // namespace
 
 EmulatedImu::EmulatedImu(std::string path, WitmotionImuSim sensor, int deviceBaud,
-                         PresentTicks presentTicks, std::shared_ptr<HandClock> clock)
+                         PresentTicks presentTicks, std::shared_ptr<Clock> clock)
     : path_(std::move(path)),
       presentTicks_(std::move(presentTicks)),
       clock_(std::move(clock)),

@@ -2,12 +2,12 @@
 // in-memory Transport, the sensor's end of its serial link. Reads return the frame sets the sensor
 // has sent by now, one set per chunk; writes reach the sensor's command receiver (output rate).
 //
-// Paced by the HandClock given (the steady clock by default), which must be the one the drivers
+// Paced by the Clock given (the steady clock by default), which must be the one the drivers
 // that read it (the serial hand's IMU thread, the baud detector) time their waits and watchdogs
-// on: a read waits until the next set is due or its timeout ends. With a ManualHandClock the
-// sensor sends exactly the sets that fall due in the test's time. A stall longer than a second is skipped, as the sensor does. At any
-// baud but the sensor's, every set is replaced by as many bytes of noise (a UART sampling at the
-// wrong rate sees garbage, never frames), and commands are lost.
+// on: a read waits until the next set is due or its timeout ends. With a ManualClock the
+// sensor sends exactly the sets that fall due in the test's time. A stall longer than a second is
+// skipped, as the sensor does. At any baud but the sensor's, every set is replaced by as many bytes
+// of noise (a UART sampling at the wrong rate sees garbage, never frames), and commands are lost.
 // The sensor's baud is its own (WitmotionImuSim::baud()): a baud command and a save move it.
 //
 // The ball rests on the fingertips that presentTicks() reports (EmulatedServoBus::presentTicks()
@@ -24,8 +24,8 @@
 #include <random>
 #include <vector>
 
+#include "device/common/clock.h"
 #include "device/emulators/witmotion_imu_sim.h"
-#include "device/hand/hand_clock.h"
 #include "device/transport/transport.h"
 
 namespace ballcloth::device {
@@ -37,8 +37,7 @@ class EmulatedImu final : public Transport {
   // The sensor talks at deviceBaud until a baud command and a save change it; presentTicks empty =
   // both fingertips at their zero.
   EmulatedImu(std::string path, WitmotionImuSim sensor, int deviceBaud,
-              PresentTicks presentTicks = {},
-              std::shared_ptr<HandClock> clock = steadyHandClock());
+              PresentTicks presentTicks = {}, std::shared_ptr<Clock> clock = steadyClock());
 
   std::string path() const override { return path_; }
   TransportStatus open(int baud) override;
@@ -62,7 +61,7 @@ class EmulatedImu final : public Transport {
 
   const std::string path_;
   PresentTicks presentTicks_;
-  const std::shared_ptr<HandClock> clock_;
+  const std::shared_ptr<Clock> clock_;
   mutable std::mutex mutex_;
   std::condition_variable closed_;
   WitmotionImuSim sensor_;

@@ -5,7 +5,7 @@
 
 namespace ballcloth::device {
 
-FakeTransport::FakeTransport(std::string path, std::shared_ptr<HandClock> clock)
+FakeTransport::FakeTransport(std::string path, std::shared_ptr<Clock> clock)
     : clock_(std::move(clock)), path_(std::move(path)) {}
 
 std::string FakeTransport::path() const { return path_; }

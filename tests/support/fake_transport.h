@@ -4,8 +4,8 @@
 // it is called after every write with the bytes written and may queue a reply. Thread-safe: another
 // thread may push input while a read waits for it.
 //
-// Time: a read's timeout runs on the HandClock given (the steady clock by default), so with a
-// ManualHandClock a silent line answers "nothing came" only once the test's time has passed the
+// Time: a read's timeout runs on the Clock given (the steady clock by default), so with a
+// ManualClock a silent line answers "nothing came" only once the test's time has passed the
 // timeout, exactly, however slow the machine.
 #pragma once
 
@@ -16,7 +16,7 @@
 #include <mutex>
 #include <vector>
 
-#include "device/hand/hand_clock.h"
+#include "device/common/clock.h"
 #include "device/transport/transport.h"
 
 namespace ballcloth::device {
@@ -27,8 +27,7 @@ class FakeTransport final : public Transport {
   // Called (without the fake's lock held) after each successful write.
   using Responder = std::function<void(FakeTransport& self, std::span<const std::uint8_t> written)>;
 
-  explicit FakeTransport(std::string path = "fake",
-                         std::shared_ptr<HandClock> clock = steadyHandClock());
+  explicit FakeTransport(std::string path = "fake", std::shared_ptr<Clock> clock = steadyClock());
 
   std::string path() const override;
   TransportStatus open(int baud) override;
@@ -76,7 +75,7 @@ class FakeTransport final : public Transport {
  private:
   void setErrorLocked(TransportError error, std::string message);
 
-  const std::shared_ptr<HandClock> clock_;
+  const std::shared_ptr<Clock> clock_;
   mutable std::mutex mutex_;
   std::condition_variable inputArrived_;
   std::string path_;

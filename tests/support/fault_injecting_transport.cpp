@@ -14,7 +14,7 @@ constexpr std::uint8_t kCorruptionMask = 0x5A;
 }  // namespace
 
 FaultInjectingTransport::FaultInjectingTransport(std::unique_ptr<Transport> inner,
-                                                 std::shared_ptr<HandClock> clock)
+                                                 std::shared_ptr<Clock> clock)
     : inner_(std::move(inner)), clock_(std::move(clock)) {}
 
 std::string FaultInjectingTransport::path() const { return inner_->path(); }

@@ -15,7 +15,7 @@
 // A delayed packet is still "on the wire" until it is due: flushInput() does not discard it, so a
 // late reply can meet the next request, as on a real bus. Thread-safe in the way Transport asks
 // for (one reader, one writer), and the fault controls may be called from any thread. Delays and
-// read timeouts run on the HandClock given (the steady clock by default; the inner transport
+// read timeouts run on the Clock given (the steady clock by default; the inner transport
 // should share it).
 #pragma once
 
@@ -26,7 +26,7 @@
 #include <mutex>
 #include <vector>
 
-#include "device/hand/hand_clock.h"
+#include "device/common/clock.h"
 #include "device/transport/transport.h"
 
 namespace ballcloth::device {
@@ -39,7 +39,7 @@ class FaultInjectingTransport final : public Transport {
   enum class PacketFault { kPass, kDrop, kCorrupt, kTruncate, kDelay };
 
   explicit FaultInjectingTransport(std::unique_ptr<Transport> inner,
-                                   std::shared_ptr<HandClock> clock = steadyHandClock());
+                                   std::shared_ptr<Clock> clock = steadyClock());
 
   Transport& inner() { return *inner_; }
 
@@ -101,7 +101,7 @@ class FaultInjectingTransport final : public Transport {
   IoResult failLocked(TransportError error, const char* what);
 
   std::unique_ptr<Transport> inner_;
-  const std::shared_ptr<HandClock> clock_;
+  const std::shared_ptr<Clock> clock_;
   mutable std::mutex mutex_;
   std::deque<Staged> staged_;
   std::deque<PacketFault> schedule_;

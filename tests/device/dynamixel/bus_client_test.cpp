@@ -7,7 +7,7 @@
 #include "tests/support/fake_transport.h"
 #include "tests/support/fault_injecting_transport.h"
 #include "tests/support/hex_support.h"
-#include "tests/support/manual_hand_clock.h"
+#include "tests/support/manual_clock.h"
 
 namespace ballcloth::device::dxl {
 namespace {
@@ -18,7 +18,7 @@ using Fault = FaultInjectingTransport::PacketFault;
 
 // A bus client talking to the emulated bus of ballcloth-sim (two XM430 servos, ids 1 and 2) through
 // a fault injector. The emulator's clock stands still, so nothing moves unless a test places it.
-// The client's reply timeouts and the injector's delays run on a ManualHandClock that moves to a
+// The client's reply timeouts and the injector's delays run on a ManualClock that moves to a
 // wait's deadline at once (autoAdvance): a reply that does not come times out in the test's time,
 // exactly and without sleeping, whatever the load. The retry count is the default.
 class BusClientTest : public ::testing::Test {
@@ -35,7 +35,7 @@ class BusClientTest : public ::testing::Test {
                                        BusOptions{std::chrono::milliseconds(15), 2}, clock_);
   }
 
-  std::shared_ptr<ManualHandClock> clock_ = std::make_shared<ManualHandClock>();
+  std::shared_ptr<ManualClock> clock_ = std::make_shared<ManualClock>();
 
   EmulatedServoBus servos_;
   FakeTransport* fake_ = nullptr;  // the wire: what reached the servos

@@ -11,11 +11,11 @@
 #include "tests/support/emulated_servo_bus.h"
 #include "tests/support/fault_injecting_transport.h"
 #include "tests/support/forwarding_transport.h"
-#include "tests/support/manual_hand_clock.h"
+#include "tests/support/manual_clock.h"
 
 // The serial hand on in-memory links: ballcloth-sim's servo bus and IMU emulators, each behind a
 // fault injector, in place of the pseudo-terminals of the integration tests. The hand, the
-// emulators and the fault injectors all run on one ManualHandClock: time moves only in run(),
+// emulators and the fault injectors all run on one ManualClock: time moves only in run(),
 // which lets the hand's two threads run through exactly that much time, event by event, so every
 // watchdog, timeout and late reply is decided by the test's time and a check that something has
 // NOT happened yet is as exact as one that it has. Nothing here sleeps; the wall clock only bounds
@@ -93,7 +93,7 @@ class SerialHandTest : public ::testing::Test {
     return s.imuLink == LinkState::kUp && s.torqueOn && servosTorqueOn();
   }
 
-  std::shared_ptr<ManualHandClock> clock_ = std::make_shared<ManualHandClock>(100.0);
+  std::shared_ptr<ManualClock> clock_ = std::make_shared<ManualClock>(100.0);
   EmulatedServoBus bus_{{1, 2}, [clock = clock_] { return clock->nowS(); }};
   FaultInjectingTransport servoLine_{std::make_unique<FakeTransport>(kServoPort, clock_), clock_};
   FaultInjectingTransport imuLine_{

@@ -7,7 +7,7 @@
 #include <thread>
 
 #include "model/equilibrium_solver.h"
-#include "tests/support/manual_hand_clock.h"
+#include "tests/support/manual_clock.h"
 
 namespace ballcloth::device {
 namespace {
@@ -97,7 +97,7 @@ TEST(SimulatedHand, EmergencyStopHoldsTheFingersUntilClearedAndReenabled) {
 class ManualClockHand {
  public:
   explicit ManualClockHand(SimulatedHandOptions o)
-      : clock_(std::make_shared<ManualHandClock>()), hand_(o, clock_) {}
+      : clock_(std::make_shared<ManualClock>()), hand_(o, clock_) {}
   SimulatedHand& hand() { return hand_; }
   // Moves the clock on by wallS, then waits (on the hand, not on the clock) until the hand has
   // simulated up to simS, where that should take it (within half a 1 ms control step).
@@ -113,7 +113,7 @@ class ManualClockHand {
   }
 
  private:
-  std::shared_ptr<ManualHandClock> clock_;
+  std::shared_ptr<ManualClock> clock_;
   SimulatedHand hand_;
 };
 

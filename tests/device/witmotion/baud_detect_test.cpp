@@ -6,7 +6,7 @@
 
 #include "tests/support/emulated_imu.h"
 #include "tests/support/fake_transport.h"
-#include "tests/support/manual_hand_clock.h"
+#include "tests/support/manual_clock.h"
 
 namespace ballcloth::device::wit {
 namespace {
@@ -17,8 +17,8 @@ namespace {
 // listening windows share one manual clock that jumps to each read's deadline, so what a window
 // hears does not depend on how busy the machine is.
 struct JumpingImu {
-  std::shared_ptr<ManualHandClock> clock = [] {
-    auto c = std::make_shared<ManualHandClock>();
+  std::shared_ptr<ManualClock> clock = [] {
+    auto c = std::make_shared<ManualClock>();
     c->autoAdvance(true);
     return c;
   }();

@@ -20,7 +20,7 @@
 #include "tests/support/emulated_servo_bus.h"
 #include "tests/support/fault_injecting_transport.h"
 #include "tests/support/forwarding_transport.h"
-#include "tests/support/manual_hand_clock.h"
+#include "tests/support/manual_clock.h"
 
 namespace ballcloth::device::wit {
 namespace {
@@ -29,7 +29,7 @@ constexpr char kPort[] = "/dev/rfcomm0";
 
 std::unique_ptr<EmulatedImu> emulatedImu(double rateHz, int baud, ImuModel imuModel = {},
                                          EmulatedImu::PresentTicks ticks = {},
-                                         std::shared_ptr<HandClock> clock = steadyHandClock()) {
+                                         std::shared_ptr<Clock> clock = steadyClock()) {
   return std::make_unique<EmulatedImu>(kPort, WitmotionImuSim(model::Params{}, imuModel, rateHz),
                                        baud, std::move(ticks), std::move(clock));
 }
@@ -37,8 +37,8 @@ std::unique_ptr<EmulatedImu> emulatedImu(double rateHz, int baud, ImuModel imuMo
 // The sensor and the measurement on one clock that jumps to each wait's deadline: the rates and
 // frame counts measured are the sensor's, whatever else the machine is doing.
 struct JumpingClock {
-  std::shared_ptr<ManualHandClock> clock = [] {
-    auto c = std::make_shared<ManualHandClock>();
+  std::shared_ptr<ManualClock> clock = [] {
+    auto c = std::make_shared<ManualClock>();
     c->autoAdvance(true);
     return c;
   }();

@@ -1,4 +1,4 @@
-#include "tests/support/manual_hand_clock.h"
+#include "tests/support/manual_clock.h"
 
 #include <algorithm>
 #include <limits>
@@ -6,13 +6,13 @@
 
 namespace ballcloth::device {
 
-double ManualHandClock::nowS() const {
+double ManualClock::nowS() const {
   std::lock_guard lock(mutex_);
   return nowS_;
 }
 
-void ManualHandClock::waitUntil(std::unique_lock<std::mutex>& lock, std::condition_variable& cv,
-                                double deadlineS) {
+void ManualClock::waitUntil(std::unique_lock<std::mutex>& lock, std::condition_variable& cv,
+                            double deadlineS) {
   std::uint64_t id = 0;
   {
     // Checking the time and registering in one step: a move of the time either comes before (and
@@ -30,7 +30,7 @@ void ManualHandClock::waitUntil(std::unique_lock<std::mutex>& lock, std::conditi
   std::erase_if(waiters_, [&](const Waiter& w) { return w.id == id; });
 }
 
-void ManualHandClock::moveTo(double tS, bool all) {
+void ManualClock::moveTo(double tS, bool all) {
   std::vector<Waiter> due;
   {
     std::lock_guard self(mutex_);
@@ -45,22 +45,22 @@ void ManualHandClock::moveTo(double tS, bool all) {
   }
 }
 
-void ManualHandClock::advance(double dtS) {
+void ManualClock::advance(double dtS) {
   if (!(dtS >= 0.0)) throw std::invalid_argument("a manual clock only moves forward");
   moveTo(nowS() + dtS, true);
 }
 
-std::size_t ManualHandClock::waitingLocked() const {
+std::size_t ManualClock::waitingLocked() const {
   return static_cast<std::size_t>(std::count_if(
       waiters_.begin(), waiters_.end(), [&](const Waiter& w) { return w.deadlineS > nowS_; }));
 }
 
-std::size_t ManualHandClock::waiting() const {
+std::size_t ManualClock::waiting() const {
   std::lock_guard lock(mutex_);
   return waitingLocked();
 }
 
-bool ManualHandClock::runFor(double dtS, std::size_t threads, std::chrono::milliseconds wallBound) {
+bool ManualClock::runFor(double dtS, std::size_t threads, std::chrono::milliseconds wallBound) {
   if (!(dtS >= 0.0)) throw std::invalid_argument("a manual clock only moves forward");
   const auto giveUp = std::chrono::steady_clock::now() + wallBound;
   const double endS = nowS() + dtS;
@@ -81,7 +81,7 @@ bool ManualHandClock::runFor(double dtS, std::size_t threads, std::chrono::milli
   }
 }
 
-void ManualHandClock::autoAdvance(bool on) {
+void ManualClock::autoAdvance(bool on) {
   {
     std::lock_guard self(mutex_);
     auto_ = on;

@@ -1,6 +1,6 @@
-// HandClock: the steady time a hand paces itself by and waits on. It is injectable so that tests
+// Clock: the steady time a hand paces itself by and waits on. It is injectable so that tests
 // drive a hand's timing logic (pacing, watchdog timeouts) with a clock they advance themselves,
-// instead of racing the speed of the machine they run on. SteadyHandClock, the default, is
+// instead of racing the speed of the machine they run on. SteadyClock, the default, is
 // std::chrono::steady_clock. The serial hand, its Dynamixel bus client and the simulated hand all
 // take one, so their reply timeouts and watchdogs run on the time the test decides.
 #pragma once
@@ -12,9 +12,9 @@
 
 namespace ballcloth::device {
 
-class HandClock {
+class Clock {
  public:
-  virtual ~HandClock() = default;
+  virtual ~Clock() = default;
 
   // Monotonic seconds from an arbitrary origin.
   virtual double nowS() const = 0;
@@ -29,14 +29,14 @@ class HandClock {
   std::chrono::milliseconds msUntil(double deadlineS) const;
 };
 
-class SteadyHandClock final : public HandClock {
+class SteadyClock final : public Clock {
  public:
   double nowS() const override;
   void waitUntil(std::unique_lock<std::mutex>& lock, std::condition_variable& cv,
                  double deadlineS) override;
 };
 
-// A shared SteadyHandClock, for hands given no clock.
-std::shared_ptr<HandClock> steadyHandClock();
+// A shared SteadyClock, for hands given no clock.
+std::shared_ptr<Clock> steadyClock();
 
 }  // namespace ballcloth::device

@@ -1,4 +1,4 @@
-// ManualHandClock: a HandClock (device/hand/hand_clock.h) that stands still until the test moves
+// ManualClock: a Clock (device/common/clock.h) that stands still until the test moves
 // it. A thread waiting on it sleeps until the time passes its deadline (or it is notified as
 // usual), so a test decides exactly how much time a hand sees and checks timing logic without
 // depending on how fast the machine runs.
@@ -24,13 +24,13 @@
 #include <mutex>
 #include <vector>
 
-#include "device/hand/hand_clock.h"
+#include "device/common/clock.h"
 
 namespace ballcloth::device {
 
-class ManualHandClock final : public HandClock {
+class ManualClock final : public Clock {
  public:
-  explicit ManualHandClock(double startS = 0.0) : nowS_(startS) {}
+  explicit ManualClock(double startS = 0.0) : nowS_(startS) {}
 
   double nowS() const override;
   void waitUntil(std::unique_lock<std::mutex>& lock, std::condition_variable& cv,
