@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "device/hand/connect_failure.h"
-#include "device/hand/sample.h"
+#include "device/recording/sample.h"
 
 namespace ballcloth::device {
 

@@ -10,7 +10,7 @@
 #include <optional>
 #include <string>
 
-#include "device/hand/sample.h"
+#include "device/recording/sample.h"
 
 namespace ballcloth::device {
 

@@ -9,7 +9,7 @@
 #include <mutex>
 #include <vector>
 
-#include "device/hand/sample.h"
+#include "device/recording/sample.h"
 
 namespace ballcloth::device {
 

@@ -28,7 +28,7 @@
 #include <optional>
 #include <string_view>
 
-#include "device/hand/sample.h"
+#include "device/recording/sample.h"
 
 namespace ballcloth::device {
 

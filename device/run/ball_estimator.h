@@ -21,7 +21,7 @@
 #include <Eigen/Geometry>
 #include <optional>
 
-#include "device/hand/sample.h"
+#include "device/recording/sample.h"
 #include "model/dead_reckoning.h"
 
 namespace ballcloth::device {
