@@ -26,7 +26,7 @@
 
 #include "device/dynamixel/fingertip_calibration.h"
 #include "device/hand/hand_factory.h"
-#include "device/hand/imu_correction.h"
+#include "device/recording/imu_correction.h"
 #include "device/transport/port_list.h"
 #include "model/params.h"
 

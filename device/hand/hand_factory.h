@@ -11,9 +11,9 @@
 
 #include "device/dynamixel/fingertip_calibration.h"
 #include "device/hand/hand.h"
-#include "device/hand/imu_correction.h"
 #include "device/hand/safety_limits.h"
 #include "device/hand/simulated_hand_options.h"
+#include "device/recording/imu_correction.h"
 
 namespace ballcloth::device {
 

@@ -54,11 +54,11 @@
 #include "device/hand/hand.h"
 #include "device/hand/hand_factory.h"
 #include "device/hand/hand_targets.h"
-#include "device/hand/imu_correction.h"
 #include "device/hand/imu_sample_clock.h"
 #include "device/hand/rate_meter.h"
 #include "device/hand/safety_limits.h"
 #include "device/hand/sample_queue.h"
+#include "device/recording/imu_correction.h"
 #include "device/transport/transport.h"
 
 namespace ballcloth::device {

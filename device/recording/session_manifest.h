@@ -33,7 +33,7 @@
 
 #include "device/dynamixel/fingertip_calibration.h"
 #include "device/hand/hand.h"
-#include "device/hand/imu_correction.h"
+#include "device/recording/imu_correction.h"
 #include "device/recording/session_plan.h"
 #include "device/simulation/bench_model.h"
 #include "model/linear_map.h"

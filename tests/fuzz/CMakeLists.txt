@@ -23,7 +23,7 @@ add_library(ballcloth_fuzz_protocols STATIC
   ${device_dir}/recording/session_reader.cpp
   ${device_dir}/recording/session_manifest.cpp
   ${device_dir}/recording/session_plan.cpp
-  ${device_dir}/hand/imu_correction.cpp
+  ${device_dir}/recording/imu_correction.cpp
   ${PROJECT_SOURCE_DIR}/model/orientation.cpp
   ${PROJECT_SOURCE_DIR}/model/orbit.cpp)
 target_include_directories(ballcloth_fuzz_protocols PUBLIC ${PROJECT_SOURCE_DIR})

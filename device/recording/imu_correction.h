@@ -1,8 +1,9 @@
-// The correction of the IMU's readings for how it sits in the ball (docs/hardware.md section 6.6): the gyro
-// bias measured at rest is taken off, then the sensor's mounting tilt (roll, pitch against the ball's
-// frame, measured by the accelerometer at rest) is turned out, so the gyro and the accelerometer
-// read in the ball's frame and dead reckoning starts from rest. The sensor's own angles are left as
-// it sends them. The serial hand applies it to every sample and keeps the raw readings beside.
+// The correction of the IMU's readings for how it sits in the ball (docs/hardware.md section 6.6):
+// the gyro bias measured at rest is taken off, then the sensor's mounting tilt (roll, pitch against
+// the ball's frame, measured by the accelerometer at rest) is turned out, so the gyro and the
+// accelerometer read in the ball's frame and dead reckoning starts from rest. The sensor's own
+// angles are left as it sends them. The serial hand applies it to every sample and keeps the raw
+// readings beside.
 #pragma once
 
 #include <Eigen/Core>

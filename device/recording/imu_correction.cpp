@@ -1,4 +1,4 @@
-#include "device/hand/imu_correction.h"
+#include "device/recording/imu_correction.h"
 
 #include <cmath>
 #include <numbers>
@@ -13,7 +13,8 @@ bool ImuCorrection::isIdentity() const {
 
 Eigen::Quaterniond ImuCorrection::mounting() const {
   constexpr double kRad = std::numbers::pi / 180.0;
-  return model::quaternionFromRollPitchYaw(Eigen::Vector3d(mountRollDeg, mountPitchDeg, 0.0) * kRad);
+  return model::quaternionFromRollPitchYaw(Eigen::Vector3d(mountRollDeg, mountPitchDeg, 0.0) *
+                                           kRad);
 }
 
 bool operator==(const ImuCorrection& a, const ImuCorrection& b) {

@@ -1,7 +1,7 @@
 // The IMU correction against the emulator's own mounting model: a sensor tilted in the ball by
 // (roll, pitch) reports mount^-1 times the ball's readings plus its bias, so correcting with the
 // same tilt and bias must give the ball's readings back; the raw readings stay in the sample.
-#include "device/hand/imu_correction.h"
+#include "device/recording/imu_correction.h"
 
 #include <gtest/gtest.h>
 
