@@ -16,13 +16,12 @@
 #include <vector>
 
 #include "device/hand/connect_failure.h"
+#include "device/recording/hand_kind.h"
 #include "device/recording/sample.h"
 
 namespace ballcloth::device {
 
 class Playback;
-
-enum class HandKind { kSerial, kSimulated, kReplay };
 
 enum class LinkState { kDisconnected, kConnecting, kUp, kLost };
 

@@ -32,7 +32,7 @@
 #include <vector>
 
 #include "device/dynamixel/fingertip_calibration.h"
-#include "device/hand/hand.h"
+#include "device/recording/hand_kind.h"
 #include "device/recording/imu_correction.h"
 #include "device/recording/session_plan.h"
 #include "device/simulation/bench_model.h"
