@@ -41,6 +41,8 @@ if(BALLCLOTH_BUILD_GUI)
   add_subdirectory(widgets)
 endif()
 add_subdirectory(app)
+# What each layer links, for the include check (cmake/check_layer_includes.cmake, run as a test).
+ballcloth_write_layer_table(${PROJECT_BINARY_DIR}/layer_table.cmake)
 
 if(BALLCLOTH_BUILD_TESTS OR BALLCLOTH_BUILD_BENCH OR BALLCLOTH_FUZZ)
   enable_testing()

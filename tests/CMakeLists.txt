@@ -65,7 +65,7 @@ file(GLOB BALLCLOTH_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURC
 list(FILTER BALLCLOTH_TEST_SUPPORT_SOURCES EXCLUDE REGEX "(_test|display_wait)\\.cpp$")
 ballcloth_add_layer(test_support
   SOURCES ${BALLCLOTH_TEST_SUPPORT_SOURCES}
-  PUBLIC_DEPS ballcloth::emulators ballcloth::device)
+  PUBLIC_DEPS ballcloth::emulators ballcloth::dynamixel ballcloth::transport ballcloth::device_common)
 if(BALLCLOTH_BUILD_GUI)
   # The GUI suites' mains wait for the X display before their QApplication (display_wait.h).
   pkg_check_modules(XCB REQUIRED IMPORTED_TARGET xcb)
@@ -75,11 +75,24 @@ if(BALLCLOTH_BUILD_GUI)
 endif()
 
 if(BALLCLOTH_BUILD_TESTS)
+  # Each layer's includes stay within what its library links (docs/architecture.md section 2), and
+  # the check itself fails on each kind of violation.
+  add_test(NAME layers.IncludesStayWithinTheirLayers
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+      -DTABLE=${PROJECT_BINARY_DIR}/layer_table.cmake
+      -P ${PROJECT_SOURCE_DIR}/cmake/check_layer_includes.cmake)
+  add_test(NAME layers.CheckFailsOnEachViolation
+    COMMAND ${CMAKE_COMMAND} -DCHECK=${PROJECT_SOURCE_DIR}/cmake/check_layer_includes.cmake
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/check_layer_includes_test
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layer_includes_test.cmake)
+  set_tests_properties(layers.IncludesStayWithinTheirLayers layers.CheckFailsOnEachViolation
+    PROPERTIES LABELS unit TIMEOUT 120)
+
   find_package(GTest REQUIRED)
   ballcloth_add_test_suite(model model unit 60 ballcloth::model Ceres::ceres)
   ballcloth_add_test_suite(support support unit 60 ballcloth::test_support)
   ballcloth_add_test_suite(device device unit 60
-    ballcloth::run ballcloth::emulators ballcloth::device ballcloth::test_support)
+    ballcloth::run ballcloth::emulators ballcloth::hand ballcloth::test_support)
   ballcloth_add_test_suite(app_common app/common unit 60 ballcloth::app_common)
   ballcloth_add_test_suite(cli app/cli integration 120 ballcloth::cli ballcloth::emulators
     ballcloth::test_support)
@@ -89,7 +102,7 @@ if(BALLCLOTH_BUILD_TESTS)
     add_dependencies(ballcloth_cli_tests ballcloth-cli)
   endif()
   ballcloth_add_test_suite(integration integration integration 180
-    ballcloth::emulators ballcloth::device ballcloth::cli ballcloth::test_support
+    ballcloth::emulators ballcloth::hand ballcloth::cli ballcloth::test_support
     RUN_ALONE CliOnBallclothSim.ASpinSurvivesABusyDisk)
   if(TARGET ballcloth_integration_tests)
     target_compile_definitions(ballcloth_integration_tests PRIVATE

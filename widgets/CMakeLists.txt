@@ -3,9 +3,9 @@
 set(CMAKE_AUTOMOC ON)
 # Folders: view3d/ (the VTK 3-D view), plots/, panels/ (control panels), common/ (shared helpers).
 file(GLOB_RECURSE BALLCLOTH_WIDGETS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-ballcloth_add_layer(widgets
+ballcloth_add_layer(widgets FOLDERS widgets
   SOURCES ${BALLCLOTH_WIDGETS_SOURCES}
-  PUBLIC_DEPS ballcloth::run ballcloth::device ballcloth::model Qt6::Widgets
+  PUBLIC_DEPS ballcloth::run ballcloth::hand ballcloth::model Qt6::Widgets
               ${VTK_LIBRARIES})
 set_target_properties(ballcloth_widgets PROPERTIES AUTOMOC ON)
 # VTK's object factories (OpenGL2 render window, FreeType text) register through autoinit.

@@ -2,9 +2,10 @@
 # can run the CLI in-process as well as the built program.
 file(GLOB BALLCLOTH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM BALLCLOTH_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-ballcloth_add_layer(cli
+ballcloth_add_layer(cli FOLDERS app/cli
   SOURCES ${BALLCLOTH_CLI_SOURCES}
-  PUBLIC_DEPS ballcloth::model ballcloth::run ballcloth::device ballcloth::app_common CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC_DEPS ballcloth::run ballcloth::hand ballcloth::model ballcloth::app_common CLI11::CLI11
+              nlohmann_json::nlohmann_json
   PRECOMPILE <Eigen/Dense> <CLI/CLI.hpp> <nlohmann/json.hpp>)
 
 add_executable(ballcloth-cli main.cpp)

@@ -8,9 +8,9 @@ file(GLOB BALLCLOTH_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 list(REMOVE_ITEM BALLCLOTH_GUI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 file(GLOB BALLCLOTH_GUI_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 
-ballcloth_add_layer(gui
+ballcloth_add_layer(gui FOLDERS app/gui
   SOURCES ${BALLCLOTH_GUI_SOURCES} ${BALLCLOTH_GUI_HEADERS}
-  PUBLIC_DEPS ballcloth::widgets ballcloth::run ballcloth::device ballcloth::model
+  PUBLIC_DEPS ballcloth::widgets ballcloth::run ballcloth::hand ballcloth::model
               Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
   PRIVATE_DEPS CLI11::CLI11)
 set_target_properties(ballcloth_gui PROPERTIES AUTOMOC ON)

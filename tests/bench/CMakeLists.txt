@@ -6,7 +6,7 @@ if(NOT BALLCLOTH_BENCH_SOURCES)
   return()
 endif()
 add_executable(ballcloth-bench ${BALLCLOTH_BENCH_SOURCES})
-target_link_libraries(ballcloth-bench PRIVATE ballcloth::cli ballcloth::model ballcloth::run ballcloth::emulators ballcloth::device ballcloth::test_support benchmark::benchmark_main)
+target_link_libraries(ballcloth-bench PRIVATE ballcloth::cli ballcloth::model ballcloth::run ballcloth::emulators ballcloth::hand ballcloth::test_support benchmark::benchmark_main)
 ballcloth_target_defaults(ballcloth-bench)
 # sweep_bench.cpp times the built ballcloth-cli, which spawns itself for every run.
 target_compile_definitions(ballcloth-bench PRIVATE BALLCLOTH_CLI_PATH="$<TARGET_FILE:ballcloth-cli>")
