@@ -91,7 +91,7 @@ int runImu(ImuAction what, const ImuCommandOptions& o, Io& io) {
   if (std::string e = device::wit::openImu(*transport, o.baud, &baud); !e.empty()) {
     return fail(e, kExitFailure);
   }
-  const device::wit::SecondsClock clock = device::wit::steadySeconds();
+  const device::Clock& clock = *device::steadyClock();
   switch (what) {
     case ImuAction::kInfo: {
       const device::wit::ImuListen l = device::wit::listenImu(*transport, o.listenS, clock);

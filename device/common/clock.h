@@ -1,8 +1,8 @@
-// Clock: the steady time a hand paces itself by and waits on. It is injectable so that tests
-// drive a hand's timing logic (pacing, watchdog timeouts) with a clock they advance themselves,
-// instead of racing the speed of the machine they run on. SteadyClock, the default, is
-// std::chrono::steady_clock. The serial hand, its Dynamixel bus client and the simulated hand all
-// take one, so their reply timeouts and watchdogs run on the time the test decides.
+// Clock: the steady time the device layers pace themselves by, wait on and time out on: every
+// hand (hand time, its threads' pacing and watchdogs), the Dynamixel bus client's reply timeouts
+// and the IMU set-up's listening windows. It is injectable so that tests drive that timing logic
+// with a clock they advance themselves (tests/support/manual_clock.h) instead of racing the speed
+// of the machine they run on. SteadyClock, the default, is std::chrono::steady_clock.
 #pragma once
 
 #include <chrono>
@@ -36,7 +36,7 @@ class SteadyClock final : public Clock {
                  double deadlineS) override;
 };
 
-// A shared SteadyClock, for hands given no clock.
+// A shared SteadyClock, for whoever is given no clock.
 std::shared_ptr<Clock> steadyClock();
 
 }  // namespace ballcloth::device

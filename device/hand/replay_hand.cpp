@@ -1,7 +1,6 @@
 #include "device/hand/replay_hand.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -9,14 +8,8 @@
 
 namespace ballcloth::device {
 
-namespace {
-double steadySeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-}  // namespace
-
-ReplayHand::ReplayHand(RecordedSession session, Clock clock)
-    : session_(std::move(session)), clock_(clock ? std::move(clock) : Clock(steadySeconds)) {
+ReplayHand::ReplayHand(RecordedSession session, std::shared_ptr<Clock> clock)
+    : session_(std::move(session)), clock_(clock ? std::move(clock) : steadyClock()) {
   if (!session_.ok)
     throw std::invalid_argument("replay: the session did not load: " + session_.error);
   const auto& rows = session_.samples.rows;
@@ -31,7 +24,7 @@ std::string ReplayHand::describe() const {
 ConnectFailure ReplayHand::connect() {
   std::lock_guard lock(mutex_);
   connected_ = true;
-  lastWallS_ = clock_();
+  lastWallS_ = clock_->nowS();
   return {};
 }
 
@@ -82,7 +75,7 @@ HandStatus ReplayHand::status() const {
 }
 
 void ReplayHand::advanceLocked() {
-  const double now = clock_();
+  const double now = clock_->nowS();
   const double elapsed = std::max(0.0, now - lastWallS_);
   lastWallS_ = now;
   if (playing_ && connected_) {

@@ -4,17 +4,19 @@
 // (torque reads off), the emergency stop pauses playback and latches like on a real hand, and a
 // torque request during it is refused with the words every hand uses (kTorqueRefusedMessage).
 //
-// No thread: takeSamples() advances the playback position by the wall time elapsed since the last
-// call times the speed, and hands out every sample up to there. The clock is injectable for tests.
+// No thread: takeSamples() advances the playback position by the time elapsed on its Clock
+// (device/common/clock.h: the steady clock, or a test's) since the last call times the speed, and
+// hands out every sample up to there.
 // A seek (or reaching the end and seeking back) starts a new run of samples: generation() counts
 // them so a consumer knows to clear its plots. The timeline is its Playback, which playback()
 // hands out, so callers never need to know that they hold a ReplayHand.
 #pragma once
 
-#include <functional>
+#include <memory>
 #include <mutex>
 #include <utility>
 
+#include "device/common/clock.h"
 #include "device/hand/hand.h"
 #include "device/hand/playback.h"
 #include "device/recording/session_reader.h"
@@ -23,14 +25,11 @@ namespace ballcloth::device {
 
 class ReplayHand : public Hand, public Playback {
  public:
-  using Clock = std::function<double()>;  // wall time, s, monotonic
-
   static constexpr double kMinSpeed = 0.1;
   static constexpr double kMaxSpeed = 10.0;
 
-  // The session must be ok. clock defaults to std::chrono::steady_clock. Starts paused at the first
-  // sample.
-  explicit ReplayHand(RecordedSession session, Clock clock = {});
+  // The session must be ok. clock is steadyClock() when null. Starts paused at the first sample.
+  explicit ReplayHand(RecordedSession session, std::shared_ptr<Clock> clock = nullptr);
 
   HandKind kind() const override { return HandKind::kReplay; }
   std::string describe() const override;
@@ -72,7 +71,7 @@ class ReplayHand : public Hand, public Playback {
   double durationEndS() const;  // time stamp of the last row
 
   RecordedSession session_;
-  Clock clock_;
+  std::shared_ptr<Clock> clock_;
   mutable std::mutex mutex_;
   bool connected_ = false;
   bool playing_ = false;

@@ -11,10 +11,7 @@ namespace ballcloth::device::wit {
 
 BaudDetectResult detectBaud(Transport& transport, std::span<const int> rates,
                             const BaudDetectOptions& options) {
-  const std::function<double()> now = options.clock ? options.clock : [] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-        .count();
-  };
+  const Clock& clock = options.clock ? *options.clock : *steadyClock();
   if (rates.empty()) rates = commonBauds();
   BaudDetectResult result;
   if (!transport.isOpen()) {
@@ -36,10 +33,10 @@ BaudDetectResult detectBaud(Transport& transport, std::span<const int> rates,
     transport.flushInput();
     FrameParser parser;
     const double deadline =
-        now() + std::chrono::duration<double>(options.listenPerRate).count();
+        clock.nowS() + std::chrono::duration<double>(options.listenPerRate).count();
     int seen = 0;
     while (seen < options.framesNeeded) {
-      const auto left = std::chrono::milliseconds(std::lround((deadline - now()) * 1000.0));
+      const auto left = std::chrono::milliseconds(std::lround((deadline - clock.nowS()) * 1000.0));
       if (left.count() <= 0) break;
       const IoResult r = transport.read(buffer, left);
       if (!r.ok()) {

@@ -5,10 +5,10 @@
 #pragma once
 
 #include <chrono>
-#include <functional>
 #include <span>
 #include <string>
 
+#include "device/common/clock.h"
 #include "device/transport/transport.h"
 
 namespace ballcloth::device::wit {
@@ -16,9 +16,9 @@ namespace ballcloth::device::wit {
 struct BaudDetectOptions {
   std::chrono::milliseconds listenPerRate{400};  // a 10 Hz device sends 3 frames a burst in 100 ms
   int framesNeeded = 3;
-  // The clock the listening windows are timed on, in seconds (steady); the steady clock when null.
-  // The transport's read timeouts bound each wait either way.
-  std::function<double()> clock;
+  // The clock the listening windows are timed on (not owned; it must outlive the call); the steady
+  // clock when null. The transport's read timeouts bound each wait either way.
+  const Clock* clock = nullptr;
 };
 
 struct BaudDetectResult {

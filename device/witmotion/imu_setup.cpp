@@ -34,10 +34,10 @@ int nearestSupportedRate(double hzMeasured) {
   return best;
 }
 
-void settle(Transport& t, const SecondsClock& clock) {
-  const double until = clock() + kSettleS;
+void settle(Transport& t, const Clock& clock) {
+  const double until = clock.nowS() + kSettleS;
   std::array<std::uint8_t, 256> buf{};
-  while (clock() < until) {
+  while (clock.nowS() < until) {
     const IoResult r = t.read(buf, std::chrono::milliseconds(20));
     if (!r.ok()) return;
   }
@@ -54,33 +54,26 @@ std::string supportedBauds() {
 
 }  // namespace
 
-SecondsClock steadySeconds() {
-  return [] {
-    using namespace std::chrono;
-    return duration<double>(steady_clock::now().time_since_epoch()).count();
-  };
-}
-
-ImuListen listenImu(Transport& transport, double seconds, const SecondsClock& clock) {
+ImuListen listenImu(Transport& transport, double seconds, const Clock& clock) {
   ImuListen out;
   transport.flushInput();
   FrameParser parser;
   std::array<std::uint8_t, 512> buf{};
   std::vector<Frame> frames;
   Eigen::Vector3d lastAcc{0, 0, 0};
-  const double start = clock();
+  const double start = clock.nowS();
   const double end = start + seconds;
   double firstGyro = -1.0;
   double lastGyro = -1.0;
   std::uint64_t gyroFrames = 0;
   while (true) {
-    const double now = clock();
+    const double now = clock.nowS();
     if (now >= end) break;
     const auto left = std::chrono::milliseconds(
         std::max<long>(1, static_cast<long>(std::ceil((end - now) * 1000.0))));
     const IoResult r = transport.read(buf, std::min(left, std::chrono::milliseconds(50)));
     if (!r.ok()) break;  // a link that fails reads as silence: the caller's checks say so
-    const double t = clock();
+    const double t = clock.nowS();
     frames.clear();
     parser.feed(std::span<const std::uint8_t>(buf.data(), r.bytes), frames);
     for (const Frame& f : frames) {
@@ -93,7 +86,7 @@ ImuListen listenImu(Transport& transport, double seconds, const SecondsClock& cl
       out.readings.push_back(RestReading{t, f.vector(), lastAcc});
     }
   }
-  out.seconds = clock() - start;
+  out.seconds = clock.nowS() - start;
   out.parser = parser.stats();
   if (gyroFrames >= 2 && lastGyro > firstGyro) {
     out.rateHz = double(gyroFrames - 1) / (lastGyro - firstGyro);
@@ -102,12 +95,12 @@ ImuListen listenImu(Transport& transport, double seconds, const SecondsClock& cl
   return out;
 }
 
-std::string openImu(Transport& transport, int baud, int* usedBaud, const SecondsClock& clock) {
+std::string openImu(Transport& transport, int baud, int* usedBaud, const Clock& clock) {
   const TransportStatus opened = transport.open(baud != 0 ? baud : commonBauds()[0]);
   if (!opened.ok()) return opened.message;
   if (baud == 0) {
     BaudDetectOptions detect;
-    detect.clock = clock;
+    detect.clock = &clock;
     const BaudDetectResult detected = detectBaud(transport, {}, detect);
     if (!detected.ok()) return detected.error;
     baud = detected.baud;
@@ -116,7 +109,7 @@ std::string openImu(Transport& transport, int baud, int* usedBaud, const Seconds
   return {};
 }
 
-ImuCommandResult setImuOutputRate(Transport& transport, int rateHz, const SecondsClock& clock,
+ImuCommandResult setImuOutputRate(Transport& transport, int rateHz, const Clock& clock,
                                   double listenS) {
   ImuCommandResult result;
   result.baud = transport.baud();
@@ -141,8 +134,7 @@ ImuCommandResult setImuOutputRate(Transport& transport, int rateHz, const Second
   return result;
 }
 
-ImuCommandResult setImuBaud(Transport& transport, int baud, const SecondsClock& clock,
-                            double listenS) {
+ImuCommandResult setImuBaud(Transport& transport, int baud, const Clock& clock, double listenS) {
   ImuCommandResult result;
   result.baud = transport.baud();
   const std::optional<Command> command = baudCommand(baud);
@@ -166,7 +158,7 @@ ImuCommandResult setImuBaud(Transport& transport, int baud, const SecondsClock& 
     if (b != baud) rates.push_back(b);
   }
   BaudDetectOptions detect;
-  detect.clock = clock;
+  detect.clock = &clock;
   const BaudDetectResult detected = detectBaud(transport, rates, detect);
   if (!detected.ok()) {
     result.error = "after unlock, baud " + std::to_string(baud) + " and save: " + detected.error;
@@ -185,10 +177,10 @@ ImuCommandResult setImuBaud(Transport& transport, int baud, const SecondsClock& 
   return result;
 }
 
-RestResult measureRest(Transport& transport, double seconds, const SecondsClock& clock,
+RestResult measureRest(Transport& transport, double seconds, const Clock& clock,
                        const RestLimits& limits) {
   transport.flushInput();
-  const double start = clock();
+  const double start = clock.nowS();
   ImuListen l = listenImu(transport, seconds, clock);
   // The window asked for, not the time listened: a link that failed early left a gap at the end.
   return analyseRest(l.readings, start, std::max(start + seconds, start + l.seconds), limits);

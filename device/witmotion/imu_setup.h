@@ -4,25 +4,22 @@
 // the rest measurements of gyro_bias.h. The commands are what `ballcloth-cli imu` and the GUI's IMU
 // page run; every failure comes back as a message that says what was tried and what to check.
 //
-// Time: the listening windows are timed on the clock passed in (seconds, steady), which also
-// stamps the readings; the transport's own read timeouts bound each wait.
+// Time: the listening windows are timed on the Clock passed in (device/common/clock.h: the steady
+// clock, or a test's), which also stamps the readings; the transport's own read timeouts bound each
+// wait.
 #pragma once
 
 #include <cstdint>
-#include <functional>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "device/common/clock.h"
 #include "device/transport/transport.h"
 #include "device/witmotion/frame_parser.h"
 #include "device/witmotion/gyro_bias.h"
 
 namespace ballcloth::device::wit {
-
-using SecondsClock = std::function<double()>;
-// The steady clock in seconds.
-SecondsClock steadySeconds();
 
 struct ImuListen {
   double seconds = 0.0;                          // how long it listened
@@ -34,12 +31,12 @@ struct ImuListen {
 };
 
 // Listens for `seconds` on an open transport (discarding what arrived before).
-ImuListen listenImu(Transport& transport, double seconds, const SecondsClock& clock);
+ImuListen listenImu(Transport& transport, double seconds, const Clock& clock);
 
 // Opens transport at baud, or at the detected rate when baud is 0 (listening on clock). Returns the
 // error, empty on success; *usedBaud gets the rate in use.
 std::string openImu(Transport& transport, int baud, int* usedBaud,
-                    const SecondsClock& clock = steadySeconds());
+                    const Clock& clock = *steadyClock());
 
 struct ImuCommandResult {
   std::string error;  // empty on success
@@ -50,16 +47,16 @@ struct ImuCommandResult {
 
 // Unlock, output rate, save; then listens for listenS and checks the rate the IMU now sends at.
 // An unsupported hz is refused before anything is sent.
-ImuCommandResult setImuOutputRate(Transport& transport, int hz, const SecondsClock& clock,
+ImuCommandResult setImuOutputRate(Transport& transport, int hz, const Clock& clock,
                                   double listenS = 1.0);
 // Unlock, baud, save (the sensor switches its UART at the save); then moves the transport to baud
 // and detects the rate again, which must be baud. An unsupported baud is refused before anything
 // is sent. When the IMU did not follow, the transport is left at whatever rate it still answers at.
-ImuCommandResult setImuBaud(Transport& transport, int baud, const SecondsClock& clock,
+ImuCommandResult setImuBaud(Transport& transport, int baud, const Clock& clock,
                             double listenS = 1.0);
 
 // Listens for seconds and judges the readings as a rest measurement (gyro bias and tilt).
-RestResult measureRest(Transport& transport, double seconds, const SecondsClock& clock,
+RestResult measureRest(Transport& transport, double seconds, const Clock& clock,
                        const RestLimits& limits = {});
 
 }  // namespace ballcloth::device::wit

@@ -137,7 +137,7 @@ void ImuSetupPage::start(Step step) {
         auto transport = device::makeTransport(port);
         o.openError = device::wit::openImu(*transport, baud, &o.baud);
         if (!o.openError.empty()) return o;
-        const auto clock = device::wit::steadySeconds();
+        const device::Clock& clock = *device::steadyClock();
         switch (step) {
           case Step::kDetect:
             o.listen = device::wit::listenImu(*transport, 1.0, clock);

@@ -6,6 +6,7 @@
 
 #include "device/hand/hand_factory.h"
 #include "device/hand/safety_limits.h"
+#include "tests/support/manual_clock.h"
 
 namespace ballcloth::device {
 namespace {
@@ -28,13 +29,6 @@ RecordedSession recording(int n) {
   return s;
 }
 
-struct FakeClock {
-  double now = 100.0;
-  ReplayHand::Clock clock() {
-    return [this] { return now; };
-  }
-};
-
 std::vector<Sample> take(ReplayHand& hand) {
   std::vector<Sample> out;
   hand.takeSamples(out);
@@ -42,26 +36,26 @@ std::vector<Sample> take(ReplayHand& hand) {
 }
 
 TEST(ReplayHand, PlaysAtRecordedPaceAndSpeed) {
-  FakeClock clock;
-  ReplayHand hand(recording(101), clock.clock());  // 0 .. 2 s
+  const auto clock = std::make_shared<ManualClock>(100.0);
+  ReplayHand hand(recording(101), clock);  // 0 .. 2 s
   ASSERT_EQ(hand.connect().message, "");
   EXPECT_FALSE(hand.playing());
   EXPECT_EQ(take(hand).size(), 1u) << "paused at the first sample, which is due at once";
   hand.play();
-  clock.now += 0.5;
+  clock->advance(0.5);
   auto s = take(hand);
   ASSERT_EQ(s.size(), 25u);  // t = 0.02 .. 0.5
   EXPECT_DOUBLE_EQ(s.back().tS, 0.5);
   hand.setSpeed(2.0);
-  clock.now += 0.25;
+  clock->advance(0.25);
   s = take(hand);
   EXPECT_EQ(s.size(), 25u);  // 0.5 s of recording in 0.25 s
   EXPECT_NEAR(hand.positionS(), 1.0, 1e-12);
   hand.setSpeed(0.1);
-  clock.now += 1.0;
+  clock->advance(1.0);
   s = take(hand);
   EXPECT_EQ(s.size(), 5u);  // 0.1 s of recording
-  clock.now += 100.0;
+  clock->advance(100.0);
   take(hand);
   EXPECT_FALSE(hand.playing()) << "stops at the end";
   EXPECT_DOUBLE_EQ(hand.positionS(), 2.0);
@@ -69,13 +63,13 @@ TEST(ReplayHand, PlaysAtRecordedPaceAndSpeed) {
 }
 
 TEST(ReplayHand, SamplesComeOutInOrderOnce) {
-  FakeClock clock;
-  ReplayHand hand(recording(200), clock.clock());
+  const auto clock = std::make_shared<ManualClock>(100.0);
+  ReplayHand hand(recording(200), clock);
   hand.connect().message;
   hand.play();
   std::vector<Sample> all;
   for (int i = 0; i < 120; ++i) {  // 4.44 s of wall time for 3.98 s of recording
-    clock.now += 0.037;
+    clock->advance(0.037);
     hand.takeSamples(all);
   }
   ASSERT_EQ(all.size(), 200u);
@@ -83,15 +77,15 @@ TEST(ReplayHand, SamplesComeOutInOrderOnce) {
 }
 
 TEST(ReplayHand, PauseAndStep) {
-  FakeClock clock;
-  ReplayHand hand(recording(50), clock.clock());
+  const auto clock = std::make_shared<ManualClock>(100.0);
+  ReplayHand hand(recording(50), clock);
   hand.connect().message;
   take(hand);  // the sample at 0
   hand.play();
-  clock.now += 0.1;
+  clock->advance(0.1);
   EXPECT_EQ(take(hand).size(), 5u);
   hand.pause();
-  clock.now += 10.0;
+  clock->advance(10.0);
   EXPECT_TRUE(take(hand).empty());
   hand.step();
   auto s = take(hand);
@@ -107,8 +101,8 @@ TEST(ReplayHand, PauseAndStep) {
 }
 
 TEST(ReplayHand, SeekStartsANewRunOfSamples) {
-  FakeClock clock;
-  ReplayHand hand(recording(100), clock.clock());
+  const auto clock = std::make_shared<ManualClock>(100.0);
+  ReplayHand hand(recording(100), clock);
   hand.connect().message;
   const long g0 = hand.generation();
   hand.seek(1.0);
@@ -119,7 +113,7 @@ TEST(ReplayHand, SeekStartsANewRunOfSamples) {
   hand.seek(0.031);  // between samples: the next one is at 0.04
   EXPECT_TRUE(take(hand).empty());
   hand.play();
-  clock.now += 0.01;
+  clock->advance(0.01);
   s = take(hand);
   ASSERT_EQ(s.size(), 1u);
   EXPECT_DOUBLE_EQ(s[0].tS, 0.04);
@@ -132,8 +126,8 @@ TEST(ReplayHand, SeekStartsANewRunOfSamples) {
 }
 
 TEST(ReplayHand, SpeedIsClampedAndEmergencyStopPauses) {
-  FakeClock clock;
-  ReplayHand hand(recording(10), clock.clock());
+  const auto clock = std::make_shared<ManualClock>(100.0);
+  ReplayHand hand(recording(10), clock);
   hand.connect().message;
   hand.setSpeed(50.0);
   EXPECT_DOUBLE_EQ(hand.speed(), ReplayHand::kMaxSpeed);
@@ -157,8 +151,8 @@ TEST(ReplayHand, SpeedIsClampedAndEmergencyStopPauses) {
 
 // The GUI reaches the timeline through Hand::playback(), never by a cast; live hands have none.
 TEST(ReplayHand, IsThePlaybackOfItsHandAndLiveHandsHaveNone) {
-  FakeClock clock;
-  ReplayHand replay(recording(5), clock.clock());
+  const auto clock = std::make_shared<ManualClock>(100.0);
+  ReplayHand replay(recording(5), clock);
   Hand& hand = replay;
   EXPECT_EQ(hand.playback(), static_cast<Playback*>(&replay));
   HandOptions simulated;
@@ -171,14 +165,14 @@ TEST(ReplayHand, IsThePlaybackOfItsHandAndLiveHandsHaveNone) {
 // takeRows() hands out the recorded rows (reference and estimate included) on the same head as
 // takeSamples(): each row once, in order, whichever of the two takes it.
 TEST(ReplayHand, TakeRowsGivesTheRecordedRowsOnTheSameHead) {
-  FakeClock clock;
-  ReplayHand hand(recording(50), clock.clock());
+  const auto clock = std::make_shared<ManualClock>(100.0);
+  ReplayHand hand(recording(50), clock);
   hand.connect().message;
   Playback& playback = *hand.playback();
   std::vector<SessionRow> rows;
   EXPECT_EQ(playback.takeRows(rows), 1u);  // the first sample, due at once
   playback.play();
-  clock.now += 0.1;
+  clock->advance(0.1);
   EXPECT_EQ(playback.takeRows(rows), 5u);
   ASSERT_EQ(rows.size(), 6u);
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -186,7 +180,7 @@ TEST(ReplayHand, TakeRowsGivesTheRecordedRowsOnTheSameHead) {
     EXPECT_EQ(rows[i].XcrMm, Eigen::Vector2d(1.0 * static_cast<double>(i), -2.0));
     EXPECT_EQ(rows[i].XceMm, Eigen::Vector2d(0.5 * static_cast<double>(i), 3.0));
   }
-  clock.now += 0.04;
+  clock->advance(0.04);
   const std::vector<Sample> samples = take(hand);
   ASSERT_EQ(samples.size(), 2u);
   EXPECT_DOUBLE_EQ(samples[0].tS, 0.12);
@@ -196,17 +190,17 @@ TEST(ReplayHand, TakeRowsGivesTheRecordedRowsOnTheSameHead) {
 // One sample back from the one shown: pauses, starts a new run and emits the sample before it; at
 // the first sample it stays there.
 TEST(ReplayHand, StepBackShowsTheSampleBeforeTheShownOne) {
-  FakeClock clock;
-  ReplayHand hand(recording(50), clock.clock());
+  const auto clock = std::make_shared<ManualClock>(100.0);
+  ReplayHand hand(recording(50), clock);
   hand.connect().message;
   hand.play();
-  clock.now += 0.2;
+  clock->advance(0.2);
   take(hand);  // up to t = 0.2
   const long g0 = hand.generation();
   hand.stepBack(0.2);
   EXPECT_FALSE(hand.playing());
   EXPECT_EQ(hand.generation(), g0 + 1);
-  clock.now += 5.0;
+  clock->advance(5.0);
   auto s = take(hand);
   ASSERT_EQ(s.size(), 1u);
   EXPECT_DOUBLE_EQ(s[0].tS, 0.18);

@@ -11,6 +11,7 @@
 #include "device/recording/session_reader.h"
 #include "tests/device/recording/session_rows_support.h"
 #include "tests/device/run/feedback_run_support.h"
+#include "tests/support/manual_clock.h"
 
 namespace ballcloth::device {
 namespace {
@@ -96,11 +97,11 @@ TEST(OrbitLearningLoop, AReplayCarriesTheLiveRunsCommandedPathBitForBit) {
   EXPECT_EQ(columns[columns.size() - 2], "Xcc_mm");
   EXPECT_EQ(columns.back(), "Ycc_mm");
 
-  double nowS = 0.0;
-  ReplayHand replay(std::move(recorded), [&nowS] { return nowS; });
+  const auto clock = std::make_shared<ManualClock>();
+  ReplayHand replay(std::move(recorded), clock);
   ASSERT_EQ(replay.connect().message, "");
   replay.play();
-  nowS += replay.durationS() + 1.0;
+  clock->advance(replay.durationS() + 1.0);
   std::vector<SessionRow> rows;
   replay.takeRows(rows);
   ASSERT_EQ(rows.size(), live.rows.size());

@@ -28,7 +28,7 @@ struct JumpingImu {
       : imu("/dev/rfcomm0", WitmotionImuSim(model::Params{}, ImuModel{}, 200.0), deviceBaud, {},
             clock) {}
   BaudDetectOptions listening(int ms) const {
-    return {std::chrono::milliseconds(ms), 3, [c = clock] { return c->nowS(); }};
+    return {std::chrono::milliseconds(ms), 3, clock.get()};
   }
 };
 

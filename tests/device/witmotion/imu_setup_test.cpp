@@ -42,18 +42,15 @@ struct JumpingClock {
     c->autoAdvance(true);
     return c;
   }();
-  SecondsClock seconds() const {
-    return [c = clock] { return c->nowS(); };
-  }
 };
 
 TEST(ImuSetup, InfoCountsTheFramesAndMeasuresTheRate) {
   const JumpingClock time;
   auto imu = emulatedImu(50.0, 115200, {}, {}, time.clock);
   int baud = 0;
-  ASSERT_EQ(openImu(*imu, 0, &baud, time.seconds()), "");
+  ASSERT_EQ(openImu(*imu, 0, &baud, *time.clock), "");
   EXPECT_EQ(baud, 115200) << "detected";
-  const ImuListen l = listenImu(*imu, 1.0, time.seconds());
+  const ImuListen l = listenImu(*imu, 1.0, *time.clock);
   EXPECT_EQ(l.nearestRateHz, 50);
   EXPECT_NEAR(l.rateHz, 50.0, 5.0);
   ASSERT_EQ(l.frames.size(), 3u) << "acceleration, angular velocity, angle";
@@ -68,7 +65,7 @@ TEST(ImuSetup, SetRateUnlocksSetsSavesAndChecks) {
   const JumpingClock time;
   auto imu = emulatedImu(50.0, 115200, {}, {}, time.clock);
   ASSERT_TRUE(imu->open(115200).ok());
-  const ImuCommandResult r = setImuOutputRate(*imu, 10, time.seconds(), 1.0);
+  const ImuCommandResult r = setImuOutputRate(*imu, 10, *time.clock, 1.0);
   ASSERT_TRUE(r.ok()) << r.error;
   EXPECT_EQ(r.listen.nearestRateHz, 10);
   EXPECT_EQ(imu->rateHz(), 10.0);
@@ -80,7 +77,7 @@ TEST(ImuSetup, SetRateRefusesAnUnsupportedRateAndSendsNothing) {
   const JumpingClock time;
   auto imu = emulatedImu(50.0, 115200, {}, {}, time.clock);
   ASSERT_TRUE(imu->open(115200).ok());
-  const ImuCommandResult r = setImuOutputRate(*imu, 60, time.seconds());
+  const ImuCommandResult r = setImuOutputRate(*imu, 60, *time.clock);
   EXPECT_FALSE(r.ok());
   EXPECT_NE(r.error.find("10, 50, 100 or 200 Hz, got 60"), std::string::npos) << r.error;
   EXPECT_EQ(imu->sensorStats().commands, 0u);
@@ -103,7 +100,7 @@ TEST(ImuSetup, SetRateSaysWhenTheSensorRefusedTheWrite) {
   EXPECT_EQ(imu.rateHz(), 50.0);
   // The whole sequence lost on the way: the rate the IMU still sends at is reported.
   line.dropWrites(1);
-  const ImuCommandResult r = setImuOutputRate(line, 10, time.seconds(), 0.6);
+  const ImuCommandResult r = setImuOutputRate(line, 10, *time.clock, 0.6);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error.find("did not take the rate: it sends at 5"), std::string::npos) << r.error;
   EXPECT_EQ(imu.rateHz(), 50.0);
@@ -113,7 +110,7 @@ TEST(ImuSetup, SetBaudSwitchesAtTheSaveAndIsDetectedAgain) {
   const JumpingClock time;
   auto imu = emulatedImu(100.0, 115200, {}, {}, time.clock);
   ASSERT_TRUE(imu->open(115200).ok());
-  const ImuCommandResult r = setImuBaud(*imu, 9600, time.seconds(), 0.3);
+  const ImuCommandResult r = setImuBaud(*imu, 9600, *time.clock, 0.3);
   ASSERT_TRUE(r.ok()) << r.error;
   EXPECT_EQ(r.baud, 9600);
   EXPECT_EQ(imu->baud(), 9600) << "the line follows";
@@ -126,7 +123,7 @@ TEST(ImuSetup, SetBaudSaysWhenTheSensorStayedAtItsRate) {
   FaultInjectingTransport line(emulatedImu(100.0, 115200, {}, {}, time.clock));
   ASSERT_TRUE(line.open(115200).ok());
   line.dropWrites(1);
-  const ImuCommandResult r = setImuBaud(line, 9600, time.seconds(), 0.3);
+  const ImuCommandResult r = setImuBaud(line, 9600, *time.clock, 0.3);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error.find("still answers at 115200 baud"), std::string::npos) << r.error;
   EXPECT_EQ(r.baud, 115200);
@@ -140,7 +137,7 @@ TEST(ImuSetup, BiasGivesBackTheSimulatedBias) {
   model.gyroNoiseDps = 0.05;
   auto imu = emulatedImu(100.0, 115200, model, {}, time.clock);
   ASSERT_TRUE(imu->open(115200).ok());
-  const RestResult r = measureRest(*imu, 1.0, time.seconds());
+  const RestResult r = measureRest(*imu, 1.0, *time.clock);
   ASSERT_TRUE(r.ok()) << r.error;
   EXPECT_GT(r.samples, 90);
   // The mean of ~100 readings of noise 0.05 deg/s is within 0.02 (four standard errors) of the
@@ -157,7 +154,7 @@ TEST(ImuSetup, BiasIsRefusedWhenTheImuStopsMidMeasurement) {
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     line.setSilent(true);
   });
-  const RestResult r = measureRest(line, 1.5, steadySeconds());
+  const RestResult r = measureRest(line, 1.5, *steadyClock());
   cut.join();
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error.find("the IMU stopped sending"), std::string::npos) << r.error;
@@ -180,7 +177,7 @@ TEST(ImuSetup, BiasIsRefusedWhenAFingertipMovesTheBall) {
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     servos.setGoalsMm({4.0, 0.0});
   });
-  const RestResult r = measureRest(*imu, 1.5, steadySeconds());
+  const RestResult r = measureRest(*imu, 1.5, *steadyClock());
   move.join();
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error.find("the ball moved"), std::string::npos) << r.error;
