@@ -17,6 +17,8 @@ struct LinearMap {
   Eigen::Vector2d forward(const Eigen::Vector2d& u) const { return k * (B * u); }
   // (1/k) B^-1 Xc; B is invertible for any fitted map (its columns are far from parallel).
   Eigen::Vector2d inverse(const Eigen::Vector2d& Xc) const { return B.inverse() * Xc / k; }
+
+  friend bool operator==(const LinearMap&, const LinearMap&) = default;
 };
 
 enum class FitStatus {

@@ -20,6 +20,8 @@ struct Orbit {
   double amplitudeMm = 10.0;
   double fHz = 0.5;
 
+  friend bool operator==(const Orbit&, const Orbit&) = default;
+
   // Reference contact point Xcr(t) in cloth coordinates, mm. The circle runs clockwise
   // (C cos 2 pi f t, -C sin 2 pi f t).
   Eigen::Vector2d at(double tS) const;

@@ -15,6 +15,8 @@ struct Params {
   double massKg = 0.1;  // ball mass M
   double gMPerS2 = 9.81;
   double z3 = 0.0;  // height of the fixed back anchor, mm
+
+  friend bool operator==(const Params&, const Params&) = default;
 };
 
 // The grid of inputs z1, z2 in {-range, -range + step, ..., range} used for the linear fit.

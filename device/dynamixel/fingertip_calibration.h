@@ -25,10 +25,14 @@ struct FingerCalibration {
   double toMm(std::int32_t ticks) const;
   // Rounded to the nearest tick; not clamped (the caller checks the 0..4095 range).
   std::int32_t toTicks(double zMm) const;
+
+  friend bool operator==(const FingerCalibration&, const FingerCalibration&) = default;
 };
 
 struct FingertipCalibration {
   std::array<FingerCalibration, 2> fingers{FingerCalibration{1}, FingerCalibration{2}};
+
+  friend bool operator==(const FingertipCalibration&, const FingertipCalibration&) = default;
 };
 
 // What is wrong with a calibration or its file, as data: the CLI prints the English message that

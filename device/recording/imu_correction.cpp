@@ -17,11 +17,6 @@ Eigen::Quaterniond ImuCorrection::mounting() const {
                                            kRad);
 }
 
-bool operator==(const ImuCorrection& a, const ImuCorrection& b) {
-  return a.gyroBiasDps == b.gyroBiasDps && a.mountRollDeg == b.mountRollDeg &&
-         a.mountPitchDeg == b.mountPitchDeg;
-}
-
 std::optional<std::string> validate(const ImuCorrection& c) {
   for (int i = 0; i < 3; ++i) {
     if (!std::isfinite(c.gyroBiasDps[i]) || std::abs(c.gyroBiasDps[i]) >= 2000.0) {

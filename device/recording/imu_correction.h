@@ -23,9 +23,9 @@ struct ImuCorrection {
   bool isIdentity() const;
   // Sensor frame -> ball frame.
   Eigen::Quaterniond mounting() const;
-};
 
-bool operator==(const ImuCorrection& a, const ImuCorrection& b);
+  friend bool operator==(const ImuCorrection&, const ImuCorrection&) = default;
+};
 
 // A message naming the field that is not a finite number (bias below 2000 deg/s, tilt within
 // +-90 deg), or nothing.

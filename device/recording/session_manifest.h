@@ -50,6 +50,8 @@ struct SessionParameters {
   model::LinearMap map;
   double durationS = 0.0;
   double zLimitMm = 0.0;
+
+  friend bool operator==(const SessionParameters&, const SessionParameters&) = default;
 };
 
 // The plan and what resolving it gave: the reference's period and amplitude.
@@ -57,6 +59,8 @@ struct SessionPlan {
   RunPlan plan;
   double periodS = 0.0;
   double referenceAmplitudeMm = 0.0;
+
+  friend bool operator==(const SessionPlan&, const SessionPlan&) = default;
 };
 
 // The simulated hand's options that change what it measures.
@@ -64,6 +68,8 @@ struct SimulatedHandRecord {
   double timeScale = 1.0;
   std::uint64_t seed = 1;
   BenchModel bench;  // how the simulated bench departs from the planner's model
+
+  friend bool operator==(const SimulatedHandRecord&, const SimulatedHandRecord&) = default;
 };
 
 // Which hand ran and where it was connected.
@@ -76,6 +82,8 @@ struct SessionPorts {
   int imuBaud = 0;          // serial; 0: auto-detected or not recorded
   std::optional<SimulatedHandRecord> simulated;  // simulated (schema 1: only from the CLI)
   std::string replayDir;                         // replay
+
+  friend bool operator==(const SessionPorts&, const SessionPorts&) = default;
 };
 
 // Where a feedback loop of the run control ended (device/run/feedback_loop.h): the spin-rate
@@ -91,6 +99,8 @@ struct SessionController {
   int updates = 0;           // cycles the loop learned from
   bool saturated = false;
   std::string message;
+
+  friend bool operator==(const SessionController&, const SessionController&) = default;
 };
 
 // The run's figures at close (device/run/run_evaluator.h), and why it failed if it did.
@@ -112,6 +122,8 @@ struct SessionSummary {
   // Why the torque went off during the run, as the hand named it (which watchdog or fault, how
   // long the silence was); empty when it did not.
   std::string torqueOffCause;
+
+  friend bool operator==(const SessionSummary&, const SessionSummary&) = default;
 };
 
 struct SessionManifest {
@@ -128,15 +140,10 @@ struct SessionManifest {
   std::vector<std::string> columns;
   std::optional<long> rows;  // rows on the disk at close
   std::optional<SessionSummary> summary;
-};
 
-bool operator==(const SessionParameters& a, const SessionParameters& b);
-bool operator==(const SessionPlan& a, const SessionPlan& b);
-bool operator==(const SimulatedHandRecord& a, const SimulatedHandRecord& b);
-bool operator==(const SessionPorts& a, const SessionPorts& b);
-bool operator==(const SessionController& a, const SessionController& b);
-bool operator==(const SessionSummary& a, const SessionSummary& b);
-bool operator==(const SessionManifest& a, const SessionManifest& b);
+  // Every field, in order: a field added later is compared without anyone remembering to.
+  friend bool operator==(const SessionManifest&, const SessionManifest&) = default;
+};
 
 std::string_view toString(HandKind k);  // "serial", "simulated", "replay"
 

@@ -15,13 +15,6 @@ std::optional<InverseKind> inverseKindFromString(std::string_view s) {
   return std::nullopt;
 }
 
-bool RunPlan::operator==(const RunPlan& o) const {
-  return kind == o.kind && spinDegPerS == o.spinDegPerS && fHz == o.fHz &&
-         orbit.type == o.orbit.type && orbit.param == o.orbit.param &&
-         orbit.amplitudeMm == o.orbit.amplitudeMm && orbit.fHz == o.orbit.fHz &&
-         inverse == o.inverse && exactPoints == o.exactPoints;
-}
-
 nlohmann::json toJson(const RunPlan& p) {
   nlohmann::json j;
   j["f_hz"] = p.fHz;

@@ -36,7 +36,7 @@ struct RunPlan {
   InverseKind inverse = InverseKind::kLinear;
   int exactPoints = 256;  // exact: exact inverses per period (model::ExactPlanOptions::points)
 
-  bool operator==(const RunPlan& o) const;
+  friend bool operator==(const RunPlan&, const RunPlan&) = default;
 };
 
 // {"f_hz", "kind": "spin"|"orbit"|"excite", "spin_deg_s" | "orbit", "param", "amplitude_mm", "inverse",
