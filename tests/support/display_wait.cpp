@@ -36,4 +36,11 @@ bool waitForDisplay(std::chrono::milliseconds timeout, std::string* why) {
   return false;
 }
 
+bool onlyListsTests(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::string_view(argv[i]) == "--gtest_list_tests") return true;
+  }
+  return false;
+}
+
 }  // namespace ballcloth::test_support

@@ -13,4 +13,9 @@ namespace ballcloth::test_support {
 // True when the display is usable (or none is needed); false, with `why` set, after `timeout`.
 bool waitForDisplay(std::chrono::milliseconds timeout, std::string* why);
 
+// True when the command line only asks GoogleTest for the list of tests, as ctest's test discovery
+// does for every suite, whatever labels it will run: that needs neither a display nor a
+// QApplication, so a machine without X can list the GUI suites and run the others.
+bool onlyListsTests(int argc, char** argv);
+
 }  // namespace ballcloth::test_support

@@ -11,6 +11,10 @@
 #include "tests/support/display_wait.h"
 
 int main(int argc, char** argv) {
+  if (ballcloth::test_support::onlyListsTests(argc, argv)) {
+    ::testing::InitGoogleMock(&argc, argv);
+    return RUN_ALL_TESTS();
+  }
   std::string why;
   if (!ballcloth::test_support::waitForDisplay(std::chrono::seconds(20), &why)) {
     std::fprintf(stderr, "%s\n", why.c_str());
