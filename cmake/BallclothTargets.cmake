@@ -18,6 +18,11 @@ function(ballcloth_target_defaults target)
       target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
     endif()
   endif()
+  if(BALLCLOTH_FUZZ)
+    # libFuzzer's coverage in every library of ours, so a fuzz target linking a layer is guided
+    # through all of it; the fuzz targets link libFuzzer's main (tests/fuzz/CMakeLists.txt).
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
 endfunction()
 
 # ballcloth_add_layer(NAME [FOLDERS dir...] [SOURCES...] [PUBLIC_DEPS...] [PRIVATE_DEPS...]

@@ -1,11 +1,18 @@
 #!/usr/bin/env bash
-# The README's run command: installs what is missing, builds, and starts the operator GUI on the
-# simulated hand. Arguments go to the program (e.g. --demo spin, --lang ja). Without a display it
-# says so and shows the headless demo instead.
+# The README's run command: installs what is missing, builds the programs it starts, and starts the
+# operator GUI on the simulated hand. Arguments go to the program (e.g. --demo spin, --lang ja).
+# Without a display it says so and shows the headless demo instead.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/install-deps.sh"
-"$root/scripts/build.sh"
+# Only what this starts: the GUI and ballcloth-cli, which the GUI's Experiments tab runs and the
+# headless demo below uses (scripts/test.sh builds everything, the tests included).
+targets=(ballcloth-cli ballcloth)
+cache="$root/build/default/CMakeCache.txt"
+if [[ -f "$cache" ]] && grep -q '^BALLCLOTH_BUILD_GUI:BOOL=OFF' "$cache"; then
+  targets=(ballcloth-cli)
+fi
+"$root/scripts/build.sh" --target "${targets[@]}"
 bin="$root/build/default/app"
 gui="$bin/gui/ballcloth"
 

@@ -1,45 +1,44 @@
 # libFuzzer targets, one per wire parser (docs/style.md section 6; QGroundControl's MAVLink fuzzer
 # is the model).
-# Built only with BALLCLOTH_FUZZ=ON and clang: `cmake --preset fuzz`, then scripts/fuzz.sh.
+# Built only with BALLCLOTH_FUZZ=ON and clang: `cmake --preset fuzz`, then scripts/fuzz.sh (which
+# scripts/test.sh runs for a few seconds per target).
 #
-# The parsers are compiled again here into a small instrumented library, so coverage guidance sees
-# them and the fuzz build does not depend on the rest of the device layer.
+# Each target links the layer that holds its parser, as the programs do, so a parser that comes to
+# need more of its layer (or of the layers below) still links. In this configuration every library
+# of ours is built with libFuzzer's coverage and AddressSanitizer + UBSan
+# (ballcloth_target_defaults()), so coverage guidance sees the parsers and what they call.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "BALLCLOTH_FUZZ needs clang (libFuzzer): use `cmake --preset fuzz`")
 endif()
 
-set(BALLCLOTH_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
-set(device_dir ${PROJECT_SOURCE_DIR}/device)
-add_library(ballcloth_fuzz_protocols STATIC
-  ${device_dir}/dynamixel/crc.cpp
-  ${device_dir}/dynamixel/packet.cpp
-  ${device_dir}/dynamixel/packet_parser.cpp
-  ${device_dir}/dynamixel/control_table.cpp
-  ${device_dir}/dynamixel/fingertip_calibration.cpp
-  ${device_dir}/common/atomic_file.cpp
-  ${device_dir}/witmotion/frame.cpp
-  ${device_dir}/witmotion/frame_encoder.cpp
-  ${device_dir}/witmotion/frame_parser.cpp
-  ${device_dir}/recording/session_reader.cpp
-  ${device_dir}/recording/session_manifest.cpp
-  ${device_dir}/recording/session_plan.cpp
-  ${device_dir}/recording/imu_correction.cpp
-  ${PROJECT_SOURCE_DIR}/model/orientation.cpp
-  ${PROJECT_SOURCE_DIR}/model/orbit.cpp)
-target_include_directories(ballcloth_fuzz_protocols PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ballcloth_fuzz_protocols PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
-target_compile_options(ballcloth_fuzz_protocols PRIVATE ${BALLCLOTH_FUZZ_FLAGS})
-ballcloth_target_defaults(ballcloth_fuzz_protocols)
+# target name (fuzz_<name>, from <name>_fuzz.cpp) = the layer it links
+set(BALLCLOTH_FUZZ_LAYERS
+  dxl_packet_parser=dynamixel
+  calibration_json=dynamixel
+  witmotion_frame_parser=witmotion
+  session_samples_csv=recording
+  session_manifest=recording)
 
 set(BALLCLOTH_FUZZ_TARGETS "")
-foreach(name dxl_packet_parser witmotion_frame_parser calibration_json session_samples_csv
-        session_manifest)
+foreach(entry IN LISTS BALLCLOTH_FUZZ_LAYERS)
+  string(REPLACE "=" ";" pair ${entry})
+  list(GET pair 0 name)
+  list(GET pair 1 layer)
   set(target fuzz_${name})
   add_executable(${target} ${name}_fuzz.cpp)
-  target_link_libraries(${target} PRIVATE ballcloth_fuzz_protocols)
-  target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
-  target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(${target} PRIVATE ballcloth::${layer})
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   ballcloth_target_defaults(${target})
   list(APPEND BALLCLOTH_FUZZ_TARGETS ${target})
 endforeach()
 add_custom_target(fuzz DEPENDS ${BALLCLOTH_FUZZ_TARGETS})
+
+# Every <name>_fuzz.cpp has a target: a new fuzzer without one would be built by nothing.
+file(GLOB BALLCLOTH_FUZZ_SOURCES RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/*_fuzz.cpp)
+foreach(source IN LISTS BALLCLOTH_FUZZ_SOURCES)
+  string(REGEX REPLACE "_fuzz\\.cpp$" "" name ${source})
+  if(NOT TARGET fuzz_${name})
+    message(FATAL_ERROR "tests/fuzz/${source} has no target: add ${name}=<layer> to BALLCLOTH_FUZZ_LAYERS")
+  endif()
+endforeach()
