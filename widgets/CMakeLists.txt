@@ -6,9 +6,9 @@ file(GLOB_RECURSE BALLCLOTH_WIDGETS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SO
 # X11 and GLX: view3d/opengl_probe.cpp asks for an OpenGL context before VTK would abort without.
 find_package(X11 REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS GLX)
-ballcloth_add_layer(widgets
+ballcloth_add_layer(widgets FOLDERS widgets
   SOURCES ${BALLCLOTH_WIDGETS_SOURCES}
-  PUBLIC_DEPS ballcloth::run ballcloth::device ballcloth::model Qt6::Widgets
+  PUBLIC_DEPS ballcloth::run ballcloth::hand ballcloth::model Qt6::Widgets
               ${VTK_LIBRARIES}
   PRIVATE_DEPS X11::X11 OpenGL::GLX)
 set_target_properties(ballcloth_widgets PROPERTIES AUTOMOC ON)

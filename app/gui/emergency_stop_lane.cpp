@@ -2,7 +2,7 @@
 
 #include <utility>
 
-#include "device/hand/thread_priority.h"
+#include "device/common/thread_priority.h"
 
 namespace ballcloth::gui {
 namespace {

@@ -11,7 +11,7 @@
 #include <QString>
 
 #include "app/gui/bench_profile_binding.h"
-#include "device/hand/imu_correction.h"
+#include "device/recording/imu_correction.h"
 #include "widgets/common/latest_job.h"
 #include "widgets/panels/connection_panel.h"
 #include "widgets/setup/bench_setup_context.h"

@@ -5,7 +5,7 @@
 // ahead of ordinary work; the threads that are not the operator's (the device thread and the hands
 // and recorder it starts) put themselves back to the ordinary 0, and the render thread to 5.
 //
-// Best effort, as the hands' real-time priority (device/hand/thread_priority.h): a lower niceness
+// Best effort, as the hands' real-time priority (device/common/thread_priority.h): a lower niceness
 // needs CAP_SYS_NICE or an RLIMIT_NICE that allows it (e.g. "@dialout - nice -10" in
 // /etc/security/limits.conf); without it nothing changes.
 #pragma once

@@ -6,7 +6,9 @@
 #include <stdexcept>
 #include <utility>
 
-#include "device/recording/atomic_file.h"
+#include "device/common/atomic_file.h"
+
+#include "device/common/atomic_file.h"
 
 namespace ballcloth::device {
 namespace {

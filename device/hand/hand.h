@@ -23,14 +23,13 @@
 #include <vector>
 
 #include "device/hand/connect_failure.h"
-#include "device/hand/plant_truth.h"
-#include "device/hand/sample.h"
+#include "device/recording/hand_kind.h"
+#include "device/recording/sample.h"
+#include "device/simulation/plant_truth.h"
 
 namespace ballcloth::device {
 
 class Playback;
-
-enum class HandKind { kSerial, kSimulated, kReplay };
 
 enum class LinkState { kDisconnected, kConnecting, kUp, kLost };
 

@@ -13,8 +13,8 @@
 #include <optional>
 #include <vector>
 
-#include "device/hand/plant_truth.h"
-#include "device/hand/sample.h"
+#include "device/recording/sample.h"
+#include "device/simulation/plant_truth.h"
 
 namespace ballcloth::device {
 

@@ -8,7 +8,7 @@
 #include <Eigen/Geometry>
 #include <optional>
 
-#include "device/hand/sample.h"
+#include "device/recording/sample.h"
 
 namespace ballcloth::device {
 

@@ -36,8 +36,8 @@
 #include <string_view>
 #include <utility>
 
-#include "device/hand/plant_truth.h"
 #include "device/recording/bench_row.h"
+#include "device/simulation/plant_truth.h"
 
 namespace ballcloth::device {
 

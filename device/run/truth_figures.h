@@ -1,4 +1,4 @@
-// How a run went for the ball itself, by a simulated plant's truth (device/hand/plant_truth.h):
+// How a run went for the ball itself, by a simulated plant's truth (device/simulation/plant_truth.h):
 // the tracking error of the true contact point against the reference, and the true ball's net
 // rotation and spin rate, overall and over the last cycles, in the same shape as the run's own
 // figures from its estimate (run_evaluator.h, cycle_figures.h) so the two read side by side.
@@ -11,7 +11,7 @@
 #include <Eigen/Core>
 #include <optional>
 
-#include "device/hand/plant_truth.h"
+#include "device/simulation/plant_truth.h"
 #include "device/recording/session_manifest.h"
 #include "device/run/cycle_figures.h"
 #include "model/spin_accumulator.h"

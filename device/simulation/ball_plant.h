@@ -11,7 +11,7 @@
 #include <Eigen/Geometry>
 #include <string>
 
-#include "device/hand/plant_truth.h"
+#include "device/simulation/plant_truth.h"
 #include "model/params.h"
 
 namespace ballcloth::device {

@@ -11,7 +11,7 @@
 #include <QString>
 #include <vector>
 
-#include "device/hand/plant_truth.h"
+#include "device/simulation/plant_truth.h"
 #include "model/equilibrium.h"
 #include "widgets/view3d/camera_pose.h"
 #include "widgets/view3d/vtk_thread_host.h"

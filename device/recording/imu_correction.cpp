@@ -1,4 +1,4 @@
-#include "device/hand/imu_correction.h"
+#include "device/recording/imu_correction.h"
 
 #include <cmath>
 #include <numbers>
@@ -13,12 +13,8 @@ bool ImuCorrection::isIdentity() const {
 
 Eigen::Quaterniond ImuCorrection::mounting() const {
   constexpr double kRad = std::numbers::pi / 180.0;
-  return model::quaternionFromRollPitchYaw(Eigen::Vector3d(mountRollDeg, mountPitchDeg, 0.0) * kRad);
-}
-
-bool operator==(const ImuCorrection& a, const ImuCorrection& b) {
-  return a.gyroBiasDps == b.gyroBiasDps && a.mountRollDeg == b.mountRollDeg &&
-         a.mountPitchDeg == b.mountPitchDeg;
+  return model::quaternionFromRollPitchYaw(Eigen::Vector3d(mountRollDeg, mountPitchDeg, 0.0) *
+                                           kRad);
 }
 
 std::optional<std::string> validate(const ImuCorrection& c) {
