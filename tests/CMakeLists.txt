@@ -85,7 +85,17 @@ if(BALLCLOTH_BUILD_TESTS)
     COMMAND ${CMAKE_COMMAND} -DCHECK=${PROJECT_SOURCE_DIR}/cmake/check_layer_includes.cmake
       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/check_layer_includes_test
       -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layer_includes_test.cmake)
+  # No controller or estimator, and nothing of the model, names a simulated plant's truth
+  # (docs/architecture.md section 3), and that check too fails on each kind of violation.
+  add_test(NAME layers.ControllersNeverSeeTruth
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+      -P ${PROJECT_SOURCE_DIR}/cmake/check_truth_barrier.cmake)
+  add_test(NAME layers.TruthBarrierFailsOnEachViolation
+    COMMAND ${CMAKE_COMMAND} -DCHECK=${PROJECT_SOURCE_DIR}/cmake/check_truth_barrier.cmake
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/check_truth_barrier_test
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_truth_barrier_test.cmake)
   set_tests_properties(layers.IncludesStayWithinTheirLayers layers.CheckFailsOnEachViolation
+    layers.ControllersNeverSeeTruth layers.TruthBarrierFailsOnEachViolation
     PROPERTIES LABELS unit TIMEOUT 120)
 
   find_package(GTest REQUIRED)

@@ -12,7 +12,8 @@ model::IdentificationInput identificationInput(const RecordedSession& session) {
   model::IdentificationInput in;
   if (session.manifest.parameters) in.R = session.manifest.parameters->params.R;
   bool first = true;
-  for (const SessionRow& row : session.samples.rows) {
+  // The bench part of each row only: a recorded truth is never identified from.
+  for (const BenchRow& row : session.samples.rows) {
     const Sample& s = row.sample;
     if (!s.hasImu || !s.gyroDps.allFinite()) continue;
     if (first) {
