@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <memory>
 #include <ostream>
 
 #include "model/params.h"
@@ -42,6 +43,10 @@ void addCalibrateCommand(CLI::App& app, Action& action);
 void addSweepCommand(CLI::App& app, Action& action);
 void addScanCommand(CLI::App& app, Action& action);
 void addServoCommand(CLI::App& app, Action& action);
+
+// The whole command line: every subcommand with its options; the chosen subcommand's callback sets
+// action. For runCli() and for tests that walk the options.
+std::unique_ptr<CLI::App> makeCliApp(Action& action);
 
 // Parses argv, runs the chosen subcommand and returns the exit status. Never throws.
 int runCli(int argc, const char* const* argv, std::ostream& out, std::ostream& err);

@@ -28,8 +28,6 @@ void addServoCommand(CLI::App& app, Action& action) {
   addServoLimitsCommand(*sub, target, action);
   addServoRebootCommand(*sub, target, action);
   addServoTorqueCommand(*sub, target, action);
-  // --json after the subcommand reaches the servo command.
-  for (CLI::App* s : sub->get_subcommands([](CLI::App*) { return true; })) s->fallthrough();
 }
 
 }  // namespace ballcloth::cli

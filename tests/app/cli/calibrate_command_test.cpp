@@ -106,6 +106,22 @@ TEST(CalibrateCommand, CheckDirectionReportsTheTicksAndWritesTheConfirmedSigns) 
   EXPECT_NE(bad.err.find("--confirm takes up or down"), std::string::npos) << bad.err;
 }
 
+// Where people type them: calibrate's own options after the subcommand and its arguments, and a
+// negative distance still read as the jog's MM.
+TEST(CalibrateCommand, TakesItsOptionsAfterTheSubcommand) {
+  testing::BenchThread bench("cal-after");
+  ASSERT_TRUE(bench.ok()) << bench.error();
+  const fs::path file = bench.dir() / "calibration.json";
+  const auto down = jsonOf(runCliCapture(
+      {"calibrate", "jog", "1", "-0.5", "--servo-port", bench.servoLink(), "--json"}));
+  EXPECT_EQ(down["goal_ticks"], 2048 - ticksFor(0.5));
+  const auto zero = jsonOf(runCliCapture(
+      {"calibrate", "--servo-port", bench.servoLink(), "zero", "--out", file.string(), "--json"}));
+  EXPECT_EQ(zero["zero_ticks"][0], down["present_ticks"]);
+  EXPECT_EQ(zero["file"], file.string());
+  EXPECT_TRUE(fs::exists(file));
+}
+
 TEST(CalibrateCommand, RefusesADamagedFileAndLeavesItAlone) {
   testing::BenchThread bench("cal-damaged");
   ASSERT_TRUE(bench.ok()) << bench.error();

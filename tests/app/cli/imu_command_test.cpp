@@ -107,10 +107,28 @@ TEST(ImuCommand, LevelGivesBackTheMountingTilt) {
   EXPECT_NEAR(j["pitch_deg"].get<double>(), -2.0, 0.05);
 }
 
+// Where people type them: imu's own options after the subcommand, alone or among its options.
+TEST(ImuCommand, TakesItsOptionsAfterTheSubcommand) {
+  testing::BenchThread bench("imu-after");
+  ASSERT_TRUE(bench.ok()) << bench.error();
+  const CliResult bias =
+      runCliCapture({"imu", "--imu-port", bench.imuLink(), "bias", "--seconds", "1", "--json"});
+  const auto j = jsonOf(bias);
+  EXPECT_TRUE(j.contains("bias_dps")) << bias.out;
+  const auto info = jsonOf(
+      runCliCapture({"imu", "info", "--imu-port", bench.imuLink(), "--baud", "115200", "--json"}));
+  EXPECT_EQ(info["baud"], 115200);
+  const CliResult text = runCliCapture(
+      {"imu", "set-rate", "10", "--listen-seconds", "0.5", "--imu-port", bench.imuLink()});
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("nearest setting 10 Hz"), std::string::npos) << text.out;
+}
+
 TEST(ImuCommand, BiasIsRefusedWhenAFingertipMovesTheBall) {
   testing::BenchThread bench("imu-moved");
   ASSERT_TRUE(bench.ok()) << bench.error();
-  const testing::LaterFingertipMove move(bench.servoLink(), std::chrono::milliseconds(500), {4.0, 0.0});
+  const testing::LaterFingertipMove move(bench.servoLink(), std::chrono::milliseconds(500),
+                                         {4.0, 0.0});
   ASSERT_EQ(move.error(), "");
   const CliResult r =
       runCliCapture({"imu", "--imu-port", bench.imuLink(), "bias", "--seconds", "2"});

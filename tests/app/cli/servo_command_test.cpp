@@ -4,8 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tests/support/bench_in_process.h"
 #include "run_cli_support.h"
+#include "tests/support/bench_in_process.h"
 
 namespace ballcloth::cli {
 namespace {
@@ -16,12 +16,23 @@ class ServoCommandTest : public ::testing::Test {
  protected:
   CliResult servo(std::vector<std::string> args, const std::string& id = "1",
                   const std::string& baud = "57600") {
-    std::vector<std::string> all{"servo", "--servo-port", bench_.servoLink(), "--id", id, "--baud", baud};
+    std::vector<std::string> all{"servo", "--servo-port", bench_.servoLink(), "--id", id, "--baud",
+                                 baud};
     all.insert(all.end(), args.begin(), args.end());
     return runCliCapture(all);
   }
   BenchInProcess bench_{{1, 2}};
 };
+
+// Where people type them: servo's own options after the subcommand.
+TEST_F(ServoCommandTest, TakesItsOptionsAfterTheSubcommand) {
+  ASSERT_TRUE(bench_.ok()) << bench_.error();
+  const CliResult r = runCliCapture({"servo", "table", "--servo-port", bench_.servoLink(), "--id",
+                                     "2", "--baud", "57600", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out, nullptr, false);
+  EXPECT_EQ(j["id"], 2) << r.out;
+}
 
 TEST_F(ServoCommandTest, TableShowsNamesUnitsAndRawValues) {
   ASSERT_TRUE(bench_.ok()) << bench_.error();
