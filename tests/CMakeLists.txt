@@ -80,7 +80,16 @@ if(BALLCLOTH_BUILD_TESTS)
   ballcloth_add_test_suite(support support unit 60 ballcloth::test_support)
   ballcloth_add_test_suite(device device unit 60
     ballcloth::run ballcloth::emulators ballcloth::device ballcloth::test_support)
-  ballcloth_add_test_suite(app_common app/common unit 60 ballcloth::app_common)
+  # numeric_options_test.cpp feeds nan and inf to every numeric option of every program.
+  set(BALLCLOTH_PROGRAM_OPTIONS ballcloth::cli ballcloth::sim)
+  if(TARGET ballcloth_gui_options)
+    list(APPEND BALLCLOTH_PROGRAM_OPTIONS ballcloth::gui_options)
+  endif()
+  ballcloth_add_test_suite(app_common app/common unit 60 ballcloth::app_common
+    ${BALLCLOTH_PROGRAM_OPTIONS})
+  if(TARGET ballcloth_app_common_tests AND TARGET ballcloth_gui_options)
+    target_compile_definitions(ballcloth_app_common_tests PRIVATE BALLCLOTH_HAVE_GUI_OPTIONS=1)
+  endif()
   ballcloth_add_test_suite(cli app/cli integration 120 ballcloth::cli ballcloth::emulators
     ballcloth::test_support)
   if(TARGET ballcloth_cli_tests)

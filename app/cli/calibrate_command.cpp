@@ -11,6 +11,7 @@
 
 #include "app/cli/command.h"
 #include "app/cli/json_output.h"
+#include "app/common/numeric_options.h"
 #include "device/dynamixel/bus_client.h"
 #include "device/dynamixel/fingertip_zeroing.h"
 #include "device/transport/open_transport.h"
@@ -187,7 +188,7 @@ void addCalibrateCommand(CLI::App& app, Action& action) {
   bind(sub->add_subcommand("zero", "record both fingertips' present ticks as zero in --out"),
        CalibrateAction::kZero);
   CLI::App* jog = sub->add_subcommand("jog", "move a fingertip by MM from where it stands");
-  jog->add_option("FINGER", opts->finger, "1 or 2")->required()->check(CLI::Range(1, 2));
+  jog->add_option("FINGER", opts->finger, "1 or 2")->required()->check(app::inRange(1, 2));
   jog->add_option("MM", opts->mm, "distance, mm (up is positive), at most 10")->required();
   bind(jog, CalibrateAction::kJog);
   CLI::App* check = sub->add_subcommand(

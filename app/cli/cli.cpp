@@ -1,7 +1,10 @@
 #include <exception>
 #include <memory>
+#include <string>
+#include <string_view>
 
 #include "app/cli/command.h"
+#include "app/common/numeric_options.h"
 #include "ballcloth_version.h"
 
 namespace ballcloth::cli {
@@ -15,6 +18,8 @@ void addParamsOptions(CLI::App& sub, model::Params& p, bool withZ3) {
 }
 
 namespace {
+
+std::string versionText() { return std::string("ballcloth-cli ") + kVersion; }
 
 // A parent command's options after one of its subcommands reach the parent: people type
 // `imu --imu-port P bias --seconds 3 --json`. CLI11 tries the subcommand's own options first, so
@@ -30,28 +35,29 @@ void passParentOptionsThrough(CLI::App& command) {
 }  // namespace
 
 std::unique_ptr<CLI::App> makeCliApp(Action& action) {
-  auto app = std::make_unique<CLI::App>(
+  auto cli = std::make_unique<CLI::App>(
       "ballcloth-cli: the ball-on-cloth model and hand runs, without a screen");
-  app->set_version_flag("--version", std::string("ballcloth-cli ") + kVersion);
-  app->require_subcommand(1);
-  addEquilibriumCommand(*app, action);
-  addFitCommand(*app, action);
-  addInverseCommand(*app, action);
-  addPlanRotationCommand(*app, action);
-  addOrbitCommand(*app, action);
-  addRunCommand(*app, action);
-  addReplayCommand(*app, action);
-  addIdentifyCommand(*app, action);
-  addPortsCommand(*app, action);
-  addImuCommand(*app, action);
-  addCalibrateCommand(*app, action);
-  addSweepCommand(*app, action);
-  addScanCommand(*app, action);
-  addServoCommand(*app, action);
-  for (CLI::App* command : app->get_subcommands([](CLI::App*) { return true; })) {
+  cli->set_version_flag("--version", versionText());
+  cli->require_subcommand(1);
+  addEquilibriumCommand(*cli, action);
+  addFitCommand(*cli, action);
+  addInverseCommand(*cli, action);
+  addPlanRotationCommand(*cli, action);
+  addOrbitCommand(*cli, action);
+  addRunCommand(*cli, action);
+  addReplayCommand(*cli, action);
+  addIdentifyCommand(*cli, action);
+  addPortsCommand(*cli, action);
+  addImuCommand(*cli, action);
+  addCalibrateCommand(*cli, action);
+  addSweepCommand(*cli, action);
+  addScanCommand(*cli, action);
+  addServoCommand(*cli, action);
+  for (CLI::App* command : cli->get_subcommands([](CLI::App*) { return true; })) {
     passParentOptionsThrough(*command);
   }
-  return app;
+  app::refuseNonFiniteNumbers(*cli);
+  return cli;
 }
 
 int runCli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {

@@ -9,6 +9,7 @@
 
 #include "app/cli/command.h"
 #include "app/cli/json_output.h"
+#include "app/common/numeric_options.h"
 #include "device/transport/open_transport.h"
 #include "device/witmotion/commands.h"
 #include "device/witmotion/imu_setup.h"
@@ -165,7 +166,7 @@ void addImuCommand(CLI::App& app, Action& action) {
   sub->require_subcommand(1);
   sub->add_option("--imu-port", opts->port, "serial port of the IMU")->required();
   sub->add_option("--baud", opts->baud, "the IMU's baud rate now; 0 or absent: detect it")
-      ->check(CLI::NonNegativeNumber);
+      ->check(app::atLeastZero());
   sub->add_flag("--json", opts->json, "print the result as JSON");
   sub->add_option("--listen-seconds", opts->listenS,
                   "how long info, set-rate and set-baud listen to the frames, s")
@@ -194,7 +195,7 @@ void addImuCommand(CLI::App& app, Action& action) {
     s->add_option("--max-deviation-dps", opts->maxDeviationDps,
                   "a gyro reading further than this from the mean means the ball moved, deg/s")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(app::positive());
     bind(s, what);
   }
 }

@@ -13,6 +13,7 @@
 
 #include "app/cli/command.h"
 #include "app/cli/json_output.h"
+#include "app/common/numeric_options.h"
 #include "device/run/run_plan.h"
 #include "model/evaluation.h"
 #include "model/exact_input_plan.h"
@@ -197,7 +198,7 @@ void addPlanRotationCommand(CLI::App& app, Action& action) {
          "--cycles", opts->cycles,
          "cycles to simulate; angle_deg adds the per-cycle rotations, net_angle_deg is the "
          "rotation between the first and last orientation")
-      ->check(CLI::Range(1, 1000))
+      ->check(app::inRange(1, 1000))
       ->capture_default_str();
   sub->add_option(
          "--B", opts->B,
@@ -208,7 +209,7 @@ void addPlanRotationCommand(CLI::App& app, Action& action) {
                 "also plan the input through the exact inverse of the equilibrium map, from k and "
                 "B as the start (needs the geometry: --a, --A, --R)");
   sub->add_option("--exact-points", opts->exactPoints, "exact inverses per period")
-      ->check(CLI::Range(8, 65536))
+      ->check(app::inRange(8, 65536))
       ->capture_default_str();
   sub->add_option("--a", opts->params.a, "fingertip triangle side, mm (--exact)")
       ->capture_default_str();

@@ -7,11 +7,13 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "app/cli/command.h"
-#include "app/common/bench_model_options.h"
 #include "app/cli/json_output.h"
 #include "app/cli/run_summary_output.h"
+#include "app/common/bench_model_options.h"
+#include "app/common/numeric_options.h"
 #include "device/hand/bench_profile.h"
 #include "device/hand/hand_factory.h"
 #include "device/run/feedback_options.h"
@@ -168,7 +170,7 @@ void addRunCommand(CLI::App& app, Action& action) {
   sub->add_option("--spin-deg-s", opts->spinDegPerS,
                   "spin the ball about the vertical, deg/s (the plan without --orbit; default " +
                       model::numberText(device::kDefaultSpinDegPerS) + ")")
-      ->check(CLI::NonNegativeNumber);
+      ->check(app::atLeastZero());
   sub->add_option("--orbit", opts->orbitType, "track an orbit: line, ellipse, lissajous or circle")
       ->check(CLI::IsMember({"line", "ellipse", "lissajous", "circle"}));
   sub->add_option("--param", opts->orbitParam,
@@ -178,9 +180,7 @@ void addRunCommand(CLI::App& app, Action& action) {
       ->capture_default_str();
   sub->add_option("--f", opts->fHz, "frequency of the contact point's cycle, Hz")
       ->capture_default_str();
-  sub->add_option("--seconds", opts->seconds, "run time, s")
-      ->required()
-      ->check(CLI::PositiveNumber);
+  sub->add_option("--seconds", opts->seconds, "run time, s")->required()->check(app::positive());
   sub->add_flag("--excite", opts->excite,
                 "run the excitation plan for identification: a rest for the gyro bias, then a sum "
                 "of sinusoids on each finger within the travel and speed limits (for `identify`)");
@@ -197,7 +197,7 @@ void addRunCommand(CLI::App& app, Action& action) {
   sub->add_option("--time-scale", opts->timeScale,
                   "simulated hand: X times real time, 0 = as fast as it computes")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(app::atLeastZero());
   app::addBenchModelOptions(*sub, opts->bench);
   sub->add_option("--seed", opts->seed, "simulated hand: noise seed")->capture_default_str();
   sub->add_flag("--closed-loop", opts->feedback.closedLoop,

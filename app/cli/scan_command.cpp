@@ -7,6 +7,7 @@
 #include "app/cli/command.h"
 #include "app/cli/json_output.h"
 #include "app/cli/servo_session.h"
+#include "app/common/numeric_options.h"
 #include "device/dynamixel/bus_scan.h"
 #include "device/transport/open_transport.h"
 

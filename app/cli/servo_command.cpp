@@ -5,6 +5,7 @@
 
 #include "app/cli/command.h"
 #include "app/cli/servo_session.h"
+#include "app/common/numeric_options.h"
 
 namespace ballcloth::cli {
 
@@ -16,7 +17,9 @@ void addServoCommand(CLI::App& app, Action& action) {
       "limits, switch torque, reboot it. EEPROM settings need torque off. Find servos first with "
       "`scan`");
   sub->add_option("--servo-port", target->port, "the servo bus port")->required();
-  sub->add_option("--id", target->id, "the servo's ID now")->required()->check(CLI::Range(0, 252));
+  sub->add_option("--id", target->id, "the servo's ID now")
+      ->required()
+      ->check(app::inRange(0, 252));
   sub->add_option("--baud", target->baud, "the baud the servo answers at now")
       ->capture_default_str()
       ->check(servoBaudCheck());

@@ -3,6 +3,7 @@
 #include <array>
 
 #include "app/cli/servo_session.h"
+#include "app/common/numeric_options.h"
 
 namespace ballcloth::cli {
 
@@ -10,8 +11,12 @@ void addServoLimitsCommand(CLI::App& servo, std::shared_ptr<ServoTarget> target,
   auto limits = std::make_shared<std::array<int, 2>>(std::array<int, 2>{0, 4095});
   CLI::App* sub = servo.add_subcommand(
       "limits", "Set the Min and Max Position Limit in ticks, 0..4095 (torque must be off)");
-  sub->add_option("MIN", (*limits)[0], "Min Position Limit, ticks")->required()->check(CLI::Range(0, 4095));
-  sub->add_option("MAX", (*limits)[1], "Max Position Limit, ticks")->required()->check(CLI::Range(0, 4095));
+  sub->add_option("MIN", (*limits)[0], "Min Position Limit, ticks")
+      ->required()
+      ->check(app::inRange(0, 4095));
+  sub->add_option("MAX", (*limits)[1], "Max Position Limit, ticks")
+      ->required()
+      ->check(app::inRange(0, 4095));
   sub->callback([target, limits, &action] {
     action = [target, limits](Io& io) {
       return withServoBus(*target, "limits", io, [&](device::dxl::BusClient& bus) {

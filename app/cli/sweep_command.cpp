@@ -20,6 +20,7 @@
 #include "app/cli/stop_signals.h"
 #include "app/common/bench_model_options.h"
 #include "device/recording/session_reader.h"
+#include "app/common/numeric_options.h"
 #include "device/run/run_controller.h"
 #include "device/run/sweep_measurement.h"
 #include "device/run/sweep_plot.h"
@@ -314,11 +315,11 @@ void addSweepCommand(CLI::App& app, Action& action) {
                 "SIGINT or SIGTERM stopped the sweep: the finished runs are kept, exit status 130)");
   sub->add_option("--parallel", opts->parallel,
                   "simulated hand: processes at a time (default: one per core)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(app::atLeastZero());
   sub->add_option("--time-scale", opts->bench.timeScale,
                   "simulated hand: X times real time, 0 = as fast as it computes")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(app::atLeastZero());
   app::addBenchModelOptions(*sub, opts->bench.model);
   sub->add_option("--seed", opts->bench.seed,
                   "simulated hand: noise seed of the first run; run k uses seed + k - 1")

@@ -1,5 +1,6 @@
 # ballcloth_app_common: what more than one program parses the same way (the simulated bench's
-# options), so that ballcloth-cli and ballcloth-sim accept the same flags.
+# options, the checks of numbers), so that ballcloth-cli, ballcloth-sim and ballcloth accept the same
+# flags and refuse the same values in the same words.
 file(GLOB BALLCLOTH_APP_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 ballcloth_add_layer(app_common
   SOURCES ${BALLCLOTH_APP_COMMON_SOURCES}

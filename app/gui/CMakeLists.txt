@@ -5,14 +5,21 @@ if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 endif()
 
 file(GLOB BALLCLOTH_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM BALLCLOTH_GUI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+list(REMOVE_ITEM BALLCLOTH_GUI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/gui_options.cpp)
 file(GLOB BALLCLOTH_GUI_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+
+# The command line is plain C++ (parsed before the QApplication exists): its own library, so the
+# test of every program's numeric options (tests/app/common) links it without Qt.
+ballcloth_add_layer(gui_options
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/gui_options.cpp
+  PUBLIC_DEPS ballcloth::app_common ballcloth::device
+  PRIVATE_DEPS CLI11::CLI11)
 
 ballcloth_add_layer(gui
   SOURCES ${BALLCLOTH_GUI_SOURCES} ${BALLCLOTH_GUI_HEADERS}
-  PUBLIC_DEPS ballcloth::widgets ballcloth::run ballcloth::device ballcloth::model
-              Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
-  PRIVATE_DEPS CLI11::CLI11)
+  PUBLIC_DEPS ballcloth::gui_options ballcloth::widgets ballcloth::run ballcloth::device
+              ballcloth::model Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
 set_target_properties(ballcloth_gui PROPERTIES AUTOMOC ON)
 
 # Translations, embedded as resources under /i18n. In a static library Qt puts them in an object

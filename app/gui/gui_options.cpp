@@ -2,10 +2,10 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <cmath>
 #include <cstdlib>
 #include <set>
 
+#include "app/common/numeric_options.h"
 #include "device/recording/session_plan.h"
 #include "model/number_text.h"
 
@@ -37,19 +37,6 @@ const CLI::Validator kNotEmpty(
     [](const std::string& v) { return v.empty() ? std::string("needs a value") : std::string(); },
     "");
 
-CLI::Validator atLeast(double low, bool strict) {
-  return CLI::Validator(
-      [low, strict](const std::string& text) {
-        double v = 0.0;
-        if (!CLI::detail::lexical_cast(text, v) || !std::isfinite(v)) {
-          return "needs a number, not '" + text + "'";
-        }
-        if (strict ? v > low : v >= low) return std::string();
-        return std::string(strict ? "must be positive" : "must be zero or more") + ", not " + text;
-      },
-      strict ? "POSITIVE" : "NONNEGATIVE");
-}
-
 // The one description of the command line, for parsing and for --help.
 struct Parser {
   CLI::App app{"ballcloth: the operator GUI of the ball-on-cloth bench", "ballcloth"};
@@ -74,7 +61,7 @@ struct Parser {
                    "target spin rate for spin runs, deg/s (default " +
                        model::numberText(device::kDefaultSpinDegPerS) + " at " +
                        model::numberText(device::kDefaultSpinFHz) + " Hz)")
-        ->check(atLeast(0.0, false));
+        ->check(app::atLeastZero());
     app.add_option("--record-dir", o.recordDir, "where runs are recorded (one folder per run)")
         ->check(kNotEmpty);
     app.add_option("--replay", o.replayDir, "open a recorded session folder for replay")
@@ -85,7 +72,7 @@ struct Parser {
                    "opened or saved, without connecting it")
         ->check(CLI::ExistingFile);
     app.add_option("--quit-after", quitAfterS, "quit after S seconds (demos, tests)")
-        ->check(atLeast(0.0, true));
+        ->check(app::positive());
     app.add_option("--screenshot", o.screenshotPath,
                    "save the whole window as PNG just before --quit-after quits")
         ->check(kNotEmpty);
@@ -95,6 +82,7 @@ struct Parser {
     app.add_flag("--bench", o.bench, "print frame times and UI-thread stalls when quitting");
     app.footer(
         "Qt's own options (-platform NAME, -style NAME, -reverse, ...) are passed on to Qt.");
+    app::refuseNonFiniteNumbers(app);
   }
 };
 
@@ -108,6 +96,8 @@ GuiOptionsParse refuse(const std::string& message) {
 }  // namespace
 
 std::string guiUsage() { return Parser().app.help(); }
+
+std::vector<app::NumericOption> guiNumericOptions() { return app::numericOptions(Parser().app); }
 
 GuiOptionsParse parseGuiOptions(const std::vector<std::string>& args) {
   Parser p;

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "app/common/numeric_options.h"
+
 namespace ballcloth::gui {
 
 enum class Demo { kNone, kSpin, kOrbit };
@@ -47,6 +49,9 @@ struct GuiOptionsParse {
 GuiOptionsParse parseGuiOptions(const std::vector<std::string>& args);
 
 std::string guiUsage();
+
+// Every numeric option of the command line, for the test that feeds each one nan and inf.
+std::vector<app::NumericOption> guiNumericOptions();
 
 // True when there is a display to open a window on: DISPLAY or WAYLAND_DISPLAY set, or a
 // -platform / QT_QPA_PLATFORM that needs none (offscreen, minimal, vnc...).

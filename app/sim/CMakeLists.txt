@@ -1,10 +1,13 @@
 # ballcloth-sim: the bench on pseudo-terminals (two emulated Dynamixel servos and a WitMotion IMU).
 # All logic lives in device/emulators/; this program only parses options and wires the parts together.
-file(GLOB BALLCLOTH_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(NOT BALLCLOTH_SIM_SOURCES)
+# The command line is the library ballcloth_sim, so that the tests walk its options.
+if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
   return()
 endif()
-add_executable(ballcloth-sim ${BALLCLOTH_SIM_SOURCES})
-target_link_libraries(ballcloth-sim PRIVATE ballcloth::emulators ballcloth::device ballcloth::app_common CLI11::CLI11)
+ballcloth_add_layer(sim
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sim_command_line.cpp
+  PUBLIC_DEPS ballcloth::emulators ballcloth::device ballcloth::app_common CLI11::CLI11)
+add_executable(ballcloth-sim main.cpp)
+target_link_libraries(ballcloth-sim PRIVATE ballcloth::sim)
 ballcloth_target_defaults(ballcloth-sim)
 install(TARGETS ballcloth-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
