@@ -61,6 +61,12 @@ std::unique_ptr<CLI::App> makeCliApp(Action& action) {
 }
 
 int runCli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  // `--version` alone (scripts, package checks) needs none of the commands: building every
+  // command's options first would be half of its start (docs/architecture.md section 1.1).
+  if (argc == 2 && std::string_view(argv[1]) == "--version") {
+    out << versionText() << "\n";
+    return kExitOk;
+  }
   Action action;
   const std::unique_ptr<CLI::App> made = makeCliApp(action);
   CLI::App& app = *made;

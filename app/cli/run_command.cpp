@@ -17,8 +17,8 @@
 #include "device/hand/bench_profile.h"
 #include "device/hand/hand_factory.h"
 #include "device/run/feedback_options.h"
-#include "device/transport/port_list.h"
 #include "device/run/run_controller.h"
+#include "device/transport/port_list.h"
 #include "model/number_text.h"
 
 namespace ballcloth::cli {
@@ -36,9 +36,10 @@ struct RunCommandOptions {
   double seconds = 0.0;
   std::string recordDir = "ballcloth-sessions";
   bool json = false;
-  bool exact = false;  // plan the input through the exact inverse
+  bool exact = false;   // plan the input through the exact inverse
   bool excite = false;  // the excitation plan for identification
   std::string identifiedFile;
+  std::vector<double> linearMap;  // k, B row-major; empty: fitted at the start
   double timeScale = 1.0;
   app::BenchModelCliOptions bench;
   std::uint64_t seed = 1;
@@ -105,6 +106,20 @@ int runRun(const RunCommandOptions& o, Io& io) {
   if (auto error = device::validate(plan)) return fail(*error, kExitUsage);
   if (auto error = device::validate(o.feedback, plan)) return fail(*error, kExitUsage);
 
+  std::optional<model::LinearMap> map;
+  if (!o.linearMap.empty()) {
+    if (!o.identifiedFile.empty()) {
+      return fail("choose one of --linear-map and --identified (an identified model has its map)",
+                  kExitUsage);
+    }
+    model::LinearMap m;
+    m.k = o.linearMap[0];
+    m.B << o.linearMap[1], o.linearMap[2], o.linearMap[3], o.linearMap[4];
+    if (!(m.k > 0.0) || !(std::abs(m.B.determinant()) > 1e-9)) {
+      return fail("--linear-map: k must be positive and B invertible", kExitUsage);
+    }
+    map = m;
+  }
   std::optional<device::IdentifiedModel> identified;
   if (!o.identifiedFile.empty()) {
     try {
@@ -135,6 +150,7 @@ int runRun(const RunCommandOptions& o, Io& io) {
   runOptions.plan = plan;
   runOptions.durationS = o.seconds;
   runOptions.identified = identified;
+  runOptions.map = map;
   runOptions.recordParent = o.recordDir;
   runOptions.hand = device::handRecord(handOptions, hand.describe());
   runOptions.feedback = o.feedback;
@@ -146,7 +162,7 @@ int runRun(const RunCommandOptions& o, Io& io) {
     return fail(
         "the run failed: " + controller.error() +
             (summary.session.empty() ? "" : " (partial recording in " + summary.session + ")"),
-        kExitFailure);
+        kExitFailure, o.json, {{"failure", device::toJson(controller.failure())}});
   }
   printRunSummary(io.out, summary, o.json);
   return kExitOk;
@@ -190,6 +206,12 @@ void addRunCommand(CLI::App& app, Action& action) {
   sub->add_option("--record-dir", opts->recordDir,
                   "folder for the session folders (each run makes a new one)")
       ->capture_default_str();
+  sub->add_option("--linear-map", opts->linearMap,
+                  "plan with this linear map Xc0 = k B u instead of fitting one: K,B11,B12,B21,B22 "
+                  "(B row by row, as `fit --json` prints k and B); `sweep` hands its own fit to "
+                  "each run this way")
+      ->delimiter(',')
+      ->expected(5);
   sub->add_flag("--json", opts->json, "print the summary as JSON");
   sub->add_flag("--exact", opts->exact,
                 "plan the fingertip input through the exact inverse of the equilibrium map instead "

@@ -83,8 +83,10 @@ std::string caption(const SweepCommandOptions& o, const device::BenchModel& benc
 
 std::vector<std::string> childArguments(const SweepCommandOptions& o,
                                         const device::BenchModel& bench,
-                                        const device::SweepJob& job, std::size_t index,
-                                        const fs::path& recordDir) {
+// The sweep's runs plan with the sweep's own fit (the same for every run, and exact in the
+// shortest round-trip text), so that no child fits again or loads the fitting part.
+                                        const model::LinearMap& map, const device::SweepJob& job,
+                                        std::size_t index, const fs::path& recordDir) {
   using model::roundTripText;
   std::vector<std::string> a = {"/proc/self/exe",
                                 "run",
@@ -102,7 +104,11 @@ std::vector<std::string> childArguments(const SweepCommandOptions& o,
                                 "--A",
                                 roundTripText(o.params.A),
                                 "--R",
-                                roundTripText(o.params.R)};
+                                roundTripText(o.params.R),
+                                "--linear-map",
+                                roundTripText(map.k) + "," + roundTripText(map.B(0, 0)) + "," +
+                                    roundTripText(map.B(0, 1)) + "," + roundTripText(map.B(1, 0)) +
+                                    "," + roundTripText(map.B(1, 1))};
   if (job.closedLoop) a.emplace_back("--closed-loop");
   if (o.simulated) {
     // Each run draws its own noise, so repeats differ as runs on a bench do.
@@ -167,7 +173,8 @@ int runSweep(const SweepCommandOptions& o, Io& io) {
   const model::LinearFit fit = model::fitLinearMap(o.params);
   if (!fit.ok) return fail("fitting the linear map failed: " + fit.error, kExitFailure);
   const double zLimitMm = device::RunOptions{}.zLimitMm;
-  const device::SweepSchedule schedule = device::scheduleSweep(request, fit.map, o.params, zLimitMm);
+  const device::SweepSchedule schedule =
+      device::scheduleSweep(request, fit.map, o.params, zLimitMm);
   if (!schedule.ok) return fail("--spin-deg-s: " + schedule.error, kExitUsage);
 
   const fs::path out = fs::absolute(o.outDir);
@@ -181,7 +188,7 @@ int runSweep(const SweepCommandOptions& o, Io& io) {
   std::vector<ChildJob> children;
   for (std::size_t i = 0; i < schedule.jobs.size(); ++i) {
     const fs::path recordDir = jobRecordDir(out, schedule.jobs[i]);
-    children.push_back({childArguments(o, bench, schedule.jobs[i], i, recordDir)});
+    children.push_back({childArguments(o, bench, fit.map, schedule.jobs[i], i, recordDir)});
   }
   const int cores = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
   const int parallel = !o.simulated ? 1 : o.parallel > 0 ? o.parallel : cores;

@@ -7,57 +7,19 @@
 // Each shows the measured runs as the mean over the repeats of a target with a bar from the least
 // to the greatest repeat, one series per loop (open, closed) that the table holds, against the
 // model's curve (the planned radius C and the planned spin, sweep_plan.h). The legend sits to the
-// right of the data. PNG through PLplot's pngcairo driver, SVG through its svg driver.
+// right of the data. PNG through PLplot's pngcairo driver, SVG through its svg driver. What they
+// show is prepared in sweep_plot_input.h; only the drawing here needs PLplot.
 #pragma once
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
-#include "device/run/sweep_plan.h"
-#include "device/run/sweep_table.h"
+#include "device/run/sweep_plot_input.h"
 
 namespace ballcloth::device {
 
-// The words of the figures, English by default (the CLI); the GUI passes its translations.
-struct SweepPlotText {
-  std::string radiusTitle = "Spin-rate sweep: contact circle radius";
-  std::string spinTitle = "Spin-rate sweep: spin rate reached";
-  std::string xLabel = "target spin rate (deg/s)";
-  std::string radiusLabel = "radius of the dead-reckoned contact point (mm)";
-  std::string spinLabel = "spin rate reached |ω#dG#u| (deg/s)";  // #d..#u: PLplot subscript
-  std::string model = "model (planned)";
-  std::string openLoop = "open loop: mean, min-max";
-  std::string closedLoop = "closed loop: mean, min-max";
-};
-
-struct SweepPlotInput {
-  std::vector<SweepRow> rows;
-  std::vector<SweepTargetPlan> model;  // by target (sweepModelCurve); drawn as a line
-  // Says where the runs came from, under the title, e.g. "simulated bench, ideal".
-  std::string caption;
-  SweepPlotText text;
-};
-
-enum class SweepFigure { kRadius, kSpin };
 enum class PlotFormat { kPng, kSvg };
-
-// The mean and the range of one series at one target.
-struct SweepSeriesPoint {
-  double targetDegPerS = 0.0;
-  double mean = 0.0;
-  double min = 0.0;
-  double max = 0.0;
-  int runs = 0;
-};
-// The rows of one loop, grouped by target (ascending), for the figure's quantity.
-std::vector<SweepSeriesPoint> sweepSeries(const std::vector<SweepRow>& rows, bool closedLoop,
-                                          SweepFigure figure);
-
-// The figures' input for a table: its rows and the model's curve (sweepModelCurve) from the least
-// to the greatest target of the table at the sweep's f (none for an empty table).
-SweepPlotInput sweepPlotInput(std::vector<SweepRow> rows, double fHz, const model::LinearMap& map,
-                              const model::Params& params, double zLimitMm);
 
 // Draws one figure into `file` (widthPx x heightPx). Returns an error message, empty on success.
 // Serialised internally: PLplot keeps global state.

@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "app/cli/command.h"
+#include "ballcloth_version.h"
+#include "tests/app/cli/run_cli_support.h"
 
 namespace ballcloth::cli {
 namespace {
@@ -50,6 +52,17 @@ TEST(Cli, EverySubcommandOfACommandTakesItsParentsOptions) {
       }
     }
   }
+}
+
+// --version answers without building the commands; after a command it is that command's usage
+// error, as it always was.
+TEST(Cli, VersionPrintsTheProgramAndItsVersion) {
+  const CliResult r = runCliCapture({"--version"});
+  EXPECT_EQ(r.status, kExitOk);
+  EXPECT_EQ(r.out, std::string("ballcloth-cli ") + kVersion + "\n");
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(runCliCapture({"--version", "--help"}).status, kExitOk);
+  EXPECT_EQ(runCliCapture({"fit", "--version"}).status, kExitUsage);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "device/hand/bench_profile.h"
+#include "model/number_text.h"
 #include "tests/app/cli/run_cli_support.h"
 #include "tests/support/bench_thread.h"
 
@@ -46,6 +47,60 @@ TEST(RunCommand, SimulatedSpinPrintsTheSummaryAndReplayReproducesIt) {
   const CliResult text = runCliCapture({"replay", session.string()});
   ASSERT_EQ(text.status, 0);
   EXPECT_NE(text.out.find("tracking error:"), std::string::npos) << text.out;
+  fs::remove_all(dir);
+}
+
+// The session.json of a run's --json summary.
+nlohmann::json manifestOf(const CliResult& run) {
+  const auto summary = nlohmann::json::parse(run.out);
+  std::ifstream in(summary.at("session").get<std::string>() + "/session.json");
+  return nlohmann::json::parse(in);
+}
+
+// The first row of a recorded run's samples.csv: the command at t = 0 comes from the plan alone.
+std::string firstRow(const CliResult& run) {
+  std::ifstream in(nlohmann::json::parse(run.out).at("session").get<std::string>() +
+                   "/samples.csv");
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  return row.substr(0, row.find(',', row.find(',', row.find(',') + 1) + 1));  // t, z1, z2 commands
+}
+
+// --linear-map plans with a map the caller already has (the sweep hands its fit to its runs): with
+// the fit of the same geometry the run records the same k and B and the same plan, and commands
+// the same start; a map that cannot be inverted is refused by name.
+TEST(RunCommand, AGivenLinearMapPlansAsTheFitDoes) {
+  const fs::path dir = freshDir("map");
+  const CliResult fit = runCliCapture({"fit", "--json"});
+  ASSERT_EQ(fit.status, 0) << fit.err;
+  const auto f = nlohmann::json::parse(fit.out);
+  const auto text = [](double v) { return model::roundTripText(v); };
+  const std::string map = text(f["k"].get<double>()) + "," + text(f["B"][0][0].get<double>()) +
+                          "," + text(f["B"][0][1].get<double>()) + "," +
+                          text(f["B"][1][0].get<double>()) + "," + text(f["B"][1][1].get<double>());
+  const std::vector<std::string> run = {"run",          "--simulated", "--spin-deg-s", "10",
+                                        "--seconds",    "1",           "--time-scale", "0",
+                                        "--record-dir", dir.string(),  "--json"};
+  const CliResult fitted = runCliCapture(run);
+  std::vector<std::string> withMap = run;
+  withMap.insert(withMap.end(), {"--linear-map", map});
+  const CliResult given = runCliCapture(withMap);
+  ASSERT_EQ(fitted.status, 0) << fitted.err;
+  ASSERT_EQ(given.status, 0) << given.err;
+  const auto a = manifestOf(fitted);
+  const auto b = manifestOf(given);
+  EXPECT_EQ(a.at("parameters"), b.at("parameters"));
+  EXPECT_EQ(b.at("parameters").at("k"), f["k"]);
+  EXPECT_EQ(a.at("plan"), b.at("plan"));
+  EXPECT_EQ(firstRow(fitted), firstRow(given));
+  for (const std::string bad : {"0,1,0,0,1", "0.7,1,1,1,1", "nan,1,0,0,1"}) {
+    std::vector<std::string> refused = run;
+    refused.insert(refused.end(), {"--linear-map", bad});
+    const CliResult r = runCliCapture(refused);
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_NE(r.err.find("--linear-map"), std::string::npos) << bad << ": " << r.err;
+  }
   fs::remove_all(dir);
 }
 

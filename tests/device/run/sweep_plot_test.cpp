@@ -7,21 +7,12 @@
 #include <fstream>
 #include <sstream>
 
+#include "tests/device/run/sweep_rows_support.h"
+
 namespace ballcloth::device {
 namespace {
 
 namespace fs = std::filesystem;
-
-SweepRow run(double target, int repeat, bool closed, double radius, double spin) {
-  SweepRow r;
-  r.targetDegPerS = target;
-  r.repeat = repeat;
-  r.closedLoop = closed;
-  r.fHz = 0.5;
-  r.radiusMm = radius;
-  r.spinDegPerS = spin;
-  return r;
-}
 
 std::string fileText(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -38,28 +29,13 @@ fs::path freshDir(const std::string& name) {
   return dir;
 }
 
-TEST(SweepPlot, SeriesAreTheMeanAndRangeOfEachTargetsRepeats) {
-  const std::vector<SweepRow> rows = {run(1, 1, false, 2.0, 0.9), run(1, 2, false, 4.0, 1.1),
-                                      run(0.5, 1, false, 1.0, 0.5), run(1, 1, true, 3.0, 1.0)};
-  const auto open = sweepSeries(rows, false, SweepFigure::kRadius);
-  ASSERT_EQ(open.size(), 2U);
-  EXPECT_DOUBLE_EQ(open[0].targetDegPerS, 0.5);
-  EXPECT_DOUBLE_EQ(open[1].mean, 3.0);
-  EXPECT_DOUBLE_EQ(open[1].min, 2.0);
-  EXPECT_DOUBLE_EQ(open[1].max, 4.0);
-  EXPECT_EQ(open[1].runs, 2);
-  const auto spin = sweepSeries(rows, false, SweepFigure::kSpin);
-  EXPECT_DOUBLE_EQ(spin[1].mean, 1.0);
-  EXPECT_EQ(sweepSeries(rows, true, SweepFigure::kRadius).size(), 1U);
-}
-
 // The files are what their names say (PNG signature, an SVG document), and the SVG holds the
 // title, the axis labels and one legend entry per series in the table, and no other.
 TEST(SweepPlot, WritesValidPngAndSvgWithTheSeriesOfTheTable) {
   const fs::path dir = freshDir("both");
   SweepPlotInput input;
-  input.rows = {run(0.1, 1, false, 0.5, 0.09), run(0.1, 2, false, 0.6, 0.1),
-                run(10, 1, false, 8.0, 9.5), run(10, 1, true, 8.5, 9.9)};
+  input.rows = {sweepRow(0.1, 1, false, 0.5, 0.09), sweepRow(0.1, 2, false, 0.6, 0.1),
+                sweepRow(10, 1, false, 8.0, 9.5), sweepRow(10, 1, true, 8.5, 9.9)};
   input.model = {SweepTargetPlan{true, {}, 0.1, 0.5, false, 8, 0.55, 0.1},
                  SweepTargetPlan{true, {}, 10, 0.5, false, 8, 8.7, 10}};
   input.caption = "simulated bench, ideal";

@@ -6,18 +6,14 @@
 #include <filesystem>
 #include <fstream>
 
+#include "tests/device/run/sweep_rows_support.h"
+
 namespace ballcloth::device {
 namespace {
 
 SweepRow row(double target, int repeat, bool closed, double radius) {
-  SweepRow r;
-  r.targetDegPerS = target;
-  r.repeat = repeat;
-  r.closedLoop = closed;
-  r.fHz = 0.5;
-  r.radiusMm = radius;
+  SweepRow r = sweepRow(target, repeat, closed, radius, target * 0.97);
   r.radiusPlannedMm = 0.1 + radius;
-  r.spinDegPerS = target * 0.97;
   r.spinPlannedDegPerS = target;
   r.session = "/tmp/runs/w1-open-1/20260101-000000";
   return r;
