@@ -231,6 +231,38 @@ serial number: %2</source>
         <translation>ハンドから %1 s の間サンプルが届きませんでした。</translation>
     </message>
     <message>
+        <source>target %1 °/s, repeat %2 (closed loop)</source>
+        <translation>目標 %1 °/s の %2 回目（閉ループ）</translation>
+    </message>
+    <message>
+        <source>target %1 °/s, repeat %2 (open loop)</source>
+        <translation>目標 %1 °/s の %2 回目（開ループ）</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>%1: the run ended with status %2.</source>
+        <translation>%1：実行が終了ステータス %2 で終わりました。</translation>
+    </message>
+    <message>
+        <source>%1: the run&apos;s process could not be started.</source>
+        <translation>%1：実行のプロセスを開始できませんでした。</translation>
+    </message>
+    <message>
+        <source>%1: the run&apos;s summary could not be read.</source>
+        <translation>%1：実行の概要を読み取れませんでした。</translation>
+    </message>
+    <message>
+        <source>%1: the recorded session %2 could not be scored.</source>
+        <translation>%1：記録したセッション %2 を評価できませんでした。</translation>
+    </message>
+    <message>
+        <source>%1: the run failed.</source>
+        <translation>%1：実行に失敗しました。</translation>
+    </message>
+    <message>
         <source>%1 does not exist: check that the device is plugged in and powered, and the port name; after a replug the port may have a new name.</source>
         <translation>%1 が存在しません。機器が接続され電源が入っていること、ポート名を確認してください。差し直すとポート名が変わることがあります。</translation>
     </message>

@@ -39,9 +39,13 @@ std::string formatVector(const Eigen::Vector3d& v, int decimals) {
 }
 
 int reportFailure(Io& io, std::string_view command, const std::string& message, int status,
-                  bool json) {
+                  bool json, const nlohmann::json& data) {
   io.err << "ballcloth-cli " << command << ": " << message << "\n";
-  if (json) printJson(io.out, {{"ok", false}, {"error", message}});
+  if (json) {
+    nlohmann::json j = {{"ok", false}, {"error", message}};
+    j.update(data);
+    printJson(io.out, j);
+  }
   return status;
 }
 

@@ -25,8 +25,9 @@ std::string formatVector(const Eigen::Vector2d& v, int decimals = 3);
 std::string formatVector(const Eigen::Vector3d& v, int decimals = 3);
 
 // Writes "ballcloth-cli <command>: <message>" to io.err and, when json, {"ok": false, "error":
-// message} to io.out; returns status.
+// message} with the fields of `data` (the failure as data, for a program that reads it) to io.out;
+// returns status.
 int reportFailure(Io& io, std::string_view command, const std::string& message, int status,
-                  bool json);
+                  bool json, const nlohmann::json& data = nlohmann::json::object());
 
 }  // namespace ballcloth::cli

@@ -159,7 +159,10 @@ int runRun(const RunCommandOptions& o, Io& io) {
   const device::RunSummary summary = controller.runFor();
   hand.disconnect();
   if (controller.state() != device::RunState::kFinished) {
-    return fail(
+    // With --json the failure goes out as data too, for the sweep that started this run and the
+    // GUI behind it (device/run/sweep_failure.h).
+    return reportFailure(
+        io, "run",
         "the run failed: " + controller.error() +
             (summary.session.empty() ? "" : " (partial recording in " + summary.session + ")"),
         kExitFailure, o.json, {{"failure", device::toJson(controller.failure())}});
@@ -203,15 +206,15 @@ void addRunCommand(CLI::App& app, Action& action) {
   sub->add_option("--identified", opts->identifiedFile,
                   "pre-compensate the plan with a model saved by `identify --out FILE`: its k and "
                   "B, its spin efficiency (a larger circle) and its servo lag (the input leads)");
-  sub->add_option("--record-dir", opts->recordDir,
-                  "folder for the session folders (each run makes a new one)")
-      ->capture_default_str();
   sub->add_option("--linear-map", opts->linearMap,
                   "plan with this linear map Xc0 = k B u instead of fitting one: K,B11,B12,B21,B22 "
                   "(B row by row, as `fit --json` prints k and B); `sweep` hands its own fit to "
                   "each run this way")
       ->delimiter(',')
       ->expected(5);
+  sub->add_option("--record-dir", opts->recordDir,
+                  "folder for the session folders (each run makes a new one)")
+      ->capture_default_str();
   sub->add_flag("--json", opts->json, "print the summary as JSON");
   sub->add_flag("--exact", opts->exact,
                 "plan the fingertip input through the exact inverse of the equilibrium map instead "

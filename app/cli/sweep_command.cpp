@@ -5,11 +5,12 @@
 // Cancel) stops the runs still going and keeps the finished ones: their rows go into the table and
 // the figures, and the exit status is kExitStopped.
 #include <algorithm>
-#include <stdexcept>
 #include <chrono>
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -19,9 +20,10 @@
 #include "app/cli/json_output.h"
 #include "app/cli/stop_signals.h"
 #include "app/common/bench_model_options.h"
-#include "device/recording/session_reader.h"
 #include "app/common/numeric_options.h"
+#include "device/recording/session_reader.h"
 #include "device/run/run_controller.h"
+#include "device/run/sweep_failure.h"
 #include "device/run/sweep_measurement.h"
 #include "device/run/sweep_plot.h"
 #include "model/linear_map.h"
@@ -81,10 +83,10 @@ std::string caption(const SweepCommandOptions& o, const device::BenchModel& benc
   return "simulated bench, preset " + bench.preset + ": a model, not data";
 }
 
-std::vector<std::string> childArguments(const SweepCommandOptions& o,
-                                        const device::BenchModel& bench,
 // The sweep's runs plan with the sweep's own fit (the same for every run, and exact in the
 // shortest round-trip text), so that no child fits again or loads the fitting part.
+std::vector<std::string> childArguments(const SweepCommandOptions& o,
+                                        const device::BenchModel& bench,
                                         const model::LinearMap& map, const device::SweepJob& job,
                                         std::size_t index, const fs::path& recordDir) {
   using model::roundTripText;
@@ -113,34 +115,42 @@ std::vector<std::string> childArguments(const SweepCommandOptions& o,
   if (o.simulated) {
     // Each run draws its own noise, so repeats differ as runs on a bench do.
     const std::uint64_t seed = o.bench.seed + index;
-    for (const std::string& s : {std::string("--simulated"), std::string("--time-scale"),
-                                 roundTripText(o.bench.timeScale), std::string("--seed"),
-                                 std::to_string(seed)}) {
+    for (const std::string& s :
+         {std::string("--simulated"), std::string("--time-scale"), roundTripText(o.bench.timeScale),
+          std::string("--seed"), std::to_string(seed)}) {
       a.push_back(s);
     }
     for (std::string& s : app::benchModelArguments(bench)) a.push_back(std::move(s));
   } else {
-    for (const std::string& s : {std::string("--servo-port"), o.servoPort,
-                                 std::string("--imu-port"), o.imuPort}) {
+    for (const std::string& s :
+         {std::string("--servo-port"), o.servoPort, std::string("--imu-port"), o.imuPort}) {
       a.push_back(s);
     }
   }
   return a;
 }
 
-// The last non-empty line of a child's stderr: `run` reports its failure there.
+// The last non-empty line of a child's stderr: `run` reports its failure there. The hint to run
+// --help that follows a refused command line is passed over: it is not the reason.
 std::string lastLine(const std::string& text) {
   std::string t = text;
-  while (!t.empty() && (t.back() == '\n' || t.back() == '\r')) t.pop_back();
+  for (const std::string hint : {"Run with --help for usage.", ""}) {
+    while (!t.empty() && (t.back() == '\n' || t.back() == '\r')) t.pop_back();
+    if (!hint.empty() && t.ends_with(hint)) t.resize(t.size() - hint.size());
+  }
   const std::size_t nl = t.rfind('\n');
   return nl == std::string::npos ? t : t.substr(nl + 1);
 }
 
 nlohmann::json toJson(const device::SweepRow& r) {
-  return {{"target_deg_s", r.targetDegPerS},       {"repeat", r.repeat},
-          {"closed_loop", r.closedLoop},           {"f_hz", r.fHz},
-          {"radius_mm", r.radiusMm},               {"radius_planned_mm", r.radiusPlannedMm},
-          {"spin_deg_s", r.spinDegPerS},           {"spin_planned_deg_s", r.spinPlannedDegPerS},
+  return {{"target_deg_s", r.targetDegPerS},
+          {"repeat", r.repeat},
+          {"closed_loop", r.closedLoop},
+          {"f_hz", r.fHz},
+          {"radius_mm", r.radiusMm},
+          {"radius_planned_mm", r.radiusPlannedMm},
+          {"spin_deg_s", r.spinDegPerS},
+          {"spin_planned_deg_s", r.spinPlannedDegPerS},
           {"session", r.session}};
 }
 
@@ -194,32 +204,52 @@ int runSweep(const SweepCommandOptions& o, Io& io) {
   const int parallel = !o.simulated ? 1 : o.parallel > 0 ? o.parallel : cores;
 
   std::vector<device::SweepRow> rows;
-  std::string failure;
+  std::optional<device::SweepFailure> failure;
   std::size_t finished = 0;
   const StopSignals stopSignals;
   const auto onRunDone = [&](std::size_t index, const ChildResult& result) {
     const device::SweepJob& job = schedule.jobs[index];
     // Ctrl-C reaches the children too: a run that a stop ended is not a failure.
     if (!result.succeeded() && stopSignals.stopRequested()) return false;
-    if (!result.succeeded()) {
-      failure = jobLabel(job) + ": " +
-                (result.spawned ? "the run exited with status " +
-                                      std::to_string(result.exitStatus) + ": " +
-                                      lastLine(result.err)
-                                : result.err);
+    device::SweepFailure f;
+    f.targetDegPerS = job.target.targetDegPerS;
+    f.repeat = job.repeat;
+    f.closedLoop = job.closedLoop;
+    const auto fails = [&](device::SweepFailureCode code, std::string detail) {
+      f.code = code;
+      f.detail = std::move(detail);
+      f.message = jobLabel(job) + ": " + f.message;
+      failure = f;
       return false;
+    };
+    if (!result.spawned) {
+      f.message = result.err;
+      return fails(device::SweepFailureCode::kNotStarted, result.err);
+    }
+    if (!result.succeeded()) {
+      f.exitStatus = result.exitStatus;
+      f.message = "the run exited with status " + std::to_string(result.exitStatus) + ": " +
+                  lastLine(result.err);
+      // `run --json` reports its own failure as data (device/run/run_failure.h).
+      const nlohmann::json out = nlohmann::json::parse(result.out, nullptr, false);
+      if (out.is_object() && out.contains("failure"))
+        f.run = device::runFailureFromJson(out["failure"]);
+      return fails(
+          f.run ? device::SweepFailureCode::kRunFailed : device::SweepFailureCode::kRunExited,
+          lastLine(result.err));
     }
     std::string session;
     try {
       session = nlohmann::json::parse(result.out).at("session").get<std::string>();
     } catch (const nlohmann::json::exception& e) {
-      failure = jobLabel(job) + ": the run's summary is not the JSON expected: " + e.what();
-      return false;
+      f.message = std::string("the run's summary is not the JSON expected: ") + e.what();
+      return fails(device::SweepFailureCode::kBadSummary, e.what());
     }
     const device::SweepMeasurement m = device::measureSweepRun(device::readSession(session), job);
     if (!m.ok) {
-      failure = jobLabel(job) + ": " + m.error;
-      return false;
+      f.session = session;
+      f.message = m.error;
+      return fails(device::SweepFailureCode::kUnscored, m.error);
     }
     rows.push_back(m.row);
     ++finished;
@@ -229,14 +259,15 @@ int runSweep(const SweepCommandOptions& o, Io& io) {
     return true;
   };
   runChildProcesses(children, parallel, onRunDone, [&] { return stopSignals.stopRequested(); });
-  const bool stopped = failure.empty() && stopSignals.stopRequested();
+  const bool stopped = !failure && stopSignals.stopRequested();
   if (stopped) io.err << "stopped: " << finished << " of " << children.size() << " runs finished\n";
-  if (!failure.empty()) {
+  if (failure) {
     // The finished runs are kept: their sessions are on disk and their rows go into the table.
     if (!rows.empty()) {
       (void)device::writeSweepCsv(csvFile, device::mergeSweepRows(existing.rows, rows));
     }
-    return fail(failure, kExitFailure);
+    return reportFailure(io, "sweep", failure->message, kExitFailure, o.json,
+                         {{"failure", device::toJson(*failure)}});
   }
 
   const std::vector<device::SweepRow> table = device::mergeSweepRows(existing.rows, rows);
@@ -317,9 +348,10 @@ void addSweepCommand(CLI::App& app, Action& action) {
   sub->add_option("--imu-port", opts->imuPort, "IMU port of the bench hand");
   sub->add_option("--out", opts->outDir, "folder for sweep.csv, the plots and the runs' sessions")
       ->required();
-  sub->add_flag("--json", opts->json,
-                "print {rows, csv, plots, seconds} as JSON (with stopped and runs_planned when "
-                "SIGINT or SIGTERM stopped the sweep: the finished runs are kept, exit status 130)");
+  sub->add_flag(
+      "--json", opts->json,
+      "print {rows, csv, plots, seconds} as JSON (with stopped and runs_planned when "
+      "SIGINT or SIGTERM stopped the sweep: the finished runs are kept, exit status 130)");
   sub->add_option("--parallel", opts->parallel,
                   "simulated hand: processes at a time (default: one per core)")
       ->check(app::atLeastZero());

@@ -7,10 +7,13 @@
 #include <QTemporaryDir>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "device/run/run_controller.h"
+#include "device/run/sweep_failure.h"
 #include "model/linear_map.h"
 #include "model/number_text.h"
+#include "widgets/common/device_text.h"
 #include "widgets/panels/sweep_panel.h"
 
 namespace ballcloth::gui {
@@ -199,11 +202,18 @@ void SweepService::processEnded(int exitCode, QProcess::ExitStatus status) {
   } else if (status == QProcess::NormalExit && exitCode == kExitStopped) {
     outcome.cancelled = true;
   } else if (status != QProcess::NormalExit || exitCode != 0) {
+    // A failed run comes as data (device/run/sweep_failure.h), worded here in the UI's language;
+    // only what the CLI reports as text alone (a refused command line) stays its English.
+    const nlohmann::json out =
+        nlohmann::json::parse(ended->readAllStandardOutput().toStdString(), nullptr, false);
     QString message;
-    try {
-      message = QString::fromStdString(
-          nlohmann::json::parse(ended->readAllStandardOutput().toStdString()).at("error").get<std::string>());
-    } catch (const nlohmann::json::exception&) {
+    if (const auto failure = out.is_object() && out.contains("failure")
+                                 ? device::sweepFailureFromJson(out.at("failure"))
+                                 : std::nullopt) {
+      message = widgets::DeviceText::sweepFailure(*failure);
+    } else if (out.is_object() && out.contains("error") && out.at("error").is_string()) {
+      message = QString::fromStdString(out.at("error").get<std::string>());
+    } else {
       message = lastLine(errTail_);
     }
     outcome.error = message.isEmpty() ? tr("ballcloth-cli ended with status %1").arg(exitCode)

@@ -44,7 +44,10 @@ struct SweepOutcome {
   int runsPlanned = 0;
   std::vector<device::SweepRow> rows;  // sweep.csv as the sweep left it
   bool cancelled = false;
-  QString error;  // the CLI's message (English) or the service's (translated); empty on success
+  // Why the sweep stopped, in the UI's language (a failed run worded from the sweep's data,
+  // DeviceText::sweepFailure); the CLI's English only for what it reports as text alone. Empty on
+  // success.
+  QString error;
   QString dir;
   QImage radius;  // drawn for the panel; null when there was nothing to draw
   QImage spin;

@@ -2,9 +2,11 @@
 // message RunController::error() gives (the CLI prints that one). A front end words the failure in
 // its own language from this (the GUI: widgets/common/device_text.*); detail and the fit are the
 // lower layer's own report where the failure passes one on (a recording error, the torque-off
-// cause, a plan that cannot run).
+// cause, a plan that cannot run). As JSON it crosses from a `ballcloth-cli run` child to the sweep
+// that started it and on to the GUI (toJson(), runFailureFromJson()).
 #pragma once
 
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <utility>
@@ -42,5 +44,11 @@ struct RunFailure {
   std::optional<model::LinearFit> fit;
   std::optional<model::SpinWarning> travel;
 };
+
+// {"code": "stalled", "value": 2, "x": 0, "y": 0, "detail": "", "fit": {...}, "travel": {...}}:
+// the code by name, the fit and the travel warning only when the failure carries them.
+nlohmann::json toJson(const RunFailure& f);
+// The failure toJson() wrote; nullopt for anything else (an unknown code, a missing field).
+std::optional<RunFailure> runFailureFromJson(const nlohmann::json& j);
 
 }  // namespace ballcloth::device

@@ -204,4 +204,27 @@ QString DeviceText::runFailure(const device::RunFailure& f) {
   return {};
 }
 
+QString DeviceText::sweepFailure(const device::SweepFailure& f) {
+  using Code = device::SweepFailureCode;
+  const QString target = ModelText::number(f.targetDegPerS);
+  const QString run = f.closedLoop
+                          ? tr("target %1 °/s, repeat %2 (closed loop)").arg(target).arg(f.repeat)
+                          : tr("target %1 °/s, repeat %2 (open loop)").arg(target).arg(f.repeat);
+  switch (f.code) {
+    case Code::kRunFailed:
+      if (f.run) return tr("%1: %2").arg(run, runFailure(*f.run));
+      break;
+    case Code::kRunExited:
+      return tr("%1: the run ended with status %2.").arg(run).arg(f.exitStatus);
+    case Code::kNotStarted:
+      return tr("%1: the run's process could not be started.").arg(run);
+    case Code::kBadSummary:
+      return tr("%1: the run's summary could not be read.").arg(run);
+    case Code::kUnscored:
+      return tr("%1: the recorded session %2 could not be scored.")
+          .arg(run, QString::fromStdString(f.session));
+  }
+  return tr("%1: the run failed.").arg(run);
+}
+
 }  // namespace ballcloth::widgets

@@ -15,6 +15,7 @@
 #include "device/hand/connect_failure.h"
 #include "device/hand/hand_factory.h"
 #include "device/run/run_failure.h"
+#include "device/run/sweep_failure.h"
 
 namespace ballcloth::widgets {
 
@@ -32,6 +33,10 @@ class DeviceText {
   // layer's detail where it has one goes through handMessage() (a torque-off cause) or, for a fit
   // or a spin beyond the travel, ModelText.
   static QString runFailure(const device::RunFailure& failure);
+  // Why a sweep stopped at one of its runs (device/run/sweep_failure.h, read back from the
+  // `ballcloth-cli sweep` child), naming the run by target, repeat and loop; a run that failed is
+  // worded by runFailure(). The CLI's English detail of the other failures is left out.
+  static QString sweepFailure(const device::SweepFailure& failure);
   // Why a hand could not be made or connected (device/hand/connect_failure.h), with the port and
   // what to do; an option the GUI's fields cannot produce keeps its English detail.
   static QString connectFailure(const device::ConnectFailure& failure);

@@ -165,8 +165,8 @@ TEST(RunCommand, SimulatedOrbitRuns) {
 // ball (rolling as the model says) reaches the target.
 TEST(RunCommand, TheDefaultSpinReachesItsTarget) {
   const fs::path dir = freshDir("default");
-  const CliResult run = runCliCapture({"run", "--simulated", "--seconds", "8", "--time-scale",
-                                       "0", "--record-dir", dir.string(), "--json"});
+  const CliResult run = runCliCapture({"run", "--simulated", "--seconds", "8", "--time-scale", "0",
+                                       "--record-dir", dir.string(), "--json"});
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(run.err, "") << "the default plan warns of nothing";
   const auto live = nlohmann::json::parse(run.out);
@@ -211,6 +211,18 @@ TEST(RunCommand, ASpinBeyondTheTravelFailsWithTheFrequencyThatFits) {
                      "--time-scale", "0", "--record-dir", dir.string()});
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("f >= "), std::string::npos) << r.err;
+  // With --json the failure is data too, for the sweep and the GUI that word it themselves.
+  const CliResult j =
+      runCliCapture({"run", "--simulated", "--spin-deg-s", "60", "--f", "0.5", "--seconds", "1",
+                     "--time-scale", "0", "--record-dir", dir.string(), "--json"});
+  EXPECT_EQ(j.status, 1);
+  const auto out = nlohmann::json::parse(j.out, nullptr, false);
+  ASSERT_TRUE(out.is_object()) << j.out;
+  EXPECT_EQ(out["ok"], false);
+  EXPECT_EQ(out["failure"]["code"], "no_plan") << j.out;
+  EXPECT_EQ(out["failure"]["travel"]["code"], "exceeds_travel") << j.out;
+  EXPECT_GT(out["failure"]["travel"]["f_min_hz"].get<double>(), 0.5) << j.out;
+  EXPECT_EQ(out["failure"]["travel"]["omega_deg_s"], 60.0) << j.out;
   fs::remove_all(dir);
 }
 
@@ -262,8 +274,8 @@ TEST(RunCommand, AProfileGivesThePortsAndTheImuCorrection) {
             std::string::npos)
       << header;
 
-  const CliResult bad = runCliCapture({"run", "--profile", (dir / "none.json").string(),
-                                       "--spin-deg-s", "10", "--seconds", "1"});
+  const CliResult bad = runCliCapture(
+      {"run", "--profile", (dir / "none.json").string(), "--spin-deg-s", "10", "--seconds", "1"});
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("missing or not readable"), std::string::npos) << bad.err;
   fs::remove_all(dir);
@@ -273,9 +285,10 @@ TEST(RunCommand, AProfileGivesThePortsAndTheImuCorrection) {
 // and says where the loop ended, and the replay of the session shows the same.
 TEST(RunCommand, ClosedLoopSpinReachesTheTargetAndTheReplayShowsTheController) {
   const fs::path dir = freshDir("closed-loop");
-  const CliResult run = runCliCapture(
-      {"run", "--simulated", "--spin-deg-s", "10", "--f", "0.5", "--seconds", "30", "--time-scale",
-       "0", "--rolling-efficiency", "0.7", "--closed-loop", "--record-dir", dir.string(), "--json"});
+  const CliResult run =
+      runCliCapture({"run", "--simulated", "--spin-deg-s", "10", "--f", "0.5", "--seconds", "30",
+                     "--time-scale", "0", "--rolling-efficiency", "0.7", "--closed-loop",
+                     "--record-dir", dir.string(), "--json"});
   ASSERT_EQ(run.status, 0) << run.err;
   const auto live = nlohmann::json::parse(run.out);
   EXPECT_EQ(live["cycles"], 15);

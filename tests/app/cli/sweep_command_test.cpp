@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "app/cli/child_process_pool.h"
+#include "device/run/sweep_failure.h"
 #include "device/run/sweep_table.h"
 #include "tests/app/cli/run_cli_support.h"
 
@@ -132,6 +133,25 @@ TEST(SweepCommand, AFailingRunIsNamedAndTheFinishedRowsAreKept) {
   ASSERT_TRUE(csv.ok) << csv.error;
   ASSERT_EQ(csv.rows.size(), 1U);
   EXPECT_EQ(csv.rows[0].repeat, 1);
+
+  // With --json the failure is data: which run, and the run's own failure as it reported it.
+  const ChildResult j =
+      runProgram({"sweep", "--simulated", "--spin-deg-s", "1", "--repeats", "2", "--cycles", "1",
+                  "--parallel", "1", "--out", dir.string(), "--json"});
+  EXPECT_EQ(j.exitStatus, 1);
+  const auto out = nlohmann::json::parse(j.out, nullptr, false);
+  ASSERT_TRUE(out.is_object()) << j.out;
+  const auto failure = device::sweepFailureFromJson(out["failure"]);
+  ASSERT_TRUE(failure) << j.out;
+  EXPECT_EQ(failure->code, device::SweepFailureCode::kRunFailed);
+  EXPECT_EQ(failure->targetDegPerS, 1.0);
+  EXPECT_EQ(failure->repeat, 2);
+  EXPECT_FALSE(failure->closedLoop);
+  EXPECT_EQ(failure->exitStatus, 1);
+  ASSERT_TRUE(failure->run);
+  EXPECT_EQ(failure->run->code, device::RunFailureCode::kRecording);
+  EXPECT_NE(failure->run->detail.find("w1-open-2"), std::string::npos) << failure->run->detail;
+  EXPECT_EQ(out["error"], failure->message);
   fs::remove_all(dir);
 }
 

@@ -16,7 +16,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "app/gui/translation.h"
 #include "device/run/sweep_table.h"
+#include "tests/app/gui/translation_support.h"
 #include "widgets/panels/sweep_panel.h"
 
 namespace ballcloth::gui {
@@ -75,6 +77,14 @@ struct Bench {
     });
   }
 };
+
+// The record folder of the 5 deg/s run is a file, so that run cannot record; one run at a time, so
+// the 1 deg/s run finishes first.
+void failTheFiveDegreeRun(Bench& b) {
+  b.parallel = 1;
+  std::filesystem::create_directories(b.dir.toStdString() + "/runs");
+  std::ofstream(b.dir.toStdString() + "/runs/w5-open-1") << "not a folder\n";
+}
 
 TEST(SweepService, ASweepAdvancesTheProgressAndShowsBothFigures) {
   Bench b;
@@ -158,16 +168,15 @@ TEST(SweepService, CancelStopsTheRunsAndKeepsTheFinishedRows) {
 
 TEST(SweepService, AFailedRunIsReportedAndTheFinishedRowsAreKept) {
   Bench b;
-  b.parallel = 1;
-  // The record folder of the 5 deg/s run is a file, so that run cannot record.
-  std::filesystem::create_directories(b.dir.toStdString() + "/runs");
-  std::ofstream(b.dir.toStdString() + "/runs/w5-open-1") << "not a folder\n";
+  failTheFiveDegreeRun(b);
   QSignalSpy finished(&b.service, &SweepService::finished);
   QTest::mouseClick(b.panel.startButton(), Qt::LeftButton);
   ASSERT_TRUE(finished.wait(kSweepTimeoutMs));
   const auto outcome = finished.takeFirst().at(0).value<SweepOutcome>();
   EXPECT_FALSE(outcome.cancelled);
-  EXPECT_TRUE(outcome.error.contains(QStringLiteral("target 5 deg/s, repeat 1")))
+  // Worded by the GUI from the sweep's data: the run, then why it failed.
+  EXPECT_TRUE(outcome.error.startsWith(
+      QStringLiteral("target 5 °/s, repeat 1 (open loop): Recording failed: ")))
       << outcome.error.toStdString();
   ASSERT_EQ(outcome.rows.size(), 1U);
   EXPECT_TRUE(b.panel.status().startsWith(QStringLiteral("The sweep stopped: ")))
@@ -176,6 +185,29 @@ TEST(SweepService, AFailedRunIsReportedAndTheFinishedRowsAreKept) {
       << b.panel.status().toStdString();
   EXPECT_FALSE(b.panel.shownRadius().isNull());
   EXPECT_TRUE(b.panel.startButton()->isEnabled());
+}
+
+// Under the Japanese translation the failed run is named and its failure worded in Japanese: the
+// sweep child reports both as data (device/run/sweep_failure.h), not as the CLI's English.
+TEST(SweepService, AFailedRunIsWordedInTheUisLanguage) {
+  QString error;
+  ASSERT_EQ(installTranslation(*qApp, QStringLiteral("ja"), &error), QStringLiteral("ja"))
+      << error.toStdString();
+  Bench b;
+  failTheFiveDegreeRun(b);
+  QSignalSpy finished(&b.service, &SweepService::finished);
+  QTest::mouseClick(b.panel.startButton(), Qt::LeftButton);
+  const bool ended = finished.wait(kSweepTimeoutMs);
+  removeTranslations();
+  ASSERT_TRUE(ended);
+  const auto outcome = finished.takeFirst().at(0).value<SweepOutcome>();
+  EXPECT_TRUE(outcome.error.startsWith(
+      QStringLiteral("目標 5 °/s の 1 回目（開ループ）：記録に失敗しました：")))
+      << outcome.error.toStdString();
+  EXPECT_FALSE(outcome.error.contains(QStringLiteral("exited with status")))
+      << outcome.error.toStdString();
+  EXPECT_TRUE(b.panel.status().startsWith(QStringLiteral("スイープが停止しました: 目標 5 °/s")))
+      << b.panel.status().toStdString();
 }
 
 TEST(SweepService, ABadTargetListIsRefusedByThePanelWithoutAStart) {

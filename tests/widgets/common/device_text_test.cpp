@@ -161,6 +161,44 @@ TEST(DeviceText, EveryRunFailureGoesThroughTr) {
                   .endsWith(QStringLiteral("訳emergency stop: torque off until the stop is cleared")));
 }
 
+// A sweep's failure names its run and words why through tr(); a failed run's own failure is
+// worded by runFailure(), and the CLI's English (detail, message) is not shown.
+TEST(DeviceText, EverySweepFailureNamesItsRunAndGoesThroughTr) {
+  using Code = device::SweepFailureCode;
+  std::vector<device::SweepFailure> failures;
+  for (Code code : {Code::kRunFailed, Code::kRunExited, Code::kNotStarted, Code::kBadSummary,
+                    Code::kUnscored}) {
+    device::SweepFailure f;
+    f.code = code;
+    f.targetDegPerS = 0.5;
+    f.repeat = 3;
+    f.closedLoop = code == Code::kRunExited;
+    f.exitStatus = 139;
+    if (code == Code::kRunFailed) f.run = device::RunFailure(device::RunFailureCode::kStalled, 2.0);
+    f.session = "/data/sweep/runs/w0.5-open-3/20261215-050000";
+    f.detail = "english detail";
+    f.message = "english message";
+    failures.push_back(f);
+  }
+  EXPECT_EQ(
+      DeviceText::sweepFailure(failures[0]),
+      QStringLiteral("target 0.5 °/s, repeat 3 (open loop): No samples from the hand for 2 s."));
+  EXPECT_EQ(
+      DeviceText::sweepFailure(failures[1]),
+      QStringLiteral("target 0.5 °/s, repeat 3 (closed loop): the run ended with status 139."));
+  EXPECT_TRUE(
+      DeviceText::sweepFailure(failures[4]).contains(QString::fromStdString(failures[4].session)));
+  Translated ja;
+  for (const device::SweepFailure& f : failures) {
+    const QString text = DeviceText::sweepFailure(f);
+    EXPECT_TRUE(text.startsWith(QStringLiteral("訳"))) << text.toStdString();
+    EXPECT_TRUE(text.contains(QStringLiteral("訳target 0.5 °/s, repeat 3"))) << text.toStdString();
+    EXPECT_FALSE(text.contains(QStringLiteral("english"))) << text.toStdString();
+  }
+  EXPECT_TRUE(DeviceText::sweepFailure(failures[0])
+                  .endsWith(QStringLiteral("訳No samples from the hand for 2 s.")));
+}
+
 TEST(DeviceText, EveryConnectFailureGoesThroughTrAndNamesItsPort) {
   using Code = device::ConnectFailureCode;
   using device::TransportError;
