@@ -2077,6 +2077,12 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
             <numerusform>%1 秒で %n 台のサーボが見つかりました（試したボーレート: %2）。</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%n servo(s) answered only when pinged again with a longer wait.</source>
+        <translation>
+            <numerusform>%n 台のサーボは、待ち時間を延ばして問い合わせ直したときにだけ応答しました。</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ballcloth::gui::BenchProfileText</name>

@@ -20,12 +20,27 @@ struct ScanOptions {
   bool json = false;
 };
 
-std::string joinBauds(const std::vector<int>& bauds) {
+std::string joinNumbers(const std::vector<int>& bauds) {
   std::string s;
   for (int b : bauds) {
     if (!s.empty()) s += ", ";
     s += std::to_string(b);
   }
+  return s;
+}
+
+// Something answered, no two servos share an ID and every expected ID answered.
+bool ok(const device::dxl::ScanResult& r) {
+  return !r.servos.empty() && r.collisions.empty() && r.missingIds.empty();
+}
+
+const char* retryReason(device::dxl::ScanRetryReason reason) {
+  return reason == device::dxl::ScanRetryReason::kLateReply ? "late_reply" : "expected_ids";
+}
+
+std::string joinIds(const std::vector<std::uint8_t>& ids) {
+  std::string s;
+  for (std::uint8_t id : ids) s += (s.empty() ? "" : ", ") + std::to_string(id);
   return s;
 }
 
@@ -49,11 +64,20 @@ nlohmann::json scanJson(const device::dxl::ScanResult& r) {
   for (const auto& [baud, message] : r.baudsFailed) {
     failed.push_back({{"baud", baud}, {"error", message}});
   }
-  return {{"ok", !r.servos.empty() && r.collisions.empty()},
+  nlohmann::json retries = nlohmann::json::array();
+  for (const auto& t : r.retries) {
+    retries.push_back({{"baud", t.baud},
+                       {"reason", retryReason(t.reason)},
+                       {"window_ms", t.window.count()},
+                       {"found_ids", t.foundIds}});
+  }
+  return {{"ok", ok(r)},
           {"servos", servos},
           {"bauds_tried", r.baudsTried},
           {"bauds_failed", failed},
           {"collisions", collisions},
+          {"retries", retries},
+          {"missing_ids", r.missingIds},
           {"elapsed_s", r.elapsedS}};
 }
 
@@ -75,13 +99,24 @@ void printScan(std::ostream& out, const device::dxl::ScanResult& r) {
     out << "could not set the port to " << baud << " baud: " << message << "\n";
   }
   if (r.servos.empty() && r.collisions.empty()) {
-    out << "no servo answered at any baud (tried " << joinBauds(r.baudsTried)
+    out << "no servo answered at any baud (tried " << joinNumbers(r.baudsTried)
         << "): check the servos' power (their LEDs flash once when it comes on), the bus cable "
            "and the adapter, and that the servos speak Protocol 2.0\n";
   }
+  for (const auto& t : r.retries) {
+    out << "pinged " << t.baud << " baud again with a " << t.window.count() << " ms window ("
+        << (t.reason == device::dxl::ScanRetryReason::kLateReply ? "answers came late"
+                                                                 : "an expected ID was missing")
+        << "): " << (t.foundIds.empty() ? "nothing new" : "found ID " + joinIds(t.foundIds))
+        << "\n";
+  }
+  if (!r.missingIds.empty()) {
+    out << "expected but not found: ID " << joinNumbers(r.missingIds)
+        << " (check its power and cable, or give a servo that ID)\n";
+  }
   std::ostringstream took;
   took << std::fixed << std::setprecision(1) << r.elapsedS;
-  out << "bauds tried: " << joinBauds(r.baudsTried) << " (" << took.str() << " s)\n";
+  out << "bauds tried: " << joinNumbers(r.baudsTried) << " (" << took.str() << " s)\n";
 }
 
 int runScan(const ScanOptions& o, Io& io) {
@@ -93,7 +128,7 @@ int runScan(const ScanOptions& o, Io& io) {
   } else {
     printScan(io.out, r);
   }
-  return !r.servos.empty() && r.collisions.empty() ? kExitOk : kExitFailure;
+  return ok(r) ? kExitOk : kExitFailure;
 }
 
 }  // namespace
@@ -103,8 +138,9 @@ void addScanCommand(CLI::App& app, Action& action) {
   CLI::App* sub = app.add_subcommand(
       "scan",
       "Find the Dynamixel servos on a bus: one broadcast PING per baud, so any ID at any of the "
-      "bauds answers; reports ID, model, firmware and baud, and two servos sharing an ID. Exit "
-      "status 1 when nothing answered or IDs collide");
+      "bauds answers; reports ID, model, firmware and baud, and two servos sharing an ID. A baud "
+      "whose answers came late is pinged again with a wider window. Exit status 1 when nothing "
+      "answered, IDs collide or an expected ID is missing");
   sub->add_option("--servo-port", opts->port, "the servo bus port (USB adapter or ballcloth-sim link)")
       ->required();
   sub->add_option("--baud", opts->scan.bauds, "bauds to try, comma-separated, in order")
@@ -114,7 +150,19 @@ void addScanCommand(CLI::App& app, Action& action) {
   sub->add_option("--max-id", opts->scan.maxId,
                   "highest ID to wait for after each PING (a lower one makes the scan quicker)")
       ->capture_default_str()
-      ->check(CLI::Range(0, 252));
+      ->check(app::inRange(0, 252));
+  sub->add_option("--expect-ids", opts->scan.expectedIds,
+                  "IDs that should answer, comma-separated (e.g. 1,2, the fingertip servos): "
+                  "while one has not, every baud is pinged again with a wider window; one still "
+                  "missing makes the exit status 1")
+      ->delimiter(',')
+      ->check(app::inRange(0, 252));
+  sub->add_option("--retries", opts->scan.retries,
+                  "how often a baud may be pinged again (for a late reply or an expected ID), "
+                  "each time with twice the window plus " +
+                      std::to_string(device::dxl::kRetrySlack.count()) + " ms; 0: never")
+      ->capture_default_str()
+      ->check(app::inRange(0, 5));
   sub->add_flag("--json", opts->json, "print the result as JSON");
   sub->callback([opts, &action] { action = [opts](Io& io) { return runScan(*opts, io); }; });
 }

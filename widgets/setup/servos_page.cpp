@@ -146,6 +146,10 @@ void ServosPage::scan() {
   collisions_->clear();
   device::dxl::ScanOptions options;
   options.maxId = maxId_->value();
+  // The fingertip servos of the calibration should answer: a scan that misses one (a late reply)
+  // pings their baud once more with a longer wait.
+  for (const auto& f : context_.calibration.fingers) options.expectedIds.push_back(f.servoId);
+  options.retries = 1;
   std::chrono::milliseconds total{0};
   for (int b : options.bauds) total += device::dxl::broadcastPingWait(b, options.maxId);
   message_->setText(tr("Scanning %1 at %2 bauds (about %3 s)…")
@@ -202,6 +206,13 @@ void ServosPage::showScan(const device::dxl::ScanResult& result) {
                          static_cast<int>(result.servos.size()))
                           .arg(result.elapsedS, 0, 'f', 1)
                           .arg(bauds.join(QStringLiteral(", "))));
+    int late = 0;
+    for (const auto& r : result.retries) late += static_cast<int>(r.foundIds.size());
+    if (late > 0) {
+      message_->setText(
+          message_->text() + QLatin1Char(' ') +
+          tr("%n servo(s) answered only when pinged again with a longer wait.", nullptr, late));
+    }
     if (fingerBaud() == 0) {
       QStringList ids;
       for (const auto& f : context_.calibration.fingers) ids << QString::number(f.servoId);

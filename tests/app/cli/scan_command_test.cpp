@@ -57,6 +57,41 @@ TEST(ScanCommand, ReportsTwoServosOnOneIdAndWhatToDo) {
   EXPECT_EQ(j["ok"], false);
 }
 
+// An expected ID that does not answer sends the scan round again with a wider window, and the
+// output says so: each retry and what it found, the ID still missing, exit status 1.
+TEST(ScanCommand, SaysWhenItRetriedAndWhichExpectedIdIsMissing) {
+  BenchInProcess bench({1, 2});
+  ASSERT_TRUE(bench.ok()) << bench.error();
+  const std::vector<std::string> args = {
+      "scan", "--servo-port", bench.servoLink(), "--baud",    "57600", "--max-id",
+      "10",   "--expect-ids", "1,2,9",           "--retries", "1"};
+  const CliResult text = runCliCapture(args);
+  EXPECT_EQ(text.status, 1) << text.out;
+  EXPECT_NE(text.out.find("pinged 57600 baud again with a "), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("(an expected ID was missing): nothing new"), std::string::npos)
+      << text.out;
+  EXPECT_NE(text.out.find("expected but not found: ID 9"), std::string::npos) << text.out;
+  std::vector<std::string> json = args;
+  json.push_back("--json");
+  const CliResult j = runCliCapture(json);
+  const auto r = nlohmann::json::parse(j.out);
+  EXPECT_EQ(r["ok"], false);
+  EXPECT_EQ(r["servos"].size(), 2u);
+  ASSERT_EQ(r["retries"].size(), 1u);
+  EXPECT_EQ(r["retries"][0]["baud"], 57600);
+  EXPECT_EQ(r["retries"][0]["reason"], "expected_ids");
+  EXPECT_GT(r["retries"][0]["window_ms"].get<int>(), 250);
+  EXPECT_TRUE(r["retries"][0]["found_ids"].empty());
+  EXPECT_EQ(r["missing_ids"], (nlohmann::json{9}));
+
+  // Expected and found: no retry, and the scan is a success.
+  const CliResult found =
+      runCliCapture({"scan", "--servo-port", bench.servoLink(), "--baud", "57600", "--max-id", "10",
+                     "--expect-ids", "1,2", "--json"});
+  EXPECT_EQ(found.status, 0) << found.out;
+  EXPECT_TRUE(nlohmann::json::parse(found.out)["retries"].empty());
+}
+
 TEST(ScanCommand, RefusesABaudTheServosCannotHave) {
   const CliResult r = runCliCapture({"scan", "--servo-port", "/dev/null", "--baud", "12345"});
   EXPECT_EQ(r.status, 2);
