@@ -7,16 +7,18 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "app/cli/command.h"
-#include "app/common/bench_model_options.h"
 #include "app/cli/json_output.h"
 #include "app/cli/run_summary_output.h"
+#include "app/common/bench_model_options.h"
+#include "app/common/numeric_options.h"
 #include "device/hand/bench_profile.h"
 #include "device/hand/hand_factory.h"
 #include "device/run/feedback_options.h"
-#include "device/transport/port_list.h"
 #include "device/run/run_controller.h"
+#include "device/transport/port_list.h"
 #include "model/number_text.h"
 
 namespace ballcloth::cli {
@@ -34,9 +36,10 @@ struct RunCommandOptions {
   double seconds = 0.0;
   std::string recordDir = "ballcloth-sessions";
   bool json = false;
-  bool exact = false;  // plan the input through the exact inverse
+  bool exact = false;   // plan the input through the exact inverse
   bool excite = false;  // the excitation plan for identification
   std::string identifiedFile;
+  std::vector<double> linearMap;  // k, B row-major; empty: fitted at the start
   double timeScale = 1.0;
   app::BenchModelCliOptions bench;
   std::uint64_t seed = 1;
@@ -103,6 +106,20 @@ int runRun(const RunCommandOptions& o, Io& io) {
   if (auto error = device::validate(plan)) return fail(*error, kExitUsage);
   if (auto error = device::validate(o.feedback, plan)) return fail(*error, kExitUsage);
 
+  std::optional<model::LinearMap> map;
+  if (!o.linearMap.empty()) {
+    if (!o.identifiedFile.empty()) {
+      return fail("choose one of --linear-map and --identified (an identified model has its map)",
+                  kExitUsage);
+    }
+    model::LinearMap m;
+    m.k = o.linearMap[0];
+    m.B << o.linearMap[1], o.linearMap[2], o.linearMap[3], o.linearMap[4];
+    if (!(m.k > 0.0) || !(std::abs(m.B.determinant()) > 1e-9)) {
+      return fail("--linear-map: k must be positive and B invertible", kExitUsage);
+    }
+    map = m;
+  }
   std::optional<device::IdentifiedModel> identified;
   if (!o.identifiedFile.empty()) {
     try {
@@ -133,6 +150,7 @@ int runRun(const RunCommandOptions& o, Io& io) {
   runOptions.plan = plan;
   runOptions.durationS = o.seconds;
   runOptions.identified = identified;
+  runOptions.map = map;
   runOptions.recordParent = o.recordDir;
   runOptions.hand = device::handRecord(handOptions, hand.describe());
   runOptions.feedback = o.feedback;
@@ -141,10 +159,13 @@ int runRun(const RunCommandOptions& o, Io& io) {
   const device::RunSummary summary = controller.runFor();
   hand.disconnect();
   if (controller.state() != device::RunState::kFinished) {
-    return fail(
+    // With --json the failure goes out as data too, for the sweep that started this run and the
+    // GUI behind it (device/run/sweep_failure.h).
+    return reportFailure(
+        io, "run",
         "the run failed: " + controller.error() +
             (summary.session.empty() ? "" : " (partial recording in " + summary.session + ")"),
-        kExitFailure);
+        kExitFailure, o.json, {{"failure", device::toJson(controller.failure())}});
   }
   printRunSummary(io.out, summary, o.json);
   return kExitOk;
@@ -168,7 +189,7 @@ void addRunCommand(CLI::App& app, Action& action) {
   sub->add_option("--spin-deg-s", opts->spinDegPerS,
                   "spin the ball about the vertical, deg/s (the plan without --orbit; default " +
                       model::numberText(device::kDefaultSpinDegPerS) + ")")
-      ->check(CLI::NonNegativeNumber);
+      ->check(app::atLeastZero());
   sub->add_option("--orbit", opts->orbitType, "track an orbit: line, ellipse, lissajous or circle")
       ->check(CLI::IsMember({"line", "ellipse", "lissajous", "circle"}));
   sub->add_option("--param", opts->orbitParam,
@@ -178,15 +199,19 @@ void addRunCommand(CLI::App& app, Action& action) {
       ->capture_default_str();
   sub->add_option("--f", opts->fHz, "frequency of the contact point's cycle, Hz")
       ->capture_default_str();
-  sub->add_option("--seconds", opts->seconds, "run time, s")
-      ->required()
-      ->check(CLI::PositiveNumber);
+  sub->add_option("--seconds", opts->seconds, "run time, s")->required()->check(app::positive());
   sub->add_flag("--excite", opts->excite,
                 "run the excitation plan for identification: a rest for the gyro bias, then a sum "
                 "of sinusoids on each finger within the travel and speed limits (for `identify`)");
   sub->add_option("--identified", opts->identifiedFile,
                   "pre-compensate the plan with a model saved by `identify --out FILE`: its k and "
                   "B, its spin efficiency (a larger circle) and its servo lag (the input leads)");
+  sub->add_option("--linear-map", opts->linearMap,
+                  "plan with this linear map Xc0 = k B u instead of fitting one: K,B11,B12,B21,B22 "
+                  "(B row by row, as `fit --json` prints k and B); `sweep` hands its own fit to "
+                  "each run this way")
+      ->delimiter(',')
+      ->expected(5);
   sub->add_option("--record-dir", opts->recordDir,
                   "folder for the session folders (each run makes a new one)")
       ->capture_default_str();
@@ -197,7 +222,7 @@ void addRunCommand(CLI::App& app, Action& action) {
   sub->add_option("--time-scale", opts->timeScale,
                   "simulated hand: X times real time, 0 = as fast as it computes")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(app::atLeastZero());
   app::addBenchModelOptions(*sub, opts->bench);
   sub->add_option("--seed", opts->seed, "simulated hand: noise seed")->capture_default_str();
   sub->add_flag("--closed-loop", opts->feedback.closedLoop,

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -19,8 +20,10 @@
 #include "app/cli/json_output.h"
 #include "app/cli/stop_signals.h"
 #include "app/common/bench_model_options.h"
+#include "app/common/numeric_options.h"
 #include "device/recording/session_reader.h"
 #include "device/run/run_controller.h"
+#include "device/run/sweep_failure.h"
 #include "device/run/sweep_measurement.h"
 #include "device/run/sweep_plot.h"
 #include "model/linear_map.h"
@@ -80,10 +83,12 @@ std::string caption(const SweepCommandOptions& o, const device::BenchModel& benc
   return "simulated bench, preset " + bench.preset + ": a model, not data";
 }
 
+// The sweep's runs plan with the sweep's own fit (the same for every run, and exact in the
+// shortest round-trip text), so that no child fits again or loads the fitting part.
 std::vector<std::string> childArguments(const SweepCommandOptions& o,
                                         const device::BenchModel& bench,
-                                        const device::SweepJob& job, std::size_t index,
-                                        const fs::path& recordDir) {
+                                        const model::LinearMap& map, const device::SweepJob& job,
+                                        std::size_t index, const fs::path& recordDir) {
   using model::roundTripText;
   std::vector<std::string> a = {"/proc/self/exe",
                                 "run",
@@ -101,7 +106,11 @@ std::vector<std::string> childArguments(const SweepCommandOptions& o,
                                 "--A",
                                 roundTripText(o.params.A),
                                 "--R",
-                                roundTripText(o.params.R)};
+                                roundTripText(o.params.R),
+                                "--linear-map",
+                                roundTripText(map.k) + "," + roundTripText(map.B(0, 0)) + "," +
+                                    roundTripText(map.B(0, 1)) + "," + roundTripText(map.B(1, 0)) +
+                                    "," + roundTripText(map.B(1, 1))};
   if (job.closedLoop) a.emplace_back("--closed-loop");
   if (o.simulated) {
     // Each run draws its own noise, so repeats differ as runs on a bench do.
@@ -121,10 +130,14 @@ std::vector<std::string> childArguments(const SweepCommandOptions& o,
   return a;
 }
 
-// The last non-empty line of a child's stderr: `run` reports its failure there.
+// The last non-empty line of a child's stderr: `run` reports its failure there. The hint to run
+// --help that follows a refused command line is passed over: it is not the reason.
 std::string lastLine(const std::string& text) {
   std::string t = text;
-  while (!t.empty() && (t.back() == '\n' || t.back() == '\r')) t.pop_back();
+  for (const std::string hint : {"Run with --help for usage.", ""}) {
+    while (!t.empty() && (t.back() == '\n' || t.back() == '\r')) t.pop_back();
+    if (!hint.empty() && t.ends_with(hint)) t.resize(t.size() - hint.size());
+  }
   const std::size_t nl = t.rfind('\n');
   return nl == std::string::npos ? t : t.substr(nl + 1);
 }
@@ -188,38 +201,58 @@ int runSweep(const SweepCommandOptions& o, Io& io) {
   std::vector<ChildJob> children;
   for (std::size_t i = 0; i < schedule.jobs.size(); ++i) {
     const fs::path recordDir = jobRecordDir(out, schedule.jobs[i]);
-    children.push_back({childArguments(o, bench, schedule.jobs[i], i, recordDir)});
+    children.push_back({childArguments(o, bench, fit.map, schedule.jobs[i], i, recordDir)});
   }
   const int cores = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
   const int parallel = !o.simulated ? 1 : o.parallel > 0 ? o.parallel : cores;
 
   std::vector<device::SweepRow> rows;
-  std::string failure;
+  std::optional<device::SweepFailure> failure;
   std::size_t finished = 0;
   const StopSignals stopSignals;
   const auto onRunDone = [&](std::size_t index, const ChildResult& result) {
     const device::SweepJob& job = schedule.jobs[index];
     // Ctrl-C reaches the children too: a run that a stop ended is not a failure.
     if (!result.succeeded() && stopSignals.stopRequested()) return false;
-    if (!result.succeeded()) {
-      failure =
-          jobLabel(job) + ": " +
-          (result.spawned ? "the run exited with status " + std::to_string(result.exitStatus) +
-                                ": " + lastLine(result.err)
-                          : result.err);
+    device::SweepFailure f;
+    f.targetDegPerS = job.target.targetDegPerS;
+    f.repeat = job.repeat;
+    f.closedLoop = job.closedLoop;
+    const auto fails = [&](device::SweepFailureCode code, std::string detail) {
+      f.code = code;
+      f.detail = std::move(detail);
+      f.message = jobLabel(job) + ": " + f.message;
+      failure = f;
       return false;
+    };
+    if (!result.spawned) {
+      f.message = result.err;
+      return fails(device::SweepFailureCode::kNotStarted, result.err);
+    }
+    if (!result.succeeded()) {
+      f.exitStatus = result.exitStatus;
+      f.message = "the run exited with status " + std::to_string(result.exitStatus) + ": " +
+                  lastLine(result.err);
+      // `run --json` reports its own failure as data (device/run/run_failure.h).
+      const nlohmann::json out = nlohmann::json::parse(result.out, nullptr, false);
+      if (out.is_object() && out.contains("failure"))
+        f.run = device::runFailureFromJson(out["failure"]);
+      return fails(
+          f.run ? device::SweepFailureCode::kRunFailed : device::SweepFailureCode::kRunExited,
+          lastLine(result.err));
     }
     std::string session;
     try {
       session = nlohmann::json::parse(result.out).at("session").get<std::string>();
     } catch (const nlohmann::json::exception& e) {
-      failure = jobLabel(job) + ": the run's summary is not the JSON expected: " + e.what();
-      return false;
+      f.message = std::string("the run's summary is not the JSON expected: ") + e.what();
+      return fails(device::SweepFailureCode::kBadSummary, e.what());
     }
     const device::SweepMeasurement m = device::measureSweepRun(device::readSession(session), job);
     if (!m.ok) {
-      failure = jobLabel(job) + ": " + m.error;
-      return false;
+      f.session = session;
+      f.message = m.error;
+      return fails(device::SweepFailureCode::kUnscored, m.error);
     }
     rows.push_back(m.row);
     ++finished;
@@ -229,14 +262,15 @@ int runSweep(const SweepCommandOptions& o, Io& io) {
     return true;
   };
   runChildProcesses(children, parallel, onRunDone, [&] { return stopSignals.stopRequested(); });
-  const bool stopped = failure.empty() && stopSignals.stopRequested();
+  const bool stopped = !failure && stopSignals.stopRequested();
   if (stopped) io.err << "stopped: " << finished << " of " << children.size() << " runs finished\n";
-  if (!failure.empty()) {
+  if (failure) {
     // The finished runs are kept: their sessions are on disk and their rows go into the table.
     if (!rows.empty()) {
       (void)device::writeSweepCsv(csvFile, device::mergeSweepRows(existing.rows, rows));
     }
-    return fail(failure, kExitFailure);
+    return reportFailure(io, "sweep", failure->message, kExitFailure, o.json,
+                         {{"failure", device::toJson(*failure)}});
   }
 
   const std::vector<device::SweepRow> table = device::mergeSweepRows(existing.rows, rows);
@@ -329,11 +363,11 @@ void addSweepCommand(CLI::App& app, Action& action) {
       "SIGINT or SIGTERM stopped the sweep: the finished runs are kept, exit status 130)");
   sub->add_option("--parallel", opts->parallel,
                   "simulated hand: processes at a time (default: one per core)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(app::atLeastZero());
   sub->add_option("--time-scale", opts->bench.timeScale,
                   "simulated hand: X times real time, 0 = as fast as it computes")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(app::atLeastZero());
   app::addBenchModelOptions(*sub, opts->bench.model);
   sub->add_option("--seed", opts->bench.seed,
                   "simulated hand: noise seed of the first run; run k uses seed + k - 1")

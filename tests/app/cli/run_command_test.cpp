@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "device/hand/bench_profile.h"
+#include "model/number_text.h"
 #include "tests/app/cli/run_cli_support.h"
 #include "tests/support/bench_thread.h"
 
@@ -46,6 +47,60 @@ TEST(RunCommand, SimulatedSpinPrintsTheSummaryAndReplayReproducesIt) {
   const CliResult text = runCliCapture({"replay", session.string()});
   ASSERT_EQ(text.status, 0);
   EXPECT_NE(text.out.find("tracking error:"), std::string::npos) << text.out;
+  fs::remove_all(dir);
+}
+
+// The session.json of a run's --json summary.
+nlohmann::json manifestOf(const CliResult& run) {
+  const auto summary = nlohmann::json::parse(run.out);
+  std::ifstream in(summary.at("session").get<std::string>() + "/session.json");
+  return nlohmann::json::parse(in);
+}
+
+// The first row of a recorded run's samples.csv: the command at t = 0 comes from the plan alone.
+std::string firstRow(const CliResult& run) {
+  std::ifstream in(nlohmann::json::parse(run.out).at("session").get<std::string>() +
+                   "/samples.csv");
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  return row.substr(0, row.find(',', row.find(',', row.find(',') + 1) + 1));  // t, z1, z2 commands
+}
+
+// --linear-map plans with a map the caller already has (the sweep hands its fit to its runs): with
+// the fit of the same geometry the run records the same k and B and the same plan, and commands
+// the same start; a map that cannot be inverted is refused by name.
+TEST(RunCommand, AGivenLinearMapPlansAsTheFitDoes) {
+  const fs::path dir = freshDir("map");
+  const CliResult fit = runCliCapture({"fit", "--json"});
+  ASSERT_EQ(fit.status, 0) << fit.err;
+  const auto f = nlohmann::json::parse(fit.out);
+  const auto text = [](double v) { return model::roundTripText(v); };
+  const std::string map = text(f["k"].get<double>()) + "," + text(f["B"][0][0].get<double>()) +
+                          "," + text(f["B"][0][1].get<double>()) + "," +
+                          text(f["B"][1][0].get<double>()) + "," + text(f["B"][1][1].get<double>());
+  const std::vector<std::string> run = {"run",          "--simulated", "--spin-deg-s", "10",
+                                        "--seconds",    "1",           "--time-scale", "0",
+                                        "--record-dir", dir.string(),  "--json"};
+  const CliResult fitted = runCliCapture(run);
+  std::vector<std::string> withMap = run;
+  withMap.insert(withMap.end(), {"--linear-map", map});
+  const CliResult given = runCliCapture(withMap);
+  ASSERT_EQ(fitted.status, 0) << fitted.err;
+  ASSERT_EQ(given.status, 0) << given.err;
+  const auto a = manifestOf(fitted);
+  const auto b = manifestOf(given);
+  EXPECT_EQ(a.at("parameters"), b.at("parameters"));
+  EXPECT_EQ(b.at("parameters").at("k"), f["k"]);
+  EXPECT_EQ(a.at("plan"), b.at("plan"));
+  EXPECT_EQ(firstRow(fitted), firstRow(given));
+  for (const std::string bad : {"0,1,0,0,1", "0.7,1,1,1,1", "nan,1,0,0,1"}) {
+    std::vector<std::string> refused = run;
+    refused.insert(refused.end(), {"--linear-map", bad});
+    const CliResult r = runCliCapture(refused);
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_NE(r.err.find("--linear-map"), std::string::npos) << bad << ": " << r.err;
+  }
   fs::remove_all(dir);
 }
 
@@ -110,8 +165,8 @@ TEST(RunCommand, SimulatedOrbitRuns) {
 // ball (rolling as the model says) reaches the target.
 TEST(RunCommand, TheDefaultSpinReachesItsTarget) {
   const fs::path dir = freshDir("default");
-  const CliResult run = runCliCapture({"run", "--simulated", "--seconds", "8", "--time-scale",
-                                       "0", "--record-dir", dir.string(), "--json"});
+  const CliResult run = runCliCapture({"run", "--simulated", "--seconds", "8", "--time-scale", "0",
+                                       "--record-dir", dir.string(), "--json"});
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(run.err, "") << "the default plan warns of nothing";
   const auto live = nlohmann::json::parse(run.out);
@@ -156,6 +211,18 @@ TEST(RunCommand, ASpinBeyondTheTravelFailsWithTheFrequencyThatFits) {
                      "--time-scale", "0", "--record-dir", dir.string()});
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("f >= "), std::string::npos) << r.err;
+  // With --json the failure is data too, for the sweep and the GUI that word it themselves.
+  const CliResult j =
+      runCliCapture({"run", "--simulated", "--spin-deg-s", "60", "--f", "0.5", "--seconds", "1",
+                     "--time-scale", "0", "--record-dir", dir.string(), "--json"});
+  EXPECT_EQ(j.status, 1);
+  const auto out = nlohmann::json::parse(j.out, nullptr, false);
+  ASSERT_TRUE(out.is_object()) << j.out;
+  EXPECT_EQ(out["ok"], false);
+  EXPECT_EQ(out["failure"]["code"], "no_plan") << j.out;
+  EXPECT_EQ(out["failure"]["travel"]["code"], "exceeds_travel") << j.out;
+  EXPECT_GT(out["failure"]["travel"]["f_min_hz"].get<double>(), 0.5) << j.out;
+  EXPECT_EQ(out["failure"]["travel"]["omega_deg_s"], 60.0) << j.out;
   fs::remove_all(dir);
 }
 
@@ -207,8 +274,8 @@ TEST(RunCommand, AProfileGivesThePortsAndTheImuCorrection) {
             std::string::npos)
       << header;
 
-  const CliResult bad = runCliCapture({"run", "--profile", (dir / "none.json").string(),
-                                       "--spin-deg-s", "10", "--seconds", "1"});
+  const CliResult bad = runCliCapture(
+      {"run", "--profile", (dir / "none.json").string(), "--spin-deg-s", "10", "--seconds", "1"});
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("missing or not readable"), std::string::npos) << bad.err;
   fs::remove_all(dir);
@@ -218,9 +285,10 @@ TEST(RunCommand, AProfileGivesThePortsAndTheImuCorrection) {
 // and says where the loop ended, and the replay of the session shows the same.
 TEST(RunCommand, ClosedLoopSpinReachesTheTargetAndTheReplayShowsTheController) {
   const fs::path dir = freshDir("closed-loop");
-  const CliResult run = runCliCapture(
-      {"run", "--simulated", "--spin-deg-s", "10", "--f", "0.5", "--seconds", "30", "--time-scale",
-       "0", "--rolling-efficiency", "0.7", "--closed-loop", "--record-dir", dir.string(), "--json"});
+  const CliResult run =
+      runCliCapture({"run", "--simulated", "--spin-deg-s", "10", "--f", "0.5", "--seconds", "30",
+                     "--time-scale", "0", "--rolling-efficiency", "0.7", "--closed-loop",
+                     "--record-dir", dir.string(), "--json"});
   ASSERT_EQ(run.status, 0) << run.err;
   const auto live = nlohmann::json::parse(run.out);
   EXPECT_EQ(live["cycles"], 15);
