@@ -14,7 +14,8 @@ ballcloth_add_layer(cli FOLDERS app/cli
 # symbols inside it) and exports only its table.
 # The layers' static libraries go into shared objects here, so their code is position-independent
 # (in the program too, where the linker turns the indirections back into direct calls).
-set_property(TARGET ballcloth_model ballcloth_device ballcloth_run
+set_property(TARGET ballcloth_model ballcloth_device_common ballcloth_transport ballcloth_dynamixel
+             ballcloth_witmotion ballcloth_simulation ballcloth_recording ballcloth_hand ballcloth_run
              PROPERTY POSITION_INDEPENDENT_CODE ON)
 file(RELATIVE_PATH BALLCLOTH_CLI_PARTS_DIR ${CMAKE_INSTALL_FULL_BINDIR}
      ${CMAKE_INSTALL_FULL_LIBDIR}/ballcloth)
