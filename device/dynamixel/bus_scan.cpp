@@ -28,7 +28,7 @@ struct Heard {
 
 class Listener {
  public:
-  Listener(Transport& transport, HandClock& clock, int baud)
+  Listener(Transport& transport, Clock& clock, int baud)
       : transport_(transport), clock_(clock), baud_(baud) {}
 
   // Reads until deadlineS; returns whether any byte came.
@@ -81,7 +81,7 @@ class Listener {
   }
 
   Transport& transport_;
-  HandClock& clock_;
+  Clock& clock_;
   int baud_;
   PacketParser parser_{PacketParser::Direction::kStatus};
   std::vector<ParseResult> parsed_;
@@ -91,7 +91,7 @@ class Listener {
 
 // Listens for the answers to one broadcast PING for `window`, then kLateReplyGrace more: bytes in
 // the grace are late answers (counted as the PING's, and marked late).
-Heard listen(Transport& transport, HandClock& clock, int baud, std::chrono::milliseconds window) {
+Heard listen(Transport& transport, Clock& clock, int baud, std::chrono::milliseconds window) {
   Listener l(transport, clock, baud);
   const double windowEndS = clock.nowS() + std::chrono::duration<double>(window).count();
   l.readUntil(windowEndS);
@@ -236,7 +236,7 @@ class Scan {
 
   Transport& transport_;
   const ScanOptions& options_;
-  HandClock& clock_;
+  Clock& clock_;
   const std::function<bool()>& cancel_;
   ScanResult result_;
   std::map<int, bool> late_;                         // by baud: the last ping's answers came late

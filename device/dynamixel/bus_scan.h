@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "device/hand/hand_clock.h"
+#include "device/common/clock.h"
 #include "device/transport/transport.h"
 
 namespace ballcloth::device::dxl {
@@ -53,7 +53,7 @@ struct ScanOptions {
   // How often a baud may be pinged again; each retry waits twice as long as the ping before it,
   // plus kRetrySlack. 0: never.
   int retries = 2;
-  std::shared_ptr<HandClock> clock = steadyHandClock();
+  std::shared_ptr<Clock> clock = steadyClock();
 };
 
 // Why a baud was pinged again.

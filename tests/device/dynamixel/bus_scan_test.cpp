@@ -7,7 +7,7 @@
 #include "tests/support/emulated_servo_bus.h"
 #include "tests/support/fake_transport.h"
 #include "tests/support/fault_injecting_transport.h"
-#include "tests/support/manual_hand_clock.h"
+#include "tests/support/manual_clock.h"
 
 namespace ballcloth::device::dxl {
 namespace {
@@ -114,7 +114,7 @@ TEST(BusScan, StopsWhenCancelled) {
 // The bus of servos 1 and 2 behind a fault injector, all on a clock that jumps to each deadline, so
 // "late" means late by the scan's own time, whatever the machine's load.
 struct LateBench {
-  std::shared_ptr<ManualHandClock> clock = std::make_shared<ManualHandClock>();
+  std::shared_ptr<ManualClock> clock = std::make_shared<ManualClock>();
   EmulatedServoBus bus{{1, 2}};
   FaultInjectingTransport port{attached(), clock};
 
