@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/sim/sim_command_line.h"
+#include "device/common/thread_priority.h"
 #include "device/emulators/bench_server.h"
 
 namespace {
