@@ -26,6 +26,7 @@
 #include "device/emulators/pseudo_terminal.h"
 #include "device/witmotion/frame.h"
 #include "device/witmotion/frame_encoder.h"
+#include "tests/bench/percentile.h"
 
 namespace ballcloth::device {
 namespace {
@@ -73,11 +74,7 @@ class ServoBusThread {
   std::thread thread_;
 };
 
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
-}
+using bench::percentile;
 
 void BM_SerialImuLatency(benchmark::State& state) {
   const auto sets = static_cast<int>(state.range(0));

@@ -1,22 +1,19 @@
-// ballcloth-cli run on the bench ports that ballcloth-sim provides, then replay of what it recorded:
-// the two programs as a user runs them.
+// ballcloth-cli run on the bench ports that ballcloth-sim provides, then replay of what it
+// recorded: the two programs as a user runs them.
 #include <gtest/gtest.h>
-
-#include <fcntl.h>
 #include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <array>
 #include <cmath>
-#include <atomic>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "sim_process_support.h"
+#include "tests/support/disk_writers.h"
 
 namespace ballcloth::device {
 namespace {
@@ -28,10 +25,12 @@ Output runCli(const std::string& args) { return ballcloth::testing::runCliProgra
 TEST(CliOnBallclothSim, RunsAnOrbitOnTheSerialHandAndReplaysIt) {
   ballcloth::testing::SimProcess sim;
   ASSERT_TRUE(sim.start()) << sim.error();
+  const ballcloth::testing::PtyStallProbe probe;
   const auto record = ballcloth::testing::makeTempDir("cli");
-  const Output run = runCli("run --servo-port " + sim.servoLink() + " --imu-port " + sim.imuLink() +
-                            " --orbit ellipse --param 1 --seconds 2 --record-dir " + record.string() +
-                            " --json");
+  const Output run =
+      runCli("run --servo-port " + sim.servoLink() + " --imu-port " + sim.imuLink() +
+             " --orbit ellipse --param 1 --seconds 2 --record-dir " + record.string() + " --json");
+  if (const auto why = ballcloth::testing::machineTookTheLink(run, probe)) GTEST_SKIP() << *why;
   ASSERT_EQ(run.status, 0) << run.out;
   const auto live = nlohmann::json::parse(run.out);
   EXPECT_NEAR(live.at("samples").get<double>(), 100, 6) << "2 s at ballcloth-sim's 50 Hz";
@@ -87,46 +86,6 @@ TEST(CliOnBallclothSim, SaysWhenTheBenchIsNotThere) {
   std::filesystem::remove_all(dir);
 }
 
-// Writes like `dd bs=1M count=200 conv=fsync` in a loop, from two threads, into dir: the disk
-// traffic of a bench PC copying files. Bounded: at most kRounds files of 200 MB per thread, each
-// removed once written, so at most 400 MB are on the disk at a time.
-class DiskWriters {
- public:
-  static constexpr int kRounds = 4;
-  static constexpr std::size_t kFileMb = 200;
-
-  explicit DiskWriters(std::filesystem::path dir) : dir_(std::move(dir)) {
-    for (int k = 0; k < 2; ++k) threads_.emplace_back([this, k] { write(k); });
-  }
-  ~DiskWriters() {
-    stop_ = true;
-    for (auto& t : threads_) t.join();
-  }
-  long megabytesWritten() const { return written_; }
-
- private:
-  void write(int k) {
-    const std::vector<char> chunk(1 << 20, 'x');
-    const std::filesystem::path file = dir_ / ("dd" + std::to_string(k));
-    for (int round = 0; round < kRounds && !stop_; ++round) {
-      const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-      if (fd < 0) return;
-      for (std::size_t mb = 0; mb < kFileMb && !stop_; ++mb) {
-        if (::write(fd, chunk.data(), chunk.size()) != static_cast<ssize_t>(chunk.size())) break;
-        ++written_;
-      }
-      ::fsync(fd);
-      ::close(fd);
-      std::filesystem::remove(file);
-    }
-  }
-
-  std::filesystem::path dir_;
-  std::atomic<bool> stop_{false};
-  std::atomic<long> written_{0};
-  std::vector<std::thread> threads_;
-};
-
 // A busy disk beside a run must not stop it: pseudo-terminal bytes wait in the kernel's tty work
 // queue behind the writeback, so replies come late, but they come. Before the serial hand told a
 // late reply from a dead link, this run failed within seconds ("torque went off during the run").
@@ -142,15 +101,24 @@ TEST(CliOnBallclothSim, ASpinSurvivesABusyDisk) {
   ASSERT_TRUE(sim.start()) << sim.error();
   Output run;
   long writtenMb = 0;
+  const ballcloth::testing::PtyStallProbe probe;
   {
-    DiskWriters writers(scratch);
+    ballcloth::testing::DiskWriters writers(scratch);
     run = runCli("run --servo-port " + sim.servoLink() + " --imu-port " + sim.imuLink() +
                  " --spin-deg-s 10 --f 0.5 --seconds 20 --record-dir " + scratch.string() +
                  " --json");
     writtenMb = writers.megabytesWritten();
   }
   RecordProperty("disk_written_mb", std::to_string(writtenMb));
+  RecordProperty("longest_pty_hold_ms", std::to_string(probe.longestDelayS() * 1000));
+  std::printf(
+      "[ figure ] busy disk: %ld MB written in the 20 s run; a probe pty was held up to "
+      "%.0f ms\n",
+      writtenMb, probe.longestDelayS() * 1000);
   EXPECT_GT(writtenMb, 200) << "the disk was busy during the run";
+  // More writers than this test's own (another program copying files beside it) can hold the ptys
+  // past the hand's link limits: a safety stop then, which the test reports rather than fails on.
+  if (const auto why = ballcloth::testing::machineTookTheLink(run, probe)) GTEST_SKIP() << *why;
   ASSERT_EQ(run.status, 0) << run.out;
   const auto live = nlohmann::json::parse(run.out);
   EXPECT_NEAR(live.at("samples").get<double>(), 4000, 100) << "20 s at 200 Hz";

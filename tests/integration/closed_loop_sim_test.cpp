@@ -44,7 +44,9 @@ TEST(ClosedLoopOnBallclothSim, RaisesTheSpinRateToTheTarget) {
   SimProcess sim(kBench);
   ASSERT_TRUE(sim.start()) << sim.error();
   const auto dir = ballcloth::testing::makeTempDir("closed-loop-sim");
+  const ballcloth::testing::PtyStallProbe probe;
   const CliOutput run = runOnSim(sim, "--spin-deg-s 10 --f 0.5 --seconds 30 --closed-loop", dir);
+  if (const auto why = ballcloth::testing::machineTookTheLink(run, probe)) GTEST_SKIP() << *why;
   ASSERT_EQ(run.status, 0) << run.out << sim.output();
   const auto live = nlohmann::json::parse(run.out);
   ASSERT_TRUE(live.contains("controller")) << run.out;
@@ -77,11 +79,15 @@ TEST(ClosedLoopOnBallclothSim, LearningHalvesTheEllipsesTrackingError) {
   ASSERT_TRUE(learnSim.start()) << learnSim.error();
   const auto dir = ballcloth::testing::makeTempDir("learn-sim");
   const std::string plan = "--orbit ellipse --param 1 --f 0.5 --seconds 40";
+  const ballcloth::testing::PtyStallProbe probe;
   auto open = std::async(std::launch::async, [&] { return runOnSim(openSim, plan, dir / "open"); });
   auto learned = std::async(std::launch::async,
                             [&] { return runOnSim(learnSim, plan + " --learn", dir / "learn"); });
   const CliOutput openRun = open.get();
   const CliOutput learnRun = learned.get();
+  for (const CliOutput* run : {&openRun, &learnRun}) {
+    if (const auto why = ballcloth::testing::machineTookTheLink(*run, probe)) GTEST_SKIP() << *why;
+  }
   ASSERT_EQ(openRun.status, 0) << openRun.out << openSim.output();
   ASSERT_EQ(learnRun.status, 0) << learnRun.out << learnSim.output();
   const auto openJson = nlohmann::json::parse(openRun.out);

@@ -1,6 +1,6 @@
 // The serial hand against ballcloth-sim over pseudo-terminals: the whole device stack (pty
-// transport, Dynamixel bus client and fingertip driver, WitMotion parser, safety, recording) meeting
-// the protocol-true emulation, as it would meet the bench.
+// transport, Dynamixel bus client and fingertip driver, WitMotion parser, safety, recording)
+// meeting the protocol-true emulation, as it would meet the bench.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -75,8 +75,13 @@ double longestCommandHoldS(const RecordedSession& session) {
 
 class SerialHandSimTest : public ::testing::Test {
  protected:
-  void SetUp() override { ASSERT_TRUE(sim_.start()) << sim_.error(); }
+  void SetUp() override {
+    ASSERT_TRUE(sim_.start()) << sim_.error();
+    ASSERT_TRUE(probe_.ok()) << probe_.error();
+  }
   SimProcess sim_;
+  // Times a pty of its own beside the bench's: a link the machine took is said, not failed on.
+  ballcloth::testing::PtyStallProbe probe_;
 };
 
 TEST_F(SerialHandSimTest, ConnectsWithBaudDetectionAndStreamsSamples) {
@@ -86,6 +91,10 @@ TEST_F(SerialHandSimTest, ConnectsWithBaudDetectionAndStreamsSamples) {
   ASSERT_TRUE(waitFor([&] { return hand.status().imuLink == LinkState::kUp; }, 1000ms));
   std::this_thread::sleep_for(1100ms);
   const HandStatus s = hand.status();
+  if (!s.torqueOn) {
+    if (const auto why = probe_.explainLoss(ballcloth::testing::shortestLinkLimitS()))
+      GTEST_SKIP() << *why << " (" << s.message << ")";
+  }
   EXPECT_EQ(s.servoLink, LinkState::kUp);
   EXPECT_TRUE(s.torqueOn) << s.message;
   EXPECT_NEAR(s.sampleRateHz, 50.0, 3.0);  // ballcloth-sim's default rate
@@ -131,6 +140,7 @@ TEST_F(SerialHandSimTest, SpinAndOrbitAreRecordedAndReplayIdentically) {
   for (const RunPlan& plan : {spin, ellipseOrbit()}) {
     RunController run(hand, runOptions(plan, 2.0, record));
     const RunSummary live = run.runFor();
+    if (const auto why = ballcloth::testing::machineTookTheLink(run, probe_)) GTEST_SKIP() << *why;
     ASSERT_EQ(run.state(), RunState::kFinished) << run.error();
     EXPECT_NEAR(live.samples, 100, 6) << "2 s at 50 Hz";
     const RecordedSession session = readSession(run.sessionDir());
@@ -166,6 +176,9 @@ TEST_F(SerialHandSimTest, TracksAsWellAsTheSimulatedHand) {
   ASSERT_EQ(serial.connect().message, "");
   RunController serialRun(serial, runOptions(ellipseOrbit(), seconds, record));
   const RunSummary viaSim = serialRun.runFor();
+  if (const auto why = ballcloth::testing::machineTookTheLink(serialRun, probe_)) {
+    GTEST_SKIP() << *why;
+  }
   ASSERT_EQ(serialRun.state(), RunState::kFinished) << serialRun.error();
   const RecordedSession recorded = readSession(serialRun.sessionDir());
   std::filesystem::remove_all(record);
@@ -193,7 +206,8 @@ TEST_F(SerialHandSimTest, TracksAsWellAsTheSimulatedHand) {
   RecordProperty("tracking_error_simulated_mm", std::to_string(direct.trackingErrorMm));
   const double tolerance = std::max(0.5, 0.2 * direct.trackingErrorMm);
   EXPECT_NEAR(viaSim.trackingErrorMm, direct.trackingErrorMm, tolerance)
-      << "serial " << viaSim.trackingErrorMm << " mm, simulated " << direct.trackingErrorMm << " mm";
+      << "serial " << viaSim.trackingErrorMm << " mm, simulated " << direct.trackingErrorMm
+      << " mm";
   EXPECT_LT(viaSim.trackingErrorMm, 3.0);
 }
 

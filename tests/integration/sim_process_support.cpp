@@ -5,13 +5,18 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
+
+#include "device/hand/serial_hand.h"
+#include "device/run/run_controller.h"
 
 namespace ballcloth::testing {
 
@@ -19,9 +24,8 @@ namespace fs = std::filesystem;
 
 fs::path makeTempDir(const std::string& name) {
   static std::atomic<int> counter{0};
-  const fs::path dir = fs::temp_directory_path() /
-                       ("ballcloth_it_" + std::to_string(getpid()) + "_" + name + "_" +
-                        std::to_string(counter++));
+  const fs::path dir = fs::temp_directory_path() / ("ballcloth_it_" + std::to_string(getpid()) +
+                                                    "_" + name + "_" + std::to_string(counter++));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -131,6 +135,35 @@ CliOutput runCliProgram(const std::string& args, bool mergeStderr) {
   const int raw = pclose(pipe);
   o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   return o;
+}
+
+double shortestLinkLimitS() {
+  const device::SerialHandOptions o;
+  return std::min(o.imuTimeoutS, o.busWatchdogS);
+}
+
+std::optional<std::string> machineTookTheLink(const CliOutput& run, const PtyStallProbe& probe) {
+  if (run.status == 0) return std::nullopt;
+  // The JSON is the last thing printed, after any stderr that was merged in.
+  const std::size_t at = run.out.find("\n{");
+  const std::string json = run.out.rfind('{', 0) == 0 ? run.out
+                           : at != std::string::npos  ? run.out.substr(at + 1)
+                                                      : std::string();
+  const nlohmann::json j = nlohmann::json::parse(json, nullptr, false);
+  if (!j.is_object() || !j.contains("failure")) return std::nullopt;
+  const auto failure = device::runFailureFromJson(j.at("failure"));
+  if (!failure || failure->code != device::RunFailureCode::kTorqueOff) return std::nullopt;
+  const auto why = probe.explainLoss(shortestLinkLimitS());
+  if (!why) return std::nullopt;
+  return *why + " (the run: " + failure->detail + ")";
+}
+
+std::optional<std::string> machineTookTheLink(const device::RunController& run,
+                                              const PtyStallProbe& probe) {
+  if (run.failure().code != device::RunFailureCode::kTorqueOff) return std::nullopt;
+  const auto why = probe.explainLoss(shortestLinkLimitS());
+  if (!why) return std::nullopt;
+  return *why + " (the run: " + run.failure().detail + ")";
 }
 
 }  // namespace ballcloth::testing

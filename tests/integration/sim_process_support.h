@@ -1,13 +1,20 @@
-// Runs the built ballcloth-sim (BALLCLOTH_SIM_PATH) as a child process on pseudo-terminal links in a
-// private temporary folder, for the integration tests: start, wait for the links, stop ("pull the
+// Runs the built ballcloth-sim (BALLCLOTH_SIM_PATH) as a child process on pseudo-terminal links in
+// a private temporary folder, for the integration tests: start, wait for the links, stop ("pull the
 // plug"), restart on the same links.
 #pragma once
 
 #include <sys/types.h>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "tests/support/pty_stall_probe.h"
+
+namespace ballcloth::device {
+class RunController;
+}  // namespace ballcloth::device
 
 namespace ballcloth::testing {
 
@@ -54,6 +61,19 @@ struct CliOutput {
   std::string out;
 };
 CliOutput runCliProgram(const std::string& args, bool mergeStderr = true);
+
+// The serial hand's shortest link limit, s: the IMU's timeout or the servos' bus watchdog
+// (SerialHandOptions' defaults), the longest pty hold a run at those defaults is sure to ride out.
+double shortestLinkLimitS();
+
+// For a run that failed because its torque went off (a lost link cuts it): the reason to skip
+// with when `probe` saw the machine hold the ptys at least as long as the serial hand's shortest
+// link limit (shortestLinkLimitS()); nullopt for any other failure
+// or when the ptys were not held that long, so the test goes on to fail on it. For a
+// `ballcloth-cli run --json` child, from the failure it printed (device/run/run_failure.h).
+std::optional<std::string> machineTookTheLink(const CliOutput& run, const PtyStallProbe& probe);
+std::optional<std::string> machineTookTheLink(const device::RunController& run,
+                                              const PtyStallProbe& probe);
 
 // A folder under the system temp dir, unique to this process and name; removed by the caller.
 std::filesystem::path makeTempDir(const std::string& name);
