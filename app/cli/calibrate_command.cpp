@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/cli/command.h"
+#include "app/cli/command_bus.h"
 #include "app/cli/json_output.h"
 #include "app/common/numeric_options.h"
 #include "device/dynamixel/bus_client.h"
@@ -93,7 +94,7 @@ int runCalibrate(CalibrateAction what, const CalibrateOptions& o, Io& io) {
   if (const device::TransportStatus s = transport->open(o.servoBaud); !s.ok()) {
     return fail(s.message, kExitFailure);
   }
-  device::dxl::BusClient bus(std::move(transport));
+  device::dxl::BusClient bus(std::move(transport), kCommandBusOptions);
   device::dxl::FingertipServos servos(bus, calibration);
   device::dxl::FingertipZeroing zeroing(servos);
   const auto save = [&](const device::dxl::FingertipCalibration& c) {

@@ -1,5 +1,6 @@
 #include "app/cli/servo_session.h"
 
+#include "app/cli/command_bus.h"
 #include "app/cli/json_output.h"
 #include "device/dynamixel/x_series_bauds.h"
 #include "device/transport/open_transport.h"
@@ -11,7 +12,7 @@ int withServoBus(const ServoTarget& target, const std::string& command, Io& io,
   auto transport = device::makeTransport(target.port);
   const device::TransportStatus opened = transport->open(target.baud);
   if (!opened.ok()) return reportFailure(io, "servo " + command, opened.message, kExitFailure, target.json);
-  device::dxl::BusClient bus(std::move(transport));
+  device::dxl::BusClient bus(std::move(transport), kCommandBusOptions);
   return f(bus);
 }
 
