@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <thread>
 
 #include "device/hand/serial_hand.h"
@@ -69,6 +70,18 @@ double longestCommandHoldS(const RecordedSession& session) {
       continue;
     }
     longest = std::max(longest, rows[i].sample.tS - rows[from].sample.tS);
+  }
+  return longest;
+}
+
+// The longest gap between two samples of a recorded run. The serial hand dates each sample as its
+// IMU frame arrives, at ballcloth-sim's 50 Hz every 20 ms; a gap of several periods means the
+// plant's frames were held (the machine starved ballcloth-sim or held its pty).
+double longestSampleGapS(const RecordedSession& session) {
+  const auto& rows = session.samples.rows;
+  double longest = 0.0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    longest = std::max(longest, rows[i].sample.tS - rows[i - 1].sample.tS);
   }
   return longest;
 }
@@ -187,6 +200,10 @@ TEST_F(SerialHandSimTest, TracksAsWellAsTheSimulatedHand) {
   // does not judge (a full build beside it held it for 0.2 s and more). It says so and how long.
   const double holdS = longestCommandHoldS(recorded);
   RecordProperty("longest_command_hold_ms", std::to_string(holdS * 1000));
+  const double gapS = longestSampleGapS(recorded);
+  RecordProperty("longest_sample_gap_ms", std::to_string(gapS * 1000));
+  std::printf("[ figure ] serial run: command held up to %.0f ms, samples %.0f ms apart at most\n",
+              holdS * 1000, gapS * 1000);
   if (holdS > 0.05) {
     GTEST_SKIP() << "the serial hand's command stood still for " << holdS * 1000
                  << " ms (its loop runs every 10 ms): the machine starved the control loop, so "
@@ -202,6 +219,8 @@ TEST_F(SerialHandSimTest, TracksAsWellAsTheSimulatedHand) {
   const RunSummary direct = simRun.runFor();
   ASSERT_EQ(simRun.state(), RunState::kFinished) << simRun.error();
 
+  std::printf("[ figure ] tracking error: serial %.3f mm, simulated %.3f mm\n",
+              viaSim.trackingErrorMm, direct.trackingErrorMm);
   RecordProperty("tracking_error_serial_mm", std::to_string(viaSim.trackingErrorMm));
   RecordProperty("tracking_error_simulated_mm", std::to_string(direct.trackingErrorMm));
   const double tolerance = std::max(0.5, 0.2 * direct.trackingErrorMm);
