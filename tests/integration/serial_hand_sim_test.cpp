@@ -1,11 +1,12 @@
 // The serial hand against ballcloth-sim over pseudo-terminals: the whole device stack (pty
-// transport, Dynamixel bus client and fingertip driver, WitMotion parser, safety, recording) meeting
-// the protocol-true emulation, as it would meet the bench.
+// transport, Dynamixel bus client and fingertip driver, WitMotion parser, safety, recording)
+// meeting the protocol-true emulation, as it would meet the bench.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <thread>
 
 #include "device/hand/serial_hand.h"
@@ -73,10 +74,27 @@ double longestCommandHoldS(const RecordedSession& session) {
   return longest;
 }
 
+// The longest gap between two samples of a recorded run. The serial hand dates each sample as its
+// IMU frame arrives, at ballcloth-sim's 50 Hz every 20 ms; a gap of several periods means the
+// plant's frames were held (the machine starved ballcloth-sim or held its pty).
+double longestSampleGapS(const RecordedSession& session) {
+  const auto& rows = session.samples.rows;
+  double longest = 0.0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    longest = std::max(longest, rows[i].sample.tS - rows[i - 1].sample.tS);
+  }
+  return longest;
+}
+
 class SerialHandSimTest : public ::testing::Test {
  protected:
-  void SetUp() override { ASSERT_TRUE(sim_.start()) << sim_.error(); }
+  void SetUp() override {
+    ASSERT_TRUE(sim_.start()) << sim_.error();
+    ASSERT_TRUE(probe_.ok()) << probe_.error();
+  }
   SimProcess sim_;
+  // Times a pty of its own beside the bench's: a link the machine took is said, not failed on.
+  ballcloth::testing::PtyStallProbe probe_;
 };
 
 TEST_F(SerialHandSimTest, ConnectsWithBaudDetectionAndStreamsSamples) {
@@ -86,6 +104,10 @@ TEST_F(SerialHandSimTest, ConnectsWithBaudDetectionAndStreamsSamples) {
   ASSERT_TRUE(waitFor([&] { return hand.status().imuLink == LinkState::kUp; }, 1000ms));
   std::this_thread::sleep_for(1100ms);
   const HandStatus s = hand.status();
+  if (!s.torqueOn) {
+    if (const auto why = probe_.explainLoss(ballcloth::testing::shortestLinkLimitS()))
+      GTEST_SKIP() << *why << " (" << s.message << ")";
+  }
   EXPECT_EQ(s.servoLink, LinkState::kUp);
   EXPECT_TRUE(s.torqueOn) << s.message;
   EXPECT_NEAR(s.sampleRateHz, 50.0, 3.0);  // ballcloth-sim's default rate
@@ -131,6 +153,7 @@ TEST_F(SerialHandSimTest, SpinAndOrbitAreRecordedAndReplayIdentically) {
   for (const RunPlan& plan : {spin, ellipseOrbit()}) {
     RunController run(hand, runOptions(plan, 2.0, record));
     const RunSummary live = run.runFor();
+    if (const auto why = ballcloth::testing::machineTookTheLink(run, probe_)) GTEST_SKIP() << *why;
     ASSERT_EQ(run.state(), RunState::kFinished) << run.error();
     EXPECT_NEAR(live.samples, 100, 6) << "2 s at 50 Hz";
     const RecordedSession session = readSession(run.sessionDir());
@@ -166,6 +189,9 @@ TEST_F(SerialHandSimTest, TracksAsWellAsTheSimulatedHand) {
   ASSERT_EQ(serial.connect().message, "");
   RunController serialRun(serial, runOptions(ellipseOrbit(), seconds, record));
   const RunSummary viaSim = serialRun.runFor();
+  if (const auto why = ballcloth::testing::machineTookTheLink(serialRun, probe_)) {
+    GTEST_SKIP() << *why;
+  }
   ASSERT_EQ(serialRun.state(), RunState::kFinished) << serialRun.error();
   const RecordedSession recorded = readSession(serialRun.sessionDir());
   std::filesystem::remove_all(record);
@@ -174,6 +200,10 @@ TEST_F(SerialHandSimTest, TracksAsWellAsTheSimulatedHand) {
   // does not judge (a full build beside it held it for 0.2 s and more). It says so and how long.
   const double holdS = longestCommandHoldS(recorded);
   RecordProperty("longest_command_hold_ms", std::to_string(holdS * 1000));
+  const double gapS = longestSampleGapS(recorded);
+  RecordProperty("longest_sample_gap_ms", std::to_string(gapS * 1000));
+  std::printf("[ figure ] serial run: command held up to %.0f ms, samples %.0f ms apart at most\n",
+              holdS * 1000, gapS * 1000);
   if (holdS > 0.05) {
     GTEST_SKIP() << "the serial hand's command stood still for " << holdS * 1000
                  << " ms (its loop runs every 10 ms): the machine starved the control loop, so "
@@ -189,11 +219,14 @@ TEST_F(SerialHandSimTest, TracksAsWellAsTheSimulatedHand) {
   const RunSummary direct = simRun.runFor();
   ASSERT_EQ(simRun.state(), RunState::kFinished) << simRun.error();
 
+  std::printf("[ figure ] tracking error: serial %.3f mm, simulated %.3f mm\n",
+              viaSim.trackingErrorMm, direct.trackingErrorMm);
   RecordProperty("tracking_error_serial_mm", std::to_string(viaSim.trackingErrorMm));
   RecordProperty("tracking_error_simulated_mm", std::to_string(direct.trackingErrorMm));
   const double tolerance = std::max(0.5, 0.2 * direct.trackingErrorMm);
   EXPECT_NEAR(viaSim.trackingErrorMm, direct.trackingErrorMm, tolerance)
-      << "serial " << viaSim.trackingErrorMm << " mm, simulated " << direct.trackingErrorMm << " mm";
+      << "serial " << viaSim.trackingErrorMm << " mm, simulated " << direct.trackingErrorMm
+      << " mm";
   EXPECT_LT(viaSim.trackingErrorMm, 3.0);
 }
 
