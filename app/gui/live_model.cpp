@@ -20,12 +20,12 @@ void trim(std::deque<std::pair<double, Eigen::Vector2d>>& times, double fromS,
 
 }  // namespace
 
-LiveModel::LiveModel(const model::Params& p) : params_(p), solver_(p), estimate_(p.R) { reset(); }
+LiveModel::LiveModel(const model::Params& p) : params_(p), solver_(p), estimate_(p) { reset(); }
 
 void LiveModel::setParams(const model::Params& p) {
   params_ = p;
   solver_ = model::EquilibriumSolver(p);
-  estimate_ = device::BallEstimator(p.R);
+  estimate_ = device::BallEstimator(p);
   lastOk_.reset();
   reset();
 }

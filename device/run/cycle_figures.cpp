@@ -18,13 +18,18 @@ CyclePosition fixedCyclePosition(double tS, double periodS) {
   return {std::max(0L, index), std::max(0L, index) * periodS};
 }
 
+std::optional<double> slipIndicator(double gyroPathMm, double kinematicPathMm) {
+  if (!(kinematicPathMm > 0.0) || !std::isfinite(gyroPathMm)) return std::nullopt;
+  return gyroPathMm / kinematicPathMm;
+}
+
 double verticalRotationDeg(const Eigen::Quaterniond& Qa, const Eigen::Quaterniond& Qb) {
   const model::AxisAngle net = model::netRotation(Qa, Qb);
   return (net.axis.z() >= 0.0 ? 1.0 : -1.0) * net.angleRad * kDegPerRad;
 }
 
 bool CycleFigures::add(double tS, const CyclePosition& at, const Eigen::Quaterniond& Q,
-                       double errorMm) {
+                       double errorMm, const ContactSteps& steps) {
   if (!std::isfinite(tS) || !std::isfinite(errorMm)) return false;
   if (!started_) {
     started_ = true;
@@ -53,6 +58,8 @@ bool CycleFigures::add(double tS, const CyclePosition& at, const Eigen::Quaterni
     c.rotationDeg = verticalRotationDeg(cycleStartQ_, Qb);
     c.spinDegPerS = c.durationS > 0.0 ? c.rotationDeg / c.durationS : 0.0;
     c.trackingErrorMm = errorSamples_ > 0 ? errorSumMm_ / static_cast<double>(errorSamples_) : 0.0;
+    c.gyroPathMm = gyroMm_;
+    c.kinematicPathMm = kinematicMm_;
     recent_.push_back(c);
     while (recent_.size() > static_cast<std::size_t>(kFinalCycles)) recent_.pop_front();
     ++completed_;
@@ -61,6 +68,14 @@ bool CycleFigures::add(double tS, const CyclePosition& at, const Eigen::Quaterni
     current_ = at;
     errorSumMm_ = 0.0;
     errorSamples_ = 0;
+    gyroMm_ = 0.0;
+    kinematicMm_ = 0.0;
+  }
+  if (std::isfinite(steps.gyroMm) && std::isfinite(steps.kinematicMm)) {
+    gyroMm_ += steps.gyroMm;
+    kinematicMm_ += steps.kinematicMm;
+    allGyroMm_ += steps.gyroMm;
+    allKinematicMm_ += steps.kinematicMm;
   }
   errorSumMm_ += errorMm;
   ++errorSamples_;
@@ -92,6 +107,17 @@ double CycleFigures::finalTrackingErrorMm() const {
   double sum = 0.0;
   for (const CycleFigure& c : recent_) sum += c.trackingErrorMm;
   return sum / static_cast<double>(recent_.size());
+}
+
+std::optional<double> CycleFigures::finalSlip() const {
+  if (recent_.empty()) return overallSlip();
+  double gyro = 0.0;
+  double kinematic = 0.0;
+  for (const CycleFigure& c : recent_) {
+    gyro += c.gyroPathMm;
+    kinematic += c.kinematicPathMm;
+  }
+  return slipIndicator(gyro, kinematic);
 }
 
 }  // namespace ballcloth::device

@@ -72,7 +72,7 @@ std::string RunController::start() {
   }
   feedback_ = std::move(loop.loop);
   startInputMm_ = feedback_ ? feedback_->input()(0.0) : resolved_.inputAt(0.0);
-  evaluator_ = std::make_unique<RunEvaluator>(options_.params.R, resolved_.periodS);
+  evaluator_ = std::make_unique<RunEvaluator>(options_.params, resolved_.periodS);
   droppedAtStart_ = hand_.status().droppedFrames;
   // Samples from before the run say nothing about it (and would start the positioning clock early).
   buffer_.clear();
@@ -271,7 +271,7 @@ RunSummary summarizeSession(const RecordedSession& session) {
   if (!m.parameters || !m.plan) {
     throw std::invalid_argument("session.json lacks the parameters or the plan of the run");
   }
-  RunEvaluator evaluator(m.parameters->params.R, m.plan->periodS);
+  RunEvaluator evaluator(m.parameters->params, m.plan->periodS);
   const auto& rows = session.samples.rows;
   for (const SessionRow& row : rows) evaluator.add(row.sample, row.XcrMm, rows.front().XceMm);
   RunSummary s = evaluator.summary();

@@ -14,8 +14,8 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 nlohmann::json toJson(const RunSummary& s) { return toJson(toSessionSummary(s)); }
 
-RunEvaluator::RunEvaluator(double R, double periodS)
-    : estimate_(R), spin_(periodS), periodS_(periodS) {}
+RunEvaluator::RunEvaluator(const model::Params& p, double periodS)
+    : estimate_(p), spin_(periodS), periodS_(periodS) {}
 
 SessionRow RunEvaluator::add(const Sample& s, const Eigen::Vector2d& XcrMm,
                              const Eigen::Vector2d& Xce0Mm) {

@@ -50,8 +50,9 @@ nlohmann::json toJson(const RunSummary& s);
 
 class RunEvaluator {
  public:
-  // R: ball radius (mm); periodS: the reference's period (> 0).
-  RunEvaluator(double R, double periodS);
+  // p: the planner's geometry (the estimator's, ball_estimator.h); periodS: the reference's period
+  // (> 0).
+  RunEvaluator(const model::Params& p, double periodS);
 
   // Takes the IMU sample into the estimate (the first sample sets Xce to Xce0Mm) and accumulates
   // the figures. Live runs and replays call this with the same numbers, so they agree exactly.

@@ -119,7 +119,7 @@ RunFigures runOnSimulatedHand(const ResolvedPlan& plan, double seconds, double m
     }
     return input.inputAt(tS - t0);
   });
-  RunEvaluator evaluator(o.params.R, plan.periodS);
+  RunEvaluator evaluator(o.params, plan.periodS);
   RunFigures f;
   double contactSum = 0.0;
   long rows = 0;

@@ -176,7 +176,7 @@ TEST(RunEvaluator, MemoryStaysFlatOverTenMinutesAt200Hz) {
   if (heapInUseBytes() < 0) GTEST_SKIP() << "needs glibc's allocator and mallinfo2 (not under ASan)";
   constexpr double kRateHz = 200.0;
   constexpr int kMinute = 60 * 200;
-  RunEvaluator evaluator(30.0, 2.0);
+  RunEvaluator evaluator(model::Params{}, 2.0);
   model::OrientationSeries history;  // the control: what a full history holds
   auto feed = [&](int from, int to, bool keepHistory) {
     for (int i = from; i < to; ++i) {
