@@ -16,6 +16,14 @@ constexpr double kMaxLearnedCyclesOfF = 16.0;
 
 }  // namespace
 
+PlanInput runInput(const FeedbackLoop* loop, const ResolvedPlan& plan) {
+  if (!loop) return [plan](double tS) { return plan.inputAt(tS); };
+  const PlanInput input = loop->input();
+  const double advanceS = plan.inputAdvanceS;
+  if (advanceS == 0.0) return input;
+  return [input, advanceS](double tS) { return input(tS + advanceS); };
+}
+
 FeedbackLoopCreation makeFeedbackLoop(const FeedbackOptions& options, const ResolvedPlan& plan,
                                       const model::LinearMap& map, const model::Params& params,
                                       double zLimitMm) {
@@ -45,8 +53,9 @@ FeedbackLoopCreation makeFeedbackLoop(const FeedbackOptions& options, const Reso
                                                : std::string("never"));
         return r;
       }
-      r.loop = std::make_unique<OrbitLearningLoop>(plan.reference, plan.periodS, map, options,
-                                                   zLimitMm);
+      r.loop =
+          std::make_unique<OrbitLearningLoop>(plan.reference, plan.periodS, map, options, zLimitMm,
+                                              BelievedPlant{plan.lagS, plan.inputAdvanceS});
     }
   } catch (const std::invalid_argument& e) {
     r.error = e.what();

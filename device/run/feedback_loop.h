@@ -51,7 +51,13 @@ struct FeedbackLoopCreation {
   std::string error;
 };
 
-// The loop the options ask for on a resolved plan (its map, geometry and travel).
+// The input the hand runs, on plan time: the loop's when there is one, else the plan's. Either
+// runs ahead by the plan's lag compensation (ResolvedPlan::inputAdvanceS, 0 without an identified
+// model): a loop does not drop it. The loop's input is shared, not copied.
+PlanInput runInput(const FeedbackLoop* loop, const ResolvedPlan& plan);
+
+// The loop the options ask for on a resolved plan (its map, geometry and travel, and the servo lag
+// and input lead it was resolved with).
 FeedbackLoopCreation makeFeedbackLoop(const FeedbackOptions& options, const ResolvedPlan& plan,
                                       const model::LinearMap& map, const model::Params& params,
                                       double zLimitMm);

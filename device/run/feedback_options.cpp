@@ -12,7 +12,8 @@ std::optional<std::string> validate(const FeedbackOptions& o, const RunPlan& pla
     return "--closed-loop is for a spin and --learn for an orbit: choose one";
   }
   if (o.closedLoop) {
-    if (plan.kind != PlanKind::kSpin) return "--closed-loop needs a spin plan (--spin-deg-s), not an orbit";
+    if (plan.kind != PlanKind::kSpin)
+      return "--closed-loop needs a spin plan (--spin-deg-s), not an orbit";
     if (plan.inverse != InverseKind::kLinear) {
       return "--closed-loop plans its circles through the linear map: leave out --exact";
     }
@@ -34,6 +35,9 @@ std::optional<std::string> validate(const FeedbackOptions& o, const RunPlan& pla
     }
     if (!std::isfinite(o.learnLimitMm) || o.learnLimitMm <= 0.0 || o.learnLimitMm > 20.0) {
       return "--learn-limit-mm must be in (0, 20] mm, got " + numberText(o.learnLimitMm);
+    }
+    if (o.learnLagS && (!std::isfinite(*o.learnLagS) || *o.learnLagS < 0.0 || *o.learnLagS > 1.0)) {
+      return "--learn-lag-s must be in [0, 1] s, got " + numberText(*o.learnLagS);
     }
   }
   if (o.any() && (!std::isfinite(o.maxSpeedMmPerS) || o.maxSpeedMmPerS <= 0.0)) {

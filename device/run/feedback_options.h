@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "device/recording/contact_estimate.h"
 #include "device/recording/session_plan.h"
 
 namespace ballcloth::device {
@@ -19,11 +20,17 @@ struct FeedbackOptions {
   // omega / f about the vertical.
   bool closedLoop = false;
   double fMaxHz = kDefaultFMaxHz;  // the loop raises f up to this (slip grows with f)
-  // Orbit learning: correct the commanded contact path cycle by cycle from the measured Xce error.
+  // Orbit learning: correct the commanded contact path cycle by cycle from the tracking error.
   bool learn = false;
-  double learnGain = kDefaultLearnGain;      // (0, 1]
+  double learnGain = kDefaultLearnGain;        // (0, 1]
   double learnLimitMm = kDefaultLearnLimitMm;  // largest |correction| of the commanded path
-  // The hand's command speed limit (SafetyConfig::maxSpeedMmPerS); the travel is the run's zLimitMm.
+  // The estimate the learning takes its error from (--learn-from); the fused one by default.
+  ContactEstimate learnFrom = ContactEstimate::kFused;
+  // The servo lag the learning filter leads by (--learn-lag-s), s; empty: the identified model's,
+  // else 0.
+  std::optional<double> learnLagS;
+  // The hand's command speed limit (SafetyConfig::maxSpeedMmPerS); the travel is the run's
+  // zLimitMm.
   double maxSpeedMmPerS = 100.0;
 
   bool any() const { return closedLoop || learn; }

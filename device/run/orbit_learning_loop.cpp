@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <stdexcept>
 
 namespace ballcloth::device {
 
@@ -45,20 +46,44 @@ bool fillEmpty(PathCorrection& mean, const Eigen::VectorXi& counts) {
   return true;
 }
 
+LearningSettings learningSettings(const FeedbackOptions& options, const BelievedPlant& plant) {
+  LearningSettings s;
+  s.gain = options.learnGain;
+  s.limitMm = options.learnLimitMm;
+  s.filterLagS = options.learnLagS.value_or(plant.lagS);
+  s.learnMean = options.learnFrom != ContactEstimate::kGyro;
+  s.plant = plant;
+  return s;
+}
+
+ConvergenceCheck checked(const LearningSettings& s, int bins, double periodS) {
+  ConvergenceCheck c = checkConvergence(s, bins, periodS);
+  if (!c.ok) throw std::invalid_argument(c.message);
+  return c;
+}
+
+LearningSettings withGain(LearningSettings s, double gain) {
+  s.gain = gain;
+  return s;
+}
+
 }  // namespace
 
 OrbitLearningLoop::OrbitLearningLoop(const model::Orbit& reference, double periodS,
                                      const model::LinearMap& map, const FeedbackOptions& options,
-                                     double zLimitMm)
+                                     double zLimitMm, const BelievedPlant& plant)
     : schedule_(std::make_shared<LearnedPathSchedule>(reference, periodS, map,
                                                       binsFor(periodS, reference.fHz))),
-      law_(options.learnGain, options.learnLimitMm,
+      convergence_(checked(learningSettings(options, plant), schedule_->bins(), periodS)),
+      law_(withGain(learningSettings(options, plant), convergence_.gain),
            pathLimits(reference, periodS, map, schedule_->bins(), options, zLimitMm)),
+      learnFrom_(options.learnFrom),
       fHz_(reference.fHz) {
   errorSum_ = PathCorrection::Zero(schedule_->bins(), 2);
   counts_ = Eigen::VectorXi::Zero(schedule_->bins());
   decision_.next = PathCorrection::Zero(schedule_->bins(), 2);
-  decision_.message = "learning: no cycle completed yet";
+  decision_.message =
+      convergence_.message.empty() ? "learning: no cycle completed yet" : convergence_.message;
 }
 
 PlanInput OrbitLearningLoop::input() const {

@@ -71,7 +71,7 @@ std::string RunController::start() {
     return error_;
   }
   feedback_ = std::move(loop.loop);
-  startInputMm_ = feedback_ ? feedback_->input()(0.0) : resolved_.inputAt(0.0);
+  startInputMm_ = runInput(feedback_.get(), resolved_)(0.0);
   evaluator_ = std::make_unique<RunEvaluator>(options_.params, resolved_.periodS);
   droppedAtStart_ = hand_.status().droppedFrames;
   // Samples from before the run say nothing about it (and would start the positioning clock early).
@@ -91,11 +91,8 @@ void RunController::beginRunning(bool hasModelXc) {
   // starts at u(0) without a jump. Samples from before that instant are not part of the run.
   planStart_ = std::make_shared<std::atomic<double>>(std::nan(""));
   // A feedback loop's input shares only the loop's thread-safe schedule with this thread; a plan's
-  // input is a copy of the resolved plan.
-  const PlanInput input = feedback_ ? feedback_->input()
-                                    : PlanInput([plan = resolved_](double tS) {
-                                        return plan.inputAt(tS);
-                                      });
+  // input is a copy of the resolved plan. Both keep the plan's lag compensation.
+  const PlanInput input = runInput(feedback_.get(), resolved_);
   hand_.setTargetFunction([input, start = planStart_](double tS) {
     double t0 = start->load();
     if (std::isnan(t0)) {

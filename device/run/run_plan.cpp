@@ -160,6 +160,7 @@ ResolvedPlan resolvePlan(const RunPlan& plan, const IdentifiedModel& identified,
               ", " + r.error;
   }
   r.plannedSpinDegPerS = planned.spinDegPerS;
+  r.lagS = identified.lagS;
   r.inputAdvanceS = lagAdvanceS(plan.fHz, identified.lagS);
   return r;
 }

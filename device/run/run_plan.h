@@ -10,7 +10,10 @@
 // An identified model (identified_model.h, docs/model.md section 11) pre-compensates a spin or an
 // orbit: the plan is made with its k and B, a spin is planned for target / spin efficiency, and
 // the input runs ahead of the reference by the phase a first-order lag tau takes at f,
-// atan(2 pi f tau) / (2 pi f).
+// atan(2 pi f tau) / (2 pi f). The lead stays in force when a feedback loop runs the input
+// (RunController evaluates the loop's input that far ahead too), and the loop is told the lag and
+// the lead (ResolvedPlan::lagS, inputAdvanceS), so that the orbit learning's law knows the plant it
+// learns on.
 #pragma once
 
 #include <Eigen/Core>
@@ -19,8 +22,8 @@
 
 #include "device/recording/session_plan.h"
 #include "device/run/identified_model.h"
-#include "model/excitation.h"
 #include "model/exact_input_plan.h"
+#include "model/excitation.h"
 #include "model/input_plan.h"
 #include "model/linear_map.h"
 #include "model/orbit.h"
@@ -41,7 +44,7 @@ struct ResolvedPlan {
   RunPlan plan;
   model::Orbit reference;  // the spin's circle, or the orbit
   std::optional<model::InputPlan> input;
-  double periodS = 0.0;  // the reference repeats after this
+  double periodS = 0.0;                         // the reference repeats after this
   std::optional<model::ExactPlanReport> exact;  // the exact plan's figures, for InverseKind::kExact
   std::optional<model::Excitation> excitation;  // PlanKind::kExcite: the input, instead of `input`
   model::LinearMap map;                         // the map the plan was resolved against
@@ -49,6 +52,8 @@ struct ResolvedPlan {
   // circle was planned for (the target over the spin efficiency); without, 0 and the target.
   double inputAdvanceS = 0.0;
   double plannedSpinDegPerS = 0.0;
+  // The identified servo lag the lead compensates, s; 0 without an identified model.
+  double lagS = 0.0;
 
   Eigen::Vector2d referenceAt(double tS) const {
     return excitation ? map.forward(excitation->inputAt(tS)) : reference.at(tS);
