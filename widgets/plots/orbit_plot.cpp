@@ -1,5 +1,9 @@
 #include "widgets/plots/orbit_plot.h"
 
+#include <QActionGroup>
+#include <QContextMenuEvent>
+#include <QLocale>
+#include <QMenu>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPolygonF>
@@ -18,11 +22,80 @@ const QColor kMeasured(200, 50, 170);
 const QColor kCommand(230, 130, 20);
 constexpr double kMinSpanMm = 10.0;
 constexpr double kMinDataSide = 100.0;  // px
+
+QString estimateObjectName(device::ContactEstimate e) {
+  return QStringLiteral("estimate_") + QString::fromUtf8(device::toString(e).data());
+}
+
 }  // namespace
 
 OrbitPlot::OrbitPlot(QWidget* parent) : QWidget(parent) {
   setAttribute(Qt::WA_OpaquePaintEvent);
-  setToolTip(tr("Wheel: zoom. Double-click: automatic range."));
+  setToolTip(
+      tr("Wheel: zoom. Double-click: automatic range. Right-click: choose the estimate "
+         "of the contact point."));
+  menu_ = new QMenu(this);
+  menu_->setObjectName(QStringLiteral("orbitPlotMenu"));
+  auto* group = new QActionGroup(menu_);
+  for (device::ContactEstimate e : device::kContactEstimates) {
+    QAction* a = menu_->addAction(estimateMenuText(e));
+    a->setObjectName(estimateObjectName(e));
+    a->setCheckable(true);
+    a->setChecked(e == estimate_);
+    group->addAction(a);
+    connect(a, &QAction::triggered, this, [this, e] { setEstimate(e); });
+  }
+}
+
+QString OrbitPlot::estimateMenuText(device::ContactEstimate e) {
+  switch (e) {
+    case device::ContactEstimate::kGyro:
+      return tr("Measured: Xce, the gyro's dead reckoning");
+    case device::ContactEstimate::kKinematic:
+      return tr("Measured: Xck, the equilibrium at the servos' heights");
+    case device::ContactEstimate::kFused:
+      break;
+  }
+  return tr("Measured: Xcf, fused (servos' position, gyro's fast motion)");
+}
+
+QString OrbitPlot::estimateLegendText(device::ContactEstimate e) {
+  switch (e) {
+    case device::ContactEstimate::kGyro:
+      return tr("gyro Xce");
+    case device::ContactEstimate::kKinematic:
+      return tr("kinematic Xck");
+    case device::ContactEstimate::kFused:
+      break;
+  }
+  return tr("fused Xcf");
+}
+
+Eigen::Vector2d PlotSample::*OrbitPlot::measuredField() const {
+  switch (estimate_) {
+    case device::ContactEstimate::kGyro:
+      return &PlotSample::XceMm;
+    case device::ContactEstimate::kKinematic:
+      return &PlotSample::XckMm;
+    case device::ContactEstimate::kFused:
+      break;
+  }
+  return &PlotSample::XcfMm;
+}
+
+void OrbitPlot::setEstimate(device::ContactEstimate e) {
+  if (QAction* a = menu_->findChild<QAction*>(estimateObjectName(e)); a && !a->isChecked()) {
+    a->setChecked(true);
+  }
+  if (e == estimate_) return;
+  estimate_ = e;
+  update();
+  emit estimateChanged(e);
+}
+
+void OrbitPlot::contextMenuEvent(QContextMenuEvent* event) {
+  menu_->popup(event->globalPos());
+  event->accept();
 }
 
 void OrbitPlot::appendSamples(std::span<const PlotSample> samples) {
@@ -75,17 +148,21 @@ std::size_t OrbitPlot::visibleFiniteCount(Eigen::Vector2d PlotSample::*field) co
   return n;
 }
 
-std::size_t OrbitPlot::visibleReferenceCount() const { return visibleFiniteCount(&PlotSample::XcrMm); }
+std::size_t OrbitPlot::visibleReferenceCount() const {
+  return visibleFiniteCount(&PlotSample::XcrMm);
+}
 
-std::size_t OrbitPlot::visibleMeasuredCount() const { return visibleFiniteCount(&PlotSample::XceMm); }
+std::size_t OrbitPlot::visibleMeasuredCount() const { return visibleFiniteCount(measuredField()); }
 
-std::size_t OrbitPlot::visibleCommandCount() const { return visibleFiniteCount(&PlotSample::XccMm); }
+std::size_t OrbitPlot::visibleCommandCount() const {
+  return visibleFiniteCount(&PlotSample::XccMm);
+}
 
 AxisRange OrbitPlot::range() const {
   double m = 0.0;
   const double end = viewEnd();
   for (auto it = firstVisible(); it != samples_.end() && it->tS <= end; ++it) {
-    for (const Eigen::Vector2d* p : {&it->XcrMm, &it->XceMm, &it->XccMm}) {
+    for (const Eigen::Vector2d* p : {&it->XcrMm, &((*it).*measuredField()), &it->XccMm}) {
       if (p->allFinite()) m = std::max(m, p->cwiseAbs().maxCoeff());
     }
   }
@@ -98,12 +175,20 @@ QString OrbitPlot::exportCsv(const QString& path) const {
   const bool withCommand = visibleCommandCount() > 0;
   std::vector<std::vector<double>> rows;
   const double end = viewEnd();
+  const auto field = measuredField();
   for (auto it = firstVisible(); it != samples_.end() && it->tS <= end; ++it) {
-    rows.push_back({it->tS, it->XcrMm.x(), it->XcrMm.y(), it->XceMm.x(), it->XceMm.y()});
+    const Eigen::Vector2d& measured = (*it).*field;
+    rows.push_back({it->tS, it->XcrMm.x(), it->XcrMm.y(), measured.x(), measured.y()});
     if (withCommand) rows.back().insert(rows.back().end(), {it->XccMm.x(), it->XccMm.y()});
   }
-  QStringList header{"t_s", "Xcr_mm", "Ycr_mm", "Xce_mm", "Yce_mm"};
-  if (withCommand) header << "Xcc_mm" << "Ycc_mm";
+  // The session's column names for the estimate shown (device/recording/session_row.h).
+  const QString suffix = estimate_ == device::ContactEstimate::kGyro        ? QStringLiteral("e")
+                         : estimate_ == device::ContactEstimate::kKinematic ? QStringLiteral("k")
+                                                                            : QStringLiteral("f");
+  QStringList header{"t_s", "Xcr_mm", "Ycr_mm", "Xc" + suffix + "_mm", "Yc" + suffix + "_mm"};
+  if (withCommand)
+    header << "Xcc_mm"
+           << "Ycc_mm";
   return writeCsv(path, header, rows);
 }
 
@@ -121,13 +206,23 @@ void OrbitPlot::setZoom(double factor) {
 }
 
 QString OrbitPlot::shownTitle() const {
-  const QString title = tr("Contact point orbit");
+  QString title = tr("Contact point orbit");
+  // The slip indicator of the newest visible sample that has one.
+  const double end = viewEnd();
+  for (auto it = samples_.rbegin(); it != samples_.rend(); ++it) {
+    if (it->tS > end) continue;
+    if (it->tS < end - tailS_) break;
+    if (std::isfinite(it->slipIndicator)) {
+      title += tr(", slip %1").arg(QLocale().toString(it->slipIndicator, 'f', 2));
+      break;
+    }
+  }
   return paused_ ? title + tr(" (paused)") : title;
 }
 
 std::vector<LegendEntry> OrbitPlot::legendEntries() const {
   std::vector<LegendEntry> entries = {{tr("reference Xcr"), kReference},
-                                      {tr("measured Xce"), kMeasured}};
+                                      {estimateLegendText(estimate_), kMeasured}};
   // The corrected command only while a feedback loop's rows are in view.
   if (visibleCommandCount() > 0) {
     entries.push_back({tr("commanded Xc"), kCommand, Qt::DashLine});
@@ -198,7 +293,8 @@ void OrbitPlot::paintEvent(QPaintEvent*) {
         run << joint;
       }
       runLevel = level;
-      if (run.isEmpty() || std::abs(px.x() - run.back().x()) + std::abs(px.y() - run.back().y()) >= 0.5) {
+      if (run.isEmpty() ||
+          std::abs(px.x() - run.back().x()) + std::abs(px.y() - run.back().y()) >= 0.5) {
         run << px;
       }
       last = &*it;
@@ -213,7 +309,7 @@ void OrbitPlot::paintEvent(QPaintEvent*) {
   // The command first, dashed, so the reference and the measured orbit stay on top of it.
   drawTail(kCommand, &PlotSample::XccMm, 1.5, Qt::DashLine);
   drawTail(kReference, &PlotSample::XcrMm, 2.0, Qt::SolidLine);
-  drawTail(kMeasured, &PlotSample::XceMm, 2.0, Qt::SolidLine);
+  drawTail(kMeasured, measuredField(), 2.0, Qt::SolidLine);
 }
 
 void OrbitPlot::wheelEvent(QWheelEvent* event) {

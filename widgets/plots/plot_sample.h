@@ -13,9 +13,15 @@ struct PlotSample {
 
   double tS = 0.0;
   Eigen::Vector2d XcrMm{kNaN, kNaN};  // reference contact point, cloth coordinates
-  Eigen::Vector2d XceMm{kNaN, kNaN};  // measured (estimated from the gyro) contact point
+  // The three estimates of the contact point (docs/model.md section 5.7): the gyro's dead
+  // reckoning, the kinematic contact (the equilibrium at the measured heights) and the fused one.
+  Eigen::Vector2d XceMm{kNaN, kNaN};
+  Eigen::Vector2d XckMm{kNaN, kNaN};
+  Eigen::Vector2d XcfMm{kNaN, kNaN};
   Eigen::Vector2d XccMm{kNaN, kNaN};  // the contact path a feedback loop commanded, when one runs
-  double spinDegPerS = kNaN;          // measured spin rate about the vertical
+  // The slip indicator over the last window (one period): the gyro's path over the kinematic one.
+  double slipIndicator = kNaN;
+  double spinDegPerS = kNaN;  // measured spin rate about the vertical
   double spinTargetDegPerS = kNaN;
   Eigen::Vector3d eulerDeg{kNaN, kNaN, kNaN};  // ball roll, pitch, yaw
 };

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <QAction>
 #include <QImage>
+#include <QLocale>
 #include <QTemporaryDir>
 #include <cmath>
 
@@ -12,7 +14,9 @@
 namespace ballcloth::widgets {
 namespace {
 
-// Reference: the clockwise 10 mm circle of docs/model.md section 6; measured: 0.8 of it, lagging.
+// Reference: the clockwise 10 mm circle of docs/model.md section 6; measured (the fused estimate,
+// the one shown by default): 0.8 of it, lagging; the gyro's 0.9 of that and the kinematic one
+// 1.05 of it.
 std::vector<PlotSample> circle(double t0, double durationS) {
   std::vector<PlotSample> out;
   for (int i = 0; i < std::lround(durationS * 200); ++i) {
@@ -20,7 +24,9 @@ std::vector<PlotSample> circle(double t0, double durationS) {
     s.tS = t0 + i * 0.005;
     const double w = 2 * M_PI * 0.5 * s.tS;
     s.XcrMm = {10 * std::cos(w), -10 * std::sin(w)};
-    s.XceMm = {8 * std::cos(w - 0.3), -8 * std::sin(w - 0.3)};
+    s.XcfMm = {8 * std::cos(w - 0.3), -8 * std::sin(w - 0.3)};
+    s.XceMm = 0.9 * s.XcfMm;
+    s.XckMm = 1.05 * s.XcfMm;
     out.push_back(s);
   }
   return out;
@@ -105,7 +111,7 @@ TEST(OrbitPlot, KeepsTheTailOfBothOrbits) {
 TEST(OrbitPlot, MissingMeasurementsAreCountedAsSuch) {
   OrbitPlot plot;
   auto s = circle(0.0, 1.0);
-  for (std::size_t i = 0; i < s.size(); i += 2) s[i].XceMm.setConstant(PlotSample::kNaN);
+  for (std::size_t i = 0; i < s.size(); i += 2) s[i].XcfMm.setConstant(PlotSample::kNaN);
   plot.appendSamples(s);
   EXPECT_EQ(plot.visibleReferenceCount(), 200u);
   EXPECT_EQ(plot.visibleMeasuredCount(), 100u);
@@ -157,7 +163,7 @@ TEST(OrbitPlot, ExportWritesTheVisibleTail) {
   const QString path = dir.filePath("orbit.csv");
   ASSERT_EQ(plot.exportCsv(path), "");
   const auto t = testing::readCsv(path);
-  EXPECT_EQ(t.header, (QStringList{"t_s", "Xcr_mm", "Ycr_mm", "Xce_mm", "Yce_mm"}));
+  EXPECT_EQ(t.header, (QStringList{"t_s", "Xcr_mm", "Ycr_mm", "Xcf_mm", "Ycf_mm"}));
   ASSERT_NEAR(static_cast<double>(t.rows.size()), 201, 1);
   for (const auto& r : t.rows) {
     const double w = 2 * M_PI * 0.5 * r[0];
@@ -183,13 +189,89 @@ TEST(OrbitPlot, ExportHasTheCommandedPathWhileItIsShown) {
   ASSERT_EQ(plot.exportCsv(path), "");
   const auto t = testing::readCsv(path);
   EXPECT_EQ(t.header,
-            (QStringList{"t_s", "Xcr_mm", "Ycr_mm", "Xce_mm", "Yce_mm", "Xcc_mm", "Ycc_mm"}));
+            (QStringList{"t_s", "Xcr_mm", "Ycr_mm", "Xcf_mm", "Ycf_mm", "Xcc_mm", "Ycc_mm"}));
   ASSERT_NEAR(static_cast<double>(t.rows.size()), 201, 1);
   for (const auto& r : t.rows) {
     const double w = 2 * M_PI * 0.5 * r[0];
     EXPECT_NEAR(r[5], 11 * std::cos(w + 0.1), 1e-7);
     EXPECT_NEAR(r[6], -11 * std::sin(w + 0.1), 1e-7);
   }
+}
+
+// The operator picks the estimate drawn as the measured orbit from the plot's context menu: the
+// curve, its legend entry, the range and the export follow it, and the menu shows the choice.
+TEST(OrbitPlot, TheContextMenuChoosesTheEstimateShown) {
+  OrbitPlot plot;
+  plot.resize(460, 360);
+  plot.setTailSeconds(2.0);
+  plot.appendSamples(circle(0.0, 4.0));
+  EXPECT_EQ(plot.estimate(), device::ContactEstimate::kFused);
+  EXPECT_EQ(plot.legendEntries()[1].name,
+            OrbitPlot::estimateLegendText(device::ContactEstimate::kFused));
+  QAction* gyro = plot.findChild<QAction*>(QStringLiteral("estimate_gyro"));
+  QAction* kinematic = plot.findChild<QAction*>(QStringLiteral("estimate_kinematic"));
+  QAction* fused = plot.findChild<QAction*>(QStringLiteral("estimate_fused"));
+  ASSERT_TRUE(gyro && kinematic && fused);
+  EXPECT_TRUE(fused->isChecked());
+  std::vector<device::ContactEstimate> seen;
+  QObject::connect(&plot, &OrbitPlot::estimateChanged,
+                   [&](device::ContactEstimate e) { seen.push_back(e); });
+
+  // The measured curve is painted where the chosen estimate's circle runs: on a ray from the
+  // centre, the magenta pixels sit at 0.8 (fused), 0.72 (gyro) and 0.84 (kinematic) of the radius.
+  const auto measuredRadiusPx = [&] {
+    const QImage img = plot.grab().toImage().convertToFormat(QImage::Format_RGB32);
+    const QRectF area = plot.plotLayout().plot;
+    const QPointF centre = area.center();
+    // The newest point of every estimate is at phase w = pi * 4 - 0.3 (a dot drawn there), so
+    // read the ray a quarter turn behind it, where only the tail runs.
+    const double phase = 2 * M_PI * 0.5 * 3.5 - 0.3;
+    const QPointF dir(std::cos(phase), std::sin(phase));  // y down on screen = -y in mm
+    double found = -1.0;
+    for (double r = 0.0; r < area.width() / 2; r += 0.25) {
+      const QPoint p = (centre + r * dir).toPoint();
+      const QRgb c = img.pixel(p);
+      if (qRed(c) > qGreen(c) + 40 && qBlue(c) > qGreen(c) + 40) found = r;
+    }
+    return found;
+  };
+  const double fusedPx = measuredRadiusPx();
+  gyro->trigger();
+  EXPECT_EQ(plot.estimate(), device::ContactEstimate::kGyro);
+  EXPECT_TRUE(gyro->isChecked());
+  EXPECT_FALSE(fused->isChecked());
+  EXPECT_EQ(plot.legendEntries()[1].name,
+            OrbitPlot::estimateLegendText(device::ContactEstimate::kGyro));
+  const double gyroPx = measuredRadiusPx();
+  plot.setEstimate(device::ContactEstimate::kKinematic);
+  EXPECT_TRUE(kinematic->isChecked());
+  const double kinematicPx = measuredRadiusPx();
+  ASSERT_GT(fusedPx, 0.0);
+  EXPECT_NEAR(gyroPx / fusedPx, 0.9, 0.03);
+  EXPECT_NEAR(kinematicPx / fusedPx, 1.05, 0.03);
+  EXPECT_EQ(seen, (std::vector<device::ContactEstimate>{device::ContactEstimate::kGyro,
+                                                        device::ContactEstimate::kKinematic}));
+  QTemporaryDir dir;
+  ASSERT_EQ(plot.exportCsv(dir.filePath("orbit.csv")), "");
+  const auto t = testing::readCsv(dir.filePath("orbit.csv"));
+  EXPECT_EQ(t.header, (QStringList{"t_s", "Xcr_mm", "Ycr_mm", "Xck_mm", "Yck_mm"}));
+  ASSERT_FALSE(t.rows.empty());
+  EXPECT_NEAR(std::hypot(t.rows[0][3], t.rows[0][4]), 8.4, 1e-7);
+}
+
+// The title carries the slip indicator of the newest sample that has one.
+TEST(OrbitPlot, TheTitleCarriesTheSlipIndicator) {
+  OrbitPlot plot;
+  std::vector<PlotSample> samples = circle(0.0, 2.0);
+  const QString plain = plot.shownTitle();
+  plot.appendSamples(samples);
+  EXPECT_EQ(plot.shownTitle(), plain);
+  samples = circle(2.0, 1.0);
+  samples[10].slipIndicator = 0.9012;
+  plot.appendSamples(samples);
+  EXPECT_NE(plot.shownTitle(), plain);
+  EXPECT_TRUE(plot.shownTitle().contains(QLocale().toString(0.90, 'f', 2)))
+      << plot.shownTitle().toStdString();
 }
 
 }  // namespace
