@@ -1,7 +1,7 @@
-// ballcloth-cli identify: the effective model of a recorded run (device/run/session_identification.h,
-// docs/model.md section 11): the map's k and B, the spin efficiency, the servo lag and the gyro
-// bias, each with its standard error, and the fit's residual; --out saves it for `run
-// --identified`.
+// ballcloth-cli identify: the effective model of a recorded run
+// (device/run/session_identification.h, docs/model.md section 11): the map's k and B, the spin
+// efficiency, the servo lag and the gyro bias, each with its standard error, the fit's residual and
+// the slip indicator (docs/model.md section 5.7); --out saves it for `run --identified`.
 #include <iomanip>
 #include <memory>
 #include <sstream>
@@ -46,10 +46,16 @@ void printText(std::ostream& out, const device::SessionIdentification& r) {
         << formatVector(m.gyroBiasStdErrorDps, 3) << " (from " << std::setprecision(1)
         << r.fit.restS << " s at rest)\n";
   } else {
-    out << "  gyro bias          not identified: no rest of at least "
-        << model::kMinRestS << " s (taken as 0)\n";
+    out << "  gyro bias          not identified: no rest of at least " << model::kMinRestS
+        << " s (taken as 0)\n";
   }
   out << "  residual           " << std::setprecision(3) << m.residualMm << " mm rms\n";
+  if (m.slipIndicator) {
+    out << "  slip indicator     " << std::setprecision(3) << *m.slipIndicator
+        << "  (gyro path / kinematic path: the roll efficiency, and the geometry's gain error)\n";
+  } else {
+    out << "  slip indicator     not measured: the servos' heights made no kinematic path\n";
+  }
 }
 
 int runIdentify(const IdentifyOptions& o, Io& io) {

@@ -64,7 +64,8 @@ nlohmann::json array(const V& v) {
 
 std::optional<std::string> validate(const IdentifiedModel& m) {
   using model::numberText;
-  if (!std::isfinite(m.map.k) || m.map.k <= 0.0) return "k: must be > 0, got " + numberText(m.map.k);
+  if (!std::isfinite(m.map.k) || m.map.k <= 0.0)
+    return "k: must be > 0, got " + numberText(m.map.k);
   if (!m.map.B.allFinite()) return "B: must be finite";
   for (int c = 0; c < 2; ++c) {
     if (std::abs(m.map.B.col(c).norm() - 1.0) > 1e-6) {
@@ -80,6 +81,9 @@ std::optional<std::string> validate(const IdentifiedModel& m) {
   }
   if (!std::isfinite(m.kModel) || m.kModel < 0.0) {
     return "k_model: must be >= 0, got " + numberText(m.kModel);
+  }
+  if (m.slipIndicator && (!std::isfinite(*m.slipIndicator) || *m.slipIndicator < 0.0)) {
+    return "slip_indicator: must be >= 0, got " + numberText(*m.slipIndicator);
   }
   return std::nullopt;
 }
@@ -107,6 +111,8 @@ nlohmann::json toJson(const IdentifiedModel& m) {
   se["lag_s"] = m.lagStdErrorS;
   se["gyro_bias_dps"] = m.gyroBiasDps ? array(m.gyroBiasStdErrorDps) : nlohmann::json(nullptr);
   j["std_error"] = se;
+  j["slip_indicator"] =
+      m.slipIndicator ? nlohmann::json(*m.slipIndicator) : nlohmann::json(nullptr);
   return j;
 }
 
@@ -114,8 +120,8 @@ IdentifiedModel identifiedModelFromJson(const nlohmann::json& j) {
   if (!j.is_object()) refuse("identified model", "expected an object, found " + j.dump());
   const nlohmann::json& format = field(j, "format");
   if (!format.is_string() || format.get<std::string>() != kIdentifiedModelFormat) {
-    refuse("format", "expected \"" + std::string(kIdentifiedModelFormat) + "\", found " +
-                         format.dump());
+    refuse("format",
+           "expected \"" + std::string(kIdentifiedModelFormat) + "\", found " + format.dump());
   }
   const nlohmann::json& version = field(j, "version");
   if (!version.is_number_integer() || version.get<std::int64_t>() < 1 ||
@@ -136,7 +142,8 @@ IdentifiedModel identifiedModelFromJson(const nlohmann::json& j) {
   m.kModel = number(j, "k_model", "k_model");
   m.spinEfficiency = number(j, "spin_efficiency", "spin_efficiency");
   m.lagS = number(j, "lag_s", "lag_s");
-  if (!field(j, "gyro_bias_dps").is_null()) m.gyroBiasDps = vector<3>(j, "gyro_bias_dps", "gyro_bias_dps");
+  if (!field(j, "gyro_bias_dps").is_null())
+    m.gyroBiasDps = vector<3>(j, "gyro_bias_dps", "gyro_bias_dps");
   m.residualMm = number(j, "residual_mm", "residual_mm");
   const nlohmann::json& samples = field(j, "samples");
   if (!samples.is_number_integer() || samples.get<std::int64_t>() < 0 ||
@@ -156,6 +163,9 @@ IdentifiedModel identifiedModelFromJson(const nlohmann::json& j) {
   m.lagStdErrorS = number(se, "lag_s", "std_error.lag_s");
   if (m.gyroBiasDps) {
     m.gyroBiasStdErrorDps = vector<3>(se, "gyro_bias_dps", "std_error.gyro_bias_dps");
+  }
+  if (j.contains("slip_indicator") && !j.at("slip_indicator").is_null()) {
+    m.slipIndicator = number(j, "slip_indicator", "slip_indicator");
   }
   if (auto e = validate(m)) throw std::invalid_argument(*e);
   return m;

@@ -4,11 +4,14 @@
 //   {"format": "ballcloth-identified-model", "version": 1,
 //    "k", "B" [[B00, B01], [B10, B11]], "k_model", "gain_ratio", "spin_efficiency", "lag_s",
 //    "gyro_bias_dps" [x, y, z] | null, "residual_mm", "samples", "duration_s", "session",
-//    "std_error": {"k", "B_column_deg" [c1, c2], "spin_efficiency", "lag_s", "gyro_bias_dps"}}
+//    "std_error": {"k", "B_column_deg" [c1, c2], "spin_efficiency", "lag_s", "gyro_bias_dps"},
+//    "slip_indicator" | null}
 //
 // k is the effective gain from the fingertip heights to the dead-reckoned contact point: the IMU
 // cannot tell the ball's roll efficiency from a wrong geometry, so it is their product; k_model is
-// the gain of the planner's geometry and gain_ratio = k / k_model. `identify --json` prints the
+// the gain of the planner's geometry and gain_ratio = k / k_model. slip_indicator is the gyro's
+// contact path over the kinematic one over the session (docs/model.md section 5.7), an independent
+// reading of much the same product; files without it read as null. `identify --json` prints the
 // same object.
 #pragma once
 
@@ -41,6 +44,8 @@ struct IdentifiedModel {
   int samples = 0;
   double durationS = 0.0;
   std::string session;  // the session folder it came from
+  // The gyro's contact path over the kinematic one over the session; empty: no kinematic path.
+  std::optional<double> slipIndicator;
 
   double gainRatio() const { return kModel > 0.0 ? map.k / kModel : 0.0; }
 };

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <numbers>
 
+#include "device/run/ball_estimator.h"
 #include "model/linear_map.h"
 #include "model/orientation.h"
 
@@ -25,6 +26,23 @@ model::IdentificationInput identificationInput(const RecordedSession& session) {
     in.gyroDps.push_back(s.gyroDps);
   }
   return in;
+}
+
+std::optional<double> sessionSlipIndicator(const RecordedSession& session,
+                                           const Eigen::Vector3d& gyroBiasDps) {
+  if (!session.manifest.parameters) return std::nullopt;
+  BallEstimator estimator(session.manifest.parameters->params);
+  double gyroMm = 0.0;
+  double kinematicMm = 0.0;
+  for (const SessionRow& row : session.samples.rows) {
+    Sample s = row.sample;
+    s.gyroDps -= gyroBiasDps;
+    // Xce0 matters only for the first row, and not for the path lengths.
+    estimator.add(s, row.XceMm);
+    gyroMm += estimator.lastSteps().gyroMm;
+    kinematicMm += estimator.lastSteps().kinematicMm;
+  }
+  return slipIndicator(gyroMm, kinematicMm);
 }
 
 SessionIdentification identifySession(const RecordedSession& session) {
@@ -70,6 +88,12 @@ SessionIdentification identifySession(const RecordedSession& session) {
   m.samples = r.fit.samples;
   m.durationS = r.fit.durationS;
   m.session = session.dir.string();
+  try {
+    m.slipIndicator =
+        sessionSlipIndicator(session, m.gyroBiasDps.value_or(Eigen::Vector3d::Zero()));
+  } catch (const std::invalid_argument&) {
+    // Parameters the estimator refuses: identify() had what it needs; the indicator stays empty.
+  }
   if (auto e = validate(m)) {
     r.error = "the identified model is not usable: " + *e;
     return r;

@@ -2,9 +2,13 @@
 // into the arrays model::identify() works on (commanded and measured heights, body gyro, the
 // orientation at the first row from the IMU's own angles, the ball radius the run dead-reckoned
 // with) and turns the result into an IdentifiedModel, with k_model the gain the planner's geometry
-// fits to (model::fitLinearMap on the session's parameters).
+// fits to (model::fitLinearMap on the session's parameters), and with the slip indicator of the
+// session: its rows through the run's own estimator (BallEstimator), the gyro's contact path over
+// the kinematic one (docs/model.md section 5.7).
 #pragma once
 
+#include <Eigen/Core>
+#include <optional>
 #include <string>
 
 #include "device/recording/session_reader.h"
@@ -26,5 +30,11 @@ SessionIdentification identifySession(const RecordedSession& session);
 
 // The arrays identification works on: the rows with a finite gyro, in order.
 model::IdentificationInput identificationInput(const RecordedSession& session);
+
+// The gyro's contact path over the kinematic one over the session's IMU rows (the session's
+// geometry), the gyro less gyroBiasDps; empty when the kinematic path is 0 or the session has no
+// parameters.
+std::optional<double> sessionSlipIndicator(const RecordedSession& session,
+                                           const Eigen::Vector3d& gyroBiasDps = {0, 0, 0});
 
 }  // namespace ballcloth::device

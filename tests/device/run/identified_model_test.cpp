@@ -28,6 +28,7 @@ IdentifiedModel sample() {
   m.samples = 1501;
   m.durationS = 30.0;
   m.session = "/tmp/s";
+  m.slipIndicator = 0.91;
   return m;
 }
 
@@ -53,6 +54,14 @@ TEST(IdentifiedModel, JsonRoundTripsEveryField) {
   noBias.gyroBiasDps.reset();
   EXPECT_TRUE(toJson(noBias).at("gyro_bias_dps").is_null());
   EXPECT_FALSE(identifiedModelFromJson(toJson(noBias)).gyroBiasDps.has_value());
+
+  EXPECT_EQ(*back.slipIndicator, 0.91);
+  // A file from before the slip indicator reads without one; null is none too.
+  nlohmann::json older = j;
+  older.erase("slip_indicator");
+  EXPECT_FALSE(identifiedModelFromJson(older).slipIndicator.has_value());
+  older["slip_indicator"] = nullptr;
+  EXPECT_FALSE(identifiedModelFromJson(older).slipIndicator.has_value());
 }
 
 TEST(IdentifiedModel, RefusesNamingTheField) {
@@ -83,6 +92,11 @@ TEST(IdentifiedModel, RefusesNamingTheField) {
   j = good;
   j["std_error"].erase("k");
   EXPECT_EQ(refusal(j), "std_error.k: missing");
+  j = good;
+  j["slip_indicator"] = "high";
+  EXPECT_NE(refusal(j).find("slip_indicator"), std::string::npos);
+  j["slip_indicator"] = -0.1;
+  EXPECT_NE(refusal(j).find("slip_indicator"), std::string::npos);
 }
 
 TEST(IdentifiedModel, SavesAndLoadsAFile) {

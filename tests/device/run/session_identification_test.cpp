@@ -19,8 +19,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("ballcloth-identify-" + name + "-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("ballcloth-identify-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   return dir;
 }
@@ -50,6 +50,30 @@ SimulatedHandOptions fastHand() {
   SimulatedHandOptions o;
   o.timeScale = 0.0;
   return o;
+}
+
+// A ball that rolls 85 % of its contact path, with a gyro bias and noise: identify's slip
+// indicator (the gyro's path, less the identified bias, over the kinematic one) reads the roll
+// efficiency, as the effective gain does, and the saved model keeps it.
+TEST(SessionIdentification, TheSlipIndicatorReadsTheRollEfficiency) {
+  SimulatedHandOptions hand = fastHand();
+  hand.imu.rollEfficiency = 0.85;
+  hand.imu.gyroBiasDps = {0.3, -0.2, 0.1};
+  hand.imu.gyroNoiseDps = 0.3;
+  const fs::path parent = scratch("slip");
+  const RecordedSession session = record(excite(), 20.0, hand, parent);
+  ASSERT_TRUE(session.ok) << session.error;
+  const SessionIdentification id = identifySession(session);
+  ASSERT_TRUE(id.ok) << id.error;
+  ASSERT_TRUE(id.model.slipIndicator.has_value());
+  std::printf("[figure] roll efficiency 0.85: slip indicator %.4f, gain ratio %.4f\n",
+              *id.model.slipIndicator, id.model.gainRatio());
+  EXPECT_NEAR(*id.model.slipIndicator, 0.85, 0.02);
+  EXPECT_NEAR(id.model.gainRatio(), 0.85, 0.03);
+  const IdentifiedModel back = identifiedModelFromJson(toJson(id.model));
+  ASSERT_TRUE(back.slipIndicator.has_value());
+  EXPECT_EQ(*back.slipIndicator, *id.model.slipIndicator);
+  fs::remove_all(parent);
 }
 
 // On the planner's own model (the same geometry on both sides, no slip) the effective map is the
@@ -120,7 +144,6 @@ TEST(SessionIdentification, RefusesASpinWithoutIndependentFingers) {
   fs::remove_all(parent);
 }
 
-
 // The acceptance bench: the planner believes a = 75, the bench has a = 78, keeps 0.6 of the spin
 // and 0.9 of the rolling, lags its commands by 30 ms and has 0.5 deg/s of gyro noise (a simulated
 // bench: a calibrated model, not data). Identification from a 30 s excitation run must recover
@@ -180,10 +203,11 @@ TEST(SessionIdentification, RecoversTheAcceptanceBenchAndItsModelLandsTheOpenLoo
   }
   EXPECT_NEAR(m.spinEfficiency, bench.spinEfficiency, 0.05);
   EXPECT_NEAR(m.lagS, bench.servoLagS, 0.01);
-  std::printf("k: %.4f (0.9 x bench k %.4f = %.4f, error %+.2f %%, SE %.4f); k_model %.4f, "
-              "gain ratio %.4f\n",
-              m.map.k, benchMap.k, kExpected, 100.0 * (m.map.k / kExpected - 1.0), m.kStdError,
-              m.kModel, m.gainRatio());
+  std::printf(
+      "k: %.4f (0.9 x bench k %.4f = %.4f, error %+.2f %%, SE %.4f); k_model %.4f, "
+      "gain ratio %.4f\n",
+      m.map.k, benchMap.k, kExpected, 100.0 * (m.map.k / kExpected - 1.0), m.kStdError, m.kModel,
+      m.gainRatio());
   std::printf("spin efficiency: %.4f (bench 0.6, error %+.4f, SE %.4f)\n", m.spinEfficiency,
               m.spinEfficiency - 0.6, m.spinEfficiencyStdError);
   std::printf("lag: %.2f ms (bench 30, error %+.2f ms, SE %.2f ms)\n", m.lagS * 1e3,
@@ -195,10 +219,11 @@ TEST(SessionIdentification, RecoversTheAcceptanceBenchAndItsModelLandsTheOpenLoo
   const RunSummary compensated = spinOn(hand, m);
   const double target = kDefaultSpinDegPerS;
   EXPECT_NEAR(compensated.meanSpinDegPerS / target, 1.0, 0.15);
-  std::printf("open-loop spin, target %.1f deg/s: planner's model %.2f (%+.1f %%), identified "
-              "model %.2f (%+.1f %%)\n",
-              target, plain.meanSpinDegPerS, 100.0 * (plain.meanSpinDegPerS / target - 1.0),
-              compensated.meanSpinDegPerS, 100.0 * (compensated.meanSpinDegPerS / target - 1.0));
+  std::printf(
+      "open-loop spin, target %.1f deg/s: planner's model %.2f (%+.1f %%), identified "
+      "model %.2f (%+.1f %%)\n",
+      target, plain.meanSpinDegPerS, 100.0 * (plain.meanSpinDegPerS / target - 1.0),
+      compensated.meanSpinDegPerS, 100.0 * (compensated.meanSpinDegPerS / target - 1.0));
   fs::remove_all(parent);
 }
 
