@@ -9,14 +9,14 @@
 #include <string>
 
 #include "app/cli/command.h"
-#include "app/common/bench_model_options.h"
 #include "app/cli/json_output.h"
 #include "app/cli/run_summary_output.h"
+#include "app/common/bench_model_options.h"
 #include "device/hand/bench_profile.h"
 #include "device/hand/hand_factory.h"
 #include "device/run/feedback_options.h"
-#include "device/transport/port_list.h"
 #include "device/run/run_controller.h"
+#include "device/transport/port_list.h"
 #include "model/number_text.h"
 
 namespace ballcloth::cli {
@@ -34,7 +34,7 @@ struct RunCommandOptions {
   double seconds = 0.0;
   std::string recordDir = "ballcloth-sessions";
   bool json = false;
-  bool exact = false;  // plan the input through the exact inverse
+  bool exact = false;   // plan the input through the exact inverse
   bool excite = false;  // the excitation plan for identification
   std::string identifiedFile;
   double timeScale = 1.0;
@@ -45,6 +45,9 @@ struct RunCommandOptions {
   bool geometryGiven = false;  // --a, --A or --R on the command line: they win over the profile's
   model::Params params;
   device::FeedbackOptions feedback;
+  std::string trackBy = "fused";
+  std::string learnFrom = "fused";
+  double learnLagS = std::nan("");  // NaN: not given (the identified model's, else 0)
 };
 
 int runRun(const RunCommandOptions& o, Io& io) {
@@ -101,7 +104,10 @@ int runRun(const RunCommandOptions& o, Io& io) {
   }
   if (o.exact) plan.inverse = device::InverseKind::kExact;
   if (auto error = device::validate(plan)) return fail(*error, kExitUsage);
-  if (auto error = device::validate(o.feedback, plan)) return fail(*error, kExitUsage);
+  device::FeedbackOptions feedback = o.feedback;
+  feedback.learnFrom = *device::contactEstimateFromString(o.learnFrom);  // checked by CLI11
+  if (!std::isnan(o.learnLagS)) feedback.learnLagS = o.learnLagS;
+  if (auto error = device::validate(feedback, plan)) return fail(*error, kExitUsage);
 
   std::optional<device::IdentifiedModel> identified;
   if (!o.identifiedFile.empty()) {
@@ -135,7 +141,8 @@ int runRun(const RunCommandOptions& o, Io& io) {
   runOptions.identified = identified;
   runOptions.recordParent = o.recordDir;
   runOptions.hand = device::handRecord(handOptions, hand.describe());
-  runOptions.feedback = o.feedback;
+  runOptions.feedback = feedback;
+  runOptions.trackBy = *device::contactEstimateFromString(o.trackBy);  // checked by CLI11
   runOptions.feedback.maxSpeedMmPerS = handOptions.safety.maxSpeedMmPerS;
   device::RunController controller(hand, runOptions);
   const device::RunSummary summary = controller.runFor();
@@ -216,6 +223,21 @@ void addRunCommand(CLI::App& app, Action& action) {
   sub->add_option("--learn-limit-mm", opts->feedback.learnLimitMm,
                   "with --learn: the largest correction of the commanded path, mm")
       ->capture_default_str();
+  sub->add_option("--learn-from", opts->learnFrom,
+                  "with --learn: the contact estimate the learning takes its error from: fused "
+                  "(the servos' position and the gyro's fast motion), gyro (dead reckoning, which "
+                  "slip shortens) or kinematic (the equilibrium at the measured heights)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"fused", "gyro", "kinematic"}));
+  sub->add_option("--learn-lag-s", opts->learnLagS,
+                  "with --learn: the servo lag the learning filter leads by, s (default: the "
+                  "--identified model's, else 0)")
+      ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--track-by", opts->trackBy,
+                  "the contact estimate the tracking figures use: fused, gyro or kinematic "
+                  "(docs/model.md section 5.7)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"fused", "gyro", "kinematic"}));
   addParamsOptions(*sub, opts->params);
   sub->callback([opts, &action, sub] {
     // The loops' own options mean nothing without the loop: refuse them rather than ignore them.
@@ -223,8 +245,10 @@ void addRunCommand(CLI::App& app, Action& action) {
       throw CLI::ValidationError("--f-max-hz", "goes with --closed-loop");
     }
     if (!opts->feedback.learn &&
-        (sub->count("--learn-gain") > 0 || sub->count("--learn-limit-mm") > 0)) {
-      throw CLI::ValidationError("--learn-gain/--learn-limit-mm", "go with --learn");
+        (sub->count("--learn-gain") > 0 || sub->count("--learn-limit-mm") > 0 ||
+         sub->count("--learn-from") > 0 || sub->count("--learn-lag-s") > 0)) {
+      throw CLI::ValidationError("--learn-gain/--learn-limit-mm/--learn-from/--learn-lag-s",
+                                 "go with --learn");
     }
     opts->geometryGiven = sub->count("--a") + sub->count("--A") + sub->count("--R") > 0;
     action = [opts](Io& io) { return runRun(*opts, io); };

@@ -71,6 +71,8 @@ void RunLauncher::tryStart() {
     run.plan.fHz = run.plan.orbit.fHz;
     settings_.setOrbit(run.plan.orbit);
     run.feedback.learn = panels_.orbit->learn();
+    run.feedback.learnFrom = panels_.orbit->estimate();
+    run.trackBy = panels_.orbit->estimate();
   }
   run.feedback.maxSpeedMmPerS = controller_.handOptions().safety.maxSpeedMmPerS;
   const QString error = controller_.startRun(run);

@@ -144,7 +144,21 @@ nlohmann::json toJson(const SessionPlan& p) {
   nlohmann::json j = toJson(p.plan);
   j["period_s"] = p.periodS;
   j["reference_amplitude_mm"] = p.referenceAmplitudeMm;
+  if (p.trackingEstimate) j["tracking_estimate"] = std::string(toString(*p.trackingEstimate));
+  if (p.learnFrom) j["learn_from"] = std::string(toString(*p.learnFrom));
   return j;
+}
+
+// An optional estimate's name: absent or null is none, anything but a known name is refused.
+std::optional<ContactEstimate> estimateFrom(const Fields& f, const char* key) {
+  if (!f.has(key)) return std::nullopt;
+  const std::string name = f.text(key);
+  const std::optional<ContactEstimate> e = contactEstimateFromString(name);
+  if (!e) {
+    Fields::fail(f.path(key),
+                 "expected \"fused\", \"gyro\" or \"kinematic\", found \"" + name + "\"");
+  }
+  return e;
 }
 
 SessionPlan planFrom(const Fields& f, const nlohmann::json& j) {
@@ -156,6 +170,8 @@ SessionPlan planFrom(const Fields& f, const nlohmann::json& j) {
   }
   p.periodS = f.number("period_s");
   p.referenceAmplitudeMm = f.number("reference_amplitude_mm");
+  p.trackingEstimate = estimateFrom(f, "tracking_estimate");
+  p.learnFrom = estimateFrom(f, "learn_from");
   return p;
 }
 
@@ -232,14 +248,17 @@ SessionController controllerFrom(const Fields& f) {
   SessionController c;
   c.kind = f.text("kind");
   if (c.kind != "spin_rate" && c.kind != "orbit_learning") {
-    Fields::fail(f.path("kind"), "expected \"spin_rate\" or \"orbit_learning\", found \"" + c.kind +
-                                     "\"");
+    Fields::fail(f.path("kind"),
+                 "expected \"spin_rate\" or \"orbit_learning\", found \"" + c.kind + "\"");
   }
   c.CMm = f.number("c_mm", 0.0);
   c.fHz = f.number("f_hz", 0.0);
   c.efficiency = f.number("efficiency", 0.0);
   c.gain = f.number("gain", 0.0);
   c.correctionMm = f.number("correction_mm", 0.0);
+  c.learnFrom = estimateFrom(f, "learn_from");
+  c.leadS = f.number("lead_s", 0.0);
+  c.convergence = f.number("convergence", 0.0);
   c.updates = static_cast<int>(f.integer("updates", 0));
   c.saturated = f.boolean("saturated", false);
   c.message = f.text("message", "");
@@ -260,6 +279,8 @@ SessionSummary summaryFrom(const Fields& f) {
   s.cycles = static_cast<int>(f.integer("cycles", 0));
   s.spinRateFinalDegPerS = f.number("spin_rate_final_deg_s", 0.0);
   s.trackingErrorFinalMm = f.number("tracking_error_final_mm", 0.0);
+  s.trackingEstimate = estimateFrom(f, "tracking_estimate");
+  if (f.has("slip_indicator")) s.slipIndicator = f.number("slip_indicator");
   if (f.has("controller")) s.controller = controllerFrom(f.object("controller"));
   s.droppedFrames = f.integer("dropped_frames", 0);
   s.session = f.text("session", "");
@@ -348,7 +369,8 @@ bool operator==(const SessionParameters& a, const SessionParameters& b) {
 
 bool operator==(const SessionPlan& a, const SessionPlan& b) {
   return a.plan == b.plan && a.periodS == b.periodS &&
-         a.referenceAmplitudeMm == b.referenceAmplitudeMm;
+         a.referenceAmplitudeMm == b.referenceAmplitudeMm &&
+         a.trackingEstimate == b.trackingEstimate && a.learnFrom == b.learnFrom;
 }
 
 bool operator==(const SimulatedHandRecord& a, const SimulatedHandRecord& b) {
@@ -363,7 +385,8 @@ bool operator==(const SessionPorts& a, const SessionPorts& b) {
 
 bool operator==(const SessionController& a, const SessionController& b) {
   return a.kind == b.kind && a.CMm == b.CMm && a.fHz == b.fHz && a.efficiency == b.efficiency &&
-         a.gain == b.gain && a.correctionMm == b.correctionMm && a.updates == b.updates &&
+         a.gain == b.gain && a.correctionMm == b.correctionMm && a.learnFrom == b.learnFrom &&
+         a.leadS == b.leadS && a.convergence == b.convergence && a.updates == b.updates &&
          a.saturated == b.saturated && a.message == b.message;
 }
 
@@ -372,9 +395,10 @@ bool operator==(const SessionSummary& a, const SessionSummary& b) {
          a.trackingErrorMm == b.trackingErrorMm && a.meanSpinDegPerS == b.meanSpinDegPerS &&
          a.netRotationDeg == b.netRotationDeg && a.netAxis == b.netAxis && a.cycles == b.cycles &&
          a.spinRateFinalDegPerS == b.spinRateFinalDegPerS &&
-         a.trackingErrorFinalMm == b.trackingErrorFinalMm && a.controller == b.controller &&
-         a.droppedFrames == b.droppedFrames && a.session == b.session && a.error == b.error &&
-         a.torqueOffCause == b.torqueOffCause;
+         a.trackingErrorFinalMm == b.trackingErrorFinalMm &&
+         a.trackingEstimate == b.trackingEstimate && a.slipIndicator == b.slipIndicator &&
+         a.controller == b.controller && a.droppedFrames == b.droppedFrames &&
+         a.session == b.session && a.error == b.error && a.torqueOffCause == b.torqueOffCause;
 }
 
 namespace {
@@ -400,9 +424,8 @@ bool operator==(const SessionManifest& a, const SessionManifest& b) {
   return a.schemaVersion == b.schemaVersion && a.programVersion == b.programVersion &&
          a.startTime == b.startTime && a.endTime == b.endTime && a.parameters == b.parameters &&
          a.plan == b.plan && a.ports == b.ports && sameCalibration(a.calibration, b.calibration) &&
-         a.imuCorrection == b.imuCorrection &&
-         a.samplesFile == b.samplesFile && a.columns == b.columns && a.rows == b.rows &&
-         a.summary == b.summary;
+         a.imuCorrection == b.imuCorrection && a.samplesFile == b.samplesFile &&
+         a.columns == b.columns && a.rows == b.rows && a.summary == b.summary;
 }
 
 nlohmann::json toJson(const SessionController& c) {
@@ -413,6 +436,9 @@ nlohmann::json toJson(const SessionController& c) {
   } else {
     j["gain"] = c.gain;
     j["correction_mm"] = c.correctionMm;
+    if (c.learnFrom) j["learn_from"] = std::string(toString(*c.learnFrom));
+    j["lead_s"] = c.leadS;
+    j["convergence"] = c.convergence;
   }
   j["updates"] = c.updates;
   j["saturated"] = c.saturated;
@@ -432,6 +458,9 @@ nlohmann::json toJson(const SessionSummary& s) {
                       {"tracking_error_final_mm", s.trackingErrorFinalMm},
                       {"dropped_frames", s.droppedFrames},
                       {"session", s.session}};
+  if (s.trackingEstimate) j["tracking_estimate"] = std::string(toString(*s.trackingEstimate));
+  // null: no kinematic path to compare with (the key says the figure exists).
+  j["slip_indicator"] = s.slipIndicator ? nlohmann::json(*s.slipIndicator) : nlohmann::json();
   if (s.controller) j["controller"] = toJson(*s.controller);
   if (!s.error.empty()) j["error"] = s.error;
   if (!s.torqueOffCause.empty()) j["torque_off_cause"] = s.torqueOffCause;

@@ -34,6 +34,7 @@
 #include "device/dynamixel/fingertip_calibration.h"
 #include "device/hand/hand.h"
 #include "device/hand/imu_correction.h"
+#include "device/recording/contact_estimate.h"
 #include "device/recording/session_plan.h"
 #include "device/simulation/bench_model.h"
 #include "model/linear_map.h"
@@ -52,11 +53,19 @@ struct SessionParameters {
   double zLimitMm = 0.0;
 };
 
-// The plan and what resolving it gave: the reference's period and amplitude.
+// The plan and what resolving it gave: the reference's period and amplitude; the contact estimate
+// the run was tracked by and, with orbit learning, the one it learned from (docs/model.md section
+// 5.7: "tracking_estimate", "learn_from"). A session recorded before they existed has neither: it
+// was tracked, and learned, by the gyro's estimate.
 struct SessionPlan {
   RunPlan plan;
   double periodS = 0.0;
   double referenceAmplitudeMm = 0.0;
+  std::optional<ContactEstimate> trackingEstimate;
+  std::optional<ContactEstimate> learnFrom;
+
+  // The estimate the tracking figures use: as recorded, else the gyro's.
+  ContactEstimate trackedBy() const { return trackingEstimate.value_or(ContactEstimate::kGyro); }
 };
 
 // The simulated hand's options that change what it measures.
@@ -82,13 +91,18 @@ struct SessionPorts {
 // loop's circle and frequency and its estimate of the spin efficiency, or the orbit learning's
 // gain and largest correction; whether it was held at a limit, and what it said in plain words.
 struct SessionController {
-  std::string kind;  // "spin_rate" | "orbit_learning"
-  double CMm = 0.0;          // spin_rate: the circle radius
-  double fHz = 0.0;          // the contact point's frequency
-  double efficiency = 0.0;   // spin_rate: measured rotation / the model's, filtered
-  double gain = 0.0;         // orbit_learning: the learning gain
-  double correctionMm = 0.0; // orbit_learning: the largest |correction| of the commanded path
-  int updates = 0;           // cycles the loop learned from
+  std::string kind;           // "spin_rate" | "orbit_learning"
+  double CMm = 0.0;           // spin_rate: the circle radius
+  double fHz = 0.0;           // the contact point's frequency
+  double efficiency = 0.0;    // spin_rate: measured rotation / the model's, filtered
+  double gain = 0.0;          // orbit_learning: the learning gain
+  double correctionMm = 0.0;  // orbit_learning: the largest |correction| of the commanded path
+  // orbit_learning: the estimate it learned from, the lead of its learning filter (s) and the
+  // convergence bound max |Q(1 - L P)| on the plant the planner believed (docs/model.md 12.3).
+  std::optional<ContactEstimate> learnFrom;
+  double leadS = 0.0;
+  double convergence = 0.0;
+  int updates = 0;  // cycles the loop learned from
   bool saturated = false;
   std::string message;
 };
@@ -105,6 +119,10 @@ struct SessionSummary {
   // Means over the last 5 completed cycles (all of them when fewer; device/run/cycle_figures.h).
   double spinRateFinalDegPerS = 0.0;
   double trackingErrorFinalMm = 0.0;
+  // The estimate the tracking figures use (absent in older sessions: the gyro's), and the slip
+  // indicator over the same last cycles (absent: no kinematic path, or an older session).
+  std::optional<ContactEstimate> trackingEstimate;
+  std::optional<double> slipIndicator;
   std::optional<SessionController> controller;  // feedback runs only
   long droppedFrames = 0;
   std::string session;  // the session folder as the run knew it

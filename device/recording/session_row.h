@@ -25,10 +25,12 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <limits>
 #include <optional>
 #include <string_view>
 
 #include "device/hand/sample.h"
+#include "device/recording/contact_estimate.h"
 
 namespace ballcloth::device {
 
@@ -42,7 +44,28 @@ struct SessionRow {
   // correction, FeedbackLoop::commandAt()); set by RunController when the run has a loop, and
   // read back from the Xcc_mm, Ycc_mm columns, so a replay's rows carry it too.
   std::optional<Eigen::Vector2d> commandMm;
+  // The kinematic and the fused estimates of the contact point (device/run/ball_estimator.h,
+  // docs/model.md section 5.7); set by RunEvaluator::add() and read back from the Xck_mm, Yck_mm,
+  // Xcf_mm, Ycf_mm columns; empty in rows of a session recorded before them.
+  std::optional<Eigen::Vector2d> XckMm;
+  std::optional<Eigen::Vector2d> XcfMm;
 };
+
+// The row's estimate e of the contact point (XceMm for the gyro's); NaN when the row has none.
+inline Eigen::Vector2d contactOf(const SessionRow& row, ContactEstimate e) {
+  const auto orNaN = [](const std::optional<Eigen::Vector2d>& v) {
+    return v.value_or(Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
+  };
+  switch (e) {
+    case ContactEstimate::kGyro:
+      return row.XceMm;
+    case ContactEstimate::kKinematic:
+      return orNaN(row.XckMm);
+    case ContactEstimate::kFused:
+      break;
+  }
+  return orNaN(row.XcfMm);
+}
 
 inline constexpr std::array<std::string_view, 18> kSessionColumns = {
     "t_s",        "z1_cmd_mm",  "z2_cmd_mm", "z1_mm",   "z2_mm",   "gyro_x_dps",
@@ -51,7 +74,8 @@ inline constexpr std::array<std::string_view, 18> kSessionColumns = {
 inline constexpr std::array<std::string_view, 2> kSessionModelColumns = {"Xc_model_mm",
                                                                          "Yc_model_mm"};
 inline constexpr std::array<std::string_view, 6> kSessionRawImuColumns = {
-    "gyro_raw_x_dps", "gyro_raw_y_dps", "gyro_raw_z_dps", "acc_raw_x_g", "acc_raw_y_g", "acc_raw_z_g"};
+    "gyro_raw_x_dps", "gyro_raw_y_dps", "gyro_raw_z_dps",
+    "acc_raw_x_g",    "acc_raw_y_g",    "acc_raw_z_g"};
 inline constexpr std::array<std::string_view, 2> kSessionCommandColumns = {"Xcc_mm", "Ycc_mm"};
 
 }  // namespace ballcloth::device

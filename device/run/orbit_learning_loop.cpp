@@ -101,7 +101,9 @@ void OrbitLearningLoop::add(const SessionRow& row) {
   const int n = schedule_->bins();
   const double phase = (t - p.startS) / schedule_->periodS();
   const int j = std::clamp(static_cast<int>(std::floor(phase * n)), 0, n - 1);
-  errorSum_.row(j) += (row.XcrMm - row.XceMm).transpose();
+  const Eigen::Vector2d estimate = contactOf(row, learnFrom_);
+  if (!estimate.allFinite()) return;  // a recorded row without that estimate
+  errorSum_.row(j) += (row.XcrMm - estimate).transpose();
   ++counts_[j];
 }
 
@@ -126,6 +128,9 @@ SessionController OrbitLearningLoop::status() const {
   c.fHz = fHz_;
   c.gain = law_.gain();
   c.correctionMm = decision_.peakMm;
+  c.learnFrom = learnFrom_;
+  c.leadS = law_.leadS();
+  c.convergence = convergence_.bound;
   c.updates = law_.updates();
   c.saturated = decision_.saturated;
   c.message = decision_.message;

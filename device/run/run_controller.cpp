@@ -54,25 +54,25 @@ std::string RunController::start() {
     }
     map_ = fit.map;
   }
-  resolved_ = options_.identified
-                  ? resolvePlan(options_.plan, *options_.identified, options_.params,
-                                options_.zLimitMm)
-                  : resolvePlan(options_.plan, map_, options_.params, options_.zLimitMm);
+  resolved_ =
+      options_.identified
+          ? resolvePlan(options_.plan, *options_.identified, options_.params, options_.zLimitMm)
+          : resolvePlan(options_.plan, map_, options_.params, options_.zLimitMm);
   if (!resolved_.ok) {
     RunFailure why{RunFailureCode::kNoPlan, 0, 0, 0, resolved_.error};
     why.travel = resolved_.travel;
     fail(resolved_.error, std::move(why));
     return error_;
   }
-  FeedbackLoopCreation loop = makeFeedbackLoop(options_.feedback, resolved_, map_,
-                                               options_.params, options_.zLimitMm);
+  FeedbackLoopCreation loop =
+      makeFeedbackLoop(options_.feedback, resolved_, map_, options_.params, options_.zLimitMm);
   if (!loop.error.empty()) {
     fail(loop.error, RunFailure{RunFailureCode::kNoPlan, 0, 0, 0, loop.error});
     return error_;
   }
   feedback_ = std::move(loop.loop);
   startInputMm_ = runInput(feedback_.get(), resolved_)(0.0);
-  evaluator_ = std::make_unique<RunEvaluator>(options_.params, resolved_.periodS);
+  evaluator_ = std::make_unique<RunEvaluator>(options_.params, resolved_.periodS, options_.trackBy);
   droppedAtStart_ = hand_.status().droppedFrames;
   // Samples from before the run say nothing about it (and would start the positioning clock early).
   buffer_.clear();
@@ -105,7 +105,13 @@ void RunController::beginRunning(bool hasModelXc) {
   if (options_.recordParent.empty()) return;
   SessionInfo info;
   info.parameters = sessionParameters(options_.params, map_, options_);
-  info.plan = SessionPlan{options_.plan, resolved_.periodS, resolved_.reference.amplitudeMm};
+  SessionPlan plan;
+  plan.plan = options_.plan;
+  plan.periodS = resolved_.periodS;
+  plan.referenceAmplitudeMm = resolved_.reference.amplitudeMm;
+  plan.trackingEstimate = options_.trackBy;
+  if (options_.feedback.learn) plan.learnFrom = options_.feedback.learnFrom;
+  info.plan = plan;
   info.ports = options_.hand.ports;
   info.calibration = options_.hand.calibration;
   info.imuCorrection = options_.hand.imuCorrection;
@@ -214,8 +220,8 @@ void RunController::finish() {
   // A write error the recorder met since the last poll means the run did not record: say so in
   // session.json too.
   std::string error = recorder_.error();
-  const std::string closeError =
-      recorder_.close(toSessionSummary(this->summary(), error.empty() ? "" : "recording: " + error));
+  const std::string closeError = recorder_.close(
+      toSessionSummary(this->summary(), error.empty() ? "" : "recording: " + error));
   if (error.empty()) error = closeError;
   if (!error.empty()) {
     error_ = "recording: " + error;
@@ -268,7 +274,7 @@ RunSummary summarizeSession(const RecordedSession& session) {
   if (!m.parameters || !m.plan) {
     throw std::invalid_argument("session.json lacks the parameters or the plan of the run");
   }
-  RunEvaluator evaluator(m.parameters->params, m.plan->periodS);
+  RunEvaluator evaluator(m.parameters->params, m.plan->periodS, m.plan->trackedBy());
   const auto& rows = session.samples.rows;
   for (const SessionRow& row : rows) evaluator.add(row.sample, row.XcrMm, rows.front().XceMm);
   RunSummary s = evaluator.summary();

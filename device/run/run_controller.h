@@ -38,8 +38,8 @@
 #include "device/run/identified_model.h"
 #include "device/run/run_evaluator.h"
 #include "device/run/run_failure.h"
-#include "device/run/run_summary_record.h"
 #include "device/run/run_plan.h"
+#include "device/run/run_summary_record.h"
 #include "model/linear_map.h"
 #include "model/params.h"
 
@@ -54,12 +54,14 @@ struct RunOptions {
   // A model identified from a recorded run: the plan is pre-compensated with it (its map replaces
   // `map`; run_plan.h), and feedback starts from it.
   std::optional<IdentifiedModel> identified;
-  std::filesystem::path recordParent;   // sessions go to recordParent/<timestamp>; empty: none
-  HandRecord hand;                      // the hand's ports and calibration, for session.json
+  std::filesystem::path recordParent;  // sessions go to recordParent/<timestamp>; empty: none
+  HandRecord hand;                     // the hand's ports and calibration, for session.json
   double positionToleranceMm = 0.2;
   double positionTimeoutS = 5.0;  // hand time allowed for positioning
   double stallTimeoutS = 2.0;     // runFor(): wall time without samples before it fails
   FeedbackOptions feedback;       // off by default: open loop
+  // The contact estimate the tracking figures use (docs/model.md section 5.7).
+  ContactEstimate trackBy = ContactEstimate::kFused;
 };
 
 enum class RunState { kIdle, kPositioning, kRunning, kFinished, kFailed };

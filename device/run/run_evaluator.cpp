@@ -11,11 +11,10 @@ namespace {
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 }  // namespace
 
-
 nlohmann::json toJson(const RunSummary& s) { return toJson(toSessionSummary(s)); }
 
-RunEvaluator::RunEvaluator(const model::Params& p, double periodS)
-    : estimate_(p), spin_(periodS), periodS_(periodS) {}
+RunEvaluator::RunEvaluator(const model::Params& p, double periodS, ContactEstimate trackBy)
+    : estimate_(p), spin_(periodS), periodS_(periodS), trackBy_(trackBy) {}
 
 SessionRow RunEvaluator::add(const Sample& s, const Eigen::Vector2d& XcrMm,
                              const Eigen::Vector2d& Xce0Mm) {
@@ -25,12 +24,18 @@ SessionRow RunEvaluator::add(const Sample& s, const Eigen::Vector2d& XcrMm,
 SessionRow RunEvaluator::add(const Sample& s, const Eigen::Vector2d& XcrMm,
                              const Eigen::Vector2d& Xce0Mm, const CyclePosition& cycle) {
   estimate_.add(s, Xce0Mm);
-  SessionRow row{s, XcrMm, estimate_.contactEstimate(), estimate_.orientation(), std::nullopt};
+  SessionRow row{s,
+                 XcrMm,
+                 estimate_.contactEstimate(),
+                 estimate_.orientation(),
+                 std::nullopt,
+                 estimate_.kinematicContact(),
+                 estimate_.fusedContact()};
   spin_.add(s.tS, estimate_.orientation());
   ++samples_;
-  const double error = (row.XcrMm - row.XceMm).norm();
+  const double error = (row.XcrMm - estimate_.contact(trackBy_)).norm();
   errorSumMm_ += error;
-  cycles_.add(s.tS, cycle, estimate_.orientation(), error);
+  cycles_.add(s.tS, cycle, estimate_.orientation(), error, estimate_.lastSteps());
   return row;
 }
 
@@ -44,6 +49,8 @@ RunSummary RunEvaluator::summary() const {
   r.trackingErrorMm = errorSumMm_ / static_cast<double>(r.samples);
   r.spinRateFinalDegPerS = cycles_.finalSpinDegPerS();
   r.trackingErrorFinalMm = cycles_.finalTrackingErrorMm();
+  r.trackedBy = trackBy_;
+  r.slipIndicator = cycles_.finalSlip();
   if (const int cycles = spin_.wholeCycles(); cycles >= 1) {
     const model::SpinEvaluation e = spin_.evaluate();
     r.cycles = cycles;

@@ -1,10 +1,12 @@
 // The run's figures (docs/model.md section 7), computed one sample at a time from what a recording
 // holds, so that a live run and the replay of its recording give the same summary:
 //
-//   orientation, Xce the one estimate of the ball (BallEstimator: Q seeded at the first sample from
+//   orientation, Xc^ the one estimate of the ball (BallEstimator: Q seeded at the first sample from
 //                    the IMU's own roll/pitch/yaw, Xce from the caller's Xce0, then exact gyro
-//                    integration)
-//   tracking error   mean over samples of |Xcr - Xce|, mm
+//                    integration; the kinematic and the fused contact beside it)
+//   tracking error   mean over samples of |Xcr - Xc^|, mm, Xc^ the estimate the run tracks by
+//                    (the fused one unless the caller asks for another; docs/model.md section 5.7)
+//   slip indicator   the gyro's contact path over the kinematic one, per cycle (CycleFigures)
 //   net rotation     the accumulated signed rotation over the N = floor(duration f) whole cycles
 //                    from the first sample (model::SpinAccumulator, the streaming form of
 //                    model::evaluateSpin), deg; mean spin = that * f / N. With less than one whole
@@ -19,8 +21,8 @@
 #include <optional>
 #include <string>
 
-#include "device/recording/session_row.h"
 #include "device/recording/session_manifest.h"
+#include "device/recording/session_row.h"
 #include "device/run/ball_estimator.h"
 #include "device/run/cycle_figures.h"
 #include "model/spin_accumulator.h"
@@ -38,21 +40,26 @@ struct RunSummary {
   // Means over the last 5 completed cycles, or all when fewer (cycle_figures.h).
   double spinRateFinalDegPerS = 0.0;
   double trackingErrorFinalMm = 0.0;
+  ContactEstimate trackedBy = ContactEstimate::kFused;  // the estimate of the tracking figures
+  // The gyro's contact path over the kinematic one over the last 5 completed cycles (everything
+  // when fewer); empty without a kinematic path.
+  std::optional<double> slipIndicator;
   std::optional<SessionController> controller;  // where a feedback loop ended (feedback_loop.h)
   long droppedFrames = 0;
   std::string session;  // the session folder, empty when not recorded
 };
 
 // The CLI's contract: samples, duration_s, tracking_error_mm, mean_spin_deg_s, net_rotation_deg,
-// dropped_frames, session (plus cycles, net_axis, spin_rate_final_deg_s, tracking_error_final_mm
-// and, for a feedback run, controller).
+// dropped_frames, session (plus cycles, net_axis, spin_rate_final_deg_s, tracking_error_final_mm,
+// tracking_estimate, slip_indicator and, for a feedback run, controller).
 nlohmann::json toJson(const RunSummary& s);
 
 class RunEvaluator {
  public:
   // p: the planner's geometry (the estimator's, ball_estimator.h); periodS: the reference's period
-  // (> 0).
-  RunEvaluator(const model::Params& p, double periodS);
+  // (> 0); trackBy: the estimate the tracking figures use.
+  RunEvaluator(const model::Params& p, double periodS,
+               ContactEstimate trackBy = ContactEstimate::kFused);
 
   // Takes the IMU sample into the estimate (the first sample sets Xce to Xce0Mm) and accumulates
   // the figures. Live runs and replays call this with the same numbers, so they agree exactly.
@@ -73,6 +80,7 @@ class RunEvaluator {
   model::SpinAccumulator spin_;
   CycleFigures cycles_;
   double periodS_;
+  ContactEstimate trackBy_;
   long samples_ = 0;
   double errorSumMm_ = 0.0;
 };

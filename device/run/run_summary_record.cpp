@@ -13,6 +13,8 @@ SessionSummary toSessionSummary(const RunSummary& s, const std::string& error) {
   r.cycles = s.cycles;
   r.spinRateFinalDegPerS = s.spinRateFinalDegPerS;
   r.trackingErrorFinalMm = s.trackingErrorFinalMm;
+  r.trackingEstimate = s.trackedBy;
+  r.slipIndicator = s.slipIndicator;
   r.controller = s.controller;
   r.droppedFrames = s.droppedFrames;
   r.session = s.session;

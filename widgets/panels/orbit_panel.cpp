@@ -21,14 +21,20 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 std::vector<std::pair<QString, double>> presetsFor(OrbitType t) {
   switch (t) {
     case OrbitType::kLine:
-      return {{QStringLiteral("0°"), 0}, {QStringLiteral("30°"), 30}, {QStringLiteral("60°"), 60},
+      return {{QStringLiteral("0°"), 0},
+              {QStringLiteral("30°"), 30},
+              {QStringLiteral("60°"), 60},
               {QStringLiteral("90°"), 90}};
     case OrbitType::kEllipse:
-      return {{QStringLiteral("1/3"), 1.0 / 3}, {QStringLiteral("2/3"), 2.0 / 3},
-              {QStringLiteral("1"), 1.0}, {QStringLiteral("4/3"), 4.0 / 3}};
+      return {{QStringLiteral("1/3"), 1.0 / 3},
+              {QStringLiteral("2/3"), 2.0 / 3},
+              {QStringLiteral("1"), 1.0},
+              {QStringLiteral("4/3"), 4.0 / 3}};
     case OrbitType::kLissajous:
-      return {{QStringLiteral("1/2"), 0.5}, {QStringLiteral("2/3"), 2.0 / 3},
-              {QStringLiteral("3/2"), 1.5}, {QStringLiteral("2"), 2.0}};
+      return {{QStringLiteral("1/2"), 0.5},
+              {QStringLiteral("2/3"), 2.0 / 3},
+              {QStringLiteral("3/2"), 1.5},
+              {QStringLiteral("2"), 2.0}};
     case OrbitType::kCircle:
       break;
   }
@@ -40,8 +46,8 @@ std::vector<std::pair<QString, double>> presetsFor(OrbitType t) {
 OrbitPanel::OrbitPanel(QWidget* parent) : QWidget(parent) {
   type_ = new QComboBox(this);
   type_->setObjectName(QStringLiteral("orbitType"));
-  for (OrbitType t : {OrbitType::kLine, OrbitType::kEllipse, OrbitType::kLissajous,
-                      OrbitType::kCircle}) {
+  for (OrbitType t :
+       {OrbitType::kLine, OrbitType::kEllipse, OrbitType::kLissajous, OrbitType::kCircle}) {
     type_->addItem(QString(), static_cast<int>(t));
   }
   param_ = new QDoubleSpinBox(this);
@@ -76,6 +82,13 @@ OrbitPanel::OrbitPanel(QWidget* parent) : QWidget(parent) {
   learnBox_ = new QCheckBox(this);
   learnBox_->setObjectName(QStringLiteral("learnPath"));
   form->addRow(learnBox_);
+  estimateLabel_ = new QLabel(this);
+  estimate_ = new QComboBox(this);
+  estimate_->setObjectName(QStringLiteral("contactEstimate"));
+  for (device::ContactEstimate e : device::kContactEstimates) {
+    estimate_->addItem(QString(), static_cast<int>(e));
+  }
+  form->addRow(estimateLabel_, estimate_);
 
   auto changed = [this] {
     if (updating_) return;
@@ -90,9 +103,8 @@ OrbitPanel::OrbitPanel(QWidget* parent) : QWidget(parent) {
   connect(param_, &QDoubleSpinBox::valueChanged, this, changed);
   connect(amplitude_, &QDoubleSpinBox::valueChanged, this, changed);
   connect(frequency_, &QDoubleSpinBox::valueChanged, this, changed);
-  connect(presets_, &QComboBox::activated, this, [this](int index) {
-    param_->setValue(presets_->itemData(index).toDouble());
-  });
+  connect(presets_, &QComboBox::activated, this,
+          [this](int index) { param_->setValue(presets_->itemData(index).toDouble()); });
 
   retranslate();
   type_->setCurrentIndex(type_->findData(static_cast<int>(OrbitType::kCircle)));
@@ -103,6 +115,14 @@ OrbitPanel::OrbitPanel(QWidget* parent) : QWidget(parent) {
 bool OrbitPanel::learn() const { return learnBox_->isChecked(); }
 
 void OrbitPanel::setLearn(bool on) { learnBox_->setChecked(on); }
+
+device::ContactEstimate OrbitPanel::estimate() const {
+  return static_cast<device::ContactEstimate>(estimate_->currentData().toInt());
+}
+
+void OrbitPanel::setEstimate(device::ContactEstimate e) {
+  estimate_->setCurrentIndex(estimate_->findData(static_cast<int>(e)));
+}
 
 model::Orbit OrbitPanel::orbit() const {
   model::Orbit o;
@@ -165,6 +185,23 @@ void OrbitPanel::retranslate() {
   learnBox_->setText(tr("Learn the path (iterative learning)"));
   learnBox_->setToolTip(
       tr("Correct the commanded contact path cycle by cycle from the measured tracking error"));
+  estimateLabel_->setText(tr("Contact estimate"));
+  estimate_->setToolTip(
+      tr("The estimate of the contact point the run's tracking figures use and "
+         "the learning learns from"));
+  for (int i = 0; i < estimate_->count(); ++i) {
+    switch (static_cast<device::ContactEstimate>(estimate_->itemData(i).toInt())) {
+      case device::ContactEstimate::kFused:
+        estimate_->setItemText(i, tr("Fused (servos and gyro)"));
+        break;
+      case device::ContactEstimate::kGyro:
+        estimate_->setItemText(i, tr("Gyro (dead reckoning)"));
+        break;
+      case device::ContactEstimate::kKinematic:
+        estimate_->setItemText(i, tr("Kinematic (servo heights)"));
+        break;
+    }
+  }
   type_->setItemText(0, tr("Line"));
   type_->setItemText(1, tr("Ellipse"));
   type_->setItemText(2, tr("Lissajous"));

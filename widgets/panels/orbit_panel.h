@@ -4,6 +4,7 @@
 
 #include <QWidget>
 
+#include "device/recording/contact_estimate.h"
 #include "model/orbit.h"
 
 class QCheckBox;
@@ -24,6 +25,10 @@ class OrbitPanel : public QWidget {
   // Orbit learning for the next run (device/run/orbit_learning_loop.h): off by default.
   bool learn() const;
   void setLearn(bool on);
+  // The contact estimate the next orbit run is tracked by and learns from (docs/model.md section
+  // 5.7): fused by default.
+  device::ContactEstimate estimate() const;
+  void setEstimate(device::ContactEstimate e);
 
  signals:
   void orbitChanged(const ballcloth::model::Orbit& orbit);
@@ -47,6 +52,8 @@ class OrbitPanel : public QWidget {
   QLabel* frequencyLabel_ = nullptr;
   QLabel* presetsLabel_ = nullptr;
   QCheckBox* learnBox_ = nullptr;
+  QLabel* estimateLabel_ = nullptr;
+  QComboBox* estimate_ = nullptr;
   bool updating_ = false;
 };
 

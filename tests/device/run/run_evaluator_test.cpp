@@ -15,6 +15,7 @@
 #include "device/recording/session_reader.h"
 #include "device/run/run_controller.h"
 #include "model/dead_reckoning.h"
+#include "model/equilibrium_solver.h"
 #include "model/evaluation.h"
 #include "model/linear_map.h"
 #include "model/orientation.h"
@@ -26,8 +27,8 @@ namespace fs = std::filesystem;
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
-// A spin run on the simulated hand (noisy gyro, 200 Hz, as fast as it computes), recorded under
-// parent; returns the session folder.
+// A spin run on the simulated hand (noisy gyro, 200 Hz, as fast as it computes), tracked by the
+// gyro's estimate and recorded under parent; returns the session folder.
 fs::path recordSpinRun(double seconds, const fs::path& parent) {
   SimulatedHandOptions o;
   o.timeScale = 0.0;
@@ -43,6 +44,7 @@ fs::path recordSpinRun(double seconds, const fs::path& parent) {
   r.durationS = seconds;
   r.map = model::fitLinearMap(model::Params{}).map;
   r.recordParent = parent;
+  r.trackBy = ContactEstimate::kGyro;
   RunController controller(hand, r);
   EXPECT_EQ(controller.start(), "");
   while (!controller.done()) controller.poll();
@@ -51,17 +53,27 @@ fs::path recordSpinRun(double seconds, const fs::path& parent) {
 }
 
 // The summary as the evaluator computed it before it kept bounded state: every orientation of the
-// run in a series, then model::evaluateSpin over the whole cycles it covers.
+// run in a series, then model::evaluateSpin over the whole cycles it covers; the slip indicator
+// from the gyro's path and that of the model's contact point at every row's heights, each solved
+// cold.
 RunSummary fullHistorySummary(const RecordedSession& session, double R, double periodS) {
   const auto& rows = session.samples.rows;
   const Sample& first = rows.front().sample;
   model::DeadReckoner reckoner(
       R, {}, model::quaternionFromRollPitchYaw(first.anglesDeg * kRadPerDeg), rows.front().XceMm);
   model::OrientationSeries series;
+  const model::EquilibriumSolver solver{model::Params{}};
+  std::vector<double> gyroSteps(rows.size(), 0.0);
+  std::vector<double> kinematicSteps(rows.size(), 0.0);
   double errorSum = 0.0;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Sample& s = rows[i].sample;
-    if (i > 0) reckoner.update(s.gyroDps * kRadPerDeg, s.accG, s.tS - rows[i - 1].sample.tS);
+    if (i > 0) {
+      const Eigen::Vector2d before = reckoner.contactEstimate();
+      reckoner.update(s.gyroDps * kRadPerDeg, s.accG, s.tS - rows[i - 1].sample.tS);
+      gyroSteps[i] = (reckoner.contactEstimate() - before).norm();
+      kinematicSteps[i] = (solver.solve(s.zMm).Xc - solver.solve(rows[i - 1].sample.zMm).Xc).norm();
+    }
     EXPECT_EQ(reckoner.contactEstimate(), rows[i].XceMm) << "row " << i;
     series.tS.push_back(s.tS);
     series.Q.push_back(reckoner.orientation());
@@ -89,11 +101,25 @@ RunSummary fullHistorySummary(const RecordedSession& session, double R, double p
   // The last five whole cycles of plan time (boundaries at k T; the first starts at the first
   // sample): rotation between the slerped boundary orientations, error averaged per cycle.
   const long completed = static_cast<long>(std::floor((series.tS.back() + 1e-9) / periodS));
+  const auto slipFrom = [&](double fromS) {
+    double gyro = 0.0;
+    double kinematic = 0.0;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      if (rows[i].sample.tS < fromS - 1e-9 || rows[i].sample.tS >= completed * periodS - 1e-9) {
+        if (completed > 0) continue;
+      }
+      gyro += gyroSteps[i];
+      kinematic += kinematicSteps[i];
+    }
+    return gyro / kinematic;
+  };
   if (completed == 0) {
     r.spinRateFinalDegPerS = r.meanSpinDegPerS;
     r.trackingErrorFinalMm = r.trackingErrorMm;
+    r.slipIndicator = slipFrom(0.0);
     return r;
   }
+  r.slipIndicator = slipFrom(std::max(0L, completed - 5) * periodS);
   double rotation = 0.0;
   double time = 0.0;
   double errorOfCycles = 0.0;
@@ -144,6 +170,12 @@ TEST(RunEvaluator, SummaryEqualsTheFullHistoryComputationOnARecordedRun) {
     EXPECT_NEAR(replayed.trackingErrorFinalMm, full.trackingErrorFinalMm, 1e-12);
     full.spinRateFinalDegPerS = replayed.spinRateFinalDegPerS;
     full.trackingErrorFinalMm = replayed.trackingErrorFinalMm;
+    // The slip indicator to the solver's tolerance (warm starts against cold solves).
+    ASSERT_TRUE(replayed.slipIndicator.has_value());
+    EXPECT_NEAR(*replayed.slipIndicator, *full.slipIndicator, 1e-6);
+    EXPECT_EQ(replayed.trackedBy, ContactEstimate::kGyro);
+    full.slipIndicator = replayed.slipIndicator;
+    full.trackedBy = replayed.trackedBy;
     EXPECT_EQ(toJson(replayed), toJson(full));
   }
   fs::remove_all(parent);
@@ -173,7 +205,8 @@ long heapInUseBytes() {
 // leave the heap exactly where the first minute left it. The same probe sees the growth of what the
 // evaluator used to keep (a time and an orientation per sample), so it would see a history.
 TEST(RunEvaluator, MemoryStaysFlatOverTenMinutesAt200Hz) {
-  if (heapInUseBytes() < 0) GTEST_SKIP() << "needs glibc's allocator and mallinfo2 (not under ASan)";
+  if (heapInUseBytes() < 0)
+    GTEST_SKIP() << "needs glibc's allocator and mallinfo2 (not under ASan)";
   constexpr double kRateHz = 200.0;
   constexpr int kMinute = 60 * 200;
   RunEvaluator evaluator(model::Params{}, 2.0);
