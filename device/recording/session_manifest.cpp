@@ -265,6 +265,21 @@ SessionController controllerFrom(const Fields& f) {
   return c;
 }
 
+SessionTruthSummary truthSummaryFrom(const Fields& f) {
+  SessionTruthSummary t;
+  t.trackingErrorMm = f.number("tracking_error_mm", 0.0);
+  t.trackingErrorFinalMm = f.number("tracking_error_final_mm", 0.0);
+  t.hasPose = f.has("net_rotation_deg");
+  if (t.hasPose) {
+    t.netRotationDeg = f.number("net_rotation_deg");
+    const std::vector<double> a = f.numbers("net_axis", 3);
+    t.netAxis = {a[0], a[1], a[2]};
+    t.meanSpinDegPerS = f.number("mean_spin_deg_s", 0.0);
+    t.spinRateFinalDegPerS = f.number("spin_rate_final_deg_s", 0.0);
+  }
+  return t;
+}
+
 SessionSummary summaryFrom(const Fields& f) {
   SessionSummary s;
   s.samples = f.integer("samples", 0);
@@ -282,6 +297,7 @@ SessionSummary summaryFrom(const Fields& f) {
   s.trackingEstimate = estimateFrom(f, "tracking_estimate");
   if (f.has("slip_indicator")) s.slipIndicator = f.number("slip_indicator");
   if (f.has("controller")) s.controller = controllerFrom(f.object("controller"));
+  if (f.has("truth")) s.truth = truthSummaryFrom(f.object("truth"));
   s.droppedFrames = f.integer("dropped_frames", 0);
   s.session = f.text("session", "");
   s.error = f.text("error", "");
@@ -390,6 +406,13 @@ bool operator==(const SessionController& a, const SessionController& b) {
          a.saturated == b.saturated && a.message == b.message;
 }
 
+bool operator==(const SessionTruthSummary& a, const SessionTruthSummary& b) {
+  return a.trackingErrorMm == b.trackingErrorMm &&
+         a.trackingErrorFinalMm == b.trackingErrorFinalMm && a.netRotationDeg == b.netRotationDeg &&
+         a.netAxis == b.netAxis && a.meanSpinDegPerS == b.meanSpinDegPerS &&
+         a.spinRateFinalDegPerS == b.spinRateFinalDegPerS && a.hasPose == b.hasPose;
+}
+
 bool operator==(const SessionSummary& a, const SessionSummary& b) {
   return a.samples == b.samples && a.durationS == b.durationS &&
          a.trackingErrorMm == b.trackingErrorMm && a.meanSpinDegPerS == b.meanSpinDegPerS &&
@@ -397,7 +420,7 @@ bool operator==(const SessionSummary& a, const SessionSummary& b) {
          a.spinRateFinalDegPerS == b.spinRateFinalDegPerS &&
          a.trackingErrorFinalMm == b.trackingErrorFinalMm &&
          a.trackingEstimate == b.trackingEstimate && a.slipIndicator == b.slipIndicator &&
-         a.controller == b.controller && a.droppedFrames == b.droppedFrames &&
+         a.controller == b.controller && a.truth == b.truth && a.droppedFrames == b.droppedFrames &&
          a.session == b.session && a.error == b.error && a.torqueOffCause == b.torqueOffCause;
 }
 
@@ -446,6 +469,19 @@ nlohmann::json toJson(const SessionController& c) {
   return j;
 }
 
+nlohmann::json toJson(const SessionTruthSummary& t) {
+  nlohmann::json j = {{"simulation_only", true},
+                      {"tracking_error_mm", t.trackingErrorMm},
+                      {"tracking_error_final_mm", t.trackingErrorFinalMm}};
+  if (t.hasPose) {
+    j["net_rotation_deg"] = t.netRotationDeg;
+    j["net_axis"] = {t.netAxis.x(), t.netAxis.y(), t.netAxis.z()};
+    j["mean_spin_deg_s"] = t.meanSpinDegPerS;
+    j["spin_rate_final_deg_s"] = t.spinRateFinalDegPerS;
+  }
+  return j;
+}
+
 nlohmann::json toJson(const SessionSummary& s) {
   nlohmann::json j = {{"samples", s.samples},
                       {"duration_s", s.durationS},
@@ -462,6 +498,7 @@ nlohmann::json toJson(const SessionSummary& s) {
   // null: no kinematic path to compare with (the key says the figure exists).
   j["slip_indicator"] = s.slipIndicator ? nlohmann::json(*s.slipIndicator) : nlohmann::json();
   if (s.controller) j["controller"] = toJson(*s.controller);
+  if (s.truth) j["truth"] = toJson(*s.truth);
   if (!s.error.empty()) j["error"] = s.error;
   if (!s.torqueOffCause.empty()) j["torque_off_cause"] = s.torqueOffCause;
   return j;

@@ -40,6 +40,7 @@
 #include "device/run/run_failure.h"
 #include "device/run/run_plan.h"
 #include "device/run/run_summary_record.h"
+#include "device/run/truth_figures.h"
 #include "model/linear_map.h"
 #include "model/params.h"
 
@@ -75,7 +76,9 @@ class RunController {
   // Fits the map if needed, resolves the plan, opens the session, starts positioning. Returns an
   // error message (state kFailed), empty on success.
   std::string start();
-  // Drains the hand; returns the rows added since the last call.
+  // Drains the hand; returns the rows added since the last call, each with the simulated plant's
+  // truth where the hand has one. The evaluator and the feedback loop see only the bench's part of
+  // each row (BenchRow); the truth goes to the recorder, to the caller and to truthFigures().
   std::vector<SessionRow> poll();
   // Ends the run early (same as reaching durationS).
   void stop();
@@ -101,7 +104,7 @@ class RunController {
  private:
   void fail(const std::string& message, RunFailure why);
   void finish();
-  void beginRunning(bool hasModelXc);
+  void beginRunning(bool hasTruth);
 
   Hand& hand_;
   RunOptions options_;
@@ -113,9 +116,11 @@ class RunController {
   ResolvedPlan resolved_;
   std::unique_ptr<RunEvaluator> evaluator_;
   std::unique_ptr<FeedbackLoop> feedback_;
-  Eigen::Vector2d startInputMm_{0, 0};  // u(0): where positioning takes the fingertips
+  std::unique_ptr<TruthFigures> truth_;  // judges by the plant's truth; never read back
+  Eigen::Vector2d startInputMm_{0, 0};   // u(0): where positioning takes the fingertips
   SessionRecorder recorder_;
   std::vector<Sample> buffer_;
+  std::vector<std::optional<PlantTruth>> truthBuffer_;
   std::shared_ptr<std::atomic<double>> planStart_;  // hand time of t = 0; NaN until it starts
   double firstRowS_ = -1.0;
   double positioningSinceS_ = -1.0;

@@ -16,6 +16,7 @@ SessionSummary toSessionSummary(const RunSummary& s, const std::string& error) {
   r.trackingEstimate = s.trackedBy;
   r.slipIndicator = s.slipIndicator;
   r.controller = s.controller;
+  r.truth = s.truth;
   r.droppedFrames = s.droppedFrames;
   r.session = s.session;
   r.error = error;

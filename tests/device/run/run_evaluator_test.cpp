@@ -176,6 +176,27 @@ TEST(RunEvaluator, SummaryEqualsTheFullHistoryComputationOnARecordedRun) {
     EXPECT_EQ(replayed.trackedBy, ContactEstimate::kGyro);
     full.slipIndicator = replayed.slipIndicator;
     full.trackedBy = replayed.trackedBy;
+    // The simulated plant's truth, from its recorded columns: the same figures of the true ball,
+    // by the same full-history computation on the true orientations.
+    ASSERT_TRUE(replayed.truth);
+    double truthError = 0.0;
+    model::OrientationSeries truthSeries;
+    for (const SessionRow& row : session.samples.rows) {
+      ASSERT_TRUE(row.truth && row.truth->hasPose);
+      truthError += (row.XcrMm - row.truth->XcMm).norm();
+      truthSeries.tS.push_back(row.sample.tS);
+      truthSeries.Q.push_back(row.truth->Q);
+    }
+    EXPECT_EQ(replayed.truth->trackingErrorMm,
+              truthError / static_cast<double>(session.samples.rows.size()));
+    if (full.cycles >= 1) {
+      const model::SpinEvaluation e =
+          model::evaluateSpin(truthSeries, 1.0, full.cycles, truthSeries.tS.front());
+      EXPECT_NEAR(replayed.truth->netRotationDeg, e.accumulatedAngleRad * kDegPerRad, 1e-9);
+    }
+    // The estimate is not the truth: the linear map's start point and the 50 Hz integration.
+    EXPECT_GT(std::abs(replayed.truth->trackingErrorMm - replayed.trackingErrorMm), 1e-3);
+    full.truth = replayed.truth;
     EXPECT_EQ(toJson(replayed), toJson(full));
   }
   fs::remove_all(parent);
