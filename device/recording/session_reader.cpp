@@ -61,6 +61,7 @@ struct HeaderLayout {
   bool hasTruth = false;
   bool hasRawImu = false;
   bool hasCommand = false;
+  bool hasEstimates = false;
 };
 
 // The optional column groups, in the order they follow the base columns (session_row.h).
@@ -68,11 +69,12 @@ struct ColumnGroup {
   std::span<const std::string_view> names;
   bool HeaderLayout::*present;
 };
-const std::array<ColumnGroup, 4> kOptionalGroups = {{
+const std::array<ColumnGroup, 5> kOptionalGroups = {{
     {kSessionModelColumns, &HeaderLayout::hasModelXc},
     {kSessionTruthColumns, &HeaderLayout::hasTruth},
     {kSessionRawImuColumns, &HeaderLayout::hasRawImu},
     {kSessionCommandColumns, &HeaderLayout::hasCommand},
+    {kSessionEstimateColumns, &HeaderLayout::hasEstimates},
 }};
 
 std::string groupOrder() {
@@ -178,8 +180,18 @@ SessionRow rowFrom(const std::vector<double>& v, const HeaderLayout& layout) {
     at += kSessionRawImuColumns.size();
   }
   // nan,nan is a row the loop gave no command (session_row.h).
-  if (layout.hasCommand && !(std::isnan(v[at]) && std::isnan(v[at + 1]))) {
-    row.commandMm = Eigen::Vector2d(v[at], v[at + 1]);
+  if (layout.hasCommand) {
+    if (!(std::isnan(v[at]) && std::isnan(v[at + 1]))) {
+      row.commandMm = Eigen::Vector2d(v[at], v[at + 1]);
+    }
+    at += kSessionCommandColumns.size();
+  }
+  // nan,nan is a row without that estimate (session_row.h).
+  if (layout.hasEstimates) {
+    for (std::optional<Eigen::Vector2d>* e : {&row.XckMm, &row.XcfMm}) {
+      if (!(std::isnan(v[at]) && std::isnan(v[at + 1]))) *e = Eigen::Vector2d(v[at], v[at + 1]);
+      at += 2;
+    }
   }
   return row;
 }
@@ -211,6 +223,7 @@ SamplesCsv parseSamplesCsv(std::string_view text) {
   result.legacyTruth = layout.hasModelXc;
   result.hasRawImu = layout.hasRawImu;
   result.hasCommand = layout.hasCommand;
+  result.hasEstimates = layout.hasEstimates;
   std::size_t last = lines.size();
   if (!lastTerminated && lines.size() > 1) {
     --last;

@@ -30,8 +30,9 @@ struct SamplesCsv {
   // a session that has the older Xc_model columns (legacyTruth).
   bool hasTruth = false;
   bool legacyTruth = false;
-  bool hasRawImu = false;   // the raw IMU columns (the readings were corrected)
-  bool hasCommand = false;  // the command columns (the run had a feedback loop)
+  bool hasRawImu = false;     // the raw IMU columns (the readings were corrected)
+  bool hasCommand = false;    // the command columns (the run had a feedback loop)
+  bool hasEstimates = false;  // the kinematic and fused estimates' columns
   bool tornLastLine = false;
   std::string note;  // e.g. the torn last line that was skipped
 };

@@ -16,9 +16,14 @@
 //                                   acc_* are then corrected, these are as the IMU sent them)
 //   [, Xcc_mm, Ycc_mm]              (only when the run had a feedback loop: the contact path the
 //                                   loop commanded, the row's `commandMm`)
+//   [, Xck_mm, Yck_mm, Xcf_mm, Ycf_mm]
+//                                   (every run since they exist: the kinematic and the fused
+//                                   estimates of the contact point, `XckMm` and `XcfMm`,
+//                                   docs/model.md section 5.7; older sessions have none)
 //
 // The optional groups come whole and in this order. A row of a session with the command columns
-// but without a command of its own is written nan,nan and reads back without one.
+// but without a command of its own is written nan,nan and reads back without one; the same for the
+// estimates.
 //
 // Numbers are written in the shortest form that reads back to the same double, so a summary
 // computed from a recording equals the one computed live.
@@ -62,5 +67,7 @@ inline constexpr std::array<std::string_view, 6> kSessionRawImuColumns = {
     "gyro_raw_x_dps", "gyro_raw_y_dps", "gyro_raw_z_dps",
     "acc_raw_x_g",    "acc_raw_y_g",    "acc_raw_z_g"};
 inline constexpr std::array<std::string_view, 2> kSessionCommandColumns = {"Xcc_mm", "Ycc_mm"};
+inline constexpr std::array<std::string_view, 4> kSessionEstimateColumns = {"Xck_mm", "Yck_mm",
+                                                                            "Xcf_mm", "Ycf_mm"};
 
 }  // namespace ballcloth::device

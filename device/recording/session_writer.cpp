@@ -61,6 +61,7 @@ std::string SessionWriter::open(const std::filesystem::path& dir, const SessionI
   hasTruth_ = info.hasTruth;
   hasRawImu_ = info.imuCorrection.has_value();
   hasCommand_ = info.hasCommand;
+  hasEstimates_ = info.hasEstimates;
   rows_ = 0;
   durableRows_ = 0;
 
@@ -81,6 +82,9 @@ std::string SessionWriter::open(const std::filesystem::path& dir, const SessionI
   }
   if (hasCommand_) {
     for (auto c : kSessionCommandColumns) manifest_.columns.emplace_back(c);
+  }
+  if (hasEstimates_) {
+    for (auto c : kSessionEstimateColumns) manifest_.columns.emplace_back(c);
   }
   writeManifest();
   if (!error_.empty()) return error_;
@@ -152,6 +156,17 @@ bool SessionWriter::append(const SessionRow& row) {
     appendNumber(line, c.x());
     line += ',';
     appendNumber(line, c.y());
+  }
+  if (hasEstimates_) {
+    // nan,nan for a row without the estimate, which the reader takes back as none.
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    for (const std::optional<Eigen::Vector2d>* e : {&row.XckMm, &row.XcfMm}) {
+      const Eigen::Vector2d v = e->value_or(Eigen::Vector2d::Constant(nan));
+      line += ',';
+      appendNumber(line, v.x());
+      line += ',';
+      appendNumber(line, v.y());
+    }
   }
   line += '\n';
   if (std::fwrite(line.data(), 1, line.size(), file_) != line.size()) {

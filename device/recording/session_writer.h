@@ -40,6 +40,9 @@ struct SessionInfo {
   // The run has a feedback loop: write the command columns (Xcc_mm, Ycc_mm, session_row.h) with
   // each row's commandMm.
   bool hasCommand = false;
+  // Write the kinematic and fused estimates' columns (Xck_mm .. Ycf_mm) with each row's XckMm and
+  // XcfMm.
+  bool hasEstimates = false;
 };
 
 // A folder name for a session started now: "YYYYMMDD-HHMMSS" (UTC) plus "-N" when it exists.
@@ -78,6 +81,7 @@ class SessionWriter {
   std::filesystem::path dir_;
   SessionManifest manifest_;
   bool hasTruth_ = false;
+  bool hasEstimates_ = false;
   bool hasRawImu_ = false;
   bool hasCommand_ = false;
   std::FILE* file_ = nullptr;

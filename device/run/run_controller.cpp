@@ -118,6 +118,7 @@ void RunController::beginRunning(bool hasTruth) {
   info.imuCorrection = options_.hand.imuCorrection;
   info.hasTruth = hasTruth;
   info.hasCommand = feedback_ != nullptr;  // every row of a loop's run carries its command
+  info.hasEstimates = true;                // every row carries the run's three estimates
   const std::string error = recorder_.open(newSessionDir(options_.recordParent), info);
   if (!error.empty()) fail("recording: " + error, {RunFailureCode::kRecording, 0, 0, 0, error});
 }

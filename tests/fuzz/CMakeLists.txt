@@ -22,6 +22,7 @@ add_library(ballcloth_fuzz_protocols STATIC
   ${device_dir}/witmotion/frame_parser.cpp
   ${device_dir}/recording/session_reader.cpp
   ${device_dir}/recording/session_manifest.cpp
+  ${device_dir}/recording/contact_estimate.cpp
   ${device_dir}/recording/session_plan.cpp
   ${device_dir}/hand/imu_correction.cpp
   ${PROJECT_SOURCE_DIR}/model/orientation.cpp

@@ -5,7 +5,8 @@
 //   2. accepted rows have finite, strictly increasing t_s and never outnumber the input's lines;
 //   3. round trip: the accepted rows, written again in the shortest exact form (std::to_chars, as
 //      the writer does) with the same optional column groups, parse back to the same rows bit for
-//      bit (any NaN reads back as a NaN; a row without a command, written nan,nan, without one).
+//      bit (any NaN reads back as a NaN; a row without a command or an estimate, written nan,nan,
+//      without one).
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -55,6 +56,10 @@ std::vector<double> fieldsOf(const SamplesCsv& csv, const SessionRow& r) {
   if (csv.hasCommand) {
     v.insert(v.end(), {r.commandMm ? r.commandMm->x() : nan, r.commandMm ? r.commandMm->y() : nan});
   }
+  if (csv.hasEstimates) {
+    for (const auto* e : {&r.XckMm, &r.XcfMm})
+      v.insert(v.end(), {*e ? (*e)->x() : nan, *e ? (*e)->y() : nan});
+  }
   return v;
 }
 
@@ -71,6 +76,7 @@ std::string rewrite(const SamplesCsv& csv) {
   if (csv.hasTruth && !csv.legacyTruth) addColumns(ballcloth::device::kSessionTruthColumns);
   if (csv.hasRawImu) addColumns(ballcloth::device::kSessionRawImuColumns);
   if (csv.hasCommand) addColumns(ballcloth::device::kSessionCommandColumns);
+  if (csv.hasEstimates) addColumns(ballcloth::device::kSessionEstimateColumns);
   text += '\n';
   for (const SessionRow& row : csv.rows) {
     const std::vector<double> values = fieldsOf(csv, row);
@@ -110,10 +116,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const SamplesCsv again = ballcloth::device::parseSamplesCsv(rewrite(csv));
   check(again.ok && !again.tornLastLine && again.hasTruth == csv.hasTruth &&
         again.legacyTruth == csv.legacyTruth && again.hasRawImu == csv.hasRawImu &&
-        again.hasCommand == csv.hasCommand);
+        again.hasCommand == csv.hasCommand && again.hasEstimates == csv.hasEstimates);
   check(again.rows.size() == csv.rows.size());
   for (std::size_t i = 0; i < csv.rows.size(); ++i) {
     check(again.rows[i].commandMm.has_value() == csv.rows[i].commandMm.has_value());
+    check(again.rows[i].XckMm.has_value() == csv.rows[i].XckMm.has_value());
+    check(again.rows[i].XcfMm.has_value() == csv.rows[i].XcfMm.has_value());
     const auto a = fieldsOf(csv, csv.rows[i]);
     const auto b = fieldsOf(again, again.rows[i]);
     check(a.size() == b.size());

@@ -365,6 +365,60 @@ TEST(SessionRecording, OlderSessionsWithoutTheCommandColumnsStillRead) {
   }
 }
 
+// The kinematic and fused estimates come last, after the command, to the bit; a row without them
+// is written nan,nan and reads back without; a session without the columns (every one recorded
+// before they existed) reads with none.
+TEST(SessionRecording, KeepsTheEstimatesAfterTheCommand) {
+  const fs::path dir = freshDir("estimates");
+  SessionInfo info;
+  info.hasTruth = true;
+  info.hasCommand = true;
+  info.hasEstimates = true;
+  SessionWriter w;
+  ASSERT_EQ(w.open(dir, info), "");
+  std::vector<SessionRow> written;
+  for (int i = 0; i < 20; ++i) {
+    SessionRow row = makeRow(i);
+    row.commandMm = row.XcrMm;
+    if (i != 4) row.XckMm = Eigen::Vector2d(row.XcrMm.x() * (1.0 + 1e-13), 1.0 / 3.0 - i);
+    if (i != 5) row.XcfMm = Eigen::Vector2d(-1e-310 * i, row.XceMm.y() / 7.0);
+    ASSERT_TRUE(w.append(row));
+    written.push_back(row);
+  }
+  w.close(SessionSummary{});
+  const std::string text = slurp(dir / "samples.csv");
+  const std::string header = text.substr(0, text.find('\n'));
+  EXPECT_TRUE(header.ends_with(",Xcc_mm,Ycc_mm,Xck_mm,Yck_mm,Xcf_mm,Ycf_mm")) << header;
+  const RecordedSession s = readSession(dir);
+  ASSERT_TRUE(s.ok) << s.error;
+  EXPECT_TRUE(s.samples.hasEstimates);
+  ASSERT_EQ(s.samples.rows.size(), written.size());
+  for (std::size_t i = 0; i < written.size(); ++i) {
+    SCOPED_TRACE(i);
+    expectSameRow(s.samples.rows[i], written[i]);
+  }
+  EXPECT_FALSE(s.samples.rows[4].XckMm.has_value());
+  EXPECT_TRUE(s.samples.rows[4].XcfMm.has_value());
+  EXPECT_FALSE(s.samples.rows[5].XcfMm.has_value());
+  fs::remove_all(dir);
+
+  const RecordedSession old = readSession(fs::path(BALLCLOTH_SOURCE_DIR) /
+                                          "tests/device/recording/data/schema1-cli-simulated");
+  ASSERT_TRUE(old.ok) << old.error;
+  EXPECT_FALSE(old.samples.hasEstimates);
+  for (const SessionRow& row : old.samples.rows) {
+    EXPECT_FALSE(row.XckMm.has_value());
+    EXPECT_FALSE(row.XcfMm.has_value());
+  }
+  // Out of their place (before the command) the estimates are refused, naming the order.
+  const std::vector<std::string> misplaced = {"Xck_mm", "Yck_mm", "Xcf_mm",
+                                              "Ycf_mm", "Xcc_mm", "Ycc_mm"};
+  const SamplesCsv bad =
+      parseSamplesCsv(headerWith(misplaced) + rowWith(0.02, std::vector<std::string>(6, "1")));
+  EXPECT_FALSE(bad.ok);
+  EXPECT_NE(bad.error.find("out of place"), std::string::npos) << bad.error;
+}
+
 // A simulated plant's truth: nine columns after the base ones, written and read back to the bit;
 // a row that had no truth is written as nan and reads back without one, and a truth without the
 // ball's pose (from an older session) keeps its contact point and writes nan for the pose.

@@ -63,6 +63,14 @@ void expectSameRow(const SessionRow& got, const SessionRow& want) {
   if (got.commandMm && want.commandMm) {
     EXPECT_EQ(*got.commandMm, *want.commandMm);
   }
+  EXPECT_EQ(got.XckMm.has_value(), want.XckMm.has_value());
+  if (got.XckMm && want.XckMm) {
+    EXPECT_EQ(*got.XckMm, *want.XckMm);
+  }
+  EXPECT_EQ(got.XcfMm.has_value(), want.XcfMm.has_value());
+  if (got.XcfMm && want.XcfMm) {
+    EXPECT_EQ(*got.XcfMm, *want.XcfMm);
+  }
 }
 
 }  // namespace ballcloth::device

@@ -27,7 +27,8 @@ SimulatedHandOptions paperHand() {
 
 FeedbackRun runWithFeedback(const SimulatedHandOptions& handOptions, const RunPlan& plan,
                             double seconds, const FeedbackOptions& feedback,
-                            const std::filesystem::path& recordParent) {
+                            const std::filesystem::path& recordParent,
+                            const std::function<void(RunOptions&)>& adjust) {
   static const model::LinearMap map = model::fitLinearMap(model::Params{}).map;
   SimulatedHand hand(handOptions);
   EXPECT_EQ(hand.connect().message, "");
@@ -37,6 +38,7 @@ FeedbackRun runWithFeedback(const SimulatedHandOptions& handOptions, const RunPl
   r.map = map;
   r.feedback = feedback;
   r.recordParent = recordParent;
+  if (adjust) adjust(r);
   RunController controller(hand, r);
   FeedbackRun out;
   out.error = controller.start();
@@ -45,8 +47,8 @@ FeedbackRun runWithFeedback(const SimulatedHandOptions& handOptions, const RunPl
     const std::vector<SessionRow> rows = controller.poll();
     for (const SessionRow& row : rows) {
       if (!out.rows.empty()) {
-        out.maxCommandStepMm = std::max(
-            out.maxCommandStepMm, (row.sample.zCmdMm - out.rows.back().sample.zCmdMm).norm());
+        out.maxCommandStepMm = std::max(out.maxCommandStepMm,
+                                        (row.sample.zCmdMm - out.rows.back().sample.zCmdMm).norm());
       }
       out.maxCommandMm = std::max(out.maxCommandMm, row.sample.zCmdMm.cwiseAbs().maxCoeff());
       out.rows.push_back(row);
@@ -64,6 +66,11 @@ FeedbackRun runWithFeedback(const SimulatedHandOptions& handOptions, const RunPl
   out.session = controller.sessionDir();
   hand.disconnect();
   return out;
+}
+
+double trueFinalErrorMm(const FeedbackRun& run) {
+  EXPECT_TRUE(run.summary.truth.has_value()) << "the run has no plant truth";
+  return run.summary.truth ? run.summary.truth->trackingErrorFinalMm : std::nan("");
 }
 
 RunPlan spinPlan(double degPerS, double fHz) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <vector>
 
 #include "device/hand/simulated_hand_options.h"
@@ -28,10 +29,16 @@ SimulatedHandOptions fastHand(double spinEfficiency, double noiseDps = 0.0);
 // The same on the simulated bench's "paper" preset (a calibrated model, not data).
 SimulatedHandOptions paperHand();
 
-// Records the run under recordParent unless it is empty.
+// Records the run under recordParent unless it is empty; adjust, when given, changes the run's
+// options last (an identified model, the estimate it tracks by).
 FeedbackRun runWithFeedback(const SimulatedHandOptions& hand, const RunPlan& plan, double seconds,
                             const FeedbackOptions& feedback,
-                            const std::filesystem::path& recordParent = {});
+                            const std::filesystem::path& recordParent = {},
+                            const std::function<void(RunOptions&)>& adjust = {});
+
+// The run's final tracking error by the simulated plant's truth (summary.truth), mm; NaN (and a
+// test failure) when the run has no truth.
+double trueFinalErrorMm(const FeedbackRun& run);
 
 RunPlan spinPlan(double degPerS, double fHz);
 RunPlan orbitPlan(model::OrbitType type, double param, double amplitudeMm, double fHz);
