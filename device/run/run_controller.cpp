@@ -304,6 +304,7 @@ RunSummary summarizeSession(const RecordedSession& session) {
     s.cycles = m.summary->cycles;
     s.spinRateFinalDegPerS = m.summary->spinRateFinalDegPerS;
     s.trackingErrorFinalMm = m.summary->trackingErrorFinalMm;
+    s.slipIndicator = m.summary->slipIndicator;
     s.controller = m.summary->controller;
     s.truth = m.summary->truth;
   }

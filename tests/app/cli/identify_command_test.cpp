@@ -40,8 +40,9 @@ TEST(IdentifyCommand, AnExcitationRunIdentifiesWithTheDocumentedJsonShapeAndSave
       runCliCapture({"identify", session.string(), "--json", "--out", out.string()});
   ASSERT_EQ(id.status, 0) << id.err;
   const auto j = nlohmann::json::parse(id.out);
-  for (const char* key : {"k", "B", "k_model", "gain_ratio", "spin_efficiency", "lag_s",
-                          "gyro_bias_dps", "residual_mm", "samples", "std_error"}) {
+  for (const char* key :
+       {"k", "B", "k_model", "gain_ratio", "spin_efficiency", "lag_s", "gyro_bias_dps",
+        "residual_mm", "samples", "std_error", "slip_indicator"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_EQ(j["format"], "ballcloth-identified-model");
@@ -59,6 +60,8 @@ TEST(IdentifyCommand, AnExcitationRunIdentifiesWithTheDocumentedJsonShapeAndSave
   EXPECT_NEAR(j["k"].get<double>() / j["k_model"].get<double>(), j["gain_ratio"].get<double>(),
               1e-12);
   EXPECT_NEAR(j["spin_efficiency"].get<double>(), 1.0, 0.05);
+  // No slip on the planner's model: the gyro's path is the kinematic one.
+  EXPECT_NEAR(j["slip_indicator"].get<double>(), 1.0, 0.02);
 
   // The saved file is the printed object.
   std::ifstream in(out);
@@ -68,22 +71,21 @@ TEST(IdentifyCommand, AnExcitationRunIdentifiesWithTheDocumentedJsonShapeAndSave
   // And the text form names each figure with its standard error.
   const CliResult text = runCliCapture({"identify", session.string()});
   ASSERT_EQ(text.status, 0) << text.err;
-  for (const char* word : {"k (effective)", "spin efficiency", "servo lag", "gyro bias", "+-"}) {
+  for (const char* word :
+       {"k (effective)", "spin efficiency", "servo lag", "gyro bias", "slip indicator", "+-"}) {
     EXPECT_NE(text.out.find(word), std::string::npos) << word << "\n" << text.out;
   }
 
   // run --identified takes it; a damaged file is refused naming the field.
-  const fs::path spin = recordRun({"run", "--simulated", "--seconds", "4", "--identified",
-                                   out.string()},
-                                  dir);
+  const fs::path spin =
+      recordRun({"run", "--simulated", "--seconds", "4", "--identified", out.string()}, dir);
   EXPECT_FALSE(spin.empty());
   nlohmann::json bad = j;
   bad.erase("spin_efficiency");
   const fs::path badFile = dir / "bad.json";
   std::ofstream(badFile) << bad.dump();
-  const CliResult refused = runCliCapture(
-      {"run", "--simulated", "--seconds", "4", "--time-scale", "0", "--identified",
-       badFile.string()});
+  const CliResult refused = runCliCapture({"run", "--simulated", "--seconds", "4", "--time-scale",
+                                           "0", "--identified", badFile.string()});
   EXPECT_EQ(refused.status, 2);
   EXPECT_NE(refused.err.find("spin_efficiency: missing"), std::string::npos) << refused.err;
   fs::remove_all(dir);
@@ -113,8 +115,8 @@ TEST(IdentifyCommand, RefusesAShortSessionAndAFingerThatNeverMoved) {
 }
 
 TEST(IdentifyCommand, ExciteExcludesTheOtherPlans) {
-  const CliResult r = runCliCapture(
-      {"run", "--simulated", "--excite", "--spin-deg-s", "10", "--seconds", "1"});
+  const CliResult r =
+      runCliCapture({"run", "--simulated", "--excite", "--spin-deg-s", "10", "--seconds", "1"});
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("choose the plan"), std::string::npos) << r.err;
 }

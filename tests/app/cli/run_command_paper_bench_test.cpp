@@ -27,10 +27,9 @@ PaperRun runOnPaperBench(const std::string& name, std::vector<std::string> plan)
   const fs::path dir =
       fs::temp_directory_path() / ("ballcloth-paper-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  std::vector<std::string> args = {"run",          "--simulated", "--bench-preset",
-                                   "paper",        "--f",         "0.5",
-                                   "--seconds",    "8",           "--time-scale",
-                                   "0",            "--json",      "--record-dir",
+  std::vector<std::string> args = {"run",          "--simulated", "--bench-preset", "paper",
+                                   "--f",          "0.5",         "--seconds",      "8",
+                                   "--time-scale", "0",           "--json",         "--record-dir",
                                    dir.string()};
   args.insert(args.end(), plan.begin(), plan.end());
   const CliResult run = runCliCapture(args);
@@ -90,13 +89,28 @@ TEST(PaperBench, TheSpinCirclesComeOutSmallerThanPlanned) {
 // Paper: 2.62 mm tracking error, the mean over all its orbit experiments (10 mm, 0.5 Hz); the
 // ellipse eta = 1 stands in for them here.
 TEST(PaperBench, TheEllipseTracksAsBadlyAsThePaperMeasured) {
-  const PaperRun r = runOnPaperBench(
-      "ellipse", {"--orbit", "ellipse", "--param", "1", "--amplitude", "10"});
+  const PaperRun r =
+      runOnPaperBench("ellipse", {"--orbit", "ellipse", "--param", "1", "--amplitude", "10"});
   ASSERT_TRUE(r.summary.contains("tracking_error_mm"));
   const double error = r.summary["tracking_error_mm"].get<double>();
   std::cout << "paper bench: ellipse eta 1, 10 mm, 0.5 Hz: tracking error " << error << " mm\n";
   EXPECT_GE(error, 1.5);
   EXPECT_LE(error, 3.5);
+}
+
+// The bench's roll efficiency is 0.9: the slip indicator (the gyro's contact path over the
+// kinematic one) reads it, for an orbit and for a spin.
+TEST(PaperBench, TheSlipIndicatorReadsTheRollEfficiency) {
+  for (const std::vector<std::string>& plan :
+       {std::vector<std::string>{"--orbit", "ellipse", "--param", "1", "--amplitude", "10"},
+        std::vector<std::string>{"--spin-deg-s", "10"}}) {
+    const PaperRun r = runOnPaperBench("slip" + plan[1], plan);
+    ASSERT_TRUE(r.summary["slip_indicator"].is_number()) << r.summary.dump();
+    const double slip = r.summary["slip_indicator"].get<double>();
+    std::cout << "paper bench, " << plan[0] << " " << plan[1] << ": slip indicator " << slip
+              << "\n";
+    EXPECT_NEAR(slip, 0.9, 0.03);
+  }
 }
 
 }  // namespace
@@ -110,12 +124,13 @@ TEST(BenchModelFlags, ABadValueExitsTwoNamingTheOptionAndTheOldNameStillWorks) {
       runCliCapture({"run", "--simulated", "--seconds", "1", "--roll-efficiency", "2"});
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("--roll-efficiency"), std::string::npos) << bad.err;
-  const CliResult old = runCliCapture({"run", "--simulated", "--seconds", "1", "--time-scale", "0",
-                                       "--rolling-efficiency", "0"});
+  const CliResult old = runCliCapture(
+      {"run", "--simulated", "--seconds", "1", "--time-scale", "0", "--rolling-efficiency", "0"});
   EXPECT_EQ(old.status, 2);
   EXPECT_NE(old.err.find("--rolling-efficiency"), std::string::npos) << old.err;
-  const CliResult serial = runCliCapture({"run", "--servo-port", "/dev/null", "--imu-port",
-                                          "/dev/null", "--seconds", "1", "--bench-preset", "paper"});
+  const CliResult serial =
+      runCliCapture({"run", "--servo-port", "/dev/null", "--imu-port", "/dev/null", "--seconds",
+                     "1", "--bench-preset", "paper"});
   EXPECT_EQ(serial.status, 2);
   EXPECT_NE(serial.err.find("simulated hand"), std::string::npos) << serial.err;
 }

@@ -110,8 +110,8 @@ TEST(RunCommand, SimulatedOrbitRuns) {
 // ball (rolling as the model says) reaches the target.
 TEST(RunCommand, TheDefaultSpinReachesItsTarget) {
   const fs::path dir = freshDir("default");
-  const CliResult run = runCliCapture({"run", "--simulated", "--seconds", "8", "--time-scale",
-                                       "0", "--record-dir", dir.string(), "--json"});
+  const CliResult run = runCliCapture({"run", "--simulated", "--seconds", "8", "--time-scale", "0",
+                                       "--record-dir", dir.string(), "--json"});
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(run.err, "") << "the default plan warns of nothing";
   const auto live = nlohmann::json::parse(run.out);
@@ -207,8 +207,8 @@ TEST(RunCommand, AProfileGivesThePortsAndTheImuCorrection) {
             std::string::npos)
       << header;
 
-  const CliResult bad = runCliCapture({"run", "--profile", (dir / "none.json").string(),
-                                       "--spin-deg-s", "10", "--seconds", "1"});
+  const CliResult bad = runCliCapture(
+      {"run", "--profile", (dir / "none.json").string(), "--spin-deg-s", "10", "--seconds", "1"});
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("missing or not readable"), std::string::npos) << bad.err;
   fs::remove_all(dir);
@@ -218,9 +218,10 @@ TEST(RunCommand, AProfileGivesThePortsAndTheImuCorrection) {
 // and says where the loop ended, and the replay of the session shows the same.
 TEST(RunCommand, ClosedLoopSpinReachesTheTargetAndTheReplayShowsTheController) {
   const fs::path dir = freshDir("closed-loop");
-  const CliResult run = runCliCapture(
-      {"run", "--simulated", "--spin-deg-s", "10", "--f", "0.5", "--seconds", "30", "--time-scale",
-       "0", "--rolling-efficiency", "0.7", "--closed-loop", "--record-dir", dir.string(), "--json"});
+  const CliResult run =
+      runCliCapture({"run", "--simulated", "--spin-deg-s", "10", "--f", "0.5", "--seconds", "30",
+                     "--time-scale", "0", "--rolling-efficiency", "0.7", "--closed-loop",
+                     "--record-dir", dir.string(), "--json"});
   ASSERT_EQ(run.status, 0) << run.err;
   const auto live = nlohmann::json::parse(run.out);
   EXPECT_EQ(live["cycles"], 15);
@@ -239,8 +240,42 @@ TEST(RunCommand, ClosedLoopSpinReachesTheTargetAndTheReplayShowsTheController) {
   fs::remove_all(dir);
 }
 
-// --learn: the summary names the learning controller; the session keeps the commanded path
-// (samples.csv's Xcc_mm, Ycc_mm) and replays to the same summary.
+// --track-by and --learn-from choose the estimates, session.json records them with the learning's
+// lead, and a bad name or the learning's options without --learn are refused.
+TEST(RunCommand, TheEstimatesAreChosenRecordedAndChecked) {
+  const fs::path dir = freshDir("estimates");
+  const CliResult run = runCliCapture(
+      {"run",  "--simulated",  "--orbit", "ellipse", "--param",      "1",         "--seconds",
+       "6",    "--time-scale", "0",       "--learn", "--learn-from", "kinematic", "--learn-lag-s",
+       "0.03", "--track-by",   "gyro",    "--json",  "--record-dir", dir.string()});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  EXPECT_EQ(j["tracking_estimate"], "gyro");
+  EXPECT_EQ(j["controller"]["learn_from"], "kinematic");
+  EXPECT_DOUBLE_EQ(j["controller"]["lead_s"].get<double>(), 0.03);
+  EXPECT_LT(j["controller"]["convergence"].get<double>(), 1.0);
+  ASSERT_TRUE(j["slip_indicator"].is_number());
+  EXPECT_NEAR(j["slip_indicator"].get<double>(), 1.0, 0.02);  // the ideal bench does not slip
+  const fs::path session = fs::directory_iterator(dir)->path();
+  std::ifstream in(session / "session.json");
+  const nlohmann::json manifest = nlohmann::json::parse(in);
+  EXPECT_EQ(manifest["plan"]["tracking_estimate"], "gyro");
+  EXPECT_EQ(manifest["plan"]["learn_from"], "kinematic");
+  fs::remove_all(dir);
+
+  const CliResult badName = runCliCapture({"run", "--simulated", "--orbit", "circle", "--seconds",
+                                           "1", "--track-by", "imu", "--time-scale", "0"});
+  EXPECT_NE(badName.status, 0);
+  EXPECT_NE(badName.err.find("--track-by"), std::string::npos) << badName.err;
+  const CliResult withoutLearn = runCliCapture(
+      {"run", "--simulated", "--orbit", "circle", "--seconds", "1", "--learn-from", "gyro"});
+  EXPECT_NE(withoutLearn.status, 0);
+  EXPECT_NE(withoutLearn.err.find("go with --learn"), std::string::npos) << withoutLearn.err;
+}
+
+// --learn: the summary names the learning controller and what it learned from; the session keeps
+// the commanded path (samples.csv's Xcc_mm, Ycc_mm), before the estimates, and replays to the same
+// summary.
 TEST(RunCommand, LearnedOrbitPrintsTheLearningControllerAndReplaysWithItsCommand) {
   const fs::path dir = freshDir("learn");
   const CliResult run = runCliCapture({"run", "--simulated", "--orbit", "ellipse", "--param", "1",
@@ -249,12 +284,14 @@ TEST(RunCommand, LearnedOrbitPrintsTheLearningControllerAndReplaysWithItsCommand
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_NE(run.out.find("orbit learning:    gain 0.5"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("final tracking:"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("learning from the fused estimate"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("mean |Xcr - Xcf (fused)|"), std::string::npos) << run.out;
   ASSERT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
   const fs::path session = fs::directory_iterator(dir)->path();
   std::ifstream csv(session / "samples.csv");
   std::string header;
   std::getline(csv, header);
-  EXPECT_TRUE(header.ends_with(",Xcc_mm,Ycc_mm")) << header;
+  EXPECT_TRUE(header.ends_with(",Xcc_mm,Ycc_mm,Xck_mm,Yck_mm,Xcf_mm,Ycf_mm")) << header;
   const CliResult text = runCliCapture({"replay", session.string()});
   ASSERT_EQ(text.status, 0) << text.err;
   EXPECT_NE(text.out.find("orbit learning:    gain 0.5"), std::string::npos) << text.out;
