@@ -1049,12 +1049,32 @@ serial number: %2</source>
         <source>Frequency f</source>
         <translation>周波数 f</translation>
     </message>
+    <message>
+        <source>Contact estimate</source>
+        <translation>接触点の推定</translation>
+    </message>
+    <message>
+        <source>The estimate of the contact point the run&apos;s tracking figures use and the learning learns from</source>
+        <translation>実行の追従誤差に使い、学習が学ぶ接触点の推定</translation>
+    </message>
+    <message>
+        <source>Fused (servos and gyro)</source>
+        <translation>融合（サーボとジャイロ）</translation>
+    </message>
+    <message>
+        <source>Gyro (dead reckoning)</source>
+        <translation>ジャイロ（推測航法）</translation>
+    </message>
+    <message>
+        <source>Kinematic (servo heights)</source>
+        <translation>運動学（サーボの高さ）</translation>
+    </message>
 </context>
 <context>
     <name>ballcloth::widgets::OrbitPlot</name>
     <message>
-        <source>Wheel: zoom. Double-click: automatic range.</source>
-        <translation>ホイール：ズーム。ダブルクリック：自動範囲。</translation>
+        <source>Wheel: zoom. Double-click: automatic range. Right-click: choose the estimate of the contact point.</source>
+        <translation>ホイール：ズーム。ダブルクリック：自動範囲。右クリック：接触点の推定を選択。</translation>
     </message>
     <message>
         <source>Contact point orbit</source>
@@ -1077,12 +1097,36 @@ serial number: %2</source>
         <translation>目標 Xcr</translation>
     </message>
     <message>
-        <source>measured Xce</source>
-        <translation>計測 Xce</translation>
-    </message>
-    <message>
         <source>commanded Xc</source>
         <translation>指令 Xc</translation>
+    </message>
+    <message>
+        <source>Measured: Xce, the gyro&apos;s dead reckoning</source>
+        <translation>計測：Xce、ジャイロによる推測航法</translation>
+    </message>
+    <message>
+        <source>Measured: Xck, the equilibrium at the servos&apos; heights</source>
+        <translation>計測：Xck、サーボの高さでの平衡</translation>
+    </message>
+    <message>
+        <source>Measured: Xcf, fused (servos&apos; position, gyro&apos;s fast motion)</source>
+        <translation>計測：Xcf、融合（位置はサーボ、速い動きはジャイロ）</translation>
+    </message>
+    <message>
+        <source>gyro Xce</source>
+        <translation>ジャイロ Xce</translation>
+    </message>
+    <message>
+        <source>kinematic Xck</source>
+        <translation>運動学 Xck</translation>
+    </message>
+    <message>
+        <source>fused Xcf</source>
+        <translation>融合 Xcf</translation>
+    </message>
+    <message>
+        <source>, slip %1</source>
+        <translation>、滑り指標 %1</translation>
     </message>
 </context>
 <context>
@@ -2126,6 +2170,34 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
     <message>
         <source>Simulation truth (a model, not data): final spin rate %1, final tracking error %2 mm</source>
         <translation>シミュレーションの真値（モデルであり実測ではありません）：最終回転速度 %1、最終追従誤差 %2 mm</translation>
+    </message>
+    <message>
+        <source>learning from %1, its filter leading by %2 s; |Q(1 − L·P)| ≤ %3 on the plant the planner believes</source>
+        <translation>%1 から学習、学習フィルタの進み %2 s；計画側が想定するプラントで |Q(1 − L·P)| ≤ %3</translation>
+    </message>
+    <message>
+        <source>the gyro&apos;s estimate Xce</source>
+        <translation>ジャイロの推定 Xce</translation>
+    </message>
+    <message>
+        <source>the kinematic estimate Xck</source>
+        <translation>運動学の推定 Xck</translation>
+    </message>
+    <message>
+        <source>the fused estimate Xcf</source>
+        <translation>融合推定 Xcf</translation>
+    </message>
+    <message>
+        <source>Slip indicator: not measured (no kinematic path)</source>
+        <translation>滑り指標：未計測（運動学の経路なし）</translation>
+    </message>
+    <message>
+        <source>Slip indicator: %1 (the gyro&apos;s path over the kinematic one)</source>
+        <translation>滑り指標：%1（ジャイロの経路 ÷ 運動学の経路）</translation>
+    </message>
+    <message>
+        <source>Tracked by %1</source>
+        <translation>追従の基準：%1</translation>
     </message>
 </context>
 <context>

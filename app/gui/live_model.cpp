@@ -37,6 +37,10 @@ void LiveModel::reset() {
   orientation_ = Eigen::Quaterniond::Identity();
   twistDeg_ = 0.0;
   twistTimes_.clear();
+  slipSteps_.clear();
+  gyroPathMm_ = kinematicPathMm_ = 0.0;
+  lastXce_.reset();
+  lastXck_.reset();
   hasSample_ = false;
   equilibriumStale_ = true;
   refTimes_.clear();
@@ -94,11 +98,26 @@ std::vector<widgets::PlotSample> LiveModel::add(std::span<const device::SessionR
       p.XcrMm = row.XcrMm;
       p.XceMm = row.XceMm;
       if (row.commandMm) p.XccMm = *row.commandMm;
+      // A session recorded before the kinematic and fused estimates: ours, on its rows.
+      const bool own = estimate_.started() && !followsRun_;
+      if (row.XckMm) {
+        p.XckMm = *row.XckMm;
+      } else if (own) {
+        p.XckMm = estimate_.kinematicContact();
+      }
+      if (row.XcfMm) {
+        p.XcfMm = *row.XcfMm;
+      } else if (own) {
+        p.XcfMm = estimate_.fusedContact();
+      }
     } else if (s.hasImu) {
       p.XceMm = estimate_.contactEstimate();
+      p.XckMm = estimate_.kinematicContact();
+      p.XcfMm = estimate_.fusedContact();
     }
     if (spinTargetDegPerS_) p.spinTargetDegPerS = *spinTargetDegPerS_;
-    pushTail(s.tS, p.XcrMm, p.XceMm, hasReference);
+    if (s.hasImu) addSlip(p);
+    pushTail(s.tS, p.XcrMm, p.XcfMm.allFinite() ? p.XcfMm : p.XceMm, hasReference);
     out.push_back(p);
     last_ = s;
     hasSample_ = true;
@@ -109,6 +128,32 @@ std::vector<widgets::PlotSample> LiveModel::add(std::span<const device::SessionR
     trim(measTimes_, last_.tS - tailS_, measuredTail_);
   }
   return out;
+}
+
+void LiveModel::addSlip(widgets::PlotSample& p) {
+  if (lastXce_ && lastXck_ && p.XceMm.allFinite() && p.XckMm.allFinite()) {
+    slipSteps_.push_back({p.tS, (p.XceMm - *lastXce_).norm(), (p.XckMm - *lastXck_).norm()});
+    gyroPathMm_ += slipSteps_.back().gyroMm;
+    kinematicPathMm_ += slipSteps_.back().kinematicMm;
+  }
+  lastXce_ = p.XceMm.allFinite() ? std::optional<Eigen::Vector2d>(p.XceMm) : std::nullopt;
+  lastXck_ = p.XckMm.allFinite() ? std::optional<Eigen::Vector2d>(p.XckMm) : std::nullopt;
+  while (!slipSteps_.empty() && slipSteps_.front().tS <= p.tS - spinWindowS_) {
+    gyroPathMm_ -= slipSteps_.front().gyroMm;
+    kinematicPathMm_ -= slipSteps_.front().kinematicMm;
+    slipSteps_.pop_front();
+  }
+  if (slipSteps_.empty()) {
+    // The running sums start again from nothing, so their rounding does not pile up.
+    gyroPathMm_ = kinematicPathMm_ = 0.0;
+    return;
+  }
+  const bool covered = p.tS - slipSteps_.front().tS >= 0.5 * spinWindowS_;
+  if (covered) {
+    if (const auto slip = device::slipIndicator(gyroPathMm_, kinematicPathMm_)) {
+      p.slipIndicator = *slip;
+    }
+  }
 }
 
 void LiveModel::addSpin(widgets::PlotSample& p) {

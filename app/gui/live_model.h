@@ -13,10 +13,15 @@
 //     - No run (manual driving, a connected hand at rest): nothing else estimates the ball, so this
 //       class's estimator does, started at the model's contact point for the measured heights.
 //       After a run it starts afresh on the next rows (the IMU's own angles), not from the run's
-//       last Q. Spin rate: the rate of the twist of Q about the vertical (2
-//   atan2(q_z, q_w), unwrapped) over the last spinWindowS: rolling round the circle spins the ball
-//   by the geometric phase of section 6 while omega_z stays near zero, so omega_z itself would not
-//   show the spin. Roll, pitch, yaw as the IMU reports them (model::rollPitchYawFromQuaternion).
+//       last Q.
+//   The three contact estimates (docs/model.md section 5.7): the rows' own, or this class's
+//   estimator's where the rows have none (manual mode, a replay of a session recorded before
+//   them); the slip indicator from the shown gyro and kinematic estimates' paths over the last
+//   spinWindowS; the measured orbit tail is the fused estimate's. Spin rate: the rate of the twist
+//   of Q about the vertical (2 atan2(q_z, q_w), unwrapped) over the last spinWindowS: rolling round
+//   the circle spins the ball by the geometric phase of section 6 while omega_z stays near zero, so
+//   omega_z itself would not show the spin. Roll, pitch, yaw as the IMU reports them
+//   (model::rollPitchYawFromQuaternion).
 #pragma once
 
 #include <Eigen/Core>
@@ -72,6 +77,7 @@ class LiveModel {
   // Where the estimate starts for a first row: the run's own Xce, else the model's contact point.
   Eigen::Vector2d startContact(const device::SessionRow& row, bool hasReference);
   void addSpin(widgets::PlotSample& p);
+  void addSlip(widgets::PlotSample& p);
 
   model::Params params_;
   model::EquilibriumSolver solver_;
@@ -84,6 +90,16 @@ class LiveModel {
   double spinWindowS_ = 1.0;
   double twistDeg_ = 0.0;  // unwrapped twist of Q about the vertical
   std::deque<std::pair<double, double>> twistTimes_;
+  struct SlipStep {
+    double tS;
+    double gyroMm;
+    double kinematicMm;
+  };
+  std::deque<SlipStep> slipSteps_;  // the paths' steps over the last spinWindowS
+  double gyroPathMm_ = 0.0;
+  double kinematicPathMm_ = 0.0;
+  std::optional<Eigen::Vector2d> lastXce_;
+  std::optional<Eigen::Vector2d> lastXck_;
   bool hasSample_ = false;
   device::Sample last_;
   bool equilibriumStale_ = true;

@@ -39,14 +39,41 @@ QString RunSummaryText::controller(const device::SessionController& c) {
     const QString loop = tr("Orbit learning: gain %1, largest correction %2 mm after %3 cycles")
                              .arg(ModelText::number(c.gain), ModelText::mm(c.correctionMm))
                              .arg(c.updates);
-    if (c.updates == 0) return loop + QStringLiteral("\n") + tr("no whole cycle to learn from");
+    const QString from =
+        tr("learning from %1, its filter leading by %2 s; |Q(1 − L·P)| ≤ %3 on the "
+           "plant the planner believes")
+            .arg(estimate(c.learnFrom.value_or(device::ContactEstimate::kGyro)),
+                 ModelText::number(std::round(c.leadS * 1000.0) / 1000.0),
+                 ModelText::number(std::round(c.convergence * 1000.0) / 1000.0));
+    if (c.updates == 0) {
+      return loop + QStringLiteral("\n") + from + QStringLiteral("\n") +
+             tr("no whole cycle to learn from");
+    }
     if (c.saturated) {
-      return loop + QStringLiteral("\n") +
+      return loop + QStringLiteral("\n") + from + QStringLiteral("\n") +
              tr("saturated: the correction is held at the limit of the fingers' travel or speed");
     }
-    return loop + QStringLiteral("\n") + tr("learning");
+    return loop + QStringLiteral("\n") + from + QStringLiteral("\n") + tr("learning");
   }
   return {};
+}
+
+QString RunSummaryText::estimate(device::ContactEstimate e) {
+  switch (e) {
+    case device::ContactEstimate::kGyro:
+      return tr("the gyro's estimate Xce");
+    case device::ContactEstimate::kKinematic:
+      return tr("the kinematic estimate Xck");
+    case device::ContactEstimate::kFused:
+      break;
+  }
+  return tr("the fused estimate Xcf");
+}
+
+QString RunSummaryText::slip(const std::optional<double>& slipIndicator) {
+  if (!slipIndicator) return tr("Slip indicator: not measured (no kinematic path)");
+  return tr("Slip indicator: %1 (the gyro's path over the kinematic one)")
+      .arg(ModelText::number(std::round(*slipIndicator * 1000.0) / 1000.0));
 }
 
 QString RunSummaryText::truth(const device::SessionTruthSummary& t, double targetDegPerS) {
@@ -65,6 +92,10 @@ QString RunSummaryText::describe(const device::SessionSummary& s, const device::
   lines << tr("Final spin rate: %1").arg(spinAgainstTarget(s.spinRateFinalDegPerS, target));
   lines << tr("Final tracking error: %1 mm")
                .arg(ModelText::number(std::round(s.trackingErrorFinalMm * 100.0) / 100.0));
+  // Older sessions were tracked by the gyro's estimate and record no choice.
+  lines << tr("Tracked by %1")
+               .arg(estimate(s.trackingEstimate.value_or(device::ContactEstimate::kGyro)));
+  lines << slip(s.slipIndicator);
   if (s.controller) lines << controller(*s.controller);
   if (s.truth) lines << truth(*s.truth, target);
   return lines.join(QStringLiteral("\n"));

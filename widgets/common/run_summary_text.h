@@ -19,8 +19,8 @@ class RunSummaryText {
 
  public:
   // One line per figure: cycles, the final spin rate (against the target of a spin plan), the
-  // final tracking error, for a feedback run the loop's final state, and on a simulated plant the
-  // same figures by its truth.
+  // final tracking error and the estimate it is by, the slip indicator, for a feedback run the
+  // loop's final state, and on a simulated plant the same figures by its truth.
   static QString describe(const device::SessionSummary& summary, const device::RunPlan& plan);
   // The final spin rate against the target, e.g. "9.8 °/s, 2 % below the target of 10 °/s".
   static QString spinAgainstTarget(double finalDegPerS, double targetDegPerS);
@@ -29,6 +29,10 @@ class RunSummaryText {
   static QString truth(const device::SessionTruthSummary& t, double targetDegPerS);
   // The feedback loop's final state; empty for an open-loop run.
   static QString controller(const device::SessionController& c);
+  // The estimate's name in a sentence, e.g. "the fused estimate Xcf".
+  static QString estimate(device::ContactEstimate e);
+  // The slip indicator line (docs/model.md section 5.7).
+  static QString slip(const std::optional<double>& slipIndicator);
 };
 
 }  // namespace ballcloth::widgets

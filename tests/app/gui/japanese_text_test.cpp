@@ -59,8 +59,8 @@ const QSet<QString> kAllowed = {
     QStringLiteral("VTK"), QStringLiteral("Lissajous"), QStringLiteral("RMSE"),
     // the model's symbols (docs/model.md)
     QStringLiteral("Xc"), QStringLiteral("Xce"), QStringLiteral("Xcr"), QStringLiteral("Yce"),
-    QStringLiteral("Ycr"), QStringLiteral("zG"), QStringLiteral("eta"), QStringLiteral("kappa"),
-    QStringLiteral("phi"), QStringLiteral("gamma"),
+    QStringLiteral("Ycr"), QStringLiteral("Xck"), QStringLiteral("Xcf"), QStringLiteral("zG"),
+    QStringLiteral("eta"), QStringLiteral("kappa"), QStringLiteral("phi"), QStringLiteral("gamma"),
     // names (ballcloth-cli reads as "ballcloth" and "cli")
     QStringLiteral("ballcloth"), QStringLiteral("cli")};
 
@@ -247,7 +247,6 @@ TEST_F(JapaneseText, TheFeedbackRunSummaryHasNoEnglish) {
   c.efficiency = 0.692;
   c.updates = 14;
   c.message = "on target: ...";  // the loop's English, which the GUI must not show
-  const QRegularExpression english(QStringLiteral("[A-Za-z]{3,}"));
   std::vector<QString> texts;
   for (bool saturated : {false, true}) {
     c.saturated = saturated;
@@ -271,8 +270,12 @@ TEST_F(JapaneseText, TheFeedbackRunSummaryHasNoEnglish) {
   c.updates = 0;
   s.controller = c;
   texts.push_back(widgets::RunSummaryText::describe(s, orbit));
+  // Every word left is on the allow-list: the model's symbols (the estimates' Xce, Xck, Xcf).
   for (const QString& text : texts) {
-    EXPECT_FALSE(text.contains(english)) << text.toStdString();
+    for (const auto& m : kWord.globalMatch(text)) {
+      EXPECT_TRUE(kAllowed.contains(m.captured())) << m.captured().toStdString() << " in\n"
+                                                   << text.toStdString();
+    }
   }
 }
 

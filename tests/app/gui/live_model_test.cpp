@@ -276,3 +276,69 @@ TEST(LiveModel, ALiveRunShowsTheRunsOwnEstimate) {
 
 }  // namespace
 }  // namespace ballcloth::gui
+
+namespace ballcloth::gui {
+namespace {
+
+// A live orbit on a ball that rolls 85 % of its contact path: the plot samples carry the run's
+// kinematic and fused estimates as the rows have them, and the slip indicator (the shown gyro
+// path over the kinematic one) reads the plant's roll efficiency once half a window is covered.
+// A replay of rows without the two estimates (a session recorded before them) gets this class's
+// own, and the same slip.
+TEST(LiveModel, TheSlipIndicatorReadsTheBallsRollEfficiency) {
+  device::SimulatedHandOptions o;
+  o.timeScale = 0.0;
+  o.imuRateHz = 200.0;
+  o.imu.rollEfficiency = 0.85;
+  device::SimulatedHand hand(o);
+  ASSERT_EQ(hand.connect().message, "");
+  device::RunOptions r;
+  r.plan.kind = device::PlanKind::kOrbit;
+  r.plan.fHz = 0.5;
+  r.plan.orbit.type = model::OrbitType::kEllipse;
+  r.plan.orbit.param = 1.0;
+  r.plan.orbit.amplitudeMm = 10.0;
+  r.plan.orbit.fHz = 0.5;
+  r.durationS = 4.0;
+  r.map = model::fitLinearMap(r.params).map;
+  device::RunController controller(hand, r);
+  ASSERT_EQ(controller.start(), "");
+  std::vector<device::SessionRow> rows;
+  LiveModel live(r.params);
+  std::vector<widgets::PlotSample> shown;
+  while (!controller.done()) {
+    const std::vector<device::SessionRow> polled = controller.poll();
+    if (polled.empty()) continue;
+    const auto out = live.add(polled, true);
+    shown.insert(shown.end(), out.begin(), out.end());
+    rows.insert(rows.end(), polled.begin(), polled.end());
+  }
+  ASSERT_EQ(controller.state(), device::RunState::kFinished) << controller.error();
+  ASSERT_EQ(shown.size(), rows.size());
+  ASSERT_GT(rows.size(), 400u);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    ASSERT_TRUE(rows[i].XckMm && rows[i].XcfMm) << i;
+    EXPECT_EQ(shown[i].XckMm, *rows[i].XckMm) << i;
+    EXPECT_EQ(shown[i].XcfMm, *rows[i].XcfMm) << i;
+  }
+  EXPECT_TRUE(std::isnan(shown.front().slipIndicator)) << "nothing covered yet";
+  ASSERT_FALSE(std::isnan(shown.back().slipIndicator));
+  EXPECT_NEAR(shown.back().slipIndicator, 0.85, 0.03);
+
+  std::vector<device::SessionRow> older = rows;
+  for (device::SessionRow& row : older) {
+    row.XckMm.reset();
+    row.XcfMm.reset();
+    row.orientation.reset();
+  }
+  LiveModel replay(r.params);
+  const auto replayed = replay.add(older, true);
+  ASSERT_EQ(replayed.size(), older.size());
+  EXPECT_TRUE(replayed.back().XckMm.allFinite());
+  EXPECT_TRUE(replayed.back().XcfMm.allFinite());
+  ASSERT_FALSE(std::isnan(replayed.back().slipIndicator));
+  EXPECT_NEAR(replayed.back().slipIndicator, 0.85, 0.03);
+}
+
+}  // namespace
+}  // namespace ballcloth::gui

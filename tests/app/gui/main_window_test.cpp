@@ -281,8 +281,9 @@ TEST(MainWindow, AReplayOfALearningRunDrawsTheCommandedPath) {
   QFile file(path);
   ASSERT_TRUE(file.open(QIODevice::ReadOnly | QIODevice::Text));
   const QStringList header = QString::fromUtf8(file.readLine()).trimmed().split(',');
-  ASSERT_EQ(header, (QStringList{"t_s", "Xcr_mm", "Ycr_mm", "Xce_mm", "Yce_mm", "Xcc_mm",
-                                 "Ycc_mm"}));
+  // The measured orbit is the fused estimate unless the operator picks another.
+  ASSERT_EQ(header,
+            (QStringList{"t_s", "Xcr_mm", "Ycr_mm", "Xcf_mm", "Ycf_mm", "Xcc_mm", "Ycc_mm"}));
   std::size_t matched = 0;
   double largestCorrectionMm = 0.0;
   while (!file.atEnd()) {
@@ -294,7 +295,10 @@ TEST(MainWindow, AReplayOfALearningRunDrawsTheCommandedPath) {
     });
     ASSERT_NE(row, rows.end()) << "no recorded row at " << tS << " s";
     ASSERT_TRUE(row->commandMm.has_value());
+    ASSERT_TRUE(row->XcfMm.has_value());
     // The export keeps 10 significant digits.
+    EXPECT_NEAR(cells[3].toDouble(), row->XcfMm->x(), 1e-8) << tS;
+    EXPECT_NEAR(cells[4].toDouble(), row->XcfMm->y(), 1e-8) << tS;
     EXPECT_NEAR(cells[5].toDouble(), row->commandMm->x(), 1e-8) << tS;
     EXPECT_NEAR(cells[6].toDouble(), row->commandMm->y(), 1e-8) << tS;
     largestCorrectionMm = std::max(largestCorrectionMm, (*row->commandMm - row->XcrMm).norm());
