@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <Eigen/Core>
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -23,12 +24,13 @@ struct PaperRun {
   device::RecordedSession session;
 };
 
-PaperRun runOnPaperBench(const std::string& name, std::vector<std::string> plan) {
+PaperRun runOnPaperBench(const std::string& name, std::vector<std::string> plan,
+                         const std::string& seconds = "8") {
   const fs::path dir =
       fs::temp_directory_path() / ("ballcloth-paper-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   std::vector<std::string> args = {"run",          "--simulated", "--bench-preset", "paper",
-                                   "--f",          "0.5",         "--seconds",      "8",
+                                   "--f",          "0.5",         "--seconds",      seconds,
                                    "--time-scale", "0",           "--json",         "--record-dir",
                                    dir.string()};
   args.insert(args.end(), plan.begin(), plan.end());
@@ -96,6 +98,47 @@ TEST(PaperBench, TheEllipseTracksAsBadlyAsThePaperMeasured) {
   std::cout << "paper bench: ellipse eta 1, 10 mm, 0.5 Hz: tracking error " << error << " mm\n";
   EXPECT_GE(error, 1.5);
   EXPECT_LE(error, 3.5);
+}
+
+// Mean |Xcr - Xc_true| over the rows of the last `periodS` of the session: the simulated ball's
+// own contact point, not the estimate the loop tracks by.
+double lastCycleTrueErrorMm(const PaperRun& r, double periodS) {
+  const auto& rows = r.session.samples.rows;
+  EXPECT_TRUE(r.session.samples.hasTruth);
+  if (rows.empty() || !r.session.samples.hasTruth) return std::nan("");
+  const double fromS = rows.back().sample.tS - periodS + 1e-9;
+  double sum = 0.0;
+  long n = 0;
+  for (const auto& row : rows) {
+    if (row.sample.tS <= fromS || !row.truth) continue;
+    sum += (row.XcrMm - row.truth->XcMm).norm();
+    ++n;
+  }
+  return n > 0 ? sum / static_cast<double>(n) : std::nan("");
+}
+
+// 20 cycles at 0.5 Hz of the paper's orbits (ellipse and line 10 mm, Lissajous 7 mm) with orbit
+// learning from the fused estimate, as a user runs them: by the recorded truth over the last cycle
+// the contact point is within 1 mm of the reference and at most half as far as in the open loop.
+TEST(PaperBench, LearningBringsTheTrueContactPointWithinAMillimetre) {
+  const std::vector<std::vector<std::string>> orbits = {
+      {"--orbit", "ellipse", "--param", "1", "--amplitude", "10"},
+      {"--orbit", "line", "--param", "0", "--amplitude", "10"},
+      {"--orbit", "lissajous", "--param", "2", "--amplitude", "7"}};
+  for (const auto& orbit : orbits) {
+    const PaperRun open = runOnPaperBench("open-" + orbit[1], orbit, "40");
+    std::vector<std::string> learning = orbit;
+    learning.push_back("--learn");
+    const PaperRun learned = runOnPaperBench("learn-" + orbit[1], learning, "40");
+    ASSERT_TRUE(open.session.ok && learned.session.ok) << orbit[1];
+    EXPECT_EQ(learned.summary["controller"]["learn_from"], "fused") << orbit[1];
+    const double openMm = lastCycleTrueErrorMm(open, 2.0);
+    const double learnedMm = lastCycleTrueErrorMm(learned, 2.0);
+    std::cout << "paper bench, " << orbit[1] << ": true error over the last cycle, open loop "
+              << openMm << " mm, learning " << learnedMm << " mm\n";
+    EXPECT_LE(learnedMm, 1.0) << orbit[1];
+    EXPECT_LE(learnedMm, 0.5 * openMm) << orbit[1];
+  }
 }
 
 // The bench's roll efficiency is 0.9: the slip indicator (the gyro's contact path over the

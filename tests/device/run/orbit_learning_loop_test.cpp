@@ -250,9 +250,9 @@ TEST(OrbitLearningLoop, StaysBoundedUnderGyroNoise) {
 }
 
 // The "paper" bench (a calibrated model, not data: roll efficiency 0.9, 40 ms of servo lag,
-// backlash, gyro noise), ellipse eta = 1 at 0.5 Hz: by the plant's truth the learned final error
-// is at most half the open loop's and at most 1 mm within 20 cycles; the other orbit types halve
-// too. The slip indicator reads the bench's roll efficiency.
+// backlash, gyro noise), every orbit type at 0.5 Hz: by the plant's truth the learned final error
+// is at most half the open loop's and at most 1 mm within 20 cycles. The slip indicator reads the
+// bench's roll efficiency.
 TEST(OrbitLearningLoop, OnThePaperBenchHalvesTheTrueErrorOfEveryOrbitType) {
   const Case cases[] = {{"ellipse eta 1", model::OrbitType::kEllipse, 1.0, 10.0},
                         {"line phi 0.3", model::OrbitType::kLine, 0.3, 10.0},
@@ -270,11 +270,9 @@ TEST(OrbitLearningLoop, OnThePaperBenchHalvesTheTrueErrorOfEveryOrbitType) {
         c.name, trueFinalErrorMm(open), trueFinalErrorMm(learned),
         learned.summary.trackingErrorFinalMm);
     EXPECT_LE(trueFinalErrorMm(learned), 0.5 * trueFinalErrorMm(open)) << c.name;
-    if (c.type == model::OrbitType::kEllipse) {
-      EXPECT_LE(trueFinalErrorMm(learned), 1.0);
-      ASSERT_TRUE(learned.summary.slipIndicator.has_value());
-      EXPECT_NEAR(*learned.summary.slipIndicator, 0.9, 0.03);
-    }
+    EXPECT_LE(trueFinalErrorMm(learned), 1.0) << c.name;
+    ASSERT_TRUE(learned.summary.slipIndicator.has_value()) << c.name;
+    EXPECT_NEAR(*learned.summary.slipIndicator, 0.9, 0.03) << c.name;
   }
 }
 
