@@ -1,13 +1,15 @@
 // What a run knows of one IMU sample from the bench alone: the sample, the reference, the run's
-// estimate of the ball and the command of its feedback loop. It is all a controller or an
+// estimates of the ball and the command of its feedback loop. It is all a controller or an
 // estimator may read; a simulated plant's truth is not part of it (SessionRow adds that for the
 // recorder and the views, plant_truth.h).
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <limits>
 #include <optional>
 
+#include "device/recording/contact_estimate.h"
 #include "device/recording/sample.h"
 
 namespace ballcloth::device {
@@ -22,6 +24,27 @@ struct BenchRow {
   // correction, FeedbackLoop::commandAt()); set by RunController when the run has a loop, and
   // read back from the Xcc_mm, Ycc_mm columns, so a replay's rows carry it too.
   std::optional<Eigen::Vector2d> commandMm;
+  // The kinematic and the fused estimates of the contact point (device/run/ball_estimator.h,
+  // docs/model.md section 5.7); set by RunEvaluator::add() and read back from the Xck_mm, Yck_mm,
+  // Xcf_mm, Ycf_mm columns; empty in rows of a session recorded before them.
+  std::optional<Eigen::Vector2d> XckMm;
+  std::optional<Eigen::Vector2d> XcfMm;
 };
+
+// The row's estimate e of the contact point (XceMm for the gyro's); NaN when the row has none.
+inline Eigen::Vector2d contactOf(const BenchRow& row, ContactEstimate e) {
+  const auto orNaN = [](const std::optional<Eigen::Vector2d>& v) {
+    return v.value_or(Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
+  };
+  switch (e) {
+    case ContactEstimate::kGyro:
+      return row.XceMm;
+    case ContactEstimate::kKinematic:
+      return orNaN(row.XckMm);
+    case ContactEstimate::kFused:
+      break;
+  }
+  return orNaN(row.XcfMm);
+}
 
 }  // namespace ballcloth::device

@@ -144,7 +144,21 @@ nlohmann::json toJson(const SessionPlan& p) {
   nlohmann::json j = toJson(p.plan);
   j["period_s"] = p.periodS;
   j["reference_amplitude_mm"] = p.referenceAmplitudeMm;
+  if (p.trackingEstimate) j["tracking_estimate"] = std::string(toString(*p.trackingEstimate));
+  if (p.learnFrom) j["learn_from"] = std::string(toString(*p.learnFrom));
   return j;
+}
+
+// An optional estimate's name: absent or null is none, anything but a known name is refused.
+std::optional<ContactEstimate> estimateFrom(const Fields& f, const char* key) {
+  if (!f.has(key)) return std::nullopt;
+  const std::string name = f.text(key);
+  const std::optional<ContactEstimate> e = contactEstimateFromString(name);
+  if (!e) {
+    Fields::fail(f.path(key),
+                 "expected \"fused\", \"gyro\" or \"kinematic\", found \"" + name + "\"");
+  }
+  return e;
 }
 
 SessionPlan planFrom(const Fields& f, const nlohmann::json& j) {
@@ -156,6 +170,8 @@ SessionPlan planFrom(const Fields& f, const nlohmann::json& j) {
   }
   p.periodS = f.number("period_s");
   p.referenceAmplitudeMm = f.number("reference_amplitude_mm");
+  p.trackingEstimate = estimateFrom(f, "tracking_estimate");
+  p.learnFrom = estimateFrom(f, "learn_from");
   return p;
 }
 
@@ -240,6 +256,9 @@ SessionController controllerFrom(const Fields& f) {
   c.efficiency = f.number("efficiency", 0.0);
   c.gain = f.number("gain", 0.0);
   c.correctionMm = f.number("correction_mm", 0.0);
+  c.learnFrom = estimateFrom(f, "learn_from");
+  c.leadS = f.number("lead_s", 0.0);
+  c.convergence = f.number("convergence", 0.0);
   c.updates = static_cast<int>(f.integer("updates", 0));
   c.saturated = f.boolean("saturated", false);
   c.message = f.text("message", "");
@@ -275,6 +294,8 @@ SessionSummary summaryFrom(const Fields& f) {
   s.cycles = static_cast<int>(f.integer("cycles", 0));
   s.spinRateFinalDegPerS = f.number("spin_rate_final_deg_s", 0.0);
   s.trackingErrorFinalMm = f.number("tracking_error_final_mm", 0.0);
+  s.trackingEstimate = estimateFrom(f, "tracking_estimate");
+  if (f.has("slip_indicator")) s.slipIndicator = f.number("slip_indicator");
   if (f.has("controller")) s.controller = controllerFrom(f.object("controller"));
   if (f.has("truth")) s.truth = truthSummaryFrom(f.object("truth"));
   s.droppedFrames = f.integer("dropped_frames", 0);
@@ -362,6 +383,9 @@ nlohmann::json toJson(const SessionController& c) {
   } else {
     j["gain"] = c.gain;
     j["correction_mm"] = c.correctionMm;
+    if (c.learnFrom) j["learn_from"] = std::string(toString(*c.learnFrom));
+    j["lead_s"] = c.leadS;
+    j["convergence"] = c.convergence;
   }
   j["updates"] = c.updates;
   j["saturated"] = c.saturated;
@@ -394,6 +418,9 @@ nlohmann::json toJson(const SessionSummary& s) {
                       {"tracking_error_final_mm", s.trackingErrorFinalMm},
                       {"dropped_frames", s.droppedFrames},
                       {"session", s.session}};
+  if (s.trackingEstimate) j["tracking_estimate"] = std::string(toString(*s.trackingEstimate));
+  // null: no kinematic path to compare with (the key says the figure exists).
+  j["slip_indicator"] = s.slipIndicator ? nlohmann::json(*s.slipIndicator) : nlohmann::json();
   if (s.controller) j["controller"] = toJson(*s.controller);
   if (s.truth) j["truth"] = toJson(*s.truth);
   if (!s.error.empty()) j["error"] = s.error;

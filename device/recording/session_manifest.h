@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "device/dynamixel/fingertip_calibration.h"
+#include "device/recording/contact_estimate.h"
 #include "device/recording/hand_kind.h"
 #include "device/recording/imu_correction.h"
 #include "device/recording/session_plan.h"
@@ -54,11 +55,19 @@ struct SessionParameters {
   friend bool operator==(const SessionParameters&, const SessionParameters&) = default;
 };
 
-// The plan and what resolving it gave: the reference's period and amplitude.
+// The plan and what resolving it gave: the reference's period and amplitude; the contact estimate
+// the run was tracked by and, with orbit learning, the one it learned from (docs/model.md section
+// 5.7: "tracking_estimate", "learn_from"). A session recorded before they existed has neither: it
+// was tracked, and learned, by the gyro's estimate.
 struct SessionPlan {
   RunPlan plan;
   double periodS = 0.0;
   double referenceAmplitudeMm = 0.0;
+  std::optional<ContactEstimate> trackingEstimate;
+  std::optional<ContactEstimate> learnFrom;
+
+  // The estimate the tracking figures use: as recorded, else the gyro's.
+  ContactEstimate trackedBy() const { return trackingEstimate.value_or(ContactEstimate::kGyro); }
 
   friend bool operator==(const SessionPlan&, const SessionPlan&) = default;
 };
@@ -96,7 +105,12 @@ struct SessionController {
   double efficiency = 0.0;    // spin_rate: measured rotation / the model's, filtered
   double gain = 0.0;          // orbit_learning: the learning gain
   double correctionMm = 0.0;  // orbit_learning: the largest |correction| of the commanded path
-  int updates = 0;            // cycles the loop learned from
+  // orbit_learning: the estimate it learned from, the lead of its learning filter (s) and the
+  // convergence bound max |Q(1 - L P)| on the plant the planner believed (docs/model.md 12.3).
+  std::optional<ContactEstimate> learnFrom;
+  double leadS = 0.0;
+  double convergence = 0.0;
+  int updates = 0;  // cycles the loop learned from
   bool saturated = false;
   std::string message;
 
@@ -131,6 +145,10 @@ struct SessionSummary {
   // Means over the last 5 completed cycles (all of them when fewer; device/run/cycle_figures.h).
   double spinRateFinalDegPerS = 0.0;
   double trackingErrorFinalMm = 0.0;
+  // The estimate the tracking figures use (absent in older sessions: the gyro's), and the slip
+  // indicator over the same last cycles (absent: no kinematic path, or an older session).
+  std::optional<ContactEstimate> trackingEstimate;
+  std::optional<double> slipIndicator;
   std::optional<SessionController> controller;  // feedback runs only
   std::optional<SessionTruthSummary> truth;     // simulated plants only
   long droppedFrames = 0;

@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <stdexcept>
 
 namespace ballcloth::device {
 
@@ -45,20 +46,44 @@ bool fillEmpty(PathCorrection& mean, const Eigen::VectorXi& counts) {
   return true;
 }
 
+LearningSettings learningSettings(const FeedbackOptions& options, const BelievedPlant& plant) {
+  LearningSettings s;
+  s.gain = options.learnGain;
+  s.limitMm = options.learnLimitMm;
+  s.filterLagS = options.learnLagS.value_or(plant.lagS);
+  s.learnMean = options.learnFrom != ContactEstimate::kGyro;
+  s.plant = plant;
+  return s;
+}
+
+ConvergenceCheck checked(const LearningSettings& s, int bins, double periodS) {
+  ConvergenceCheck c = checkConvergence(s, bins, periodS);
+  if (!c.ok) throw std::invalid_argument(c.message);
+  return c;
+}
+
+LearningSettings withGain(LearningSettings s, double gain) {
+  s.gain = gain;
+  return s;
+}
+
 }  // namespace
 
 OrbitLearningLoop::OrbitLearningLoop(const model::Orbit& reference, double periodS,
                                      const model::LinearMap& map, const FeedbackOptions& options,
-                                     double zLimitMm)
+                                     double zLimitMm, const BelievedPlant& plant)
     : schedule_(std::make_shared<LearnedPathSchedule>(reference, periodS, map,
                                                       binsFor(periodS, reference.fHz))),
-      law_(options.learnGain, options.learnLimitMm,
+      convergence_(checked(learningSettings(options, plant), schedule_->bins(), periodS)),
+      law_(withGain(learningSettings(options, plant), convergence_.gain),
            pathLimits(reference, periodS, map, schedule_->bins(), options, zLimitMm)),
+      learnFrom_(options.learnFrom),
       fHz_(reference.fHz) {
   errorSum_ = PathCorrection::Zero(schedule_->bins(), 2);
   counts_ = Eigen::VectorXi::Zero(schedule_->bins());
   decision_.next = PathCorrection::Zero(schedule_->bins(), 2);
-  decision_.message = "learning: no cycle completed yet";
+  decision_.message =
+      convergence_.message.empty() ? "learning: no cycle completed yet" : convergence_.message;
 }
 
 PlanInput OrbitLearningLoop::input() const {
@@ -76,7 +101,9 @@ void OrbitLearningLoop::add(const BenchRow& row) {
   const int n = schedule_->bins();
   const double phase = (t - p.startS) / schedule_->periodS();
   const int j = std::clamp(static_cast<int>(std::floor(phase * n)), 0, n - 1);
-  errorSum_.row(j) += (row.XcrMm - row.XceMm).transpose();
+  const Eigen::Vector2d estimate = contactOf(row, learnFrom_);
+  if (!estimate.allFinite()) return;  // a recorded row without that estimate
+  errorSum_.row(j) += (row.XcrMm - estimate).transpose();
   ++counts_[j];
 }
 
@@ -101,6 +128,9 @@ SessionController OrbitLearningLoop::status() const {
   c.fHz = fHz_;
   c.gain = law_.gain();
   c.correctionMm = decision_.peakMm;
+  c.learnFrom = learnFrom_;
+  c.leadS = law_.leadS();
+  c.convergence = convergence_.bound;
   c.updates = law_.updates();
   c.saturated = decision_.saturated;
   c.message = decision_.message;

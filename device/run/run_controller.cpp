@@ -71,8 +71,8 @@ std::string RunController::start() {
     return error_;
   }
   feedback_ = std::move(loop.loop);
-  startInputMm_ = feedback_ ? feedback_->input()(0.0) : resolved_.inputAt(0.0);
-  evaluator_ = std::make_unique<RunEvaluator>(options_.params.R, resolved_.periodS);
+  startInputMm_ = runInput(feedback_.get(), resolved_)(0.0);
+  evaluator_ = std::make_unique<RunEvaluator>(options_.params, resolved_.periodS, options_.trackBy);
   truth_ = std::make_unique<TruthFigures>(resolved_.periodS);
   droppedAtStart_ = hand_.status().droppedFrames;
   // Samples from before the run say nothing about it (and would start the positioning clock early).
@@ -92,10 +92,8 @@ void RunController::beginRunning(bool hasTruth) {
   // starts at u(0) without a jump. Samples from before that instant are not part of the run.
   planStart_ = std::make_shared<std::atomic<double>>(std::nan(""));
   // A feedback loop's input shares only the loop's thread-safe schedule with this thread; a plan's
-  // input is a copy of the resolved plan.
-  const PlanInput input =
-      feedback_ ? feedback_->input()
-                : PlanInput([plan = resolved_](double tS) { return plan.inputAt(tS); });
+  // input is a copy of the resolved plan. Both keep the plan's lag compensation.
+  const PlanInput input = runInput(feedback_.get(), resolved_);
   hand_.setTargetFunction([input, start = planStart_](double tS) {
     double t0 = start->load();
     if (std::isnan(t0)) {
@@ -108,12 +106,19 @@ void RunController::beginRunning(bool hasTruth) {
   if (options_.recordParent.empty()) return;
   SessionInfo info;
   info.parameters = sessionParameters(options_.params, map_, options_);
-  info.plan = SessionPlan{options_.plan, resolved_.periodS, resolved_.reference.amplitudeMm};
+  SessionPlan plan;
+  plan.plan = options_.plan;
+  plan.periodS = resolved_.periodS;
+  plan.referenceAmplitudeMm = resolved_.reference.amplitudeMm;
+  plan.trackingEstimate = options_.trackBy;
+  if (options_.feedback.learn) plan.learnFrom = options_.feedback.learnFrom;
+  info.plan = plan;
   info.ports = options_.hand.ports;
   info.calibration = options_.hand.calibration;
   info.imuCorrection = options_.hand.imuCorrection;
   info.hasTruth = hasTruth;
   info.hasCommand = feedback_ != nullptr;  // every row of a loop's run carries its command
+  info.hasEstimates = true;                // every row carries the run's three estimates
   const std::string error = recorder_.open(newSessionDir(options_.recordParent), info);
   if (!error.empty()) fail("recording: " + error, {RunFailureCode::kRecording, 0, 0, 0, error});
 }
@@ -280,7 +285,7 @@ RunSummary summarizeSession(const RecordedSession& session) {
   if (!m.parameters || !m.plan) {
     throw std::invalid_argument("session.json lacks the parameters or the plan of the run");
   }
-  RunEvaluator evaluator(m.parameters->params.R, m.plan->periodS);
+  RunEvaluator evaluator(m.parameters->params, m.plan->periodS, m.plan->trackedBy());
   TruthFigures truth(m.plan->periodS);
   const auto& rows = session.samples.rows;
   for (const SessionRow& row : rows) {
@@ -299,6 +304,7 @@ RunSummary summarizeSession(const RecordedSession& session) {
     s.cycles = m.summary->cycles;
     s.spinRateFinalDegPerS = m.summary->spinRateFinalDegPerS;
     s.trackingErrorFinalMm = m.summary->trackingErrorFinalMm;
+    s.slipIndicator = m.summary->slipIndicator;
     s.controller = m.summary->controller;
     s.truth = m.summary->truth;
   }

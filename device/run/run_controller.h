@@ -61,6 +61,8 @@ struct RunOptions {
   double positionTimeoutS = 5.0;  // hand time allowed for positioning
   double stallTimeoutS = 2.0;     // runFor(): wall time without samples before it fails
   FeedbackOptions feedback;       // off by default: open loop
+  // The contact estimate the tracking figures use (docs/model.md section 5.7).
+  ContactEstimate trackBy = ContactEstimate::kFused;
 };
 
 enum class RunState { kIdle, kPositioning, kRunning, kFinished, kFailed };

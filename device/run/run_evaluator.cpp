@@ -9,8 +9,8 @@ namespace ballcloth::device {
 
 nlohmann::json toJson(const RunSummary& s) { return toJson(toSessionSummary(s)); }
 
-RunEvaluator::RunEvaluator(double R, double periodS)
-    : estimate_(R), spin_(periodS), periodS_(periodS) {}
+RunEvaluator::RunEvaluator(const model::Params& p, double periodS, ContactEstimate trackBy)
+    : estimate_(p), spin_(periodS), periodS_(periodS), trackBy_(trackBy) {}
 
 BenchRow RunEvaluator::add(const Sample& s, const Eigen::Vector2d& XcrMm,
                            const Eigen::Vector2d& Xce0Mm) {
@@ -20,12 +20,18 @@ BenchRow RunEvaluator::add(const Sample& s, const Eigen::Vector2d& XcrMm,
 BenchRow RunEvaluator::add(const Sample& s, const Eigen::Vector2d& XcrMm,
                            const Eigen::Vector2d& Xce0Mm, const CyclePosition& cycle) {
   estimate_.add(s, Xce0Mm);
-  BenchRow row{s, XcrMm, estimate_.contactEstimate(), estimate_.orientation(), std::nullopt};
+  BenchRow row{s,
+               XcrMm,
+               estimate_.contactEstimate(),
+               estimate_.orientation(),
+               std::nullopt,
+               estimate_.kinematicContact(),
+               estimate_.fusedContact()};
   spin_.add(s.tS, estimate_.orientation());
   ++samples_;
-  const double error = (row.XcrMm - row.XceMm).norm();
+  const double error = (row.XcrMm - estimate_.contact(trackBy_)).norm();
   errorSumMm_ += error;
-  cycles_.add(s.tS, cycle, estimate_.orientation(), error);
+  cycles_.add(s.tS, cycle, estimate_.orientation(), error, estimate_.lastSteps());
   return row;
 }
 
@@ -39,6 +45,8 @@ RunSummary RunEvaluator::summary() const {
   r.trackingErrorMm = errorSumMm_ / static_cast<double>(r.samples);
   r.spinRateFinalDegPerS = cycles_.finalSpinDegPerS();
   r.trackingErrorFinalMm = cycles_.finalTrackingErrorMm();
+  r.trackedBy = trackBy_;
+  r.slipIndicator = cycles_.finalSlip();
   r.cycles = spin_.wholeCycles();
   const model::SpinAccumulator::NetSpin net = spin_.net();
   r.netRotationDeg = net.angleDeg;

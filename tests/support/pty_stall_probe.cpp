@@ -12,7 +12,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "device/hand/thread_priority.h"
+#include "device/common/thread_priority.h"
 
 namespace ballcloth::testing {
 namespace {

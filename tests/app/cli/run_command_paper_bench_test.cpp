@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <Eigen/Core>
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -23,14 +24,14 @@ struct PaperRun {
   device::RecordedSession session;
 };
 
-PaperRun runOnPaperBench(const std::string& name, std::vector<std::string> plan) {
+PaperRun runOnPaperBench(const std::string& name, std::vector<std::string> plan,
+                         const std::string& seconds = "8") {
   const fs::path dir =
       fs::temp_directory_path() / ("ballcloth-paper-" + name + "-" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  std::vector<std::string> args = {"run",          "--simulated", "--bench-preset",
-                                   "paper",        "--f",         "0.5",
-                                   "--seconds",    "8",           "--time-scale",
-                                   "0",            "--json",      "--record-dir",
+  std::vector<std::string> args = {"run",          "--simulated", "--bench-preset", "paper",
+                                   "--f",          "0.5",         "--seconds",      seconds,
+                                   "--time-scale", "0",           "--json",         "--record-dir",
                                    dir.string()};
   args.insert(args.end(), plan.begin(), plan.end());
   const CliResult run = runCliCapture(args);
@@ -90,13 +91,69 @@ TEST(PaperBench, TheSpinCirclesComeOutSmallerThanPlanned) {
 // Paper: 2.62 mm tracking error, the mean over all its orbit experiments (10 mm, 0.5 Hz); the
 // ellipse eta = 1 stands in for them here.
 TEST(PaperBench, TheEllipseTracksAsBadlyAsThePaperMeasured) {
-  const PaperRun r = runOnPaperBench(
-      "ellipse", {"--orbit", "ellipse", "--param", "1", "--amplitude", "10"});
+  const PaperRun r =
+      runOnPaperBench("ellipse", {"--orbit", "ellipse", "--param", "1", "--amplitude", "10"});
   ASSERT_TRUE(r.summary.contains("tracking_error_mm"));
   const double error = r.summary["tracking_error_mm"].get<double>();
   std::cout << "paper bench: ellipse eta 1, 10 mm, 0.5 Hz: tracking error " << error << " mm\n";
   EXPECT_GE(error, 1.5);
   EXPECT_LE(error, 3.5);
+}
+
+// Mean |Xcr - Xc_true| over the rows of the last `periodS` of the session: the simulated ball's
+// own contact point, not the estimate the loop tracks by.
+double lastCycleTrueErrorMm(const PaperRun& r, double periodS) {
+  const auto& rows = r.session.samples.rows;
+  EXPECT_TRUE(r.session.samples.hasTruth);
+  if (rows.empty() || !r.session.samples.hasTruth) return std::nan("");
+  const double fromS = rows.back().sample.tS - periodS + 1e-9;
+  double sum = 0.0;
+  long n = 0;
+  for (const auto& row : rows) {
+    if (row.sample.tS <= fromS || !row.truth) continue;
+    sum += (row.XcrMm - row.truth->XcMm).norm();
+    ++n;
+  }
+  return n > 0 ? sum / static_cast<double>(n) : std::nan("");
+}
+
+// 20 cycles at 0.5 Hz of the paper's orbits (ellipse and line 10 mm, Lissajous 7 mm) with orbit
+// learning from the fused estimate, as a user runs them: by the recorded truth over the last cycle
+// the contact point is within 1 mm of the reference and at most half as far as in the open loop.
+TEST(PaperBench, LearningBringsTheTrueContactPointWithinAMillimetre) {
+  const std::vector<std::vector<std::string>> orbits = {
+      {"--orbit", "ellipse", "--param", "1", "--amplitude", "10"},
+      {"--orbit", "line", "--param", "0", "--amplitude", "10"},
+      {"--orbit", "lissajous", "--param", "2", "--amplitude", "7"}};
+  for (const auto& orbit : orbits) {
+    const PaperRun open = runOnPaperBench("open-" + orbit[1], orbit, "40");
+    std::vector<std::string> learning = orbit;
+    learning.push_back("--learn");
+    const PaperRun learned = runOnPaperBench("learn-" + orbit[1], learning, "40");
+    ASSERT_TRUE(open.session.ok && learned.session.ok) << orbit[1];
+    EXPECT_EQ(learned.summary["controller"]["learn_from"], "fused") << orbit[1];
+    const double openMm = lastCycleTrueErrorMm(open, 2.0);
+    const double learnedMm = lastCycleTrueErrorMm(learned, 2.0);
+    std::cout << "paper bench, " << orbit[1] << ": true error over the last cycle, open loop "
+              << openMm << " mm, learning " << learnedMm << " mm\n";
+    EXPECT_LE(learnedMm, 1.0) << orbit[1];
+    EXPECT_LE(learnedMm, 0.5 * openMm) << orbit[1];
+  }
+}
+
+// The bench's roll efficiency is 0.9: the slip indicator (the gyro's contact path over the
+// kinematic one) reads it, for an orbit and for a spin.
+TEST(PaperBench, TheSlipIndicatorReadsTheRollEfficiency) {
+  for (const std::vector<std::string>& plan :
+       {std::vector<std::string>{"--orbit", "ellipse", "--param", "1", "--amplitude", "10"},
+        std::vector<std::string>{"--spin-deg-s", "10"}}) {
+    const PaperRun r = runOnPaperBench("slip" + plan[1], plan);
+    ASSERT_TRUE(r.summary["slip_indicator"].is_number()) << r.summary.dump();
+    const double slip = r.summary["slip_indicator"].get<double>();
+    std::cout << "paper bench, " << plan[0] << " " << plan[1] << ": slip indicator " << slip
+              << "\n";
+    EXPECT_NEAR(slip, 0.9, 0.03);
+  }
 }
 
 }  // namespace
@@ -110,12 +167,13 @@ TEST(BenchModelFlags, ABadValueExitsTwoNamingTheOptionAndTheOldNameStillWorks) {
       runCliCapture({"run", "--simulated", "--seconds", "1", "--roll-efficiency", "2"});
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("--roll-efficiency"), std::string::npos) << bad.err;
-  const CliResult old = runCliCapture({"run", "--simulated", "--seconds", "1", "--time-scale", "0",
-                                       "--rolling-efficiency", "0"});
+  const CliResult old = runCliCapture(
+      {"run", "--simulated", "--seconds", "1", "--time-scale", "0", "--rolling-efficiency", "0"});
   EXPECT_EQ(old.status, 2);
   EXPECT_NE(old.err.find("--rolling-efficiency"), std::string::npos) << old.err;
-  const CliResult serial = runCliCapture({"run", "--servo-port", "/dev/null", "--imu-port",
-                                          "/dev/null", "--seconds", "1", "--bench-preset", "paper"});
+  const CliResult serial =
+      runCliCapture({"run", "--servo-port", "/dev/null", "--imu-port", "/dev/null", "--seconds",
+                     "1", "--bench-preset", "paper"});
   EXPECT_EQ(serial.status, 2);
   EXPECT_NE(serial.err.find("simulated hand"), std::string::npos) << serial.err;
 }
