@@ -8,9 +8,11 @@
 // bench or to the quasi-static model, so its disagreements with both are results.
 //
 // The contact point Xc is the cloth point under the ball's lowest point x_low = xG - R e_z: the
-// lattice triangle whose deformed, horizontally projected image holds (xG, yG) (the highest such
-// triangle below x_low where the cloth folds over itself, else the highest), with Xc the same
-// barycentric combination of that triangle's flat-cloth corners.
+// lattice triangle whose deformed image, projected on the horizontal plane, holds (xG, yG) (where
+// the cloth folds over itself and several do, the one whose point there is nearest x_low in
+// height), and Xc the same barycentric combination of that triangle's flat-cloth corners. The
+// ball touches the nodes, so x_low sits up to h^2 / (6 R) below the triangle's plane between
+// them (depthMm).
 //
 // Slip: the horizontal velocity of the ball's material point at x_low, v_G + omega x (-R e_z),
 // less the cloth's velocity there (the same barycentric combination of the node velocities).

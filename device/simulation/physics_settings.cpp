@@ -77,19 +77,26 @@ std::string withUnit(double v, const char* unit) {
   return *unit ? numberText(v) + " " + unit : numberText(v);
 }
 
+// Offline: half the lattice spacing, half the step, a converged solver. The torsional friction
+// follows the nodes' share of the cloth (physics_settings.h).
 PhysicsSettings finePreset() {
   PhysicsSettings s;
   s.latticeDivisions = 12;
-  s.timestepS = 0.00025;
-  s.solverIterations = 100;
+  s.timestepS = 0.0005;
+  s.solverIterations = 200;
+  s.solverTolerance = 1e-8;
+  s.torsionalFrictionMm = 0.6;
   return s;
 }
 
+// Faster, coarser: a lattice of 17 mm with the first three shells and a solver stopped early (at
+// 50 iterations or a tolerance of 1e-5 the ball no longer comes to rest).
 PhysicsSettings coarsePreset() {
   PhysicsSettings s;
   s.latticeDivisions = 5;
-  s.timestepS = 0.001;
-  s.solverIterations = 20;
+  s.memberShells = 3;
+  s.solverIterations = 60;
+  s.torsionalFrictionMm = 1.45;
   return s;
 }
 

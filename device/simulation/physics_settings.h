@@ -29,10 +29,13 @@ struct PhysicsSettings {
   double timestepS = 0.001;
   int solverIterations = 100;
   double solverTolerance = 1e-6;
-  // Ball-cloth contact: Coulomb friction (the paper's static value) and torsional friction, the
-  // torque per unit normal force that resists the ball twisting on one node (a length, mm).
+  // Ball-cloth contact: Coulomb friction (the paper's static value; MuJoCo has one coefficient,
+  // no static/dynamic split) and torsional friction, the torque per unit normal force that resists
+  // the ball twisting on one node (a length, mm). Its default is that of a uniformly pressed disc,
+  // (2/3) mu rho, the size of a node's share of the cloth, rho = sqrt(sqrt(3) / (2 pi)) h = 0.525 h
+  // (7.6 mm at the default lattice): nothing measured it on the bench.
   double slidingFriction = 0.24;
-  double torsionalFrictionMm = 0.8;
+  double torsionalFrictionMm = 1.2;
   // The cloth: total mass (shared by the nodes), each free node's air drag and the armature of its
   // joints (inertia without weight, which keeps the light nodes' soft constraints stiff).
   double clothMassKg = 0.002;

@@ -3,17 +3,19 @@
 // resting points (the physics' own Table I) by the model's Levenberg-Marquardt
 // (model::fitLinearMapToPoints).
 //
-// Settling is path dependent (friction holds the ball wherever the path left it within the
-// friction cone), so the path is part of the answer:
-//   kFromModel     each input starts from the quasi-static model's equilibrium there (the cloth
-//                  draped as the model says, cloth_drape.h) and settles;
+// With friction, where a ball comes to rest depends on how it got there; the paths:
+//   kFromModel     (the fit's default) each input starts from the quasi-static model's
+//                  equilibrium there (the cloth draped as the model says, cloth_drape.h) and
+//                  settles;
 //   kFromLevel     each input starts settled at level fingertips, then the fingertips move to
 //                  the input at rampSpeedMmPerS and the ball settles;
-//   kContinuation  (the fit's default) one plant visits the grid row by row, back and forth, the
-//                  fingertips moving from each input to the next at rampSpeedMmPerS, settling at
-//                  each; it starts from the model's equilibrium at the first input.
-// At rest means SettleCriterion (physics_ball.h); settleS is the simulated time from the
-// fingertips' arrival (or the start) to rest.
+//   kContinuation  one plant visits the grid row by row, back and forth, the fingertips moving
+//                  from each input to the next at rampSpeedMmPerS, settling at each; it starts
+//                  from the model's equilibrium at the first input.
+// Settling runs without friction (PhysicsBall::settle() says why), so the paths end within a few
+// hundredths of a millimetre of each other; continuation arrives with the cloth still moving and
+// now and then does not come to rest in time. At rest means SettleCriterion (physics_ball.h);
+// settleS is the simulated time from the fingertips' arrival (or the start) to rest.
 #pragma once
 
 #include <Eigen/Core>
@@ -55,7 +57,7 @@ PhysicsStatics settlePhysics(const model::Params& p, const PhysicsSettings& s,
 
 struct PhysicsFitOptions {
   model::Grid grid;  // the model's grid, z1, z2 in {-20, -16, ..., 20}; step 8 gives 25 inputs
-  PhysicsStaticsOptions statics{SettlePath::kContinuation, 20.0, {}};
+  PhysicsStaticsOptions statics;
 };
 
 struct PhysicsFit {
