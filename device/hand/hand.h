@@ -2,20 +2,28 @@
 // is (serial bench hand, simulated hand, replay of a recorded session). Safety limits are enforced
 // behind this interface, so no caller can bypass them.
 //
-// Blocking: a GUI calls these from its UI thread, so each call says how long it may take.
-// connect() and disconnect() may block (opening ports, pinging servos, joining threads: up to a
-// few seconds on the serial hand). setTorque() and emergencyStop() wait for the serial hand's
-// servos to confirm, up to 200 ms; on the simulated and replay hands they return at once. Every
-// other call (targets, status(), takeSamples(), kind(), describe(), clearEmergencyStop()) takes only
-// a short internal lock and never waits for a device, the disk or another thread's I/O.
+// Blocking and threads: each call says how long it may take, and so on which thread it belongs.
+//   - connect() and disconnect() may block for seconds on the serial hand (opening ports, IMU
+//     baud detection, talking to the servos, joining threads): never on a UI thread; a GUI makes
+//     them on a device thread of its own.
+//   - setTorque() and emergencyStop() wait for the serial hand's servos to confirm, up to 200 ms
+//     (at once on the simulated and replay hands): not on a UI thread either. emergencyStop() may
+//     run on a thread of its own while another thread is inside any other call, so that a stop is
+//     never queued behind a slower call.
+//   - Every other call (setTargets(), setTargetFunction(), clearEmergencyStop(), status(),
+//     takeSamples(), takeSamplesWithTruth(), kind(), describe(), playback()) takes only a short internal lock and never
+//     waits for a device, the disk or another thread's I/O: any thread, a UI thread included.
+// Every call is thread-safe; the hand must outlive every thread that is inside one.
 #pragma once
 
 #include <Eigen/Core>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "device/hand/connect_failure.h"
+#include "device/hand/plant_truth.h"
 #include "device/hand/sample.h"
 
 namespace ballcloth::device {
@@ -31,10 +39,10 @@ struct HandStatus {
   LinkState imuLink = LinkState::kDisconnected;
   bool torqueOn = false;
   bool emergencyStopped = false;
-  double sampleRateHz = 0.0;   // measured over the last second
+  double sampleRateHz = 0.0;  // measured over the last second
   double lastSampleAgeS = 0.0;
-  long droppedFrames = 0;      // IMU frames lost to bad checksums, gaps or overruns
-  std::string message;         // the latest warning or error for a person, empty when all is well
+  long droppedFrames = 0;  // IMU frames lost to bad checksums, gaps or overruns
+  std::string message;     // the latest warning or error for a person, empty when all is well
   // Why the torque is off, empty while it is on: "turned off on request", "emergency stop", or the
   // watchdog or fault that cut it and how long the silence was (e.g. "safety watchdog: no IMU
   // sample for 215 ms (limit 200 ms)"). Stays until the torque is on again, unlike message.
@@ -80,10 +88,20 @@ class Hand {
 
   // Never blocks.
   virtual HandStatus status() const = 0;
-  // Moves every sample received since the last call to the end of out; returns how many. Thread-safe;
-  // never blocks. The queue behind it holds a bounded number of samples; beyond that the oldest go,
-  // counted in HandStatus::droppedFrames.
+  // Moves every sample received since the last call to the end of out; returns how many.
+  // Thread-safe; never blocks. The queue behind it holds a bounded number of samples; beyond that
+  // the oldest go, counted in HandStatus::droppedFrames.
   virtual std::size_t takeSamples(std::vector<Sample>& out) = 0;
+  // takeSamples(), and for each sample taken one entry in truth: what a simulated plant knew of
+  // the ball at that instant (plant_truth.h), or none (a real bench, a replay of a session that
+  // recorded none). For the recorder and the views only; what controls or estimates takes the
+  // Sample alone. Never blocks.
+  virtual std::size_t takeSamplesWithTruth(std::vector<Sample>& out,
+                                           std::vector<std::optional<PlantTruth>>& truth) {
+    const std::size_t n = takeSamples(out);
+    truth.resize(truth.size() + n);
+    return n;
+  }
 };
 
 }  // namespace ballcloth::device

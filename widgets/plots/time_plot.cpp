@@ -41,7 +41,7 @@ void TimePlot::appendSamples(std::span<const double> tS, std::span<const double>
     for (std::size_t c = 0; c < n; ++c) v_[c].push_back(values[r * n + c]);
   }
   trimHistory();
-  if (!paused_) update();
+  if (!paused_) repaints_.request();
 }
 
 void TimePlot::clear() {
@@ -177,6 +177,7 @@ QSize TimePlot::minimumSizeHint() const {
 }
 
 void TimePlot::paintEvent(QPaintEvent*) {
+  repaints_.painted();
   QPainter p(this);
   p.fillRect(rect(), palette().window());
   const std::vector<LegendEntry> legend = legendEntries();
@@ -245,6 +246,7 @@ void TimePlot::paintEvent(QPaintEvent*) {
       colLast = v;
     }
     flush();
+    // 1.6 px: a one-pixel line splits a step between two columns into two faint half-columns.
     p.setPen(QPen(channels_[c].color, 1.6, channels_[c].style));
     p.drawPath(path);
   }
