@@ -44,7 +44,7 @@ std::unique_ptr<BenchServer> BenchServer::create(const BenchOptions& options, st
   try {
     if (auto problem = validate(options.bench)) throw std::invalid_argument(*problem);
     imuSim.emplace(benchParams(options.params, options.bench), options.imu, options.imuRateHz,
-                   options.calibration);
+                   options.calibration, options.bench);
     imuSim->setBaud(options.imuBaud);
     imuSim->setMountingTiltDeg(options.imuMountingTiltDeg.x(), options.imuMountingTiltDeg.y());
   } catch (const std::exception& e) {
@@ -174,7 +174,8 @@ void BenchServer::serveImuInput() {
 void BenchServer::run(const std::atomic<bool>& stop) {
   const double startS = monotonicS();
   clockS_ = 0.0;
-  while (!stop.load()) {
+  // A plant that cannot go on (a physics step blew up) ends the bench: plantFailure() says why.
+  while (!stop.load() && !imuSim_.ball().broken()) {
     // Only ports with a client are polled: a master without one reports POLLHUP at once.
     std::array<pollfd, 2> fds{};
     nfds_t count = 0;
@@ -192,8 +193,7 @@ void BenchServer::run(const std::atomic<bool>& stop) {
         std::clamp(std::min(imuSim_.timeToNextFrameS(), timeToNextReplyS()), 0.0, kMaxWaitS);
     timespec ts{0, static_cast<long>(waitS * 1e9)};
     const int ready = ppoll(fds.data(), count, &ts, nullptr);
-    const bool servoInput =
-        ready > 0 && servoIndex >= 0 && (fds[servoIndex].revents & POLLIN) != 0;
+    const bool servoInput = ready > 0 && servoIndex >= 0 && (fds[servoIndex].revents & POLLIN) != 0;
     // Host bytes that waited while this process was not scheduled reached a real servo on time:
     // they count for its bus watchdog before the clock moves over the emulator's own stall.
     if (servoInput) bus_.noteTraffic();
@@ -205,8 +205,13 @@ void BenchServer::run(const std::atomic<bool>& stop) {
   }
 }
 
+std::string BenchServer::plantFailure() const {
+  return imuSim_.ball().broken() ? imuSim_.ball().lastError() : std::string();
+}
+
 BenchCounters BenchServer::counters() const {
-  return BenchCounters{bus_.stats(), bus_.parserStats(), imuSim_.stats(), droppedImuFrameSets_.load()};
+  return BenchCounters{bus_.stats(), bus_.parserStats(), imuSim_.stats(),
+                       droppedImuFrameSets_.load()};
 }
 
 }  // namespace ballcloth::device

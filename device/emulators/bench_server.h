@@ -1,8 +1,9 @@
 // The bench of ballcloth-sim on two pseudo-terminals: the servo bus (DynamixelBusSim, servos 1 and
-// 2 unless told otherwise; the first two IDs are the fingers the ball rests on) on one, the IMU (WitmotionImuSim) on the other, both advanced on the wall clock by one
-// single-threaded loop, so the IMU's ball always sees the servos' present positions of the same
-// instant. The loop waits with ppoll() for whichever comes first, host bytes or the next IMU frame
-// set, so frames leave within a fraction of a millisecond of their due time.
+// 2 unless told otherwise; the first two IDs are the fingers the ball rests on) on one, the IMU
+// (WitmotionImuSim) on the other, both advanced on the wall clock by one single-threaded loop, so
+// the IMU's ball always sees the servos' present positions of the same instant. The loop waits with
+// ppoll() for whichever comes first, host bytes or the next IMU frame set, so frames leave within a
+// fraction of a millisecond of their due time.
 //
 // The IMU talks at its own baud rate (WitmotionImuSim::baud(), changed by the host's baud command
 // and save): while the host's end of the pty is set to another rate, the host gets noise instead of
@@ -23,11 +24,11 @@
 #include <vector>
 
 #include "device/dynamixel/fingertip_calibration.h"
-#include "device/simulation/ball_simulator.h"
-#include "device/simulation/bench_model.h"
 #include "device/emulators/dynamixel_bus_sim.h"
 #include "device/emulators/pseudo_terminal.h"
 #include "device/emulators/witmotion_imu_sim.h"
+#include "device/simulation/ball_simulator.h"
+#include "device/simulation/bench_model.h"
 #include "model/params.h"
 
 namespace ballcloth::device {
@@ -36,14 +37,14 @@ struct BenchOptions {
   std::string servoLink;
   std::string imuLink;
   double imuRateHz = 50.0;
-  int imuBaud = 115200;                                  // the IMU's UART rate at power-up
-  Eigen::Vector2d imuMountingTiltDeg{0.0, 0.0};          // roll, pitch of the sensor in the ball
+  int imuBaud = 115200;                          // the IMU's UART rate at power-up
+  Eigen::Vector2d imuMountingTiltDeg{0.0, 0.0};  // roll, pitch of the sensor in the ball
   model::Params params;
   ImuModel imu;
-  // The bench's own a, A, R (for the ball) and the servos' lag and backlash; the rest of the bench
-  // model is in imu and imuRateHz (applyToImu(), device/simulation/bench_model.h).
+  // The bench's own a, A, R and its plant (for the ball) and the servos' lag and backlash; the rest
+  // of the bench model is in imu and imuRateHz (applyToImu(), device/simulation/bench_model.h).
   BenchModel bench;
-  dxl::FingertipCalibration calibration;  // maps servo ticks to fingertip heights for the ball
+  dxl::FingertipCalibration calibration;     // maps servo ticks to fingertip heights for the ball
   std::vector<std::uint8_t> servoIds{1, 2};  // a repeated ID puts two servos on one ID
   int servoBaud = 57600;                     // what every servo listens at when the bench starts
 };
@@ -61,8 +62,10 @@ class BenchServer {
   // link path that cannot be used).
   static std::unique_ptr<BenchServer> create(const BenchOptions& options, std::string* error);
 
-  // Serves both ports until stop is true (checked at least every 10 ms).
+  // Serves both ports until stop is true (checked at least every 10 ms) or the plant breaks.
   void run(const std::atomic<bool>& stop);
+  // Why the ball's plant cannot go on (a physics step that blew up), empty while it can.
+  std::string plantFailure() const;
 
   const PseudoTerminal& servoPort() const { return *servoPty_; }
   const PseudoTerminal& imuPort() const { return *imuPty_; }

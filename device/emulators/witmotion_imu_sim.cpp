@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "device/simulation/bench_plant.h"
 #include "device/witmotion/commands.h"
 #include "device/witmotion/frame_encoder.h"
 #include "model/orientation.h"
@@ -24,7 +25,8 @@ double checkedRate(double rateHz) {
   return rateHz;
 }
 
-Eigen::Vector2d heights(const dxl::FingertipCalibration& c, const std::array<std::int32_t, 2>& ticks) {
+Eigen::Vector2d heights(const dxl::FingertipCalibration& c,
+                        const std::array<std::int32_t, 2>& ticks) {
   return {c.fingers[0].toMm(ticks[0]), c.fingers[1].toMm(ticks[1])};
 }
 
@@ -36,10 +38,12 @@ const dxl::FingertipCalibration& checked(const dxl::FingertipCalibration& c) {
 }  // namespace
 
 WitmotionImuSim::WitmotionImuSim(const model::Params& params, const ImuModel& imu, double rateHz,
-                                 const dxl::FingertipCalibration& calibration)
-    : ball_(params, imu,
-            heights(checked(calibration),
-                    {calibration.fingers[0].zeroTicks, calibration.fingers[1].zeroTicks})),
+                                 const dxl::FingertipCalibration& calibration,
+                                 const BenchModel& bench)
+    : ball_(makeBenchPlant(params, bench, imu,
+                           heights(checked(calibration), {calibration.fingers[0].zeroTicks,
+                                                          calibration.fingers[1].zeroTicks})),
+            imu),
       calibration_(calibration),
       rateHz_(checkedRate(rateHz)),
       nextFrameS_(1.0 / rateHz_) {}
@@ -62,6 +66,7 @@ void WitmotionImuSim::emitFrameSet(const std::array<std::int32_t, 2>& presentTic
   const double step = nextFrameS_ - lastStepS_;
   lastStepS_ = nextFrameS_;
   if (step > 0.0 && !ball_.step(step, heights(calibration_, presentTicks))) ++stats_.modelFailures;
+  if (ball_.broken()) return;
   ImuReading r = ball_.readImu();
   if (!mount_.isApprox(Eigen::Quaterniond::Identity())) {
     const Eigen::Quaterniond toSensor = mount_.conjugate();
@@ -70,9 +75,9 @@ void WitmotionImuSim::emitFrameSet(const std::array<std::int32_t, 2>& presentTic
     const Eigen::Quaterniond ball = model::quaternionFromRollPitchYaw(r.anglesDeg * (M_PI / 180.0));
     r.anglesDeg = model::rollPitchYawFromQuaternion(ball * mount_) * (180.0 / M_PI);
   }
-  for (const auto& frame : {wit::encodeAcceleration(r.accG, kTemperatureC),
-                            wit::encodeAngularVelocity(r.gyroDps, kTemperatureC),
-                            wit::encodeAngles(r.anglesDeg)}) {
+  for (const auto& frame :
+       {wit::encodeAcceleration(r.accG, kTemperatureC),
+        wit::encodeAngularVelocity(r.gyroDps, kTemperatureC), wit::encodeAngles(r.anglesDeg)}) {
     out.insert(out.end(), frame.begin(), frame.end());
   }
   ++stats_.frameSets;
@@ -95,7 +100,8 @@ void WitmotionImuSim::feed(std::span<const std::uint8_t> bytes) {
 }
 
 void WitmotionImuSim::setMountingTiltDeg(double rollDeg, double pitchDeg) {
-  mount_ = model::quaternionFromRollPitchYaw(Eigen::Vector3d(rollDeg, pitchDeg, 0.0) * (M_PI / 180.0));
+  mount_ =
+      model::quaternionFromRollPitchYaw(Eigen::Vector3d(rollDeg, pitchDeg, 0.0) * (M_PI / 180.0));
 }
 
 void WitmotionImuSim::applyCommand(std::uint8_t reg, std::uint8_t lo, std::uint8_t hi) {

@@ -1,17 +1,19 @@
 // The IMU side of ballcloth-sim: a WitMotion 6-axis sensor (WT61 / JY61 standard protocol,
 // docs/hardware.md 6, 9) inside the simulated ball. Every output period it moves the ball model
-// (BallSimulator: quasi-static equilibrium plus rolling, with the rolling efficiency, noise and bias
-// of ImuModel) to the fingertip heights that the emulated servos' present positions give through
+// (BallSimulator on the bench model's plant, bench_plant.h: the quasi-static ball with the
+// efficiencies of ImuModel, or the physics bench; with ImuModel's noise and bias) to the fingertip
+// heights that the emulated servos' present positions give through
 // the fingertip calibration, and emits one frame set 0x51 (acceleration), 0x52 (angular velocity),
 // 0x53 (angles), in that order, as the sensor does.
 //
-// It also listens as the sensor does (docs/hardware.md section 6.4): a write is taken only while unlocked
-// (FF AA 69 88 B5, valid 10 s) and refused (ignored, counted) otherwise. FF AA 03 <rate> 00 changes
-// the output rate (10, 50, 100 or 200 Hz codes of wit::OutputRate) at once; FF AA 04 <code> 00 sets
-// the baud rate, which takes effect at the next save (FF AA 00 00 00), as the sensor switches its
-// UART only then; other registers are accepted and ignored, and garbage is skipped. Whoever carries
-// the bytes (BenchServer, the tests' EmulatedImu) compares baud() with the host's line rate and
-// passes noise instead of frames when they differ. Pure: time only advances through advance().
+// It also listens as the sensor does (docs/hardware.md section 6.4): a write is taken only while
+// unlocked (FF AA 69 88 B5, valid 10 s) and refused (ignored, counted) otherwise. FF AA 03 <rate>
+// 00 changes the output rate (10, 50, 100 or 200 Hz codes of wit::OutputRate) at once; FF AA 04
+// <code> 00 sets the baud rate, which takes effect at the next save (FF AA 00 00 00), as the sensor
+// switches its UART only then; other registers are accepted and ignored, and garbage is skipped.
+// Whoever carries the bytes (BenchServer, the tests' EmulatedImu) compares baud() with the host's
+// line rate and passes noise instead of frames when they differ. Pure: time only advances through
+// advance().
 //
 // A mounting tilt turns the sensor in the ball: every reading (gyro with its bias, accelerometer,
 // angles) is reported in the tilted sensor frame, so the accelerometer at rest shows the tilt.
@@ -26,6 +28,7 @@
 
 #include "device/dynamixel/fingertip_calibration.h"
 #include "device/simulation/ball_simulator.h"
+#include "device/simulation/bench_model.h"
 #include "model/params.h"
 
 namespace ballcloth::device {
@@ -40,10 +43,11 @@ struct ImuSimStats {
 
 class WitmotionImuSim {
  public:
-  // Throws std::invalid_argument for bad params or IMU model, a rate outside (0, 1000] Hz, or an
-  // invalid calibration.
+  // Throws std::invalid_argument for bad params or IMU model, a rate outside (0, 1000] Hz, an
+  // invalid calibration, or a plant of bench that cannot start (makeBenchPlant()). Once the plant
+  // breaks (ball().broken()) no frame follows.
   WitmotionImuSim(const model::Params& params, const ImuModel& imu, double rateHz,
-                  const dxl::FingertipCalibration& calibration = {});
+                  const dxl::FingertipCalibration& calibration = {}, const BenchModel& bench = {});
 
   // Advances by dtS with the servos at presentTicks (finger 1, finger 2) and appends the frame sets
   // that fall due to out. The ball model is stepped once per output period.
@@ -67,7 +71,8 @@ class WitmotionImuSim {
   const ImuSimStats& stats() const { return stats_; }
 
  private:
-  void emitFrameSet(const std::array<std::int32_t, 2>& presentTicks, std::vector<std::uint8_t>& out);
+  void emitFrameSet(const std::array<std::int32_t, 2>& presentTicks,
+                    std::vector<std::uint8_t>& out);
   void applyCommand(std::uint8_t reg, std::uint8_t lo, std::uint8_t hi);
 
   BallSimulator ball_;
@@ -78,7 +83,7 @@ class WitmotionImuSim {
   double lastStepS_ = 0.0;
   double unlockedUntilS_ = -1.0;
   int baud_ = 115200;
-  int pendingBaud_ = 0;  // written, not yet saved
+  int pendingBaud_ = 0;                                        // written, not yet saved
   Eigen::Quaterniond mount_ = Eigen::Quaterniond::Identity();  // sensor -> ball
   std::vector<std::uint8_t> input_;
   ImuSimStats stats_;

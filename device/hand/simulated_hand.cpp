@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "device/simulation/bench_plant.h"
+
 namespace ballcloth::device {
 
 std::optional<std::string> validate(const SimulatedHandOptions& o) {
@@ -62,6 +64,7 @@ std::string SimulatedHand::describe() const {
     << options_.imu.rollEfficiency << ", spin efficiency " << options_.imu.rollingEfficiency;
   if (options_.bench.preset != "ideal") s << "; bench model " << options_.bench.preset;
   if (options_.bench.preset.rfind("paper", 0) == 0) s << ", a calibrated model, not data";
+  if (options_.bench.plant == PlantKind::kPhysics) s << ", a physics bench: a model, not data";
   s << ")";
   return s.str();
 }
@@ -71,8 +74,10 @@ ConnectFailure SimulatedHand::connect() {
   if (running_) return {};
   if (!ball_) {
     try {
-      ball_ = std::make_unique<BallSimulator>(benchParams(options_.params, options_.bench),
-                                              options_.imu);
+      ball_ = std::make_unique<BallSimulator>(
+          makeBenchPlant(benchParams(options_.params, options_.bench), options_.bench,
+                         options_.imu),
+          options_.imu);
     } catch (const NoStartEquilibrium& e) {
       ConnectFailure f = connectFailure(ConnectFailureCode::kNoEquilibrium, {}, e.what());
       f.noEquilibrium = e.why;
@@ -217,7 +222,17 @@ void SimulatedHand::tick() {
   // The servos report their horns; the ball lies on the fingertips, behind them by the backlash.
   const Eigen::Vector2d z(servo1_.position(), servo2_.position());
   const Eigen::Vector2d fingertips(servo1_.output(), servo2_.output());
-  if (!ball_->step(dtS_, fingertips)) message_ = ball_->lastError();
+  if (!ball_->step(dtS_, fingertips)) {
+    message_ = ball_->lastError();
+    if (ball_->broken()) {
+      // The plant cannot go on (a physics step blew up): the torque goes off, which ends the run
+      // with the plant's reason, and no sample follows the last good one.
+      safety_.fault(message_);
+      servo1_.hold();
+      servo2_.hold();
+    }
+  }
+  if (ball_->broken()) return;
 
   if (tick_ % ticksPerSample_ != 0) return;
   const ImuReading imu =

@@ -1,7 +1,8 @@
 // A simulated plant of the ball on the cloth, driven by the fingertip heights: the quasi-static
-// model (QuasiStaticBall, quasi_static_ball.h) or a physics bench. BallSimulator (ball_simulator.h) puts the IMU in whichever it is given, and
-// the simulated hand and ballcloth-sim step it, so every simulated bench shares one sensor model
-// and one path for the plant's truth.
+// model (QuasiStaticBall, quasi_static_ball.h) or the physics bench (PhysicsPlant,
+// physics_plant.h). BallSimulator (ball_simulator.h) puts the IMU in whichever it is given, and the
+// simulated hand and ballcloth-sim step it, so every simulated bench shares one sensor model and
+// one path for the plant's truth.
 //
 // Frames and units are the model's (docs/model.md section 1): mm, the base frame Σ with the
 // fingertip triangle's centroid at the origin and z up, the contact point in the flat-cloth frame.
@@ -38,6 +39,10 @@ class BallPlant {
   // at rest or moving quasi-statically.
   virtual Eigen::Vector3d specificForceBaseG() const { return Eigen::Vector3d::UnitZ(); }
   virtual const std::string& lastError() const = 0;
+  // True once the plant cannot go on (a physics step that blew up): every further step fails, the
+  // state stays the last good one, and whoever steps it ends the run with lastError(). A step that
+  // merely could not follow (no equilibrium there) leaves the plant usable.
+  virtual bool broken() const { return false; }
   // The geometry the plant simulates (the bench's own a, A, R).
   virtual const model::Params& params() const = 0;
 };

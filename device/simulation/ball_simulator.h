@@ -59,6 +59,8 @@ class BallSimulator {
   // The ball's base-frame angular velocity over the last step, rad/s.
   Eigen::Vector3d omegaBase() const { return plant_->omegaBase(); }
   const std::string& lastError() const { return plant_->lastError(); }
+  // The plant cannot go on (BallPlant::broken()): the run ends with lastError().
+  bool broken() const { return plant_->broken(); }
   const model::Params& params() const { return plant_->params(); }
   const BallPlant& plant() const { return *plant_; }
 

@@ -27,7 +27,15 @@ double number(const nlohmann::json& j, const char* key) {
 
 }  // namespace
 
-std::vector<std::string> benchPresetNames() { return {"ideal", "paper"}; }
+const char* text(PlantKind k) { return k == PlantKind::kPhysics ? "physics" : "quasi_static"; }
+
+std::optional<PlantKind> plantKindFromText(std::string_view s) {
+  if (s == "quasi_static") return PlantKind::kQuasiStatic;
+  if (s == "physics") return PlantKind::kPhysics;
+  return std::nullopt;
+}
+
+std::vector<std::string> benchPresetNames() { return {"ideal", "paper", "physics"}; }
 
 std::optional<BenchModel> benchPreset(std::string_view name) {
   if (name == "ideal") return BenchModel{};
@@ -41,6 +49,13 @@ std::optional<BenchModel> benchPreset(std::string_view name) {
     b.servoLagS = 0.04;
     b.backlashMm = 0.05;
     b.gyroNoiseDps = 0.3;
+    return b;
+  }
+  if (name == "physics") {
+    // A model, not data: the physics bench at its default settings, servos and IMU ideal.
+    BenchModel b;
+    b.preset = "physics";
+    b.plant = PlantKind::kPhysics;
     return b;
   }
   return std::nullopt;
@@ -75,6 +90,17 @@ std::optional<std::string> validate(const BenchModel& b) {
     return "bench model: IMU rate must be in (0, 1000] Hz, got " + text(b.imuRateHz);
   }
   if (auto e = model::validate(benchParams(model::Params{}, b))) return "bench model: " + *e;
+  if (auto e = validate(b.physics)) return "bench model: " + *e;
+  if (b.plant == PlantKind::kPhysics) {
+    // On the physics bench the losses emerge from the contact; there is nothing to set.
+    for (const auto& [name, v] :
+         {std::pair{"spin", b.spinEfficiency}, std::pair{"roll", b.rollEfficiency}}) {
+      if (v != 1.0) {
+        return std::string("bench model: the physics bench takes no ") + name +
+               " efficiency (its spin and roll losses emerge from the contact), got " + text(v);
+      }
+    }
+  }
   return std::nullopt;
 }
 
@@ -105,14 +131,19 @@ nlohmann::json toJson(const BenchModel& b) {
   if (b.a) j["a"] = *b.a;
   if (b.A) j["A"] = *b.A;
   if (b.R) j["R"] = *b.R;
+  if (b.plant != PlantKind::kQuasiStatic) {
+    j["plant"] = text(b.plant);
+    j["physics"] = toJson(b.physics);
+  }
   return j;
 }
 
 BenchModel benchModelFromJson(const nlohmann::json& j, const BenchModel& base) {
   if (!j.is_object()) throw std::invalid_argument("bench model: expected a JSON object");
   static const std::set<std::string> known = {
-      "preset",     "roll_efficiency", "spin_efficiency", "a",           "A",    "R",
-      "servo_lag_s", "backlash_mm",    "noise_dps",       "gyro_bias_dps", "imu_rate_hz"};
+      "preset",      "roll_efficiency", "spin_efficiency", "a",         "A",
+      "R",           "servo_lag_s",     "backlash_mm",     "noise_dps", "gyro_bias_dps",
+      "imu_rate_hz", "plant",           "physics"};
   for (const auto& [key, value] : j.items()) {
     if (!known.count(key)) throw std::invalid_argument("bench model: unknown key \"" + key + "\"");
   }
@@ -160,6 +191,23 @@ BenchModel benchModelFromJson(const nlohmann::json& j, const BenchModel& base) {
       throw std::invalid_argument("bench model: \"gyro_bias_dps\" must be [x, y, z] in deg/s");
     }
     b.gyroBiasDps = {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
+    overridden = true;
+  }
+  if (j.contains("plant")) {
+    const auto kind =
+        j["plant"].is_string() ? plantKindFromText(j["plant"].get<std::string>()) : std::nullopt;
+    if (!kind) {
+      throw std::invalid_argument("bench model: \"plant\" must be \"quasi_static\" or \"physics\"");
+    }
+    b.plant = *kind;
+    overridden = true;
+  }
+  if (j.contains("physics")) {
+    try {
+      b.physics = physicsSettingsFromJson(j["physics"], b.physics);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("bench model: \"physics\": ") + e.what());
+    }
     overridden = true;
   }
   // "+overrides" when a key changed the preset (a key that repeats its value changes nothing).

@@ -15,8 +15,8 @@
 //     reduced vectors without losing spin (the rolling constraint applied to its real rolling;
 //     with rho = 1 that is the model ball). Its spin about the vertical is eta times what its real
 //     rolling implies (to first order in the axis tilt).
-// rho = eta = 1 is the model. These losses are chosen, not simulated: a physics bench is the plant
-// in which they emerge.
+// rho = eta = 1 is the model. These losses are chosen, not simulated: the physics bench
+// (physics_plant.h) is the plant in which they emerge.
 #pragma once
 
 #include <Eigen/Core>

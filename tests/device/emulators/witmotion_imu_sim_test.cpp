@@ -1,12 +1,13 @@
-// The emulated WitMotion IMU: frame sets at the configured rate, in the sensor's order, carrying what
-// an independently stepped BallSimulator reads at the servos' heights; rate commands honoured only
-// while unlocked; garbage on its input ignored.
+// The emulated WitMotion IMU: frame sets at the configured rate, in the sensor's order, carrying
+// what an independently stepped BallSimulator reads at the servos' heights; rate commands honoured
+// only while unlocked; garbage on its input ignored.
 #include "device/emulators/witmotion_imu_sim.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "device/simulation/physics_plant.h"
 #include "device/witmotion/commands.h"
 #include "device/witmotion/frame_parser.h"
 
@@ -49,8 +50,8 @@ TEST(WitmotionImuSim, ReadsTheBallModelAtTheServoHeights) {
   std::vector<ImuReading> expected;
   for (int k = 1; k <= 200; ++k) {
     const double t = k / rate;
-    const std::array<std::int32_t, 2> ticks{
-        f1.toTicks(8.0 * std::sin(2 * M_PI * 0.5 * t)), f2.toTicks(8.0 * std::cos(2 * M_PI * 0.5 * t) - 8.0)};
+    const std::array<std::int32_t, 2> ticks{f1.toTicks(8.0 * std::sin(2 * M_PI * 0.5 * t)),
+                                            f2.toTicks(8.0 * std::cos(2 * M_PI * 0.5 * t) - 8.0)};
     imu.advance(1.0 / rate, ticks, out);
     ASSERT_TRUE(reference.step(1.0 / rate, {f1.toMm(ticks[0]), f2.toMm(ticks[1])}));
     expected.push_back(reference.readImu());
@@ -63,11 +64,43 @@ TEST(WitmotionImuSim, ReadsTheBallModelAtTheServoHeights) {
     const Eigen::Vector3d gyro = frames[3 * i + 1].vector();
     const Eigen::Vector3d angles = frames[3 * i + 2].vector();
     EXPECT_LE((acc - expected[i].accG).cwiseAbs().maxCoeff(), 0.5 * 16.0 / 32768 + 1e-12) << i;
-    EXPECT_LE((gyro - expected[i].gyroDps).cwiseAbs().maxCoeff(), 0.5 * 2000.0 / 32768 + 1e-12) << i;
-    EXPECT_LE((angles - expected[i].anglesDeg).cwiseAbs().maxCoeff(), 0.5 * 180.0 / 32768 + 1e-12) << i;
+    EXPECT_LE((gyro - expected[i].gyroDps).cwiseAbs().maxCoeff(), 0.5 * 2000.0 / 32768 + 1e-12)
+        << i;
+    EXPECT_LE((angles - expected[i].anglesDeg).cwiseAbs().maxCoeff(), 0.5 * 180.0 / 32768 + 1e-12)
+        << i;
     maxGyro = std::max(maxGyro, expected[i].gyroDps.norm());
   }
   EXPECT_GT(maxGyro, 10.0);  // the ball really rolled
+  EXPECT_EQ(imu.stats().modelFailures, 0u);
+}
+
+TEST(WitmotionImuSim, OnThePhysicsBenchItReadsThePhysicsBall) {
+  const double rate = 50.0;
+  const BenchModel physics = *benchPreset("physics");
+  WitmotionImuSim imu(model::Params{}, ImuModel{}, rate, {}, physics);
+  BallSimulator reference(std::make_unique<PhysicsPlant>(model::Params{}, physics.physics),
+                          ImuModel{});
+  const dxl::FingerCalibration f1{1}, f2{2};
+  std::vector<std::uint8_t> out;
+  std::vector<ImuReading> expected;
+  for (int k = 1; k <= 50; ++k) {
+    const double t = k / rate;
+    const std::array<std::int32_t, 2> ticks{f1.toTicks(6.0 * std::sin(2 * M_PI * 0.5 * t)),
+                                            f2.toTicks(0.0)};
+    imu.advance(1.0 / rate, ticks, out);
+    ASSERT_TRUE(reference.step(1.0 / rate, {f1.toMm(ticks[0]), f2.toMm(ticks[1])}));
+    expected.push_back(reference.readImu());
+  }
+  ASSERT_TRUE(imu.ball().truth().cloth) << "the physics plant";
+  const auto frames = parse(out);
+  ASSERT_EQ(frames.size(), 3 * expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    // The same plant stepped the same way: the same readings, up to the wire's quantisation.
+    const Eigen::Vector3d gyro = frames[3 * i + 1].vector();
+    EXPECT_LE((gyro - expected[i].gyroDps).cwiseAbs().maxCoeff(), 0.5 * 2000.0 / 32768 + 1e-12)
+        << i;
+  }
+  EXPECT_GT(expected.back().gyroDps.norm() + expected[25].gyroDps.norm(), 1.0);  // it rolled
   EXPECT_EQ(imu.stats().modelFailures, 0u);
 }
 

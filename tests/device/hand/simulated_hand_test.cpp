@@ -250,6 +250,31 @@ TEST(SimulatedHand, TheBallLiesOnTheBenchsGeometryBehindTheBacklash) {
   EXPECT_GT((plannerBall.solve(Eigen::Vector2d(4.5, 0.0)).Xc - want).norm(), 1e-3);
 }
 
+TEST(SimulatedHand, OnThePhysicsBenchTheTruthIsThePhysicsBallAndItsCloth) {
+  SimulatedHandOptions o = fast();
+  applyBenchModel(*benchPreset("physics"), o);
+  SimulatedHand hand(o);
+  EXPECT_NE(hand.describe().find("a physics bench: a model, not data"), std::string::npos)
+      << hand.describe();
+  ASSERT_EQ(hand.connect().message, "");
+  hand.setTargets(Eigen::Vector2d(5.0, 0.0));
+  const auto [samples, truth] = collectWithTruthUntil(hand, 1.5);
+  ASSERT_FALSE(samples.empty());
+  ASSERT_EQ(truth.size(), samples.size());
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    ASSERT_TRUE(truth[i].has_value()) << i;
+    ASSERT_TRUE(truth[i]->cloth) << "the physics plant draws its lattice";
+    ASSERT_TRUE(truth[i]->xGMm.allFinite() && samples[i].accG.allFinite()) << i;
+  }
+  EXPECT_NEAR(samples.back().zMm.x(), 5.0, 1e-9);
+  // The ball has rolled towards the raised fingertip, as the model's would.
+  const Eigen::Vector2d model = model::EquilibriumSolver(o.params).solve({5.0, 0.0}).Xc;
+  EXPECT_GT(truth.back()->XcMm.dot(model.normalized()), 0.5 * model.norm());
+  // The accelerometer of a ball nearly at rest reads about 1 g.
+  EXPECT_NEAR(samples.back().accG.norm(), 1.0, 0.1);
+  EXPECT_TRUE(hand.status().torqueOn);
+}
+
 TEST(SimulatedHand, ABadBenchModelIsRefusedByName) {
   SimulatedHandOptions o = fast();
   o.bench.servoLagS = -1.0;
@@ -257,6 +282,13 @@ TEST(SimulatedHand, ABadBenchModelIsRefusedByName) {
   o = fast();
   o.bench.R = -3.0;
   EXPECT_NE(validate(o).value_or("").find("R must be"), std::string::npos);
+  // The physics bench takes no efficiencies: they emerge from its contact.
+  o = fast();
+  applyBenchModel(*benchPreset("physics"), o);
+  o.imu.rollingEfficiency = 0.55;
+  EXPECT_NE(validate(o).value_or("").find("physics bench takes no spin efficiency"),
+            std::string::npos)
+      << validate(o).value_or("");
 }
 
 }  // namespace

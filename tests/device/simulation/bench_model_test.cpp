@@ -15,7 +15,7 @@ TEST(BenchModel, TheIdealPresetIsTheDefault) {
   EXPECT_EQ(*benchPreset("ideal"), BenchModel{});
   EXPECT_FALSE(validate(BenchModel{}));
   EXPECT_FALSE(benchPreset("nonsense"));
-  EXPECT_EQ(benchPresetNames(), (std::vector<std::string>{"ideal", "paper"}));
+  EXPECT_EQ(benchPresetNames(), (std::vector<std::string>{"ideal", "paper", "physics"}));
 }
 
 TEST(BenchModel, ThePaperPresetLosesRollAndSpinAndIsValid) {
@@ -24,6 +24,61 @@ TEST(BenchModel, ThePaperPresetLosesRollAndSpinAndIsValid) {
   EXPECT_LT(b.rollEfficiency, 1.0);
   EXPECT_LT(b.spinEfficiency, 1.0);
   EXPECT_FALSE(validate(b)) << *validate(b);
+}
+
+TEST(BenchModel, ThePhysicsPresetIsThePhysicsPlantAtItsDefaults) {
+  const BenchModel b = *benchPreset("physics");
+  EXPECT_EQ(b.preset, "physics");
+  EXPECT_EQ(b.plant, PlantKind::kPhysics);
+  EXPECT_EQ(b.physics, PhysicsSettings{});
+  EXPECT_EQ(b.rollEfficiency, 1.0);
+  EXPECT_EQ(b.spinEfficiency, 1.0);
+  EXPECT_FALSE(validate(b)) << *validate(b);
+  EXPECT_EQ(BenchModel{}.plant, PlantKind::kQuasiStatic);
+}
+
+TEST(BenchModel, ThePhysicsPlantRefusesEfficienciesButTakesServosAndImu) {
+  BenchModel b = *benchPreset("physics");
+  b.spinEfficiency = 0.55;
+  ASSERT_TRUE(validate(b));
+  EXPECT_NE(validate(b)->find("physics bench takes no spin efficiency"), std::string::npos)
+      << *validate(b);
+  b.spinEfficiency = 1.0;
+  b.rollEfficiency = 0.9;
+  ASSERT_TRUE(validate(b));
+  EXPECT_NE(validate(b)->find("roll efficiency"), std::string::npos) << *validate(b);
+  b.rollEfficiency = 1.0;
+  b.servoLagS = 0.04;
+  b.backlashMm = 0.05;
+  b.gyroNoiseDps = 0.3;
+  b.imuRateHz = 100.0;
+  EXPECT_FALSE(validate(b));
+  // A physics setting out of range is named.
+  b.physics.timestepS = 0.1;
+  ASSERT_TRUE(validate(b));
+  EXPECT_NE(validate(b)->find("timestep"), std::string::npos) << *validate(b);
+}
+
+TEST(BenchModel, JsonRoundTripKeepsThePlantAndItsSettings) {
+  BenchModel b = *benchPreset("physics");
+  b.physics.latticeDivisions = 5;
+  b.physics.slidingFriction = 0.5;
+  b.servoLagS = 0.02;
+  b.preset = "physics+overrides";
+  const nlohmann::json j = toJson(b);
+  EXPECT_EQ(j.at("plant"), "physics");
+  EXPECT_EQ(j.at("physics").at("lattice_divisions"), 5);
+  EXPECT_EQ(benchModelFromJson(j), b);
+  // The preset's name brings the plant; a key changes a setting and says so.
+  const BenchModel named = benchModelFromJson(nlohmann::json{{"preset", "physics"}});
+  EXPECT_EQ(named, *benchPreset("physics"));
+  const BenchModel changed =
+      benchModelFromJson(nlohmann::json{{"physics", {{"timestep_s", 0.0005}}}}, named);
+  EXPECT_EQ(changed.physics.timestepS, 0.0005);
+  EXPECT_EQ(changed.preset, "physics+overrides");
+  // The quasi-static bench writes neither key, as before.
+  EXPECT_FALSE(toJson(BenchModel{}).contains("plant"));
+  EXPECT_FALSE(toJson(BenchModel{}).contains("physics"));
 }
 
 TEST(BenchModel, JsonRoundTripKeepsEveryField) {
@@ -65,6 +120,11 @@ std::string refusal(const nlohmann::json& j) {
 }
 
 TEST(BenchModel, EachBadValueIsRefusedWithItsName) {
+  EXPECT_NE(refusal({{"plant", "mujoco"}}).find("\"plant\""), std::string::npos);
+  EXPECT_NE(refusal({{"physics", {{"timestep_s", "fast"}}}}).find("timestep_s"), std::string::npos);
+  EXPECT_NE(refusal({{"physics", {{"wind", 1}}}}).find("wind"), std::string::npos);
+  EXPECT_NE(refusal({{"preset", "physics"}, {"spin_efficiency", 0.5}}).find("spin efficiency"),
+            std::string::npos);
   EXPECT_NE(refusal({{"roll_efficiency", 0.0}}).find("roll efficiency"), std::string::npos);
   EXPECT_NE(refusal({{"roll_efficiency", 1.5}}).find("roll efficiency"), std::string::npos);
   EXPECT_NE(refusal({{"spin_efficiency", -0.1}}).find("spin efficiency"), std::string::npos);
