@@ -147,6 +147,10 @@ int runRun(const RunCommandOptions& o, Io& io) {
         kExitFailure);
   }
   printRunSummary(io.out, summary, o.json);
+  if (o.simulated && !o.json && bench.plant == device::PlantKind::kPhysics) {
+    io.out << "bench:             the physics bench (MuJoCo's ball on a lattice cloth): a model, "
+              "not data\n";
+  }
   return kExitOk;
 }
 

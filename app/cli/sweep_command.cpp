@@ -77,6 +77,9 @@ std::string caption(const SweepCommandOptions& o, const device::BenchModel& benc
   if (bench.preset == "paper") {
     return "simulated bench, preset paper: a calibrated model, not data";
   }
+  if (bench.plant == device::PlantKind::kPhysics) {
+    return "simulated bench, preset " + bench.preset + ": a physics bench, a model, not data";
+  }
   return "simulated bench, preset " + bench.preset + ": a model, not data";
 }
 

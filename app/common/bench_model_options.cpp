@@ -1,7 +1,9 @@
 #include "app/common/bench_model_options.h"
 
 #include <charconv>
+#include <cmath>
 #include <functional>
+#include <sstream>
 #include <stdexcept>
 
 namespace ballcloth::app {
@@ -16,6 +18,30 @@ struct ScalarFlag {
   std::function<void(BenchModel&, double)> set;
   std::function<std::optional<double>(const BenchModel&)> get;
 };
+
+// The physics settings with a flag of their own, "--physics-" and the JSON key.
+struct PhysicsFlag {
+  device::PhysicsSetting setting;
+  std::optional<double> PhysicsCliOptions::*given;
+};
+
+constexpr PhysicsFlag kPhysicsFlags[] = {
+    {device::PhysicsSetting::kLatticeDivisions, &PhysicsCliOptions::latticeDivisions},
+    {device::PhysicsSetting::kTimestep, &PhysicsCliOptions::timestepS},
+    {device::PhysicsSetting::kSolverIterations, &PhysicsCliOptions::solverIterations},
+    {device::PhysicsSetting::kSlidingFriction, &PhysicsCliOptions::slidingFriction},
+    {device::PhysicsSetting::kTorsionalFriction, &PhysicsCliOptions::torsionalFrictionMm},
+    {device::PhysicsSetting::kClothMass, &PhysicsCliOptions::clothMassKg},
+    {device::PhysicsSetting::kNodeDamping, &PhysicsCliOptions::nodeDampingNsPerM},
+};
+
+std::string physicsFlagName(device::PhysicsSetting s) {
+  std::string name = std::string("--physics-") + device::info(s).key;
+  for (char& c : name) {
+    if (c == '_') c = '-';
+  }
+  return name;
+}
 
 const std::vector<ScalarFlag>& scalarFlags() {
   static const std::vector<ScalarFlag> flags = {
@@ -60,31 +86,33 @@ BenchModel basePreset(const BenchModel& b) {
   return device::benchPreset(name).value_or(BenchModel{});
 }
 
-void checkAlone(const char* flag, const BenchModel& withFlag) {
-  if (auto e = device::validate(withFlag)) {
-    throw std::invalid_argument(std::string(flag) + ": " + *e);
-  }
+void checkAlone(const std::string& flag, const BenchModel& withFlag) {
+  if (auto e = device::validate(withFlag)) throw std::invalid_argument(flag + ": " + *e);
 }
 
 }  // namespace
 
 void addBenchModelOptions(CLI::App& app, BenchModelCliOptions& o) {
   std::string presets;
-  for (const auto& name : device::benchPresetNames()) presets += (presets.empty() ? "" : "|") + name;
+  for (const auto& name : device::benchPresetNames())
+    presets += (presets.empty() ? "" : "|") + name;
   app.add_option("--bench-preset", o.preset,
                  "simulated bench: " + presets +
                      " (default ideal: the planner's own model; paper: a calibrated model, not "
-                     "data, tuned so the open-loop method lands near the paper's measured losses)");
+                     "data, tuned so the open-loop method lands near the paper's measured losses; "
+                     "physics: the ball and the cloth simulated in MuJoCo, a model too, not data, "
+                     "tuned to nothing measured, docs/model.md)");
   app.add_option("--bench-model", o.file,
                  "simulated bench: JSON file with the bench model's names (roll_efficiency, "
                  "spin_efficiency, a, A, R, servo_lag_s, backlash_mm, noise_dps, gyro_bias_dps, "
-                 "imu_rate_hz, preset), over the preset");
+                 "imu_rate_hz, preset, plant, physics), over the preset");
   app.add_option("--spin-efficiency,--rolling-efficiency", o.spinEfficiency,
                  "simulated bench: the ball's spin about the vertical as a fraction of what its "
                  "real rolling implies, (0, 1]");
-  app.add_option("--roll-efficiency", o.rollEfficiency,
-                 "simulated bench: micro-slip, the ball's horizontal rotation as a fraction of what "
-                 "the contact point's motion implies, (0, 1]");
+  app.add_option(
+      "--roll-efficiency", o.rollEfficiency,
+      "simulated bench: micro-slip, the ball's horizontal rotation as a fraction of what "
+      "the contact point's motion implies, (0, 1]");
   app.add_option("--bench-a", o.a, "simulated bench: its real fingertip triangle side, mm");
   app.add_option("--bench-A", o.A, "simulated bench: its real cloth triangle side, mm");
   app.add_option("--bench-R", o.R, "simulated bench: its real ball radius, mm");
@@ -98,6 +126,44 @@ void addBenchModelOptions(CLI::App& app, BenchModelCliOptions& o) {
       ->delimiter(',')
       ->expected(3);
   app.add_option("--imu-rate-hz", o.imuRateHz, "simulated bench: IMU sample rate, Hz");
+  addPhysicsOptions(app, o.physics, "simulated bench, --bench-preset physics only");
+}
+
+std::string PhysicsCliOptions::firstGiven() const {
+  for (const PhysicsFlag& f : kPhysicsFlags) {
+    if (this->*(f.given)) return physicsFlagName(f.setting);
+  }
+  return {};
+}
+
+void addPhysicsOptions(CLI::App& app, PhysicsCliOptions& o, const std::string& what) {
+  const device::PhysicsSettings defaults;
+  for (const PhysicsFlag& f : kPhysicsFlags) {
+    const device::PhysicsSettingInfo& i = device::info(f.setting);
+    std::ostringstream help;
+    help << what << ": " << i.name;
+    if (*i.unit) help << ", " << i.unit;
+    help << ", in [" << i.min << ", " << i.max << "] (default "
+         << device::value(defaults, f.setting) << ")";
+    app.add_option(physicsFlagName(f.setting), o.*(f.given), help.str());
+  }
+}
+
+device::PhysicsSettings resolvePhysicsSettings(const PhysicsCliOptions& o,
+                                               device::PhysicsSettings base) {
+  for (const PhysicsFlag& f : kPhysicsFlags) {
+    const std::optional<double>& v = o.*(f.given);
+    if (!v) continue;
+    const std::string name = physicsFlagName(f.setting);
+    if (device::info(f.setting).integer && *v != std::round(*v)) {
+      throw std::invalid_argument(name + ": must be a whole number, got " + exactText(*v));
+    }
+    device::PhysicsSettings alone;
+    device::setValue(alone, f.setting, *v);
+    if (auto e = device::validate(alone)) throw std::invalid_argument(name + ": " + *e);
+    device::setValue(base, f.setting, *v);
+  }
+  return base;
 }
 
 BenchModel resolveBenchModel(const BenchModelCliOptions& o) {
@@ -107,8 +173,8 @@ BenchModel resolveBenchModel(const BenchModelCliOptions& o) {
     if (!p) {
       std::string names;
       for (const auto& n : device::benchPresetNames()) names += (names.empty() ? "" : ", ") + n;
-      throw std::invalid_argument("--bench-preset: unknown preset \"" + o.preset + "\" (known: " +
-                                  names + ")");
+      throw std::invalid_argument("--bench-preset: unknown preset \"" + o.preset +
+                                  "\" (known: " + names + ")");
     }
     b = *p;
   }
@@ -139,6 +205,14 @@ BenchModel resolveBenchModel(const BenchModelCliOptions& o) {
     b.gyroBiasDps = alone.gyroBiasDps;
     overridden = true;
   }
+  if (const std::string flag = o.physics.firstGiven(); !flag.empty()) {
+    if (b.plant != device::PlantKind::kPhysics) {
+      throw std::invalid_argument(
+          flag + ": the physics settings are for the physics bench (--bench-preset physics)");
+    }
+    b.physics = resolvePhysicsSettings(o.physics, b.physics);
+    overridden = true;
+  }
   if (overridden && b.preset.find("+overrides") == std::string::npos) b.preset += "+overrides";
   if (auto e = device::validate(b)) {
     throw std::invalid_argument(*e + " (from --bench-preset, --bench-model and the bench flags)");
@@ -147,13 +221,24 @@ BenchModel resolveBenchModel(const BenchModelCliOptions& o) {
 }
 
 std::vector<std::string> benchModelArguments(const BenchModel& b) {
-  const BenchModel base = basePreset(b);
+  BenchModel base = basePreset(b);
+  // A plant the preset does not have (a file that chose it): start from the preset that has it.
+  if (base.plant != b.plant) {
+    base = *device::benchPreset(b.plant == device::PlantKind::kPhysics ? "physics" : "ideal");
+  }
   std::vector<std::string> args = {"--bench-preset", base.preset};
   for (const ScalarFlag& f : scalarFlags()) {
     const std::optional<double> v = f.get(b);
     if (v && v != f.get(base)) {
       args.push_back(std::string(f.name).substr(0, std::string(f.name).find(' ')));
       args.push_back(exactText(*v));
+    }
+  }
+  for (const PhysicsFlag& f : kPhysicsFlags) {
+    const double v = device::value(b.physics, f.setting);
+    if (v != device::value(base.physics, f.setting)) {
+      args.push_back(physicsFlagName(f.setting));
+      args.push_back(exactText(v));
     }
   }
   if (b.gyroBiasDps != base.gyroBiasDps) {

@@ -1,11 +1,16 @@
 // The command-line options of the simulated bench (device/simulation/bench_model.h), registered in
 // one place for every program that simulates it (ballcloth-cli run and sweep, ballcloth-sim):
 //
-//   --bench-preset ideal|paper   the starting point ("paper" is a calibrated model, not data)
+//   --bench-preset ideal|paper|physics   the starting point ("paper" is a calibrated model, not
+//                                data; "physics" the physics bench, a model too, not data)
 //   --bench-model FILE           JSON with BenchModel's names, over the preset
 //   --spin-efficiency E (alias --rolling-efficiency), --roll-efficiency E, --bench-a MM,
 //   --bench-A MM, --bench-R MM, --servo-lag-s S, --backlash-mm MM, --noise-dps D,
 //   --gyro-bias-dps X,Y,Z, --imu-rate-hz HZ   single ingredients, over the preset and the file
+//   --physics-lattice-divisions N, --physics-timestep-s S, --physics-solver-iterations N,
+//   --physics-sliding-friction MU, --physics-torsional-friction-mm MM, --physics-cloth-mass-kg KG,
+//   --physics-node-damping-ns-per-m D   the physics bench's settings (physics_settings.h), for a
+//                                physics plant only
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -16,6 +21,28 @@
 #include "device/simulation/bench_model.h"
 
 namespace ballcloth::app {
+
+// The physics bench's settings given as flags (--physics-lattice-divisions, ...); unset means not
+// given.
+struct PhysicsCliOptions {
+  std::optional<double> latticeDivisions;
+  std::optional<double> timestepS;
+  std::optional<double> solverIterations;
+  std::optional<double> slidingFriction;
+  std::optional<double> torsionalFrictionMm;
+  std::optional<double> clothMassKg;
+  std::optional<double> nodeDampingNsPerM;
+
+  // The first flag given, "" when none.
+  std::string firstGiven() const;
+};
+
+// Registers the --physics-* flags; `what` starts their help ("physics bench").
+void addPhysicsOptions(CLI::App& app, PhysicsCliOptions& o, const std::string& what);
+// base with the flags given over it; throws std::invalid_argument naming the flag (a value out of
+// range, a fraction where a count is needed).
+device::PhysicsSettings resolvePhysicsSettings(const PhysicsCliOptions& o,
+                                               device::PhysicsSettings base = {});
 
 // What the flags wrote; unset means not given.
 struct BenchModelCliOptions {
@@ -31,6 +58,7 @@ struct BenchModelCliOptions {
   std::optional<double> noiseDps;
   std::vector<double> gyroBiasDps;  // empty or x, y, z
   std::optional<double> imuRateHz;
+  PhysicsCliOptions physics;  // for a physics plant only
 };
 
 void addBenchModelOptions(CLI::App& app, BenchModelCliOptions& o);

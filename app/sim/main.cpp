@@ -1,5 +1,5 @@
-// ballcloth-sim: the bench on pseudo-terminals. Parses options, builds a BenchServer (device/emulators/)
-// and serves until SIGINT or SIGTERM; the links are removed on the way out.
+// ballcloth-sim: the bench on pseudo-terminals. Parses options, builds a BenchServer
+// (device/emulators/) and serves until SIGINT or SIGTERM; the links are removed on the way out.
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
@@ -29,8 +29,9 @@ int main(int argc, char** argv) {
   BenchOptions options;
   ballcloth::app::BenchModelCliOptions benchOptions;
   std::vector<int> servoIds{1, 2};
-  CLI::App app{"ballcloth-sim: two Dynamixel XM430-W210 servos and a WitMotion IMU on "
-               "pseudo-terminals, driven by the ball-on-cloth model"};
+  CLI::App app{
+      "ballcloth-sim: two Dynamixel XM430-W210 servos and a WitMotion IMU on "
+      "pseudo-terminals, driven by the ball-on-cloth model"};
   app.set_version_flag("--version", std::string("ballcloth-sim ") + ballcloth::kVersion);
   app.add_option("--servo-link", options.servoLink, "path of the symlink to the servo bus pty")
       ->required();
@@ -45,7 +46,7 @@ int main(int argc, char** argv) {
                  "the baud every servo listens at when the bench starts (its Baud Rate register)")
       ->capture_default_str()
       ->check(CLI::IsMember(std::vector<int>(ballcloth::device::dxl::kXSeriesBauds.begin(),
-                                                ballcloth::device::dxl::kXSeriesBauds.end())));
+                                             ballcloth::device::dxl::kXSeriesBauds.end())));
   ballcloth::app::addBenchModelOptions(app, benchOptions);
   std::vector<double> mountDeg;
   app.add_option("--imu-baud", options.imuBaud,
@@ -91,11 +92,15 @@ int main(int argc, char** argv) {
   std::string idList;
   for (int id : servoIds) idList += (idList.empty() ? "" : ",") + std::to_string(id);
   std::cout << "ballcloth-sim: servos (ids " << idList << ", at " << options.servoBaud
-            << " baud) on " << server->servoPort().linkPath()
-            << " -> " << server->servoPort().slavePath() << "; IMU at " << options.imuRateHz
-            << " Hz, " << options.imuBaud << " baud on " << server->imuPort().linkPath() << " -> "
+            << " baud) on " << server->servoPort().linkPath() << " -> "
+            << server->servoPort().slavePath() << "; IMU at " << options.imuRateHz << " Hz, "
+            << options.imuBaud << " baud on " << server->imuPort().linkPath() << " -> "
             << server->imuPort().slavePath() << "; bench model " << options.bench.preset
-            << (options.bench.preset.rfind("paper", 0) == 0 ? " (a calibrated model, not data)" : "")
+            << (options.bench.preset.rfind("paper", 0) == 0 ? " (a calibrated model, not data)"
+                                                            : "")
+            << (options.bench.plant == ballcloth::device::PlantKind::kPhysics
+                    ? " (a physics bench: a model, not data)"
+                    : "")
             << std::endl;
   // The bench loop answers the servos and paces the IMU: ahead of ordinary work when allowed, so a
   // busy PC does not make the emulated bench late (device/hand/thread_priority.h).
@@ -105,10 +110,12 @@ int main(int argc, char** argv) {
               << std::endl;
   }
   server->run(gStop);
+  const std::string failure = server->plantFailure();
+  if (!failure.empty()) std::cerr << "ballcloth-sim: the bench stopped: " << failure << "\n";
   const auto c = server->counters();
   std::cout << "ballcloth-sim: stopped; " << c.bus.instructions << " instructions, "
             << c.bus.crcErrors << " CRC errors, " << c.busParser.discardedBytes
             << " garbage bytes on the servo bus; " << c.imu.frameSets << " IMU frame sets ("
             << c.droppedImuFrameSets << " with no client)" << std::endl;
-  return 0;
+  return failure.empty() ? 0 : 1;
 }

@@ -1,5 +1,4 @@
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -8,6 +7,7 @@
 #include <vector>
 
 #include "app/cli/command.h"
+#include "device/simulation/physics_settings.h"
 #include "model/equilibrium_solver.h"
 #include "tests/app/cli/run_cli_support.h"
 
@@ -112,6 +112,58 @@ TEST(EquilibriumCommand, TheProgramExitsWithTheContractStatuses) {
   EXPECT_EQ(status("--z1 1 --z2 2 --json"), kExitOk);
   EXPECT_EQ(status("--z1 60 --z2 0 --json"), kExitNoEquilibrium);
   EXPECT_EQ(status("--z1 1 --z2 2 --R -1"), kExitUsage);
+}
+
+}  // namespace
+}  // namespace ballcloth::cli
+
+namespace ballcloth::cli {
+namespace {
+
+TEST(EquilibriumCommand, PhysicsSettlesTheBallBesideTheModel) {
+  const CliResult r = run({"--z1", "10", "--z2", "0", "--physics", "--json"});
+  ASSERT_EQ(r.status, kExitOk) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j.at("ok").get<bool>());
+  EXPECT_EQ(j.at("plant"), "physics");
+  const auto Xc = numbers(j.at("Xc"));
+  const auto xG = numbers(j.at("xG"));
+  ASSERT_EQ(Xc.size(), 2u);
+  ASSERT_EQ(xG.size(), 3u);
+  EXPECT_GT(j.at("settle_s").get<double>(), 0.0);
+  EXPECT_GE(j.at("stretch_pct").get<double>(), 0.0);
+  EXPECT_LT(j.at("stretch_pct").get<double>(), 5.0);
+  EXPECT_NE(j.at("note").get<std::string>().find("a model, not data"), std::string::npos);
+  // Within 2.5 mm of the model's contact point and in its direction (docs/model.md).
+  const model::Equilibrium e = model::EquilibriumSolver(model::Params{}).solve({10, 0});
+  const Eigen::Vector2d physics(Xc[0], Xc[1]);
+  EXPECT_LT((physics - e.Xc).norm(), 2.5);
+  EXPECT_GT(physics.normalized().dot(e.Xc.normalized()), std::cos(10.0 * M_PI / 180.0));
+  EXPECT_EQ(numbers(j.at("model").at("Xc"))[0], e.Xc.x());
+  EXPECT_EQ(j.at("settings").at("lattice_divisions"), device::PhysicsSettings{}.latticeDivisions);
+}
+
+TEST(EquilibriumCommand, PhysicsPrintsForAPersonAndSaysItIsAModel) {
+  const CliResult r = run({"--z1", "0", "--z2", "0", "--physics", "--physics-preset", "coarse"});
+  ASSERT_EQ(r.status, kExitOk) << r.err;
+  EXPECT_NE(r.out.find("Physics bench at rest"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("a model, not data"), std::string::npos) << r.out;
+}
+
+TEST(EquilibriumCommand, PhysicsRefusesBadSettingsAndInputsByName) {
+  CliResult r =
+      run({"--z1", "0", "--z2", "0", "--physics", "--physics-timestep-s", "0.1", "--json"});
+  EXPECT_EQ(r.status, kExitUsage);
+  EXPECT_NE(r.out.find("--physics-timestep-s"), std::string::npos) << r.out;
+  r = run({"--z1", "0", "--z2", "0", "--physics-timestep-s", "0.0005"});
+  EXPECT_EQ(r.status, kExitUsage);
+  EXPECT_NE(r.err.find("needs --physics"), std::string::npos) << r.err;
+  r = run({"--z1", "0", "--z2", "0", "--physics", "--physics-preset", "finest"});
+  EXPECT_EQ(r.status, kExitUsage);
+  EXPECT_NE(r.err.find("--physics-preset"), std::string::npos) << r.err;
+  // No equilibrium of the model to start from: the model's exit status.
+  r = run({"--z1", "150", "--z2", "-150", "--physics", "--json"});
+  EXPECT_EQ(r.status, kExitNoEquilibrium) << r.out << r.err;
 }
 
 }  // namespace

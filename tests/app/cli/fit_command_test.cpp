@@ -78,3 +78,50 @@ TEST(FitCommand, BadArgumentsExitWithTwo) {
 
 }  // namespace
 }  // namespace ballcloth::cli
+
+namespace ballcloth::cli {
+namespace {
+
+// The physics fit on a coarse grid (9 inputs) and the coarse settings, to stay short.
+TEST(FitCommand, PhysicsFitsTheSettledPointsBesideTheModelAndShowsProgress) {
+  const CliResult r = run({"--physics", "--physics-preset", "coarse", "--range", "10",
+                           "--grid-step", "10", "--progress", "--json"});
+  ASSERT_EQ(r.status, kExitOk) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("plant"), "physics");
+  EXPECT_EQ(j.at("inputs").get<int>(), 9);
+  EXPECT_EQ(j.at("solved").get<int>(), 9);
+  const model::LinearFit model = model::fitLinearMap(model::Params{}, model::Grid{10.0, 10.0});
+  EXPECT_EQ(j.at("model").at("k").get<double>(), model.map.k);
+  // Its own k, near the model's (the physics' gain is a result, docs/model.md), and the model's B.
+  EXPECT_NEAR(j.at("k").get<double>(), model.map.k, 0.3 * model.map.k);
+  const auto B = j.at("B").get<std::vector<std::vector<double>>>();
+  EXPECT_NEAR(B[1][0], model.map.B(1, 0), 0.05);
+  const nlohmann::json& d = j.at("statics_vs_model");
+  EXPECT_EQ(d.at("inputs").get<int>(), 9);
+  EXPECT_LE(d.at("dXc_mean_mm").get<double>(), d.at("dXc_max_mm").get<double>());
+  // The coarse lattice strays further from the model than the default (2.7 mm at a corner of this
+  // grid); what it must not do is leave the model's neighbourhood.
+  EXPECT_LT(d.at("dXc_max_mm").get<double>(), 5.0);
+  EXPECT_GT(d.at("dXc_max_mm").get<double>(), 0.0);
+  EXPECT_GT(j.at("cpu_s").get<double>(), 0.0);
+  EXPECT_NE(j.at("note").get<std::string>().find("a model, not data"), std::string::npos);
+  // Progress on stderr, input by input, ending at the last.
+  EXPECT_NE(r.err.find("input 1 of 9"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("input 9 of 9"), std::string::npos) << r.err;
+}
+
+TEST(FitCommand, PhysicsOptionsNeedPhysics) {
+  CliResult r = run({"--progress"});
+  EXPECT_EQ(r.status, kExitUsage);
+  EXPECT_NE(r.err.find("--progress needs --physics"), std::string::npos) << r.err;
+  r = run({"--physics-solver-iterations", "50"});
+  EXPECT_EQ(r.status, kExitUsage);
+  EXPECT_NE(r.err.find("--physics-solver-iterations needs --physics"), std::string::npos) << r.err;
+  r = run({"--physics", "--physics-solver-iterations", "50.5"});
+  EXPECT_EQ(r.status, kExitUsage);
+  EXPECT_NE(r.err.find("whole number"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace ballcloth::cli

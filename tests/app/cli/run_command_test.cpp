@@ -5,6 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "app/cli/command.h"
 #include "device/hand/bench_profile.h"
 #include "tests/app/cli/run_cli_support.h"
 #include "tests/support/bench_thread.h"
@@ -110,8 +111,8 @@ TEST(RunCommand, SimulatedOrbitRuns) {
 // ball (rolling as the model says) reaches the target.
 TEST(RunCommand, TheDefaultSpinReachesItsTarget) {
   const fs::path dir = freshDir("default");
-  const CliResult run = runCliCapture({"run", "--simulated", "--seconds", "8", "--time-scale",
-                                       "0", "--record-dir", dir.string(), "--json"});
+  const CliResult run = runCliCapture({"run", "--simulated", "--seconds", "8", "--time-scale", "0",
+                                       "--record-dir", dir.string(), "--json"});
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(run.err, "") << "the default plan warns of nothing";
   const auto live = nlohmann::json::parse(run.out);
@@ -207,8 +208,8 @@ TEST(RunCommand, AProfileGivesThePortsAndTheImuCorrection) {
             std::string::npos)
       << header;
 
-  const CliResult bad = runCliCapture({"run", "--profile", (dir / "none.json").string(),
-                                       "--spin-deg-s", "10", "--seconds", "1"});
+  const CliResult bad = runCliCapture(
+      {"run", "--profile", (dir / "none.json").string(), "--spin-deg-s", "10", "--seconds", "1"});
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("missing or not readable"), std::string::npos) << bad.err;
   fs::remove_all(dir);
@@ -218,9 +219,10 @@ TEST(RunCommand, AProfileGivesThePortsAndTheImuCorrection) {
 // and says where the loop ended, and the replay of the session shows the same.
 TEST(RunCommand, ClosedLoopSpinReachesTheTargetAndTheReplayShowsTheController) {
   const fs::path dir = freshDir("closed-loop");
-  const CliResult run = runCliCapture(
-      {"run", "--simulated", "--spin-deg-s", "10", "--f", "0.5", "--seconds", "30", "--time-scale",
-       "0", "--rolling-efficiency", "0.7", "--closed-loop", "--record-dir", dir.string(), "--json"});
+  const CliResult run =
+      runCliCapture({"run", "--simulated", "--spin-deg-s", "10", "--f", "0.5", "--seconds", "30",
+                     "--time-scale", "0", "--rolling-efficiency", "0.7", "--closed-loop",
+                     "--record-dir", dir.string(), "--json"});
   ASSERT_EQ(run.status, 0) << run.err;
   const auto live = nlohmann::json::parse(run.out);
   EXPECT_EQ(live["cycles"], 15);
@@ -293,6 +295,50 @@ TEST(RunCommand, FeedbackOptionsRefuseBadValuesByName) {
     EXPECT_NE(r.status, 0) << name;
     EXPECT_NE((r.out + r.err).find(name), std::string::npos) << name << ": " << r.out << r.err;
   }
+}
+
+}  // namespace
+}  // namespace ballcloth::cli
+
+namespace ballcloth::cli {
+namespace {
+
+// The worked example's first cycle on the physics bench: it runs end to end, the session records
+// the physics plant and its settings, and the truth is the physics ball's (it turns at all, and
+// its contact stays near the planned circle).
+TEST(RunCommand, ThePhysicsBenchRunsEndToEndAndIsRecorded) {
+  const fs::path dir = freshDir("physics");
+  const CliResult run = runCliCapture(
+      {"run", "--simulated", "--bench-preset", "physics", "--physics-lattice-divisions", "5",
+       "--seconds", "2", "--time-scale", "0", "--record-dir", dir.string(), "--json"});
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto live = nlohmann::json::parse(run.out);
+  EXPECT_EQ(live["samples"], 101);
+  ASSERT_TRUE(live.contains("truth"));
+  EXPECT_GT(live["truth"]["net_rotation_deg"].get<double>(), 5.0);
+  EXPECT_LT(live["truth"]["tracking_error_mm"].get<double>(), 3.0);
+  std::ifstream in(fs::path(live["session"].get<std::string>()) / "session.json");
+  const auto session = nlohmann::json::parse(in);
+  const auto& bench = session.at("ports").at("bench_model");
+  EXPECT_EQ(bench.at("plant"), "physics");
+  EXPECT_EQ(bench.at("preset"), "physics+overrides");
+  EXPECT_EQ(bench.at("physics").at("lattice_divisions"), 5);
+  fs::remove_all(dir);
+
+  const CliResult text = runCliCapture({"run", "--simulated", "--bench-preset", "physics",
+                                        "--physics-lattice-divisions", "5", "--seconds", "1",
+                                        "--time-scale", "0", "--record-dir", dir.string()});
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("physics bench"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("a model, not data"), std::string::npos) << text.out;
+  fs::remove_all(dir);
+}
+
+TEST(RunCommand, ThePhysicsBenchRefusesASpinEfficiency) {
+  const CliResult r = runCliCapture({"run", "--simulated", "--bench-preset", "physics",
+                                     "--spin-efficiency", "0.55", "--seconds", "1"});
+  EXPECT_EQ(r.status, kExitUsage);
+  EXPECT_NE(r.err.find("physics bench takes no spin efficiency"), std::string::npos) << r.err;
 }
 
 }  // namespace

@@ -56,16 +56,71 @@ TEST(BenchModelOptions, PresetThenFileThenSingleFlags) {
   EXPECT_EQ(resolved({"--bench-preset", "paper"}), paper);
 }
 
+TEST(BenchModelOptions, ThePhysicsPresetTakesItsSettingsAndServoAndImuFlags) {
+  const BenchModel b = resolved({"--bench-preset",
+                                 "physics",
+                                 "--physics-lattice-divisions",
+                                 "5",
+                                 "--physics-timestep-s",
+                                 "0.0005",
+                                 "--physics-solver-iterations",
+                                 "60",
+                                 "--physics-sliding-friction",
+                                 "0.5",
+                                 "--physics-torsional-friction-mm",
+                                 "0.6",
+                                 "--physics-cloth-mass-kg",
+                                 "0.004",
+                                 "--physics-node-damping-ns-per-m",
+                                 "0.001",
+                                 "--servo-lag-s",
+                                 "0.04",
+                                 "--noise-dps",
+                                 "0.3"});
+  EXPECT_EQ(b.plant, device::PlantKind::kPhysics);
+  EXPECT_EQ(b.physics.latticeDivisions, 5);
+  EXPECT_EQ(b.physics.timestepS, 0.0005);
+  EXPECT_EQ(b.physics.solverIterations, 60);
+  EXPECT_EQ(b.physics.slidingFriction, 0.5);
+  EXPECT_EQ(b.physics.torsionalFrictionMm, 0.6);
+  EXPECT_EQ(b.physics.clothMassKg, 0.004);
+  EXPECT_EQ(b.physics.nodeDampingNsPerM, 0.001);
+  EXPECT_EQ(b.servoLagS, 0.04);
+  EXPECT_EQ(b.gyroNoiseDps, 0.3);
+  EXPECT_EQ(b.preset, "physics+overrides");
+  // The same bench again from its arguments (what a sweep hands its children).
+  std::vector<std::string> args = benchModelArguments(b);
+  EXPECT_EQ(resolved(args), b);
+  EXPECT_EQ(resolved({"--bench-preset", "physics"}), *device::benchPreset("physics"));
+}
+
+TEST(BenchModelOptions, ThePhysicsBenchRefusesEfficienciesAndBadSettingsByName) {
+  EXPECT_NE(refusal({"--bench-preset", "physics", "--spin-efficiency", "0.5"})
+                .find("physics bench takes no spin efficiency"),
+            std::string::npos);
+  EXPECT_NE(
+      refusal({"--bench-preset", "physics", "--roll-efficiency", "0.9"}).find("roll efficiency"),
+      std::string::npos);
+  EXPECT_NE(refusal({"--bench-preset", "physics", "--physics-timestep-s", "0.1"})
+                .find("--physics-timestep-s"),
+            std::string::npos);
+  EXPECT_NE(refusal({"--bench-preset", "physics", "--physics-lattice-divisions", "5.5"})
+                .find("whole number"),
+            std::string::npos);
+  // Physics settings on a quasi-static bench would do nothing: refused.
+  EXPECT_NE(refusal({"--physics-timestep-s", "0.0005"}).find("--bench-preset physics"),
+            std::string::npos);
+}
+
 TEST(BenchModelOptions, RollingEfficiencyIsTheOldNameOfSpinEfficiency) {
   EXPECT_EQ(resolved({"--rolling-efficiency", "0.7"}).spinEfficiency, 0.7);
   EXPECT_EQ(resolved({"--spin-efficiency", "0.7"}), resolved({"--rolling-efficiency", "0.7"}));
 }
 
 TEST(BenchModelOptions, EverySingleFlagReachesItsField) {
-  const BenchModel b =
-      resolved({"--roll-efficiency", "0.9", "--bench-A", "152", "--bench-R", "29", "--backlash-mm",
-                "0.1", "--noise-dps", "0.4", "--gyro-bias-dps", "0.1,-0.2,0.3", "--imu-rate-hz",
-                "100"});
+  const BenchModel b = resolved({"--roll-efficiency", "0.9", "--bench-A", "152", "--bench-R", "29",
+                                 "--backlash-mm", "0.1", "--noise-dps", "0.4", "--gyro-bias-dps",
+                                 "0.1,-0.2,0.3", "--imu-rate-hz", "100"});
   EXPECT_EQ(b.rollEfficiency, 0.9);
   EXPECT_EQ(b.A, 152.0);
   EXPECT_EQ(b.R, 29.0);
@@ -95,7 +150,8 @@ TEST(BenchModelOptions, BadValuesAreRefusedNamingTheOption) {
 
 TEST(BenchModelOptions, ArgumentsHandTheSameBenchToAChild) {
   for (const std::vector<std::string>& args :
-       {std::vector<std::string>{}, {"--bench-preset", "paper"},
+       {std::vector<std::string>{},
+        {"--bench-preset", "paper"},
         {"--bench-preset", "paper", "--spin-efficiency", "0.123456789", "--bench-a", "78",
          "--gyro-bias-dps", "0.1,0,-0.3"},
         {"--servo-lag-s", "0.03", "--imu-rate-hz", "200"}}) {
