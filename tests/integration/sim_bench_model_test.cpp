@@ -55,10 +55,29 @@ TEST(BallclothSim, ThePaperPresetIsSaidToBeACalibratedModel) {
       << sim.output();
 }
 
+TEST(BallclothSim, ThePhysicsPresetRunsTheImuOnThePhysicsBallAndSaysItIsAModel) {
+  ballcloth::testing::SimProcess sim({"--bench-preset", "physics", "--gyro-bias-dps", "0,0,25"});
+  ASSERT_TRUE(sim.start()) << sim.error();
+  auto imu = makeTransport(sim.imuLink());
+  ASSERT_TRUE(imu->open(115200).ok());
+  int frames = 0;
+  const Eigen::Vector3d gyro = meanGyroDps(*imu, &frames);
+  ASSERT_GT(frames, 5) << sim.output();
+  // The physics ball at rest on the cloth: the bias, and whatever the cloth's tremble turns it.
+  EXPECT_NEAR(gyro.z(), 25.0, 1.0);
+  EXPECT_EQ(sim.stop(), 0) << sim.output();
+  EXPECT_NE(sim.output().find("(a physics bench: a model, not data)"), std::string::npos)
+      << sim.output();
+}
+
 TEST(BallclothSim, RefusesABadBenchFlagNamingIt) {
   ballcloth::testing::SimProcess sim({"--servo-lag-s", "-1"});
   EXPECT_FALSE(sim.start());
   EXPECT_NE(sim.output().find("--servo-lag-s"), std::string::npos) << sim.output();
+  ballcloth::testing::SimProcess physics({"--bench-preset", "physics", "--roll-efficiency", "0.9"});
+  EXPECT_FALSE(physics.start());
+  EXPECT_NE(physics.output().find("physics bench takes no roll efficiency"), std::string::npos)
+      << physics.output();
 }
 
 }  // namespace
