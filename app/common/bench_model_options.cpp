@@ -19,22 +19,6 @@ struct ScalarFlag {
   std::function<std::optional<double>(const BenchModel&)> get;
 };
 
-// The physics settings with a flag of their own, "--physics-" and the JSON key.
-struct PhysicsFlag {
-  device::PhysicsSetting setting;
-  std::optional<double> PhysicsCliOptions::*given;
-};
-
-constexpr PhysicsFlag kPhysicsFlags[] = {
-    {device::PhysicsSetting::kLatticeDivisions, &PhysicsCliOptions::latticeDivisions},
-    {device::PhysicsSetting::kTimestep, &PhysicsCliOptions::timestepS},
-    {device::PhysicsSetting::kSolverIterations, &PhysicsCliOptions::solverIterations},
-    {device::PhysicsSetting::kSlidingFriction, &PhysicsCliOptions::slidingFriction},
-    {device::PhysicsSetting::kTorsionalFriction, &PhysicsCliOptions::torsionalFrictionMm},
-    {device::PhysicsSetting::kClothMass, &PhysicsCliOptions::clothMassKg},
-    {device::PhysicsSetting::kNodeDamping, &PhysicsCliOptions::nodeDampingNsPerM},
-};
-
 std::string physicsFlagName(device::PhysicsSetting s) {
   std::string name = std::string("--physics-") + device::info(s).key;
   for (char& c : name) {
@@ -130,38 +114,42 @@ void addBenchModelOptions(CLI::App& app, BenchModelCliOptions& o) {
 }
 
 std::string PhysicsCliOptions::firstGiven() const {
-  for (const PhysicsFlag& f : kPhysicsFlags) {
-    if (this->*(f.given)) return physicsFlagName(f.setting);
+  const auto infos = device::physicsSettingInfos();
+  for (std::size_t i = 0; i < infos.size(); ++i) {
+    if (given[i]) return physicsFlagName(infos[i].setting);
   }
   return {};
 }
 
 void addPhysicsOptions(CLI::App& app, PhysicsCliOptions& o, const std::string& what) {
   const device::PhysicsSettings defaults;
-  for (const PhysicsFlag& f : kPhysicsFlags) {
-    const device::PhysicsSettingInfo& i = device::info(f.setting);
+  const auto infos = device::physicsSettingInfos();
+  for (std::size_t k = 0; k < infos.size(); ++k) {
+    const device::PhysicsSettingInfo& i = infos[k];
     std::ostringstream help;
     help << what << ": " << i.name;
     if (*i.unit) help << ", " << i.unit;
     help << ", in [" << i.min << ", " << i.max << "] (default "
-         << device::value(defaults, f.setting) << ")";
-    app.add_option(physicsFlagName(f.setting), o.*(f.given), help.str());
+         << device::value(defaults, i.setting) << ")";
+    app.add_option(physicsFlagName(i.setting), o.given[k], help.str());
   }
 }
 
 device::PhysicsSettings resolvePhysicsSettings(const PhysicsCliOptions& o,
                                                device::PhysicsSettings base) {
-  for (const PhysicsFlag& f : kPhysicsFlags) {
-    const std::optional<double>& v = o.*(f.given);
+  const auto infos = device::physicsSettingInfos();
+  for (std::size_t k = 0; k < infos.size(); ++k) {
+    const std::optional<double>& v = o.given[k];
     if (!v) continue;
-    const std::string name = physicsFlagName(f.setting);
-    if (device::info(f.setting).integer && *v != std::round(*v)) {
+    const device::PhysicsSetting which = infos[k].setting;
+    const std::string name = physicsFlagName(which);
+    if (infos[k].integer && *v != std::round(*v)) {
       throw std::invalid_argument(name + ": must be a whole number, got " + exactText(*v));
     }
     device::PhysicsSettings alone;
-    device::setValue(alone, f.setting, *v);
+    device::setValue(alone, which, *v);
     if (auto e = device::validate(alone)) throw std::invalid_argument(name + ": " + *e);
-    device::setValue(base, f.setting, *v);
+    device::setValue(base, which, *v);
   }
   return base;
 }
@@ -234,10 +222,10 @@ std::vector<std::string> benchModelArguments(const BenchModel& b) {
       args.push_back(exactText(*v));
     }
   }
-  for (const PhysicsFlag& f : kPhysicsFlags) {
-    const double v = device::value(b.physics, f.setting);
-    if (v != device::value(base.physics, f.setting)) {
-      args.push_back(physicsFlagName(f.setting));
+  for (const device::PhysicsSettingInfo& i : device::physicsSettingInfos()) {
+    const double v = device::value(b.physics, i.setting);
+    if (v != device::value(base.physics, i.setting)) {
+      args.push_back(physicsFlagName(i.setting));
       args.push_back(exactText(v));
     }
   }

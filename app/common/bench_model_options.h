@@ -9,8 +9,8 @@
 //   --gyro-bias-dps X,Y,Z, --imu-rate-hz HZ   single ingredients, over the preset and the file
 //   --physics-lattice-divisions N, --physics-timestep-s S, --physics-solver-iterations N,
 //   --physics-sliding-friction MU, --physics-torsional-friction-mm MM, --physics-cloth-mass-kg KG,
-//   --physics-node-damping-ns-per-m D   the physics bench's settings (physics_settings.h), for a
-//                                physics plant only
+//   --physics-node-damping-ns-per-m D, ... (one per setting of physics_settings.h)   the physics
+//                                bench's settings, for a physics plant only
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -22,16 +22,13 @@
 
 namespace ballcloth::app {
 
-// The physics bench's settings given as flags (--physics-lattice-divisions, ...); unset means not
-// given.
+// The physics bench's settings given as flags, one per setting of physicsSettingInfos()
+// (--physics-lattice-divisions, --physics-timestep-s, ...: "--physics-" and the JSON key with
+// dashes); unset means not given.
 struct PhysicsCliOptions {
-  std::optional<double> latticeDivisions;
-  std::optional<double> timestepS;
-  std::optional<double> solverIterations;
-  std::optional<double> slidingFriction;
-  std::optional<double> torsionalFrictionMm;
-  std::optional<double> clothMassKg;
-  std::optional<double> nodeDampingNsPerM;
+  // By index into physicsSettingInfos().
+  std::vector<std::optional<double>> given =
+      std::vector<std::optional<double>>(device::physicsSettingInfos().size());
 
   // The first flag given, "" when none.
   std::string firstGiven() const;

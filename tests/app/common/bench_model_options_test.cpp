@@ -92,6 +92,16 @@ TEST(BenchModelOptions, ThePhysicsPresetTakesItsSettingsAndServoAndImuFlags) {
   std::vector<std::string> args = benchModelArguments(b);
   EXPECT_EQ(resolved(args), b);
   EXPECT_EQ(resolved({"--bench-preset", "physics"}), *device::benchPreset("physics"));
+  // Every setting has its flag, so a file's settings reach a child too.
+  const auto path = std::filesystem::temp_directory_path() / "ballcloth_physics_options_test.json";
+  {
+    std::ofstream out(path);
+    out << R"({"preset": "physics", "physics": {"member_shells": 3, "solver_tolerance": 1e-8}})";
+  }
+  const BenchModel fromFile = resolved({"--bench-model", path.string()});
+  std::filesystem::remove(path);
+  EXPECT_EQ(fromFile.physics.memberShells, 3);
+  EXPECT_EQ(resolved(benchModelArguments(fromFile)).physics, fromFile.physics);
 }
 
 TEST(BenchModelOptions, ThePhysicsBenchRefusesEfficienciesAndBadSettingsByName) {
