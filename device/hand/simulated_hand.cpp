@@ -254,6 +254,11 @@ void SimulatedHand::tick() {
 void SimulatedHand::run() {
   std::unique_lock lock(mutex_);
   while (!stopRequested_) {
+    if (ball_->broken()) {
+      // Nothing more to simulate: wait for the disconnect instead of spinning.
+      drained_.wait(lock, [this] { return stopRequested_; });
+      break;
+    }
     const double scale = timeScale_;
     if (scale == 0.0) {
       // As fast as it computes, but never more than fastModeLeadSamples ahead of the consumer.
