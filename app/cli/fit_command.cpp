@@ -185,7 +185,7 @@ void addFitCommand(CLI::App& app, Action& action) {
       ->capture_default_str();
   sub->add_option("--step,--grid-step", opts->grid.step,
                   "grid step, mm (must divide 2 * range); with --physics a coarser step settles "
-                  "fewer inputs (8 mm: 25)")
+                  "fewer inputs (10 mm: 25, 8 mm: 36)")
       ->capture_default_str();
   sub->add_flag("--json", opts->json, "print one JSON object");
   addPhysicsCommandOptions(*sub, opts->physics);

@@ -56,7 +56,7 @@ PhysicsStatics settlePhysics(const model::Params& p, const PhysicsSettings& s,
                              const Eigen::Vector2d& z, const PhysicsStaticsOptions& options = {});
 
 struct PhysicsFitOptions {
-  model::Grid grid;  // the model's grid, z1, z2 in {-20, -16, ..., 20}; step 8 gives 25 inputs
+  model::Grid grid;  // the model's grid, z1, z2 in {-20, -16, ..., 20}; step 10 gives 25 inputs
   PhysicsStaticsOptions statics;
 };
 
