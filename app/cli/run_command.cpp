@@ -175,6 +175,10 @@ int runRun(const RunCommandOptions& o, Io& io) {
         kExitFailure, o.json, {{"failure", device::toJson(controller.failure())}});
   }
   printRunSummary(io.out, summary, o.json);
+  if (o.simulated && !o.json && bench.plant == device::PlantKind::kPhysics) {
+    io.out << "bench:             the physics bench (MuJoCo's ball on a lattice cloth): a model, "
+              "not data\n";
+  }
   return kExitOk;
 }
 

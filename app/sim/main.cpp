@@ -52,6 +52,9 @@ int main(int argc, char** argv) {
             << server->imuPort().slavePath() << "; bench model " << options.bench.preset
             << (options.bench.preset.rfind("paper", 0) == 0 ? " (a calibrated model, not data)"
                                                             : "")
+            << (options.bench.plant == ballcloth::device::PlantKind::kPhysics
+                    ? " (a physics bench: a model, not data)"
+                    : "")
             << std::endl;
   // The bench loop answers the servos and paces the IMU: ahead of ordinary work when allowed, so a
   // busy PC does not make the emulated bench late (device/common/thread_priority.h).
@@ -61,10 +64,12 @@ int main(int argc, char** argv) {
               << std::endl;
   }
   server->run(gStop);
+  const std::string failure = server->plantFailure();
+  if (!failure.empty()) std::cerr << "ballcloth-sim: the bench stopped: " << failure << "\n";
   const auto c = server->counters();
   std::cout << "ballcloth-sim: stopped; " << c.bus.instructions << " instructions, "
             << c.bus.crcErrors << " CRC errors, " << c.busParser.discardedBytes
             << " garbage bytes on the servo bus; " << c.imu.frameSets << " IMU frame sets ("
             << c.droppedImuFrameSets << " with no client)" << std::endl;
-  return 0;
+  return failure.empty() ? 0 : 1;
 }
