@@ -7,7 +7,8 @@
 namespace {
 
 const ballcloth::cli::FitPartTable kTable = {{ballcloth::kVersion},
-                                             &ballcloth::model::fitLinearMap};
+                                             &ballcloth::model::fitLinearMap,
+                                             &ballcloth::model::fitLinearMapToPoints};
 
 }  // namespace
 
