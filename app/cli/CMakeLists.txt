@@ -33,12 +33,13 @@ function(ballcloth_cli_part name)
 endfunction()
 ballcloth_cli_part(fit ballcloth::model)
 ballcloth_cli_part(plot ballcloth::run)
+ballcloth_cli_part(physics ballcloth::simulation)
 
 # The program defines the parts' functions itself (on_demand/*_on_demand.cpp), so the linker takes
-# no object that needs Ceres or PLplot from the libraries, and --as-needed leaves those libraries
+# no object that needs Ceres, PLplot or MuJoCo from the libraries, and --as-needed leaves those libraries
 # out of the program's start.
 add_executable(ballcloth-cli main.cpp on_demand/on_demand_part.cpp on_demand/fit_on_demand.cpp
-               on_demand/plot_on_demand.cpp)
+               on_demand/plot_on_demand.cpp on_demand/physics_on_demand.cpp)
 target_link_libraries(ballcloth-cli PRIVATE ballcloth::cli ${CMAKE_DL_LIBS})
 target_link_options(ballcloth-cli PRIVATE LINKER:--as-needed)
 target_compile_definitions(ballcloth-cli PRIVATE

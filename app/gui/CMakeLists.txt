@@ -19,7 +19,8 @@ ballcloth_add_layer(gui_options
 
 ballcloth_add_layer(gui FOLDERS app/gui
   SOURCES ${BALLCLOTH_GUI_SOURCES} ${BALLCLOTH_GUI_HEADERS}
-  PUBLIC_DEPS ballcloth::gui_options ballcloth::widgets ballcloth::run ballcloth::hand ballcloth::model
+  PUBLIC_DEPS ballcloth::gui_options ballcloth::app_common ballcloth::widgets ballcloth::run
+              ballcloth::hand ballcloth::model
               Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
   PRIVATE_DEPS CLI11::CLI11)
 set_target_properties(ballcloth_gui PROPERTIES AUTOMOC ON)

@@ -35,7 +35,7 @@ std::optional<double> sessionSlipIndicator(const RecordedSession& session,
   BallEstimator estimator(session.manifest.parameters->params);
   double gyroMm = 0.0;
   double kinematicMm = 0.0;
-  for (const SessionRow& row : session.samples.rows) {
+  for (const BenchRow& row : session.samples.rows) {
     Sample s = row.sample;
     s.gyroDps -= gyroBiasDps;
     // Xce0 matters only for the first row, and not for the path lengths.

@@ -15,7 +15,7 @@ std::unique_ptr<BallPlant> makeBenchPlant(const model::Params& p, const BenchMod
           "physics bench: its spin and roll losses emerge from the contact; the IMU model's "
           "efficiencies must be 1");
     }
-    return std::make_unique<PhysicsPlant>(p, b.physics, zStartMm);
+    return makePhysicsPlant(p, b.physics, zStartMm);
   }
   return std::make_unique<QuasiStaticBall>(p, imu.rollEfficiency, imu.rollingEfficiency, zStartMm);
 }

@@ -53,4 +53,9 @@ Eigen::Vector3d PhysicsPlant::specificForceBaseG() const {
   return ball_->orientation() * ball_->specificForceBodyG();
 }
 
+std::unique_ptr<BallPlant> makePhysicsPlant(const model::Params& p, const PhysicsSettings& s,
+                                            const Eigen::Vector2d& zStartMm) {
+  return std::make_unique<PhysicsPlant>(p, s, zStartMm);
+}
+
 }  // namespace ballcloth::device

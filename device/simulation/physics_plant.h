@@ -63,4 +63,10 @@ class PhysicsPlant : public BallPlant {
   std::string lastError_;
 };
 
+// A PhysicsPlant as a BallPlant, throwing as its constructor does: what makeBenchPlant() calls, so
+// that a program can stand in its own definition that loads the physics on demand (ballcloth-cli's
+// app/cli/on_demand/physics_on_demand.cpp) and start without MuJoCo.
+std::unique_ptr<BallPlant> makePhysicsPlant(const model::Params& p, const PhysicsSettings& s,
+                                            const Eigen::Vector2d& zStartMm);
+
 }  // namespace ballcloth::device

@@ -265,8 +265,16 @@ std::vector<std::string> pathTokens(const std::string& text) {
 // projects.
 bool notOurs(const std::string& token) {
   static const std::set<std::string> kPlaceholders = {
-      "layer/file.h", "model/x.cpp",    "tests/model/x_test.cpp",
-      "snake_case.h", "snake_case.cpp", "ballcloth_version.h"};
+      "layer/file.h",
+      "model/x.cpp",
+      "tests/model/x_test.cpp",
+      "snake_case.h",
+      "snake_case.cpp",
+      "ballcloth_version.h",
+      "dir/file.h",
+      "folder/file.h",
+      "layer_table.cmake",  // the layer check's pattern, its table
+      "_fuzz.cpp"};         // a fuzz target's file name's tail
   static const char* kThirdParty[] = {"gtest/",    "gmock/", "Eigen/", "CLI/",
                                       "nlohmann/", "ceres/", "build/", "vtk"};
   if (kPlaceholders.count(token) > 0) return true;
@@ -278,6 +286,8 @@ bool notOurs(const std::string& token) {
 std::vector<std::string> stalePaths(const Tree& tree, const std::vector<Piece>& pieces) {
   std::vector<std::string> stale;
   for (const Piece& p : pieces) {
+    // The tests of the build's own checks write trees of their own and name those trees' files.
+    if (p.file.rfind("tests/cmake/", 0) == 0) continue;
     const std::string here = fs::path(p.file).parent_path().generic_string();
     for (const std::string& t : pathTokens(p.text)) {
       const TokenKind kind = kindOf(t);
