@@ -39,7 +39,11 @@ void printRunSummary(std::ostream& out, const device::RunSummary& s, bool json) 
   if (c.kind == "spin_rate") {
     out << "closed loop:       C = " << c.CMm << " mm, f = " << c.fHz
         << " Hz, estimated spin efficiency " << c.efficiency << " after " << c.updates
-        << " cycles\n";
+        << " cycles (" << c.skipped << " not counted)\n";
+    if (c.noiseFloorDegPerS > 0.0) {
+      out << "noise floor:       " << c.noiseFloorDegPerS << " deg/s in a cycle (gyro noise "
+          << c.gyroNoiseDps << " deg/s)" << (c.belowNoiseFloor ? ", ABOVE THE TARGET" : "") << "\n";
+    }
   } else {
     out << "orbit learning:    gain " << c.gain << ", largest correction " << c.correctionMm
         << " mm after " << c.updates << " cycles\n";

@@ -243,6 +243,10 @@ SessionController controllerFrom(const Fields& f) {
   c.updates = static_cast<int>(f.integer("updates", 0));
   c.saturated = f.boolean("saturated", false);
   c.message = f.text("message", "");
+  c.skipped = static_cast<int>(f.integer("skipped_cycles", 0));
+  c.noiseFloorDegPerS = f.number("noise_floor_deg_s", 0.0);
+  c.gyroNoiseDps = f.number("gyro_noise_dps", 0.0);
+  c.belowNoiseFloor = f.boolean("below_noise_floor", false);
   return c;
 }
 
@@ -364,7 +368,9 @@ bool operator==(const SessionPorts& a, const SessionPorts& b) {
 bool operator==(const SessionController& a, const SessionController& b) {
   return a.kind == b.kind && a.CMm == b.CMm && a.fHz == b.fHz && a.efficiency == b.efficiency &&
          a.gain == b.gain && a.correctionMm == b.correctionMm && a.updates == b.updates &&
-         a.saturated == b.saturated && a.message == b.message;
+         a.saturated == b.saturated && a.message == b.message && a.skipped == b.skipped &&
+         a.noiseFloorDegPerS == b.noiseFloorDegPerS && a.gyroNoiseDps == b.gyroNoiseDps &&
+         a.belowNoiseFloor == b.belowNoiseFloor;
 }
 
 bool operator==(const SessionSummary& a, const SessionSummary& b) {
@@ -410,6 +416,10 @@ nlohmann::json toJson(const SessionController& c) {
   if (c.kind == "spin_rate") {
     j["c_mm"] = c.CMm;
     j["efficiency"] = c.efficiency;
+    j["skipped_cycles"] = c.skipped;
+    j["noise_floor_deg_s"] = c.noiseFloorDegPerS;
+    j["gyro_noise_dps"] = c.gyroNoiseDps;
+    j["below_noise_floor"] = c.belowNoiseFloor;
   } else {
     j["gain"] = c.gain;
     j["correction_mm"] = c.correctionMm;

@@ -91,6 +91,14 @@ struct SessionController {
   int updates = 0;           // cycles the loop learned from
   bool saturated = false;
   std::string message;
+  // spin_rate: the cycles it did not count (ramps, inside the noise band, the wrong way), the
+  // spin a cycle must exceed to count (the gyro's noise band over a cycle, as a rate; 0 while the
+  // noise is not measured), the gyro noise it measured, and whether the target lies below that
+  // floor (the loop then holds its circle).
+  int skipped = 0;
+  double noiseFloorDegPerS = 0.0;
+  double gyroNoiseDps = 0.0;
+  bool belowNoiseFloor = false;
 };
 
 // The run's figures at close (device/run/run_evaluator.h), and why it failed if it did.

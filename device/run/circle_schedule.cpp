@@ -77,6 +77,13 @@ double CircleSchedule::meanTurnsOfCycle(long index) const {
   return sum / kPoints;
 }
 
+bool CircleSchedule::isRampCycle(long index) const {
+  std::lock_guard lock(mutex_);
+  return std::any_of(segments_.begin(), segments_.end(), [&](const Segment& s) {
+    return s.index == index && std::abs(s.C1 - s.C0) > 1e-9;
+  });
+}
+
 long CircleSchedule::request(const CircleCommand& next) {
   std::lock_guard lock(mutex_);
   Segment& last = segments_.back();

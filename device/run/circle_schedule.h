@@ -32,6 +32,8 @@ class CircleSchedule {
   CyclePosition positionAt(double tS) const;
   // The model's mean w over cycle `index` (its ramp included).
   double meanTurnsOfCycle(long index) const;
+  // Whether the radius changes over cycle `index` (the ramp of a change).
+  bool isRampCycle(long index) const;
 
   // Change to `next` from the first cycle the hand has not started; a change not yet started is
   // replaced. Returns the index of the cycle where it starts.

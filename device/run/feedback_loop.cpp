@@ -35,6 +35,11 @@ FeedbackLoopCreation makeFeedbackLoop(const FeedbackOptions& options, const Reso
       limits.maxSpeedMmPerS = options.maxSpeedMmPerS;
       limits.f0Hz = plan.plan.fHz;
       limits.fMaxHz = options.fMaxHz;
+      // With an identified model the plan's circle is made for the target over its spin
+      // efficiency (run_plan.h): the loop starts from that efficiency, so it starts on that circle.
+      if (plan.plannedSpinDegPerS > 0.0 && plan.plan.spinDegPerS > 0.0) {
+        limits.initialEfficiency = plan.plan.spinDegPerS / plan.plannedSpinDegPerS;
+      }
       r.loop = std::make_unique<SpinRateLoop>(plan.plan.spinDegPerS, limits, map);
     } else {
       const double cyclesOfF = plan.periodS * plan.reference.fHz;

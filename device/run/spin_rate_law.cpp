@@ -41,8 +41,16 @@ SpinRateLaw::SpinRateLaw(double omegaDegPerS, const CircleLimits& limits)
         "spin-rate loop: R, k, the travel, the speed limit and f must be positive, f max >= f and "
         "B invertible");
   }
+  if (!(limits.initialEfficiency >= kMinEfficiency && limits.initialEfficiency <= kMaxEfficiency)) {
+    throw std::invalid_argument("spin-rate loop: the initial spin efficiency must be in [" +
+                                model::numberText(kMinEfficiency) + ", " +
+                                model::numberText(kMaxEfficiency) + "], got " +
+                                model::numberText(limits.initialEfficiency));
+  }
   const Eigen::Matrix2d M = limits.B.inverse();
   rowNorm_ = std::max(M.row(0).norm(), M.row(1).norm());
+  efficiency_ = limits.initialEfficiency;
+  last_ = decide(nullptr);
 }
 
 double SpinRateLaw::amplitudeMm(double CMm) const { return CMm * rowNorm_ / limits_.k; }
@@ -53,17 +61,86 @@ double SpinRateLaw::maxCircleMm(double fHz) const {
   return std::min(byTravel, bySpeed) * limits_.k / rowNorm_;
 }
 
+double SpinRateLaw::noiseBandDeg(const GyroNoise& noise, double durationS) {
+  return kNoiseSigmas * noise.rotationSigmaDeg(durationS);
+}
+
 SpinRateDecision SpinRateLaw::initial() const { return decide(nullptr); }
 
-SpinRateDecision SpinRateLaw::update(double rotationDeg, double meanTurns,
+SpinRateDecision SpinRateLaw::update(const SpinCycle& cycle, const GyroNoise& noise,
                                      const CircleCommand& current) {
-  if (std::isfinite(rotationDeg) && std::isfinite(meanTurns) && meanTurns > kMinTurns) {
+  using model::numberText;
+  const double bandDeg = noiseBandDeg(noise, cycle.durationS);
+  // The floor at the f that runs now: the band over one cycle there, as a rate.
+  const auto floorAt = [&](double fHz) { return noiseBandDeg(noise, 1.0 / fHz) * fHz; };
+  const bool below = noise.known() && omegaDegPerS_ <= floorAt(current.fHz);
+  SpinCycleUse use = SpinCycleUse::kCounted;
+  if (!cycle.steady) {
+    use = SpinCycleUse::kRamp;
+  } else if (!noise.known() || !std::isfinite(cycle.rotationDeg) ||
+             std::abs(cycle.rotationDeg) <= bandDeg) {
+    use = SpinCycleUse::kNoise;
+  } else if (cycle.rotationDeg < 0.0) {
+    use = SpinCycleUse::kReversed;
+  } else if (below || !std::isfinite(cycle.meanTurns) || cycle.meanTurns <= kMinTurns) {
+    use = SpinCycleUse::kHeld;
+  }
+  SpinRateDecision d;
+  if (use == SpinCycleUse::kCounted) {
     const double measured =
-        std::clamp(rotationDeg / (360.0 * meanTurns), kMinEfficiency, kMaxEfficiency);
+        std::clamp(cycle.rotationDeg / (360.0 * cycle.meanTurns), kMinEfficiency, kMaxEfficiency);
     efficiency_ = updates_ == 0 ? measured : efficiency_ + 0.5 * (measured - efficiency_);
     ++updates_;
+    last_ = decide(&current);
+    d = last_;
+  } else {
+    // An uncounted cycle moves nothing: the command that runs stays.
+    ++skipped_;
+    d = last_;
+    d.command = current;
   }
-  return decide(&current);
+  d.lastCycle = use;
+  d.noiseFloorDegPerS = noise.known() ? floorAt(d.command.fHz) : 0.0;
+  d.belowNoiseFloor = noise.known() && omegaDegPerS_ <= d.noiseFloorDegPerS;
+  if (d.belowNoiseFloor) {
+    const double perCycleDeg = omegaDegPerS_ / d.command.fHz;
+    d.message = "below the noise floor: the target of " + numberText(omegaDegPerS_) +
+                " deg/s turns the ball " + numberText(perCycleDeg) +
+                " deg per cycle at f = " + numberText(d.command.fHz) + " Hz, inside the " +
+                numberText(noiseBandDeg(noise, 1.0 / d.command.fHz)) + " deg (" +
+                numberText(kNoiseSigmas) + " sigma) that the gyro's noise of " +
+                numberText(noise.sigmaDps) +
+                " deg/s integrates to over a cycle; the sensor "
+                "resolves a spin from " +
+                numberText(d.noiseFloorDegPerS) +
+                " deg/s in a cycle. Holding C = " + model::mmText(d.command.CMm) +
+                " mm (estimated spin efficiency " + numberText(efficiency_) + ")";
+  } else {
+    d.message += "; " + cycleText(cycle, use, bandDeg);
+  }
+  return d;
+}
+
+std::string SpinRateLaw::cycleText(const SpinCycle& cycle, SpinCycleUse use, double bandDeg) const {
+  using model::numberText;
+  const std::string which = "cycle " + std::to_string(cycle.index + 1);
+  const std::string rotation = numberText(cycle.rotationDeg) + " deg";
+  switch (use) {
+    case SpinCycleUse::kCounted:
+      return which + " turned the ball " + rotation + " and counted";
+    case SpinCycleUse::kRamp:
+      return which + " ramped the circle and does not count";
+    case SpinCycleUse::kNoise:
+      if (bandDeg <= 0.0) return which + " does not count: the gyro's noise is not measured yet";
+      return which + " turned the ball " + rotation + ", inside the " + numberText(bandDeg) +
+             " deg band of the gyro's noise, and does not count";
+    case SpinCycleUse::kReversed:
+      return which + " turned the ball the wrong way (" + rotation + ") and does not count";
+    case SpinCycleUse::kHeld:
+    case SpinCycleUse::kNone:
+      break;
+  }
+  return which + " does not count: its circle gives no spin to measure";
 }
 
 SpinRateDecision SpinRateLaw::decide(const CircleCommand* current) const {
@@ -74,9 +151,13 @@ SpinRateDecision SpinRateLaw::decide(const CircleCommand* current) const {
   const auto rateOf = [&](double CMm, double fHz) {
     return eta * 360.0 * spinTurnsOfCircle(CMm, limits_.R) * fHz;
   };
+  // Relative steps: a factor kMaxStepRatio either way, never less than kMinStepMm.
   const auto limitStep = [&](double CMm) {
     if (!current) return CMm;
-    return std::clamp(CMm, current->CMm - kMaxStepMm, current->CMm + kMaxStepMm);
+    const double c = current->CMm;
+    const double up = std::max(c * kMaxStepRatio, c + kMinStepMm);
+    const double down = std::max(0.0, std::min(c / kMaxStepRatio, c - kMinStepMm));
+    return std::clamp(CMm, down, up);
   };
   const int steps = static_cast<int>(std::floor((limits_.fMaxHz - limits_.f0Hz) / kStepHz + 1e-9));
   double bestRate = -1.0;

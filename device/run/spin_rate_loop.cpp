@@ -12,10 +12,23 @@ PlanInput SpinRateLoop::input() const {
   return [schedule = schedule_](double tS) { return schedule->inputAt(tS); };
 }
 
+void SpinRateLoop::add(const SessionRow& row) {
+  if (row.sample.hasImu) meter_.add(row.sample.tS, row.sample.gyroDps);
+}
+
 void SpinRateLoop::cycleCompleted(const CycleFigure& cycle) {
-  const double meanTurns = schedule_->meanTurnsOfCycle(cycle.index);
-  decision_ = law_.update(cycle.rotationDeg, meanTurns, schedule_->latest());
-  schedule_->request(decision_.command);
+  SpinCycle c;
+  c.index = cycle.index;
+  c.rotationDeg = cycle.rotationDeg;
+  c.durationS = cycle.durationS;
+  c.meanTurns = schedule_->meanTurnsOfCycle(cycle.index);
+  c.steady = !schedule_->isRampCycle(cycle.index);
+  noise_ = meter_.noise();
+  const CircleCommand running = schedule_->latest();
+  decision_ = law_.update(c, noise_, running);
+  if (decision_.command.CMm != running.CMm || decision_.command.fHz != running.fHz) {
+    schedule_->request(decision_.command);
+  }
 }
 
 SessionController SpinRateLoop::status() const {
@@ -25,7 +38,11 @@ SessionController SpinRateLoop::status() const {
   c.fHz = decision_.command.fHz;
   c.efficiency = law_.efficiency();
   c.updates = law_.updates();
+  c.skipped = law_.skipped();
   c.saturated = decision_.saturated;
+  c.noiseFloorDegPerS = decision_.noiseFloorDegPerS;
+  c.gyroNoiseDps = noise_.sigmaDps;
+  c.belowNoiseFloor = decision_.belowNoiseFloor;
   c.message = decision_.message;
   return c;
 }

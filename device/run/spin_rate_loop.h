@@ -1,12 +1,14 @@
 // The spin-rate feedback loop (docs/model.md section 12.2): the law of spin_rate_law.h on the
-// circles of circle_schedule.h. Each completed cycle's rotation about the vertical updates the
-// efficiency estimate and the next circle.
+// circles of circle_schedule.h. Every row's gyro goes to the noise meter (gyro_noise_meter.h);
+// each completed cycle, with whether it was a ramp and the noise measured so far, goes to the law,
+// which may change the efficiency estimate and the next circle.
 #pragma once
 
 #include <memory>
 
 #include "device/run/circle_schedule.h"
 #include "device/run/feedback_loop.h"
+#include "device/run/gyro_noise_meter.h"
 #include "device/run/spin_rate_law.h"
 
 namespace ballcloth::device {
@@ -19,7 +21,7 @@ class SpinRateLoop final : public FeedbackLoop {
   Eigen::Vector2d referenceAt(double tS) const override { return schedule_->referenceAt(tS); }
   Eigen::Vector2d commandAt(double tS) const override { return schedule_->referenceAt(tS); }
   CyclePosition positionAt(double tS) const override { return schedule_->positionAt(tS); }
-  void add(const SessionRow&) override {}
+  void add(const SessionRow& row) override;
   void cycleCompleted(const CycleFigure& cycle) override;
   SessionController status() const override;
 
@@ -27,6 +29,8 @@ class SpinRateLoop final : public FeedbackLoop {
   SpinRateLaw law_;
   SpinRateDecision decision_;
   std::shared_ptr<CircleSchedule> schedule_;
+  GyroNoiseMeter meter_;
+  GyroNoise noise_;  // as measured at the last completed cycle
 };
 
 }  // namespace ballcloth::device

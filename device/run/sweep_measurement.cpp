@@ -50,7 +50,7 @@ SweepMeasurement measureSweepRun(const RecordedSession& session, const SweepJob&
   r.fHz = job.target.fHz;
   r.radiusMm = radiusSum / static_cast<double>(n);
   r.radiusPlannedMm = job.target.radiusPlannedMm;
-  r.spinDegPerS = std::abs(summary.meanSpinDegPerS);
+  r.spinDegPerS = summary.meanSpinDegPerS;
   r.spinPlannedDegPerS = job.target.spinPlannedDegPerS;
   r.session = session.dir.string();
   m.ok = true;

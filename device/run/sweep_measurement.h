@@ -4,8 +4,10 @@
 //   radius_mm   the contact point's circle as the paper reads it: the mean distance of the
 //               dead-reckoned Xce from its centre (the mean Xce), over the rows of the whole
 //               cycles the run's summary evaluates (0 <= t <= N / f);
-//   spin_deg_s  |mean spin| of the run's summary (summarizeSession, the same figure the run
-//               printed): the net rotation over those whole cycles divided by their time.
+//   spin_deg_s  the mean spin of the run's summary (summarizeSession, the same figure the run
+//               printed): the net rotation over those whole cycles divided by their time, signed
+//               (positive counter-clockwise, the way the plan turns the ball), so a run that
+//               turned the ball the wrong way or not at all shows as such.
 #pragma once
 
 #include "device/recording/session_reader.h"

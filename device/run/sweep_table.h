@@ -25,7 +25,7 @@ struct SweepRow {
   double fHz = 0.0;
   double radiusMm = 0.0;         // mean radius of the dead-reckoned Xce about its centre
   double radiusPlannedMm = 0.0;  // the plan's C
-  double spinDegPerS = 0.0;      // net rotation over the whole cycles / their time, |omega_G|
+  double spinDegPerS = 0.0;      // net rotation over the whole cycles / their time, signed
   double spinPlannedDegPerS = 0.0;
   std::string session;
 };

@@ -109,9 +109,12 @@ TEST(SweepCommand, UnreachableTargetRaisesFAndASecondSweepMerges) {
   EXPECT_NEAR(csv.rows[1].spinPlannedDegPerS, 40.0, 1e-9);
   // At the raised f the circle (C = 12.4 mm) lies beyond the ~10 mm where the linear map holds,
   // so the run falls short of the plan (measured 0.69 of it): the table shows that, it is not
-  // hidden by a tolerance here.
+  // hidden by a tolerance here. The spin is signed: it turned the ball the way the plan asks, by
+  // well over half the plan and clearly less than all of it.
   EXPECT_GT(csv.rows[1].radiusPlannedMm, 10.0);
-  EXPECT_GT(csv.rows[1].spinDegPerS, 0.0);
+  const double reached = csv.rows[1].spinDegPerS / csv.rows[1].spinPlannedDegPerS;
+  EXPECT_GT(reached, 0.5);
+  EXPECT_LT(reached, 0.9);
   fs::remove_all(dir);
 }
 

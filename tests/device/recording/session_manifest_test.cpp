@@ -79,6 +79,10 @@ SessionManifest fullManifest() {
   controller.updates = 3;
   controller.saturated = true;
   controller.message = "saturated: holding the best feasible circle";
+  controller.skipped = 2;
+  controller.noiseFloorDegPerS = 0.09;
+  controller.gyroNoiseDps = 0.3;
+  controller.belowNoiseFloor = true;
   s.controller = controller;
   s.droppedFrames = 3;
   s.session = "sessions/20261215-050000";
@@ -157,6 +161,7 @@ TEST(SessionManifest, RoundTripKeepsTheOrbitLearningController) {
   m.summary->controller = c;
   EXPECT_EQ(roundTrip(m), m);
   EXPECT_FALSE(toJson(m)["summary"]["controller"].contains("c_mm"));
+  EXPECT_FALSE(toJson(m)["summary"]["controller"].contains("noise_floor_deg_s"));
 }
 
 // A session recorded by ballcloth-cli before the manifest: schema 1, the simulated hand's options
