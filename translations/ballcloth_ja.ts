@@ -1309,6 +1309,14 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
         <translation>最初の 1 周期の完了を待っています</translation>
     </message>
     <message>
+        <source>Below the noise floor: the gyro resolves a spin from %1 °/s in a cycle (its noise %2 °/s), more than the target; holding the planned circle</source>
+        <translation>ノイズフロア以下：ジャイロが 1 周期で分解できるスピンは %1 °/s 以上（ノイズ %2 °/s）で、目標より大きいため、計画した円を保持しています</translation>
+    </message>
+    <message>
+        <source>%1 cycles counted, %2 not (ramps, within the gyro&apos;s noise or the wrong way); noise floor %3 °/s</source>
+        <translation>%1 周期を採用、%2 周期は不採用（移行中、ジャイロのノイズ内、または逆回転）；ノイズフロア %3 °/s</translation>
+    </message>
+    <message>
         <source>Waiting for the fitted map (k, B) of this geometry…</source>
         <translation>この形状のフィット結果（k, B）を待っています…</translation>
     </message>
@@ -2078,6 +2086,14 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
     <message>
         <source>no whole cycle to adjust from</source>
         <translation>調整に使える完全な周期がまだありません</translation>
+    </message>
+    <message>
+        <source>below the noise floor: the gyro resolves a spin from %1 °/s in a cycle (its noise %2 °/s), more than the target, so the circle was held</source>
+        <translation>ノイズフロア以下：ジャイロが 1 周期で分解できるスピンは %1 °/s 以上（ノイズ %2 °/s）で、目標より大きいため、円を保持しました</translation>
+    </message>
+    <message>
+        <source>%1 cycles not counted (ramps, within the gyro&apos;s noise or the wrong way)</source>
+        <translation>%1 周期は不採用（移行中、ジャイロのノイズ内、または逆回転）</translation>
     </message>
     <message>
         <source>saturated by the finger travel or speed limit at C = %1 mm, f = %2 Hz</source>

@@ -25,13 +25,23 @@ QString RunSummaryText::controller(const device::SessionController& c) {
                              .arg(ModelText::mm(c.CMm), f,
                                   ModelText::number(std::round(c.efficiency * 100.0) / 100.0));
     QString state;
-    if (c.updates == 0) {
+    if (c.belowNoiseFloor) {
+      state =
+          tr("below the noise floor: the gyro resolves a spin from %1 °/s in a cycle (its noise "
+             "%2 °/s), more than the target, so the circle was held")
+              .arg(ModelText::number(c.noiseFloorDegPerS), ModelText::number(c.gyroNoiseDps));
+    } else if (c.updates == 0) {
       state = tr("no whole cycle to adjust from");
     } else if (c.saturated) {
       state = tr("saturated by the finger travel or speed limit at C = %1 mm, f = %2 Hz")
                   .arg(ModelText::mm(c.CMm), f);
     } else {
       state = tr("on target after %1 adjustments").arg(c.updates);
+    }
+    if (c.skipped > 0) {
+      state += QStringLiteral("\n") +
+               tr("%1 cycles not counted (ramps, within the gyro's noise or the wrong way)")
+                   .arg(c.skipped);
     }
     return loop + QStringLiteral("\n") + state;
   }

@@ -170,8 +170,9 @@ void SpinPanel::setClosedLoop(bool on) { closedLoopBox_->setChecked(on); }
 void SpinPanel::showLoopStatus(const std::optional<device::SessionController>& status) {
   loopStatusData_ = status;
   loopStatus_->setText(loopStatusText());
-  loopStatus_->setStyleSheet(status && status->saturated ? QStringLiteral("color: #b26a00;")
-                                                         : QString());
+  loopStatus_->setStyleSheet(status && (status->saturated || status->belowNoiseFloor)
+                                 ? QStringLiteral("color: #b26a00;")
+                                 : QString());
 }
 
 QString SpinPanel::loopStatusText() const {
@@ -181,12 +182,26 @@ QString SpinPanel::loopStatusText() const {
                      .arg(c.CMm, 0, 'f', 1)
                      .arg(c.fHz, 0, 'f', 2)
                      .arg(c.efficiency, 0, 'f', 2);
-  if (c.saturated) {
+  if (c.belowNoiseFloor) {
+    text += QStringLiteral("\n") +
+            tr("Below the noise floor: the gyro resolves a spin from %1 °/s in a cycle (its noise "
+               "%2 °/s), more than the target; holding the planned circle")
+                .arg(c.noiseFloorDegPerS, 0, 'f', 3)
+                .arg(c.gyroNoiseDps, 0, 'f', 2);
+  } else if (c.saturated) {
     text += QStringLiteral("\n") +
             tr("Saturated: the target needs more travel or finger speed than the hand allows up "
                "to the highest f; holding the best feasible circle");
-  } else if (c.updates == 0) {
+  } else if (c.updates == 0 && c.skipped == 0) {
     text += QStringLiteral("\n") + tr("Waiting for the first whole cycle");
+  }
+  if (c.updates > 0 || c.skipped > 0) {
+    text += QStringLiteral("\n") +
+            tr("%1 cycles counted, %2 not (ramps, within the gyro's noise or the wrong way); noise "
+               "floor %3 °/s")
+                .arg(c.updates)
+                .arg(c.skipped)
+                .arg(c.noiseFloorDegPerS, 0, 'f', 3);
   }
   return text;
 }

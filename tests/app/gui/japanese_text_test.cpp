@@ -246,6 +246,9 @@ TEST_F(JapaneseText, TheFeedbackRunSummaryHasNoEnglish) {
   c.fHz = 0.51;
   c.efficiency = 0.692;
   c.updates = 14;
+  c.skipped = 3;
+  c.noiseFloorDegPerS = 0.0912;
+  c.gyroNoiseDps = 0.303;
   c.message = "on target: ...";  // the loop's English, which the GUI must not show
   const QRegularExpression english(QStringLiteral("[A-Za-z]{3,}"));
   std::vector<QString> texts;
@@ -254,6 +257,12 @@ TEST_F(JapaneseText, TheFeedbackRunSummaryHasNoEnglish) {
     s.controller = c;
     texts.push_back(widgets::RunSummaryText::describe(s, spin));
   }
+  c.saturated = false;
+  c.belowNoiseFloor = true;
+  s.controller = c;
+  texts.push_back(widgets::RunSummaryText::describe(s, spin));
+  EXPECT_TRUE(texts.back().contains(QStringLiteral("0.0912 °/s"))) << texts.back().toStdString();
+  c.belowNoiseFloor = false;
   EXPECT_TRUE(texts[0].contains(QStringLiteral("9.6 °/s"))) << texts[0].toStdString();
   EXPECT_TRUE(texts[0].contains(QStringLiteral("3.7 %"))) << texts[0].toStdString();
   EXPECT_TRUE(texts[0].contains(QStringLiteral("12.1 mm"))) << texts[0].toStdString();

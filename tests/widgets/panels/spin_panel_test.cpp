@@ -59,6 +59,41 @@ TEST(SpinPanel, WarnsWhenPExceedsTheTravelAndOffersTheLowestFThatFits) {
   EXPECT_GT(closedFormP(60.0, f - 0.01, 30.0, 1.2), 20.0);  // the lowest at 0.01 Hz resolution
 }
 
+// The closed loop's state as the label shows it: counting, and below the noise floor, where the
+// loop holds its circle and the label says so in the warning colour with the floor and the noise.
+TEST(SpinPanel, TheLoopStateSaysWhenTheTargetIsBelowTheNoiseFloor) {
+  SpinPanel panel;
+  auto* label = panel.findChild<QLabel*>(QStringLiteral("loopStatus"));
+  ASSERT_NE(label, nullptr);
+  device::SessionController c;
+  c.kind = "spin_rate";
+  c.CMm = 0.77;
+  c.fHz = 0.5;
+  c.efficiency = 1.0;
+  c.updates = 4;
+  c.skipped = 2;
+  c.noiseFloorDegPerS = 0.0912;
+  c.gyroNoiseDps = 0.303;
+  panel.showLoopStatus(c);
+  EXPECT_TRUE(label->text().contains(QStringLiteral("4 cycles counted, 2 not")))
+      << label->text().toStdString();
+  EXPECT_FALSE(label->text().contains(QStringLiteral("noise floor:")))
+      << label->text().toStdString();
+  EXPECT_TRUE(label->styleSheet().isEmpty());
+  c.belowNoiseFloor = true;
+  c.updates = 0;
+  c.skipped = 6;
+  panel.showLoopStatus(c);
+  const QString text = label->text();
+  EXPECT_TRUE(text.contains(QStringLiteral("Below the noise floor"))) << text.toStdString();
+  EXPECT_TRUE(text.contains(QStringLiteral("0.091 °/s"))) << text.toStdString();
+  EXPECT_TRUE(text.contains(QStringLiteral("0.30 °/s"))) << text.toStdString();
+  EXPECT_FALSE(text.contains(QStringLiteral("Waiting"))) << text.toStdString();
+  EXPECT_FALSE(label->styleSheet().isEmpty());
+  panel.showLoopStatus(std::nullopt);
+  EXPECT_TRUE(label->text().isEmpty());
+}
+
 // "Exact inverse": the plan is made off the UI thread, its input lands on the circle (checked by
 // a cold solve here), the panel shows its figures and asks runs for the exact inverse.
 TEST(SpinPanel, ExactInverseCheckboxPlansThroughTheExactInverse) {
