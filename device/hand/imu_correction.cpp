@@ -45,4 +45,10 @@ void applyImuCorrection(const ImuCorrection& c, Sample& s) {
   s.accG = toBall * s.accRawG;
 }
 
+ImuCorrection withBallFrameGyroBias(const ImuCorrection& c, const Eigen::Vector3d& ballBiasDps) {
+  ImuCorrection r = c;
+  r.gyroBiasDps = c.gyroBiasDps + c.mounting().conjugate() * ballBiasDps;
+  return r;
+}
+
 }  // namespace ballcloth::device

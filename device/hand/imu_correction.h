@@ -33,4 +33,9 @@ std::optional<std::string> validate(const ImuCorrection& c);
 // Keeps s's gyro and acceleration as its raw readings and replaces them with the corrected ones.
 void applyImuCorrection(const ImuCorrection& c, Sample& s);
 
+// c followed by a further gyro bias taken off in the ball's frame, as one correction: the bias an
+// identification measured on readings that c had already corrected (device/run/identified_model.h).
+// M (raw - b) - b_ball = M (raw - (b + M^-1 b_ball)), M the mounting.
+ImuCorrection withBallFrameGyroBias(const ImuCorrection& c, const Eigen::Vector3d& ballBiasDps);
+
 }  // namespace ballcloth::device

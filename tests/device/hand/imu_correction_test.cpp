@@ -33,6 +33,32 @@ TEST(ImuCorrection, TurnsATiltedBiasedSensorBackIntoTheBallsFrame) {
   EXPECT_EQ(s.accRawG, raw.accG);
 }
 
+// An identified bias measured on corrected readings, folded into the correction: the folded one
+// corrects the raw readings to exactly what correcting and then taking the bias off gives, axis by
+// axis, with and without a mounting tilt.
+TEST(ImuCorrection, AFurtherBallFrameBiasFoldsIntoTheCorrection) {
+  const Eigen::Vector3d ballBias(0.12, -0.4, 0.35);
+  for (double tilt : {0.0, 4.0}) {
+    SCOPED_TRACE(tilt);
+    ImuCorrection c;
+    c.gyroBiasDps = {0.5, -0.3, 0.2};
+    c.mountRollDeg = tilt;
+    c.mountPitchDeg = -tilt / 2.0;
+    Sample s;
+    s.gyroDps = {10.0, -4.0, 25.0};
+    s.accG = {0.02, -0.01, 0.99};
+    Sample corrected = s;
+    applyImuCorrection(c, corrected);
+    Sample folded = s;
+    applyImuCorrection(withBallFrameGyroBias(c, ballBias), folded);
+    for (int axis = 0; axis < 3; ++axis) {
+      EXPECT_NEAR(folded.gyroDps[axis], corrected.gyroDps[axis] - ballBias[axis], 1e-12) << axis;
+      EXPECT_NEAR(folded.accG[axis], corrected.accG[axis], 1e-15) << axis;
+    }
+    EXPECT_EQ(folded.gyroRawDps, s.gyroDps);
+  }
+}
+
 TEST(ImuCorrection, IdentityAndValidation) {
   EXPECT_TRUE(ImuCorrection{}.isIdentity());
   ImuCorrection c;

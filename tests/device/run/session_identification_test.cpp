@@ -74,8 +74,15 @@ TEST(SessionIdentification, AnExcitationRunOnTheModelGivesBackItsMapAndEfficienc
     EXPECT_NEAR(id.model.columnDeg[c], fittedDeg, 2.0) << c;
   }
   EXPECT_NEAR(id.model.spinEfficiency, 0.7, 0.05);
+  // The bias axis by axis, within four of its standard errors, which must be small: 3.5 s of rest
+  // at 50 Hz with 0.2 deg/s of noise give about 0.015 deg/s.
   ASSERT_TRUE(id.model.gyroBiasDps.has_value());
-  EXPECT_NEAR((*id.model.gyroBiasDps - Eigen::Vector3d(0.3, -0.2, 0.1)).norm(), 0.0, 0.1);
+  const Eigen::Vector3d bias = hand.imu.gyroBiasDps;
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR((*id.model.gyroBiasDps)[a], bias[a], 4.0 * id.model.gyroBiasStdErrorDps[a]) << a;
+    EXPECT_GT(id.model.gyroBiasStdErrorDps[a], 0.0) << a;
+    EXPECT_LT(id.model.gyroBiasStdErrorDps[a], 0.04) << a;
+  }
   // The simulated servos follow their profile closely: a lag of a few ms at most.
   EXPECT_LT(id.model.lagS, 0.01);
   EXPECT_EQ(id.model.session, session.dir.string());
