@@ -12,7 +12,7 @@ PlanInput SpinRateLoop::input() const {
   return [schedule = schedule_](double tS) { return schedule->inputAt(tS); };
 }
 
-void SpinRateLoop::add(const SessionRow& row) {
+void SpinRateLoop::add(const BenchRow& row) {
   if (row.sample.hasImu) meter_.add(row.sample.tS, row.sample.gyroDps);
 }
 
