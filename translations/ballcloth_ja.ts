@@ -2219,6 +2219,14 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
         <translation>ジャイロのバイアス Z (°/s)</translation>
     </message>
     <message>
+        <source>Accelerometer noise (g)</source>
+        <translation>加速度計のノイズ (g)</translation>
+    </message>
+    <message>
+        <source>White noise of the IMU&apos;s accelerometer (1 sigma per axis); it reaches the IMU&apos;s own roll and pitch through their fusion; range %1</source>
+        <translation>IMU の加速度計の白色ノイズ（各軸 1σ）。センサーフュージョンを通じて IMU 自身のロールとピッチに影響します。範囲 %1</translation>
+    </message>
+    <message>
         <source>IMU rate (Hz)</source>
         <translation>IMU のレート (Hz)</translation>
     </message>

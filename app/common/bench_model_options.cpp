@@ -40,6 +40,9 @@ const std::vector<ScalarFlag>& scalarFlags() {
       {"--noise-dps", &BenchModelCliOptions::noiseDps,
        [](BenchModel& b, double v) { b.gyroNoiseDps = v; },
        [](const BenchModel& b) { return std::optional(b.gyroNoiseDps); }},
+      {"--acc-noise-g", &BenchModelCliOptions::accNoiseG,
+       [](BenchModel& b, double v) { b.accNoiseG = v; },
+       [](const BenchModel& b) { return std::optional(b.accNoiseG); }},
       {"--imu-rate-hz", &BenchModelCliOptions::imuRateHz,
        [](BenchModel& b, double v) { b.imuRateHz = v; },
        [](const BenchModel& b) { return std::optional(b.imuRateHz); }},
@@ -78,7 +81,7 @@ void addBenchModelOptions(CLI::App& app, BenchModelCliOptions& o) {
   app.add_option("--bench-model", o.file,
                  "simulated bench: JSON file with the bench model's names (roll_efficiency, "
                  "spin_efficiency, a, A, R, servo_lag_s, backlash_mm, noise_dps, gyro_bias_dps, "
-                 "imu_rate_hz, preset), over the preset");
+                 "acc_noise_g, imu_rate_hz, preset), over the preset");
   app.add_option("--spin-efficiency,--rolling-efficiency", o.spinEfficiency,
                  "simulated bench: the ball's spin about the vertical as a fraction of what its "
                  "real rolling implies, (0, 1]");
@@ -97,6 +100,9 @@ void addBenchModelOptions(CLI::App& app, BenchModelCliOptions& o) {
                  "simulated bench: constant gyro bias X,Y,Z in the ball's frame, deg/s")
       ->delimiter(',')
       ->expected(3);
+  app.add_option("--acc-noise-g", o.accNoiseG,
+                 "simulated bench: accelerometer white noise, g (1 sigma), [0, 1]; it reaches "
+                 "the IMU's on-board angles through their fusion");
   app.add_option("--imu-rate-hz", o.imuRateHz, "simulated bench: IMU sample rate, Hz");
 }
 

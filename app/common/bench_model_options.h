@@ -5,7 +5,8 @@
 //   --bench-model FILE           JSON with BenchModel's names, over the preset
 //   --spin-efficiency E (alias --rolling-efficiency), --roll-efficiency E, --bench-a MM,
 //   --bench-A MM, --bench-R MM, --servo-lag-s S, --backlash-mm MM, --noise-dps D,
-//   --gyro-bias-dps X,Y,Z, --imu-rate-hz HZ   single ingredients, over the preset and the file
+//   --gyro-bias-dps X,Y,Z, --acc-noise-g G, --imu-rate-hz HZ   single ingredients, over the preset
+//   and the file
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -30,6 +31,7 @@ struct BenchModelCliOptions {
   std::optional<double> backlashMm;
   std::optional<double> noiseDps;
   std::vector<double> gyroBiasDps;  // empty or x, y, z
+  std::optional<double> accNoiseG;
   std::optional<double> imuRateHz;
 };
 

@@ -62,14 +62,9 @@ void WitmotionImuSim::emitFrameSet(const std::array<std::int32_t, 2>& presentTic
   const double step = nextFrameS_ - lastStepS_;
   lastStepS_ = nextFrameS_;
   if (step > 0.0 && !ball_.step(step, heights(calibration_, presentTicks))) ++stats_.modelFailures;
-  ImuReading r = ball_.readImu();
-  if (!mount_.isApprox(Eigen::Quaterniond::Identity())) {
-    const Eigen::Quaterniond toSensor = mount_.conjugate();
-    r.gyroDps = toSensor * r.gyroDps;
-    r.accG = toSensor * r.accG;
-    const Eigen::Quaterniond ball = model::quaternionFromRollPitchYaw(r.anglesDeg * (M_PI / 180.0));
-    r.anglesDeg = model::rollPitchYawFromQuaternion(ball * mount_) * (180.0 / M_PI);
-  }
+  // Already in the sensor's frame and on the frame's resolution (ball_simulator.h): encoding
+  // changes nothing.
+  const ImuReading r = ball_.readImu();
   for (const auto& frame : {wit::encodeAcceleration(r.accG, kTemperatureC),
                             wit::encodeAngularVelocity(r.gyroDps, kTemperatureC),
                             wit::encodeAngles(r.anglesDeg)}) {
@@ -95,7 +90,8 @@ void WitmotionImuSim::feed(std::span<const std::uint8_t> bytes) {
 }
 
 void WitmotionImuSim::setMountingTiltDeg(double rollDeg, double pitchDeg) {
-  mount_ = model::quaternionFromRollPitchYaw(Eigen::Vector3d(rollDeg, pitchDeg, 0.0) * (M_PI / 180.0));
+  ball_.setSensorMounting(
+      model::quaternionFromRollPitchYaw(Eigen::Vector3d(rollDeg, pitchDeg, 0.0) * (M_PI / 180.0)));
 }
 
 void WitmotionImuSim::applyCommand(std::uint8_t reg, std::uint8_t lo, std::uint8_t hi) {

@@ -13,8 +13,10 @@
 // the bytes (BenchServer, the tests' EmulatedImu) compares baud() with the host's line rate and
 // passes noise instead of frames when they differ. Pure: time only advances through advance().
 //
-// A mounting tilt turns the sensor in the ball: every reading (gyro with its bias, accelerometer,
-// angles) is reported in the tilted sensor frame, so the accelerometer at rest shows the tilt.
+// The readings are the simulated sensor's (BallSimulator: the gyro, accelerometer and on-board
+// fusion's angles of a WitMotion, already on the frames' resolution). A mounting tilt turns the
+// sensor in the ball: every reading (gyro with its bias, accelerometer, angles) is reported in the
+// tilted sensor frame, so the accelerometer at rest shows the tilt.
 #pragma once
 
 #include <Eigen/Core>
@@ -61,7 +63,8 @@ class WitmotionImuSim {
   // The rate it powers up at (as if saved before).
   void setBaud(int baud) { baud_ = baud; }
   // Turns the sensor in the ball by roll then pitch (deg; Z-Y-X convention of
-  // model::quaternionFromRollPitchYaw): readings are then in the sensor's frame.
+  // model::quaternionFromRollPitchYaw): readings are then in the sensor's frame, and its fusion
+  // starts again from the true pose.
   void setMountingTiltDeg(double rollDeg, double pitchDeg);
   const BallSimulator& ball() const { return ball_; }
   const ImuSimStats& stats() const { return stats_; }
@@ -79,7 +82,6 @@ class WitmotionImuSim {
   double unlockedUntilS_ = -1.0;
   int baud_ = 115200;
   int pendingBaud_ = 0;  // written, not yet saved
-  Eigen::Quaterniond mount_ = Eigen::Quaterniond::Identity();  // sensor -> ball
   std::vector<std::uint8_t> input_;
   ImuSimStats stats_;
 };

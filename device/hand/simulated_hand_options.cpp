@@ -13,11 +13,12 @@ BenchModel benchModelOf(const SimulatedHandOptions& o) {
   const bool changed = b.spinEfficiency != o.imu.rollingEfficiency ||
                        b.rollEfficiency != o.imu.rollEfficiency ||
                        b.gyroNoiseDps != o.imu.gyroNoiseDps || b.gyroBiasDps != o.imu.gyroBiasDps ||
-                       b.imuRateHz != o.imuRateHz;
+                       b.accNoiseG != o.imu.accNoiseG || b.imuRateHz != o.imuRateHz;
   b.spinEfficiency = o.imu.rollingEfficiency;
   b.rollEfficiency = o.imu.rollEfficiency;
   b.gyroNoiseDps = o.imu.gyroNoiseDps;
   b.gyroBiasDps = o.imu.gyroBiasDps;
+  b.accNoiseG = o.imu.accNoiseG;
   b.imuRateHz = o.imuRateHz;
   if (changed && b.preset.find("+overrides") == std::string::npos) b.preset += "+overrides";
   return b;

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "device/witmotion/frame.h"
+#include "device/witmotion/frame_encoder.h"
 #include "model/orientation.h"
 
 namespace ballcloth::device {
@@ -12,6 +14,21 @@ namespace ballcloth::device {
 namespace {
 
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+
+// v as a frame of full scale fullScale carries it: rounded to its step, saturated.
+Eigen::Vector3d asFrameCarries(const Eigen::Vector3d& v, double fullScale) {
+  Eigen::Vector3d r;
+  for (int i = 0; i < 3; ++i) r[i] = wit::toRaw(v[i], fullScale) * (fullScale / 32768.0);
+  return r;
+}
+
+model::OrientationEstimatorGains fusionGains() {
+  model::OrientationEstimatorGains g;
+  g.kP = BallSimulator::kFusionGainPerS;
+  return g;
+}
 
 const ImuModel& checked(const ImuModel& imu) {
   if (auto error = validate(imu)) throw std::invalid_argument(*error);
@@ -49,10 +66,21 @@ BallSimulator::BallSimulator(const model::Params& p, const ImuModel& imu,
                     imu) {}
 
 BallSimulator::BallSimulator(std::unique_ptr<BallPlant> plant, const ImuModel& imu)
-    : plant_(std::move(plant)), imu_(checked(imu)), rng_(imu.seed) {
+    : plant_(std::move(plant)), imu_(checked(imu)), rng_(imu.seed), fusion_(fusionGains()) {
   if (!plant_) throw std::invalid_argument("simulated ball: no plant");
   lastRead_ = {plant_->timeS(), plant_->orientation(), plant_->specificForceBaseG()};
+  restartFusion();
   remember();
+}
+
+void BallSimulator::restartFusion() {
+  fusion_.reset(lastRead_.Q * mount_);
+  fusionAcc_ = mount_.conjugate() * (lastRead_.Q.conjugate() * lastRead_.specificForceBaseG);
+}
+
+void BallSimulator::setSensorMounting(const Eigen::Quaterniond& sensorToBall) {
+  mount_ = sensorToBall.normalized();
+  restartFusion();
 }
 
 void BallSimulator::remember() {
@@ -78,22 +106,32 @@ ImuReading BallSimulator::readImu() {
   ImuReading r;
   r.tS = pose->tS;
   const double dt = pose->tS - lastRead_.tS;
+  Eigen::Vector3d gyroBall = imu_.gyroBiasDps;
   if (dt > 0.0) {
     const Eigen::Vector3d bodyRotation =
         model::rotationVectorFromQuaternion(lastRead_.Q.conjugate() * pose->Q);
-    r.gyroDps = bodyRotation / dt * kDegPerRad;
+    gyroBall += bodyRotation / dt * kDegPerRad;
   }
   lastRead_ = *pose;
-  r.accG = pose->Q.conjugate() * pose->specificForceBaseG;
-  r.anglesDeg = model::rollPitchYawFromQuaternion(pose->Q) * kDegPerRad;
-
-  r.gyroDps += imu_.gyroBiasDps;
+  const Eigen::Quaterniond toSensor = mount_.conjugate();
+  Eigen::Vector3d gyro = toSensor * gyroBall;
+  Eigen::Vector3d acc = toSensor * (pose->Q.conjugate() * pose->specificForceBaseG);
   if (imu_.gyroNoiseDps > 0.0) {
-    for (int i = 0; i < 3; ++i) r.gyroDps[i] += imu_.gyroNoiseDps * normal_(rng_);
+    for (int i = 0; i < 3; ++i) gyro[i] += imu_.gyroNoiseDps * normal_(rng_);
   }
   if (imu_.accNoiseG > 0.0) {
-    for (int i = 0; i < 3; ++i) r.accG[i] += imu_.accNoiseG * normal_(rng_);
+    for (int i = 0; i < 3; ++i) acc[i] += imu_.accNoiseG * normal_(rng_);
   }
+  // The on-board fusion sees its own readings, at the sensor's precision, not the frame's. Each
+  // step turns by the gyro over the interval and corrects the tilt the estimate had at its start
+  // against the accelerometer read there, so exact readings leave it exact.
+  if (dt > 0.0) fusion_.update(gyro * kRadPerDeg, fusionAcc_, dt);
+  fusionAcc_ = acc;
+  r.gyroDps = asFrameCarries(gyro, wit::kAngularVelocityFullScaleDps);
+  r.accG = asFrameCarries(acc, wit::kAccelerationFullScaleG);
+  r.anglesDeg =
+      asFrameCarries(model::rollPitchYawFromQuaternion(fusion_.orientation()) * kDegPerRad,
+                     wit::kAngleFullScaleDeg);
   return r;
 }
 

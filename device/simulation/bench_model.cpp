@@ -71,6 +71,9 @@ std::optional<std::string> validate(const BenchModel& b) {
   if (!b.gyroBiasDps.allFinite() || b.gyroBiasDps.cwiseAbs().maxCoeff() > 100.0) {
     return "bench model: gyro bias must be within +-100 deg/s per axis";
   }
+  if (!std::isfinite(b.accNoiseG) || b.accNoiseG < 0.0 || b.accNoiseG > 1.0) {
+    return "bench model: accelerometer noise must be in [0, 1] g, got " + text(b.accNoiseG);
+  }
   if (!std::isfinite(b.imuRateHz) || b.imuRateHz <= 0.0 || b.imuRateHz > 1000.0) {
     return "bench model: IMU rate must be in (0, 1000] Hz, got " + text(b.imuRateHz);
   }
@@ -91,6 +94,7 @@ void applyToImu(const BenchModel& b, ImuModel& imu) {
   imu.rollEfficiency = b.rollEfficiency;
   imu.gyroNoiseDps = b.gyroNoiseDps;
   imu.gyroBiasDps = b.gyroBiasDps;
+  imu.accNoiseG = b.accNoiseG;
 }
 
 nlohmann::json toJson(const BenchModel& b) {
@@ -101,6 +105,7 @@ nlohmann::json toJson(const BenchModel& b) {
                       {"backlash_mm", b.backlashMm},
                       {"noise_dps", b.gyroNoiseDps},
                       {"gyro_bias_dps", {b.gyroBiasDps.x(), b.gyroBiasDps.y(), b.gyroBiasDps.z()}},
+                      {"acc_noise_g", b.accNoiseG},
                       {"imu_rate_hz", b.imuRateHz}};
   if (b.a) j["a"] = *b.a;
   if (b.A) j["A"] = *b.A;
@@ -111,8 +116,9 @@ nlohmann::json toJson(const BenchModel& b) {
 BenchModel benchModelFromJson(const nlohmann::json& j, const BenchModel& base) {
   if (!j.is_object()) throw std::invalid_argument("bench model: expected a JSON object");
   static const std::set<std::string> known = {
-      "preset",     "roll_efficiency", "spin_efficiency", "a",           "A",    "R",
-      "servo_lag_s", "backlash_mm",    "noise_dps",       "gyro_bias_dps", "imu_rate_hz"};
+      "preset",      "roll_efficiency", "spin_efficiency", "a",         "A",
+      "R",           "servo_lag_s",     "backlash_mm",     "noise_dps", "gyro_bias_dps",
+      "acc_noise_g", "imu_rate_hz"};
   for (const auto& [key, value] : j.items()) {
     if (!known.count(key)) throw std::invalid_argument("bench model: unknown key \"" + key + "\"");
   }
@@ -149,6 +155,7 @@ BenchModel benchModelFromJson(const nlohmann::json& j, const BenchModel& base) {
   take("servo_lag_s", b.servoLagS);
   take("backlash_mm", b.backlashMm);
   take("noise_dps", b.gyroNoiseDps);
+  take("acc_noise_g", b.accNoiseG);
   take("imu_rate_hz", b.imuRateHz);
   takeLength("a", b.a);
   takeLength("A", b.A);

@@ -11,7 +11,8 @@
 //   servoLagS       first-order lag of each fingertip behind its command (time constant, s);
 //   backlashMm      dead band of the fingertip drive: reversing the command moves nothing until the
 //                   command has travelled this far back (mm);
-//   gyroNoiseDps, gyroBiasDps, imuRateHz  the IMU in the ball.
+//   gyroNoiseDps, gyroBiasDps, accNoiseG, imuRateHz  the IMU in the ball (its resolution and
+//                   its drifting on-board angles are the WitMotion's always: ball_simulator.h).
 //
 // The "paper" preset is a calibrated model, not data: its values are chosen so that the open-loop
 // method on this simulation lands near the losses the paper measured on its bench.
@@ -39,6 +40,7 @@ struct BenchModel {
   double backlashMm = 0.0;  // >= 0
   double gyroNoiseDps = 0.0;
   Eigen::Vector3d gyroBiasDps{0, 0, 0};
+  double accNoiseG = 0.0;  // accelerometer white noise per axis, g, [0, 1]
   double imuRateHz = 50.0;  // (0, 1000]
   std::string preset = "ideal";  // the preset it started from, "+overrides" when changed since
 
@@ -57,13 +59,14 @@ std::optional<std::string> validate(const BenchModel& b);
 model::Params benchParams(const model::Params& planner, const BenchModel& b);
 
 // Sets what the bench model says about the ball and its IMU: spin and roll efficiency, gyro noise
-// and bias (the IMU rate is the caller's to set).
+// and bias, accelerometer noise (the IMU rate is the caller's to set).
 void applyToImu(const BenchModel& b, ImuModel& imu);
 
 // JSON with the option names (roll_efficiency, spin_efficiency, a, A, R, servo_lag_s, backlash_mm,
-// noise_dps, gyro_bias_dps [x, y, z], imu_rate_hz, preset). fromJson starts from `base` (usually a
-// preset, or the file's own "preset" key) and overrides the keys present; it throws
-// std::invalid_argument naming the field for a wrong type, an unknown key or a value out of range.
+// noise_dps, gyro_bias_dps [x, y, z], acc_noise_g, imu_rate_hz, preset). fromJson starts from
+// `base` (usually a preset, or the file's own "preset" key) and overrides the keys present; it
+// throws std::invalid_argument naming the field for a wrong type, an unknown key or a value out of
+// range.
 nlohmann::json toJson(const BenchModel& b);
 BenchModel benchModelFromJson(const nlohmann::json& j, const BenchModel& base = {});
 // Reads a bench model file over `base`; throws std::runtime_error naming the file and the field.

@@ -71,6 +71,7 @@ SimulatedBenchEditor::SimulatedBenchEditor(QWidget* parent) : QWidget(parent) {
   biasX_ = addField("benchGyroBiasX", -100.0, 100.0, false);
   biasY_ = addField("benchGyroBiasY", -100.0, 100.0, false);
   biasZ_ = addField("benchGyroBiasZ", -100.0, 100.0, false);
+  accNoise_ = addField("benchAccNoise", 0.0, 1.0, false);
   imuRate_ = addField("benchImuRate", 0.0, 1000.0, true);
   form_->addRow(error_);
 
@@ -118,6 +119,7 @@ void SimulatedBenchEditor::showValues(const device::BenchModel& b) {
   biasX_->setText(text(b.gyroBiasDps.x()));
   biasY_->setText(text(b.gyroBiasDps.y()));
   biasZ_->setText(text(b.gyroBiasDps.z()));
+  accNoise_->setText(text(b.accNoiseG));
   imuRate_->setText(text(b.imuRateHz));
 }
 
@@ -144,6 +146,7 @@ device::BenchModel SimulatedBenchEditor::bench() const {
   take(biasX_, b.gyroBiasDps.x());
   take(biasY_, b.gyroBiasDps.y());
   take(biasZ_, b.gyroBiasDps.z());
+  take(accNoise_, b.accNoiseG);
   take(imuRate_, b.imuRateHz);
   // Values that repeat the preset's are the preset, whatever the choice says.
   if (!(b == base_)) b.preset = base_.preset + "+overrides";
@@ -209,6 +212,7 @@ QString SimulatedBenchEditor::fieldLabel(const QLineEdit* edit) const {
   if (edit == biasX_) return tr("Gyro bias X (°/s)");
   if (edit == biasY_) return tr("Gyro bias Y (°/s)");
   if (edit == biasZ_) return tr("Gyro bias Z (°/s)");
+  if (edit == accNoise_) return tr("Accelerometer noise (g)");
   return tr("IMU rate (Hz)");
 }
 
@@ -244,6 +248,9 @@ void SimulatedBenchEditor::retranslate() {
   roll_->setToolTip(tr("Micro-slip: the ball's horizontal rotation as a fraction of what the "
                        "contact point's motion implies; range %1")
                         .arg(rangeText(fields_[1])));
+  accNoise_->setToolTip(tr("White noise of the IMU's accelerometer (1 sigma per axis); it reaches "
+                           "the IMU's own roll and pitch through their fusion; range %1")
+                            .arg(rangeText(fields_[11])));
   const QString e = error();
   error_->setText(e);
   error_->setVisible(!e.isEmpty());

@@ -77,6 +77,7 @@ class SimulatedBenchEditor : public QWidget {
   QLineEdit* biasX_ = nullptr;
   QLineEdit* biasY_ = nullptr;
   QLineEdit* biasZ_ = nullptr;
+  QLineEdit* accNoise_ = nullptr;
   QLineEdit* imuRate_ = nullptr;
   device::BenchModel base_;  // the preset the fields started from
 };

@@ -62,16 +62,16 @@ TEST(BenchModelOptions, RollingEfficiencyIsTheOldNameOfSpinEfficiency) {
 }
 
 TEST(BenchModelOptions, EverySingleFlagReachesItsField) {
-  const BenchModel b =
-      resolved({"--roll-efficiency", "0.9", "--bench-A", "152", "--bench-R", "29", "--backlash-mm",
-                "0.1", "--noise-dps", "0.4", "--gyro-bias-dps", "0.1,-0.2,0.3", "--imu-rate-hz",
-                "100"});
+  const BenchModel b = resolved({"--roll-efficiency", "0.9", "--bench-A", "152", "--bench-R", "29",
+                                 "--backlash-mm", "0.1", "--noise-dps", "0.4", "--gyro-bias-dps",
+                                 "0.1,-0.2,0.3", "--acc-noise-g", "0.004", "--imu-rate-hz", "100"});
   EXPECT_EQ(b.rollEfficiency, 0.9);
   EXPECT_EQ(b.A, 152.0);
   EXPECT_EQ(b.R, 29.0);
   EXPECT_EQ(b.backlashMm, 0.1);
   EXPECT_EQ(b.gyroNoiseDps, 0.4);
   EXPECT_EQ(b.gyroBiasDps, Eigen::Vector3d(0.1, -0.2, 0.3));
+  EXPECT_EQ(b.accNoiseG, 0.004);
   EXPECT_EQ(b.imuRateHz, 100.0);
   EXPECT_EQ(b.preset, "ideal+overrides");
 }
@@ -87,6 +87,8 @@ TEST(BenchModelOptions, BadValuesAreRefusedNamingTheOption) {
   EXPECT_NE(refusal({"--backlash-mm", "-0.1"}).find("--backlash-mm"), std::string::npos);
   EXPECT_NE(refusal({"--noise-dps", "-1"}).find("--noise-dps"), std::string::npos);
   EXPECT_NE(refusal({"--gyro-bias-dps", "0,0,1000"}).find("--gyro-bias-dps"), std::string::npos);
+  EXPECT_NE(refusal({"--acc-noise-g", "-0.01"}).find("--acc-noise-g"), std::string::npos);
+  EXPECT_NE(refusal({"--acc-noise-g", "2"}).find("--acc-noise-g"), std::string::npos);
   EXPECT_NE(refusal({"--imu-rate-hz", "0"}).find("--imu-rate-hz"), std::string::npos);
   EXPECT_NE(refusal({"--bench-model", "/nonexistent/bench.json"}).find("--bench-model"),
             std::string::npos);
@@ -95,10 +97,11 @@ TEST(BenchModelOptions, BadValuesAreRefusedNamingTheOption) {
 
 TEST(BenchModelOptions, ArgumentsHandTheSameBenchToAChild) {
   for (const std::vector<std::string>& args :
-       {std::vector<std::string>{}, {"--bench-preset", "paper"},
+       {std::vector<std::string>{},
+        {"--bench-preset", "paper"},
         {"--bench-preset", "paper", "--spin-efficiency", "0.123456789", "--bench-a", "78",
          "--gyro-bias-dps", "0.1,0,-0.3"},
-        {"--servo-lag-s", "0.03", "--imu-rate-hz", "200"}}) {
+        {"--servo-lag-s", "0.03", "--acc-noise-g", "0.002", "--imu-rate-hz", "200"}}) {
     const BenchModel b = resolved(args);
     EXPECT_EQ(resolved(benchModelArguments(b)), b);
   }

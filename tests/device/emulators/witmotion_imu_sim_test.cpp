@@ -39,7 +39,8 @@ TEST(WitmotionImuSim, EmitsOrderedFrameSetsAtTheRate) {
 }
 
 // The same heights through the servo calibration into a BallSimulator stepped by hand must give the
-// same readings, to the frames' resolution (2000/32768 deg/s, 16/32768 g, 180/32768 deg).
+// same readings: the simulator already reports on the frames' resolution (2000/32768 deg/s,
+// 16/32768 g, 180/32768 deg), so the frames carry its values unchanged.
 TEST(WitmotionImuSim, ReadsTheBallModelAtTheServoHeights) {
   const double rate = 100.0;
   WitmotionImuSim imu(model::Params{}, ImuModel{}, rate);
@@ -62,9 +63,9 @@ TEST(WitmotionImuSim, ReadsTheBallModelAtTheServoHeights) {
     const Eigen::Vector3d acc = frames[3 * i].vector();
     const Eigen::Vector3d gyro = frames[3 * i + 1].vector();
     const Eigen::Vector3d angles = frames[3 * i + 2].vector();
-    EXPECT_LE((acc - expected[i].accG).cwiseAbs().maxCoeff(), 0.5 * 16.0 / 32768 + 1e-12) << i;
-    EXPECT_LE((gyro - expected[i].gyroDps).cwiseAbs().maxCoeff(), 0.5 * 2000.0 / 32768 + 1e-12) << i;
-    EXPECT_LE((angles - expected[i].anglesDeg).cwiseAbs().maxCoeff(), 0.5 * 180.0 / 32768 + 1e-12) << i;
+    EXPECT_LE((acc - expected[i].accG).cwiseAbs().maxCoeff(), 1e-12) << i;
+    EXPECT_LE((gyro - expected[i].gyroDps).cwiseAbs().maxCoeff(), 1e-12) << i;
+    EXPECT_LE((angles - expected[i].anglesDeg).cwiseAbs().maxCoeff(), 1e-12) << i;
     maxGyro = std::max(maxGyro, expected[i].gyroDps.norm());
   }
   EXPECT_GT(maxGyro, 10.0);  // the ball really rolled

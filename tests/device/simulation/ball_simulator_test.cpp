@@ -28,7 +28,9 @@ TEST(BallSimulator, AtRestTheImuReadsGravityAndNoRate) {
 
 // Drives the fingertips along a smooth path and checks the IMU against the simulator's own pose:
 // integrating the reported gyro (an independent integrator, model::stepWithBodyOmega) reproduces
-// the orientation, and the accelerometer is "up" in the body frame.
+// the orientation up to the gyro's rounding (at most half a step, 1000/32768 deg/s, per axis and
+// reading: 1.8e-3 rad over these 100 readings at worst), and the accelerometer is "up" in the body
+// frame to its resolution.
 TEST(BallSimulator, GyroIntegratesBackToTheOrientation) {
   BallSimulator ball(model::Params{});
   QuasiStaticBall plant(model::Params{});
@@ -43,10 +45,10 @@ TEST(BallSimulator, GyroIntegratesBackToTheOrientation) {
       const ImuReading r = ball.readImu();
       Q = model::stepWithBodyOmega(Q, r.gyroDps * kRadPerDeg, 0.02);
       const Eigen::Vector3d up = ball.orientation().conjugate() * Eigen::Vector3d::UnitZ();
-      EXPECT_NEAR((r.accG - up).norm(), 0.0, 1e-12);
+      EXPECT_LE((r.accG - up).cwiseAbs().maxCoeff(), 0.5 * 16.0 / 32768 + 1e-15);
     }
   }
-  EXPECT_LT(Q.angularDistance(ball.orientation()), 1e-9);
+  EXPECT_LT(Q.angularDistance(ball.orientation()), 1.8e-3);
   EXPECT_GT(ball.orientation().angularDistance(Eigen::Quaterniond::Identity()), 0.1);
   // The IMU reports its plant's ball, and with efficiency 1 that ball is the model ball.
   EXPECT_EQ(ball.orientation().coeffs(), plant.orientation().coeffs());
@@ -171,6 +173,92 @@ TEST(BallSimulator, NoiseAndBiasAreDeterministicPerSeed) {
   EXPECT_TRUE(differs);
   EXPECT_NEAR(sum / n, 0.0, 0.05);               // mean: bias only (5 sigma of the mean: 0.04)
   EXPECT_NEAR(std::sqrt(sumSq / n), 0.5, 0.03);  // standard deviation as configured
+}
+
+// Whether a value is a whole number of steps of a frame of full scale fullScale.
+bool onTheFramesResolution(const Eigen::Vector3d& v, double fullScale) {
+  for (int i = 0; i < 3; ++i) {
+    const double steps = v[i] / (fullScale / 32768.0);
+    if (std::abs(steps - std::round(steps)) > 1e-6) return false;
+  }
+  return true;
+}
+
+// The in-process sensor is no finer than the WitMotion's frames: every gyro, acceleration and
+// angle reading is a whole number of the frame's steps, however noisy the ball.
+TEST(BallSimulator, TheReadingsAreOnTheFramesResolution) {
+  ImuModel imu;
+  imu.gyroNoiseDps = 0.3;
+  imu.accNoiseG = 0.01;
+  BallSimulator ball(model::Params{}, imu);
+  double maxGyro = 0.0;
+  for (int i = 1; i <= 2000; ++i) {
+    const double t = i * 0.001;
+    ASSERT_TRUE(
+        ball.step(0.001, Eigen::Vector2d(8.0 * std::sin(2.0 * t), 6.0 * std::sin(3.0 * t))));
+    if (i % 20 != 0) continue;
+    const ImuReading r = ball.readImu();
+    ASSERT_TRUE(onTheFramesResolution(r.gyroDps, 2000.0)) << r.gyroDps.transpose();
+    ASSERT_TRUE(onTheFramesResolution(r.accG, 16.0)) << r.accG.transpose();
+    ASSERT_TRUE(onTheFramesResolution(r.anglesDeg, 180.0)) << r.anglesDeg.transpose();
+    maxGyro = std::max(maxGyro, r.gyroDps.norm());
+  }
+  EXPECT_GT(maxGyro, 5.0);  // the ball rolled
+}
+
+// The angles are the sensor's own fusion, not the true pose: on a ball at rest with a gyro bias,
+// gravity holds roll and pitch within bias / kP of the truth (0.3 deg/s over 1/s: 0.3 deg), while
+// the yaw drifts with the integrated vertical bias, 0.5 deg/s for 60 s, although the ball never
+// turned. With no bias and no noise, the fusion is exact: the angles are the true pose's.
+TEST(BallSimulator, TheAnglesComeFromADriftingOnBoardFusion) {
+  ImuModel imu;
+  imu.gyroBiasDps = {0.3, -0.2, 0.5};
+  imu.gyroNoiseDps = 0.3;
+  imu.accNoiseG = 0.005;
+  BallSimulator ball(model::Params{}, imu);
+  ImuReading r;
+  for (int i = 1; i <= 3000; ++i) {
+    ASSERT_TRUE(ball.step(0.02, Eigen::Vector2d::Zero()));
+    r = ball.readImu();
+  }
+  EXPECT_LT(ball.orientation().angularDistance(Eigen::Quaterniond::Identity()), 1e-9);
+  EXPECT_NEAR(r.anglesDeg.z(), 0.5 * 60.0, 1.5);  // random walk of the noise: 0.3 deg (1 sigma)
+  EXPECT_LT(std::abs(r.anglesDeg.x()), 0.6);
+  EXPECT_LT(std::abs(r.anglesDeg.y()), 0.6);
+  // A rolling ball, no bias and no noise: the fusion integrates the exact rates.
+  BallSimulator rolling(model::Params{});
+  for (int i = 1; i <= 2000; ++i) {
+    const double t = i * 0.001;
+    ASSERT_TRUE(
+        rolling.step(0.001, Eigen::Vector2d(8.0 * std::sin(2.0 * t), 6.0 * std::sin(3.0 * t))));
+    if (i % 20 != 0) continue;
+    r = rolling.readImu();
+    const Eigen::Vector3d truth =
+        model::rollPitchYawFromQuaternion(rolling.orientation()) / kRadPerDeg;
+    EXPECT_LE((r.anglesDeg - truth).cwiseAbs().maxCoeff(), 0.5 * 180.0 / 32768 + 1e-9) << t;
+  }
+}
+
+// A sensor mounted askew reports in its own frame: at rest the accelerometer shows the tilt and
+// the angles are the sensor's (roll 3, pitch -2 deg), the bias turned into the sensor's frame.
+TEST(BallSimulator, AMountedSensorReportsInItsOwnFrame) {
+  ImuModel imu;
+  imu.gyroBiasDps = {0.5, -0.3, 0.2};
+  BallSimulator ball(model::Params{}, imu);
+  const Eigen::Quaterniond mount =
+      model::quaternionFromRollPitchYaw(Eigen::Vector3d(3.0, -2.0, 0.0) * kRadPerDeg);
+  ball.setSensorMounting(mount);
+  ASSERT_TRUE(ball.step(0.02, Eigen::Vector2d::Zero()));
+  const ImuReading r = ball.readImu();
+  const Eigen::Vector3d acc = mount.conjugate() * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d gyro = mount.conjugate() * imu.gyroBiasDps;
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(r.accG[i], acc[i], 0.5 * 16.0 / 32768) << i;
+    EXPECT_NEAR(r.gyroDps[i], gyro[i], 0.5 * 2000.0 / 32768) << i;
+  }
+  // One reading of fusion: the bias has turned it by up to 0.5 deg/s over 20 ms.
+  EXPECT_NEAR(r.anglesDeg.x(), 3.0, 0.015);
+  EXPECT_NEAR(r.anglesDeg.y(), -2.0, 0.015);
 }
 
 TEST(BallSimulator, LatencyDelaysTheReadings) {

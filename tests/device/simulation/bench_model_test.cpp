@@ -32,6 +32,7 @@ TEST(BenchModel, JsonRoundTripKeepsEveryField) {
   b.A = 152.0;
   b.R = 29.5;
   b.gyroBiasDps = {0.1, -0.2, 0.3};
+  b.accNoiseG = 0.003;
   b.imuRateHz = 100.0;
   b.preset = "paper+overrides";
   const BenchModel back = benchModelFromJson(toJson(b));
@@ -75,6 +76,8 @@ TEST(BenchModel, EachBadValueIsRefusedWithItsName) {
   EXPECT_NE(refusal({{"backlash_mm", 6.0}}).find("backlash"), std::string::npos);
   EXPECT_NE(refusal({{"noise_dps", -1.0}}).find("gyro noise"), std::string::npos);
   EXPECT_NE(refusal({{"gyro_bias_dps", {0.0, 0.0, 500.0}}}).find("gyro bias"), std::string::npos);
+  EXPECT_NE(refusal({{"acc_noise_g", -0.1}}).find("accelerometer noise"), std::string::npos);
+  EXPECT_NE(refusal({{"acc_noise_g", 1.5}}).find("accelerometer noise"), std::string::npos);
   EXPECT_NE(refusal({{"imu_rate_hz", 0.0}}).find("IMU rate"), std::string::npos);
   EXPECT_NE(refusal({{"imu_rate_hz", "fast"}}).find("\"imu_rate_hz\" must be a number"),
             std::string::npos);

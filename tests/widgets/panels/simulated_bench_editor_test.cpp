@@ -104,6 +104,13 @@ TEST(SimulatedBenchEditor, ABadValueIsRefusedNamingTheFieldAndKeptAsTyped) {
   retype(field(editor, "benchGyroBiasY"), QStringLiteral("-150"));
   EXPECT_TRUE(editor.error().contains(QStringLiteral("Gyro bias Y"))) << editor.error().toStdString();
   retype(field(editor, "benchGyroBiasY"), QStringLiteral("0"));
+  retype(field(editor, "benchAccNoise"), QStringLiteral("1.5"));
+  EXPECT_TRUE(editor.error().contains(QStringLiteral("Accelerometer noise (g)")))
+      << editor.error().toStdString();
+  EXPECT_TRUE(editor.error().contains(QStringLiteral("[0, 1]"))) << editor.error().toStdString();
+  retype(field(editor, "benchAccNoise"), QStringLiteral("0.004"));
+  EXPECT_TRUE(editor.error().isEmpty()) << editor.error().toStdString();
+  EXPECT_DOUBLE_EQ(editor.bench().accNoiseG, 0.004);
   retype(field(editor, "benchImuRate"), QStringLiteral("0"));
   EXPECT_TRUE(editor.error().contains(QStringLiteral("IMU rate"))) << editor.error().toStdString();
 }
@@ -132,6 +139,7 @@ TEST(SimulatedBenchEditor, SetBenchShowsAPresetOrCustomModel) {
   SimulatedBenchEditor editor;
   device::BenchModel b = *device::benchPreset("paper");
   b.gyroBiasDps = {0.5, -0.25, 2.0};
+  b.accNoiseG = 0.002;
   b.R = 31.0;
   b.preset = "paper+overrides";
   editor.setBench(b);
