@@ -186,7 +186,8 @@ void addRunCommand(CLI::App& app, Action& action) {
                 "of sinusoids on each finger within the travel and speed limits (for `identify`)");
   sub->add_option("--identified", opts->identifiedFile,
                   "pre-compensate the plan with a model saved by `identify --out FILE`: its k and "
-                  "B, its spin efficiency (a larger circle) and its servo lag (the input leads)");
+                  "B, its spin efficiency (a larger circle), its servo lag (the input leads) and "
+                  "its gyro bias (taken off every reading)");
   sub->add_option("--record-dir", opts->recordDir,
                   "folder for the session folders (each run makes a new one)")
       ->capture_default_str();

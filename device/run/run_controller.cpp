@@ -64,6 +64,12 @@ std::string RunController::start() {
     fail(resolved_.error, std::move(why));
     return error_;
   }
+  if (options_.identified && options_.identified->gyroBiasDps &&
+      options_.plan.kind != PlanKind::kExcite) {
+    // The bias was measured on the readings this hand gives, corrected if it corrects them.
+    identifiedCorrection_ = withBallFrameGyroBias(
+        options_.hand.imuCorrection.value_or(ImuCorrection{}), *options_.identified->gyroBiasDps);
+  }
   FeedbackLoopCreation loop =
       makeFeedbackLoop(options_.feedback, resolved_, map_, options_.params, options_.zLimitMm);
   if (!loop.error.empty()) {
@@ -111,7 +117,7 @@ void RunController::beginRunning(bool hasTruth) {
   info.plan = SessionPlan{options_.plan, resolved_.periodS, resolved_.reference.amplitudeMm};
   info.ports = options_.hand.ports;
   info.calibration = options_.hand.calibration;
-  info.imuCorrection = options_.hand.imuCorrection;
+  info.imuCorrection = identifiedCorrection_ ? identifiedCorrection_ : options_.hand.imuCorrection;
   info.hasTruth = hasTruth;
   info.hasCommand = feedback_ != nullptr;  // every row of a loop's run carries its command
   const std::string error = recorder_.open(newSessionDir(options_.recordParent), info);
@@ -153,6 +159,13 @@ std::vector<SessionRow> RunController::poll() {
     }
     Sample runSample = s;
     runSample.tS = t;
+    if (identifiedCorrection_) {
+      if (runSample.hasRawImu) {  // corrected by the hand: correct the raw readings once
+        runSample.gyroDps = runSample.gyroRawDps;
+        runSample.accG = runSample.accRawG;
+      }
+      applyImuCorrection(*identifiedCorrection_, runSample);
+    }
     // Dead reckoning starts where the model puts the contact point at the first sample: through
     // the map the plan was made with (the exact plan lands on the reference by construction).
     const Eigen::Vector2d Xce0 = options_.plan.inverse == InverseKind::kExact

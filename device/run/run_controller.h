@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "device/hand/hand.h"
+#include "device/hand/imu_correction.h"
 #include "device/recording/session_reader.h"
 #include "device/recording/session_recorder.h"
 #include "device/run/feedback_loop.h"
@@ -53,7 +54,10 @@ struct RunOptions {
   double zLimitMm = 20.0;               // the planner's travel check (the hand clamps anyway)
   std::optional<model::LinearMap> map;  // a fit the caller already has; else fitted at start()
   // A model identified from a recorded run: the plan is pre-compensated with it (its map replaces
-  // `map`; run_plan.h), and feedback starts from it.
+  // `map`; run_plan.h), and feedback starts from it. Its gyro bias, when it has one, is taken off
+  // every sample's gyro before anything reads it, and the session records the one correction that
+  // does both the hand's and this (ImuCorrection, with the raw readings beside); an excitation
+  // plan takes neither, being what identification measures.
   std::optional<IdentifiedModel> identified;
   std::filesystem::path recordParent;  // sessions go to recordParent/<timestamp>; empty: none
   HandRecord hand;                     // the hand's ports and calibration, for session.json
@@ -125,6 +129,9 @@ class RunController {
   long droppedAtStart_ = 0;
   long finalDropped_ = 0;
   Eigen::Vector2d lastCommandMm_{0, 0};
+  // The identified gyro bias folded into the hand's correction (imu_correction.h), applied to
+  // every sample of the run; empty: the samples are taken as the hand gives them.
+  std::optional<ImuCorrection> identifiedCorrection_;
 };
 
 // The summary of a recorded session, computed from its rows as the live run computed it.

@@ -9,6 +9,7 @@
 
 #include "device/hand/simulated_hand.h"
 #include "model/linear_map.h"
+#include "model/orientation.h"
 #include "tests/device/recording/dev_full_support.h"
 
 namespace ballcloth::device {
@@ -257,6 +258,62 @@ TEST(RunController, AWriteErrorBeforeStopFailsTheRun) {
   ASSERT_TRUE(recorded.ok) << recorded.error;
   ASSERT_TRUE(recorded.manifest.summary);
   EXPECT_EQ(recorded.manifest.summary->error, controller.error());
+  fs::remove_all(parent);
+}
+
+// The identified gyro bias is taken off every sample of the run, judged against the plant's truth:
+// over a spin, each axis of the rows' gyro averages to the ball's true body rate (log of the
+// truth's turn between rows over their interval; the simulated gyro's rounding is at most 0.03
+// deg/s), where without the model each axis stays off by its bias. The session records the
+// correction the run made and the readings as the hand gave them.
+TEST(RunController, TheIdentifiedGyroBiasIsTakenOffEverySample) {
+  const Eigen::Vector3d bias(0.3, -0.2, 0.5);
+  IdentifiedModel identified;
+  identified.map = benchMap();
+  identified.gyroBiasDps = bias;
+  const fs::path parent =
+      fs::temp_directory_path() / ("ballcloth-run-bias-" + std::to_string(::getpid()));
+  fs::remove_all(parent);
+  for (const bool withModel : {false, true}) {
+    SCOPED_TRACE(withModel);
+    SimulatedHandOptions o = asFastAsItComputes();
+    o.imu.gyroBiasDps = bias;
+    SimulatedHand hand(o);
+    ASSERT_EQ(hand.connect().message, "");
+    RunOptions r = spinRun(3.0, withModel ? parent : fs::path());
+    if (withModel) r.identified = identified;
+    RunController controller(hand, r);
+    ASSERT_EQ(controller.start(), "");
+    std::vector<SessionRow> rows;
+    while (!controller.done()) {
+      auto more = controller.poll();
+      rows.insert(rows.end(), more.begin(), more.end());
+    }
+    ASSERT_EQ(controller.state(), RunState::kFinished) << controller.error();
+    ASSERT_GT(rows.size(), 100u);
+    Eigen::Vector3d meanError = Eigen::Vector3d::Zero();
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+      const double dt = rows[i].sample.tS - rows[i - 1].sample.tS;
+      const Eigen::Vector3d trueRateDps =
+          model::rotationVectorFromQuaternion(rows[i - 1].truth.value().Q.conjugate() *
+                                              rows[i].truth.value().Q) /
+          dt * (180.0 / M_PI);
+      meanError += rows[i].sample.gyroDps - trueRateDps;
+    }
+    meanError /= static_cast<double>(rows.size() - 1);
+    const Eigen::Vector3d expected = withModel ? Eigen::Vector3d::Zero() : bias;
+    for (int axis = 0; axis < 3; ++axis) EXPECT_NEAR(meanError[axis], expected[axis], 0.02) << axis;
+    if (!withModel) continue;
+    const RecordedSession recorded = readSession(controller.sessionDir());
+    ASSERT_TRUE(recorded.ok) << recorded.error;
+    ASSERT_TRUE(recorded.manifest.imuCorrection);
+    EXPECT_EQ(recorded.manifest.imuCorrection->gyroBiasDps, bias);
+    ASSERT_TRUE(recorded.samples.hasRawImu);
+    const Sample& first = recorded.samples.rows.front().sample;
+    for (int axis = 0; axis < 3; ++axis) {
+      EXPECT_NEAR(first.gyroRawDps[axis] - first.gyroDps[axis], bias[axis], 1e-4) << axis;
+    }
+  }
   fs::remove_all(parent);
 }
 
