@@ -12,6 +12,7 @@
 #include <QTest>
 #include <thread>
 
+#include "model/orientation.h"
 #include "tests/support/bench_thread.h"
 
 namespace ballcloth::widgets {
@@ -51,9 +52,16 @@ TEST(ImuSetupPage, FindsTheImuSetsTheRateAndMeasuresBiasAndTilt) {
   EXPECT_TRUE(page.busy());
   EXPECT_FALSE(page.levelButton()->isEnabled()) << "one step at a time";
   ASSERT_TRUE(waitIdle(page));
-  // The tilt turns the bias into the sensor's frame: Rx(3)^T Ry(-2)^T (0.5, -0.3, 0.2).
-  EXPECT_NEAR(context.gyroBiasDps.norm(), Eigen::Vector3d(0.5, -0.3, 0.2).norm(), 0.05)
-      << page.statusText().toStdString();
+  // The tilt turns the bias into the sensor's frame: Rx(3)^T Ry(-2)^T (0.5, -0.3, 0.2), axis by
+  // axis within the gyro's step (2000/32768 deg/s) and the noise's mean over the rest.
+  const Eigen::Vector3d inSensor =
+      model::quaternionFromRollPitchYaw(Eigen::Vector3d(3.0, -2.0, 0.0) * (M_PI / 180.0))
+          .conjugate() *
+      options.imu.gyroBiasDps;
+  for (int axis = 0; axis < 3; ++axis) {
+    EXPECT_NEAR(context.gyroBiasDps[axis], inSensor[axis], 0.05)
+        << axis << " " << page.statusText().toStdString();
+  }
   EXPECT_TRUE(page.biasText().startsWith(QStringLiteral("bias (")))
       << page.biasText().toStdString();
 
