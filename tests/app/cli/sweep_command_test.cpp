@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -45,7 +46,10 @@ std::string fileText(const fs::path& p) {
 // and spin land on the plan: radius within 3 % of C, spin within 3 % of the target. What differs:
 // the plan inverts the fitted linear map while the simulated ball sits on the exact equilibrium,
 // so the circle comes out about 1 % small, and for small C the spin goes as C^2 (about 2 % short);
-// measured 0.989-0.994 (radius) and 0.978-0.985 (spin) from 0.06 to 10 deg/s.
+// measured 0.989-0.994 (radius) and 0.978-0.985 (spin, from 1 deg/s up). The simulated gyro
+// reports on the WitMotion's step (2000/32768 deg/s per reading), and on the ideal bench no noise
+// dithers its rounding, so the measured spin also carries a rounding error of a few thousandths of
+// a deg/s, which only the smallest target feels: allowed 0.005 deg/s (measured +0.0034 at 0.06).
 TEST(SweepCommand, SimulatedSweepWritesTheTableThePlotsAndTheJson) {
   const fs::path dir = freshDir("ideal");
   const ChildResult r =
@@ -79,7 +83,8 @@ TEST(SweepCommand, SimulatedSweepWritesTheTableThePlotsAndTheJson) {
     EXPECT_FALSE(row.closedLoop);
     EXPECT_DOUBLE_EQ(row.fHz, 0.5);
     EXPECT_NEAR(row.radiusMm / row.radiusPlannedMm, 1.0, 0.03);
-    EXPECT_NEAR(row.spinDegPerS / row.spinPlannedDegPerS, 1.0, 0.03);
+    EXPECT_NEAR(row.spinDegPerS, row.spinPlannedDegPerS,
+                std::max(0.03 * row.spinPlannedDegPerS, 0.005));
     EXPECT_NEAR(row.spinPlannedDegPerS, row.targetDegPerS, 1e-9);
     EXPECT_TRUE(fs::exists(fs::path(row.session) / "samples.csv")) << row.session;
   }
