@@ -216,7 +216,8 @@ void addRunCommand(CLI::App& app, Action& action) {
                 "of sinusoids on each finger within the travel and speed limits (for `identify`)");
   sub->add_option("--identified", opts->identifiedFile,
                   "pre-compensate the plan with a model saved by `identify --out FILE`: its k and "
-                  "B, its spin efficiency (a larger circle) and its servo lag (the input leads)");
+                  "B, its spin efficiency (a larger circle), its servo lag (the input leads) and "
+                  "its gyro bias (taken off every reading)");
   sub->add_option("--linear-map", opts->linearMap,
                   "plan with this linear map Xc0 = k B u instead of fitting one: K,B11,B12,B21,B22 "
                   "(B row by row, as `fit --json` prints k and B); `sweep` hands its own fit to "

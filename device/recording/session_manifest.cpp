@@ -262,6 +262,10 @@ SessionController controllerFrom(const Fields& f) {
   c.updates = static_cast<int>(f.integer("updates", 0));
   c.saturated = f.boolean("saturated", false);
   c.message = f.text("message", "");
+  c.skipped = static_cast<int>(f.integer("skipped_cycles", 0));
+  c.noiseFloorDegPerS = f.number("noise_floor_deg_s", 0.0);
+  c.gyroNoiseDps = f.number("gyro_noise_dps", 0.0);
+  c.belowNoiseFloor = f.boolean("below_noise_floor", false);
   return c;
 }
 
@@ -380,6 +384,10 @@ nlohmann::json toJson(const SessionController& c) {
   if (c.kind == "spin_rate") {
     j["c_mm"] = c.CMm;
     j["efficiency"] = c.efficiency;
+    j["skipped_cycles"] = c.skipped;
+    j["noise_floor_deg_s"] = c.noiseFloorDegPerS;
+    j["gyro_noise_dps"] = c.gyroNoiseDps;
+    j["below_noise_floor"] = c.belowNoiseFloor;
   } else {
     j["gain"] = c.gain;
     j["correction_mm"] = c.correctionMm;

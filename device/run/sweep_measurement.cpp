@@ -70,7 +70,7 @@ SweepMeasurement measureSweepRun(const RecordedSession& session, const SweepJob&
   r.fHz = job.target.fHz;
   r.radiusMm = *radius;
   r.radiusPlannedMm = job.target.radiusPlannedMm;
-  r.spinDegPerS = std::abs(summary.meanSpinDegPerS);
+  r.spinDegPerS = summary.meanSpinDegPerS;
   r.spinPlannedDegPerS = job.target.spinPlannedDegPerS;
   if (session.samples.hasTruth) {
     r.radiusTrueMm = meanRadiusMm(rows, inCycles, [](const SessionRow& row) {

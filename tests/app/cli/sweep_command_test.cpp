@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -46,7 +47,10 @@ std::string fileText(const fs::path& p) {
 // and spin land on the plan: radius within 3 % of C, spin within 3 % of the target. What differs:
 // the plan inverts the fitted linear map while the simulated ball sits on the exact equilibrium,
 // so the circle comes out about 1 % small, and for small C the spin goes as C^2 (about 2 % short);
-// measured 0.989-0.994 (radius) and 0.978-0.985 (spin) from 0.06 to 10 deg/s.
+// measured 0.989-0.994 (radius) and 0.978-0.985 (spin, from 1 deg/s up). The simulated gyro
+// reports on the WitMotion's step (2000/32768 deg/s per reading), and on the ideal bench no noise
+// dithers its rounding, so the measured spin also carries a rounding error of a few thousandths of
+// a deg/s, which only the smallest target feels: allowed 0.005 deg/s (measured +0.0034 at 0.06).
 TEST(SweepCommand, SimulatedSweepWritesTheTableThePlotsAndTheJson) {
   const fs::path dir = freshDir("ideal");
   const ChildResult r =
@@ -80,7 +84,8 @@ TEST(SweepCommand, SimulatedSweepWritesTheTableThePlotsAndTheJson) {
     EXPECT_FALSE(row.closedLoop);
     EXPECT_DOUBLE_EQ(row.fHz, 0.5);
     EXPECT_NEAR(row.radiusMm / row.radiusPlannedMm, 1.0, 0.03);
-    EXPECT_NEAR(row.spinDegPerS / row.spinPlannedDegPerS, 1.0, 0.03);
+    EXPECT_NEAR(row.spinDegPerS, row.spinPlannedDegPerS,
+                std::max(0.03 * row.spinPlannedDegPerS, 0.005));
     EXPECT_NEAR(row.spinPlannedDegPerS, row.targetDegPerS, 1e-9);
     // The simulated hand's truth: the ideal bench's ball does what the gyro says it does.
     ASSERT_TRUE(row.radiusTrueMm && row.spinTrueDegPerS);
@@ -114,9 +119,12 @@ TEST(SweepCommand, UnreachableTargetRaisesFAndASecondSweepMerges) {
   EXPECT_NEAR(csv.rows[1].spinPlannedDegPerS, 40.0, 1e-9);
   // At the raised f the circle (C = 12.4 mm) lies beyond the ~10 mm where the linear map holds,
   // so the run falls short of the plan (measured 0.69 of it): the table shows that, it is not
-  // hidden by a tolerance here.
+  // hidden by a tolerance here. The spin is signed: it turned the ball the way the plan asks, by
+  // well over half the plan and clearly less than all of it.
   EXPECT_GT(csv.rows[1].radiusPlannedMm, 10.0);
-  EXPECT_GT(csv.rows[1].spinDegPerS, 0.0);
+  const double reached = csv.rows[1].spinDegPerS / csv.rows[1].spinPlannedDegPerS;
+  EXPECT_GT(reached, 0.5);
+  EXPECT_LT(reached, 0.9);
   fs::remove_all(dir);
 }
 
