@@ -5,34 +5,24 @@
 #include <QFormLayout>
 #include <QLabel>
 #include <QLineEdit>
-#include <QLocale>
 #include <QSignalBlocker>
 #include <cmath>
 #include <optional>
+
+#include "widgets/common/field_number.h"
+#include "widgets/panels/physics_settings_fields.h"
 
 namespace ballcloth::widgets {
 namespace {
 
 constexpr const char* kCustom = "custom";
 
-QLocale numberLocale() {
-  QLocale l;
-  l.setNumberOptions(QLocale::OmitGroupSeparator);
-  return l;
+QString text(double v) { return fieldNumberText(v); }
+std::optional<double> parse(const QString& s) { return parseFieldNumber(s); }
+
+void setLength(QLineEdit* e, const std::optional<double>& v) {
+  e->setText(v ? text(*v) : QString());
 }
-
-QString text(double v) { return numberLocale().toString(v, 'g', 10); }
-
-// The field's number in the UI's locale, or in C notation (a pasted "0.5" under a comma locale).
-std::optional<double> parse(const QString& s) {
-  bool ok = false;
-  double v = numberLocale().toDouble(s.trimmed(), &ok);
-  if (!ok) v = QLocale::c().toDouble(s.trimmed(), &ok);
-  if (!ok || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
-
-void setLength(QLineEdit* e, const std::optional<double>& v) { e->setText(v ? text(*v) : QString()); }
 
 }  // namespace
 
@@ -72,6 +62,9 @@ SimulatedBenchEditor::SimulatedBenchEditor(QWidget* parent) : QWidget(parent) {
   biasY_ = addField("benchGyroBiasY", -100.0, 100.0, false);
   biasZ_ = addField("benchGyroBiasZ", -100.0, 100.0, false);
   imuRate_ = addField("benchImuRate", 0.0, 1000.0, true);
+  physics_ = new PhysicsSettingsFields(this);
+  form_->addRow(physics_);
+  connect(physics_, &PhysicsSettingsFields::edited, this, &SimulatedBenchEditor::fieldEdited);
   form_->addRow(error_);
 
   connect(preset_, &QComboBox::activated, this, &SimulatedBenchEditor::choosePreset);
@@ -119,6 +112,7 @@ void SimulatedBenchEditor::showValues(const device::BenchModel& b) {
   biasY_->setText(text(b.gyroBiasDps.y()));
   biasZ_->setText(text(b.gyroBiasDps.z()));
   imuRate_->setText(text(b.imuRateHz));
+  physics_->setSettings(b.physics);
 }
 
 device::BenchModel SimulatedBenchEditor::bench() const {
@@ -145,6 +139,7 @@ device::BenchModel SimulatedBenchEditor::bench() const {
   take(biasY_, b.gyroBiasDps.y());
   take(biasZ_, b.gyroBiasDps.z());
   take(imuRate_, b.imuRateHz);
+  b.physics = physics_->settings();
   // Values that repeat the preset's are the preset, whatever the choice says.
   if (!(b == base_)) b.preset = base_.preset + "+overrides";
   return b;
@@ -166,9 +161,13 @@ void SimulatedBenchEditor::setBench(const device::BenchModel& b) {
 
 QString SimulatedBenchEditor::presetChoice() const { return preset_->currentData().toString(); }
 
+bool SimulatedBenchEditor::physicsPlant() const {
+  return base_.plant == device::PlantKind::kPhysics;
+}
+
 QString SimulatedBenchEditor::rangeText(const Field& f) const {
-  return QStringLiteral("%1%2, %3]").arg(f.minOpen ? QStringLiteral("(") : QStringLiteral("["),
-                                         text(f.min), text(f.max));
+  return QStringLiteral("%1%2, %3]")
+      .arg(f.minOpen ? QStringLiteral("(") : QStringLiteral("["), text(f.min), text(f.max));
 }
 
 QString SimulatedBenchEditor::fieldError(const Field& f) const {
@@ -188,6 +187,9 @@ QString SimulatedBenchEditor::fieldError(const Field& f) const {
 QString SimulatedBenchEditor::error() const {
   for (const Field& f : fields_) {
     if (QString e = fieldError(f); !e.isEmpty()) return e;
+  }
+  if (physicsPlant()) {
+    if (QString e = physics_->error(); !e.isEmpty()) return e;
   }
   // Each length is in range, but together with the planner's they may make no hand.
   if (auto e = device::validate(bench())) {
@@ -213,15 +215,26 @@ QString SimulatedBenchEditor::fieldLabel(const QLineEdit* edit) const {
 }
 
 void SimulatedBenchEditor::retranslate() {
-  preset_->setItemText(0, tr("Ideal (the planner's own model)"));
-  preset_->setItemText(1, tr("Paper (a calibrated model, not data)"));
-  preset_->setItemText(2, tr("Custom"));
+  const auto name = [this](const char* preset, const QString& text) {
+    preset_->setItemText(preset_->findData(QString::fromLatin1(preset)), text);
+  };
+  name("ideal", tr("Ideal (the planner's own model)"));
+  name("paper", tr("Paper (a calibrated model, not data)"));
+  name("physics", tr("Physics (MuJoCo, a model, not data)"));
+  name(kCustom, tr("Custom"));
   const QString choice = presetChoice();
-  if (choice == QLatin1String("paper") ||
-      (choice == QLatin1String(kCustom) && base_.preset == "paper")) {
-    note_->setText(tr("The paper preset is a calibrated model: its values are tuned so that the "
-                      "simulation reproduces the losses the paper measured. It is not data from "
-                      "any bench."));
+  const bool physics = physicsPlant();
+  if (physics) {
+    note_->setText(
+        tr("The physics bench is a model, not data: MuJoCo's ball on a lattice cloth, "
+           "its settings measured for convergence and speed, tuned to nothing measured "
+           "on a bench. Spin and roll losses emerge from the contact."));
+  } else if (choice == QLatin1String("paper") ||
+             (choice == QLatin1String(kCustom) && base_.preset == "paper")) {
+    note_->setText(
+        tr("The paper preset is a calibrated model: its values are tuned so that the "
+           "simulation reproduces the losses the paper measured. It is not data from "
+           "any bench."));
   } else if (choice == QLatin1String(kCustom)) {
     note_->setText(tr("Custom values: a model of a bench, not data."));
   } else {
@@ -236,7 +249,8 @@ void SimulatedBenchEditor::retranslate() {
   }
   for (std::size_t i = 2; i <= 4; ++i) {  // a, A, R
     fields_[i].edit->setPlaceholderText(tr("planner's"));
-    fields_[i].edit->setToolTip(tr("Range %1; empty: the planner's value").arg(rangeText(fields_[i])));
+    fields_[i].edit->setToolTip(
+        tr("Range %1; empty: the planner's value").arg(rangeText(fields_[i])));
   }
   spin_->setToolTip(tr("The ball's spin about the vertical as a fraction of what its real rolling "
                        "implies; range %1")
@@ -244,6 +258,16 @@ void SimulatedBenchEditor::retranslate() {
   roll_->setToolTip(tr("Micro-slip: the ball's horizontal rotation as a fraction of what the "
                        "contact point's motion implies; range %1")
                         .arg(rangeText(fields_[1])));
+  physics_->setVisible(physics);
+  spin_->setEnabled(!physics);
+  roll_->setEnabled(!physics);
+  if (physics) {
+    const QString why =
+        tr("On a physics bench the spin and roll losses emerge from the contact: "
+           "there is no efficiency to set.");
+    spin_->setToolTip(why);
+    roll_->setToolTip(why);
+  }
   const QString e = error();
   error_->setText(e);
   error_->setVisible(!e.isEmpty());

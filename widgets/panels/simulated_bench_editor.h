@@ -4,7 +4,9 @@
 // "<preset>+overrides"). Each field is range-checked as it is typed, and error() names the first
 // bad one in the current language; a bad value is never clamped or dropped, it stays in its field
 // for the operator to correct. The "paper" preset is a calibrated model tuned to reproduce the
-// paper's measured losses, not data, and the editor says so.
+// paper's measured losses, not data, and the editor says so. The "physics" preset (MuJoCo's ball on
+// a lattice cloth) is a model too and says so; it shows its own settings (PhysicsSettingsFields)
+// and disables the spin and roll efficiencies, which emerge from the contact there.
 #pragma once
 
 #include <QString>
@@ -17,6 +19,10 @@ class QComboBox;
 class QFormLayout;
 class QLabel;
 class QLineEdit;
+
+namespace ballcloth::widgets {
+class PhysicsSettingsFields;
+}
 
 namespace ballcloth::widgets {
 
@@ -33,8 +39,11 @@ class SimulatedBenchEditor : public QWidget {
   // Names the first field whose text is not a number in its range; empty when all are good.
   QString error() const;
 
-  // "ideal", "paper" or "custom".
+  // "ideal", "paper", "physics" or "custom".
   QString presetChoice() const;
+  // The bench moves the ball by physics (the physics preset, or custom values from it): its
+  // settings' fields show, the spin and roll efficiencies are disabled (they emerge there).
+  bool physicsPlant() const;
 
  signals:
   void benchChanged();
@@ -52,7 +61,8 @@ class SimulatedBenchEditor : public QWidget {
     bool optional = false;
   };
 
-  QLineEdit* addField(const char* name, double min, double max, bool minOpen, bool optional = false);
+  QLineEdit* addField(const char* name, double min, double max, bool minOpen,
+                      bool optional = false);
   void choosePreset(int index);
   void fieldEdited();
   void showValues(const device::BenchModel& b);
@@ -78,6 +88,7 @@ class SimulatedBenchEditor : public QWidget {
   QLineEdit* biasY_ = nullptr;
   QLineEdit* biasZ_ = nullptr;
   QLineEdit* imuRate_ = nullptr;
+  PhysicsSettingsFields* physics_ = nullptr;
   device::BenchModel base_;  // the preset the fields started from
 };
 
