@@ -1014,6 +1014,14 @@ serial number: %2</source>
         <source>%1 must be more than 0, got %2</source>
         <translation>%1 は 0 より大きくなければなりません（値：%2）</translation>
     </message>
+    <message>
+        <source>k = %1
+B = [[%2, %3], [%4, %5]]
+RMSE %6 mm over %7 of %8 inputs (%9 s)</source>
+        <translation>k = %1
+B = [[%2, %3], [%4, %5]]
+RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
+    </message>
 </context>
 <context>
     <name>ballcloth::widgets::OrbitPanel</name>
@@ -1126,14 +1134,6 @@ serial number: %2</source>
     <message>
         <source>Fit failed: %1</source>
         <translation>フィットに失敗しました：%1</translation>
-    </message>
-    <message>
-        <source>k = %1
-B = [[%2, %3], [%4, %5]]
-RMSE %6 mm over %7 of %8 inputs (%9 s)</source>
-        <translation>k = %1
-B = [[%2, %3], [%4, %5]]
-RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
     </message>
     <message>
         <source>Load calibration</source>
@@ -2314,6 +2314,18 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
         <source>Bench a, A and R do not make a valid hand together: %1</source>
         <translation>実験台の a、A、R の組み合わせではハンドが成り立ちません：%1</translation>
     </message>
+    <message>
+        <source>Physics (MuJoCo, a model, not data)</source>
+        <translation>物理（MuJoCo、モデルでありデータではない）</translation>
+    </message>
+    <message>
+        <source>The physics bench is a model, not data: MuJoCo&apos;s ball on a lattice cloth, its settings measured for convergence and speed, tuned to nothing measured on a bench. Spin and roll losses emerge from the contact.</source>
+        <translation>物理ベンチはモデルであり、データではありません。格子状の布に載った MuJoCo のボールで、設定は収束と速度を測って決めたものであり、ベンチで測った値には合わせていません。回転と転がりの損失は接触から生じます。</translation>
+    </message>
+    <message>
+        <source>On a physics bench the spin and roll losses emerge from the contact: there is no efficiency to set.</source>
+        <translation>物理ベンチでは回転と転がりの損失は接触から生じるため、設定する効率はありません。</translation>
+    </message>
 </context>
 <context>
     <name>ballcloth::gui::IdentificationService</name>
@@ -2689,6 +2701,132 @@ RMSE %6 mm（%8 入力中 %7、%9 秒）</translation>
     <message>
         <source>Bench profile: %1</source>
         <translation>ベンチプロファイル：%1</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::widgets::PhysicsSettingsFields</name>
+    <message>
+        <source>%1: enter a value in %2.</source>
+        <translation>%1：%2 の値を入力してください。</translation>
+    </message>
+    <message>
+        <source>%1: &quot;%2&quot; is not a number.</source>
+        <translation>%1：「%2」は数値ではありません。</translation>
+    </message>
+    <message>
+        <source>%1: %2 is out of range; it must be in %3.</source>
+        <translation>%1：%2 は範囲外です。%3 の値にしてください。</translation>
+    </message>
+    <message>
+        <source>Lattice divisions</source>
+        <translation>格子の分割数</translation>
+    </message>
+    <message>
+        <source>Member shells</source>
+        <translation>部材の層数</translation>
+    </message>
+    <message>
+        <source>Timestep (s)</source>
+        <translation>時間刻み (s)</translation>
+    </message>
+    <message>
+        <source>Solver iterations</source>
+        <translation>ソルバーの反復回数</translation>
+    </message>
+    <message>
+        <source>Solver tolerance</source>
+        <translation>ソルバーの許容誤差</translation>
+    </message>
+    <message>
+        <source>Sliding friction</source>
+        <translation>滑り摩擦係数</translation>
+    </message>
+    <message>
+        <source>Torsional friction (mm)</source>
+        <translation>ねじり摩擦 (mm)</translation>
+    </message>
+    <message>
+        <source>Cloth mass (kg)</source>
+        <translation>布の質量 (kg)</translation>
+    </message>
+    <message>
+        <source>Node damping (N s/m)</source>
+        <translation>節点の減衰 (N s/m)</translation>
+    </message>
+    <message>
+        <source>Node armature (kg)</source>
+        <translation>節点のアーマチュア (kg)</translation>
+    </message>
+    <message>
+        <source>Constraint time constant (s)</source>
+        <translation>拘束の時定数 (s)</translation>
+    </message>
+    <message>
+        <source>Constraint impedance</source>
+        <translation>拘束のインピーダンス</translation>
+    </message>
+    <message>
+        <source>Ball inertia factor</source>
+        <translation>ボールの慣性係数</translation>
+    </message>
+    <message>
+        <source>Settle damping (1/s)</source>
+        <translation>静止時の減衰 (1/s)</translation>
+    </message>
+    <message>
+        <source>Physics bench (MuJoCo)</source>
+        <translation>物理ベンチ（MuJoCo）</translation>
+    </message>
+    <message>
+        <source>Range %1</source>
+        <translation>範囲 %1</translation>
+    </message>
+</context>
+<context>
+    <name>ballcloth::widgets::PhysicsFitBox</name>
+    <message>
+        <source>%v of %m inputs settled</source>
+        <translation>%m 入力中 %v 静止</translation>
+    </message>
+    <message>
+        <source>No physics fit yet.</source>
+        <translation>物理ベンチのフィットはまだありません。</translation>
+    </message>
+    <message>
+        <source>Settling the physics ball at each grid input…</source>
+        <translation>グリッドの各入力で物理ベンチのボールを静止させています…</translation>
+    </message>
+    <message>
+        <source>Physics fit failed: %1</source>
+        <translation>物理ベンチのフィットに失敗しました：%1</translation>
+    </message>
+    <message>
+        <source>Connect the simulated hand with the physics bench to fit on it.</source>
+        <translation>物理ベンチでフィットするには、物理ベンチのシミュレーションハンドを接続してください。</translation>
+    </message>
+    <message>
+        <source>Linear map on the physics bench</source>
+        <translation>物理ベンチの線形写像</translation>
+    </message>
+    <message>
+        <source>k and B fitted to where the physics ball comes to rest: a model, not data. The planner keeps the model&apos;s map.</source>
+        <translation>物理ベンチのボールが静止する位置に合わせた k と B です。モデルであり、データではありません。計画にはモデルの写像を使い続けます。</translation>
+    </message>
+    <message>
+        <source>Coarse grid (%1 inputs)</source>
+        <translation>粗いグリッド（%1 入力）</translation>
+    </message>
+    <message>
+        <source>Bench grid (%1 inputs)</source>
+        <translation>ベンチのグリッド（%1 入力）</translation>
+    </message>
+    <message>
+        <source>Fit on the physics bench</source>
+        <translation>物理ベンチでフィット</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>キャンセル</translation>
     </message>
 </context>
 </TS>

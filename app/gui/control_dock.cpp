@@ -2,13 +2,13 @@
 
 #include <QEvent>
 #include <QGroupBox>
+#include <QLabel>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QStyle>
 #include <QTabBar>
 #include <QTabWidget>
 #include <QTimer>
-#include <QLabel>
 #include <QVBoxLayout>
 #include <algorithm>
 
@@ -16,6 +16,7 @@
 #include "widgets/panels/manual_panel.h"
 #include "widgets/panels/orbit_panel.h"
 #include "widgets/panels/parameters_panel.h"
+#include "widgets/panels/physics_fit_box.h"
 #include "widgets/panels/run_control.h"
 #include "widgets/panels/spin_panel.h"
 #include "widgets/panels/sweep_panel.h"
@@ -47,6 +48,7 @@ ControlDock::ControlDock(QWidget* parent) : QDockWidget(parent) {
   orbit_ = new widgets::OrbitPanel;
   connection_ = new widgets::ConnectionPanel;
   parameters_ = new widgets::ParametersPanel;
+  physicsFit_ = new widgets::PhysicsFitBox;
   sweep_ = new widgets::SweepPanel;
 
   // Connection and parameters are both set up before a run: one page, connection first.
@@ -59,6 +61,7 @@ ControlDock::ControlDock(QWidget* parent) : QDockWidget(parent) {
   setupLayout->setContentsMargins(0, 0, 0, 0);
   setupLayout->addWidget(connectionBox_);
   setupLayout->addWidget(parameters_);
+  setupLayout->addWidget(physicsFit_);
   setupLayout->addStretch(1);
 
   tabs_ = new QTabWidget;

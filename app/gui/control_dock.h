@@ -1,9 +1,9 @@
 // The control dock: the run control (emergency stop, Start/Stop, torque) pinned at the top, and
-// under it five tabs: the three modes (Manual, Spin, Orbit), Setup (connection and parameters) and
-// Experiments (the spin-rate sweep). Each tab scrolls vertically on its own, so the dock fits a
-// 640 px high screen while the emergency stop and Start/Stop never scroll away; the tab bar never
-// scrolls either (the dock is as wide as its tabs and pages need). The mode is that of the last
-// mode tab chosen: looking at Setup or Experiments keeps it.
+// under it five tabs: the three modes (Manual, Spin, Orbit), Setup (connection, parameters and the
+// physics fit) and Experiments (the spin-rate sweep). Each tab scrolls vertically on its own, so
+// the dock fits a 640 px high screen while the emergency stop and Start/Stop never scroll away; the
+// tab bar never scrolls either (the dock is as wide as its tabs and pages need). The mode is that
+// of the last mode tab chosen: looking at Setup or Experiments keeps it.
 #pragma once
 
 #include <QDockWidget>
@@ -18,6 +18,7 @@ class ConnectionPanel;
 class ManualPanel;
 class OrbitPanel;
 class ParametersPanel;
+class PhysicsFitBox;
 class RunControl;
 class SpinPanel;
 class SweepPanel;
@@ -48,6 +49,8 @@ class ControlDock : public QDockWidget {
   widgets::OrbitPanel* orbit() const { return orbit_; }
   widgets::ConnectionPanel* connection() const { return connection_; }
   widgets::ParametersPanel* parameters() const { return parameters_; }
+  // Under the parameters: the physics bench's own k and B, offered while a physics bench runs.
+  widgets::PhysicsFitBox* physicsFit() const { return physicsFit_; }
   // The figures of the run that ended last, or of the session being replayed (RunSummaryText);
   // hidden while empty.
   void showRunSummary(const QString& text);
@@ -69,6 +72,7 @@ class ControlDock : public QDockWidget {
   widgets::OrbitPanel* orbit_ = nullptr;
   widgets::ConnectionPanel* connection_ = nullptr;
   widgets::ParametersPanel* parameters_ = nullptr;
+  widgets::PhysicsFitBox* physicsFit_ = nullptr;
   widgets::SweepPanel* sweep_ = nullptr;
   QGroupBox* connectionBox_ = nullptr;
   QTabWidget* tabs_ = nullptr;

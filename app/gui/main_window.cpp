@@ -32,6 +32,7 @@
 #include "widgets/panels/manual_panel.h"
 #include "widgets/panels/orbit_panel.h"
 #include "widgets/panels/parameters_panel.h"
+#include "widgets/panels/physics_fit_box.h"
 #include "widgets/panels/replay_timeline.h"
 #include "widgets/panels/run_control.h"
 #include "widgets/panels/simulated_bench_editor.h"
@@ -188,6 +189,13 @@ void MainWindow::wirePanels() {
   connectFitService(fitService_, *parameters);
   connectCalibrationStore(calibrationStore_, *parameters);
   connect(&fitService_, &FitService::fitted, this, &MainWindow::onFitted);
+  connectPhysicsFitService(
+      physicsFitService_, *controlsDock_->physicsFit(), [this, parameters](const model::Grid& g) {
+        // The box asks only while a physics bench is connected.
+        const device::BenchModel b = physicsBench_.value_or(*device::benchPreset("physics"));
+        return PhysicsFitService::Request{device::benchParams(parameters->params(), b), b.physics,
+                                          g};
+      });
   connect(parameters, &widgets::ParametersPanel::paramsChanged, &wiring_,
           [this](const model::Params& p) { onParamsChanged(p); });
   connect(controlsDock_->manual(), &widgets::ManualPanel::inputChanged, &controller_,
@@ -299,6 +307,12 @@ void MainWindow::openBenchSetup(int pageId) {
 
 void MainWindow::connectChoice(const widgets::ConnectionChoice& choice) {
   settings_.setConnection(choice);
+  physicsBench_.reset();
+  if (choice.kind == device::HandKind::kSimulated &&
+      choice.bench.plant == device::PlantKind::kPhysics) {
+    physicsBench_ = choice.bench;
+  }
+  controlsDock_->physicsFit()->setAvailable(physicsBench_.has_value());
   // The bench's ports may still be open in a set-up page (or a page's step): they are freed first,
   // and the hand connects once they are.
   if (choice.kind == device::HandKind::kSerial && benchWizard_ != nullptr &&

@@ -24,6 +24,7 @@
 #include "app/gui/fit_service.h"
 #include "app/gui/gui_options.h"
 #include "app/gui/hand_controller.h"
+#include "app/gui/physics_fit_service.h"
 #include "app/gui/profile_controller.h"
 #include "app/gui/sweep_service.h"
 #include "model/linear_map.h"
@@ -76,6 +77,7 @@ class MainWindow : public QMainWindow {
 
   HandController& controller() { return controller_; }
   FitService& fitService() { return fitService_; }
+  PhysicsFitService& physicsFitService() { return physicsFitService_; }
   SweepService& sweepService() { return sweepService_; }
   widgets::ClothView* clothView() const { return view_; }
   widgets::OrbitPlot* orbitPlot() const { return orbitPlot_; }
@@ -85,6 +87,7 @@ class MainWindow : public QMainWindow {
   widgets::OrbitPanel* orbitPanel() const { return controlsDock_->orbit(); }
   widgets::RunControl* runControl() const { return controlsDock_->runControl(); }
   widgets::ParametersPanel* parametersPanel() const { return controlsDock_->parameters(); }
+  widgets::PhysicsFitBox* physicsFitBox() const { return controlsDock_->physicsFit(); }
   widgets::ConnectionPanel* connectionPanel() const { return controlsDock_->connection(); }
   // The status bar's message.
   QString statusMessage() const;
@@ -140,6 +143,7 @@ class MainWindow : public QMainWindow {
   // Outlive the objects below, which talk to them.
   HandController controller_;
   FitService fitService_;
+  PhysicsFitService physicsFitService_;
   CalibrationStore calibrationStore_;
   SweepService sweepService_;
 
@@ -157,6 +161,9 @@ class MainWindow : public QMainWindow {
   widgets::BenchSetupWizard* benchWizard_ = nullptr;
   // A bench hand to connect once the Bench set-up pages have freed the ports.
   std::optional<widgets::ConnectionChoice> connectAfterSetup_;
+  // The bench of the simulated hand connected last, when it is a physics bench: the physics fit
+  // settles its geometry and settings.
+  std::optional<device::BenchModel> physicsBench_;
 
   bool fittedOnShow_ = false;
   bool closing_ = false;  // a close was asked for; the window goes once the hand has

@@ -234,6 +234,20 @@ QString ModelText::fitStatus(const model::LinearFit& fit) {
   return tr("unknown fit status");
 }
 
+QString ModelText::linearFit(const model::LinearFit& fit) {
+  const Eigen::Matrix2d& B = fit.map.B;
+  return tr("k = %1\nB = [[%2, %3], [%4, %5]]\nRMSE %6 mm over %7 of %8 inputs (%9 s)")
+      .arg(fit.map.k, 0, 'f', 4)
+      .arg(B(0, 0), 0, 'f', 3)
+      .arg(B(0, 1), 0, 'f', 3)
+      .arg(B(1, 0), 0, 'f', 3)
+      .arg(B(1, 1), 0, 'f', 3)
+      .arg(fit.rmseMm, 0, 'f', 3)
+      .arg(fit.solved)
+      .arg(fit.inputs)
+      .arg(fit.seconds, 0, 'f', 2);
+}
+
 QString ModelText::identificationRefusal(model::IdentificationRefusal code, double value) {
   using model::IdentificationRefusal;
   const auto n = [](double v) { return number(v); };

@@ -35,6 +35,8 @@ class ModelText {
   static QString paramsField(model::ParamsField f);
   // Why a fit did not succeed (cancelled, too few inputs, ...); "" for a good fit.
   static QString fitStatus(const model::LinearFit& fit);
+  // k, B, the RMSE over the inputs solved and the time a fit took, on three lines.
+  static QString linearFit(const model::LinearFit& fit);
   // Why an exact-inverse plan failed; "" for a good one.
   static QString exactPlan(const model::ExactPlan& plan);
   static QString exactInverse(const model::ExactInverse& inverse);

@@ -254,17 +254,7 @@ void ParametersPanel::showFit() {
   cancel_->setEnabled(fitting_ && !cancelRequested_);
   if (fitting_) progress_->setFormat(tr("%v of %m inputs"));
   if (fit_) {
-    const Eigen::Matrix2d& B = fit_->map.B;
-    fitLabel_->setText(tr("k = %1\nB = [[%2, %3], [%4, %5]]\nRMSE %6 mm over %7 of %8 inputs (%9 s)")
-                           .arg(fit_->map.k, 0, 'f', 4)
-                           .arg(B(0, 0), 0, 'f', 3)
-                           .arg(B(0, 1), 0, 'f', 3)
-                           .arg(B(1, 0), 0, 'f', 3)
-                           .arg(B(1, 1), 0, 'f', 3)
-                           .arg(fit_->rmseMm, 0, 'f', 3)
-                           .arg(fit_->solved)
-                           .arg(fit_->inputs)
-                           .arg(fit_->seconds, 0, 'f', 2));
+    fitLabel_->setText(ModelText::linearFit(*fit_));
   } else {
     fitLabel_->setText(tr("No fit yet."));
   }

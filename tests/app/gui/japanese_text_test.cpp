@@ -57,6 +57,7 @@ const QSet<QString> kAllowed = {
     QStringLiteral("Shift"), QStringLiteral("Space"), QStringLiteral("Page"),
     QStringLiteral("Dynamixel"), QStringLiteral("WitMotion"), QStringLiteral("XM430"),
     QStringLiteral("VTK"), QStringLiteral("Lissajous"), QStringLiteral("RMSE"),
+    QStringLiteral("MuJoCo"),
     // the model's symbols (docs/model.md)
     QStringLiteral("Xc"), QStringLiteral("Xce"), QStringLiteral("Xcr"), QStringLiteral("Yce"),
     QStringLiteral("Ycr"), QStringLiteral("zG"), QStringLiteral("eta"), QStringLiteral("kappa"),

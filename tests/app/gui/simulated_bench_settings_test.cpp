@@ -149,5 +149,26 @@ TEST(SimulatedBenchSettings, TheEditorSpeaksJapanese) {
   EXPECT_TRUE(preset.contains(QStringLiteral("論文"))) << preset.toStdString();
 }
 
+TEST(SimulatedBenchSettings, ThePhysicsBenchSpeaksJapanese) {
+  QString error;
+  ASSERT_EQ(installTranslation(*qApp, QStringLiteral("ja"), &error), QStringLiteral("ja"))
+      << error.toStdString();
+  widgets::ConnectionPanel panel;
+  widgets::SimulatedBenchEditor* editor = panel.benchEditor();
+  editor->setBench(*device::benchPreset("physics"));
+  const QString note = editor->findChild<QLabel*>(QStringLiteral("benchPresetNote"))->text();
+  const QString why =
+      editor->findChild<QLineEdit*>(QStringLiteral("benchSpinEfficiency"))->toolTip();
+  auto* timestep = editor->findChild<QLineEdit*>(QStringLiteral("physics_timestep_s"));
+  timestep->selectAll();
+  QTest::keyClicks(timestep, QStringLiteral("1"));
+  const QString refusal = editor->error();
+  removeTranslations();
+  EXPECT_TRUE(note.contains(QStringLiteral("データではありません"))) << note.toStdString();
+  EXPECT_TRUE(why.contains(QStringLiteral("接触から生じる"))) << why.toStdString();
+  EXPECT_TRUE(refusal.contains(QStringLiteral("時間刻み"))) << refusal.toStdString();
+  EXPECT_TRUE(refusal.contains(QStringLiteral("範囲外"))) << refusal.toStdString();
+}
+
 }  // namespace
 }  // namespace ballcloth::gui
