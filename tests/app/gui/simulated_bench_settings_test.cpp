@@ -6,6 +6,7 @@
 #include <QComboBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPushButton>
 #include <QRegularExpression>
 #include <QSettings>
 #include <QTemporaryDir>
@@ -16,10 +17,11 @@
 #include "app/gui/app_settings.h"
 #include "app/gui/main_window.h"
 #include "app/gui/translation.h"
-#include "tests/app/gui/translation_support.h"
 #include "device/recording/session_reader.h"
 #include "device/run/run_controller.h"
+#include "tests/app/gui/translation_support.h"
 #include "widgets/panels/connection_panel.h"
+#include "widgets/panels/physics_fit_box.h"
 #include "widgets/panels/simulated_bench_editor.h"
 
 namespace ballcloth::gui {
@@ -125,6 +127,30 @@ TEST(SimulatedBenchSettings, ConnectingSavesTheEditedBench) {
   EXPECT_DOUBLE_EQ(w.controller().handOptions().simulated.bench.servoLagS, 0.02);
   EXPECT_EQ(AppSettings(file).connection().bench.preset, "ideal+overrides");
   EXPECT_DOUBLE_EQ(AppSettings(file).connection().bench.servoLagS, 0.02);
+  w.controller().disconnectHand();
+}
+
+// The physics fit is offered while the simulated hand runs a physics bench, and only then.
+TEST(SimulatedBenchSettings, ThePhysicsFitIsOfferedOnAPhysicsBenchOnly) {
+  QTemporaryDir dir;
+  AppSettings settings(dir.filePath(QStringLiteral("settings.ini")));
+  MainWindow w(simulatedRecordingIn(dir), settings);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.controller().isConnected(); }, kTimeoutMs));
+  auto* fit = w.physicsFitBox()->findChild<QPushButton*>(QStringLiteral("physicsFitButton"));
+  ASSERT_NE(fit, nullptr);
+  EXPECT_FALSE(fit->isEnabled()) << "the ideal bench has no physics to fit";
+  w.controller().disconnectHand();
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] { return !w.controller().isConnected() && !w.controller().isDisconnecting(); },
+      kTimeoutMs));
+  widgets::ConnectionPanel* panel = w.controlDock()->connection();
+  panel->benchEditor()->setBench(*device::benchPreset("physics"));
+  QTest::mouseClick(panel->findChild<QWidget*>(QStringLiteral("connectButton")), Qt::LeftButton);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.controller().isConnected(); }, kTimeoutMs));
+  EXPECT_EQ(w.controller().handOptions().simulated.bench.plant, device::PlantKind::kPhysics);
+  EXPECT_TRUE(w.physicsFitBox()->available());
+  EXPECT_TRUE(fit->isEnabled());
   w.controller().disconnectHand();
 }
 
