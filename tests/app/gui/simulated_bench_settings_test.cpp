@@ -6,6 +6,7 @@
 #include <QComboBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPushButton>
 #include <QRegularExpression>
 #include <QSettings>
 #include <QTemporaryDir>
@@ -16,10 +17,11 @@
 #include "app/gui/app_settings.h"
 #include "app/gui/main_window.h"
 #include "app/gui/translation.h"
-#include "tests/app/gui/translation_support.h"
 #include "device/recording/session_reader.h"
 #include "device/run/run_controller.h"
+#include "tests/app/gui/translation_support.h"
 #include "widgets/panels/connection_panel.h"
+#include "widgets/panels/physics_fit_box.h"
 #include "widgets/panels/simulated_bench_editor.h"
 
 namespace ballcloth::gui {
@@ -128,6 +130,30 @@ TEST(SimulatedBenchSettings, ConnectingSavesTheEditedBench) {
   w.controller().disconnectHand();
 }
 
+// The physics fit is offered while the simulated hand runs a physics bench, and only then.
+TEST(SimulatedBenchSettings, ThePhysicsFitIsOfferedOnAPhysicsBenchOnly) {
+  QTemporaryDir dir;
+  AppSettings settings(dir.filePath(QStringLiteral("settings.ini")));
+  MainWindow w(simulatedRecordingIn(dir), settings);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.controller().isConnected(); }, kTimeoutMs));
+  auto* fit = w.physicsFitBox()->findChild<QPushButton*>(QStringLiteral("physicsFitButton"));
+  ASSERT_NE(fit, nullptr);
+  EXPECT_FALSE(fit->isEnabled()) << "the ideal bench has no physics to fit";
+  w.controller().disconnectHand();
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] { return !w.controller().isConnected() && !w.controller().isDisconnecting(); },
+      kTimeoutMs));
+  widgets::ConnectionPanel* panel = w.controlDock()->connection();
+  panel->benchEditor()->setBench(*device::benchPreset("physics"));
+  QTest::mouseClick(panel->findChild<QWidget*>(QStringLiteral("connectButton")), Qt::LeftButton);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.controller().isConnected(); }, kTimeoutMs));
+  EXPECT_EQ(w.controller().handOptions().simulated.bench.plant, device::PlantKind::kPhysics);
+  EXPECT_TRUE(w.physicsFitBox()->available());
+  EXPECT_TRUE(fit->isEnabled());
+  w.controller().disconnectHand();
+}
+
 TEST(SimulatedBenchSettings, TheEditorSpeaksJapanese) {
   QString error;
   ASSERT_EQ(installTranslation(*qApp, QStringLiteral("ja"), &error), QStringLiteral("ja"))
@@ -147,6 +173,27 @@ TEST(SimulatedBenchSettings, TheEditorSpeaksJapanese) {
   EXPECT_TRUE(refusal.contains(QStringLiteral("サーボの遅れ"))) << refusal.toStdString();
   EXPECT_TRUE(refusal.contains(QStringLiteral("範囲外"))) << refusal.toStdString();
   EXPECT_TRUE(preset.contains(QStringLiteral("論文"))) << preset.toStdString();
+}
+
+TEST(SimulatedBenchSettings, ThePhysicsBenchSpeaksJapanese) {
+  QString error;
+  ASSERT_EQ(installTranslation(*qApp, QStringLiteral("ja"), &error), QStringLiteral("ja"))
+      << error.toStdString();
+  widgets::ConnectionPanel panel;
+  widgets::SimulatedBenchEditor* editor = panel.benchEditor();
+  editor->setBench(*device::benchPreset("physics"));
+  const QString note = editor->findChild<QLabel*>(QStringLiteral("benchPresetNote"))->text();
+  const QString why =
+      editor->findChild<QLineEdit*>(QStringLiteral("benchSpinEfficiency"))->toolTip();
+  auto* timestep = editor->findChild<QLineEdit*>(QStringLiteral("physics_timestep_s"));
+  timestep->selectAll();
+  QTest::keyClicks(timestep, QStringLiteral("1"));
+  const QString refusal = editor->error();
+  removeTranslations();
+  EXPECT_TRUE(note.contains(QStringLiteral("データではありません"))) << note.toStdString();
+  EXPECT_TRUE(why.contains(QStringLiteral("接触から生じる"))) << why.toStdString();
+  EXPECT_TRUE(refusal.contains(QStringLiteral("時間刻み"))) << refusal.toStdString();
+  EXPECT_TRUE(refusal.contains(QStringLiteral("範囲外"))) << refusal.toStdString();
 }
 
 }  // namespace
