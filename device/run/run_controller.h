@@ -30,7 +30,7 @@
 #include <vector>
 
 #include "device/hand/hand.h"
-#include "device/hand/imu_correction.h"
+#include "device/recording/imu_correction.h"
 #include "device/recording/session_reader.h"
 #include "device/recording/session_recorder.h"
 #include "device/run/feedback_loop.h"
