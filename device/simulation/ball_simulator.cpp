@@ -5,8 +5,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "device/witmotion/frame.h"
-#include "device/witmotion/frame_encoder.h"
+#include "device/simulation/imu_resolution.h"
 #include "model/orientation.h"
 
 namespace ballcloth::device {
@@ -16,13 +15,6 @@ namespace {
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
-
-// v as a frame of full scale fullScale carries it: rounded to its step, saturated.
-Eigen::Vector3d asFrameCarries(const Eigen::Vector3d& v, double fullScale) {
-  Eigen::Vector3d r;
-  for (int i = 0; i < 3; ++i) r[i] = wit::toRaw(v[i], fullScale) * (fullScale / 32768.0);
-  return r;
-}
 
 model::OrientationEstimatorGains fusionGains() {
   model::OrientationEstimatorGains g;
@@ -127,11 +119,10 @@ ImuReading BallSimulator::readImu() {
   // against the accelerometer read there, so exact readings leave it exact.
   if (dt > 0.0) fusion_.update(gyro * kRadPerDeg, fusionAcc_, dt);
   fusionAcc_ = acc;
-  r.gyroDps = asFrameCarries(gyro, wit::kAngularVelocityFullScaleDps);
-  r.accG = asFrameCarries(acc, wit::kAccelerationFullScaleG);
-  r.anglesDeg =
-      asFrameCarries(model::rollPitchYawFromQuaternion(fusion_.orientation()) * kDegPerRad,
-                     wit::kAngleFullScaleDeg);
+  r.gyroDps = asImuCarries(gyro, kSimulatedGyroFullScaleDps);
+  r.accG = asImuCarries(acc, kSimulatedAccFullScaleG);
+  r.anglesDeg = asImuCarries(model::rollPitchYawFromQuaternion(fusion_.orientation()) * kDegPerRad,
+                             kSimulatedAngleFullScaleDeg);
   return r;
 }
 
