@@ -87,10 +87,12 @@ TEST(SweepCommand, SimulatedSweepWritesTheTableThePlotsAndTheJson) {
     EXPECT_NEAR(row.spinDegPerS, row.spinPlannedDegPerS,
                 std::max(0.03 * row.spinPlannedDegPerS, 0.005));
     EXPECT_NEAR(row.spinPlannedDegPerS, row.targetDegPerS, 1e-9);
-    // The simulated hand's truth: the ideal bench's ball does what the gyro says it does.
+    // The simulated hand's truth: the ideal bench's ball does what the gyro says it does, to the
+    // gyro's resolution (2000/32768 deg/s a reading, which a noiseless sensor rounds the same way
+    // every time: 0.005 deg/s at the smallest target).
     ASSERT_TRUE(row.radiusTrueMm && row.spinTrueDegPerS);
     EXPECT_NEAR(*row.radiusTrueMm / row.radiusMm, 1.0, 0.03);
-    EXPECT_NEAR(*row.spinTrueDegPerS / row.spinDegPerS, 1.0, 0.02);
+    EXPECT_NEAR(*row.spinTrueDegPerS, row.spinDegPerS, std::max(0.02 * row.spinDegPerS, 0.005));
     EXPECT_TRUE(fs::exists(fs::path(row.session) / "samples.csv")) << row.session;
   }
   EXPECT_EQ(csv.rows[0].repeat, 1);
