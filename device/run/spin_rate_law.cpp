@@ -14,7 +14,11 @@ namespace {
 
 constexpr double kStepHz = 0.01;
 constexpr double kMinEfficiency = 0.05;
-constexpr double kMaxEfficiency = 2.0;
+// A plant may turn the ball several times what the model's circle gives at small circles: the
+// physics bench pivots it at the contact (docs/model.md section 15.4), which no circle law
+// describes, and at 3 deg/s its efficiency settles near 3.6. A bound of 2 held such a loop far
+// above its target while it planned for it.
+constexpr double kMaxEfficiency = 10.0;
 constexpr double kMinTurns = 1e-5;  // below this a cycle says nothing about the efficiency
 
 }  // namespace

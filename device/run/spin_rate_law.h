@@ -17,7 +17,7 @@
 // as they were. When even the target's own rotation per cycle, omega / f, lies inside that band,
 // the sensor cannot tell the target from noise in a cycle: the law holds the circle it has and
 // says so (below the noise floor) instead of chasing noise. eta is filtered (the first counted
-// cycle taken whole, then half of each new one) and kept in [0.05, 2]; an update moves C by at
+// cycle taken whole, then half of each new one) and kept in [0.05, 10]; an update moves C by at
 // most the factor kMaxStepRatio (and at least kMinStepMm), so small circles move as carefully as
 // large ones. Pure: no clock, no hand, so the tests feed it synthetic cycles.
 #pragma once
