@@ -28,7 +28,9 @@ double spinTurnsOfCircle(double CMm, double R) {
   return std::sqrt(1.0 + c * c) - 1.0;
 }
 
-double circleForSpinTurns(double w, double R) { return R * std::sqrt(std::max(0.0, w * w + 2.0 * w)); }
+double circleForSpinTurns(double w, double R) {
+  return R * std::sqrt(std::max(0.0, w * w + 2.0 * w));
+}
 
 SpinRateLaw::SpinRateLaw(double omegaDegPerS, const CircleLimits& limits)
     : omegaDegPerS_(omegaDegPerS), limits_(limits) {
@@ -96,6 +98,16 @@ SpinRateDecision SpinRateLaw::update(const SpinCycle& cycle, const GyroNoise& no
     efficiency_ = updates_ == 0 ? measured : efficiency_ + 0.5 * (measured - efficiency_);
     ++updates_;
     last_ = decide(&current);
+    // The plan aims at the target; whether the ball got there is the counted cycle's to say. One
+    // further than a tenth of the target (or the noise floor) from it keeps the plan from calling
+    // itself on target.
+    const double rate = cycle.rotationDeg / cycle.durationS;
+    const double tolerance = std::max(0.1 * omegaDegPerS_, floorAt(current.fHz));
+    const std::string onTarget = "on target: ";
+    if (std::abs(rate - omegaDegPerS_) > tolerance && last_.message.rfind(onTarget, 0) == 0) {
+      last_.message = "approaching the target (the last counted cycle spun at " + numberText(rate) +
+                      " deg/s): " + last_.message.substr(onTarget.size());
+    }
     d = last_;
   } else {
     // An uncounted cycle moves nothing: the command that runs stays.

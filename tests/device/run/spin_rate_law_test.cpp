@@ -76,6 +76,31 @@ LawRun runOnPlant(SpinRateLaw& law, SyntheticPlant& plant, int cycles) {
   return run;
 }
 
+// A plant whose spin the circle law cannot describe (a pivot at the contact adds a fixed spin per
+// cycle): the law never says "on target" while the counted cycle it heard from is more than a
+// tenth away from the target, and says it once one lands within.
+TEST(SpinRateLaw, SaysOnTargetOnlyWhenTheCountedCycleIsThere) {
+  SpinRateLaw law(3.0, idealLimits());
+  CircleCommand command = law.initial().command;
+  const auto cycleAt = [&](double rateDegPerS, long index) {
+    SpinCycle c;
+    c.index = index;
+    c.durationS = 1.0 / command.fHz;
+    c.meanTurns = spinTurnsOfCircle(command.CMm, 30.0);
+    c.rotationDeg = rateDegPerS * c.durationS;
+    return c;
+  };
+  const GyroNoise quiet{0.01, 0.02};
+  const SpinRateDecision far = law.update(cycleAt(5.8, 0), quiet, command);
+  EXPECT_EQ(far.lastCycle, SpinCycleUse::kCounted);
+  EXPECT_EQ(far.message.find("on target"), std::string::npos) << far.message;
+  EXPECT_NE(far.message.find("approaching the target"), std::string::npos) << far.message;
+  EXPECT_NE(far.message.find("5.8 deg/s"), std::string::npos) << far.message;
+  command = far.command;
+  const SpinRateDecision near = law.update(cycleAt(3.1, 1), quiet, command);
+  EXPECT_EQ(near.message.rfind("on target: ", 0), 0U) << near.message;
+}
+
 TEST(SpinRateLaw, CircleAndTurnsAreInverse) {
   for (double C : {0.0, 2.0, 10.0, 25.0}) {
     EXPECT_NEAR(circleForSpinTurns(spinTurnsOfCircle(C, 30.0), 30.0), C, 1e-9);
