@@ -1,9 +1,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <Eigen/Core>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "app/cli/command.h"
 #include "device/hand/bench_profile.h"
@@ -59,18 +62,29 @@ nlohmann::json manifestOf(const CliResult& run) {
 }
 
 // The first row of a recorded run's samples.csv: the command at t = 0 comes from the plan alone.
-std::string firstRow(const CliResult& run) {
+// The z1 and z2 commands samples.csv recorded at run time tS (NaN when no row is at tS). The first
+// row a run records may be its first or its second control step, as the hand's thread and the
+// run's start meet (and the plan's time then differs in its last bits), so runs are compared at a
+// time both recorded, to within rounding.
+Eigen::Vector2d commandsAt(const CliResult& run, double tS) {
   std::ifstream in(nlohmann::json::parse(run.out).at("session").get<std::string>() +
                    "/samples.csv");
   std::string header, row;
   std::getline(in, header);
-  std::getline(in, row);
-  return row.substr(0, row.find(',', row.find(',', row.find(',') + 1) + 1));  // t, z1, z2 commands
+  while (std::getline(in, row)) {
+    std::stringstream fields(row);
+    std::string t, z1, z2;
+    std::getline(fields, t, ',');
+    std::getline(fields, z1, ',');
+    std::getline(fields, z2, ',');
+    if (std::abs(std::stod(t) - tS) < 1e-6) return {std::stod(z1), std::stod(z2)};
+  }
+  return Eigen::Vector2d::Constant(std::nan(""));
 }
 
 // --linear-map plans with a map the caller already has (the sweep hands its fit to its runs): with
 // the fit of the same geometry the run records the same k and B and the same plan, and commands
-// the same start; a map that cannot be inverted is refused by name.
+// the same heights at the same time; a map that cannot be inverted is refused by name.
 TEST(RunCommand, AGivenLinearMapPlansAsTheFitDoes) {
   const fs::path dir = freshDir("map");
   const CliResult fit = runCliCapture({"fit", "--json"});
@@ -94,7 +108,10 @@ TEST(RunCommand, AGivenLinearMapPlansAsTheFitDoes) {
   EXPECT_EQ(a.at("parameters"), b.at("parameters"));
   EXPECT_EQ(b.at("parameters").at("k"), f["k"]);
   EXPECT_EQ(a.at("plan"), b.at("plan"));
-  EXPECT_EQ(firstRow(fitted), firstRow(given));
+  const Eigen::Vector2d a02 = commandsAt(fitted, 0.2);
+  const Eigen::Vector2d b02 = commandsAt(given, 0.2);
+  ASSERT_TRUE(a02.allFinite() && b02.allFinite());
+  EXPECT_LT((a02 - b02).cwiseAbs().maxCoeff(), 1e-9) << a02.transpose() << " / " << b02.transpose();
   for (const std::string bad : {"0,1,0,0,1", "0.7,1,1,1,1", "nan,1,0,0,1"}) {
     std::vector<std::string> refused = run;
     refused.insert(refused.end(), {"--linear-map", bad});
