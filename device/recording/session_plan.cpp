@@ -95,7 +95,9 @@ RunPlan runPlanFromJson(const nlohmann::json& j) {
     if (!v.is_number_integer() || v.get<std::int64_t>() < 0 || v.get<std::int64_t>() > 1 << 20) {
       refuse("exact_points", "expected a whole number of points, found " + v.dump());
     }
-    p.exactPoints = v.get<int>();
+    // Only the exact inverse has points; a linear plan's (a file edited by hand) is checked and
+    // dropped, as the writer never writes one.
+    if (p.inverse == InverseKind::kExact) p.exactPoints = v.get<int>();
   }
   return p;
 }

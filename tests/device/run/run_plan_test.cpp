@@ -43,6 +43,12 @@ TEST(RunPlan, JsonCarriesTheInverse) {
   // Sessions recorded before the choice existed are linear.
   const RunPlan old = runPlanFromJson({{"kind", "spin"}, {"f_hz", 0.5}, {"spin_deg_s", 20.0}});
   EXPECT_EQ(old.inverse, InverseKind::kLinear);
+  // A linear plan's exact_points (a file edited by hand; the fuzzer found it) is dropped, as the
+  // writer never writes one, so what is read is what is written back.
+  const RunPlan edited = runPlanFromJson(
+      {{"kind", "spin"}, {"f_hz", 0.5}, {"spin_deg_s", 20.0}, {"exact_points", 128}});
+  EXPECT_EQ(edited.exactPoints, 256);
+  EXPECT_TRUE(runPlanFromJson(toJson(edited)) == edited);
   EXPECT_THROW(runPlanFromJson({{"kind", "spin"}, {"f_hz", 0.5}, {"spin_deg_s", 20.0},
                                 {"inverse", "cubic"}}),
                std::invalid_argument);
