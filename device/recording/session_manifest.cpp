@@ -476,6 +476,9 @@ ManifestRead parseManifest(std::string_view text) {
     return manifestFromJson(nlohmann::json::parse(text.begin(), text.end()));
   } catch (const nlohmann::json::parse_error& e) {
     return ManifestRead{std::nullopt, std::string("not valid JSON: ") + e.what()};
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number too large for a double (1e999): the parser reads it as JSON and cannot hold it.
+    return ManifestRead{std::nullopt, std::string("a number out of range: ") + e.what()};
   }
 }
 

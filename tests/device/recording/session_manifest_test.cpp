@@ -270,6 +270,14 @@ TEST(SessionManifest, ANewerSchemaIsRefusedByName) {
   EXPECT_NE(e.find("newer"), std::string::npos) << e;
 }
 
+// A number no double holds is refused with a message, not thrown (the fuzzer found
+// 1e20928955078125).
+TEST(SessionManifest, ANumberBeyondADoubleIsRefused) {
+  const ManifestRead read = parseManifest(R"({"format": "ballcloth-session", "x": 1e999})");
+  EXPECT_FALSE(read.manifest.has_value());
+  EXPECT_NE(read.error.find("out of range"), std::string::npos) << read.error;
+}
+
 TEST(SessionManifest, ADamagedFieldIsRefusedWithItsName) {
   const auto refusedAt = [](const std::string& field, nlohmann::json j) {
     const std::string e = refusal(std::move(j));
